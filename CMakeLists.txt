@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(cganrrt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CGANRRT_WITH_TORCH "Build the GAN module and everything that needs LibTorch" ON)
+option(CGANRRT_WITH_OMPL "Build the OMPL comparison benchmark when libompl-dev is present" ON)
+option(CGANRRT_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(CganrrtWarnings)
+
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+if(CGANRRT_WITH_OMPL)
+  find_package(ompl QUIET)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(planner)
+add_subdirectory(datagen)
+add_subdirectory(apps)
+
+if(CGANRRT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,185 @@
+#include "plan_command.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "cganrrt/core/config.hpp"
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
+#include "cganrrt/core/map_io.hpp"
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/planner/optimum.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+#include "json_archive.hpp"
+#include "point_arg.hpp"
+#include "report.hpp"
+
+namespace cganrrt::apps {
+namespace {
+
+struct PlanOptions {
+  std::string map;
+  std::string start;
+  std::string goal;
+  std::string planner = "rrtstar";
+  std::string config;
+  std::uint64_t seed = 1;
+  std::size_t iterations = 200000;
+  double time_limit = 30.0;
+  double stop_within = -1.0;
+  std::string json;
+  std::string image;
+  int image_scale = 3;
+};
+
+// A file with an optional `planner:` section (see PlannerConfig).
+struct PlanFileConfig {
+  planner::PlannerConfig planner;
+  template <class A>
+  void serialize(A& a) {
+    a.visit("planner", planner);
+  }
+};
+
+core::Path scaled(const core::Path& path, double s) {
+  core::Path out;
+  out.reserve(path.size());
+  for (const auto& p : path) out.push_back(s * p);
+  return out;
+}
+
+void write_picture(const std::string& file, const core::OccupancyGrid& map,
+                   const planner::TreePlanner& tree_planner, const planner::PlanResult& result,
+                   const planner::OptimalPath& optimum, const planner::Problem& problem,
+                   int scale) {
+  const double s = scale;
+  core::RgbImage image = core::render_map(map);
+  if (scale > 1) {
+    core::RgbImage big(map.width() * scale, map.height() * scale);
+    for (int y = 0; y < big.height; ++y) {
+      for (int x = 0; x < big.width; ++x) big.set(x, y, image.at(x / scale, y / scale));
+    }
+    image = std::move(big);
+  }
+  std::vector<core::Segment> edges = tree_planner.tree_edges();
+  for (auto& [a, b] : edges) {
+    a = s * a;
+    b = s * b;
+  }
+  core::draw_segments(image, edges, core::colors::kTree, 1, true);
+  if (optimum.exists) {
+    core::draw_polyline(image, scaled(optimum.path, s), {255, 140, 0}, std::max(1, scale / 2), true);
+  }
+  core::draw_polyline(image, scaled(result.path, s), core::colors::kOptimal, std::max(2, scale),
+                      true);
+  core::draw_disc(image, s * problem.start, 5 * s / 2, core::colors::kStart);
+  core::draw_disc(image, s * problem.goal, 5 * s / 2, core::colors::kGoal);
+  core::save_png(file, image);
+}
+
+int run_plan(const PlanOptions& o) {
+  PlanFileConfig file_config;
+  if (!o.config.empty()) file_config = core::ConfigReader::read_file<PlanFileConfig>(o.config);
+  planner::PlannerConfig config = file_config.planner;
+  const auto connection = core::parse_enum<planner::Connection>(o.planner);
+  if (!connection) {
+    throw core::InputError("--planner: expected one of " +
+                           core::enum_choices<planner::Connection>() + ", got '" + o.planner +
+                           "'");
+  }
+  config.connection = *connection;
+  if (!o.json.empty()) core::check_writable(o.json);
+  if (!o.image.empty()) core::check_writable(o.image);
+
+  const core::OccupancyGrid map = core::load_map(o.map);
+  const planner::Problem problem{parse_point(o.start, "--start"), parse_point(o.goal, "--goal")};
+  check_point_on_map(map, problem.start, "--start", o.map);
+  check_point_on_map(map, problem.goal, "--goal", o.map);
+
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const planner::OptimalPath optimum = planner::shortest_path(map, problem.start, problem.goal);
+  const double optimum_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!optimum.exists) {
+    throw core::InputError(o.map + ": the goal " + o.goal + " cannot be reached from the start " +
+                           o.start + " (no collision-free path exists)");
+  }
+  spdlog::info("map {}x{}, exact optimum {:.3f} px ({} corners, {:.1f} ms)", map.width(),
+               map.height(), optimum.length, optimum.corners, optimum_time * 1e3);
+
+  planner::Termination stop = planner::iterations(o.iterations) | planner::seconds(o.time_limit);
+  if (o.stop_within >= 0) stop = stop | planner::cost_below(optimum.length * (1 + o.stop_within / 100));
+
+  planner::TreePlanner tree_planner(map, config);
+  planner::UniformSampler sampler(map);
+  core::Rng rng(o.seed);
+  const planner::PlanResult result = tree_planner.solve(problem, sampler, rng, stop);
+
+  if (result.status == planner::PlanStatus::kSolved) {
+    spdlog::info("{}: solved, length {:.3f} ({:.2f}% above optimum), {} iterations, {} nodes, "
+                 "{:.3f} s; first solution {:.3f} at {:.4f} s",
+                 o.planner, result.length, 100 * (result.length / optimum.length - 1),
+                 result.iterations, result.nodes, result.time_s, result.first_solution->length,
+                 result.first_solution->time_s);
+  } else {
+    spdlog::warn("{}: {} after {} iterations and {:.3f} s", o.planner,
+                 core::enum_name(result.status), result.iterations, result.time_s);
+  }
+
+  if (!o.json.empty()) {
+    nlohmann::json j = to_json(result);
+    j["optimal_length"] = optimum.length;
+    j["optimal_path"] = to_json(optimum.path);
+    j["optimum_time_s"] = optimum_time;
+    j["seed"] = o.seed;
+    j["planner"] = o.planner;
+    j["map"] = o.map;
+    j["start"] = {problem.start.x, problem.start.y};
+    j["goal"] = {problem.goal.x, problem.goal.y};
+    j["termination"] = stop.describe();
+    j["config"] = JsonArchive::to_json(config);
+    write_json(o.json, j);
+  }
+  if (!o.image.empty()) {
+    write_picture(o.image, map, tree_planner, result, optimum, problem, o.image_scale);
+  }
+  return result.status == planner::PlanStatus::kSolved ? 0 : 3;
+}
+
+}  // namespace
+
+void setup_plan_command(CLI::App& app) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan a path on one map and report the run");
+  cmd->add_option("--map", options->map, "Map: PNG/JPEG image, ROS map YAML, or MovingAI .map")
+      ->required();
+  cmd->add_option("--start", options->start, "Start point X,Y in pixels (x = column)")->required();
+  cmd->add_option("--goal", options->goal, "Goal point X,Y in pixels")->required();
+  cmd->add_option("--planner", options->planner, "rrt | rrtstar")->capture_default_str();
+  cmd->add_option("--config", options->config, "YAML file with a planner: section");
+  cmd->add_option("--seed", options->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--iterations", options->iterations, "Iteration budget")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--time-limit", options->time_limit, "Time budget in seconds")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--stop-within", options->stop_within,
+                  "Stop once the path is within PCT percent of the exact optimum")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--json", options->json, "Write the run's record as JSON");
+  cmd->add_option("--image", options->image, "Write a picture of map, tree, path and optimum");
+  cmd->add_option("--image-scale", options->image_scale, "Picture pixels per map pixel")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
+  cmd->callback([options] {
+    const int rc = run_plan(*options);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace cganrrt::apps

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "cganrrt/core/geometry.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+
+namespace cganrrt::apps {
+
+nlohmann::json to_json(const core::Path& path);
+nlohmann::json to_json(const planner::Milestone& m);
+// Every recorded field of a run (status, path, length, iterations, nodes, time_s,
+// first_solution, improvements).
+nlohmann::json to_json(const planner::PlanResult& r);
+
+// Writes pretty JSON atomically.
+void write_json(const std::string& path, const nlohmann::json& j);
+
+}  // namespace cganrrt::apps

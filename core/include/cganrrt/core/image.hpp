@@ -1,0 +1,50 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cganrrt::core {
+
+struct Rgb {
+  std::uint8_t r = 0;
+  std::uint8_t g = 0;
+  std::uint8_t b = 0;
+  friend bool operator==(Rgb a, Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+};
+
+// 8-bit RGB image, row-major, 3 bytes per pixel. Kept free of OpenCV types so that only core's
+// image I/O sees OpenCV.
+struct RgbImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels;
+
+  RgbImage() = default;
+  RgbImage(int w, int h, Rgb fill = {255, 255, 255});
+  Rgb at(int x, int y) const {
+    const std::uint8_t* p = &pixels[3 * (static_cast<std::size_t>(y) * width + x)];
+    return {p[0], p[1], p[2]};
+  }
+  void set(int x, int y, Rgb c) {
+    std::uint8_t* p = &pixels[3 * (static_cast<std::size_t>(y) * width + x)];
+    p[0] = c.r;
+    p[1] = c.g;
+    p[2] = c.b;
+  }
+};
+
+// Largest image any loader accepts (pixels); larger inputs are refused before decoding.
+inline constexpr std::int64_t kMaxImagePixels = std::int64_t{16384} * 16384;
+
+// Reads a PNG/JPEG/BMP/PGM... as RGB. Throws InputError naming the file on any failure.
+RgbImage load_rgb_image(const std::string& path);
+// Encodes to PNG in memory (deterministic bytes for the same image).
+std::vector<std::uint8_t> encode_png(const RgbImage& image, int compression = 3);
+// Writes a PNG atomically (temporary file + rename). Throws InputError if it cannot be written.
+void save_png(const std::string& path, const RgbImage& image, int compression = 3);
+// 8-bit grayscale PNG from a buffer of width * height bytes, atomically.
+void save_gray_png(const std::string& path, int width, int height,
+                   const std::vector<std::uint8_t>& gray);
+
+}  // namespace cganrrt::core

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "cganrrt/core/geometry.hpp"
+#include "cganrrt/core/grid.hpp"
+
+namespace cganrrt::core {
+
+// Binary occupancy map in pixel coordinates. Pixel (x, y) is the closed unit square
+// [x, x+1] x [y, y+1]; the map is the square [0, W) x [0, H).
+//
+// Collision semantics (shared by the planners, the optimum oracle and the OMPL benchmark):
+// the obstacle set is the union of the occupied pixel squares and everything outside the map.
+// A point or segment is free when it does not touch the interior of that set. A lattice vertex
+// where two obstacle squares (or an obstacle square and the outside) touch diagonally counts as
+// interior, so no path slips between diagonal neighbours. Running along an obstacle edge whose
+// other side is free is allowed.
+class OccupancyGrid {
+ public:
+  OccupancyGrid() = default;
+  // An all-free map.
+  OccupancyGrid(int width, int height);
+  // From a grid of cells where non-zero means occupied.
+  explicit OccupancyGrid(const Grid<std::uint8_t>& occupied);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool empty() const { return width_ == 0; }
+
+  // Cells outside the map report occupied.
+  bool occupied(int x, int y) const { return padded_[padded_index(x, y)] != 0; }
+  void set_occupied(int x, int y, bool value);
+  // Fills the cells of the axis-aligned rectangle [x0, x1) x [y0, y1), clipped to the map.
+  void fill_rect(int x0, int y0, int x1, int y1, bool value);
+
+  // True where the vertex (vx, vy) touches obstacle squares diagonally (see above).
+  bool vertex_blocked(int vx, int vy) const {
+    return (occupied(vx - 1, vy - 1) && occupied(vx, vy)) ||
+           (occupied(vx, vy - 1) && occupied(vx - 1, vy));
+  }
+
+  bool point_free(Point2 p) const;
+  // Exact test of the closed segment [a, b] against the obstacle set.
+  bool segment_free(Point2 a, Point2 b) const;
+  bool path_free(const Path& path) const;
+
+  std::size_t free_cell_count() const;
+  // Occupancy as a plain grid (1 = occupied), without the border.
+  Grid<std::uint8_t> to_grid() const;
+
+ private:
+  std::size_t padded_index(int x, int y) const {
+    return static_cast<std::size_t>(y + 1) * stride_ + static_cast<std::size_t>(x + 1);
+  }
+  bool axis_segment_free(double fixed, double lo, double hi, bool vertical) const;
+
+  int width_ = 0;
+  int height_ = 0;
+  std::size_t stride_ = 0;
+  // (W + 2) x (H + 2) cells; the one-cell border is permanently occupied.
+  std::vector<std::uint8_t> padded_;
+};
+
+}  // namespace cganrrt::core

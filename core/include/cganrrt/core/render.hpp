@@ -1,0 +1,43 @@
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "cganrrt/core/geometry.hpp"
+#include "cganrrt/core/grid.hpp"
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/core/occupancy.hpp"
+
+namespace cganrrt::core {
+
+// The paper's colours.
+namespace colors {
+inline constexpr Rgb kFree{255, 255, 255};
+inline constexpr Rgb kObstacle{0, 0, 0};
+inline constexpr Rgb kStart{255, 0, 0};
+inline constexpr Rgb kGoal{0, 0, 255};
+inline constexpr Rgb kPath{0, 255, 0};
+inline constexpr Rgb kRegion{173, 255, 47};   // green-yellow: predicted region
+inline constexpr Rgb kOptimal{186, 85, 211};  // medium orchid: optimal or planned path
+inline constexpr Rgb kTree{150, 150, 150};
+}  // namespace colors
+
+using Segment = std::pair<Point2, Point2>;
+
+RgbImage render_map(const OccupancyGrid& map);
+
+// Drawing in map coordinates (pixel (x, y) covers [x, x+1] x [y, y+1]). `antialias` off gives
+// hard, exactly reproducible strokes (used for datasets); on is for pictures.
+void draw_disc(RgbImage& image, Point2 center, double radius, Rgb color);
+void draw_polyline(RgbImage& image, const Path& path, Rgb color, int thickness,
+                   bool antialias = false);
+void draw_segments(RgbImage& image, const std::vector<Segment>& segments, Rgb color,
+                   int thickness = 1, bool antialias = false);
+// Paints `color` over every pixel whose weight is above `threshold`, blended by `alpha`.
+void overlay_mask(RgbImage& image, const Grid<float>& weight, Rgb color, float threshold = 0.0f,
+                  double alpha = 1.0);
+
+// Side-by-side concatenation (same heights).
+RgbImage hconcat(const RgbImage& left, const RgbImage& right);
+
+}  // namespace cganrrt::core

@@ -1,0 +1,198 @@
+#include "cganrrt/core/map_io.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <sstream>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/core/render.hpp"
+
+namespace cganrrt::core {
+namespace fs = std::filesystem;
+
+namespace {
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+}  // namespace
+
+MapFormat detect_map_format(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".yaml" || ext == ".yml") return MapFormat::kRos;
+  if (ext == ".map") return MapFormat::kMovingAi;
+  return MapFormat::kImage;
+}
+
+OccupancyGrid load_map(const std::string& path) {
+  switch (detect_map_format(path)) {
+    case MapFormat::kRos:
+      return load_ros_map(path);
+    case MapFormat::kMovingAi:
+      return load_movingai_map(path);
+    case MapFormat::kImage:
+      break;
+  }
+  return load_image_map(path);
+}
+
+OccupancyGrid occupancy_from_image(const RgbImage& image) {
+  OccupancyGrid map(image.width, image.height);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const Rgb c = image.at(x, y);
+      if (c.r < 128 && c.g < 128 && c.b < 128) map.set_occupied(x, y, true);
+    }
+  }
+  return map;
+}
+
+OccupancyGrid load_image_map(const std::string& path) {
+  return occupancy_from_image(load_rgb_image(path));
+}
+
+OccupancyGrid load_ros_map(const std::string& yaml_path) {
+  const std::string text = read_file(yaml_path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(yaml_path + ": line " + std::to_string(e.mark.line + 1) +
+                     ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(yaml_path + ": expected a ROS map_server YAML mapping");
+  const auto scalar = [&](const char* key, double fallback) {
+    const YAML::Node n = root[key];
+    if (!n.IsDefined()) return fallback;
+    try {
+      return n.as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(yaml_path + ": " + key + ": expected a number, got '" +
+                       (n.IsScalar() ? n.Scalar() : std::string("a list or mapping")) + "'");
+    }
+  };
+  if (!root["image"].IsDefined() || !root["image"].IsScalar()) {
+    throw InputError(yaml_path + ": image: missing; a ROS map YAML names its image file");
+  }
+  const double negate = scalar("negate", 0.0);
+  const double occupied_thresh = scalar("occupied_thresh", 0.65);
+  const double free_thresh = scalar("free_thresh", 0.196);
+  scalar("resolution", 1.0);
+  if (!(occupied_thresh >= 0 && occupied_thresh <= 1) || !(free_thresh >= 0 && free_thresh <= 1) ||
+      free_thresh > occupied_thresh) {
+    throw InputError(yaml_path + ": expected 0 <= free_thresh <= occupied_thresh <= 1, got " +
+                     std::to_string(free_thresh) + " and " + std::to_string(occupied_thresh));
+  }
+  if (negate != 0 && negate != 1) {
+    throw InputError(yaml_path + ": negate: expected 0 or 1, got " + std::to_string(negate));
+  }
+  if (const YAML::Node mode = root["mode"]; mode.IsDefined()) {
+    const std::string m = mode.Scalar();
+    if (m != "trinary" && m != "scale") {
+      throw InputError(yaml_path + ": mode: '" + m +
+                       "' is not supported; use trinary or scale (unknown cells are obstacles)");
+    }
+  }
+  fs::path image_path = root["image"].Scalar();
+  if (image_path.is_relative()) image_path = fs::path(yaml_path).parent_path() / image_path;
+  const RgbImage image = load_rgb_image(image_path.string());
+  OccupancyGrid map(image.width, image.height);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const Rgb c = image.at(x, y);
+      const double v = (c.r + c.g + c.b) / 3.0;
+      const double p = negate != 0 ? v / 255.0 : (255.0 - v) / 255.0;
+      const bool free = p < free_thresh;
+      if (!free) map.set_occupied(x, y, true);  // occupied or unknown
+    }
+  }
+  return map;
+}
+
+OccupancyGrid parse_movingai_map(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  const auto next_line = [&]() -> bool {
+    if (!std::getline(in, line)) return false;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  const auto fail = [&](const std::string& why) -> void {
+    throw InputError(source + ": line " + std::to_string(line_no) + ": " + why);
+  };
+  long width = -1;
+  long height = -1;
+  bool saw_type = false;
+  for (;;) {
+    if (!next_line()) fail("ended before the 'map' line (expected a MovingAI .map header)");
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key.empty()) continue;
+    if (key == "map") break;
+    if (key == "type") {
+      std::string type;
+      words >> type;
+      if (type != "octile") fail("type '" + type + "' is not supported (expected octile)");
+      saw_type = true;
+    } else if (key == "height" || key == "width") {
+      long v = -1;
+      if (!(words >> v) || v <= 0 || v > 16384) {
+        fail(key + ": expected a size between 1 and 16384");
+      }
+      (key == "height" ? height : width) = v;
+    } else {
+      fail("unexpected header line '" + line + "' (expected type, height, width, map)");
+    }
+  }
+  if (!saw_type) fail("missing 'type octile' header line");
+  if (width <= 0 || height <= 0) fail("missing width or height header line");
+  OccupancyGrid map(static_cast<int>(width), static_cast<int>(height));
+  for (int y = 0; y < height; ++y) {
+    if (!next_line()) {
+      fail("expected " + std::to_string(height) + " map rows, found " + std::to_string(y));
+    }
+    if (static_cast<long>(line.size()) != width) {
+      fail("row " + std::to_string(y) + " has " + std::to_string(line.size()) +
+           " characters, expected " + std::to_string(width));
+    }
+    for (int x = 0; x < width; ++x) {
+      const char c = line[static_cast<std::size_t>(x)];
+      switch (c) {
+        case '.':
+        case 'G':
+        case 'S':
+          break;
+        case '@':
+        case 'O':
+        case 'T':
+        case 'W':
+          map.set_occupied(x, y, true);
+          break;
+        default:
+          fail("column " + std::to_string(x + 1) + ": unknown terrain character '" +
+               std::string(1, c) + "' (expected . G S @ O T W)");
+      }
+    }
+  }
+  return map;
+}
+
+OccupancyGrid load_movingai_map(const std::string& path) {
+  return parse_movingai_map(read_file(path), path);
+}
+
+void save_map_png(const std::string& path, const OccupancyGrid& map) {
+  save_png(path, render_map(map));
+}
+
+}  // namespace cganrrt::core

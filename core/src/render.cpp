@@ -1,0 +1,89 @@
+#include "cganrrt/core/render.hpp"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+namespace cganrrt::core {
+namespace {
+constexpr int kShift = 4;  // sub-pixel bits for OpenCV drawing
+constexpr double kScale = 1 << kShift;
+
+cv::Mat view(RgbImage& image) {
+  return cv::Mat(image.height, image.width, CV_8UC3, image.pixels.data());
+}
+// Map coordinates (pixel x covers [x, x+1]) to OpenCV's fixed-point pixel-centre coordinates.
+cv::Point fixed_point(Point2 p) {
+  return {static_cast<int>(std::lround((p.x - 0.5) * kScale)),
+          static_cast<int>(std::lround((p.y - 0.5) * kScale))};
+}
+cv::Scalar scalar(Rgb c) { return cv::Scalar(c.r, c.g, c.b); }
+}  // namespace
+
+RgbImage render_map(const OccupancyGrid& map) {
+  RgbImage image(map.width(), map.height(), colors::kFree);
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      if (map.occupied(x, y)) image.set(x, y, colors::kObstacle);
+    }
+  }
+  return image;
+}
+
+void draw_disc(RgbImage& image, Point2 center, double radius, Rgb color) {
+  cv::Mat m = view(image);
+  cv::circle(m, fixed_point(center), static_cast<int>(std::lround(radius * kScale)), scalar(color),
+             cv::FILLED, cv::LINE_8, kShift);
+}
+
+void draw_polyline(RgbImage& image, const Path& path, Rgb color, int thickness, bool antialias) {
+  if (path.size() < 2) return;
+  cv::Mat m = view(image);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    cv::line(m, fixed_point(path[i - 1]), fixed_point(path[i]), scalar(color), thickness,
+             antialias ? cv::LINE_AA : cv::LINE_8, kShift);
+  }
+}
+
+void draw_segments(RgbImage& image, const std::vector<Segment>& segments, Rgb color, int thickness,
+                   bool antialias) {
+  cv::Mat m = view(image);
+  for (const auto& [a, b] : segments) {
+    cv::line(m, fixed_point(a), fixed_point(b), scalar(color), thickness,
+             antialias ? cv::LINE_AA : cv::LINE_8, kShift);
+  }
+}
+
+void overlay_mask(RgbImage& image, const Grid<float>& weight, Rgb color, float threshold,
+                  double alpha) {
+  CGANRRT_CHECK(weight.width() == image.width && weight.height() == image.height,
+                "mask " << weight.width() << "x" << weight.height() << " does not match image "
+                        << image.width << "x" << image.height);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (!(weight(x, y) > threshold)) continue;
+      const Rgb old = image.at(x, y);
+      const auto mix = [&](std::uint8_t a, std::uint8_t b) {
+        return static_cast<std::uint8_t>(std::lround(a * (1.0 - alpha) + b * alpha));
+      };
+      image.set(x, y, {mix(old.r, color.r), mix(old.g, color.g), mix(old.b, color.b)});
+    }
+  }
+}
+
+RgbImage hconcat(const RgbImage& left, const RgbImage& right) {
+  CGANRRT_CHECK(left.height == right.height,
+                "cannot join images of heights " << left.height << " and " << right.height);
+  RgbImage out(left.width + right.width, left.height);
+  const std::size_t lrow = 3 * static_cast<std::size_t>(left.width);
+  const std::size_t rrow = 3 * static_cast<std::size_t>(right.width);
+  for (int y = 0; y < left.height; ++y) {
+    std::uint8_t* dst = &out.pixels[static_cast<std::size_t>(y) * (lrow + rrow)];
+    std::copy_n(&left.pixels[static_cast<std::size_t>(y) * lrow], lrow, dst);
+    std::copy_n(&right.pixels[static_cast<std::size_t>(y) * rrow], rrow, dst + lrow);
+  }
+  return out;
+}
+
+}  // namespace cganrrt::core

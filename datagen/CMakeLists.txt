@@ -1,0 +1,8 @@
+add_library(cganrrt_datagen
+  src/families.cpp
+  src/problem.cpp
+)
+add_library(cganrrt::datagen ALIAS cganrrt_datagen)
+target_include_directories(cganrrt_datagen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cganrrt_datagen PUBLIC cganrrt::planner)
+cganrrt_set_warnings(cganrrt_datagen)

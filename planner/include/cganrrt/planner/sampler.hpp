@@ -1,0 +1,92 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "cganrrt/core/geometry.hpp"
+#include "cganrrt/core/grid.hpp"
+#include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/core/rng.hpp"
+
+namespace cganrrt::planner {
+
+// What a sampler may look at when it draws the next point.
+struct SampleContext {
+  core::Point2 start;
+  core::Point2 goal;
+  std::size_t iteration = 0;
+  double best_cost = 0.0;  // +inf before the first solution
+};
+
+// Where the planner looks next. Guidance (a learned heatmap, a ground-truth mask, a test fixture)
+// is just another sampler; the caller owns the seeded RNG, so the same seed gives the same tree.
+class Sampler {
+ public:
+  virtual ~Sampler() = default;
+  virtual core::Point2 sample(const SampleContext& ctx, core::Rng& rng) = 0;
+};
+
+// Picks index i with probability w[i] / sum(w) in O(1) (Vose's alias method).
+class AliasTable {
+ public:
+  AliasTable() = default;
+  // Throws core::InputError if a weight is negative or not finite, or if all are zero.
+  explicit AliasTable(const std::vector<double>& weights);
+  std::size_t size() const { return probability_.size(); }
+  std::size_t sample(core::Rng& rng) const {
+    const std::size_t i = rng.below(probability_.size());
+    return rng.uniform() < probability_[i] ? i : alias_[i];
+  }
+
+ private:
+  std::vector<double> probability_;
+  std::vector<std::uint32_t> alias_;
+};
+
+// Uniform over the free space: a uniformly chosen free pixel, then a uniform point inside it.
+class UniformSampler final : public Sampler {
+ public:
+  // Throws core::InputError if the map has no free pixel.
+  explicit UniformSampler(const core::OccupancyGrid& map);
+  core::Point2 sample(const SampleContext& ctx, core::Rng& rng) override;
+
+ private:
+  int width_ = 0;
+  std::vector<std::uint32_t> free_cells_;
+};
+
+// Pixels drawn in proportion to a weight map (any non-negative weights, e.g. a GAN's predicted
+// path region or a ground-truth mask), then a uniform point inside the pixel.
+class HeatmapSampler final : public Sampler {
+ public:
+  // Throws core::InputError if the weights are negative, not finite, or all zero.
+  explicit HeatmapSampler(const core::Grid<float>& weights);
+  // True when the weights have positive total mass (the sampler can be built).
+  static bool has_mass(const core::Grid<float>& weights);
+  core::Point2 sample(const SampleContext& ctx, core::Rng& rng) override;
+
+ private:
+  int width_ = 0;
+  std::vector<std::uint32_t> cells_;
+  AliasTable table_;
+};
+
+// Draws from component k with probability weight_k / sum(weights). Keeping a uniform component
+// means a bad prediction cannot make the planner incomplete.
+class MixtureSampler final : public Sampler {
+ public:
+  struct Component {
+    double weight;
+    std::shared_ptr<Sampler> sampler;
+  };
+  explicit MixtureSampler(std::vector<Component> components);
+  core::Point2 sample(const SampleContext& ctx, core::Rng& rng) override;
+
+ private:
+  std::vector<Component> components_;
+  std::vector<double> cumulative_;
+};
+
+}  // namespace cganrrt::planner

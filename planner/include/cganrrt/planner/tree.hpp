@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "cganrrt/core/geometry.hpp"
+#include "cganrrt/planner/point_index.hpp"
+
+namespace cganrrt::planner {
+
+using NodeId = std::uint32_t;
+inline constexpr NodeId kNoNode = std::numeric_limits<NodeId>::max();
+
+// A search tree rooted at the start: positions, parents, costs-to-come and child lists, with a
+// spatial index over the positions. Re-parenting keeps every descendant's cost exact.
+class Tree {
+ public:
+  Tree(double width, double height);
+
+  void reset(core::Point2 root);
+  NodeId add(core::Point2 p, NodeId parent, double cost);
+  // Moves `node` under `new_parent` with cost-to-come `new_cost`, shifting all its descendants.
+  void reparent(NodeId node, NodeId new_parent, double new_cost);
+
+  std::size_t size() const { return parent_.size(); }
+  core::Point2 point(NodeId n) const { return index_.point(n); }
+  NodeId parent(NodeId n) const { return parent_[n]; }
+  double cost(NodeId n) const { return cost_[n]; }
+
+  NodeId nearest(core::Point2 q) const { return index_.nearest(q); }
+  void near(core::Point2 q, double r, std::vector<NodeId>& out) const { index_.within(q, r, out); }
+
+  // Root first, `n` last.
+  core::Path path_to(NodeId n) const;
+
+ private:
+  void unlink_child(NodeId parent, NodeId child);
+
+  PointIndex index_;
+  std::vector<NodeId> parent_;
+  std::vector<NodeId> first_child_;
+  std::vector<NodeId> next_sibling_;
+  std::vector<double> cost_;
+  std::vector<NodeId> stack_;
+};
+
+}  // namespace cganrrt::planner

@@ -1,0 +1,118 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "cganrrt/core/config.hpp"
+#include "cganrrt/core/geometry.hpp"
+#include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/core/rng.hpp"
+#include "cganrrt/planner/sampler.hpp"
+#include "cganrrt/planner/termination.hpp"
+#include "cganrrt/planner/tree.hpp"
+
+namespace cganrrt::planner {
+
+// How a new point joins the tree: nearest parent (RRT) or choose-parent + rewire (RRT*).
+enum class Connection { kRrt, kRrtStar };
+constexpr std::array<std::pair<Connection, std::string_view>, 2> enum_names(Connection) {
+  return {{{Connection::kRrt, "rrt"}, {Connection::kRrtStar, "rrtstar"}}};
+}
+
+struct PlannerConfig {
+  Connection connection = Connection::kRrtStar;
+  double step_size = 6.0;    // longest edge added per iteration (px)
+  double goal_radius = 3.0;  // a node this close to the goal tries to connect it exactly
+  // RRT* neighbourhood radius r(n) = min(gamma (log n / n)^(1/2), step_size) with
+  // gamma = rewire_factor * gamma*, gamma* = 2 (1 + 1/d)^(1/d) (free area / pi)^(1/2), d = 2
+  // (Karaman & Frazzoli 2011); rewire_factor > 1 keeps asymptotic optimality.
+  double rewire_factor = 1.1;
+
+  template <class A>
+  void serialize(A& a) {
+    a.visit("connection", connection);
+    a.visit("step_size", step_size, core::positive());
+    a.visit("goal_radius", goal_radius, core::non_negative());
+    a.visit("rewire_factor", rewire_factor, core::positive());
+  }
+};
+
+enum class PlanStatus { kSolved, kTimeout, kInvalidStart, kInvalidGoal };
+constexpr std::array<std::pair<PlanStatus, std::string_view>, 4> enum_names(PlanStatus) {
+  return {{{PlanStatus::kSolved, "solved"},
+           {PlanStatus::kTimeout, "timeout"},
+           {PlanStatus::kInvalidStart, "invalid_start"},
+           {PlanStatus::kInvalidGoal, "invalid_goal"}}};
+}
+
+// A moment of the run: the first solution or a later improvement.
+struct Milestone {
+  double time_s = 0.0;
+  std::size_t iteration = 0;
+  std::size_t nodes = 0;
+  double length = 0.0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kTimeout;
+  core::Path path;  // start first, goal last; empty when unsolved
+  double length = std::numeric_limits<double>::infinity();
+  std::size_t iterations = 0;
+  std::size_t nodes = 0;
+  double time_s = 0.0;
+  std::optional<Milestone> first_solution;
+  std::vector<Milestone> improvements;  // every later decrease of the best cost
+};
+
+struct Problem {
+  core::Point2 start;
+  core::Point2 goal;
+};
+
+// Strategy for joining a collision-free point to the tree (see Connection).
+class Connector {
+ public:
+  virtual ~Connector() = default;
+  // `nearest` reaches `p` without collision. Adds p and returns its node.
+  virtual NodeId connect(Tree& tree, NodeId nearest, core::Point2 p) = 0;
+};
+
+// The one tree-planner loop: sample -> nearest -> steer -> check -> connect -> goal check.
+class TreePlanner {
+ public:
+  TreePlanner(const core::OccupancyGrid& map, const PlannerConfig& config);
+  ~TreePlanner();
+  TreePlanner(const TreePlanner&) = delete;
+  TreePlanner& operator=(const TreePlanner&) = delete;
+
+  // Runs until `stop` says so. Never throws for "no path": the status says it. Throws
+  // core::Error only when `stop` has no iteration or time budget.
+  PlanResult solve(const Problem& problem, Sampler& sampler, core::Rng& rng,
+                   const Termination& stop);
+
+  // The tree of the last solve, e.g. for drawing.
+  const Tree& tree() const { return tree_; }
+  std::vector<core::Segment> tree_edges() const;
+  const PlannerConfig& config() const { return config_; }
+
+ private:
+  const core::OccupancyGrid& map_;
+  PlannerConfig config_;
+  Tree tree_;
+  std::unique_ptr<Connector> connector_;
+};
+
+// A point at most `step` from `from` towards `to`.
+core::Point2 steer(core::Point2 from, core::Point2 to, double step);
+
+// gamma* of Karaman & Frazzoli for a 2-D free space of `free_area` square pixels.
+double rrt_star_gamma(double free_area);
+
+}  // namespace cganrrt::planner

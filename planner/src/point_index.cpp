@@ -1,0 +1,124 @@
+#include "cganrrt/planner/point_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cganrrt/core/error.hpp"
+
+namespace cganrrt::planner {
+namespace {
+constexpr double kInitialCell = 32.0;
+constexpr std::size_t kMaxMeanPerBucket = 2;
+}  // namespace
+
+PointIndex::PointIndex(double width, double height, double min_cell)
+    : width_(width), height_(height), min_cell_(min_cell) {
+  CGANRRT_CHECK(width > 0 && height > 0 && min_cell > 0,
+                "bad index box " << width << "x" << height << ", min cell " << min_cell);
+  clear();
+}
+
+void PointIndex::clear() {
+  points_.clear();
+  next_.clear();
+  rebuild(std::max(min_cell_, std::min(kInitialCell, std::max(width_, height_))));
+}
+
+int PointIndex::col(double x) const {
+  return std::clamp(static_cast<int>(x * inv_cell_), 0, cols_ - 1);
+}
+int PointIndex::row(double y) const {
+  return std::clamp(static_cast<int>(y * inv_cell_), 0, rows_ - 1);
+}
+
+void PointIndex::rebuild(double cell) {
+  cell_ = cell;
+  inv_cell_ = 1.0 / cell;
+  cols_ = std::max(1, static_cast<int>(std::ceil(width_ / cell)));
+  rows_ = std::max(1, static_cast<int>(std::ceil(height_ / cell)));
+  head_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), -1);
+  next_.assign(points_.size(), -1);
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const std::size_t b = static_cast<std::size_t>(row(points_[i].y)) * cols_ + col(points_[i].x);
+    next_[i] = head_[b];
+    head_[b] = static_cast<std::int32_t>(i);
+  }
+}
+
+std::uint32_t PointIndex::insert(core::Point2 p) {
+  const auto id = static_cast<std::uint32_t>(points_.size());
+  points_.push_back(p);
+  const std::size_t b = static_cast<std::size_t>(row(p.y)) * cols_ + col(p.x);
+  next_.push_back(head_[b]);
+  head_[b] = static_cast<std::int32_t>(id);
+  if (points_.size() > kMaxMeanPerBucket * head_.size() && cell_ * 0.5 >= min_cell_) {
+    rebuild(cell_ * 0.5);
+  }
+  return id;
+}
+
+std::uint32_t PointIndex::nearest(core::Point2 q) const {
+  CGANRRT_CHECK(!points_.empty(), "nearest() on an empty index");
+  const int c0 = col(q.x);
+  const int r0 = row(q.y);
+  double best = std::numeric_limits<double>::infinity();
+  std::int32_t best_id = -1;
+  const auto scan = [&](int c, int r) {
+    for (std::int32_t i = head_[static_cast<std::size_t>(r) * cols_ + c]; i >= 0; i = next_[i]) {
+      const double d = core::squared_distance(points_[i], q);
+      if (d < best) {
+        best = d;
+        best_id = i;
+      }
+    }
+  };
+  const int max_ring = std::max({c0, cols_ - 1 - c0, r0, rows_ - 1 - r0});
+  for (int k = 0; k <= max_ring; ++k) {
+    const int r_lo = r0 - k;
+    const int r_hi = r0 + k;
+    const int c_lo = std::max(c0 - k, 0);
+    const int c_hi = std::min(c0 + k, cols_ - 1);
+    if (r_lo >= 0) {
+      for (int c = c_lo; c <= c_hi; ++c) scan(c, r_lo);
+    }
+    if (r_hi < rows_ && k > 0) {
+      for (int c = c_lo; c <= c_hi; ++c) scan(c, r_hi);
+    }
+    const int rr_lo = std::max(r_lo + 1, 0);
+    const int rr_hi = std::min(r_hi - 1, rows_ - 1);
+    if (c0 - k >= 0 && k > 0) {
+      for (int r = rr_lo; r <= rr_hi; ++r) scan(c0 - k, r);
+    }
+    if (c0 + k < cols_ && k > 0) {
+      for (int r = rr_lo; r <= rr_hi; ++r) scan(c0 + k, r);
+    }
+    if (best_id >= 0) {
+      // Every point outside rings 0..k lies beyond the block's border.
+      const double gap = std::min({q.x - (c0 - k) * cell_, (c0 + k + 1) * cell_ - q.x,
+                                   q.y - (r0 - k) * cell_, (r0 + k + 1) * cell_ - q.y});
+      if (gap > 0 && best <= gap * gap) break;
+    }
+  }
+  return static_cast<std::uint32_t>(best_id);
+}
+
+void PointIndex::within(core::Point2 q, double r, std::vector<std::uint32_t>& out) const {
+  const double r2 = r * r;
+  const int c_lo = col(q.x - r);
+  const int c_hi = col(q.x + r);
+  const int r_lo = row(q.y - r);
+  const int r_hi = row(q.y + r);
+  for (int rr = r_lo; rr <= r_hi; ++rr) {
+    for (int c = c_lo; c <= c_hi; ++c) {
+      for (std::int32_t i = head_[static_cast<std::size_t>(rr) * cols_ + c]; i >= 0;
+           i = next_[i]) {
+        if (core::squared_distance(points_[i], q) <= r2) {
+          out.push_back(static_cast<std::uint32_t>(i));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace cganrrt::planner

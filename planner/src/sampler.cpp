@@ -1,0 +1,119 @@
+#include "cganrrt/planner/sampler.hpp"
+
+#include <cmath>
+#include <numeric>
+
+#include "cganrrt/core/error.hpp"
+
+namespace cganrrt::planner {
+
+AliasTable::AliasTable(const std::vector<double>& weights) {
+  double total = 0.0;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const double w = weights[i];
+    if (!(w >= 0.0) || !std::isfinite(w)) {
+      throw core::InputError("sampling weight " + std::to_string(i) +
+                             " must be finite and non-negative, got " + std::to_string(w));
+    }
+    total += w;
+  }
+  if (!(total > 0.0)) throw core::InputError("sampling weights are all zero; nothing to sample");
+  const std::size_t n = weights.size();
+  probability_.assign(n, 0.0);
+  alias_.assign(n, 0);
+  std::vector<double> scaled(n);
+  std::vector<std::uint32_t> small;
+  std::vector<std::uint32_t> large;
+  for (std::size_t i = 0; i < n; ++i) {
+    scaled[i] = weights[i] * static_cast<double>(n) / total;
+    (scaled[i] < 1.0 ? small : large).push_back(static_cast<std::uint32_t>(i));
+  }
+  while (!small.empty() && !large.empty()) {
+    const std::uint32_t s = small.back();
+    small.pop_back();
+    const std::uint32_t l = large.back();
+    probability_[s] = scaled[s];
+    alias_[s] = l;
+    scaled[l] = (scaled[l] + scaled[s]) - 1.0;
+    if (scaled[l] < 1.0) {
+      large.pop_back();
+      small.push_back(l);
+    }
+  }
+  for (const std::uint32_t i : large) probability_[i] = 1.0;
+  for (const std::uint32_t i : small) probability_[i] = 1.0;  // rounding leftovers
+}
+
+namespace {
+core::Point2 jitter_in_cell(std::uint32_t cell, int width, core::Rng& rng) {
+  const auto x = static_cast<double>(cell % static_cast<std::uint32_t>(width));
+  const auto y = static_cast<double>(cell / static_cast<std::uint32_t>(width));
+  return {x + rng.uniform(), y + rng.uniform()};
+}
+}  // namespace
+
+UniformSampler::UniformSampler(const core::OccupancyGrid& map) : width_(map.width()) {
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      if (!map.occupied(x, y)) {
+        free_cells_.push_back(static_cast<std::uint32_t>(y * map.width() + x));
+      }
+    }
+  }
+  if (free_cells_.empty()) throw core::InputError("the map has no free pixel to sample");
+}
+
+core::Point2 UniformSampler::sample(const SampleContext&, core::Rng& rng) {
+  return jitter_in_cell(free_cells_[rng.below(free_cells_.size())], width_, rng);
+}
+
+bool HeatmapSampler::has_mass(const core::Grid<float>& weights) {
+  for (const float w : weights.cells()) {
+    if (w > 0.0f && std::isfinite(w)) return true;
+  }
+  return false;
+}
+
+HeatmapSampler::HeatmapSampler(const core::Grid<float>& weights) : width_(weights.width()) {
+  std::vector<double> w;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const float v = weights.cells()[i];
+    if (!(v >= 0.0f) || !std::isfinite(v)) {
+      throw core::InputError("heatmap weight at pixel " + std::to_string(i) +
+                             " must be finite and non-negative, got " + std::to_string(v));
+    }
+    if (v > 0.0f) {
+      cells_.push_back(static_cast<std::uint32_t>(i));
+      w.push_back(v);
+    }
+  }
+  if (cells_.empty()) throw core::InputError("the heatmap is all zero; nothing to sample");
+  table_ = AliasTable(w);
+}
+
+core::Point2 HeatmapSampler::sample(const SampleContext&, core::Rng& rng) {
+  return jitter_in_cell(cells_[table_.sample(rng)], width_, rng);
+}
+
+MixtureSampler::MixtureSampler(std::vector<Component> components)
+    : components_(std::move(components)) {
+  double total = 0.0;
+  for (const auto& c : components_) {
+    CGANRRT_CHECK(c.sampler != nullptr, "mixture component without a sampler");
+    CGANRRT_CHECK(c.weight >= 0.0 && std::isfinite(c.weight),
+                  "mixture weight must be finite and non-negative, got " << c.weight);
+    total += c.weight;
+    cumulative_.push_back(total);
+  }
+  CGANRRT_CHECK(total > 0.0, "mixture weights sum to zero");
+  for (double& c : cumulative_) c /= total;
+}
+
+core::Point2 MixtureSampler::sample(const SampleContext& ctx, core::Rng& rng) {
+  const double u = rng.uniform();
+  std::size_t k = 0;
+  while (k + 1 < cumulative_.size() && u >= cumulative_[k]) ++k;
+  return components_[k].sampler->sample(ctx, rng);
+}
+
+}  // namespace cganrrt::planner
