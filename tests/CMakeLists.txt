@@ -1,1 +1,33 @@
+include(GoogleTest)
 
+add_library(cganrrt_test_support INTERFACE)
+target_include_directories(cganrrt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# cganrrt_add_gtest(<name> LABEL <label> SOURCES <files...> LIBS <targets...>)
+function(cganrrt_add_gtest name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} cganrrt_test_support GTest::gtest_main)
+  cganrrt_set_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+cganrrt_add_gtest(core_tests LABEL unit
+  SOURCES core/collision_test.cpp core/config_test.cpp core/map_io_test.cpp core/rng_test.cpp
+          core/render_test.cpp
+  LIBS cganrrt::core)
+
+cganrrt_add_gtest(planner_tests LABEL unit
+  SOURCES planner/point_index_test.cpp planner/sampler_test.cpp planner/termination_test.cpp
+          planner/optimum_test.cpp planner/conformance_test.cpp
+  LIBS cganrrt::planner)
+
+cganrrt_add_gtest(datagen_tests LABEL unit
+  SOURCES datagen/families_test.cpp
+  LIBS cganrrt::datagen)
+
+add_subdirectory(apps)
+
+add_test(NAME format_check
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format_check PROPERTIES LABELS unit)

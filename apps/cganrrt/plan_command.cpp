@@ -72,7 +72,8 @@ void write_picture(const std::string& file, const core::OccupancyGrid& map,
   }
   core::draw_segments(image, edges, core::colors::kTree, 1, true);
   if (optimum.exists) {
-    core::draw_polyline(image, scaled(optimum.path, s), {255, 140, 0}, std::max(1, scale / 2), true);
+    core::draw_polyline(image, scaled(optimum.path, s), {255, 140, 0}, std::max(1, scale / 2),
+                        true);
   }
   core::draw_polyline(image, scaled(result.path, s), core::colors::kOptimal, std::max(2, scale),
                       true);
@@ -88,8 +89,7 @@ int run_plan(const PlanOptions& o) {
   const auto connection = core::parse_enum<planner::Connection>(o.planner);
   if (!connection) {
     throw core::InputError("--planner: expected one of " +
-                           core::enum_choices<planner::Connection>() + ", got '" + o.planner +
-                           "'");
+                           core::enum_choices<planner::Connection>() + ", got '" + o.planner + "'");
   }
   config.connection = *connection;
   if (!o.json.empty()) core::check_writable(o.json);
@@ -112,7 +112,8 @@ int run_plan(const PlanOptions& o) {
                map.height(), optimum.length, optimum.corners, optimum_time * 1e3);
 
   planner::Termination stop = planner::iterations(o.iterations) | planner::seconds(o.time_limit);
-  if (o.stop_within >= 0) stop = stop | planner::cost_below(optimum.length * (1 + o.stop_within / 100));
+  if (o.stop_within >= 0)
+    stop = stop | planner::cost_below(optimum.length * (1 + o.stop_within / 100));
 
   planner::TreePlanner tree_planner(map, config);
   planner::UniformSampler sampler(map);
@@ -120,11 +121,11 @@ int run_plan(const PlanOptions& o) {
   const planner::PlanResult result = tree_planner.solve(problem, sampler, rng, stop);
 
   if (result.status == planner::PlanStatus::kSolved) {
-    spdlog::info("{}: solved, length {:.3f} ({:.2f}% above optimum), {} iterations, {} nodes, "
-                 "{:.3f} s; first solution {:.3f} at {:.4f} s",
-                 o.planner, result.length, 100 * (result.length / optimum.length - 1),
-                 result.iterations, result.nodes, result.time_s, result.first_solution->length,
-                 result.first_solution->time_s);
+    spdlog::info(
+        "{}: solved, length {:.3f} ({:.2f}% above optimum), {} iterations, {} nodes, "
+        "{:.3f} s; first solution {:.3f} at {:.4f} s",
+        o.planner, result.length, 100 * (result.length / optimum.length - 1), result.iterations,
+        result.nodes, result.time_s, result.first_solution->length, result.first_solution->time_s);
   } else {
     spdlog::warn("{}: {} after {} iterations and {:.3f} s", o.planner,
                  core::enum_name(result.status), result.iterations, result.time_s);

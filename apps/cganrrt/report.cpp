@@ -14,8 +14,8 @@ nlohmann::json to_json(const core::Path& path) {
 }
 
 nlohmann::json to_json(const planner::Milestone& m) {
-  return {{"time_s", m.time_s}, {"iteration", m.iteration}, {"nodes", m.nodes},
-          {"length", m.length}};
+  return {
+      {"time_s", m.time_s}, {"iteration", m.iteration}, {"nodes", m.nodes}, {"length", m.length}};
 }
 
 nlohmann::json to_json(const planner::PlanResult& r) {

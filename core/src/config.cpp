@@ -141,9 +141,8 @@ void read_integer(ConfigReader& reader, const char* key, const std::string& text
                   const Limits& limits) {
   Int v{};
   if (!parse_integer(text, v)) {
-    reader.fail(key, "expected an integer" +
-                         std::string(std::is_unsigned_v<Int> ? " >= 0" : "") + ", got '" + text +
-                         "'");
+    reader.fail(key, "expected an integer" + std::string(std::is_unsigned_v<Int> ? " >= 0" : "") +
+                         ", got '" + text + "'");
   }
   if (!limits.accepts(static_cast<double>(v))) {
     reader.fail(key, "expected " + limits.describe() + ", got " + text);

@@ -49,8 +49,7 @@ RgbImage load_rgb_image(const std::string& path) {
   }
   cv::Mat decoded;
   try {
-    const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1,
-                      const_cast<char*>(bytes.data()));
+    const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
     decoded = cv::imdecode(raw, cv::IMREAD_COLOR);
   } catch (const cv::Exception& e) {
     throw InputError(path + ": cannot decode the image: " + e.what());
@@ -81,15 +80,15 @@ std::vector<std::uint8_t> encode_png(const RgbImage& image, int compression) {
 
 void save_png(const std::string& path, const RgbImage& image, int compression) {
   const auto bytes = encode_png(image, compression);
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
-                                           bytes.size()));
+  write_file_atomic(path,
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 void save_gray_png(const std::string& path, int width, int height,
                    const std::vector<std::uint8_t>& gray) {
-  CGANRRT_CHECK(gray.size() == static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
-                "gray buffer of " << gray.size() << " bytes does not match " << width << "x"
-                                  << height);
+  CGANRRT_CHECK(
+      gray.size() == static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
+      "gray buffer of " << gray.size() << " bytes does not match " << width << "x" << height);
   const cv::Mat m(height, width, CV_8UC1, const_cast<std::uint8_t*>(gray.data()));
   std::vector<std::uint8_t> out;
   cv::imencode(".png", m, out);

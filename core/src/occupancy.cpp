@@ -23,9 +23,9 @@ OccupancyGrid::OccupancyGrid(const Grid<std::uint8_t>& occupied)
 }
 
 void OccupancyGrid::set_occupied(int x, int y, bool value) {
-  CGANRRT_CHECK(x >= 0 && y >= 0 && x < width_ && y < height_,
-                "cell (" << x << ", " << y << ") is outside the " << width_ << "x" << height_
-                         << " map");
+  CGANRRT_CHECK(
+      x >= 0 && y >= 0 && x < width_ && y < height_,
+      "cell (" << x << ", " << y << ") is outside the " << width_ << "x" << height_ << " map");
   padded_[padded_index(x, y)] = value ? 1 : 0;
 }
 

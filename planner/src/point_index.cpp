@@ -111,8 +111,7 @@ void PointIndex::within(core::Point2 q, double r, std::vector<std::uint32_t>& ou
   const int r_hi = row(q.y + r);
   for (int rr = r_lo; rr <= r_hi; ++rr) {
     for (int c = c_lo; c <= c_hi; ++c) {
-      for (std::int32_t i = head_[static_cast<std::size_t>(rr) * cols_ + c]; i >= 0;
-           i = next_[i]) {
+      for (std::int32_t i = head_[static_cast<std::size_t>(rr) * cols_ + c]; i >= 0; i = next_[i]) {
         if (core::squared_distance(points_[i], q) <= r2) {
           out.push_back(static_cast<std::uint32_t>(i));
         }

@@ -48,7 +48,8 @@ class RewireConnector final : public Connector {
     std::size_t chosen = 0;
     for (; chosen < candidates_.size(); ++chosen) {
       Candidate& c = candidates_[chosen];
-      if (c.state == kUnknown) c.state = map_.segment_free(tree.point(c.node), p) ? kFree : kBlocked;
+      if (c.state == kUnknown)
+        c.state = map_.segment_free(tree.point(c.node), p) ? kFree : kBlocked;
       if (c.state == kFree) break;
     }
     // The nearest node is always a free candidate, so a parent was found.
@@ -58,7 +59,8 @@ class RewireConnector final : public Connector {
     for (Candidate& c : candidates_) {
       if (c.node == parent.node) continue;
       if (new_cost + c.distance >= tree.cost(c.node)) continue;
-      if (c.state == kUnknown) c.state = map_.segment_free(tree.point(c.node), p) ? kFree : kBlocked;
+      if (c.state == kUnknown)
+        c.state = map_.segment_free(tree.point(c.node), p) ? kFree : kBlocked;
       if (c.state == kFree) tree.reparent(c.node, id, new_cost + c.distance);
     }
     return id;
@@ -114,8 +116,8 @@ TreePlanner::~TreePlanner() = default;
 
 PlanResult TreePlanner::solve(const Problem& problem, Sampler& sampler, core::Rng& rng,
                               const Termination& stop) {
-  CGANRRT_CHECK(stop.bounded(), "the termination " << stop.describe()
-                                                   << " has no iteration or time budget");
+  CGANRRT_CHECK(stop.bounded(),
+                "the termination " << stop.describe() << " has no iteration or time budget");
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };

@@ -56,8 +56,7 @@ class ConfigReader {
   }
   // Reads only the mapping under `key` (e.g. "planner") of a larger file.
   template <class T>
-  static T read_section(const std::string& yaml_text, const std::string& source,
-                        const char* key) {
+  static T read_section(const std::string& yaml_text, const std::string& source, const char* key) {
     ConfigReader reader(yaml_text, source);
     T value{};
     reader.visit(key, value);

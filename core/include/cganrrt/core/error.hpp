@@ -34,12 +34,12 @@ namespace detail {
 
 // Checks an internal or API precondition and throws core::Error with the condition and a message
 // built from the stream expression: CGANRRT_CHECK(n > 0, "n = " << n).
-#define CGANRRT_CHECK(condition, stream_message)                                             \
-  do {                                                                                       \
-    if (!(condition)) {                                                                      \
-      std::ostringstream cganrrt_check_stream_;                                              \
-      cganrrt_check_stream_ << stream_message;                                               \
-      ::cganrrt::core::detail::throw_check_failure(#condition, __FILE__, __LINE__,           \
-                                                   cganrrt_check_stream_.str());             \
-    }                                                                                        \
+#define CGANRRT_CHECK(condition, stream_message)                                   \
+  do {                                                                             \
+    if (!(condition)) {                                                            \
+      std::ostringstream cganrrt_check_stream_;                                    \
+      cganrrt_check_stream_ << stream_message;                                     \
+      ::cganrrt::core::detail::throw_check_failure(#condition, __FILE__, __LINE__, \
+                                                   cganrrt_check_stream_.str());   \
+    }                                                                              \
   } while (false)

@@ -13,8 +13,8 @@ class Grid {
  public:
   Grid() = default;
   Grid(int width, int height, T fill = T{}) : width_(width), height_(height) {
-    CGANRRT_CHECK(width > 0 && height > 0, "grid size must be positive, got " << width << "x"
-                                                                              << height);
+    CGANRRT_CHECK(width > 0 && height > 0,
+                  "grid size must be positive, got " << width << "x" << height);
     cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
   }
 

@@ -36,10 +36,14 @@ class OccupancyGrid {
   // Fills the cells of the axis-aligned rectangle [x0, x1) x [y0, y1), clipped to the map.
   void fill_rect(int x0, int y0, int x1, int y1, bool value);
 
-  // True where the vertex (vx, vy) touches obstacle squares diagonally (see above).
+  // True where the lattice vertex (vx, vy) is inside the obstacle set: all four cells around it
+  // are obstacles, or exactly two that touch only diagonally (see above).
   bool vertex_blocked(int vx, int vy) const {
-    return (occupied(vx - 1, vy - 1) && occupied(vx, vy)) ||
-           (occupied(vx, vy - 1) && occupied(vx - 1, vy));
+    const bool nw = occupied(vx - 1, vy - 1);
+    const bool ne = occupied(vx, vy - 1);
+    const bool sw = occupied(vx - 1, vy);
+    const bool se = occupied(vx, vy);
+    return (nw && se && ne == sw) || (ne && sw && nw == se);
   }
 
   bool point_free(Point2 p) const;

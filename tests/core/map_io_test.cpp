@@ -1,0 +1,149 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/core/map_io.hpp"
+
+namespace cganrrt::core {
+namespace {
+namespace fs = std::filesystem;
+
+class MapIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("cganrrt_map_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name), std::ios::binary) << text;
+  }
+  std::string error_of(const std::string& file) const {
+    try {
+      load_map(path(file));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  fs::path dir_;
+};
+
+TEST_F(MapIo, ImageDarkPixelsAreObstaclesColouredMarksAreFree) {
+  RgbImage image(5, 3);
+  image.set(1, 1, {0, 0, 0});
+  image.set(2, 1, {100, 100, 100});
+  image.set(3, 1, {255, 0, 0});  // a red start disc stays free
+  image.set(4, 1, {0, 0, 255});
+  save_png(path("m.png"), image);
+  const OccupancyGrid map = load_map(path("m.png"));
+  EXPECT_EQ(map.width(), 5);
+  EXPECT_EQ(map.height(), 3);
+  EXPECT_TRUE(map.occupied(1, 1));
+  EXPECT_TRUE(map.occupied(2, 1));
+  EXPECT_FALSE(map.occupied(3, 1));
+  EXPECT_FALSE(map.occupied(4, 1));
+  EXPECT_FALSE(map.occupied(0, 0));
+}
+
+TEST_F(MapIo, RosMapHonoursNegateAndThresholds) {
+  RgbImage image(4, 1);
+  image.set(0, 0, {0, 0, 0});        // p = 1: occupied
+  image.set(1, 0, {254, 254, 254});  // p ~ 0: free
+  image.set(2, 0, {205, 205, 205});  // p = 0.196: unknown -> obstacle
+  image.set(3, 0, {230, 230, 230});  // p = 0.098: free
+  save_png(path("ros.png"), image);
+  write("map.yaml",
+        "image: ros.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  OccupancyGrid map = load_map(path("map.yaml"));
+  EXPECT_TRUE(map.occupied(0, 0));
+  EXPECT_FALSE(map.occupied(1, 0));
+  EXPECT_TRUE(map.occupied(2, 0));
+  EXPECT_FALSE(map.occupied(3, 0));
+  write("neg.yaml",
+        "image: ros.png\nresolution: 1\nnegate: 1\noccupied_thresh: 0.65\n"
+        "free_thresh: 0.196\n");
+  map = load_map(path("neg.yaml"));
+  EXPECT_FALSE(map.occupied(0, 0));
+  EXPECT_TRUE(map.occupied(1, 0));
+}
+
+TEST_F(MapIo, RosMapErrors) {
+  write("noimage.yaml", "resolution: 1\n");
+  EXPECT_NE(error_of("noimage.yaml").find("image: missing"), std::string::npos);
+  write("missing.yaml", "image: nothere.pgm\nresolution: 1\n");
+  EXPECT_NE(error_of("missing.yaml").find("nothere.pgm: no such file"), std::string::npos);
+  write("thresh.yaml", "image: x.png\noccupied_thresh: 0.1\nfree_thresh: 0.5\n");
+  EXPECT_NE(error_of("thresh.yaml").find("free_thresh <= occupied_thresh"), std::string::npos);
+  write("mode.yaml", "image: x.png\nmode: raw\n");
+  EXPECT_NE(error_of("mode.yaml").find("mode: 'raw' is not supported"), std::string::npos);
+}
+
+TEST_F(MapIo, MovingAiLfAndCrlf) {
+  const std::string lf = "type octile\nheight 2\nwidth 4\nmap\n.@G.\nTSW.\n";
+  std::string crlf;
+  for (char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  for (const std::string& text : {lf, crlf}) {
+    write("m.map", text);
+    const OccupancyGrid map = load_map(path("m.map"));
+    ASSERT_EQ(map.width(), 4);
+    ASSERT_EQ(map.height(), 2);
+    EXPECT_FALSE(map.occupied(0, 0));
+    EXPECT_TRUE(map.occupied(1, 0));
+    EXPECT_FALSE(map.occupied(2, 0));
+    EXPECT_TRUE(map.occupied(0, 1));
+    EXPECT_FALSE(map.occupied(1, 1));
+    EXPECT_TRUE(map.occupied(2, 1));
+  }
+}
+
+TEST_F(MapIo, MovingAiErrorsNameTheLine) {
+  write("short.map", "type octile\nheight 3\nwidth 2\nmap\n..\n..\n");
+  EXPECT_NE(error_of("short.map").find("expected 3 map rows, found 2"), std::string::npos);
+  write("char.map", "type octile\nheight 1\nwidth 2\nmap\n.x\n");
+  EXPECT_NE(error_of("char.map").find("line 5: column 2: unknown terrain character 'x'"),
+            std::string::npos)
+      << error_of("char.map");
+  write("type.map", "type hex\nheight 1\nwidth 1\nmap\n.\n");
+  EXPECT_NE(error_of("type.map").find("type 'hex' is not supported"), std::string::npos);
+  write("huge.map", "type octile\nheight 50000\nwidth 50000\nmap\n");
+  EXPECT_NE(error_of("huge.map").find("between 1 and 16384"), std::string::npos);
+}
+
+TEST_F(MapIo, BrokenImagesAreClearErrors) {
+  write("empty.png", "");
+  EXPECT_NE(error_of("empty.png").find("empty"), std::string::npos);
+  write("text.png", "this is not an image");
+  EXPECT_NE(error_of("text.png").find("not a readable image"), std::string::npos);
+  EXPECT_NE(error_of("absent.png").find("no such file"), std::string::npos);
+  // A PNG header announcing 50000 x 50000 pixels is refused before decoding.
+  std::string huge = "\x89PNG\r\n\x1a\n";
+  huge += std::string("\0\0\0\rIHDR", 8);
+  huge += std::string("\x00\x00\xc3\x50\x00\x00\xc3\x50", 8);
+  huge += std::string(20, '\0');
+  write("huge.png", huge);
+  EXPECT_NE(error_of("huge.png").find("larger than the limit"), std::string::npos);
+}
+
+TEST_F(MapIo, AtomicWriteLeavesNoTemporaryFiles) {
+  write_file_atomic(path("a.txt"), "hello");
+  EXPECT_EQ(read_file(path("a.txt")), "hello");
+  write_file_atomic(path("a.txt"), "bye");
+  EXPECT_EQ(read_file(path("a.txt")), "bye");
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++files;
+  EXPECT_EQ(files, 1);
+  EXPECT_THROW(write_file_atomic(path("no/such/dir/a.txt"), "x"), InputError);
+}
+
+}  // namespace
+}  // namespace cganrrt::core

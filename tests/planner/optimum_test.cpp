@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "cganrrt/core/rng.hpp"
+#include "cganrrt/planner/optimum.hpp"
+#include "support/ascii_map.hpp"
+
+namespace cganrrt::planner {
+namespace {
+
+// Brute force: Dijkstra over every free lattice vertex plus start and goal, with every pair
+// checked eagerly. A superset of the convex corners, no tangency pruning, no laziness.
+double brute_force_length(const core::OccupancyGrid& map, core::Point2 s, core::Point2 g) {
+  std::vector<core::Point2> v{s, g};
+  for (int y = 0; y <= map.height(); ++y) {
+    for (int x = 0; x <= map.width(); ++x) {
+      const core::Point2 p{double(x), double(y)};
+      if (map.point_free(p)) v.push_back(p);
+    }
+  }
+  std::vector<double> dist(v.size(), std::numeric_limits<double>::infinity());
+  std::vector<bool> done(v.size(), false);
+  dist[0] = 0;
+  for (;;) {
+    std::size_t u = v.size();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!done[i] && std::isfinite(dist[i]) && (u == v.size() || dist[i] < dist[u])) u = i;
+    }
+    if (u == v.size()) break;
+    done[u] = true;
+    if (u == 1) break;
+    for (std::size_t w = 0; w < v.size(); ++w) {
+      if (done[w]) continue;
+      const double nd = dist[u] + core::distance(v[u], v[w]);
+      if (nd < dist[w] && map.segment_free(v[u], v[w])) dist[w] = nd;
+    }
+  }
+  return dist[1];
+}
+
+TEST(Optimum, StraightLineOnEmptyMap) {
+  const auto m = testing::fixture_empty();
+  const OptimalPath p = shortest_path(m.map, m.start, m.goal);
+  ASSERT_TRUE(p.exists);
+  EXPECT_DOUBLE_EQ(p.length, core::distance(m.start, m.goal));
+  EXPECT_EQ(p.path.size(), 2u);
+}
+
+TEST(Optimum, AroundASingleWallByHand) {
+  const auto m = testing::fixture_single_wall();
+  const OptimalPath p = shortest_path(m.map, m.start, m.goal);
+  ASSERT_TRUE(p.exists);
+  EXPECT_NEAR(p.length, 2 * std::sqrt(36.5) + 1, 1e-12);
+  ASSERT_EQ(p.path.size(), 4u);
+  EXPECT_EQ(p.path[1], (core::Point2{8, 1}));
+  EXPECT_EQ(p.path[2], (core::Point2{9, 1}));
+  EXPECT_TRUE(m.map.path_free(p.path));
+}
+
+TEST(Optimum, NoPathIntoAnEnclosure) {
+  const auto m = testing::fixture_enclosed_goal();
+  EXPECT_FALSE(shortest_path(m.map, m.start, m.goal).exists);
+  const auto bad = testing::fixture_start_in_obstacle();
+  EXPECT_FALSE(shortest_path(bad.map, bad.start, bad.goal).exists);
+}
+
+TEST(Optimum, DiagonalNeighboursBlockThePassage) {
+  const auto m = testing::ascii_map({
+      "S.#..",
+      "..#.G",
+      "..#..",
+      "...##",
+  });
+  // The goal's region opens only at vertex (3,3), where (2,2) and (3,3) touch diagonally.
+  EXPECT_FALSE(shortest_path(m.map, m.start, m.goal).exists);
+}
+
+TEST(Optimum, MatchesBruteForceOnRandomMaps) {
+  core::Rng rng(21);
+  int with_path = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = 10 + static_cast<int>(rng.below(6));
+    const int h = 10 + static_cast<int>(rng.below(6));
+    core::OccupancyGrid map(w, h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) map.set_occupied(x, y, rng.uniform() < 0.22);
+    }
+    const auto centre = [&](int n) { return static_cast<double>(rng.below(n)) + 0.5; };
+    const core::Point2 s{centre(w), centre(h)};
+    const core::Point2 g{centre(w), centre(h)};
+    map.set_occupied(static_cast<int>(s.x), static_cast<int>(s.y), false);
+    map.set_occupied(static_cast<int>(g.x), static_cast<int>(g.y), false);
+    const OptimalPath p = shortest_path(map, s, g);
+    const double expected = brute_force_length(map, s, g);
+    ASSERT_EQ(p.exists, std::isfinite(expected)) << "trial " << trial;
+    if (!p.exists) continue;
+    ++with_path;
+    EXPECT_NEAR(p.length, expected, 1e-9) << "trial " << trial;
+    EXPECT_NEAR(core::path_length(p.path), p.length, 1e-9);
+    EXPECT_TRUE(map.path_free(p.path));
+  }
+  EXPECT_GT(with_path, 20);
+}
+
+}  // namespace
+}  // namespace cganrrt::planner

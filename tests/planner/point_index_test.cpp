@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "cganrrt/core/rng.hpp"
+#include "cganrrt/planner/point_index.hpp"
+
+namespace cganrrt::planner {
+namespace {
+
+TEST(PointIndex, NearestAndWithinMatchBruteForce) {
+  core::Rng rng(1);
+  PointIndex index(256, 200);
+  std::vector<core::Point2> points;
+  std::vector<std::uint32_t> found;
+  for (int n = 0; n < 6000; ++n) {
+    // Clustered points (like a tree) plus some spread ones, and points on the box border.
+    core::Point2 p = n % 5 == 0 ? core::Point2{rng.uniform(0, 256), rng.uniform(0, 200)}
+                                : core::Point2{rng.uniform(10, 40), rng.uniform(150, 200)};
+    if (n % 97 == 0) p = {256.0, 200.0};
+    EXPECT_EQ(index.insert(p), static_cast<std::uint32_t>(points.size()));
+    points.push_back(p);
+    if (n % 7 != 0) continue;
+    const core::Point2 q{rng.uniform(0, 256), rng.uniform(0, 200)};
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& x : points) best = std::min(best, core::squared_distance(x, q));
+    EXPECT_EQ(core::squared_distance(index.point(index.nearest(q)), q), best);
+
+    const double r = rng.uniform(0, 12);
+    found.clear();
+    index.within(q, r, found);
+    std::sort(found.begin(), found.end());
+    std::vector<std::uint32_t> expected;
+    for (std::uint32_t i = 0; i < points.size(); ++i) {
+      if (core::squared_distance(points[i], q) <= r * r) expected.push_back(i);
+    }
+    EXPECT_EQ(found, expected);
+  }
+}
+
+TEST(PointIndex, ClearEmpties) {
+  PointIndex index(10, 10);
+  index.insert({1, 1});
+  index.clear();
+  EXPECT_EQ(index.size(), 0u);
+  index.insert({5, 5});
+  EXPECT_EQ(index.nearest({0, 0}), 0u);
+}
+
+}  // namespace
+}  // namespace cganrrt::planner

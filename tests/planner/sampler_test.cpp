@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/planner/sampler.hpp"
+#include "support/ascii_map.hpp"
+
+namespace cganrrt::planner {
+namespace {
+
+const SampleContext kCtx{{0, 0}, {1, 1}, 0, std::numeric_limits<double>::infinity()};
+
+TEST(AliasTable, FrequenciesFollowWeights) {
+  const std::vector<double> w{1, 0, 3, 6};
+  const AliasTable table(w);
+  core::Rng rng(2);
+  std::vector<int> counts(4, 0);
+  constexpr int kDraws = 200000;
+  for (int i = 0; i < kDraws; ++i) ++counts[table.sample(rng)];
+  EXPECT_EQ(counts[1], 0);
+  EXPECT_NEAR(counts[0] / double(kDraws), 0.1, 0.005);
+  EXPECT_NEAR(counts[2] / double(kDraws), 0.3, 0.005);
+  EXPECT_NEAR(counts[3] / double(kDraws), 0.6, 0.005);
+}
+
+TEST(AliasTable, RejectsBadWeights) {
+  EXPECT_THROW(AliasTable({0, 0}), core::InputError);
+  EXPECT_THROW(AliasTable({1, -1}), core::InputError);
+  EXPECT_THROW(AliasTable({1, std::nan("")}), core::InputError);
+}
+
+TEST(UniformSampler, OnlyFreePixelsAndCoversThem) {
+  const auto m = testing::fixture_single_wall();
+  UniformSampler sampler(m.map);
+  core::Rng rng(3);
+  core::Grid<int> hits(m.map.width(), m.map.height(), 0);
+  for (int i = 0; i < 20000; ++i) {
+    const core::Point2 p = sampler.sample(kCtx, rng);
+    ASSERT_TRUE(m.map.point_free(p));
+    ++hits(static_cast<int>(p.x), static_cast<int>(p.y));
+  }
+  for (int y = 0; y < m.map.height(); ++y) {
+    for (int x = 0; x < m.map.width(); ++x) EXPECT_EQ(hits(x, y) > 0, !m.map.occupied(x, y));
+  }
+}
+
+TEST(HeatmapSampler, SamplesInsideWeightedPixels) {
+  core::Grid<float> w(8, 8, 0.0f);
+  w(2, 3) = 1.0f;
+  w(6, 6) = 3.0f;
+  HeatmapSampler sampler(w);
+  core::Rng rng(4);
+  int at66 = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const core::Point2 p = sampler.sample(kCtx, rng);
+    const int x = static_cast<int>(p.x);
+    const int y = static_cast<int>(p.y);
+    ASSERT_TRUE((x == 2 && y == 3) || (x == 6 && y == 6));
+    at66 += x == 6;
+  }
+  EXPECT_NEAR(at66 / 10000.0, 0.75, 0.02);
+  EXPECT_FALSE(HeatmapSampler::has_mass(core::Grid<float>(4, 4, 0.0f)));
+  EXPECT_THROW(HeatmapSampler(core::Grid<float>(4, 4, 0.0f)), core::InputError);
+}
+
+TEST(MixtureSampler, KeepsItsShares) {
+  core::Grid<float> left(10, 10, 0.0f);
+  core::Grid<float> right(10, 10, 0.0f);
+  left(0, 0) = 1.0f;
+  right(9, 9) = 1.0f;
+  MixtureSampler mix({{0.25, std::make_shared<HeatmapSampler>(left)},
+                      {0.75, std::make_shared<HeatmapSampler>(right)}});
+  core::Rng rng(5);
+  int right_hits = 0;
+  for (int i = 0; i < 20000; ++i) right_hits += mix.sample(kCtx, rng).x > 5;
+  EXPECT_NEAR(right_hits / 20000.0, 0.75, 0.015);
+}
+
+}  // namespace
+}  // namespace cganrrt::planner
