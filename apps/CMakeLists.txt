@@ -1,6 +1,6 @@
 add_subdirectory(cganrrt)
 if(ompl_FOUND OR OMPL_FOUND)
-  #add_subdirectory(bench_ompl)
+  add_subdirectory(bench_ompl)
 else()
   message(STATUS "OMPL not found: the OMPL comparison benchmark is not built (apt-get install libompl-dev)")
 endif()

@@ -20,8 +20,7 @@ PointIndex::PointIndex(double width, double height, double min_cell)
 }
 
 void PointIndex::clear() {
-  points_.clear();
-  next_.clear();
+  entries_.clear();
   rebuild(std::max(min_cell_, std::min(kInitialCell, std::max(width_, height_))));
 }
 
@@ -38,35 +37,35 @@ void PointIndex::rebuild(double cell) {
   cols_ = std::max(1, static_cast<int>(std::ceil(width_ / cell)));
   rows_ = std::max(1, static_cast<int>(std::ceil(height_ / cell)));
   head_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), -1);
-  next_.assign(points_.size(), -1);
-  for (std::size_t i = 0; i < points_.size(); ++i) {
-    const std::size_t b = static_cast<std::size_t>(row(points_[i].y)) * cols_ + col(points_[i].x);
-    next_[i] = head_[b];
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    const core::Point2 p = entries_[i].p;
+    const std::size_t b = static_cast<std::size_t>(row(p.y)) * cols_ + col(p.x);
+    entries_[i].next = head_[b];
     head_[b] = static_cast<std::int32_t>(i);
   }
 }
 
 std::uint32_t PointIndex::insert(core::Point2 p) {
-  const auto id = static_cast<std::uint32_t>(points_.size());
-  points_.push_back(p);
+  const auto id = static_cast<std::uint32_t>(entries_.size());
   const std::size_t b = static_cast<std::size_t>(row(p.y)) * cols_ + col(p.x);
-  next_.push_back(head_[b]);
+  entries_.push_back({p, head_[b]});
   head_[b] = static_cast<std::int32_t>(id);
-  if (points_.size() > kMaxMeanPerBucket * head_.size() && cell_ * 0.5 >= min_cell_) {
+  if (entries_.size() > kMaxMeanPerBucket * head_.size() && cell_ * 0.5 >= min_cell_) {
     rebuild(cell_ * 0.5);
   }
   return id;
 }
 
 std::uint32_t PointIndex::nearest(core::Point2 q) const {
-  CGANRRT_CHECK(!points_.empty(), "nearest() on an empty index");
+  CGANRRT_CHECK(!entries_.empty(), "nearest() on an empty index");
   const int c0 = col(q.x);
   const int r0 = row(q.y);
   double best = std::numeric_limits<double>::infinity();
   std::int32_t best_id = -1;
   const auto scan = [&](int c, int r) {
-    for (std::int32_t i = head_[static_cast<std::size_t>(r) * cols_ + c]; i >= 0; i = next_[i]) {
-      const double d = core::squared_distance(points_[i], q);
+    for (std::int32_t i = head_[static_cast<std::size_t>(r) * cols_ + c]; i >= 0;
+         i = entries_[i].next) {
+      const double d = core::squared_distance(entries_[i].p, q);
       if (d < best) {
         best = d;
         best_id = i;
@@ -111,8 +110,8 @@ void PointIndex::within(core::Point2 q, double r, std::vector<std::uint32_t>& ou
   const int r_hi = row(q.y + r);
   for (int rr = r_lo; rr <= r_hi; ++rr) {
     for (int c = c_lo; c <= c_hi; ++c) {
-      for (std::int32_t i = head_[static_cast<std::size_t>(rr) * cols_ + c]; i >= 0; i = next_[i]) {
-        if (core::squared_distance(points_[i], q) <= r2) {
+      for (std::int32_t i = head_[static_cast<std::size_t>(rr) * cols_ + c]; i >= 0; i = entries_[i].next) {
+        if (core::squared_distance(entries_[i].p, q) <= r2) {
           out.push_back(static_cast<std::uint32_t>(i));
         }
       }

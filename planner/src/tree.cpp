@@ -11,58 +11,53 @@ Tree::Tree(double width, double height) : index_(width, height, 2.0) {}
 
 void Tree::reset(core::Point2 root) {
   index_.clear();
-  parent_.clear();
-  first_child_.clear();
-  next_sibling_.clear();
-  cost_.clear();
+  nodes_.clear();
   add(root, kNoNode, 0.0);
 }
 
 NodeId Tree::add(core::Point2 p, NodeId parent, double cost) {
   const NodeId id = index_.insert(p);
-  parent_.push_back(parent);
-  first_child_.push_back(kNoNode);
-  cost_.push_back(cost);
+  NodeId sibling = kNoNode;
   if (parent != kNoNode) {
-    next_sibling_.push_back(first_child_[parent]);
-    first_child_[parent] = id;
-  } else {
-    next_sibling_.push_back(kNoNode);
+    sibling = nodes_[parent].first_child;
+    nodes_[parent].first_child = id;
   }
+  nodes_.push_back({cost, parent, kNoNode, sibling});
   return id;
 }
 
 void Tree::unlink_child(NodeId parent, NodeId child) {
-  NodeId* link = &first_child_[parent];
+  NodeId* link = &nodes_[parent].first_child;
   while (*link != child) {
     assert(*link != kNoNode);
-    link = &next_sibling_[*link];
+    link = &nodes_[*link].next_sibling;
   }
-  *link = next_sibling_[child];
-  next_sibling_[child] = kNoNode;
+  *link = nodes_[child].next_sibling;
+  nodes_[child].next_sibling = kNoNode;
 }
 
 void Tree::reparent(NodeId node, NodeId new_parent, double new_cost) {
   assert(node != 0 && new_parent != kNoNode);
-  unlink_child(parent_[node], node);
-  parent_[node] = new_parent;
-  next_sibling_[node] = first_child_[new_parent];
-  first_child_[new_parent] = node;
-  const double delta = new_cost - cost_[node];
-  cost_[node] = new_cost;
+  unlink_child(nodes_[node].parent, node);
+  Node& n = nodes_[node];
+  n.parent = new_parent;
+  n.next_sibling = nodes_[new_parent].first_child;
+  nodes_[new_parent].first_child = node;
+  const double delta = new_cost - n.cost;
+  n.cost = new_cost;
   stack_.clear();
-  for (NodeId c = first_child_[node]; c != kNoNode; c = next_sibling_[c]) stack_.push_back(c);
+  for (NodeId c = n.first_child; c != kNoNode; c = nodes_[c].next_sibling) stack_.push_back(c);
   while (!stack_.empty()) {
-    const NodeId n = stack_.back();
+    Node& d = nodes_[stack_.back()];
     stack_.pop_back();
-    cost_[n] += delta;
-    for (NodeId c = first_child_[n]; c != kNoNode; c = next_sibling_[c]) stack_.push_back(c);
+    d.cost += delta;
+    for (NodeId c = d.first_child; c != kNoNode; c = nodes_[c].next_sibling) stack_.push_back(c);
   }
 }
 
 core::Path Tree::path_to(NodeId n) const {
   core::Path path;
-  for (NodeId v = n; v != kNoNode; v = parent_[v]) path.push_back(point(v));
+  for (NodeId v = n; v != kNoNode; v = nodes_[v].parent) path.push_back(point(v));
   std::reverse(path.begin(), path.end());
   return path;
 }

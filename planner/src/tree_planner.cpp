@@ -43,13 +43,18 @@ class RewireConnector final : public Connector {
       const double d = core::distance(tree.point(nearest), p);
       candidates_.push_back({tree.cost(nearest) + d, d, nearest, kFree});
     }
-    std::sort(candidates_.begin(), candidates_.end(),
-              [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+    // Try candidates cheapest first; usually the first one is free, so select rather than sort.
     std::size_t chosen = 0;
-    for (; chosen < candidates_.size(); ++chosen) {
+    for (;;) {
+      chosen = candidates_.size();
+      for (std::size_t i = 0; i < candidates_.size(); ++i) {
+        if (candidates_[i].state != kBlocked &&
+            (chosen == candidates_.size() || candidates_[i].cost < candidates_[chosen].cost)) {
+          chosen = i;
+        }
+      }
       Candidate& c = candidates_[chosen];
-      if (c.state == kUnknown)
-        c.state = map_.segment_free(tree.point(c.node), p) ? kFree : kBlocked;
+      if (c.state == kUnknown) c.state = map_.segment_free(tree.point(c.node), p) ? kFree : kBlocked;
       if (c.state == kFree) break;
     }
     // The nearest node is always a free candidate, so a parent was found.

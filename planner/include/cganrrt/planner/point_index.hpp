@@ -19,8 +19,8 @@ class PointIndex {
   void clear();
   // Returns the new point's id (ids count up from 0).
   std::uint32_t insert(core::Point2 p);
-  std::size_t size() const { return points_.size(); }
-  core::Point2 point(std::uint32_t id) const { return points_[id]; }
+  std::size_t size() const { return entries_.size(); }
+  core::Point2 point(std::uint32_t id) const { return entries_[id].p; }
 
   // Id of a closest point to q; the index must not be empty.
   std::uint32_t nearest(core::Point2 q) const;
@@ -39,8 +39,11 @@ class PointIndex {
   double inv_cell_ = 0.0;
   int cols_ = 0;
   int rows_ = 0;
-  std::vector<core::Point2> points_;
-  std::vector<std::int32_t> next_;  // next point in the same bucket, -1 ends
+  struct Entry {
+    core::Point2 p;
+    std::int32_t next;  // next point in the same bucket, -1 ends
+  };
+  std::vector<Entry> entries_;      // by id; point and link share a cache line
   std::vector<std::int32_t> head_;  // first point of each bucket, -1 if empty
 };
 

@@ -23,10 +23,10 @@ class Tree {
   // Moves `node` under `new_parent` with cost-to-come `new_cost`, shifting all its descendants.
   void reparent(NodeId node, NodeId new_parent, double new_cost);
 
-  std::size_t size() const { return parent_.size(); }
+  std::size_t size() const { return nodes_.size(); }
   core::Point2 point(NodeId n) const { return index_.point(n); }
-  NodeId parent(NodeId n) const { return parent_[n]; }
-  double cost(NodeId n) const { return cost_[n]; }
+  NodeId parent(NodeId n) const { return nodes_[n].parent; }
+  double cost(NodeId n) const { return nodes_[n].cost; }
 
   NodeId nearest(core::Point2 q) const { return index_.nearest(q); }
   void near(core::Point2 q, double r, std::vector<NodeId>& out) const { index_.within(q, r, out); }
@@ -37,11 +37,15 @@ class Tree {
  private:
   void unlink_child(NodeId parent, NodeId child);
 
+  // One record per node, so that walking a subtree touches one cache line per node.
+  struct Node {
+    double cost;
+    NodeId parent;
+    NodeId first_child;
+    NodeId next_sibling;
+  };
   PointIndex index_;
-  std::vector<NodeId> parent_;
-  std::vector<NodeId> first_child_;
-  std::vector<NodeId> next_sibling_;
-  std::vector<double> cost_;
+  std::vector<Node> nodes_;
   std::vector<NodeId> stack_;
 };
 

@@ -1,0 +1,350 @@
+// Side-by-side benchmark: our RRT* against OMPL's RRT* (k-nearest default and r-disc), Informed
+// RRT* and BIT*, on the same maps, start, goal, range and collision semantics (OMPL's motion
+// validator calls our exact segment check), over several seeds. Prints medians and the ratios
+// ours / OMPL r-disc.
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/datagen/families.hpp"
+#include "cganrrt/datagen/problem.hpp"
+#include "cganrrt/planner/optimum.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using cganrrt::core::OccupancyGrid;
+using cganrrt::core::Point2;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kRange = 6.0;
+constexpr double kGoalRadius = 3.0;
+
+struct BenchMap {
+  std::string name;
+  OccupancyGrid map;
+  Point2 start;
+  Point2 goal;
+  double optimum = kInf;
+};
+
+// One run of one planner: the cost (to the exact goal) over time.
+struct Run {
+  double iterations_per_s = kInf;                // kInf when the planner has no iteration count
+  std::vector<std::pair<double, double>> trace;  // (seconds, cost), decreasing cost
+  double first_time() const { return trace.empty() ? kInf : trace.front().first; }
+  double first_cost() const { return trace.empty() ? kInf : trace.front().second; }
+  double time_within(double target) const {
+    for (const auto& [t, c] : trace) {
+      if (c <= target) return t;
+    }
+    return kInf;
+  }
+};
+
+Point2 to_point(const ob::State* s) {
+  const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+  return {v->values[0], v->values[1]};
+}
+
+class ExactMotionValidator : public ob::MotionValidator {
+ public:
+  ExactMotionValidator(const ob::SpaceInformationPtr& si, const OccupancyGrid& map)
+      : ob::MotionValidator(si), map_(map) {}
+  bool checkMotion(const ob::State* a, const ob::State* b) const override {
+    return map_.segment_free(to_point(a), to_point(b));
+  }
+  bool checkMotion(const ob::State* a, const ob::State* b,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    if (checkMotion(a, b)) return true;
+    if (last_valid.first != nullptr) si_->copyState(last_valid.first, a);
+    last_valid.second = 0.0;
+    return false;
+  }
+
+ private:
+  const OccupancyGrid& map_;
+};
+
+enum class OmplPlanner {
+  kRrtStarKNearest,
+  kRrtStarRDisc,
+  kRrtStarRDiscDiscrete,  // r-disc with OMPL's own discrete motion checks at 1 px
+  kInformedRrtStar,
+  kBitStar
+};
+
+std::string name_of(OmplPlanner p) {
+  switch (p) {
+    case OmplPlanner::kRrtStarKNearest:
+      return "OMPL RRT* (k-nearest, default)";
+    case OmplPlanner::kRrtStarRDisc:
+      return "OMPL RRT* (r-disc)";
+    case OmplPlanner::kRrtStarRDiscDiscrete:
+      return "OMPL RRT* (r-disc, OMPL's 1-px discrete motion checks)";
+    case OmplPlanner::kInformedRrtStar:
+      return "OMPL Informed RRT*";
+    case OmplPlanner::kBitStar:
+      return "OMPL BIT*";
+  }
+  return "?";
+}
+
+Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds) {
+  ompl::RNG::setSeed(seed);
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, 0.0);
+  bounds.setHigh(0, m.map.width());
+  bounds.setLow(1, 0.0);
+  bounds.setHigh(1, m.map.height());
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&m](const ob::State* s) { return m.map.point_free(to_point(s)); });
+  if (which == OmplPlanner::kRrtStarRDiscDiscrete) {
+    si->setStateValidityCheckingResolution(1.0 / space->getMaximumExtent());
+  } else {
+    si->setMotionValidator(std::make_shared<ExactMotionValidator>(si, m.map));
+  }
+  si->setup();
+
+  ob::ScopedState<> start(space);
+  ob::ScopedState<> goal(space);
+  start[0] = m.start.x;
+  start[1] = m.start.y;
+  goal[0] = m.goal.x;
+  goal[1] = m.goal.y;
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(start, goal, kGoalRadius);
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  objective->setCostThreshold(ob::Cost(m.optimum * 1.01));  // stop once within 1%
+  pdef->setOptimizationObjective(objective);
+
+  Run run;
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point t0;
+  pdef->setIntermediateSolutionCallback(
+      [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost&) {
+        // Costs are measured to the exact goal point, as for our planner: OMPL stops within the
+        // goal radius, so the last hop is added.
+        std::vector<Point2> pts;
+        for (auto it = states.rbegin(); it != states.rend(); ++it) pts.push_back(to_point(*it));
+        if (pts.empty()) return;
+        if (pts.front() == m.goal) std::reverse(pts.begin(), pts.end());
+        double cost = 0.0;
+        for (std::size_t i = 1; i < pts.size(); ++i)
+          cost += cganrrt::core::distance(pts[i - 1], pts[i]);
+        if (pts.back() != m.goal) {
+          if (!m.map.segment_free(pts.back(), m.goal)) return;
+          cost += cganrrt::core::distance(pts.back(), m.goal);
+        }
+        const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+        if (run.trace.empty() || cost < run.trace.back().second) run.trace.emplace_back(t, cost);
+      });
+
+  std::shared_ptr<ob::Planner> planner;
+  og::RRTstar* rrt_star = nullptr;
+  switch (which) {
+    case OmplPlanner::kRrtStarKNearest:
+    case OmplPlanner::kRrtStarRDisc:
+    case OmplPlanner::kRrtStarRDiscDiscrete: {
+      auto p = std::make_shared<og::RRTstar>(si);
+      p->setRange(kRange);
+      p->setKNearest(which == OmplPlanner::kRrtStarKNearest);
+      rrt_star = p.get();
+      planner = p;
+      break;
+    }
+    case OmplPlanner::kInformedRrtStar: {
+      auto p = std::make_shared<og::InformedRRTstar>(si);
+      p->setRange(kRange);
+      rrt_star = p.get();
+      planner = p;
+      break;
+    }
+    case OmplPlanner::kBitStar:
+      planner = std::make_shared<og::BITstar>(si);
+      break;
+  }
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  t0 = Clock::now();
+  planner->solve(ob::timedPlannerTerminationCondition(seconds));
+  const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (rrt_star != nullptr) run.iterations_per_s = rrt_star->numIterations() / elapsed;
+  return run;
+}
+
+Run run_ours(const BenchMap& m, std::uint64_t seed, double seconds) {
+  cganrrt::planner::PlannerConfig config;
+  config.step_size = kRange;
+  config.goal_radius = kGoalRadius;
+  cganrrt::planner::TreePlanner planner(m.map, config);
+  cganrrt::planner::UniformSampler sampler(m.map);
+  cganrrt::core::Rng rng(seed);
+  const auto r = planner.solve(
+      {m.start, m.goal}, sampler, rng,
+      cganrrt::planner::seconds(seconds) | cganrrt::planner::cost_below(m.optimum * 1.01));
+  Run run;
+  run.iterations_per_s = static_cast<double>(r.iterations) / r.time_s;
+  if (r.first_solution) run.trace.emplace_back(r.first_solution->time_s, r.first_solution->length);
+  for (const auto& imp : r.improvements) run.trace.emplace_back(imp.time_s, imp.length);
+  return run;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return kInf;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::vector<BenchMap> make_maps() {
+  using namespace cganrrt;
+  std::vector<BenchMap> maps;
+  datagen::FamiliesConfig families;
+  families.rectangles.count_min = families.rectangles.count_max = 20;
+  families.maze.cells = 8;
+  families.maze.wall = 4;
+  families.maze.extra_openings = 0.0;
+  {
+    core::Rng rng(2024);
+    BenchMap m{"rectangles (20 random)",
+               datagen::generate_map(datagen::Family::kRectangles, families, 256, rng),
+               {},
+               {}};
+    datagen::ProblemConfig pc;
+    pc.min_distance = 200;
+    const auto problem = datagen::sample_problem(m.map, pc, rng);
+    CGANRRT_CHECK(problem.has_value(), "no problem on the rectangles map");
+    m.start = problem->problem.start;
+    m.goal = problem->problem.goal;
+    maps.push_back(std::move(m));
+  }
+  {
+    BenchMap m{"narrow gap (8 px)", OccupancyGrid(256, 256), {20.5, 128.5}, {235.5, 128.5}};
+    m.map.fill_rect(124, 0, 132, 256, true);
+    m.map.fill_rect(124, 180, 132, 188, false);
+    maps.push_back(std::move(m));
+  }
+  {
+    core::Rng rng(7);
+    BenchMap m{"maze (8x8, 28 px corridors)",
+               datagen::generate_map(datagen::Family::kMaze, families, 256, rng),
+               {16.5, 16.5},
+               {239.5, 239.5}};
+    maps.push_back(std::move(m));
+  }
+  for (auto& m : maps) {
+    const auto opt = planner::shortest_path(m.map, m.start, m.goal);
+    CGANRRT_CHECK(opt.exists, "benchmark map " << m.name << " has no path");
+    m.optimum = opt.length;
+  }
+  return maps;
+}
+
+std::string fmt_ms(double s) {
+  if (!std::isfinite(s)) return "not reached";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f ms", s * 1e3);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Our RRT* against OMPL's planners, side by side"};
+  int seeds = 10;
+  double seconds = 1.0;
+  app.add_option("--seeds", seeds, "Seeds per map and planner")->check(CLI::PositiveNumber);
+  app.add_option("--seconds", seconds, "Time limit per run (runs stop early within 1%)")
+      ->check(CLI::PositiveNumber);
+  bool ours_only = false;
+  app.add_flag("--ours-only", ours_only, "Run only our planner (for profiling)");
+  CLI11_PARSE(app, argc, argv);
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+
+  try {
+    const std::vector<BenchMap> maps = make_maps();
+    std::printf(
+        "# cganrrt RRT* vs OMPL 1.5, range %.0f, goal radius %.0f, %d seeds, %.1f s limit\n",
+        kRange, kGoalRadius, seeds, seconds);
+    std::printf(
+        "OMPL planners use our exact segment check as their motion validator unless the\n"
+        "row says otherwise; every run stops early once within 1%% of the optimum.\n");
+    std::printf("Medians over seeds; 'not reached' when fewer than half the runs got there.\n");
+    std::printf("Times to within 5%% / 1%% of the exact optimum; costs to the exact goal point.\n");
+    for (const auto& m : maps) {
+      std::printf("\n## %s: start (%.1f, %.1f), goal (%.1f, %.1f), optimum %.2f px\n\n",
+                  m.name.c_str(), m.start.x, m.start.y, m.goal.x, m.goal.y, m.optimum);
+      std::printf(
+          "| planner | iterations/s | first solution | first cost / opt | to 5%% | to 1%% |\n");
+      std::printf("|---|---|---|---|---|---|\n");
+      std::map<std::string, std::pair<double, double>> summary;  // it/s, t5
+      const auto report = [&](const std::string& name, const std::vector<Run>& runs) {
+        std::vector<double> ips, first_t, first_c, t5, t1;
+        for (const auto& r : runs) {
+          ips.push_back(r.iterations_per_s);
+          first_t.push_back(r.first_time());
+          first_c.push_back(r.first_cost() / m.optimum);
+          t5.push_back(r.time_within(m.optimum * 1.05));
+          t1.push_back(r.time_within(m.optimum * 1.01));
+        }
+        const double med_ips = median(ips);
+        char ips_text[32] = "n/a";
+        if (std::isfinite(med_ips))
+          std::snprintf(ips_text, sizeof ips_text, "%.0f k", med_ips / 1e3);
+        std::printf("| %s | %s | %s | %.3f | %s | %s |\n", name.c_str(), ips_text,
+                    fmt_ms(median(first_t)).c_str(), median(first_c), fmt_ms(median(t5)).c_str(),
+                    fmt_ms(median(t1)).c_str());
+        summary[name] = {med_ips, median(t5)};
+      };
+      std::vector<Run> ours;
+      for (int s = 1; s <= seeds; ++s)
+        ours.push_back(run_ours(m, static_cast<std::uint64_t>(s), seconds));
+      report("cganrrt RRT*", ours);
+      if (ours_only) continue;
+      for (OmplPlanner p : {OmplPlanner::kRrtStarKNearest, OmplPlanner::kRrtStarRDisc,
+                            OmplPlanner::kRrtStarRDiscDiscrete, OmplPlanner::kInformedRrtStar,
+                            OmplPlanner::kBitStar}) {
+        std::vector<Run> runs;
+        for (int s = 1; s <= seeds; ++s)
+          runs.push_back(run_ompl(m, p, static_cast<unsigned>(s), seconds));
+        report(name_of(p), runs);
+      }
+      const auto& us = summary["cganrrt RRT*"];
+      for (OmplPlanner p : {OmplPlanner::kRrtStarRDisc, OmplPlanner::kRrtStarRDiscDiscrete,
+                            OmplPlanner::kRrtStarKNearest}) {
+        const auto& them = summary[name_of(p)];
+        std::printf("\nours / %s: iterations/s %.1fx, time to 5%% %.1fx faster", name_of(p).c_str(),
+                    us.first / them.first, them.second / us.second);
+      }
+      std::printf("\n");
+    }
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}
