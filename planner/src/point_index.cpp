@@ -24,13 +24,6 @@ void PointIndex::clear() {
   rebuild(std::max(min_cell_, std::min(kInitialCell, std::max(width_, height_))));
 }
 
-int PointIndex::col(double x) const {
-  return std::clamp(static_cast<int>(x * inv_cell_), 0, cols_ - 1);
-}
-int PointIndex::row(double y) const {
-  return std::clamp(static_cast<int>(y * inv_cell_), 0, rows_ - 1);
-}
-
 void PointIndex::rebuild(double cell) {
   cell_ = cell;
   inv_cell_ = 1.0 / cell;
@@ -100,23 +93,6 @@ std::uint32_t PointIndex::nearest(core::Point2 q) const {
     }
   }
   return static_cast<std::uint32_t>(best_id);
-}
-
-void PointIndex::within(core::Point2 q, double r, std::vector<std::uint32_t>& out) const {
-  const double r2 = r * r;
-  const int c_lo = col(q.x - r);
-  const int c_hi = col(q.x + r);
-  const int r_lo = row(q.y - r);
-  const int r_hi = row(q.y + r);
-  for (int rr = r_lo; rr <= r_hi; ++rr) {
-    for (int c = c_lo; c <= c_hi; ++c) {
-      for (std::int32_t i = head_[static_cast<std::size_t>(rr) * cols_ + c]; i >= 0; i = entries_[i].next) {
-        if (core::squared_distance(entries_[i].p, q) <= r2) {
-          out.push_back(static_cast<std::uint32_t>(i));
-        }
-      }
-    }
-  }
 }
 
 }  // namespace cganrrt::planner

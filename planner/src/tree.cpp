@@ -45,13 +45,17 @@ void Tree::reparent(NodeId node, NodeId new_parent, double new_cost) {
   nodes_[new_parent].first_child = node;
   const double delta = new_cost - n.cost;
   n.cost = new_cost;
-  stack_.clear();
-  for (NodeId c = n.first_child; c != kNoNode; c = nodes_[c].next_sibling) stack_.push_back(c);
-  while (!stack_.empty()) {
-    Node& d = nodes_[stack_.back()];
-    stack_.pop_back();
+  // Depth-first over the subtree with an explicit stack; each node is pushed once, so a stack as
+  // large as the tree never overflows.
+  if (stack_.size() < nodes_.size()) stack_.resize(nodes_.size() + nodes_.size() / 2);
+  Node* const nodes = nodes_.data();
+  NodeId* const stack = stack_.data();
+  std::size_t top = 0;
+  for (NodeId c = n.first_child; c != kNoNode; c = nodes[c].next_sibling) stack[top++] = c;
+  while (top > 0) {
+    Node& d = nodes[stack[--top]];
     d.cost += delta;
-    for (NodeId c = d.first_child; c != kNoNode; c = nodes_[c].next_sibling) stack_.push_back(c);
+    for (NodeId c = d.first_child; c != kNoNode; c = nodes[c].next_sibling) stack[top++] = c;
   }
 }
 

@@ -30,15 +30,13 @@ class RewireConnector final : public Connector {
   NodeId connect(Tree& tree, NodeId nearest, core::Point2 p) override {
     const double n = static_cast<double>(tree.size() + 1);
     const double radius = std::min(gamma_ * std::sqrt(std::log(n) / n), step_);
-    near_.clear();
-    tree.near(p, radius, near_);
     candidates_.clear();
     bool has_nearest = false;
-    for (const NodeId v : near_) {
-      const double d = core::distance(tree.point(v), p);
+    tree.for_each_near(p, radius, [&](NodeId v, double d2) {
+      const double d = std::sqrt(d2);
       candidates_.push_back({tree.cost(v) + d, d, v, v == nearest ? kFree : kUnknown});
       has_nearest = has_nearest || v == nearest;
-    }
+    });
     if (!has_nearest) {
       const double d = core::distance(tree.point(nearest), p);
       candidates_.push_back({tree.cost(nearest) + d, d, nearest, kFree});
@@ -54,7 +52,8 @@ class RewireConnector final : public Connector {
         }
       }
       Candidate& c = candidates_[chosen];
-      if (c.state == kUnknown) c.state = map_.segment_free(tree.point(c.node), p) ? kFree : kBlocked;
+      if (c.state == kUnknown)
+        c.state = map_.segment_free(tree.point(c.node), p) ? kFree : kBlocked;
       if (c.state == kFree) break;
     }
     // The nearest node is always a free candidate, so a parent was found.
@@ -82,7 +81,6 @@ class RewireConnector final : public Connector {
   const core::OccupancyGrid& map_;
   double gamma_;
   double step_;
-  std::vector<NodeId> near_;
   std::vector<Candidate> candidates_;
 };
 

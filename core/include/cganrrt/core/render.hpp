@@ -19,7 +19,7 @@ inline constexpr Rgb kGoal{0, 0, 255};
 inline constexpr Rgb kPath{0, 255, 0};
 inline constexpr Rgb kRegion{173, 255, 47};   // green-yellow: predicted region
 inline constexpr Rgb kOptimal{186, 85, 211};  // medium orchid: optimal or planned path
-inline constexpr Rgb kTree{150, 150, 150};
+inline constexpr Rgb kTree{190, 190, 190};
 }  // namespace colors
 
 using Segment = std::pair<Point2, Point2>;

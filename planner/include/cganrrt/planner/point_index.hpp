@@ -25,12 +25,38 @@ class PointIndex {
   // Id of a closest point to q; the index must not be empty.
   std::uint32_t nearest(core::Point2 q) const;
   // Appends to `out` the ids of all points within distance r of q (inclusive).
-  void within(core::Point2 q, double r, std::vector<std::uint32_t>& out) const;
+  void within(core::Point2 q, double r, std::vector<std::uint32_t>& out) const {
+    for_each_within(q, r, [&](std::uint32_t id, double) { out.push_back(id); });
+  }
+  // Calls visit(id, squared distance) for every point within distance r of q (inclusive).
+  template <class Visit>
+  void for_each_within(core::Point2 q, double r, Visit&& visit) const {
+    const double r2 = r * r;
+    const int c_lo = col(q.x - r);
+    const int c_hi = col(q.x + r);
+    const int r_lo = row(q.y - r);
+    const int r_hi = row(q.y + r);
+    for (int rr = r_lo; rr <= r_hi; ++rr) {
+      const std::int32_t* heads = &head_[static_cast<std::size_t>(rr) * cols_];
+      for (int c = c_lo; c <= c_hi; ++c) {
+        for (std::int32_t i = heads[c]; i >= 0; i = entries_[i].next) {
+          const double d2 = core::squared_distance(entries_[i].p, q);
+          if (d2 <= r2) visit(static_cast<std::uint32_t>(i), d2);
+        }
+      }
+    }
+  }
 
  private:
   void rebuild(double cell);
-  int col(double x) const;
-  int row(double y) const;
+  int col(double x) const {
+    const int c = static_cast<int>(x * inv_cell_);
+    return c < 0 ? 0 : (c >= cols_ ? cols_ - 1 : c);
+  }
+  int row(double y) const {
+    const int r = static_cast<int>(y * inv_cell_);
+    return r < 0 ? 0 : (r >= rows_ ? rows_ - 1 : r);
+  }
 
   double width_;
   double height_;

@@ -30,6 +30,11 @@ class Tree {
 
   NodeId nearest(core::Point2 q) const { return index_.nearest(q); }
   void near(core::Point2 q, double r, std::vector<NodeId>& out) const { index_.within(q, r, out); }
+  // Calls visit(node, squared distance) for every node within distance r of q.
+  template <class Visit>
+  void for_each_near(core::Point2 q, double r, Visit&& visit) const {
+    index_.for_each_within(q, r, visit);
+  }
 
   // Root first, `n` last.
   core::Path path_to(NodeId n) const;

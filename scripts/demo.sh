@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The main job on an embedded default: installs what is missing, builds, plans with RRT* on the
+# bundled example map until within 1% of the exact optimum, and writes out/demo.png and
+# out/demo.json.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/setup.sh"
+"$root/scripts/build.sh" >/dev/null
+mkdir -p "$root/out"
+"$root/build/apps/cganrrt/cganrrt" plan --map "$root/maps/example.png" --start 12,12 --goal 244,244 \
+  --planner rrtstar --seed 1 --stop-within 1 --image "$root/out/demo.png" --json "$root/out/demo.json"
+echo "demo: wrote $root/out/demo.png and $root/out/demo.json"
