@@ -23,7 +23,7 @@ cganrrt_add_gtest(planner_tests LABEL unit
   LIBS cganrrt::planner)
 
 cganrrt_add_gtest(datagen_tests LABEL unit
-  SOURCES datagen/families_test.cpp
+  SOURCES datagen/families_test.cpp datagen/dataset_test.cpp
   LIBS cganrrt::datagen)
 
 add_subdirectory(apps)

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "cganrrt/core/error.hpp"
+#include "datagen_command.hpp"
 #include "makemap_command.hpp"
 #include "plan_command.hpp"
 
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "cganrrt 0.1.0");
   cganrrt::apps::setup_plan_command(app);
   cganrrt::apps::setup_makemap_command(app);
+  cganrrt::apps::setup_datagen_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

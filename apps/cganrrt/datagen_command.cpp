@@ -1,0 +1,162 @@
+#include "datagen_command.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <unistd.h>
+#include <atomic>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "cganrrt/core/config.hpp"
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/datagen/dataset.hpp"
+#include "progress.hpp"
+
+namespace cganrrt::apps {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop = true; }
+
+struct DatagenOptions {
+  std::string config;
+  int maps = -1;
+  std::string out;
+  std::int64_t seed = -1;
+  int threads = 0;
+  std::string shard;
+  bool merge = false;
+  bool print_config = false;
+  bool benchmark = false;
+};
+
+void print_benchmark(const datagen::DatagenConfig& config, const datagen::RunReport& r,
+                     int threads) {
+  const datagen::DatagenConfig paper;
+  const double n = static_cast<double>(r.written);
+  const double per_map = r.seconds / n;  // wall seconds per map with all threads
+  const double paper_total = static_cast<double>(datagen::total_samples(paper));
+  const auto ms = [&](double thread_seconds) { return 1e3 * thread_seconds / n; };
+  std::printf(
+      "datagen benchmark: %zu maps (train %d, val %d, test_seen %d, test_unseen %d), "
+      "%d RRT runs each, %d threads\n",
+      r.written, config.splits.train.maps, config.splits.val.maps, config.splits.test_seen.maps,
+      config.splits.test_unseen.maps, config.ground_truth.rrt_runs, threads);
+  std::printf("  wall %.2f s: %.1f maps/s, %.0f RRT runs/s\n", r.seconds, n / r.seconds,
+              static_cast<double>(r.times.rrt_runs) / r.seconds);
+  std::printf(
+      "  per map, thread-ms: map %.2f, start/goal + oracle %.2f, RRT %.2f, drawing %.2f, "
+      "PNG encoding %.2f\n",
+      ms(r.times.map), ms(r.times.problem), ms(r.times.rrt), ms(r.times.render),
+      ms(r.encode_seconds));
+  std::printf(
+      "  paper preset (%.0f maps): extrapolated %.1f min with %d threads (target: under "
+      "10 min on 2 cores)\n",
+      paper_total, per_map * paper_total / 60.0, threads);
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  int i = -1;
+  int k = -1;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &k, &extra) != 2 || k < 1 || i < 0 || i >= k) {
+    throw core::InputError("--shard: expected I/K with 0 <= I < K (e.g. 0/4), got '" + text + "'");
+  }
+  return {i, k};
+}
+
+int run(const DatagenOptions& o) {
+  datagen::DatagenConfig config;
+  if (!o.config.empty()) config = core::ConfigReader::read_file<datagen::DatagenConfig>(o.config);
+  if (o.print_config) {
+    std::fputs(core::ConfigWriter::to_yaml(config).c_str(), stdout);
+    return 0;
+  }
+  std::string out = o.out;
+  if (o.benchmark) {
+    if (o.maps < 0) throw core::InputError("--benchmark: give the slice size with --maps N");
+    if (out.empty())
+      out = (std::filesystem::temp_directory_path() /
+             ("cganrrt-datagen-bench-" + std::to_string(::getpid())))
+                .string();
+    if (std::filesystem::exists(out)) {
+      throw core::InputError(out + ": the benchmark needs a new directory");
+    }
+  }
+  if (out.empty()) throw core::InputError("--out: required (the dataset directory)");
+  if (o.merge) {
+    const std::size_t n = datagen::merge_shards(out);
+    spdlog::info("merged {} samples into {}/manifest.jsonl", n, o.out);
+    return 0;
+  }
+  if (o.maps >= 0) config.scale_to(o.maps);
+  if (o.seed >= 0) config.seed = static_cast<std::uint64_t>(o.seed);
+  config.validate(o.config.empty() ? "defaults" : o.config);
+
+  datagen::RunOptions run;
+  run.out = out;
+  run.threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+  if (!o.shard.empty()) std::tie(run.shard_index, run.shard_count) = parse_shard(o.shard);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  run.should_stop = [] { return g_stop.load(); };
+  Progress bar("datagen", "maps");
+  std::size_t first_done = std::numeric_limits<std::size_t>::max();
+  run.progress = [&](std::size_t done, std::size_t total) {
+    if (first_done == std::numeric_limits<std::size_t>::max()) first_done = done - 1;
+    bar.update(done, total, done - first_done);
+  };
+  const datagen::RunReport r = datagen::run_datagen(config, run);
+  bar.finish();
+  if (o.benchmark && r.complete) {
+    print_benchmark(config, r, run.threads);
+    if (o.out.empty()) std::filesystem::remove_all(out);
+    return 0;
+  }
+  if (!r.complete) {
+    spdlog::warn(
+        "stopped after {} new samples ({} of {} complete); run the same command again to "
+        "resume",
+        r.written, r.written + r.skipped, r.total);
+    return 130;
+  }
+  spdlog::info("{}: {} samples ({} new, {} kept from an earlier run) in {:.1f} s", o.out, r.total,
+               r.written, r.skipped, r.seconds);
+  if (run.shard_count > 1) {
+    spdlog::info("shard {}/{} done; when every shard is done: cganrrt datagen --merge --out {}",
+                 run.shard_index, run.shard_count, o.out);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void setup_datagen_command(CLI::App& app) {
+  auto o = std::make_shared<DatagenOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("datagen", "Build the dataset: maps, start/goal, 50-RRT truth");
+  cmd->add_option("--config", o->config, "YAML dataset config (defaults: the paper preset)");
+  cmd->add_option("--maps", o->maps, "Training maps; the other splits keep their ratio")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o->out, "Dataset directory (pix2pix aligned layout)");
+  cmd->add_option("--seed", o->seed, "Dataset seed (overrides the config)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--shard", o->shard, "Write only shard I of K (I/K), e.g. one job of an array");
+  cmd->add_flag("--merge", o->merge, "Join the shard manifests in --out into manifest.jsonl");
+  cmd->add_flag("--print-config", o->print_config, "Print the resolved config and exit");
+  cmd->add_flag("--benchmark", o->benchmark,
+                "Time a slice of --maps N training maps (plus the other splits' share) and "
+                "extrapolate to the paper preset");
+  cmd->callback([o] {
+    const int rc = run(*o);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace cganrrt::apps

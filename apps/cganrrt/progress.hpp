@@ -1,0 +1,29 @@
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <mutex>
+#include <string>
+
+namespace cganrrt::apps {
+
+// A progress bar with rate and ETA on a terminal (stderr), or a plain log line every few seconds
+// when stderr is not a terminal.
+class Progress {
+ public:
+  explicit Progress(std::string what, std::string unit = "samples");
+  // `done` of `total`; `fresh` counts the items done by this run (for the rate).
+  void update(std::size_t done, std::size_t total, std::size_t fresh);
+  void finish();
+
+ private:
+  std::string what_;
+  std::string unit_;
+  bool tty_;
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_;
+  bool drawn_ = false;
+};
+
+}  // namespace cganrrt::apps

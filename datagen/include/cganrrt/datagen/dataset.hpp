@@ -1,0 +1,172 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cganrrt/core/config.hpp"
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/datagen/families.hpp"
+#include "cganrrt/datagen/problem.hpp"
+
+namespace cganrrt::datagen {
+
+// Ground truth: the union of `rrt_runs` RRT paths (our planner, step size 6) drawn in green.
+struct GroundTruthConfig {
+  int rrt_runs = 50;
+  double step_size = 6.0;
+  double goal_radius = 3.0;
+  int max_iterations = 50000;  // per RRT run; a run that does not connect is left out
+  int stroke = 2;              // green path width in pixels
+  template <class A>
+  void serialize(A& a) {
+    a.visit("rrt_runs", rrt_runs, core::between(1, 10000));
+    a.visit("step_size", step_size, core::positive());
+    a.visit("goal_radius", goal_radius, core::non_negative());
+    a.visit("max_iterations", max_iterations, core::positive());
+    a.visit("stroke", stroke, core::between(1, 32));
+  }
+};
+
+struct RenderConfig {
+  double disc_radius = 5.0;  // start (red) and goal (blue) discs
+  int png_compression = 1;   // 0-9; the pixels are the same at every level
+  template <class A>
+  void serialize(A& a) {
+    a.visit("disc_radius", disc_radius, core::positive());
+    a.visit("png_compression", png_compression, core::between(0, 9));
+  }
+};
+
+struct SplitConfig {
+  int maps = 0;
+  std::vector<std::string> families;  // names of datagen::Family
+  template <class A>
+  void serialize(A& a) {
+    a.visit("maps", maps, core::non_negative());
+    a.visit("families", families);
+  }
+};
+
+struct SplitsConfig {
+  SplitConfig train{12000, {"rectangles", "walls", "maze"}};
+  SplitConfig val{500, {"rectangles", "walls", "maze"}};
+  SplitConfig test_seen{500, {"rectangles", "walls", "maze"}};
+  SplitConfig test_unseen{500, {"bugtraps", "blobs"}};
+  template <class A>
+  void serialize(A& a) {
+    a.visit("train", train);
+    a.visit("val", val);
+    a.visit("test_seen", test_seen);
+    a.visit("test_unseen", test_unseen);
+  }
+};
+
+struct DatagenConfig {
+  int size = 256;
+  std::uint64_t seed = 1;
+  SplitsConfig splits;
+  ProblemConfig problem;
+  GroundTruthConfig ground_truth;
+  RenderConfig render;
+  FamiliesConfig families;
+  template <class A>
+  void serialize(A& a) {
+    a.visit("size", size, core::between(16, 4096));
+    a.visit("seed", seed);
+    a.visit("splits", splits);
+    a.visit("problem", problem);
+    a.visit("ground_truth", ground_truth);
+    a.visit("render", render);
+    a.visit("families", families);
+  }
+  // Throws core::ConfigError naming `source` and the key for impossible settings.
+  void validate(const std::string& source) const;
+  // --maps N: N training maps; the other splits keep their ratio to train (at least 1 each).
+  void scale_to(int train_maps);
+};
+
+inline constexpr const char* kSplitNames[] = {"train", "val", "test_seen", "test_unseen"};
+
+// One sample, computed from the config and its global index alone (so any thread, process or
+// machine computes the same bytes).
+struct Sample {
+  std::size_t index = 0;
+  int split = 0;  // index into kSplitNames
+  Family family = Family::kRectangles;
+  std::uint64_t seed = 0;  // seed of this sample's random stream
+  planner::Problem problem;
+  double optimal_length = 0.0;
+  std::vector<double> rrt_lengths;  // one per RRT run that connected
+  int map_attempts = 1;             // maps drawn until one had a valid problem
+  core::RgbImage input;             // map + start + goal
+  core::RgbImage target;            // map + green paths + start + goal
+};
+
+// Which split and position within it a global index falls in.
+struct SplitSlot {
+  int split;
+  std::size_t offset;
+};
+std::size_t total_samples(const DatagenConfig& config);
+SplitSlot split_of(const DatagenConfig& config, std::size_t index);
+
+// Time spent in each stage of make_sample, for the benchmark.
+struct StageTimes {
+  double map = 0.0;      // map generation
+  double problem = 0.0;  // start/goal draws and the exact optimum (oracle)
+  double rrt = 0.0;      // ground-truth RRT runs
+  double render = 0.0;   // drawing
+  std::size_t rrt_runs = 0;
+  void add(const StageTimes& o) {
+    map += o.map;
+    problem += o.problem;
+    rrt += o.rrt;
+    render += o.render;
+    rrt_runs += o.rrt_runs;
+  }
+};
+
+Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* times = nullptr);
+
+// The manifest line of a sample (JSON, no newline).
+std::string manifest_line(const Sample& sample, const DatagenConfig& config);
+
+struct RunOptions {
+  std::string out;
+  int threads = 1;
+  int shard_index = 0;
+  int shard_count = 1;
+  // Polled between samples; returning true stops the run cleanly (e.g. on SIGINT).
+  std::function<bool()> should_stop;
+  // Called after each completed sample with (done, total) of this shard.
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+struct RunReport {
+  std::size_t total = 0;    // samples of this shard
+  std::size_t skipped = 0;  // already complete from an earlier run
+  std::size_t written = 0;
+  bool complete = false;
+  double seconds = 0.0;
+  StageTimes times;  // summed over written samples and threads
+  double encode_seconds = 0.0;
+};
+
+// Writes the dataset (or one shard of it) into options.out, resuming an earlier run: every
+// complete sample is kept, files are written atomically, and the manifest is rewritten sorted when
+// the shard is complete. Throws core::ConfigError / core::InputError before any work when the
+// config is impossible or the directory unusable.
+RunReport run_datagen(const DatagenConfig& config, const RunOptions& options);
+
+// Joins the shard manifests of a dataset made with --shard into manifest.jsonl, checking that
+// every sample is present exactly once and that its image exists.
+std::size_t merge_shards(const std::string& out);
+
+// Name of the manifest a shard writes ("manifest.jsonl" for a single run).
+std::string manifest_name(int shard_index, int shard_count);
+
+}  // namespace cganrrt::datagen
