@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -263,18 +264,22 @@ struct ConfigWriter::Impl {
 };
 
 ConfigWriter::ConfigWriter() : impl_(std::make_unique<Impl>()) {
-  impl_->out.SetDoublePrecision(17);
   impl_->out << YAML::BeginMap;
 }
 ConfigWriter::~ConfigWriter() = default;
 
+namespace {
+// The shortest text that reads back as the same double.
+std::string shortest(double value) {
+  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, r.ptr);
+}
+}  // namespace
+
 void ConfigWriter::visit(const char* key, double& value, Limits) {
-  impl_->out << YAML::Key << key << YAML::Value;
-  if (std::isinf(value)) {
-    impl_->out << (value > 0 ? ".inf" : "-.inf");
-  } else {
-    impl_->out << value;
-  }
+  impl_->out << YAML::Key << key << YAML::Value << shortest(value);
 }
 void ConfigWriter::visit(const char* key, int& value, Limits) {
   impl_->out << YAML::Key << key << YAML::Value << value;
@@ -292,7 +297,9 @@ void ConfigWriter::visit(const char* key, std::string& value) {
   impl_->out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
 }
 void ConfigWriter::visit(const char* key, std::vector<double>& value, Limits) {
-  impl_->out << YAML::Key << key << YAML::Value << YAML::Flow << value;
+  std::vector<std::string> text;
+  for (const double v : value) text.push_back(shortest(v));
+  impl_->out << YAML::Key << key << YAML::Value << YAML::Flow << text;
 }
 void ConfigWriter::visit(const char* key, std::vector<std::string>& value) {
   impl_->out << YAML::Key << key << YAML::Value << YAML::Flow << value;

@@ -41,3 +41,18 @@ cganrrt_cli_test(unwritable_output 1 "cannot write: directory '/nonexistent' doe
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --json /nonexistent/x.json)
 cganrrt_cli_test(budget_without_solution 3 "timeout"
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --iterations 3)
+
+# datagen through the binary: a small run, a rerun that keeps everything, and bad input.
+add_test(NAME cli.datagen_small
+  COMMAND sh -c "rm -rf ${OUT}/ds && $<TARGET_FILE:cganrrt> datagen --maps 3 --out ${OUT}/ds --threads 2 && $<TARGET_FILE:cganrrt> datagen --maps 3 --out ${OUT}/ds 2>&1 | grep -q '0 new, 6 kept' && test $(wc -l < ${OUT}/ds/manifest.jsonl) -eq 6 && ls ${OUT}/ds/test_unseen/000005.png && echo datagen-ok")
+set_tests_properties(cli.datagen_small PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "datagen-ok")
+cganrrt_cli_test(datagen_bad_shard 1 "--shard: expected I/K"
+  datagen --maps 3 --out ${OUT}/ds_bad --shard 3/2)
+cganrrt_cli_test(datagen_config_typo 1 "families.maze.wal: unknown key .did you mean 'wall'"
+  datagen --maps 3 --out ${OUT}/ds_typo --config ${DATA}/datagen_typo.yaml)
+cganrrt_cli_test(datagen_impossible 1 "problem.min_distance: no two points"
+  datagen --maps 3 --out ${OUT}/ds_imp --config ${DATA}/datagen_impossible.yaml)
+cganrrt_cli_test(datagen_unwritable 1 "cannot create the output directory"
+  datagen --maps 3 --out /proc/cganrrt/ds)
+cganrrt_cli_test(datagen_merge_not_a_dataset 1 "no datagen.yaml; is this a dataset directory"
+  datagen --merge --out ${OUT}/not_a_dataset)
