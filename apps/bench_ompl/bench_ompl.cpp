@@ -246,6 +246,7 @@ std::vector<BenchMap> make_maps() {
     BenchMap m{"narrow gap (8 px)", OccupancyGrid(256, 256), {20.5, 128.5}, {235.5, 128.5}};
     m.map.fill_rect(124, 0, 132, 256, true);
     m.map.fill_rect(124, 180, 132, 188, false);
+    m.map.update_clearance();
     maps.push_back(std::move(m));
   }
   {

@@ -263,9 +263,7 @@ struct ConfigWriter::Impl {
   bool closed = false;
 };
 
-ConfigWriter::ConfigWriter() : impl_(std::make_unique<Impl>()) {
-  impl_->out << YAML::BeginMap;
-}
+ConfigWriter::ConfigWriter() : impl_(std::make_unique<Impl>()) { impl_->out << YAML::BeginMap; }
 ConfigWriter::~ConfigWriter() = default;
 
 namespace {

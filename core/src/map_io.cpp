@@ -51,6 +51,7 @@ OccupancyGrid occupancy_from_image(const RgbImage& image) {
       if (c.r < 128 && c.g < 128 && c.b < 128) map.set_occupied(x, y, true);
     }
   }
+  map.update_clearance();
   return map;
 }
 
@@ -113,6 +114,7 @@ OccupancyGrid load_ros_map(const std::string& yaml_path) {
       if (!free) map.set_occupied(x, y, true);  // occupied or unknown
     }
   }
+  map.update_clearance();
   return map;
 }
 
@@ -184,6 +186,7 @@ OccupancyGrid parse_movingai_map(const std::string& text, const std::string& sou
       }
     }
   }
+  map.update_clearance();
   return map;
 }
 

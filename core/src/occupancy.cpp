@@ -20,6 +20,7 @@ OccupancyGrid::OccupancyGrid(const Grid<std::uint8_t>& occupied)
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) padded_[padded_index(x, y)] = occupied(x, y) ? 1 : 0;
   }
+  update_clearance();
 }
 
 void OccupancyGrid::set_occupied(int x, int y, bool value) {
@@ -27,15 +28,47 @@ void OccupancyGrid::set_occupied(int x, int y, bool value) {
       x >= 0 && y >= 0 && x < width_ && y < height_,
       "cell (" << x << ", " << y << ") is outside the " << width_ << "x" << height_ << " map");
   padded_[padded_index(x, y)] = value ? 1 : 0;
+  clearance_.clear();
 }
 
 void OccupancyGrid::fill_rect(int x0, int y0, int x1, int y1, bool value) {
+  clearance_.clear();
   x0 = std::max(x0, 0);
   y0 = std::max(y0, 0);
   x1 = std::min(x1, width_);
   y1 = std::min(y1, height_);
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) padded_[padded_index(x, y)] = value ? 1 : 0;
+  }
+}
+
+void OccupancyGrid::update_clearance() {
+  // Two-pass chamfer transform with unit weights on all 8 neighbours: exact Chebyshev distance.
+  const std::size_t w = stride_;
+  const std::size_t h = static_cast<std::size_t>(height_) + 2;
+  clearance_.assign(w * h, 0);
+  for (std::size_t i = 0; i < w * h; ++i) clearance_[i] = padded_[i] ? 0 : 255;
+  const auto relax = [&](std::size_t i, std::size_t j) {
+    const int via = clearance_[j] + 1;
+    if (via < clearance_[i]) clearance_[i] = static_cast<std::uint8_t>(via);
+  };
+  for (std::size_t y = 1; y + 1 < h; ++y) {
+    for (std::size_t x = 1; x + 1 < w; ++x) {
+      const std::size_t i = y * w + x;
+      relax(i, i - w - 1);
+      relax(i, i - w);
+      relax(i, i - w + 1);
+      relax(i, i - 1);
+    }
+  }
+  for (std::size_t y = h - 2; y >= 1; --y) {
+    for (std::size_t x = w - 2; x >= 1; --x) {
+      const std::size_t i = y * w + x;
+      relax(i, i + w + 1);
+      relax(i, i + w);
+      relax(i, i + w - 1);
+      relax(i, i + 1);
+    }
   }
 }
 
@@ -85,6 +118,13 @@ bool OccupancyGrid::segment_free(Point2 a, Point2 b) const {
   if (!in_closed_box(a, width_, height_) || !in_closed_box(b, width_, height_)) return false;
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
+  if (!clearance_.empty()) {
+    // Every point of a's cell is at least clearance - 1 away from every obstacle cell.
+    const int cx = std::min(static_cast<int>(a.x), width_ - 1);
+    const int cy = std::min(static_cast<int>(a.y), height_ - 1);
+    const double room = clearance_[padded_index(cx, cy)] - 1.0;
+    if (dx * dx + dy * dy < room * room && room > 0) return true;
+  }
   if (dx == 0.0 && dy == 0.0) return point_free(a);
   if (dx == 0.0) return axis_segment_free(a.x, std::min(a.y, b.y), std::max(a.y, b.y), true);
   if (dy == 0.0) return axis_segment_free(a.y, std::min(a.x, b.x), std::max(a.x, b.x), false);

@@ -196,8 +196,9 @@ void FamiliesConfig::validate(int size, const std::string& source) const {
           "blobs.radius_max", "expected radius_min <= radius_max <= map size / 2");
 }
 
-core::OccupancyGrid generate_map(Family family, const FamiliesConfig& config, int size,
-                                 core::Rng& rng) {
+namespace {
+core::OccupancyGrid draw_family(Family family, const FamiliesConfig& config, int size,
+                                core::Rng& rng) {
   switch (family) {
     case Family::kRectangles:
       return rectangles(config.rectangles, size, rng);
@@ -211,6 +212,14 @@ core::OccupancyGrid generate_map(Family family, const FamiliesConfig& config, in
       return blobs(config.blobs, size, rng);
   }
   throw core::Error("unknown map family");
+}
+}  // namespace
+
+core::OccupancyGrid generate_map(Family family, const FamiliesConfig& config, int size,
+                                 core::Rng& rng) {
+  core::OccupancyGrid map = draw_family(family, config, size, rng);
+  map.update_clearance();
+  return map;
 }
 
 }  // namespace cganrrt::datagen

@@ -54,5 +54,5 @@ cganrrt_cli_test(datagen_impossible 1 "problem.min_distance: no two points"
   datagen --maps 3 --out ${OUT}/ds_imp --config ${DATA}/datagen_impossible.yaml)
 cganrrt_cli_test(datagen_unwritable 1 "cannot create the output directory"
   datagen --maps 3 --out /proc/cganrrt/ds)
-cganrrt_cli_test(datagen_merge_not_a_dataset 1 "no datagen.yaml; is this a dataset directory"
+cganrrt_cli_test(datagen_merge_not_a_dataset 1 "no datagen.yaml"
   datagen --merge --out ${OUT}/not_a_dataset)

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -147,6 +148,29 @@ TEST(Collision, NeverMissesASampledCollisionOnRandomSegments) {
     }
   }
   EXPECT_GT(free_count, 100);
+}
+
+TEST(Collision, ClearanceFastPathGivesTheSameAnswers) {
+  Rng rng(13);
+  int fast_hits = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const OccupancyGrid edited = random_map(64, 48, 0.002 + 0.01 * trial, rng);
+    OccupancyGrid fast = edited;
+    fast.update_clearance();
+    ASSERT_FALSE(edited.has_clearance());
+    ASSERT_TRUE(fast.has_clearance());
+    for (int s = 0; s < 2000; ++s) {
+      const Point2 a{rng.uniform(0, 64), rng.uniform(0, 48)};
+      const double len = rng.uniform(0, 20);
+      const double angle = rng.uniform(0, 6.283185307179586);
+      const Point2 b{std::clamp(a.x + len * std::cos(angle), 0.0, 64.0),
+                     std::clamp(a.y + len * std::sin(angle), 0.0, 48.0)};
+      const bool expected = edited.segment_free(a, b);
+      ASSERT_EQ(fast.segment_free(a, b), expected) << trial << " " << s;
+      fast_hits += expected;
+    }
+  }
+  EXPECT_GT(fast_hits, 10000);
 }
 
 TEST(Collision, SymmetricInDirection) {

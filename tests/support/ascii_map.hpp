@@ -29,6 +29,7 @@ inline AsciiMap ascii_map(const std::vector<std::string>& rows) {
       if (c == 'G') out.goal = {x + 0.5, y + 0.5};
     }
   }
+  out.map.update_clearance();
   return out;
 }
 

@@ -32,9 +32,16 @@ class OccupancyGrid {
 
   // Cells outside the map report occupied.
   bool occupied(int x, int y) const { return padded_[padded_index(x, y)] != 0; }
+  // Editing a map switches off the clearance fast path until update_clearance() is called.
   void set_occupied(int x, int y, bool value);
   // Fills the cells of the axis-aligned rectangle [x0, x1) x [y0, y1), clipped to the map.
   void fill_rect(int x0, int y0, int x1, int y1, bool value);
+  // Computes, per cell, the Chebyshev distance in cells to the nearest obstacle cell (the outside
+  // counts). segment_free then accepts a segment at once when it is shorter than the clearance
+  // around its start, and walks the grid otherwise: the answer is the same, only faster. The
+  // loaders and map generators call this when they are done; call it after editing a map.
+  void update_clearance();
+  bool has_clearance() const { return !clearance_.empty(); }
 
   // True where the lattice vertex (vx, vy) is inside the obstacle set: all four cells around it
   // are obstacles, or exactly two that touch only diagonally (see above).
@@ -66,6 +73,8 @@ class OccupancyGrid {
   std::size_t stride_ = 0;
   // (W + 2) x (H + 2) cells; the one-cell border is permanently occupied.
   std::vector<std::uint8_t> padded_;
+  // Same layout; empty while the map is being edited.
+  std::vector<std::uint8_t> clearance_;
 };
 
 }  // namespace cganrrt::core
