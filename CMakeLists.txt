@@ -32,9 +32,18 @@ if(CGANRRT_WITH_OMPL)
   find_package(ompl QUIET)
 endif()
 
+if(CGANRRT_WITH_TORCH)
+  find_package(Torch REQUIRED)
+  # A CUDA LibTorch release: -DTorch_DIR=/path/to/libtorch/share/cmake/Torch
+  set(CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${TORCH_CXX_FLAGS}")
+endif()
+
 add_subdirectory(core)
 add_subdirectory(planner)
 add_subdirectory(datagen)
+if(CGANRRT_WITH_TORCH)
+  add_subdirectory(gan)
+endif()
 add_subdirectory(apps)
 
 if(CGANRRT_BUILD_TESTS)

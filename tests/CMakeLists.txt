@@ -26,6 +26,11 @@ cganrrt_add_gtest(datagen_tests LABEL unit
   SOURCES datagen/families_test.cpp datagen/dataset_test.cpp
   LIBS cganrrt::datagen)
 
+if(CGANRRT_WITH_TORCH)
+  cganrrt_add_gtest(gan_tests LABEL unit SOURCES gan/gan_test.cpp LIBS cganrrt::gan)
+  target_compile_options(gan_tests PRIVATE -Wno-unused-parameter -Wno-conversion)
+endif()
+
 add_subdirectory(apps)
 
 add_test(NAME format_check

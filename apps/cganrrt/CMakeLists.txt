@@ -10,3 +10,8 @@ add_executable(cganrrt
 target_link_libraries(cganrrt PRIVATE cganrrt::datagen CLI11::CLI11 spdlog::spdlog
                                       nlohmann_json::nlohmann_json)
 cganrrt_set_warnings(cganrrt)
+if(CGANRRT_WITH_TORCH)
+  target_sources(cganrrt PRIVATE train_command.cpp)
+  target_link_libraries(cganrrt PRIVATE cganrrt::gan)
+  target_compile_definitions(cganrrt PRIVATE CGANRRT_WITH_TORCH)
+endif()

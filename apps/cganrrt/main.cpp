@@ -1,3 +1,4 @@
+#include <malloc.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -8,8 +9,16 @@
 #include "datagen_command.hpp"
 #include "makemap_command.hpp"
 #include "plan_command.hpp"
+#ifdef CGANRRT_WITH_TORCH
+#include "train_command.hpp"
+#endif
 
 int main(int argc, char** argv) {
+  // Keep large tensor buffers mapped between steps instead of returning them to the system on
+  // every free (glibc's default makes LibTorch training ~1.5x slower).
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 256 << 20);
   spdlog::set_default_logger(spdlog::stderr_color_mt("cganrrt"));
   spdlog::set_pattern("%^[%l]%$ %v");
   CLI::App app{"cganrrt: learned sampling-based path planning (CGAN-RRT*)"};
@@ -18,6 +27,9 @@ int main(int argc, char** argv) {
   cganrrt::apps::setup_plan_command(app);
   cganrrt::apps::setup_makemap_command(app);
   cganrrt::apps::setup_datagen_command(app);
+#ifdef CGANRRT_WITH_TORCH
+  cganrrt::apps::setup_train_command(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -56,3 +56,18 @@ cganrrt_cli_test(datagen_unwritable 1 "cannot create the output directory"
   datagen --maps 3 --out /proc/cganrrt/ds)
 cganrrt_cli_test(datagen_merge_not_a_dataset 1 "no datagen.yaml"
   datagen --merge --out ${OUT}/not_a_dataset)
+
+if(CGANRRT_WITH_TORCH)
+  # datagen -> train -> gen.pt, through the binary.
+  add_test(NAME cli.train_tiny
+    COMMAND sh -c "rm -rf ${OUT}/ds64 ${OUT}/run64 && $<TARGET_FILE:cganrrt> datagen --config ${DATA}/datagen_64.yaml --out ${OUT}/ds64 && $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${OUT}/ds64 --out ${OUT}/run64 && test -s ${OUT}/run64/gen.pt && test $(wc -l < ${OUT}/run64/losses.csv) -eq 3 && echo train-ok")
+  set_tests_properties(cli.train_tiny PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "train-ok")
+  cganrrt_cli_test(train_missing_data 1 "no training images"
+    train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${OUT}/nothing --out ${OUT}/run_nodata)
+  cganrrt_cli_test(train_config_typo 1 "model.ngff: unknown key .did you mean 'ngf'"
+    train --config ${DATA}/train_typo.yaml --out ${OUT}/run_typo)
+  cganrrt_cli_test(train_bad_size 1 "model.image_size: must be divisible by 2.levels"
+    train --config ${DATA}/train_bad_size.yaml --out ${OUT}/run_size)
+  cganrrt_cli_test(train_resume_nothing 1 "nothing to resume"
+    train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${DATA} --out ${OUT}/run_none --resume)
+endif()

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "cganrrt/core/config.hpp"
+
+namespace cganrrt::gan {
+
+// PatchGAN (pix2pix: one logit per 70x70 patch) or one logit per image (the paper's variant: the
+// same convolutions, averaged over the image).
+enum class DiscriminatorKind { kPatch, kImage };
+constexpr std::array<std::pair<DiscriminatorKind, std::string_view>, 2> enum_names(
+    DiscriminatorKind) {
+  return {{{DiscriminatorKind::kPatch, "patch"}, {DiscriminatorKind::kImage, "image"}}};
+}
+
+struct ModelConfig {
+  int image_size = 256;  // H = W; must be divisible by 2^levels
+  int ngf = 64;          // generator width
+  int ndf = 64;          // discriminator width
+  int levels = 8;        // U-Net depth (8 for 256 px)
+  int d_layers = 3;      // PatchGAN strided layers (3: 70x70 receptive field)
+  DiscriminatorKind discriminator = DiscriminatorKind::kPatch;
+  double dropout = 0.5;  // in the three decoder blocks after the innermost one (pix2pix's rule)
+  // The paper keeps dropout and batch statistics active when predicting; switch off for a
+  // deterministic prediction.
+  bool dropout_at_inference = true;
+  bool batch_stats_at_inference = true;
+  template <class A>
+  void serialize(A& a) {
+    a.visit("image_size", image_size, core::between(16, 4096));
+    a.visit("ngf", ngf, core::between(1, 1024));
+    a.visit("ndf", ndf, core::between(1, 1024));
+    a.visit("levels", levels, core::between(2, 12));
+    a.visit("d_layers", d_layers, core::between(1, 6));
+    a.visit("discriminator", discriminator);
+    a.visit("dropout", dropout, core::between(0, 0.95));
+    a.visit("dropout_at_inference", dropout_at_inference);
+    a.visit("batch_stats_at_inference", batch_stats_at_inference);
+  }
+  // Throws core::ConfigError naming `source` for sizes the networks cannot take.
+  void validate(const std::string& source) const;
+};
+
+struct TrainConfig {
+  std::string data = "data/paper";  // a datagen directory
+  int batch_size = 1;
+  int epochs = 100;        // at the initial learning rate
+  int epochs_decay = 100;  // then linearly down to 0
+  double lr = 2e-4;
+  double beta1 = 0.5;
+  double beta2 = 0.999;
+  double lambda_l1 = 100.0;
+  bool flip = true;  // random horizontal/vertical flips of input and target together
+  int threads = 0;   // intra-op threads; 0 = all cores
+  int loader_threads = 2;
+  std::uint64_t seed = 1;
+  int max_train_samples = 0;  // 0 = the whole train split
+  int val_samples = 64;       // validation images per epoch (IoU, Dice)
+  int sample_images = 4;      // input | target | output rows written per epoch
+  template <class A>
+  void serialize(A& a) {
+    a.visit("data", data);
+    a.visit("batch_size", batch_size, core::between(1, 4096));
+    a.visit("epochs", epochs, core::non_negative());
+    a.visit("epochs_decay", epochs_decay, core::non_negative());
+    a.visit("lr", lr, core::positive());
+    a.visit("beta1", beta1, core::between(0, 0.999999));
+    a.visit("beta2", beta2, core::between(0, 0.999999));
+    a.visit("lambda_l1", lambda_l1, core::non_negative());
+    a.visit("flip", flip);
+    a.visit("threads", threads, core::between(0, 1024));
+    a.visit("loader_threads", loader_threads, core::between(1, 64));
+    a.visit("seed", seed);
+    a.visit("max_train_samples", max_train_samples, core::non_negative());
+    a.visit("val_samples", val_samples, core::non_negative());
+    a.visit("sample_images", sample_images, core::between(0, 64));
+  }
+};
+
+struct GanConfig {
+  ModelConfig model;
+  TrainConfig train;
+  template <class A>
+  void serialize(A& a) {
+    a.visit("model", model);
+    a.visit("train", train);
+  }
+};
+
+}  // namespace cganrrt::gan

@@ -1,0 +1,22 @@
+#pragma once
+
+#include "cganrrt/core/grid.hpp"
+#include "cganrrt/core/image.hpp"
+
+namespace cganrrt::gan {
+
+// The colour filter that reads a path region off an image: a pixel is "green" when its green
+// channel is at least 128 and exceeds both red and blue by at least 64. Pure path green
+// (0, 255, 0) passes; white, black, the red start and the blue goal do not.
+inline bool is_green(core::Rgb c) { return c.g >= 128 && c.g >= c.r + 64 && c.g >= c.b + 64; }
+
+core::Grid<std::uint8_t> green_mask(const core::RgbImage& image);
+
+struct RegionScores {
+  double iou = 0.0;   // |A n B| / |A u B|; 1 when both are empty
+  double dice = 0.0;  // 2 |A n B| / (|A| + |B|)
+};
+RegionScores region_scores(const core::Grid<std::uint8_t>& predicted,
+                           const core::Grid<std::uint8_t>& truth);
+
+}  // namespace cganrrt::gan

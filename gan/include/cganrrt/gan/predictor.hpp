@@ -1,0 +1,35 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/gan/gan_config.hpp"
+
+namespace cganrrt::gan {
+
+// A trained generator loaded from gen.pt (see export_generator). Torch stays behind this header.
+class Predictor {
+ public:
+  // Throws core::InputError naming the file when it is missing, truncated, not TorchScript, not a
+  // cganrrt generator, or its metadata and tensor shapes disagree.
+  static Predictor load(const std::string& path, const std::string& device = "cpu");
+  Predictor(Predictor&&) noexcept;
+  Predictor& operator=(Predictor&&) noexcept;
+  ~Predictor();
+
+  const ModelConfig& config() const;
+  // Runs the generator on an input image (map + start and goal discs) of the model's size.
+  core::RgbImage predict(const core::RgbImage& input);
+  void set_inference_modes(bool dropout, bool batch_stats);
+
+ private:
+  struct Impl;
+  explicit Predictor(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Parses and checks gen.pt metadata (JSON); `source` names the file in errors.
+ModelConfig parse_generator_metadata(const std::string& json, const std::string& source);
+
+}  // namespace cganrrt::gan

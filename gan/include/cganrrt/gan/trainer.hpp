@@ -1,0 +1,49 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cganrrt/gan/gan_config.hpp"
+
+namespace cganrrt::gan {
+
+struct TrainOptions {
+  std::string out;  // run directory: config.yaml, losses.csv, checkpoint.pt, best.pt, gen.pt
+  bool resume = false;
+  std::string device = "cpu";
+  std::string source = "config";  // names the config in messages
+  // Polled between steps; true stops after writing a checkpoint (SIGINT/SIGTERM).
+  std::function<bool()> should_stop;
+  // After every step: (epoch, step in epoch, steps per epoch, samples/s of this epoch).
+  std::function<void(int, int, int, double)> on_step;
+};
+
+struct EpochStats {
+  int epoch = 0;  // 1-based
+  double loss_d = 0.0;
+  double loss_g_gan = 0.0;
+  double loss_g_l1 = 0.0;
+  double val_iou = 0.0;
+  double val_dice = 0.0;
+  double lr = 0.0;
+  double seconds = 0.0;
+  double samples_per_s = 0.0;
+};
+
+struct TrainReport {
+  std::vector<EpochStats> epochs;  // every finished epoch, resumed runs included
+  bool complete = false;           // all epochs done (false when stopped)
+  double best_iou = -1.0;
+};
+
+// Trains the conditional GAN on a datagen directory (train split; val split for metrics).
+// Checkpoints (G, D, both optimizers, epoch and step, RNG state, resolved config, loss history)
+// are written atomically at every epoch end and when stopped; resume continues exactly where the
+// run stopped. gen.pt is exported from the checkpoint with the best validation IoU.
+TrainReport train(const GanConfig& config, const TrainOptions& options);
+
+// One learning rate factor of the schedule: 1 for `epochs` epochs, then linear decay to 0.
+double lr_factor(int epoch_index, int epochs, int epochs_decay);
+
+}  // namespace cganrrt::gan

@@ -1,0 +1,34 @@
+#include "cganrrt/gan/metrics.hpp"
+
+#include "cganrrt/core/error.hpp"
+
+namespace cganrrt::gan {
+
+core::Grid<std::uint8_t> green_mask(const core::RgbImage& image) {
+  core::Grid<std::uint8_t> mask(image.width, image.height, 0);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) mask(x, y) = is_green(image.at(x, y)) ? 1 : 0;
+  }
+  return mask;
+}
+
+RegionScores region_scores(const core::Grid<std::uint8_t>& predicted,
+                           const core::Grid<std::uint8_t>& truth) {
+  CGANRRT_CHECK(predicted.width() == truth.width() && predicted.height() == truth.height(),
+                "masks of different sizes");
+  std::size_t both = 0;
+  std::size_t p = 0;
+  std::size_t t = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const bool a = predicted.cells()[i] != 0;
+    const bool b = truth.cells()[i] != 0;
+    both += a && b;
+    p += a;
+    t += b;
+  }
+  if (p + t == 0) return {1.0, 1.0};
+  const double inter = static_cast<double>(both);
+  return {inter / static_cast<double>(p + t - both), 2 * inter / static_cast<double>(p + t)};
+}
+
+}  // namespace cganrrt::gan

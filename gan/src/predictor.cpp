@@ -1,0 +1,142 @@
+#include "cganrrt/gan/predictor.hpp"
+
+#include <torch/script.h>
+
+#include <filesystem>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
+#include "tensor_image.hpp"
+
+namespace cganrrt::gan {
+
+namespace {
+struct Meta {
+  std::string format;
+  int version = 0;
+  ModelConfig model;
+  std::string dropout_rule;
+  std::string colors;
+  template <class A>
+  void serialize(A& a) {
+    a.visit("format", format);
+    a.visit("version", version);
+    a.visit("model", model);
+    a.visit("dropout_rule", dropout_rule);
+    a.visit("colors", colors);
+  }
+};
+}  // namespace
+
+ModelConfig parse_generator_metadata(const std::string& json, const std::string& source) {
+  // JSON is YAML, so the strict config reader checks every key and value.
+  Meta meta;
+  try {
+    meta = core::ConfigReader::read_string<Meta>(json, source + " metadata");
+  } catch (const core::ConfigError& e) {
+    throw core::InputError(std::string(e.what()) + " (is it a cganrrt generator?)");
+  }
+  if (meta.format != "cganrrt-generator") {
+    throw core::InputError(source + ": metadata format '" + meta.format +
+                           "' is not a cganrrt generator");
+  }
+  if (meta.version != 1) {
+    throw core::InputError(source + ": generator format version " + std::to_string(meta.version) +
+                           " is not supported (expected 1); re-export it with this cganrrt");
+  }
+  try {
+    meta.model.validate(source + " metadata");
+  } catch (const core::ConfigError& e) {
+    throw core::InputError(e.what());
+  }
+  return meta.model;
+}
+
+struct Predictor::Impl {
+  torch::jit::Module module;
+  ModelConfig config;
+  torch::Device device{torch::kCPU};
+};
+
+Predictor::Predictor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Predictor::Predictor(Predictor&&) noexcept = default;
+Predictor& Predictor::operator=(Predictor&&) noexcept = default;
+Predictor::~Predictor() = default;
+
+namespace {
+void check_shape(const torch::jit::Module& m, const std::string& name,
+                 const std::vector<std::int64_t>& expected, const std::string& source) {
+  for (const auto& p : m.named_parameters()) {
+    if (p.name != name) continue;
+    if (p.value.sizes().vec() != expected) {
+      std::ostringstream out;
+      out << source << ": tensor " << name << " has shape " << p.value.sizes()
+          << " but the metadata implies " << c10::IntArrayRef(expected);
+      throw core::InputError(out.str());
+    }
+    return;
+  }
+  throw core::InputError(source + ": tensor " + name + " is missing; not a cganrrt generator");
+}
+}  // namespace
+
+Predictor Predictor::load(const std::string& path, const std::string& device) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw core::InputError(path + ": no such model file (train one with cganrrt train)");
+  }
+  auto impl = std::make_unique<Impl>();
+  try {
+    impl->device = torch::Device(device);
+  } catch (const c10::Error&) {
+    throw core::InputError("--device: '" + device + "' is not a device (cpu or cuda)");
+  }
+  torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
+  try {
+    impl->module = torch::jit::load(path, impl->device, extra);
+  } catch (const c10::Error& e) {
+    const std::string what = e.what_without_backtrace();
+    throw core::InputError(path + ": not a readable TorchScript model (truncated or foreign?): " +
+                           what.substr(0, what.find('\n')));
+  } catch (const std::exception& e) {
+    throw core::InputError(path + ": not a readable TorchScript model: " + e.what());
+  }
+  if (extra["cganrrt.json"].empty()) {
+    throw core::InputError(path +
+                           ": TorchScript without cganrrt metadata; not a cganrrt generator");
+  }
+  impl->config = parse_generator_metadata(extra["cganrrt.json"], path);
+  const ModelConfig& c = impl->config;
+  check_shape(impl->module, "down0_weight", {c.ngf, 3, 4, 4}, path);
+  check_shape(impl->module, "up0_weight", {2 * c.ngf, 3, 4, 4}, path);
+  const std::int64_t inner = c.ngf * (1 << std::min(c.levels - 1, 3));
+  check_shape(impl->module, "down" + std::to_string(c.levels - 1) + "_weight",
+              {inner, c.ngf * (1 << std::min(c.levels - 2, 3)), 4, 4}, path);
+  return Predictor(std::move(impl));
+}
+
+const ModelConfig& Predictor::config() const { return impl_->config; }
+
+void Predictor::set_inference_modes(bool dropout, bool batch_stats) {
+  impl_->module.setattr("dropout_active", dropout);
+  impl_->module.setattr("batch_stats", batch_stats);
+}
+
+core::RgbImage Predictor::predict(const core::RgbImage& input) {
+  const int size = impl_->config.image_size;
+  if (input.width != size || input.height != size) {
+    throw core::InputError("the model takes " + std::to_string(size) + "x" + std::to_string(size) +
+                           " images, got " + std::to_string(input.width) + "x" +
+                           std::to_string(input.height));
+  }
+  torch::NoGradGuard no_grad;
+  try {
+    const torch::Tensor out =
+        impl_->module.forward({to_tensor(input).to(impl_->device)}).toTensor();
+    return to_image(out);
+  } catch (const c10::Error& e) {
+    const std::string what = e.what_without_backtrace();
+    throw core::InputError("the generator failed to run: " + what.substr(0, what.find('\n')));
+  }
+}
+
+}  // namespace cganrrt::gan

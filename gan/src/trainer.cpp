@@ -1,0 +1,473 @@
+#include "cganrrt/gan/trainer.hpp"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <filesystem>
+#include <future>
+#include <sstream>
+#include <thread>
+
+#include "cganrrt/core/config.hpp"
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/core/rng.hpp"
+#include "cganrrt/gan/metrics.hpp"
+#include "cganrrt/gan/networks.hpp"
+#include "cganrrt/gan/torchscript.hpp"
+#include "tensor_image.hpp"
+
+namespace cganrrt::gan {
+namespace fs = std::filesystem;
+
+double lr_factor(int epoch_index, int epochs, int epochs_decay) {
+  return 1.0 - std::max(0, epoch_index + 1 - epochs) / static_cast<double>(epochs_decay + 1);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::string> list_images(const fs::path& dir) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.is_regular_file() && e.path().extension() == ".png") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+struct Pair {
+  torch::Tensor input;   // 3 x S x S
+  torch::Tensor target;  // 3 x S x S
+};
+
+// One pix2pix "aligned" image: input and target side by side.
+Pair load_pair(const std::string& file, int size, bool flip_h, bool flip_v) {
+  const core::RgbImage image = core::load_rgb_image(file);
+  if (image.width != 2 * size || image.height != size) {
+    throw core::InputError(file + ": expected a " + std::to_string(2 * size) + "x" +
+                           std::to_string(size) + " image (input | target) for image_size " +
+                           std::to_string(size) + ", got " + std::to_string(image.width) + "x" +
+                           std::to_string(image.height));
+  }
+  torch::Tensor t = to_tensor(image)[0];
+  Pair p{t.slice(2, 0, size), t.slice(2, size, 2 * size)};
+  // Flips move input and target together and keep the discs where they belong.
+  if (flip_h) p = {p.input.flip({2}), p.target.flip({2})};
+  if (flip_v) p = {p.input.flip({1}), p.target.flip({1})};
+  return {p.input.contiguous(), p.target.contiguous()};
+}
+
+struct Batch {
+  torch::Tensor input;
+  torch::Tensor target;
+};
+
+class Loader {
+ public:
+  Loader(std::vector<std::string> files, const ModelConfig& model, const TrainConfig& train)
+      : files_(std::move(files)), size_(model.image_size), train_(train) {}
+  std::size_t size() const { return files_.size(); }
+  int steps() const {
+    return static_cast<int>((files_.size() + static_cast<std::size_t>(train_.batch_size) - 1) /
+                            static_cast<std::size_t>(train_.batch_size));
+  }
+  // The shuffled order of an epoch; a function of the seed and the epoch only.
+  std::vector<std::size_t> order(int epoch) const {
+    std::vector<std::size_t> idx(files_.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    core::Rng rng = core::Rng::for_stream(train_.seed, static_cast<std::uint64_t>(epoch));
+    for (std::size_t i = idx.size(); i > 1; --i) std::swap(idx[i - 1], idx[rng.below(i)]);
+    return idx;
+  }
+  Batch batch(const std::vector<std::size_t>& order, int epoch, int step) const {
+    const std::size_t begin = static_cast<std::size_t>(step) * train_.batch_size;
+    const std::size_t end = std::min(order.size(), begin + train_.batch_size);
+    std::vector<Pair> pairs(end - begin);
+    std::vector<std::future<void>> jobs;
+    const auto load = [&](std::size_t k) {
+      const std::size_t i = order[begin + k];
+      core::Rng flips = core::Rng::for_stream(train_.seed ^ 0xf11bULL,
+                                              static_cast<std::uint64_t>(epoch) * 1000003u + i);
+      const bool h = train_.flip && flips.below(2) == 1;
+      const bool v = train_.flip && flips.below(2) == 1;
+      pairs[k] = load_pair(files_[i], size_, h, v);
+    };
+    const std::size_t workers = std::min<std::size_t>(train_.loader_threads, pairs.size());
+    for (std::size_t w = 1; w < workers; ++w) {
+      jobs.push_back(std::async(std::launch::async, [&, w] {
+        for (std::size_t k = w; k < pairs.size(); k += workers) load(k);
+      }));
+    }
+    for (std::size_t k = 0; k < pairs.size(); k += std::max<std::size_t>(workers, 1)) load(k);
+    for (auto& j : jobs) j.get();
+    std::vector<torch::Tensor> in;
+    std::vector<torch::Tensor> tg;
+    for (auto& p : pairs) {
+      in.push_back(p.input);
+      tg.push_back(p.target);
+    }
+    return {torch::stack(in), torch::stack(tg)};
+  }
+
+ private:
+  std::vector<std::string> files_;
+  int size_;
+  TrainConfig train_;
+};
+
+std::string csv_header() {
+  return "epoch,loss_d,loss_g_gan,loss_g_l1,val_iou,val_dice,lr,seconds,samples_per_s\n";
+}
+// Shortest text that reads back as the same double, so a resumed run's history is exact.
+std::string num(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+std::string csv_row(const EpochStats& e) {
+  return std::to_string(e.epoch) + "," + num(e.loss_d) + "," + num(e.loss_g_gan) + "," +
+         num(e.loss_g_l1) + "," + num(e.val_iou) + "," + num(e.val_dice) + "," + num(e.lr) + "," +
+         num(e.seconds) + "," + num(e.samples_per_s) + "\n";
+}
+
+// Progress within an epoch, so that a stopped run resumes at the same step.
+struct Position {
+  int epoch = 0;  // 0-based epoch in progress
+  int step = 0;   // steps of it already done
+  double sum_d = 0.0;
+  double sum_gan = 0.0;
+  double sum_l1 = 0.0;
+  double seconds = 0.0;  // training time spent in this epoch so far
+};
+
+class Run {
+ public:
+  Run(const GanConfig& config, const TrainOptions& options)
+      : config_(config),
+        options_(options),
+        out_(options.out),
+        device_(torch::kCPU),
+        g_(config.model),
+        d_(config.model),
+        opt_g_(g_->parameters(), torch::optim::AdamOptions(config.train.lr)
+                                     .betas({config.train.beta1, config.train.beta2})),
+        opt_d_(d_->parameters(), torch::optim::AdamOptions(config.train.lr)
+                                     .betas({config.train.beta1, config.train.beta2})) {
+    init_weights(*g_, config.train.seed);
+    init_weights(*d_, config.train.seed + 1);
+    torch::manual_seed(config.train.seed + 2);
+  }
+
+  void set_device(const std::string& name) {
+    try {
+      device_ = torch::Device(name);
+    } catch (const c10::Error&) {
+      throw core::InputError("--device: '" + name + "' is not a device (cpu or cuda)");
+    }
+    if (device_.is_cuda() && !torch::cuda::is_available()) {
+      throw core::InputError(
+          "--device cuda: this LibTorch has no usable CUDA; build against a "
+          "CUDA LibTorch release with -DTorch_DIR=... on a machine with a GPU");
+    }
+    g_->to(device_);
+    d_->to(device_);
+  }
+
+  void save_checkpoint(const fs::path& file, const Position& pos) {
+    torch::serialize::OutputArchive archive;
+    torch::serialize::OutputArchive g, d, og, od;
+    g_->save(g);
+    d_->save(d);
+    opt_g_.save(og);
+    opt_d_.save(od);
+    archive.write("generator", g);
+    archive.write("discriminator", d);
+    archive.write("opt_generator", og);
+    archive.write("opt_discriminator", od);
+    archive.write("position",
+                  torch::tensor({static_cast<double>(pos.epoch), static_cast<double>(pos.step),
+                                 pos.sum_d, pos.sum_gan, pos.sum_l1, pos.seconds},
+                                torch::kFloat64));
+    archive.write("best_iou", torch::tensor(best_iou_, torch::kFloat64));
+    archive.write("rng", at::detail::getDefaultCPUGenerator().get_state());
+    archive.write("config", c10::IValue(config_yaml()));
+    archive.write("history", c10::IValue(history_csv()));
+    std::ostringstream bytes;
+    archive.save_to(bytes);
+    core::write_file_atomic(file.string(), bytes.str());
+  }
+
+  Position load_checkpoint(const fs::path& file) {
+    torch::serialize::InputArchive archive;
+    try {
+      archive.load_from(file.string(), device_);
+    } catch (const c10::Error& e) {
+      const std::string what = e.what_without_backtrace();
+      throw core::InputError(file.string() +
+                             ": not a readable checkpoint: " + what.substr(0, what.find('\n')));
+    }
+    c10::IValue config_text;
+    archive.read("config", config_text);
+    if (config_text.toStringRef() != config_yaml()) {
+      throw core::InputError(file.string() +
+                             ": was written with a different config (see config.yaml in the run "
+                             "directory); resume with the same config or use a new --out");
+    }
+    torch::serialize::InputArchive g, d, og, od;
+    archive.read("generator", g);
+    archive.read("discriminator", d);
+    archive.read("opt_generator", og);
+    archive.read("opt_discriminator", od);
+    g_->load(g);
+    d_->load(d);
+    opt_g_.load(og);
+    opt_d_.load(od);
+    torch::Tensor pos_t, best_t, rng;
+    archive.read("position", pos_t);
+    archive.read("best_iou", best_t);
+    archive.read("rng", rng);
+    at::Generator generator = at::detail::getDefaultCPUGenerator();
+    generator.set_state(rng);
+    best_iou_ = best_t.item<double>();
+    c10::IValue history;
+    archive.read("history", history);
+    parse_history(history.toStringRef());
+    const auto p = pos_t.accessor<double, 1>();
+    return {static_cast<int>(p[0]), static_cast<int>(p[1]), p[2], p[3], p[4], p[5]};
+  }
+
+  TrainReport run() {
+    const TrainConfig& t = config_.train;
+    const fs::path checkpoint = out_ / "checkpoint.pt";
+    const bool exists = fs::exists(checkpoint);
+    if (options_.resume && !exists) {
+      throw core::InputError(checkpoint.string() + ": nothing to resume (no checkpoint yet)");
+    }
+    if (!options_.resume && exists) {
+      throw core::InputError(out_.string() +
+                             ": already holds a training run; pass --resume to continue it or "
+                             "choose a new --out");
+    }
+    const fs::path data(t.data);
+    std::vector<std::string> train_files = list_images(data / "train");
+    if (train_files.empty()) {
+      throw core::InputError((data / "train").string() +
+                             ": no training images; make a dataset with cganrrt datagen --out " +
+                             t.data);
+    }
+    if (t.max_train_samples > 0 &&
+        train_files.size() > static_cast<std::size_t>(t.max_train_samples)) {
+      train_files.resize(static_cast<std::size_t>(t.max_train_samples));
+    }
+    std::vector<std::string> val_files = list_images(data / "val");
+    if (val_files.size() > static_cast<std::size_t>(t.val_samples)) {
+      val_files.resize(static_cast<std::size_t>(t.val_samples));
+    }
+    // Fail on a mis-sized dataset before any training.
+    load_pair(train_files.front(), config_.model.image_size, false, false);
+
+    std::error_code ec;
+    fs::create_directories(out_ / "samples", ec);
+    if (ec) {
+      throw core::InputError(out_.string() + ": cannot create the run directory: " + ec.message());
+    }
+    Position pos;
+    if (options_.resume) pos = load_checkpoint(checkpoint);
+    core::write_file_atomic((out_ / "config.yaml").string(), config_yaml());
+
+    Loader loader(train_files, config_.model, t);
+    const int steps = loader.steps();
+    const int total_epochs = t.epochs + t.epochs_decay;
+    TrainReport report;
+    for (; pos.epoch < total_epochs; ++pos.epoch, pos.step = 0) {
+      const double lr = t.lr * lr_factor(pos.epoch, t.epochs, t.epochs_decay);
+      for (auto* opt : {&opt_g_, &opt_d_}) {
+        for (auto& group : opt->param_groups()) {
+          static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+        }
+      }
+      const std::vector<std::size_t> order = loader.order(pos.epoch);
+      g_->train();
+      d_->train();
+      auto next = std::async(std::launch::async, [&, s = pos.step] {
+        return s < steps ? loader.batch(order, pos.epoch, s) : Batch{};
+      });
+      for (; pos.step < steps; ++pos.step) {
+        if (options_.should_stop && options_.should_stop()) {
+          next.wait();
+          save_checkpoint(checkpoint, pos);
+          report.epochs = history_;
+          report.best_iou = best_iou_;
+          return report;
+        }
+        const auto t0 = Clock::now();
+        Batch batch = next.get();
+        if (pos.step + 1 < steps) {
+          next = std::async(std::launch::async,
+                            [&, s = pos.step + 1] { return loader.batch(order, pos.epoch, s); });
+        }
+        step(batch, pos);
+        pos.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        if (options_.on_step) {
+          options_.on_step(pos.epoch + 1, pos.step + 1, steps,
+                           (pos.step + 1) * static_cast<double>(t.batch_size) / pos.seconds);
+        }
+      }
+      EpochStats e;
+      e.epoch = pos.epoch + 1;
+      e.loss_d = pos.sum_d / steps;
+      e.loss_g_gan = pos.sum_gan / steps;
+      e.loss_g_l1 = pos.sum_l1 / steps;
+      e.lr = lr;
+      e.seconds = pos.seconds;
+      e.samples_per_s = static_cast<double>(loader.size()) / pos.seconds;
+      validate(val_files, e);
+      history_.push_back(e);
+      core::write_file_atomic((out_ / "losses.csv").string(), history_csv());
+      const bool best = e.val_iou > best_iou_;
+      if (best) best_iou_ = e.val_iou;
+      Position next_pos{pos.epoch + 1, 0, 0, 0, 0, 0};
+      save_checkpoint(checkpoint, next_pos);
+      if (best) {
+        fs::copy_file(checkpoint, out_ / "best.pt.tmp", fs::copy_options::overwrite_existing);
+        fs::rename(out_ / "best.pt.tmp", out_ / "best.pt");
+        export_generator(g_, (out_ / "gen.pt").string());
+      }
+      pos.sum_d = pos.sum_gan = pos.sum_l1 = pos.seconds = 0;
+    }
+    report.epochs = history_;
+    report.complete = true;
+    report.best_iou = best_iou_;
+    return report;
+  }
+
+ private:
+  void step(Batch& batch, Position& pos) {
+    const torch::Tensor input = batch.input.to(device_);
+    const torch::Tensor target = batch.target.to(device_);
+    const torch::Tensor fake = g_->forward(input);
+
+    // Discriminator on the detached fake and the real pair.
+    opt_d_.zero_grad();
+    const torch::Tensor pred_fake = d_->forward(torch::cat({input, fake.detach()}, 1));
+    const torch::Tensor pred_real = d_->forward(torch::cat({input, target}, 1));
+    const torch::Tensor loss_d =
+        0.5 * (torch::binary_cross_entropy_with_logits(pred_fake, torch::zeros_like(pred_fake)) +
+               torch::binary_cross_entropy_with_logits(pred_real, torch::ones_like(pred_real)));
+    loss_d.backward();
+    opt_d_.step();
+
+    // Generator with the discriminator frozen.
+    for (auto& p : d_->parameters()) p.set_requires_grad(false);
+    opt_g_.zero_grad();
+    const torch::Tensor pred = d_->forward(torch::cat({input, fake}, 1));
+    const torch::Tensor loss_gan =
+        torch::binary_cross_entropy_with_logits(pred, torch::ones_like(pred));
+    const torch::Tensor loss_l1 = torch::l1_loss(fake, target);
+    const torch::Tensor loss_g = loss_gan + config_.train.lambda_l1 * loss_l1;
+    loss_g.backward();
+    opt_g_.step();
+    for (auto& p : d_->parameters()) p.set_requires_grad(true);
+
+    pos.sum_d += loss_d.item<double>();
+    pos.sum_gan += loss_gan.item<double>();
+    pos.sum_l1 += loss_l1.item<double>();
+  }
+
+  void validate(const std::vector<std::string>& files, EpochStats& e) {
+    if (files.empty()) return;
+    torch::NoGradGuard no_grad;
+    g_->eval();  // dropout and batch statistics as configured for inference
+    const int size = config_.model.image_size;
+    double iou = 0.0;
+    double dice = 0.0;
+    std::vector<core::RgbImage> rows;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const Pair p = load_pair(files[i], size, false, false);
+      const core::RgbImage output = to_image(g_->forward(p.input.unsqueeze(0).to(device_)));
+      const core::RgbImage target = to_image(p.target);
+      const RegionScores s = region_scores(green_mask(output), green_mask(target));
+      iou += s.iou;
+      dice += s.dice;
+      if (static_cast<int>(rows.size()) < config_.train.sample_images) {
+        rows.push_back(core::hconcat(core::hconcat(to_image(p.input), target), output));
+      }
+    }
+    e.val_iou = iou / static_cast<double>(files.size());
+    e.val_dice = dice / static_cast<double>(files.size());
+    if (!rows.empty()) {
+      core::RgbImage sheet(rows[0].width, rows[0].height * static_cast<int>(rows.size()));
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        std::copy(rows[r].pixels.begin(), rows[r].pixels.end(),
+                  sheet.pixels.begin() + static_cast<std::ptrdiff_t>(r * rows[r].pixels.size()));
+      }
+      char name[32];
+      std::snprintf(name, sizeof name, "epoch_%03d.png", e.epoch);
+      core::save_png((out_ / "samples" / name).string(), sheet);
+    }
+    g_->train();
+  }
+
+  std::string config_yaml() const {
+    GanConfig copy = config_;
+    return core::ConfigWriter::to_yaml(copy);
+  }
+  std::string history_csv() const {
+    std::string text = csv_header();
+    for (const auto& e : history_) text += csv_row(e);
+    return text;
+  }
+  void parse_history(const std::string& csv) {
+    history_.clear();
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      EpochStats e;
+      char comma;
+      std::istringstream row(line);
+      row >> e.epoch >> comma >> e.loss_d >> comma >> e.loss_g_gan >> comma >> e.loss_g_l1 >>
+          comma >> e.val_iou >> comma >> e.val_dice >> comma >> e.lr >> comma >> e.seconds >>
+          comma >> e.samples_per_s;
+      if (row) history_.push_back(e);
+    }
+  }
+
+  GanConfig config_;
+  TrainOptions options_;
+  fs::path out_;
+  torch::Device device_;
+  UNetGenerator g_;
+  Discriminator d_;
+  torch::optim::Adam opt_g_;
+  torch::optim::Adam opt_d_;
+  std::vector<EpochStats> history_;
+  double best_iou_ = -1.0;
+};
+
+}  // namespace
+
+TrainReport train(const GanConfig& config, const TrainOptions& options) {
+  config.model.validate(options.source);
+  const int threads = config.train.threads > 0
+                          ? config.train.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  torch::set_num_threads(threads);
+  Run run(config, options);
+  run.set_device(options.device);
+  try {
+    return run.run();
+  } catch (const c10::Error& e) {
+    const std::string what = e.what_without_backtrace();
+    throw core::Error("training failed inside LibTorch: " + what.substr(0, what.find('\n')));
+  }
+}
+
+}  // namespace cganrrt::gan

@@ -1,0 +1,338 @@
+#include <gtest/gtest.h>
+#include <torch/script.h>
+#include <torch/torch.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/core/rng.hpp"
+#include "cganrrt/gan/metrics.hpp"
+#include "cganrrt/gan/networks.hpp"
+#include "cganrrt/gan/predictor.hpp"
+#include "cganrrt/gan/torchscript.hpp"
+#include "cganrrt/gan/trainer.hpp"
+
+namespace cganrrt::gan {
+namespace {
+namespace fs = std::filesystem;
+
+ModelConfig tiny_model() {
+  ModelConfig c;
+  c.image_size = 64;
+  c.ngf = 4;
+  c.ndf = 4;
+  c.levels = 6;
+  return c;
+}
+
+class Gan : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    torch::set_num_threads(1);
+    root_ = fs::path(::testing::TempDir()) /
+            (std::string("cganrrt_gan_") +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  std::string path(const std::string& name) const { return (root_ / name).string(); }
+
+  // A synthetic aligned dataset: a black bar, red and blue discs, and a green line between them.
+  std::string make_dataset(int train, int val) const {
+    const std::string dir = path("data");
+    core::Rng rng(3);
+    for (const auto& [split, n] : {std::pair<std::string, int>{"train", train}, {"val", val}}) {
+      fs::create_directories(dir + "/" + split);
+      for (int i = 0; i < n; ++i) {
+        core::OccupancyGrid map(64, 64);
+        const int x = 20 + static_cast<int>(rng.below(20));
+        map.fill_rect(x, 10, x + 4, 40, true);
+        core::RgbImage input = core::render_map(map);
+        const core::Point2 s{8.5, 8.0 + static_cast<double>(rng.below(40))};
+        const core::Point2 g{56.5, 8.0 + static_cast<double>(rng.below(40))};
+        core::RgbImage target = input;
+        core::draw_polyline(target, {s, {32, 50}, g}, core::colors::kPath, 2);
+        for (core::RgbImage* im : {&input, &target}) {
+          core::draw_disc(*im, s, 3, core::colors::kStart);
+          core::draw_disc(*im, g, 3, core::colors::kGoal);
+        }
+        char name[16];
+        std::snprintf(name, sizeof name, "%06d.png", i);
+        core::save_png(dir + "/" + split + "/" + name, core::hconcat(input, target));
+      }
+    }
+    return dir;
+  }
+  GanConfig tiny_config(const std::string& data) const {
+    GanConfig c;
+    c.model = tiny_model();
+    c.train.data = data;
+    c.train.batch_size = 2;
+    c.train.epochs = 1;
+    c.train.epochs_decay = 1;
+    c.train.threads = 1;
+    c.train.loader_threads = 1;
+    c.train.val_samples = 2;
+    c.train.sample_images = 1;
+    return c;
+  }
+  fs::path root_;
+};
+
+TEST_F(Gan, ShapesAndLayerRules) {
+  ModelConfig c;
+  c.ngf = 4;
+  c.ndf = 4;  // paper depth and image size, narrow
+  UNetGenerator g(c);
+  Discriminator d(c);
+  const torch::Tensor x = torch::randn({2, 3, 256, 256});
+  EXPECT_EQ(g->forward(x).sizes(), (std::vector<std::int64_t>{2, 3, 256, 256}));
+  EXPECT_EQ(d->forward(torch::cat({x, x}, 1)).sizes(), (std::vector<std::int64_t>{2, 1, 30, 30}));
+  EXPECT_EQ(g->down.size(), 8u);
+  EXPECT_EQ(g->down_norm.size(), 6u);  // none on the outermost and innermost encoder blocks
+  EXPECT_EQ(g->up_norm.size(), 7u);    // all but the outermost decoder block
+  for (const auto& conv : g->down) EXPECT_FALSE(conv->bias.defined());
+  EXPECT_TRUE(g->up[0]->bias.defined());
+  for (std::size_t i = 1; i < g->up.size(); ++i) EXPECT_FALSE(g->up[i]->bias.defined());
+  EXPECT_EQ(g->down[7]->weight.size(0), 32);  // 8 ngf at the innermost level
+  std::vector<int> dropout_levels;
+  for (int i = 0; i < 8; ++i) {
+    if (g->has_dropout(i)) dropout_levels.push_back(i);
+  }
+  EXPECT_EQ(dropout_levels, (std::vector<int>{4, 5, 6}));  // the three after the innermost
+  c.discriminator = DiscriminatorKind::kImage;
+  Discriminator single(c);
+  EXPECT_EQ(single->forward(torch::cat({x, x}, 1)).sizes(),
+            (std::vector<std::int64_t>{2, 1, 1, 1}));
+}
+
+TEST_F(Gan, DropoutStaysOnAtInferenceUnlessSwitchedOff) {
+  UNetGenerator g(tiny_model());
+  init_weights(*g, 1);
+  g->eval();
+  const torch::Tensor x = torch::randn({1, 3, 64, 64});
+  EXPECT_FALSE(torch::equal(g->forward(x), g->forward(x)));
+  g->set_inference_modes(false, false);
+  EXPECT_TRUE(torch::equal(g->forward(x), g->forward(x)));
+}
+
+TEST_F(Gan, InitFollowsPix2pix) {
+  UNetGenerator g(ModelConfig{});
+  init_weights(*g, 7);
+  const torch::Tensor w = g->down[3]->weight;
+  EXPECT_NEAR(w.std().item<double>(), 0.02, 0.001);
+  EXPECT_NEAR(g->down_norm[2]->weight.mean().item<double>(), 1.0, 0.01);
+}
+
+TEST_F(Gan, BadSizesAreConfigErrors) {
+  ModelConfig c;
+  c.image_size = 200;
+  EXPECT_THROW(c.validate("x.yaml"), core::ConfigError);
+  c = ModelConfig{};
+  c.levels = 4;
+  EXPECT_THROW(c.validate("x.yaml"), core::ConfigError);
+}
+
+TEST_F(Gan, TorchScriptMatchesTheFrontendExactly) {
+  UNetGenerator g(tiny_model());
+  init_weights(*g, 2);
+  // Give the batch-norm buffers non-trivial values.
+  g->train();
+  g->forward(torch::randn({4, 3, 64, 64}));
+  export_generator(g, path("gen.pt"));
+  torch::jit::Module m = torch::jit::load(path("gen.pt"));
+  const torch::Tensor x = torch::randn({1, 3, 64, 64});
+  torch::NoGradGuard no_grad;
+  g->eval();
+  for (const bool batch_stats : {false, true}) {
+    g->set_inference_modes(false, batch_stats);
+    m.setattr("dropout_active", false);
+    m.setattr("batch_stats", batch_stats);
+    const torch::Tensor a = g->forward(x);
+    const torch::Tensor b = m.forward({x}).toTensor();
+    EXPECT_EQ((a - b).abs().max().item<float>(), 0.0f) << "batch_stats " << batch_stats;
+  }
+}
+
+TEST_F(Gan, PredictorLoadsMetadataAndRuns) {
+  UNetGenerator g(tiny_model());
+  init_weights(*g, 2);
+  export_generator(g, path("gen.pt"));
+  Predictor p = Predictor::load(path("gen.pt"));
+  EXPECT_EQ(p.config().ngf, 4);
+  EXPECT_EQ(p.config().levels, 6);
+  EXPECT_TRUE(p.config().dropout_at_inference);
+  const core::RgbImage out = p.predict(core::RgbImage(64, 64));
+  EXPECT_EQ(out.width, 64);
+  EXPECT_THROW(p.predict(core::RgbImage(32, 32)), core::InputError);
+}
+
+TEST_F(Gan, BadModelFilesAreClearErrors) {
+  const auto error_of = [&](const std::string& file) -> std::string {
+    try {
+      Predictor::load(file);
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(error_of(path("missing.pt")).find("no such model file"), std::string::npos);
+  UNetGenerator g(tiny_model());
+  export_generator(g, path("gen.pt"));
+  const std::string bytes = core::read_file(path("gen.pt"));
+  core::write_file_atomic(path("truncated.pt"), bytes.substr(0, bytes.size() / 2));
+  EXPECT_NE(error_of(path("truncated.pt")).find("not a readable TorchScript model"),
+            std::string::npos);
+  core::write_file_atomic(path("foreign.pt"), "\x89PNG\r\n\x1a\n not a model");
+  EXPECT_NE(error_of(path("foreign.pt")).find("not a readable TorchScript model"),
+            std::string::npos);
+  torch::jit::Module plain("plain");
+  plain.register_parameter("w", torch::ones({2}), false);
+  plain.define("def forward(self, x: Tensor) -> Tensor:\n    return x * self.w\n");
+  plain.save(path("plain.pt"));
+  EXPECT_NE(error_of(path("plain.pt")).find("without cganrrt metadata"), std::string::npos);
+  // Metadata that claims another width than the tensors have.
+  torch::jit::Module m = torch::jit::load(path("gen.pt"));
+  ModelConfig wider = tiny_model();
+  wider.ngf = 8;
+  m.save(path("lying.pt"), {{"cganrrt.json", generator_metadata(wider)}});
+  EXPECT_NE(error_of(path("lying.pt")).find("has shape"), std::string::npos);
+  m.save(path("badmeta.pt"),
+         {{"cganrrt.json", "{\"format\": \"cganrrt-generator\", \"vers\": 1}"}});
+  EXPECT_NE(error_of(path("badmeta.pt")).find("unknown key"), std::string::npos);
+}
+
+TEST_F(Gan, OneEpochChangesParametersWithFiniteLosses) {
+  const std::string data = make_dataset(6, 2);
+  GanConfig c = tiny_config(data);
+  c.train.epochs_decay = 0;
+  TrainOptions o;
+  o.out = path("run");
+  const TrainReport r = train(c, o);
+  ASSERT_TRUE(r.complete);
+  ASSERT_EQ(r.epochs.size(), 1u);
+  EXPECT_TRUE(std::isfinite(r.epochs[0].loss_d));
+  EXPECT_TRUE(std::isfinite(r.epochs[0].loss_g_l1));
+  EXPECT_GT(r.epochs[0].loss_g_l1, 0.0);
+  EXPECT_TRUE(fs::exists(path("run/gen.pt")));
+  EXPECT_TRUE(fs::exists(path("run/losses.csv")));
+  EXPECT_TRUE(fs::exists(path("run/samples/epoch_001.png")));
+  // The exported generator differs from a freshly initialised one.
+  UNetGenerator fresh(c.model);
+  init_weights(*fresh, c.train.seed);
+  torch::jit::Module m = torch::jit::load(path("run/gen.pt"));
+  bool changed = false;
+  for (const auto& p : m.named_parameters()) {
+    if (p.name == "down0_weight") changed = !torch::equal(p.value, fresh->down[0]->weight);
+  }
+  EXPECT_TRUE(changed);
+  // A second run in the same directory must not overwrite it silently.
+  EXPECT_THROW(train(c, o), core::InputError);
+}
+
+TEST_F(Gan, ResumeEqualsAnUninterruptedRun) {
+  const std::string data = make_dataset(6, 2);
+  const GanConfig c = tiny_config(data);
+  TrainOptions straight;
+  straight.out = path("straight");
+  const TrainReport a = train(c, straight);
+  ASSERT_TRUE(a.complete);
+
+  TrainOptions stopped;
+  stopped.out = path("resumed");
+  std::atomic<int> polls{0};
+  stopped.should_stop = [&] { return ++polls == 5; };  // mid-way through the second epoch
+  const TrainReport partial = train(c, stopped);
+  ASSERT_FALSE(partial.complete);
+  TrainOptions resume;
+  resume.out = path("resumed");
+  resume.resume = true;
+  const TrainReport b = train(c, resume);
+  ASSERT_TRUE(b.complete);
+  ASSERT_EQ(b.epochs.size(), a.epochs.size());
+  for (std::size_t i = 0; i < a.epochs.size(); ++i) {
+    EXPECT_DOUBLE_EQ(a.epochs[i].loss_d, b.epochs[i].loss_d) << i;
+    EXPECT_DOUBLE_EQ(a.epochs[i].loss_g_l1, b.epochs[i].loss_g_l1) << i;
+  }
+  torch::jit::Module ma = torch::jit::load(path("straight/gen.pt"));
+  torch::jit::Module mb = torch::jit::load(path("resumed/gen.pt"));
+  auto pa = ma.named_parameters();
+  auto pb = mb.named_parameters();
+  auto ib = pb.begin();
+  for (const auto& p : pa) {
+    EXPECT_TRUE(torch::equal(p.value, (*ib).value)) << p.name;
+    ++ib;
+  }
+}
+
+TEST_F(Gan, MisSizedDatasetIsRefusedBeforeTraining) {
+  const std::string data = make_dataset(2, 1);
+  GanConfig c = tiny_config(data);
+  c.model.image_size = 128;
+  c.model.levels = 7;
+  TrainOptions o;
+  o.out = path("run");
+  try {
+    train(c, o);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected a 256x128 image"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(GanMetrics, IouAndDice) {
+  core::Grid<std::uint8_t> a(4, 1, 0);
+  core::Grid<std::uint8_t> b(4, 1, 0);
+  a(0, 0) = a(1, 0) = 1;
+  b(1, 0) = b(2, 0) = 1;
+  const RegionScores s = region_scores(a, b);
+  EXPECT_DOUBLE_EQ(s.iou, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s.dice, 0.5);
+  EXPECT_TRUE(is_green({0, 255, 0}));
+  EXPECT_FALSE(is_green({255, 255, 255}));
+  EXPECT_FALSE(is_green({0, 0, 255}));
+}
+
+// Python's torch.jit.load runs the same file to the same output (Debian's python3-torch).
+TEST_F(Gan, PythonLoadsTheExportWhenAvailable) {
+  if (std::system("/usr/bin/python3 -c 'import torch' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "python3-torch is not installed";
+  }
+  UNetGenerator g(tiny_model());
+  init_weights(*g, 4);
+  export_generator(g, path("gen.pt"));
+  g->eval();
+  g->set_inference_modes(false, false);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = torch::randn({1, 3, 64, 64});
+  const torch::Tensor y = g->forward(x).contiguous();
+  core::write_file_atomic(path("x.bin"), std::string(static_cast<const char*>(x.data_ptr()),
+                                                     x.numel() * sizeof(float)));
+  core::write_file_atomic(path("y.bin"), std::string(static_cast<const char*>(y.data_ptr()),
+                                                     y.numel() * sizeof(float)));
+  const std::string script =
+      "import sys, torch\n"
+      "m = torch.jit.load(sys.argv[1])\n"
+      "m.dropout_active = False\n"
+      "m.batch_stats = False\n"
+      "x = torch.from_file(sys.argv[2], size=3*64*64, dtype=torch.float32).view(1, 3, 64, 64)\n"
+      "y = torch.from_file(sys.argv[3], size=3*64*64, dtype=torch.float32).view(1, 3, 64, 64)\n"
+      "d = (m(x) - y).abs().max().item()\n"
+      "print('maxdiff', d)\n"
+      "sys.exit(0 if d == 0 else 1)\n";
+  core::write_file_atomic(path("check.py"), script);
+  const std::string cmd = "/usr/bin/python3 " + path("check.py") + " " + path("gen.pt") + " " +
+                          path("x.bin") + " " + path("y.bin");
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
+}  // namespace
+}  // namespace cganrrt::gan
