@@ -1,5 +1,6 @@
 add_executable(cganrrt
   datagen_command.cpp
+  guidance.cpp
   main.cpp
   makemap_command.cpp
   plan_command.cpp
@@ -10,6 +11,8 @@ add_executable(cganrrt
 target_link_libraries(cganrrt PRIVATE cganrrt::datagen CLI11::CLI11 spdlog::spdlog
                                       nlohmann_json::nlohmann_json)
 cganrrt_set_warnings(cganrrt)
+target_compile_definitions(cganrrt PRIVATE
+  CGANRRT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt")
 if(CGANRRT_WITH_TORCH)
   target_sources(cganrrt PRIVATE train_command.cpp)
   target_link_libraries(cganrrt PRIVATE cganrrt::gan)

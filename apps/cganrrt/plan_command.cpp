@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "cganrrt/core/config.hpp"
@@ -14,6 +16,7 @@
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
+#include "guidance.hpp"
 #include "json_archive.hpp"
 #include "point_arg.hpp"
 #include "report.hpp"
@@ -34,6 +37,11 @@ struct PlanOptions {
   std::string json;
   std::string image;
   int image_scale = 3;
+  std::string model;
+  std::string device = "cpu";
+  double guidance_share = 0.5;
+  std::string heatmap;
+  bool deterministic = false;
 };
 
 // A file with an optional `planner:` section (see PlannerConfig).
@@ -55,9 +63,10 @@ core::Path scaled(const core::Path& path, double s) {
 void write_picture(const std::string& file, const core::OccupancyGrid& map,
                    const planner::TreePlanner& tree_planner, const planner::PlanResult& result,
                    const planner::OptimalPath& optimum, const planner::Problem& problem,
-                   int scale) {
+                   const core::Grid<float>* region, int scale) {
   const double s = scale;
   core::RgbImage image = core::render_map(map);
+  if (region != nullptr) core::overlay_mask(image, *region, core::colors::kRegion);
   if (scale > 1) {
     core::RgbImage big(map.width() * scale, map.height() * scale);
     for (int y = 0; y < big.height; ++y) {
@@ -86,14 +95,11 @@ int run_plan(const PlanOptions& o) {
   PlanFileConfig file_config;
   if (!o.config.empty()) file_config = core::ConfigReader::read_file<PlanFileConfig>(o.config);
   planner::PlannerConfig config = file_config.planner;
-  const auto connection = core::parse_enum<planner::Connection>(o.planner);
-  if (!connection) {
-    throw core::InputError("--planner: expected one of " +
-                           core::enum_choices<planner::Connection>() + ", got '" + o.planner + "'");
-  }
-  config.connection = *connection;
+  const PlannerKind kind = parse_planner_kind(o.planner);
+  config.connection = connection_of(kind);
   if (!o.json.empty()) core::check_writable(o.json);
   if (!o.image.empty()) core::check_writable(o.image);
+  if (!o.heatmap.empty()) core::check_writable(o.heatmap);
 
   const core::OccupancyGrid map = core::load_map(o.map);
   const planner::Problem problem{parse_point(o.start, "--start"), parse_point(o.goal, "--goal")};
@@ -111,14 +117,40 @@ int run_plan(const PlanOptions& o) {
   spdlog::info("map {}x{}, exact optimum {:.3f} px ({} corners, {:.1f} ms)", map.width(),
                map.height(), optimum.length, optimum.corners, optimum_time * 1e3);
 
-  planner::Termination stop = planner::iterations(o.iterations) | planner::seconds(o.time_limit);
-  if (o.stop_within >= 0)
-    stop = stop | planner::cost_below(optimum.length * (1 + o.stop_within / 100));
+  // Guidance: the generator's predicted region as a sampling weight.
+  std::optional<Prediction> prediction;
+  std::string model_path;
+  if (is_guided(kind)) {
+    RegionPredictor predictor(o.model, o.device, !o.deterministic, !o.deterministic);
+    model_path = predictor.path();
+    prediction = predictor.predict(map, problem);
+    spdlog::info(
+        "{}: predicted region of {:.0f} px in {:.1f} ms", model_path,
+        std::accumulate(prediction->weight.cells().begin(), prediction->weight.cells().end(), 0.0),
+        prediction->inference_s * 1e3);
+    if (!planner::HeatmapSampler::has_mass(prediction->weight)) {
+      spdlog::warn("the predicted region is empty; sampling uniformly");
+    }
+  }
+  const double inference_s = prediction ? prediction->inference_s : 0.0;
 
+  planner::Termination stop = planner::iterations(o.iterations) |
+                              planner::seconds(std::max(1e-3, o.time_limit - inference_s));
+  if (o.stop_within >= 0) {
+    stop = stop | planner::cost_below(optimum.length * (1 + o.stop_within / 100));
+  }
+  planner::Guidance guidance;
+  guidance.heatmap = prediction ? &prediction->weight : nullptr;
+  guidance.heatmap_share = o.guidance_share;
+  guidance.informed = is_informed(kind);
+  const auto sampler = planner::make_sampler(map, guidance);
   planner::TreePlanner tree_planner(map, config);
-  planner::UniformSampler sampler(map);
   core::Rng rng(o.seed);
-  const planner::PlanResult result = tree_planner.solve(problem, sampler, rng, stop);
+  planner::PlanResult result = tree_planner.solve(problem, *sampler, rng, stop);
+  // Reported times include the inference, as a user waits for both.
+  result.time_s += inference_s;
+  if (result.first_solution) result.first_solution->time_s += inference_s;
+  for (auto& m : result.improvements) m.time_s += inference_s;
 
   if (result.status == planner::PlanStatus::kSolved) {
     spdlog::info(
@@ -143,10 +175,27 @@ int run_plan(const PlanOptions& o) {
     j["goal"] = {problem.goal.x, problem.goal.y};
     j["termination"] = stop.describe();
     j["config"] = JsonArchive::to_json(config);
+    if (prediction) {
+      j["inference_s"] = inference_s;
+      j["model"] = model_path;
+      j["guidance_share"] = o.guidance_share;
+    }
     write_json(o.json, j);
   }
+  if (!o.heatmap.empty()) {
+    std::vector<std::uint8_t> gray(static_cast<std::size_t>(map.width()) * map.height(), 0);
+    if (prediction) {
+      for (std::size_t i = 0; i < gray.size(); ++i) {
+        gray[i] = static_cast<std::uint8_t>(255.0f * std::min(1.0f, prediction->weight.cells()[i]));
+      }
+    } else {
+      spdlog::warn("--heatmap: {} samples uniformly; the heatmap is all zero", o.planner);
+    }
+    core::save_gray_png(o.heatmap, map.width(), map.height(), gray);
+  }
   if (!o.image.empty()) {
-    write_picture(o.image, map, tree_planner, result, optimum, problem, o.image_scale);
+    write_picture(o.image, map, tree_planner, result, optimum, problem,
+                  prediction ? &prediction->weight : nullptr, o.image_scale);
   }
   return result.status == planner::PlanStatus::kSolved ? 0 : 3;
 }
@@ -160,7 +209,20 @@ void setup_plan_command(CLI::App& app) {
       ->required();
   cmd->add_option("--start", options->start, "Start point X,Y in pixels (x = column)")->required();
   cmd->add_option("--goal", options->goal, "Goal point X,Y in pixels")->required();
-  cmd->add_option("--planner", options->planner, "rrt | rrtstar")->capture_default_str();
+  cmd->add_option("--planner", options->planner, core::enum_choices<PlannerKind>())
+      ->capture_default_str();
+  cmd->add_option("--model", options->model,
+                  "gen.pt for the cgan planners (default: the bundled model, or $CGANRRT_MODEL)");
+  cmd->add_option("--device", options->device, "cpu or cuda, for the generator")
+      ->capture_default_str();
+  cmd->add_option("--guidance-share", options->guidance_share,
+                  "Share of samples drawn from the predicted region")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--heatmap", options->heatmap,
+                  "Write the sampling weight map (8-bit grayscale PNG, 0 = never sampled)");
+  cmd->add_flag("--deterministic", options->deterministic,
+                "Predict with dropout and batch statistics off (the paper keeps them on)");
   cmd->add_option("--config", options->config, "YAML file with a planner: section");
   cmd->add_option("--seed", options->seed, "Random seed")->capture_default_str();
   cmd->add_option("--iterations", options->iterations, "Iteration budget")

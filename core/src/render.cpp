@@ -72,6 +72,11 @@ void overlay_mask(RgbImage& image, const Grid<float>& weight, Rgb color, float t
   }
 }
 
+void draw_problem(RgbImage& image, Point2 start, Point2 goal, double disc_radius) {
+  draw_disc(image, start, disc_radius, colors::kStart);
+  draw_disc(image, goal, disc_radius, colors::kGoal);
+}
+
 RgbImage hconcat(const RgbImage& left, const RgbImage& right) {
   CGANRRT_CHECK(left.height == right.height,
                 "cannot join images of heights " << left.height << " and " << right.height);

@@ -185,8 +185,7 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
     core::draw_polyline(s.target, path, core::colors::kPath, config.ground_truth.stroke);
   }
   for (core::RgbImage* image : {&s.input, &s.target}) {
-    core::draw_disc(*image, s.problem.start, config.render.disc_radius, core::colors::kStart);
-    core::draw_disc(*image, s.problem.goal, config.render.disc_radius, core::colors::kGoal);
+    core::draw_problem(*image, s.problem.start, s.problem.goal, config.render.disc_radius);
   }
   if (times) times->render += since(t);
   return s;

@@ -12,6 +12,20 @@ core::Grid<std::uint8_t> green_mask(const core::RgbImage& image) {
   return mask;
 }
 
+core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map) {
+  CGANRRT_CHECK(output.width == map.width() && output.height == map.height(),
+                "generator output " << output.width << "x" << output.height
+                                    << " does not match the map " << map.width() << "x"
+                                    << map.height());
+  core::Grid<float> w(map.width(), map.height(), 0.0f);
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      if (!map.occupied(x, y) && is_green(output.at(x, y))) w(x, y) = 1.0f;
+    }
+  }
+  return w;
+}
+
 RegionScores region_scores(const core::Grid<std::uint8_t>& predicted,
                            const core::Grid<std::uint8_t>& truth) {
   CGANRRT_CHECK(predicted.width() == truth.width() && predicted.height() == truth.height(),

@@ -116,4 +116,51 @@ core::Point2 MixtureSampler::sample(const SampleContext& ctx, core::Rng& rng) {
   return components_[k].sampler->sample(ctx, rng);
 }
 
+InformedSampler::InformedSampler(std::shared_ptr<Sampler> inner, const core::OccupancyGrid& map)
+    : inner_(std::move(inner)), map_(map) {
+  CGANRRT_CHECK(inner_ != nullptr, "informed sampler without an inner sampler");
+}
+
+core::Point2 InformedSampler::sample(const SampleContext& ctx, core::Rng& rng) {
+  constexpr int kTries = 16;
+  const double c_best = ctx.best_cost;
+  const double c_min = core::distance(ctx.start, ctx.goal);
+  if (!std::isfinite(c_best) || c_best <= c_min) return inner_->sample(ctx, rng);
+  const core::Point2 f1 = ctx.start;
+  const core::Point2 f2 = ctx.goal;
+  const auto inside = [&](core::Point2 p) {
+    return core::distance(p, f1) + core::distance(p, f2) <= c_best;
+  };
+  for (int i = 0; i < kTries; ++i) {
+    const core::Point2 p = inner_->sample(ctx, rng);
+    if (inside(p)) return p;
+  }
+  const double a = c_best / 2;
+  const double b = std::sqrt(c_best * c_best - c_min * c_min) / 2;
+  const core::Point2 centre = 0.5 * (f1 + f2);
+  const double cos_t = (f2.x - f1.x) / c_min;
+  const double sin_t = (f2.y - f1.y) / c_min;
+  for (int i = 0; i < kTries; ++i) {
+    const double r = std::sqrt(rng.uniform());
+    const double phi = rng.uniform(0, 6.283185307179586);
+    const double ex = a * r * std::cos(phi);
+    const double ey = b * r * std::sin(phi);
+    const core::Point2 p{centre.x + cos_t * ex - sin_t * ey, centre.y + sin_t * ex + cos_t * ey};
+    if (map_.point_free(p) && p.x < map_.width() && p.y < map_.height()) return p;
+  }
+  return inner_->sample(ctx, rng);
+}
+
+std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guidance& guidance) {
+  std::shared_ptr<Sampler> sampler = std::make_shared<UniformSampler>(map);
+  if (guidance.heatmap != nullptr && HeatmapSampler::has_mass(*guidance.heatmap) &&
+      guidance.heatmap_share > 0) {
+    sampler = std::make_shared<MixtureSampler>(std::vector<MixtureSampler::Component>{
+        {guidance.heatmap_share, std::make_shared<HeatmapSampler>(*guidance.heatmap)},
+        {1.0 - guidance.heatmap_share, sampler}});
+  }
+  if (guidance.informed) sampler = std::make_shared<InformedSampler>(sampler, map);
+  return sampler;
+}
+
 }  // namespace cganrrt::planner

@@ -37,6 +37,9 @@ void draw_segments(RgbImage& image, const std::vector<Segment>& segments, Rgb co
 void overlay_mask(RgbImage& image, const Grid<float>& weight, Rgb color, float threshold = 0.0f,
                   double alpha = 1.0);
 
+// The start (red) and goal (blue) discs a dataset input and the generator's input carry.
+void draw_problem(RgbImage& image, Point2 start, Point2 goal, double disc_radius);
+
 // Side-by-side concatenation (same heights).
 RgbImage hconcat(const RgbImage& left, const RgbImage& right);
 

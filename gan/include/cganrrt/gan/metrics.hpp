@@ -2,6 +2,7 @@
 
 #include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/image.hpp"
+#include "cganrrt/core/occupancy.hpp"
 
 namespace cganrrt::gan {
 
@@ -11,6 +12,10 @@ namespace cganrrt::gan {
 inline bool is_green(core::Rgb c) { return c.g >= 128 && c.g >= c.r + 64 && c.g >= c.b + 64; }
 
 core::Grid<std::uint8_t> green_mask(const core::RgbImage& image);
+
+// Sampling weights from a generator output: 1 on green pixels that are free in `map`, 0 elsewhere
+// (never on a real obstacle).
+core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map);
 
 struct RegionScores {
   double iou = 0.0;   // |A n B| / |A u B|; 1 when both are empty

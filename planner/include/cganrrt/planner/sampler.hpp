@@ -89,4 +89,27 @@ class MixtureSampler final : public Sampler {
   std::vector<double> cumulative_;
 };
 
+// Informed sampling (Gammell et al. 2014) as a wrapper: before the first solution it draws from
+// `inner`; afterwards only points that could still shorten the path, inside the ellipse with foci
+// start and goal and major axis the best cost: draws of `inner` are kept when inside, and after a
+// few misses a point is drawn uniformly in the ellipse and kept when free.
+class InformedSampler final : public Sampler {
+ public:
+  InformedSampler(std::shared_ptr<Sampler> inner, const core::OccupancyGrid& map);
+  core::Point2 sample(const SampleContext& ctx, core::Rng& rng) override;
+
+ private:
+  std::shared_ptr<Sampler> inner_;
+  const core::OccupancyGrid& map_;
+};
+
+// What a planner samples from: uniform over the free space, optionally mixed with a heatmap
+// (the share of draws it gets) and optionally informed.
+struct Guidance {
+  const core::Grid<float>* heatmap = nullptr;  // no guidance when null or without mass
+  double heatmap_share = 0.5;
+  bool informed = false;
+};
+std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guidance& guidance);
+
 }  // namespace cganrrt::planner

@@ -1,0 +1,83 @@
+#include "guidance.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/render.hpp"
+#ifdef CGANRRT_WITH_TORCH
+#include "cganrrt/gan/metrics.hpp"
+#include "cganrrt/gan/predictor.hpp"
+#endif
+
+namespace cganrrt::apps {
+
+bool is_guided(PlannerKind k) {
+  return k == PlannerKind::kCganRrt || k == PlannerKind::kCganRrtStar ||
+         k == PlannerKind::kCganInformedRrtStar;
+}
+bool is_informed(PlannerKind k) {
+  return k == PlannerKind::kInformedRrtStar || k == PlannerKind::kCganInformedRrtStar;
+}
+planner::Connection connection_of(PlannerKind k) {
+  return k == PlannerKind::kRrt || k == PlannerKind::kCganRrt ? planner::Connection::kRrt
+                                                              : planner::Connection::kRrtStar;
+}
+PlannerKind parse_planner_kind(const std::string& text) {
+  if (const auto k = core::parse_enum<PlannerKind>(text)) return *k;
+  throw core::InputError("--planner: expected one of " + core::enum_choices<PlannerKind>() +
+                         ", got '" + text + "'");
+}
+
+std::string default_model_path() {
+  if (const char* env = std::getenv("CGANRRT_MODEL"); env != nullptr && *env != 0) return env;
+  return CGANRRT_DEFAULT_MODEL;
+}
+
+#ifdef CGANRRT_WITH_TORCH
+struct RegionPredictor::Impl {
+  gan::Predictor predictor;
+};
+
+RegionPredictor::RegionPredictor(const std::string& model, const std::string& device, bool dropout,
+                                 bool batch_stats)
+    : path_(model.empty() ? default_model_path() : model) {
+  impl_ = new Impl{gan::Predictor::load(path_, device)};
+  impl_->predictor.set_inference_modes(dropout, batch_stats);
+}
+RegionPredictor::~RegionPredictor() { delete impl_; }
+
+Prediction RegionPredictor::predict(const core::OccupancyGrid& map,
+                                    const planner::Problem& problem) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int size = impl_->predictor.config().image_size;
+  if (map.width() != size || map.height() != size) {
+    throw core::InputError(path_ + ": the model takes " + std::to_string(size) + "x" +
+                           std::to_string(size) + " maps, this map is " +
+                           std::to_string(map.width()) + "x" + std::to_string(map.height()));
+  }
+  // The same input the datasets carry: the map with 5 px start and goal discs.
+  core::RgbImage input = core::render_map(map);
+  core::draw_problem(input, problem.start, problem.goal, 5.0);
+  Prediction p;
+  p.output = impl_->predictor.predict(input);
+  p.weight = gan::region_weights(p.output, map);
+  p.inference_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return p;
+}
+#else
+struct RegionPredictor::Impl {};
+RegionPredictor::RegionPredictor(const std::string&, const std::string&, bool, bool) {
+  throw core::InputError(
+      "this cganrrt was built without LibTorch (-DCGANRRT_WITH_TORCH=OFF); the cgan planners need "
+      "it");
+}
+RegionPredictor::~RegionPredictor() = default;
+Prediction RegionPredictor::predict(const core::OccupancyGrid&, const planner::Problem&) {
+  return {};
+}
+#endif
+
+}  // namespace cganrrt::apps

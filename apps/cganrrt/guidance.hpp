@@ -1,0 +1,67 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "cganrrt/core/grid.hpp"
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+
+namespace cganrrt::apps {
+
+// The planners the command line offers: a connection strategy and a sampler stack.
+enum class PlannerKind {
+  kRrt,
+  kRrtStar,
+  kInformedRrtStar,
+  kCganRrt,
+  kCganRrtStar,
+  kCganInformedRrtStar
+};
+constexpr std::array<std::pair<PlannerKind, std::string_view>, 6> enum_names(PlannerKind) {
+  return {{{PlannerKind::kRrt, "rrt"},
+           {PlannerKind::kRrtStar, "rrtstar"},
+           {PlannerKind::kInformedRrtStar, "informed-rrtstar"},
+           {PlannerKind::kCganRrt, "cgan-rrt"},
+           {PlannerKind::kCganRrtStar, "cgan-rrtstar"},
+           {PlannerKind::kCganInformedRrtStar, "cgan-informed-rrtstar"}}};
+}
+bool is_guided(PlannerKind kind);
+bool is_informed(PlannerKind kind);
+planner::Connection connection_of(PlannerKind kind);
+PlannerKind parse_planner_kind(const std::string& text);
+
+// A generator's prediction for one problem.
+struct Prediction {
+  core::RgbImage output;     // the generator's image
+  core::Grid<float> weight;  // sampling weight: green pixels on free space
+  double inference_s = 0.0;  // rendering the input, the forward pass and the colour filter
+};
+
+// Loads a gen.pt once and predicts regions. Torch stays behind it; without LibTorch the
+// constructor throws a clear error.
+class RegionPredictor {
+ public:
+  // `model` empty: the bundled default model (or $CGANRRT_MODEL).
+  RegionPredictor(const std::string& model, const std::string& device, bool dropout,
+                  bool batch_stats);
+  ~RegionPredictor();
+  RegionPredictor(const RegionPredictor&) = delete;
+  RegionPredictor& operator=(const RegionPredictor&) = delete;
+  Prediction predict(const core::OccupancyGrid& map, const planner::Problem& problem);
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Impl;
+  std::string path_;
+  Impl* impl_ = nullptr;
+};
+
+// The model used when --model is not given.
+std::string default_model_path();
+
+}  // namespace cganrrt::apps
