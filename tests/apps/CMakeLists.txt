@@ -33,7 +33,7 @@ cganrrt_cli_test(missing_map 1 "no such file"
   plan --map ${DATA}/nothere.png --start 4,4 --goal 40,40)
 cganrrt_cli_test(not_an_image 1 "not a readable image"
   plan --map ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --start 4,4 --goal 40,40)
-cganrrt_cli_test(bad_planner 1 "--planner: expected one of rrt, rrtstar"
+cganrrt_cli_test(bad_planner 1 "--planner: expected one of rrt, rrtstar, informed-rrtstar"
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner astar)
 cganrrt_cli_test(config_typo 1 "planner.step_sise: unknown key .did you mean 'step_size'"
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --config ${DATA}/typo.yaml)
@@ -61,7 +61,19 @@ if(CGANRRT_WITH_TORCH)
   # datagen -> train -> gen.pt, through the binary.
   add_test(NAME cli.train_tiny
     COMMAND sh -c "rm -rf ${OUT}/ds64 ${OUT}/run64 && $<TARGET_FILE:cganrrt> datagen --config ${DATA}/datagen_64.yaml --out ${OUT}/ds64 && $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${OUT}/ds64 --out ${OUT}/run64 && test -s ${OUT}/run64/gen.pt && test $(wc -l < ${OUT}/run64/losses.csv) -eq 3 && echo train-ok")
-  set_tests_properties(cli.train_tiny PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "train-ok")
+  set_tests_properties(cli.train_tiny PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "train-ok"
+                       FIXTURES_SETUP tiny_model)
+  # Guided planning with the tiny model on a 64 px map (its prediction may be empty: then the
+  # planner falls back to uniform sampling and says so).
+  add_test(NAME cli.plan_cgan
+    COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 3000 --json ${OUT}/cgan.json --heatmap ${OUT}/cgan_heat.png --image ${OUT}/cgan.png && grep -q inference_s ${OUT}/cgan.json && test -s ${OUT}/cgan_heat.png && echo cgan-ok")
+  set_tests_properties(cli.plan_cgan PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "cgan-ok"
+                       FIXTURES_REQUIRED tiny_model)
+  cganrrt_cli_test(plan_cgan_wrong_size 1 "the model takes 64x64 maps"
+    plan --map ${PROJECT_SOURCE_DIR}/maps/example.png --start 12,12 --goal 244,244 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt)
+  set_tests_properties(cli.plan_cgan_wrong_size PROPERTIES FIXTURES_REQUIRED tiny_model)
+  cganrrt_cli_test(plan_cgan_foreign_model 1 "not a readable TorchScript model"
+    plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${DATA}/wall.png)
   cganrrt_cli_test(train_missing_data 1 "no training images"
     train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${OUT}/nothing --out ${OUT}/run_nodata)
   cganrrt_cli_test(train_config_typo 1 "model.ngff: unknown key .did you mean 'ngf'"

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -77,6 +78,49 @@ TEST(MixtureSampler, KeepsItsShares) {
   int right_hits = 0;
   for (int i = 0; i < 20000; ++i) right_hits += mix.sample(kCtx, rng).x > 5;
   EXPECT_NEAR(right_hits / 20000.0, 0.75, 0.015);
+}
+
+}  // namespace
+}  // namespace cganrrt::planner
+
+namespace cganrrt::planner {
+namespace {
+
+TEST(InformedSampler, DrawsInsideTheEllipseOnceSolved) {
+  const core::OccupancyGrid map(64, 64);
+  InformedSampler sampler(std::make_shared<UniformSampler>(map), map);
+  core::Rng rng(8);
+  SampleContext ctx{{10.5, 32.5}, {50.5, 32.5}, 0, std::numeric_limits<double>::infinity()};
+  bool outside_before = false;
+  for (int i = 0; i < 2000; ++i) {
+    const core::Point2 p = sampler.sample(ctx, rng);
+    outside_before = outside_before || std::abs(p.y - 32.5) > 20;
+  }
+  EXPECT_TRUE(outside_before);  // uniform before the first solution
+  ctx.best_cost = 44.0;
+  int near_axis = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const core::Point2 p = sampler.sample(ctx, rng);
+    ASSERT_LE(core::distance(p, ctx.start) + core::distance(p, ctx.goal), 44.0 + 1e-9);
+    ASSERT_TRUE(map.point_free(p));
+    near_axis += std::abs(p.y - 32.5) < 4.6;
+  }
+  // The ellipse's half minor axis is sqrt(44^2 - 40^2) / 2 = 9.2: about half its area lies
+  // within 4.6 px of the axis.
+  EXPECT_GT(near_axis, 2500);
+}
+
+TEST(MakeSampler, EmptyHeatmapFallsBackToUniform) {
+  const core::OccupancyGrid map(16, 16);
+  const core::Grid<float> empty(16, 16, 0.0f);
+  Guidance g;
+  g.heatmap = &empty;
+  const auto sampler = make_sampler(map, g);
+  core::Rng rng(1);
+  const SampleContext ctx{{1, 1}, {2, 2}, 0, std::numeric_limits<double>::infinity()};
+  double max_x = 0;
+  for (int i = 0; i < 1000; ++i) max_x = std::max(max_x, sampler->sample(ctx, rng).x);
+  EXPECT_GT(max_x, 14.0);
 }
 
 }  // namespace
