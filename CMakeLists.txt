@@ -41,9 +41,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(planner)
 add_subdirectory(datagen)
-if(CGANRRT_WITH_TORCH)
-  add_subdirectory(gan)
-endif()
+add_subdirectory(gan)  # the torch-free metrics always; the networks with CGANRRT_WITH_TORCH
 add_subdirectory(apps)
 
 if(CGANRRT_BUILD_TESTS)

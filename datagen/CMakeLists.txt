@@ -1,5 +1,6 @@
 add_library(cganrrt_datagen
   src/dataset.cpp
+  src/dataset_reader.cpp
   src/families.cpp
   src/problem.cpp
 )

@@ -1,6 +1,16 @@
 # The conditional GAN (LibTorch). Only this module and the apps that train or predict see torch.
+# The colour filter and region scores need no torch: a library of their own.
+add_library(cganrrt_gan_metrics src/metrics.cpp)
+add_library(cganrrt::gan_metrics ALIAS cganrrt_gan_metrics)
+target_include_directories(cganrrt_gan_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cganrrt_gan_metrics PUBLIC cganrrt::core)
+cganrrt_set_warnings(cganrrt_gan_metrics)
+
+if(NOT CGANRRT_WITH_TORCH)
+  return()
+endif()
+
 add_library(cganrrt_gan
-  src/metrics.cpp
   src/networks.cpp
   src/predictor.cpp
   src/tensor_image.cpp
@@ -9,6 +19,6 @@ add_library(cganrrt_gan
 )
 add_library(cganrrt::gan ALIAS cganrrt_gan)
 target_include_directories(cganrrt_gan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cganrrt_gan PUBLIC cganrrt::core ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cganrrt_gan PUBLIC cganrrt::gan_metrics ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(cganrrt_gan PRIVATE -Wno-unused-parameter)
 cganrrt_set_warnings(cganrrt_gan)

@@ -1,5 +1,7 @@
 add_executable(cganrrt
+  bench_command.cpp
   datagen_command.cpp
+  eval_command.cpp
   guidance.cpp
   main.cpp
   makemap_command.cpp
@@ -8,7 +10,7 @@ add_executable(cganrrt
   progress.cpp
   report.cpp
 )
-target_link_libraries(cganrrt PRIVATE cganrrt::datagen CLI11::CLI11 spdlog::spdlog
+target_link_libraries(cganrrt PRIVATE cganrrt::datagen cganrrt::gan_metrics CLI11::CLI11 spdlog::spdlog
                                       nlohmann_json::nlohmann_json)
 cganrrt_set_warnings(cganrrt)
 target_compile_definitions(cganrrt PRIVATE

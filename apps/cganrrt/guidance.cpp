@@ -48,6 +48,7 @@ RegionPredictor::RegionPredictor(const std::string& model, const std::string& de
   impl_->predictor.set_inference_modes(dropout, batch_stats);
 }
 RegionPredictor::~RegionPredictor() { delete impl_; }
+void RegionPredictor::seed(std::uint64_t seed) { gan::Predictor::seed(seed); }
 
 Prediction RegionPredictor::predict(const core::OccupancyGrid& map,
                                     const planner::Problem& problem) {
@@ -61,6 +62,14 @@ Prediction RegionPredictor::predict(const core::OccupancyGrid& map,
   // The same input the datasets carry: the map with 5 px start and goal discs.
   core::RgbImage input = core::render_map(map);
   core::draw_problem(input, problem.start, problem.goal, 5.0);
+  Prediction p = predict_image(input, map);
+  p.inference_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return p;
+}
+
+Prediction RegionPredictor::predict_image(const core::RgbImage& input,
+                                          const core::OccupancyGrid& map) {
+  const auto t0 = std::chrono::steady_clock::now();
   Prediction p;
   p.output = impl_->predictor.predict(input);
   p.weight = gan::region_weights(p.output, map);
@@ -75,7 +84,11 @@ RegionPredictor::RegionPredictor(const std::string&, const std::string&, bool, b
       "it");
 }
 RegionPredictor::~RegionPredictor() = default;
+void RegionPredictor::seed(std::uint64_t) {}
 Prediction RegionPredictor::predict(const core::OccupancyGrid&, const planner::Problem&) {
+  return {};
+}
+Prediction RegionPredictor::predict_image(const core::RgbImage&, const core::OccupancyGrid&) {
   return {};
 }
 #endif

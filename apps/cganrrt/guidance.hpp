@@ -53,7 +53,11 @@ class RegionPredictor {
   RegionPredictor(const RegionPredictor&) = delete;
   RegionPredictor& operator=(const RegionPredictor&) = delete;
   Prediction predict(const core::OccupancyGrid& map, const planner::Problem& problem);
+  // From a ready input image (e.g. a dataset's input half).
+  Prediction predict_image(const core::RgbImage& input, const core::OccupancyGrid& map);
   const std::string& path() const { return path_; }
+  // Seeds the generator's dropout noise.
+  void seed(std::uint64_t seed);
 
  private:
   struct Impl;

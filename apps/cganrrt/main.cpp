@@ -5,8 +5,10 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 
+#include "bench_command.hpp"
 #include "cganrrt/core/error.hpp"
 #include "datagen_command.hpp"
+#include "eval_command.hpp"
 #include "makemap_command.hpp"
 #include "plan_command.hpp"
 #ifdef CGANRRT_WITH_TORCH
@@ -27,6 +29,8 @@ int main(int argc, char** argv) {
   cganrrt::apps::setup_plan_command(app);
   cganrrt::apps::setup_makemap_command(app);
   cganrrt::apps::setup_datagen_command(app);
+  cganrrt::apps::setup_eval_command(app);
+  cganrrt::apps::setup_bench_command(app);
 #ifdef CGANRRT_WITH_TORCH
   cganrrt::apps::setup_train_command(app);
 #endif

@@ -77,6 +77,12 @@ void draw_problem(RgbImage& image, Point2 start, Point2 goal, double disc_radius
   draw_disc(image, goal, disc_radius, colors::kGoal);
 }
 
+void draw_text(RgbImage& image, const std::string& text, Point2 origin, double scale, Rgb color) {
+  cv::Mat m = view(image);
+  cv::putText(m, text, {static_cast<int>(origin.x), static_cast<int>(origin.y)},
+              cv::FONT_HERSHEY_SIMPLEX, 0.4 * scale, scalar(color), 1, cv::LINE_AA);
+}
+
 RgbImage hconcat(const RgbImage& left, const RgbImage& right) {
   CGANRRT_CHECK(left.height == right.height,
                 "cannot join images of heights " << left.height << " and " << right.height);

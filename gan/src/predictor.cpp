@@ -121,6 +121,8 @@ void Predictor::set_inference_modes(bool dropout, bool batch_stats) {
   impl_->module.setattr("batch_stats", batch_stats);
 }
 
+void Predictor::seed(std::uint64_t seed) { torch::manual_seed(seed); }
+
 core::RgbImage Predictor::predict(const core::RgbImage& input) {
   const int size = impl_->config.image_size;
   if (input.width != size || input.height != size) {

@@ -1,5 +1,6 @@
 #include "cganrrt/gan/trainer.hpp"
 
+#include <dlfcn.h>
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -454,8 +455,21 @@ class Run {
 
 }  // namespace
 
+namespace {
+// LibTorch parallelises convolutions itself; a multi-threaded OpenBLAS underneath would run
+// threads x threads on the cores (measured here: 0.104 s/sample with both, 0.068 with one BLAS
+// thread, ngf 16, batch 4, 2 cores). Found at run time, as BLAS is a system alternative.
+void single_threaded_blas() {
+  using SetThreads = void (*)(int);
+  if (auto* f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) {
+    f(1);
+  }
+}
+}  // namespace
+
 TrainReport train(const GanConfig& config, const TrainOptions& options) {
   config.model.validate(options.source);
+  single_threaded_blas();
   const int threads = config.train.threads > 0
                           ? config.train.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

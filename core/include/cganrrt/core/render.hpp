@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -39,6 +40,9 @@ void overlay_mask(RgbImage& image, const Grid<float>& weight, Rgb color, float t
 
 // The start (red) and goal (blue) discs a dataset input and the generator's input carry.
 void draw_problem(RgbImage& image, Point2 start, Point2 goal, double disc_radius);
+
+// Text with its baseline starting at `origin` (Hershey simplex font, ~10 px tall per unit scale).
+void draw_text(RgbImage& image, const std::string& text, Point2 origin, double scale, Rgb color);
 
 // Side-by-side concatenation (same heights).
 RgbImage hconcat(const RgbImage& left, const RgbImage& right);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -22,6 +23,8 @@ class Predictor {
   // Runs the generator on an input image (map + start and goal discs) of the model's size.
   core::RgbImage predict(const core::RgbImage& input);
   void set_inference_modes(bool dropout, bool batch_stats);
+  // Seeds the dropout noise, so a prediction can be repeated.
+  static void seed(std::uint64_t seed);
 
  private:
   struct Impl;

@@ -1,0 +1,312 @@
+#include "bench_command.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/datagen/dataset_reader.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+#include "guidance.hpp"
+#include "progress.hpp"
+#include "report.hpp"
+
+namespace cganrrt::apps {
+namespace {
+namespace fs = std::filesystem;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct BenchOptions {
+  std::string data;
+  std::string model;
+  std::string device = "cpu";
+  std::vector<std::string> splits{"test_seen", "test_unseen"};
+  int problems = 100;  // per family
+  int seeds = 3;
+  double time_limit = 3.0;
+  double guidance_share = 0.5;
+  std::string out = "results/bench";
+};
+
+struct RunRecord {
+  std::string family;
+  std::size_t problem = 0;
+  double optimum = 0;
+  double inference_s = 0;
+  planner::PlanResult result;
+  // Time, nodes at the first milestone within `ratio` of the optimum (kInf when never).
+  std::pair<double, double> reach(double ratio) const {
+    const double target = optimum * ratio;
+    if (result.first_solution && result.first_solution->length <= target) {
+      return {result.first_solution->time_s, static_cast<double>(result.first_solution->nodes)};
+    }
+    for (const auto& m : result.improvements) {
+      if (m.length <= target) return {m.time_s, static_cast<double>(m.nodes)};
+    }
+    return {kInf, kInf};
+  }
+  double initial() const { return result.first_solution ? result.first_solution->length : kInf; }
+  // Best length / optimum at time t (kInf before the first solution).
+  double ratio_at(double t) const {
+    double best = kInf;
+    if (result.first_solution && result.first_solution->time_s <= t) {
+      best = result.first_solution->length;
+    }
+    for (const auto& m : result.improvements) {
+      if (m.time_s <= t) best = m.length;
+    }
+    return best / optimum;
+  }
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return kInf;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const auto hi = static_cast<std::size_t>(std::ceil(pos));
+  if (!std::isfinite(v[lo]) || !std::isfinite(v[hi])) return v[hi];
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+std::string fmt(double v, const char* f) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// Median length / optimum over time for each planner, with the inter-quartile band.
+void convergence_plot(const std::map<std::string, std::vector<RunRecord>>& runs, double t_max,
+                      const std::string& file) {
+  const int w = 900, h = 520, left = 70, right = 200, top = 30, bottom = 50;
+  core::RgbImage img(w, h);
+  const double t_min = 1e-3;
+  const double y_lo = 1.0, y_hi = 1.6;
+  const auto px = [&](double t, double r) {
+    const double fx = (std::log10(t) - std::log10(t_min)) / (std::log10(t_max) - std::log10(t_min));
+    const double fy = (std::min(r, y_hi) - y_lo) / (y_hi - y_lo);
+    return core::Point2{left + fx * (w - left - right), h - bottom - fy * (h - top - bottom)};
+  };
+  const core::Rgb axis{60, 60, 60};
+  core::draw_polyline(img, {px(t_min, y_hi), px(t_min, y_lo), px(t_max, y_lo)}, axis, 1);
+  for (double r = 1.0; r <= y_hi + 1e-9; r += 0.1) {
+    core::draw_polyline(img, {px(t_min, r), px(t_max, r)}, {225, 225, 225}, 1);
+    core::draw_text(img, fmt(r, "%.1f"), px(t_min, r) + core::Point2{-40, 4}, 1.0, axis);
+  }
+  for (double t = t_min; t <= t_max * 1.0001; t *= 10) {
+    core::draw_text(img, fmt(t, "%g s"), px(t, y_lo) + core::Point2{-12, 20}, 1.0, axis);
+  }
+  core::draw_text(img, "path length / exact optimum (median, quartiles) vs time incl. inference",
+                  {static_cast<double>(left), 18}, 1.0, axis);
+  const core::Rgb colours[] = {{200, 40, 40}, {30, 110, 220}, {40, 160, 60}, {150, 60, 180}};
+  int k = 0;
+  for (const auto& [name, rs] : runs) {
+    const core::Rgb c = colours[k % 4];
+    core::Path med, q1, q3;
+    for (int i = 0; i <= 120; ++i) {
+      const double t = t_min * std::pow(t_max / t_min, i / 120.0);
+      std::vector<double> v;
+      for (const auto& r : rs) v.push_back(r.ratio_at(t));
+      const double m = quantile(v, 0.5);
+      if (std::isfinite(m)) med.push_back(px(t, m));
+      const double a = quantile(v, 0.25);
+      const double b = quantile(v, 0.75);
+      if (std::isfinite(a)) q1.push_back(px(t, a));
+      if (std::isfinite(b)) q3.push_back(px(t, b));
+    }
+    const core::Rgb light{static_cast<std::uint8_t>((c.r + 255 * 2) / 3),
+                          static_cast<std::uint8_t>((c.g + 255 * 2) / 3),
+                          static_cast<std::uint8_t>((c.b + 255 * 2) / 3)};
+    core::draw_polyline(img, q1, light, 1, true);
+    core::draw_polyline(img, q3, light, 1, true);
+    core::draw_polyline(img, med, c, 2, true);
+    core::draw_polyline(
+        img, {{w - right + 15.0, top + 20.0 + 20 * k}, {w - right + 45.0, top + 20.0 + 20 * k}}, c,
+        2);
+    core::draw_text(img, name, {w - right + 52.0, top + 24.0 + 20 * k}, 1.0, axis);
+    ++k;
+  }
+  core::save_png(file, img);
+}
+
+int run_bench(const BenchOptions& o) {
+  const fs::path out(o.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw core::InputError(o.out + ": cannot create: " + ec.message());
+  core::check_writable((out / "bench.json").string());
+  std::vector<datagen::DatasetEntry> all = datagen::read_dataset(o.data, o.splits, 0);
+  std::map<std::string, int> per_family;
+  std::vector<datagen::DatasetEntry> entries;
+  for (auto& e : all) {
+    if (per_family[e.family]++ < o.problems) entries.push_back(std::move(e));
+  }
+  RegionPredictor predictor(o.model, o.device, true, true);
+  const std::vector<PlannerKind> planners{PlannerKind::kRrtStar, PlannerKind::kCganRrtStar};
+  std::map<std::string, std::vector<RunRecord>> runs;  // by planner name
+  Progress bar("bench", "problems");
+  std::size_t done = 0;
+  for (const auto& e : entries) {
+    const datagen::DatasetSample s = datagen::load_sample(e);
+    for (const PlannerKind kind : planners) {
+      for (int seed = 1; seed <= o.seeds; ++seed) {
+        RunRecord rec;
+        rec.family = e.family;
+        rec.problem = e.index;
+        rec.optimum = e.optimal_length;
+        std::optional<Prediction> p;
+        if (is_guided(kind)) {
+          predictor.seed(static_cast<std::uint64_t>(seed) * 7919 + e.index);
+          p = predictor.predict_image(s.input, s.map);
+          rec.inference_s = p->inference_s;
+        }
+        planner::Guidance g;
+        g.heatmap = p ? &p->weight : nullptr;
+        g.heatmap_share = o.guidance_share;
+        const auto sampler = planner::make_sampler(s.map, g);
+        planner::PlannerConfig config;
+        config.connection = connection_of(kind);
+        planner::TreePlanner tp(s.map, config);
+        core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), e.index);
+        rec.result = tp.solve(e.problem, *sampler, rng,
+                              planner::seconds(std::max(1e-3, o.time_limit - rec.inference_s)) |
+                                  planner::cost_below(e.optimal_length * 1.01));
+        rec.result.time_s += rec.inference_s;
+        if (rec.result.first_solution) rec.result.first_solution->time_s += rec.inference_s;
+        for (auto& m : rec.result.improvements) m.time_s += rec.inference_s;
+        runs[std::string(core::enum_name(kind))].push_back(std::move(rec));
+      }
+    }
+    ++done;
+    bar.update(done, entries.size(), done);
+  }
+  bar.finish();
+
+  // Per family and planner: medians and quartiles.
+  nlohmann::json j;
+  j["data"] = o.data;
+  j["model"] = predictor.path();
+  j["seeds"] = o.seeds;
+  j["time_limit_s"] = o.time_limit;
+  std::ostringstream md;
+  md << "| family | planner | runs | reached 1% | time to 1% (s) median [q1, q3] | nodes at 1% "
+        "median [q1, q3] | time to 5% (s) | nodes at 5% | initial length / opt |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<std::string> families;
+  for (const auto& [f, n] : per_family) families.push_back(f);
+  for (const auto& family : families) {
+    for (const auto& [name, rs] : runs) {
+      std::vector<double> t1, n1, t5, n5, init;
+      int reached = 0;
+      for (const auto& r : rs) {
+        if (r.family != family) continue;
+        const auto a = r.reach(1.01);
+        const auto b = r.reach(1.05);
+        t1.push_back(a.first);
+        n1.push_back(a.second);
+        t5.push_back(b.first);
+        n5.push_back(b.second);
+        init.push_back(r.initial() / r.optimum);
+        reached += std::isfinite(a.first);
+      }
+      j["families"][family][name] = {
+          {"runs", t1.size()},
+          {"reached_1pct", t1.empty() ? 0.0 : reached / static_cast<double>(t1.size())},
+          {"time_1pct_s", {quantile(t1, 0.25), quantile(t1, 0.5), quantile(t1, 0.75)}},
+          {"nodes_1pct", {quantile(n1, 0.25), quantile(n1, 0.5), quantile(n1, 0.75)}},
+          {"time_5pct_s", {quantile(t5, 0.25), quantile(t5, 0.5), quantile(t5, 0.75)}},
+          {"nodes_5pct", {quantile(n5, 0.25), quantile(n5, 0.5), quantile(n5, 0.75)}},
+          {"initial_over_optimum",
+           {quantile(init, 0.25), quantile(init, 0.5), quantile(init, 0.75)}}};
+      md << "| " << family << " | " << name << " | " << t1.size() << " | "
+         << fmt(100.0 * reached / static_cast<double>(std::max<std::size_t>(1, t1.size())),
+                "%.0f%%")
+         << " | " << fmt(quantile(t1, 0.5), "%.3f") << " [" << fmt(quantile(t1, 0.25), "%.3f")
+         << ", " << fmt(quantile(t1, 0.75), "%.3f") << "] | " << fmt(quantile(n1, 0.5), "%.0f")
+         << " [" << fmt(quantile(n1, 0.25), "%.0f") << ", " << fmt(quantile(n1, 0.75), "%.0f")
+         << "] | " << fmt(quantile(t5, 0.5), "%.3f") << " | " << fmt(quantile(n5, 0.5), "%.0f")
+         << " | " << fmt(quantile(init, 0.5), "%.3f") << " |\n";
+    }
+  }
+  // The paper's four-map format: the first problem of up to four families.
+  md << "\nFour maps in the paper's format (medians over seeds; time includes inference):\n\n"
+        "| map | planner | time to 1% (s) | nodes | initial path length | optimal path length |\n"
+        "|---|---|---|---|---|---|\n";
+  int shown = 0;
+  for (const auto& family : families) {
+    if (shown++ == 4) break;
+    std::size_t problem = 0;
+    bool found = false;
+    for (const auto& r : runs.begin()->second) {
+      if (r.family == family) {
+        problem = r.problem;
+        found = true;
+        break;
+      }
+    }
+    if (!found) continue;
+    for (const auto& [name, rs] : runs) {
+      std::vector<double> t1, n1, init;
+      double opt = 0;
+      for (const auto& r : rs) {
+        if (r.problem != problem) continue;
+        t1.push_back(r.reach(1.01).first);
+        n1.push_back(r.reach(1.01).second);
+        init.push_back(r.initial());
+        opt = r.optimum;
+      }
+      md << "| " << family << " #" << problem << " | " << name << " | "
+         << fmt(quantile(t1, 0.5), "%.3f") << " | " << fmt(quantile(n1, 0.5), "%.0f") << " | "
+         << fmt(quantile(init, 0.5), "%.1f") << " | " << fmt(opt, "%.1f") << " |\n";
+    }
+  }
+  write_json((out / "bench.json").string(), j);
+  core::write_file_atomic((out / "bench.md").string(), md.str());
+  convergence_plot(runs, o.time_limit, (out / "convergence.png").string());
+  std::fputs(md.str().c_str(), stdout);
+  spdlog::info("wrote {}/bench.json, bench.md and convergence.png", o.out);
+  return 0;
+}
+
+}  // namespace
+
+void setup_bench_command(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Table I: CGAN-RRT* vs RRT* against the exact optimum");
+  cmd->add_option("--data", o->data, "Dataset directory (from cganrrt datagen)")->required();
+  cmd->add_option("--model", o->model, "gen.pt (default: the bundled model)");
+  cmd->add_option("--device", o->device, "cpu or cuda")->capture_default_str();
+  cmd->add_option("--splits", o->splits, "Splits to draw problems from")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--problems", o->problems, "Problems per family")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seeds", o->seeds, "Seeds per problem and planner")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--time-limit", o->time_limit, "Seconds per run (runs stop within 1%)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--guidance-share", o->guidance_share, "Share of guided samples")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
+  cmd->callback([o] {
+    const int rc = run_bench(*o);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace cganrrt::apps

@@ -1,0 +1,223 @@
+#include "eval_command.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
+#include "cganrrt/core/map_io.hpp"
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/datagen/dataset_reader.hpp"
+#include "cganrrt/gan/metrics.hpp"
+#include "cganrrt/planner/optimum.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+#include "guidance.hpp"
+#include "progress.hpp"
+#include "report.hpp"
+
+namespace cganrrt::apps {
+namespace {
+namespace fs = std::filesystem;
+
+struct EvalOptions {
+  std::string data;
+  std::string model;
+  std::string device = "cpu";
+  std::vector<std::string> splits{"test_seen", "test_unseen"};
+  int limit = 0;
+  std::size_t rrt_iterations = 20000;
+  std::uint64_t seed = 1;
+  std::string out = "results/eval";
+  int grid_per_family = 3;
+  bool deterministic = false;
+};
+
+// The predicted region as a map: free where the generator drew green on real free space, plus the
+// start and goal discs; everything else is an obstacle.
+core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<float>& weight,
+                               const planner::Problem& problem, double disc_radius) {
+  core::OccupancyGrid region(map.width(), map.height());
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      const core::Point2 c{x + 0.5, y + 0.5};
+      const bool disc = core::distance(c, problem.start) <= disc_radius ||
+                        core::distance(c, problem.goal) <= disc_radius;
+      const bool free = !map.occupied(x, y) && (weight(x, y) > 0 || disc);
+      region.set_occupied(x, y, !free);
+    }
+  }
+  region.update_clearance();
+  return region;
+}
+
+// Share of the path's length (sampled every 0.25 px) whose pixel lies in the free region. Points
+// on a pixel border count when any pixel touching them is free.
+double share_inside(const core::Path& path, const core::OccupancyGrid& region) {
+  std::size_t inside = 0;
+  std::size_t total = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double len = core::distance(path[i - 1], path[i]);
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.25)));
+    for (int k = 0; k < steps; ++k) {
+      const core::Point2 p =
+          path[i - 1] + (static_cast<double>(k) / steps) * (path[i] - path[i - 1]);
+      bool free = false;
+      for (const double dx : {-1e-6, 1e-6}) {
+        for (const double dy : {-1e-6, 1e-6}) {
+          const int x = static_cast<int>(std::floor(p.x + dx));
+          const int y = static_cast<int>(std::floor(p.y + dy));
+          free = free || !region.occupied(x, y);
+        }
+      }
+      inside += free;
+      ++total;
+    }
+  }
+  return total == 0 ? 1.0 : static_cast<double>(inside) / static_cast<double>(total);
+}
+
+struct Tally {
+  int n = 0;
+  int connected = 0;
+  double iou = 0, dice = 0, share = 0, inference = 0;
+  int share90 = 0;
+  void add(bool ok, double i, double d, double s, double t) {
+    ++n;
+    connected += ok;
+    iou += i;
+    dice += d;
+    share += s;
+    share90 += s >= 0.9;
+    inference += t;
+  }
+  nlohmann::json json() const {
+    const double m = std::max(1, n);
+    return {{"maps", n},
+            {"connectivity", connected / m},
+            {"iou", iou / m},
+            {"dice", dice / m},
+            {"optimal_path_share", share / m},
+            {"maps_with_90pct_of_optimum_inside", share90 / m},
+            {"inference_ms", 1e3 * inference / m}};
+  }
+};
+
+int run_eval(const EvalOptions& o) {
+  const fs::path out(o.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw core::InputError(o.out + ": cannot create: " + ec.message());
+  core::check_writable((out / "eval.json").string());
+  const std::vector<datagen::DatasetEntry> entries =
+      datagen::read_dataset(o.data, o.splits, o.limit);
+  RegionPredictor predictor(o.model, o.device, !o.deterministic, !o.deterministic);
+  planner::PlannerConfig rrt_config;
+  rrt_config.connection = planner::Connection::kRrt;
+
+  std::map<std::string, Tally> by_split;
+  std::map<std::string, Tally> by_family;
+  std::map<std::string, std::vector<core::RgbImage>> grid_rows;
+  Progress bar("eval", "maps");
+  std::size_t done = 0;
+  for (const datagen::DatasetEntry& e : entries) {
+    const datagen::DatasetSample s = datagen::load_sample(e);
+    const Prediction p = predictor.predict_image(s.input, s.map);
+    const core::OccupancyGrid region = region_map(s.map, p.weight, e.problem, 5.0);
+    planner::TreePlanner rrt(region, rrt_config);
+    planner::UniformSampler uniform(region);
+    core::Rng rng = core::Rng::for_stream(o.seed, e.index);
+    const planner::PlanResult r = rrt.solve(
+        e.problem, uniform, rng, planner::first_solution() | planner::iterations(o.rrt_iterations));
+    const bool connected = r.status == planner::PlanStatus::kSolved;
+    const auto scores = gan::region_scores(gan::green_mask(p.output), gan::green_mask(s.target));
+    const planner::OptimalPath optimum =
+        planner::shortest_path(s.map, e.problem.start, e.problem.goal);
+    const double share = optimum.exists ? share_inside(optimum.path, region) : 0.0;
+    by_split[e.split].add(connected, scores.iou, scores.dice, share, p.inference_s);
+    by_family[e.family].add(connected, scores.iou, scores.dice, share, p.inference_s);
+    auto& rows = grid_rows[e.family];
+    if (static_cast<int>(rows.size()) < o.grid_per_family) {
+      rows.push_back(core::hconcat(core::hconcat(s.input, s.target), p.output));
+    }
+    ++done;
+    bar.update(done, entries.size(), done);
+  }
+  bar.finish();
+
+  nlohmann::json j;
+  j["data"] = o.data;
+  j["model"] = predictor.path();
+  j["rrt_iterations"] = o.rrt_iterations;
+  j["deterministic"] = o.deterministic;
+  for (const auto& [k, t] : by_split) j["splits"][k] = t.json();
+  for (const auto& [k, t] : by_family) j["families"][k] = t.json();
+  write_json((out / "eval.json").string(), j);
+
+  std::ostringstream md;
+  md << "| set | maps | connectivity | IoU | Dice | optimal path inside (mean) | maps with >= 90% "
+        "inside | inference ms |\n|---|---|---|---|---|---|---|---|\n";
+  const auto row = [&](const std::string& name, const Tally& t) {
+    const nlohmann::json v = t.json();
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "| %s | %d | %.1f%% | %.3f | %.3f | %.1f%% | %.1f%% | %.1f |\n",
+                  name.c_str(), t.n, 100 * v["connectivity"].get<double>(), v["iou"].get<double>(),
+                  v["dice"].get<double>(), 100 * v["optimal_path_share"].get<double>(),
+                  100 * v["maps_with_90pct_of_optimum_inside"].get<double>(),
+                  v["inference_ms"].get<double>());
+    md << buf;
+  };
+  for (const auto& [k, t] : by_split) row(k, t);
+  for (const auto& [k, t] : by_family) row("family " + k, t);
+  core::write_file_atomic((out / "eval.md").string(), md.str());
+  std::fputs(md.str().c_str(), stdout);
+
+  std::vector<core::RgbImage> rows;
+  for (auto& [family, r] : grid_rows) rows.insert(rows.end(), r.begin(), r.end());
+  if (!rows.empty()) {
+    core::RgbImage sheet(rows[0].width, rows[0].height * static_cast<int>(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      std::copy(rows[i].pixels.begin(), rows[i].pixels.end(),
+                sheet.pixels.begin() + static_cast<std::ptrdiff_t>(i * rows[i].pixels.size()));
+    }
+    core::save_png((out / "grid.png").string(), sheet);
+  }
+  spdlog::info("wrote {}/eval.json, eval.md and grid.png (input | ground truth | prediction)",
+               o.out);
+  return 0;
+}
+
+}  // namespace
+
+void setup_eval_command(CLI::App& app) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* cmd = app.add_subcommand("eval", "Connectivity test and region scores of a model");
+  cmd->add_option("--data", o->data, "Dataset directory (from cganrrt datagen)")->required();
+  cmd->add_option("--model", o->model, "gen.pt (default: the bundled model)");
+  cmd->add_option("--device", o->device, "cpu or cuda")->capture_default_str();
+  cmd->add_option("--splits", o->splits, "Splits to evaluate")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--limit", o->limit, "Maps per split (0 = all)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--rrt-iterations", o->rrt_iterations, "RRT budget in the predicted region")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "Seed of the RRT runs")->capture_default_str();
+  cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
+  cmd->add_option("--grid", o->grid_per_family, "Maps per family in grid.png")
+      ->capture_default_str();
+  cmd->add_flag("--deterministic", o->deterministic, "Predict with dropout and batch stats off");
+  cmd->callback([o] {
+    const int rc = run_eval(*o);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace cganrrt::apps
