@@ -14,7 +14,8 @@ target_link_libraries(cganrrt PRIVATE cganrrt::datagen cganrrt::gan_metrics CLI1
                                       nlohmann_json::nlohmann_json)
 cganrrt_set_warnings(cganrrt)
 target_compile_definitions(cganrrt PRIVATE
-  CGANRRT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt")
+  CGANRRT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt"
+  CGANRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CGANRRT_WITH_TORCH)
   target_sources(cganrrt PRIVATE train_command.cpp)
   target_link_libraries(cganrrt PRIVATE cganrrt::gan)

@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "cganrrt/core/config.hpp"
@@ -18,6 +20,7 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_train_signal(int) { g_stop = true; }
 
 struct TrainCommandOptions {
+  int benchmark_steps = 0;
   std::string config;
   std::string data;
   std::string out = "runs/train";
@@ -25,8 +28,56 @@ struct TrainCommandOptions {
   std::string device = "cpu";
 };
 
+// C++ training throughput and inference latency next to the Python reference (same libtorch,
+// same architecture and batch) when Debian's python3-torch is installed.
+int run_benchmark(const gan::GanConfig& config, int steps) {
+  const gan::SpeedReport r = gan::measure_speed(config.model, config.train, steps);
+  std::printf(
+      "model: %d px, ngf %d, ndf %d, %d levels, batch %d, %d threads, %.2f M generator "
+      "parameters\n",
+      config.model.image_size, config.model.ngf, config.model.ndf, config.model.levels,
+      config.train.batch_size, r.threads, static_cast<double>(r.generator_parameters) / 1e6);
+  std::printf(
+      "C++    training %.4f s/sample (%.1f samples/s); inference median %.1f ms (first "
+      "call %.1f ms)\n",
+      r.seconds_per_sample, 1.0 / r.seconds_per_sample, r.inference_ms_median,
+      r.inference_ms_first);
+  const std::string script = std::string(CGANRRT_SOURCE_DIR) + "/bench/train_reference.py";
+  if (std::system("/usr/bin/python3 -c 'import torch' >/dev/null 2>&1") != 0) {
+    std::printf(
+        "Python reference skipped: /usr/bin/python3 has no torch (apt-get install "
+        "python3-torch)\n");
+    return 0;
+  }
+  char cmd[1024];
+  std::snprintf(cmd, sizeof cmd,
+                "OPENBLAS_NUM_THREADS=1 /usr/bin/python3 %s --image-size %d --ngf %d --ndf %d "
+                "--levels %d --d-layers %d --batch %d --threads %d --steps %d",
+                script.c_str(), config.model.image_size, config.model.ngf, config.model.ndf,
+                config.model.levels, config.model.d_layers, config.train.batch_size, r.threads,
+                steps);
+  FILE* pipe = popen(cmd, "r");
+  if (pipe == nullptr) throw core::Error("cannot run the Python reference");
+  char line[512] = {0};
+  double py = 0.0;
+  double py_ms = 0.0;
+  while (std::fgets(line, sizeof line, pipe) != nullptr) {
+    std::sscanf(line, "python seconds_per_sample=%lf inference_ms_median=%lf", &py, &py_ms);
+  }
+  pclose(pipe);
+  if (py <= 0) throw core::Error("the Python reference printed no timing: " + std::string(cmd));
+  std::printf("Python training %.4f s/sample (%.1f samples/s); inference median %.1f ms\n", py,
+              1.0 / py, py_ms);
+  std::printf(
+      "ratio  C++ / Python throughput: %.2fx (target >= 1); inference %.1f ms (target <= "
+      "30 ms for the CPU model)\n",
+      py / r.seconds_per_sample, r.inference_ms_median);
+  return 0;
+}
+
 int run_train(const TrainCommandOptions& o) {
   gan::GanConfig config = core::ConfigReader::read_file<gan::GanConfig>(o.config);
+  if (o.benchmark_steps > 0) return run_benchmark(config, o.benchmark_steps);
   if (!o.data.empty()) config.train.data = o.data;
   gan::TrainOptions options;
   options.out = o.out;
@@ -74,6 +125,10 @@ void setup_train_command(CLI::App& app) {
   cmd->add_option("--data", o->data, "Dataset directory (overrides train.data)");
   cmd->add_option("--out", o->out, "Run directory")->capture_default_str();
   cmd->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");
+  cmd->add_option("--benchmark", o->benchmark_steps,
+                  "Time N training steps of the config's model on random data (and the Python "
+                  "reference) instead of training")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--device", o->device, "cpu or cuda (needs a CUDA LibTorch)")
       ->capture_default_str();
   cmd->callback([o] {

@@ -467,13 +467,76 @@ void single_threaded_blas() {
 }
 }  // namespace
 
+namespace {
+int resolve_threads(const TrainConfig& t) {
+  return t.threads > 0 ? t.threads
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+}  // namespace
+
+SpeedReport measure_speed(const ModelConfig& model, const TrainConfig& train, int steps) {
+  model.validate("benchmark");
+  single_threaded_blas();
+  SpeedReport report;
+  report.threads = resolve_threads(train);
+  torch::set_num_threads(report.threads);
+  torch::manual_seed(1);
+  UNetGenerator g(model);
+  Discriminator d(model);
+  init_weights(*g, 1);
+  init_weights(*d, 2);
+  for (const auto& p : g->parameters()) report.generator_parameters += p.numel();
+  torch::optim::Adam opt_g(g->parameters(),
+                           torch::optim::AdamOptions(train.lr).betas({train.beta1, train.beta2}));
+  torch::optim::Adam opt_d(d->parameters(),
+                           torch::optim::AdamOptions(train.lr).betas({train.beta1, train.beta2}));
+  const int s = model.image_size;
+  const torch::Tensor input = torch::rand({train.batch_size, 3, s, s}) * 2 - 1;
+  const torch::Tensor target = torch::rand({train.batch_size, 3, s, s}) * 2 - 1;
+  const auto one_step = [&] {
+    const torch::Tensor fake = g->forward(input);
+    opt_d.zero_grad();
+    const torch::Tensor pf = d->forward(torch::cat({input, fake.detach()}, 1));
+    const torch::Tensor pr = d->forward(torch::cat({input, target}, 1));
+    const torch::Tensor ld =
+        0.5 * (torch::binary_cross_entropy_with_logits(pf, torch::zeros_like(pf)) +
+               torch::binary_cross_entropy_with_logits(pr, torch::ones_like(pr)));
+    ld.backward();
+    opt_d.step();
+    for (auto& p : d->parameters()) p.set_requires_grad(false);
+    opt_g.zero_grad();
+    const torch::Tensor pred = d->forward(torch::cat({input, fake}, 1));
+    const torch::Tensor lg = torch::binary_cross_entropy_with_logits(pred, torch::ones_like(pred)) +
+                             train.lambda_l1 * torch::l1_loss(fake, target);
+    lg.backward();
+    opt_g.step();
+    for (auto& p : d->parameters()) p.set_requires_grad(true);
+  };
+  one_step();  // warm-up
+  const auto t0 = Clock::now();
+  for (int i = 0; i < steps; ++i) one_step();
+  report.seconds_per_sample = std::chrono::duration<double>(Clock::now() - t0).count() /
+                              (static_cast<double>(steps) * train.batch_size);
+
+  torch::NoGradGuard no_grad;
+  g->eval();
+  const torch::Tensor one = input.slice(0, 0, 1);
+  std::vector<double> ms;
+  for (int i = 0; i < 21; ++i) {
+    const auto t = Clock::now();
+    g->forward(one);
+    ms.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t).count());
+  }
+  report.inference_ms_first = ms.front();
+  std::sort(ms.begin() + 1, ms.end());
+  report.inference_ms_median = ms[11];
+  return report;
+}
+
 TrainReport train(const GanConfig& config, const TrainOptions& options) {
   config.model.validate(options.source);
   single_threaded_blas();
-  const int threads = config.train.threads > 0
-                          ? config.train.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  torch::set_num_threads(threads);
+  torch::set_num_threads(resolve_threads(config.train));
   Run run(config, options);
   run.set_device(options.device);
   try {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -42,6 +43,18 @@ struct TrainReport {
 // are written atomically at every epoch end and when stopped; resume continues exactly where the
 // run stopped. gen.pt is exported from the checkpoint with the best validation IoU.
 TrainReport train(const GanConfig& config, const TrainOptions& options);
+
+// Throughput of the training step (forward G, D update, G update) on random data of the config's
+// size and batch, and the latency of one generator forward pass on a single image in inference
+// mode; warm-up steps are excluded. Uses config.train.threads.
+struct SpeedReport {
+  double seconds_per_sample = 0.0;
+  double inference_ms_median = 0.0;
+  double inference_ms_first = 0.0;  // the first call, warm-up included
+  int threads = 0;
+  std::int64_t generator_parameters = 0;
+};
+SpeedReport measure_speed(const ModelConfig& model, const TrainConfig& train, int steps);
 
 // One learning rate factor of the schedule: 1 for `epochs` epochs, then linear decay to 0.
 double lr_factor(int epoch_index, int epochs, int epochs_decay);
