@@ -181,9 +181,7 @@ int run_bench(const BenchOptions& o) {
         rec.result = tp.solve(e.problem, *sampler, rng,
                               planner::seconds(std::max(1e-3, o.time_limit - rec.inference_s)) |
                                   planner::cost_below(e.optimal_length * 1.01));
-        rec.result.time_s += rec.inference_s;
-        if (rec.result.first_solution) rec.result.first_solution->time_s += rec.inference_s;
-        for (auto& m : rec.result.improvements) m.time_s += rec.inference_s;
+        add_inference_time(rec.result, rec.inference_s);
         runs[std::string(core::enum_name(kind))].push_back(std::move(rec));
       }
     }

@@ -181,14 +181,7 @@ int run_eval(const EvalOptions& o) {
 
   std::vector<core::RgbImage> rows;
   for (auto& [family, r] : grid_rows) rows.insert(rows.end(), r.begin(), r.end());
-  if (!rows.empty()) {
-    core::RgbImage sheet(rows[0].width, rows[0].height * static_cast<int>(rows.size()));
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      std::copy(rows[i].pixels.begin(), rows[i].pixels.end(),
-                sheet.pixels.begin() + static_cast<std::ptrdiff_t>(i * rows[i].pixels.size()));
-    }
-    core::save_png((out / "grid.png").string(), sheet);
-  }
+  if (!rows.empty()) core::save_png((out / "grid.png").string(), core::vstack(rows));
   spdlog::info("wrote {}/eval.json, eval.md and grid.png (input | ground truth | prediction)",
                o.out);
   return 0;

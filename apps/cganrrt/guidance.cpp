@@ -31,6 +31,12 @@ PlannerKind parse_planner_kind(const std::string& text) {
                          ", got '" + text + "'");
 }
 
+void add_inference_time(planner::PlanResult& result, double inference_s) {
+  result.time_s += inference_s;
+  if (result.first_solution) result.first_solution->time_s += inference_s;
+  for (auto& m : result.improvements) m.time_s += inference_s;
+}
+
 std::string default_model_path() {
   if (const char* env = std::getenv("CGANRRT_MODEL"); env != nullptr && *env != 0) return env;
   return CGANRRT_DEFAULT_MODEL;

@@ -65,6 +65,10 @@ class RegionPredictor {
   Impl* impl_ = nullptr;
 };
 
+// Adds the inference time to a run's times (total, first solution, improvements): a user of a
+// guided planner waits for both.
+void add_inference_time(planner::PlanResult& result, double inference_s);
+
 // The model used when --model is not given.
 std::string default_model_path();
 

@@ -147,10 +147,7 @@ int run_plan(const PlanOptions& o) {
   planner::TreePlanner tree_planner(map, config);
   core::Rng rng(o.seed);
   planner::PlanResult result = tree_planner.solve(problem, *sampler, rng, stop);
-  // Reported times include the inference, as a user waits for both.
-  result.time_s += inference_s;
-  if (result.first_solution) result.first_solution->time_s += inference_s;
-  for (auto& m : result.improvements) m.time_s += inference_s;
+  add_inference_time(result, inference_s);
 
   if (result.status == planner::PlanStatus::kSolved) {
     spdlog::info(

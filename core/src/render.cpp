@@ -97,4 +97,18 @@ RgbImage hconcat(const RgbImage& left, const RgbImage& right) {
   return out;
 }
 
+RgbImage vstack(const std::vector<RgbImage>& rows) {
+  CGANRRT_CHECK(!rows.empty(), "nothing to stack");
+  int height = 0;
+  for (const auto& r : rows) {
+    CGANRRT_CHECK(r.width == rows[0].width,
+                  "cannot stack images of widths " << rows[0].width << " and " << r.width);
+    height += r.height;
+  }
+  RgbImage out(rows[0].width, height);
+  auto dst = out.pixels.begin();
+  for (const auto& r : rows) dst = std::copy(r.pixels.begin(), r.pixels.end(), dst);
+  return out;
+}
+
 }  // namespace cganrrt::core

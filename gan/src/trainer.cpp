@@ -138,6 +138,40 @@ std::string csv_row(const EpochStats& e) {
          num(e.seconds) + "," + num(e.samples_per_s) + "\n";
 }
 
+struct StepLosses {
+  double d = 0.0;
+  double g_gan = 0.0;
+  double g_l1 = 0.0;
+};
+
+// One pix2pix step: forward G; update D on the detached fake and the real pair
+// (D = 0.5 [BCE(D(x, G(x)), 0) + BCE(D(x, y), 1)]); update G with D frozen
+// (G = BCE(D(x, G(x)), 1) + lambda L1(G(x), y)).
+StepLosses gan_step(UNetGenerator& g, Discriminator& d, torch::optim::Adam& opt_g,
+                    torch::optim::Adam& opt_d, const torch::Tensor& input,
+                    const torch::Tensor& target, double lambda_l1) {
+  const torch::Tensor fake = g->forward(input);
+  opt_d.zero_grad();
+  const torch::Tensor pred_fake = d->forward(torch::cat({input, fake.detach()}, 1));
+  const torch::Tensor pred_real = d->forward(torch::cat({input, target}, 1));
+  const torch::Tensor loss_d =
+      0.5 * (torch::binary_cross_entropy_with_logits(pred_fake, torch::zeros_like(pred_fake)) +
+             torch::binary_cross_entropy_with_logits(pred_real, torch::ones_like(pred_real)));
+  loss_d.backward();
+  opt_d.step();
+
+  for (auto& p : d->parameters()) p.set_requires_grad(false);
+  opt_g.zero_grad();
+  const torch::Tensor pred = d->forward(torch::cat({input, fake}, 1));
+  const torch::Tensor loss_gan =
+      torch::binary_cross_entropy_with_logits(pred, torch::ones_like(pred));
+  const torch::Tensor loss_l1 = torch::l1_loss(fake, target);
+  (loss_gan + lambda_l1 * loss_l1).backward();
+  opt_g.step();
+  for (auto& p : d->parameters()) p.set_requires_grad(true);
+  return {loss_d.item<double>(), loss_gan.item<double>(), loss_l1.item<double>()};
+}
+
 // Progress within an epoch, so that a stopped run resumes at the same step.
 struct Position {
   int epoch = 0;  // 0-based epoch in progress
@@ -351,35 +385,11 @@ class Run {
 
  private:
   void step(Batch& batch, Position& pos) {
-    const torch::Tensor input = batch.input.to(device_);
-    const torch::Tensor target = batch.target.to(device_);
-    const torch::Tensor fake = g_->forward(input);
-
-    // Discriminator on the detached fake and the real pair.
-    opt_d_.zero_grad();
-    const torch::Tensor pred_fake = d_->forward(torch::cat({input, fake.detach()}, 1));
-    const torch::Tensor pred_real = d_->forward(torch::cat({input, target}, 1));
-    const torch::Tensor loss_d =
-        0.5 * (torch::binary_cross_entropy_with_logits(pred_fake, torch::zeros_like(pred_fake)) +
-               torch::binary_cross_entropy_with_logits(pred_real, torch::ones_like(pred_real)));
-    loss_d.backward();
-    opt_d_.step();
-
-    // Generator with the discriminator frozen.
-    for (auto& p : d_->parameters()) p.set_requires_grad(false);
-    opt_g_.zero_grad();
-    const torch::Tensor pred = d_->forward(torch::cat({input, fake}, 1));
-    const torch::Tensor loss_gan =
-        torch::binary_cross_entropy_with_logits(pred, torch::ones_like(pred));
-    const torch::Tensor loss_l1 = torch::l1_loss(fake, target);
-    const torch::Tensor loss_g = loss_gan + config_.train.lambda_l1 * loss_l1;
-    loss_g.backward();
-    opt_g_.step();
-    for (auto& p : d_->parameters()) p.set_requires_grad(true);
-
-    pos.sum_d += loss_d.item<double>();
-    pos.sum_gan += loss_gan.item<double>();
-    pos.sum_l1 += loss_l1.item<double>();
+    const StepLosses l = gan_step(g_, d_, opt_g_, opt_d_, batch.input.to(device_),
+                                  batch.target.to(device_), config_.train.lambda_l1);
+    pos.sum_d += l.d;
+    pos.sum_gan += l.g_gan;
+    pos.sum_l1 += l.g_l1;
   }
 
   void validate(const std::vector<std::string>& files, EpochStats& e) {
@@ -404,11 +414,7 @@ class Run {
     e.val_iou = iou / static_cast<double>(files.size());
     e.val_dice = dice / static_cast<double>(files.size());
     if (!rows.empty()) {
-      core::RgbImage sheet(rows[0].width, rows[0].height * static_cast<int>(rows.size()));
-      for (std::size_t r = 0; r < rows.size(); ++r) {
-        std::copy(rows[r].pixels.begin(), rows[r].pixels.end(),
-                  sheet.pixels.begin() + static_cast<std::ptrdiff_t>(r * rows[r].pixels.size()));
-      }
+      const core::RgbImage sheet = core::vstack(rows);
       char name[32];
       std::snprintf(name, sizeof name, "epoch_%03d.png", e.epoch);
       core::save_png((out_ / "samples" / name).string(), sheet);
@@ -493,25 +499,7 @@ SpeedReport measure_speed(const ModelConfig& model, const TrainConfig& train, in
   const int s = model.image_size;
   const torch::Tensor input = torch::rand({train.batch_size, 3, s, s}) * 2 - 1;
   const torch::Tensor target = torch::rand({train.batch_size, 3, s, s}) * 2 - 1;
-  const auto one_step = [&] {
-    const torch::Tensor fake = g->forward(input);
-    opt_d.zero_grad();
-    const torch::Tensor pf = d->forward(torch::cat({input, fake.detach()}, 1));
-    const torch::Tensor pr = d->forward(torch::cat({input, target}, 1));
-    const torch::Tensor ld =
-        0.5 * (torch::binary_cross_entropy_with_logits(pf, torch::zeros_like(pf)) +
-               torch::binary_cross_entropy_with_logits(pr, torch::ones_like(pr)));
-    ld.backward();
-    opt_d.step();
-    for (auto& p : d->parameters()) p.set_requires_grad(false);
-    opt_g.zero_grad();
-    const torch::Tensor pred = d->forward(torch::cat({input, fake}, 1));
-    const torch::Tensor lg = torch::binary_cross_entropy_with_logits(pred, torch::ones_like(pred)) +
-                             train.lambda_l1 * torch::l1_loss(fake, target);
-    lg.backward();
-    opt_g.step();
-    for (auto& p : d->parameters()) p.set_requires_grad(true);
-  };
+  const auto one_step = [&] { gan_step(g, d, opt_g, opt_d, input, target, train.lambda_l1); };
   one_step();  // warm-up
   const auto t0 = Clock::now();
   for (int i = 0; i < steps; ++i) one_step();

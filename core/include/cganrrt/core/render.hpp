@@ -46,5 +46,7 @@ void draw_text(RgbImage& image, const std::string& text, Point2 origin, double s
 
 // Side-by-side concatenation (same heights).
 RgbImage hconcat(const RgbImage& left, const RgbImage& right);
+// Images stacked top to bottom (same widths), e.g. rows of a picture grid.
+RgbImage vstack(const std::vector<RgbImage>& rows);
 
 }  // namespace cganrrt::core
