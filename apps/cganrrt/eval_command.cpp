@@ -40,24 +40,6 @@ struct EvalOptions {
   bool deterministic = false;
 };
 
-// The predicted region as a map: free where the generator drew green on real free space, plus the
-// start and goal discs; everything else is an obstacle.
-core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<float>& weight,
-                               const planner::Problem& problem, double disc_radius) {
-  core::OccupancyGrid region(map.width(), map.height());
-  for (int y = 0; y < map.height(); ++y) {
-    for (int x = 0; x < map.width(); ++x) {
-      const core::Point2 c{x + 0.5, y + 0.5};
-      const bool disc = core::distance(c, problem.start) <= disc_radius ||
-                        core::distance(c, problem.goal) <= disc_radius;
-      const bool free = !map.occupied(x, y) && (weight(x, y) > 0 || disc);
-      region.set_occupied(x, y, !free);
-    }
-  }
-  region.update_clearance();
-  return region;
-}
-
 // Share of the path's length (sampled every 0.25 px) whose pixel lies in the free region. Points
 // on a pixel border count when any pixel touching them is free.
 double share_inside(const core::Path& path, const core::OccupancyGrid& region) {
@@ -119,8 +101,6 @@ int run_eval(const EvalOptions& o) {
   const std::vector<datagen::DatasetEntry> entries =
       datagen::read_dataset(o.data, o.splits, o.limit);
   RegionPredictor predictor(o.model, o.device, !o.deterministic, !o.deterministic);
-  planner::PlannerConfig rrt_config;
-  rrt_config.connection = planner::Connection::kRrt;
 
   std::map<std::string, Tally> by_split;
   std::map<std::string, Tally> by_family;
@@ -131,12 +111,8 @@ int run_eval(const EvalOptions& o) {
     const datagen::DatasetSample s = datagen::load_sample(e);
     const Prediction p = predictor.predict_image(s.input, s.map);
     const core::OccupancyGrid region = region_map(s.map, p.weight, e.problem, 5.0);
-    planner::TreePlanner rrt(region, rrt_config);
-    planner::UniformSampler uniform(region);
-    core::Rng rng = core::Rng::for_stream(o.seed, e.index);
-    const planner::PlanResult r = rrt.solve(
-        e.problem, uniform, rng, planner::first_solution() | planner::iterations(o.rrt_iterations));
-    const bool connected = r.status == planner::PlanStatus::kSolved;
+    const bool connected =
+        connects_in_region(region, e.problem, o.rrt_iterations, o.seed ^ (e.index * 7919));
     const auto scores = gan::region_scores(gan::green_mask(p.output), gan::green_mask(s.target));
     const planner::OptimalPath optimum =
         planner::shortest_path(s.map, e.problem.start, e.problem.goal);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
@@ -29,6 +30,55 @@ PlannerKind parse_planner_kind(const std::string& text) {
   if (const auto k = core::parse_enum<PlannerKind>(text)) return *k;
   throw core::InputError("--planner: expected one of " + core::enum_choices<PlannerKind>() +
                          ", got '" + text + "'");
+}
+
+core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<float>& weight,
+                               const planner::Problem& problem, double disc_radius) {
+  core::OccupancyGrid region(map.width(), map.height());
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      const core::Point2 c{x + 0.5, y + 0.5};
+      const bool disc = core::distance(c, problem.start) <= disc_radius ||
+                        core::distance(c, problem.goal) <= disc_radius;
+      const bool free = !map.occupied(x, y) && (weight(x, y) > 0 || disc);
+      region.set_occupied(x, y, !free);
+    }
+  }
+  region.update_clearance();
+  return region;
+}
+
+bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,
+                        std::size_t iterations, std::uint64_t seed) {
+  planner::PlannerConfig config;
+  config.connection = planner::Connection::kRrt;
+  planner::TreePlanner rrt(region, config);
+  planner::UniformSampler uniform(region);
+  core::Rng rng(seed);
+  return rrt.solve(problem, uniform, rng,
+                   planner::first_solution() | planner::iterations(iterations))
+             .status == planner::PlanStatus::kSolved;
+}
+
+std::optional<planner::Problem> problem_from_image(const core::RgbImage& input) {
+  double sx = 0, sy = 0, gx = 0, gy = 0;
+  int ns = 0, ng = 0;
+  for (int y = 0; y < input.height; ++y) {
+    for (int x = 0; x < input.width; ++x) {
+      const core::Rgb c = input.at(x, y);
+      if (c == core::colors::kStart) {
+        sx += x + 0.5;
+        sy += y + 0.5;
+        ++ns;
+      } else if (c == core::colors::kGoal) {
+        gx += x + 0.5;
+        gy += y + 0.5;
+        ++ng;
+      }
+    }
+  }
+  if (ns == 0 || ng == 0) return std::nullopt;
+  return planner::Problem{{sx / ns, sy / ns}, {gx / ng, gy / ng}};
 }
 
 void add_inference_time(planner::PlanResult& result, double inference_s) {

@@ -65,6 +65,17 @@ class RegionPredictor {
   Impl* impl_ = nullptr;
 };
 
+// The predicted region as a map: free where the generator drew green on real free space, plus the
+// start and goal discs (always inside); everything else is an obstacle.
+core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<float>& weight,
+                               const planner::Problem& problem, double disc_radius);
+// The paper's connectivity test: our RRT (step 6) restricted to `region` connects start and goal
+// within `iterations`.
+bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,
+                        std::size_t iterations, std::uint64_t seed);
+// Start and goal read back from an input image: the centroids of its red and blue discs.
+std::optional<planner::Problem> problem_from_image(const core::RgbImage& input);
+
 // Adds the inference time to a run's times (total, first solution, improvements): a user of a
 // guided planner waits for both.
 void add_inference_time(planner::PlanResult& result, double inference_s);

@@ -10,7 +10,10 @@
 
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/map_io.hpp"
+#include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/trainer.hpp"
+#include "guidance.hpp"
 #include "progress.hpp"
 
 namespace cganrrt::apps {
@@ -87,6 +90,16 @@ int run_train(const TrainCommandOptions& o) {
   std::signal(SIGINT, on_train_signal);
   std::signal(SIGTERM, on_train_signal);
   options.should_stop = [] { return g_stop.load(); };
+  // The paper's connectivity test on each validation prediction (RRT in the predicted region).
+  options.validation_check = [](const core::RgbImage& input, const core::RgbImage&,
+                                const core::RgbImage& output) {
+    const auto problem = problem_from_image(input);
+    if (!problem) return false;
+    const core::OccupancyGrid map = core::occupancy_from_image(input);
+    const core::OccupancyGrid region =
+        region_map(map, gan::region_weights(output, map), *problem, 5.0);
+    return connects_in_region(region, *problem, 20000, 1);
+  };
   auto bar = std::make_shared<Progress>("train", "steps");
   int current_epoch = 0;
   options.on_step = [&, bar](int epoch, int step, int steps, double rate) {

@@ -124,7 +124,8 @@ class Loader {
 };
 
 std::string csv_header() {
-  return "epoch,loss_d,loss_g_gan,loss_g_l1,val_iou,val_dice,lr,seconds,samples_per_s\n";
+  return "epoch,loss_d,loss_g_gan,loss_g_l1,val_iou,val_dice,lr,seconds,samples_per_s,"
+         "val_connectivity\n";
 }
 // Shortest text that reads back as the same double, so a resumed run's history is exact.
 std::string num(double v) {
@@ -135,7 +136,8 @@ std::string num(double v) {
 std::string csv_row(const EpochStats& e) {
   return std::to_string(e.epoch) + "," + num(e.loss_d) + "," + num(e.loss_g_gan) + "," +
          num(e.loss_g_l1) + "," + num(e.val_iou) + "," + num(e.val_dice) + "," + num(e.lr) + "," +
-         num(e.seconds) + "," + num(e.samples_per_s) + "\n";
+         num(e.seconds) + "," + num(e.samples_per_s) + "," +
+         (e.val_connectivity >= 0 ? num(e.val_connectivity) : std::string()) + "\n";
 }
 
 struct StepLosses {
@@ -399,6 +401,7 @@ class Run {
     const int size = config_.model.image_size;
     double iou = 0.0;
     double dice = 0.0;
+    int connected = 0;
     std::vector<core::RgbImage> rows;
     for (std::size_t i = 0; i < files.size(); ++i) {
       const Pair p = load_pair(files[i], size, false, false);
@@ -407,12 +410,18 @@ class Run {
       const RegionScores s = region_scores(green_mask(output), green_mask(target));
       iou += s.iou;
       dice += s.dice;
+      if (options_.validation_check) {
+        connected += options_.validation_check(to_image(p.input), target, output) ? 1 : 0;
+      }
       if (static_cast<int>(rows.size()) < config_.train.sample_images) {
         rows.push_back(core::hconcat(core::hconcat(to_image(p.input), target), output));
       }
     }
     e.val_iou = iou / static_cast<double>(files.size());
     e.val_dice = dice / static_cast<double>(files.size());
+    if (options_.validation_check) {
+      e.val_connectivity = connected / static_cast<double>(files.size());
+    }
     if (!rows.empty()) {
       const core::RgbImage sheet = core::vstack(rows);
       char name[32];
@@ -443,7 +452,9 @@ class Run {
       row >> e.epoch >> comma >> e.loss_d >> comma >> e.loss_g_gan >> comma >> e.loss_g_l1 >>
           comma >> e.val_iou >> comma >> e.val_dice >> comma >> e.lr >> comma >> e.seconds >>
           comma >> e.samples_per_s;
-      if (row) history_.push_back(e);
+      if (!row) continue;
+      if (!(row >> comma >> e.val_connectivity)) e.val_connectivity = -1.0;
+      history_.push_back(e);
     }
   }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cganrrt/core/image.hpp"
 #include "cganrrt/gan/gan_config.hpp"
 
 namespace cganrrt::gan {
@@ -18,6 +19,11 @@ struct TrainOptions {
   std::function<bool()> should_stop;
   // After every step: (epoch, step in epoch, steps per epoch, samples/s of this epoch).
   std::function<void(int, int, int, double)> on_step;
+  // Optional check of each validation prediction (input, target, output), e.g. the connectivity
+  // test, which needs the planner and so lives outside this module; the share of true answers is
+  // logged as val_connectivity.
+  std::function<bool(const core::RgbImage&, const core::RgbImage&, const core::RgbImage&)>
+      validation_check;
 };
 
 struct EpochStats {
@@ -27,6 +33,7 @@ struct EpochStats {
   double loss_g_l1 = 0.0;
   double val_iou = 0.0;
   double val_dice = 0.0;
+  double val_connectivity = -1.0;  // -1 when not measured
   double lr = 0.0;
   double seconds = 0.0;
   double samples_per_s = 0.0;
