@@ -100,19 +100,20 @@ int run_train(const TrainCommandOptions& o) {
         region_map(map, gan::region_weights(output, map), *problem, 5.0);
     return connects_in_region(region, *problem, 20000, 1);
   };
-  auto bar = std::make_shared<Progress>("train", "steps");
+  // One progress bar per epoch, so its rate and ETA are the epoch's.
+  std::unique_ptr<Progress> bar;
   int current_epoch = 0;
-  options.on_step = [&, bar](int epoch, int step, int steps, double rate) {
-    if (epoch != current_epoch) {
-      bar->finish();
+  options.on_step = [&](int epoch, int step, int steps, double) {
+    if (epoch != current_epoch || !bar) {
+      if (bar) bar->finish();
+      bar = std::make_unique<Progress>("train epoch " + std::to_string(epoch), "steps");
       current_epoch = epoch;
     }
-    (void)rate;
     bar->update(static_cast<std::size_t>(step), static_cast<std::size_t>(steps),
                 static_cast<std::size_t>(step));
   };
   const gan::TrainReport r = gan::train(config, options);
-  bar->finish();
+  if (bar) bar->finish();
   for (const auto& e : r.epochs) {
     spdlog::info(
         "epoch {}: loss D {:.4f}, G gan {:.4f}, G L1 {:.4f}, val IoU {:.4f}, Dice "
