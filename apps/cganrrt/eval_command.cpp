@@ -109,6 +109,7 @@ int run_eval(const EvalOptions& o) {
   std::size_t done = 0;
   for (const datagen::DatasetEntry& e : entries) {
     const datagen::DatasetSample s = datagen::load_sample(e);
+    predictor.seed(o.seed * 1000003 + e.index);  // dropout noise, so a rerun gives the same table
     const Prediction p = predictor.predict_image(s.input, s.map);
     const core::OccupancyGrid region = region_map(s.map, p.weight, e.problem, 5.0);
     const bool connected =

@@ -191,7 +191,7 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
   return s;
 }
 
-std::string manifest_line(const Sample& s, const DatagenConfig&) {
+std::string manifest_line(const Sample& s) {
   nlohmann::json j = {{"index", s.index},
                       {"split", kSplitNames[s.split]},
                       {"family", std::string(core::enum_name(s.family))},
@@ -348,7 +348,7 @@ RunReport run_datagen(const DatagenConfig& config, const RunOptions& options) {
         core::write_file_atomic(
             (out / sample_file(s.index, s.split)).string(),
             std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-        const std::string line = manifest_line(s, config);
+        const std::string line = manifest_line(s);
         std::lock_guard<std::mutex> lock(mutex);
         appender.append(line);
         done[s.index] = line;

@@ -133,7 +133,7 @@ struct StageTimes {
 Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* times = nullptr);
 
 // The manifest line of a sample (JSON, no newline).
-std::string manifest_line(const Sample& sample, const DatagenConfig& config);
+std::string manifest_line(const Sample& sample);
 
 struct RunOptions {
   std::string out;
