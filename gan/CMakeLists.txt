@@ -14,6 +14,7 @@ add_library(cganrrt_gan
   src/networks.cpp
   src/predictor.cpp
   src/tensor_image.cpp
+  src/threads.cpp
   src/torchscript.cpp
   src/trainer.cpp
 )

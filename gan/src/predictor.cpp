@@ -7,6 +7,7 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 #include "tensor_image.hpp"
+#include "threads.hpp"
 
 namespace cganrrt::gan {
 
@@ -84,6 +85,7 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
   if (!std::filesystem::is_regular_file(path)) {
     throw core::InputError(path + ": no such model file (train one with cganrrt train)");
   }
+  use_all_cores();
   auto impl = std::make_unique<Impl>();
   try {
     impl->device = torch::Device(device);

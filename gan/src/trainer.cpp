@@ -1,6 +1,5 @@
 #include "cganrrt/gan/trainer.hpp"
 
-#include <dlfcn.h>
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -21,6 +20,7 @@
 #include "cganrrt/gan/networks.hpp"
 #include "cganrrt/gan/torchscript.hpp"
 #include "tensor_image.hpp"
+#include "threads.hpp"
 
 namespace cganrrt::gan {
 namespace fs = std::filesystem;
@@ -470,18 +470,6 @@ class Run {
   double best_iou_ = -1.0;
 };
 
-}  // namespace
-
-namespace {
-// LibTorch parallelises convolutions itself; a multi-threaded OpenBLAS underneath would run
-// threads x threads on the cores (measured here: 0.104 s/sample with both, 0.068 with one BLAS
-// thread, ngf 16, batch 4, 2 cores). Found at run time, as BLAS is a system alternative.
-void single_threaded_blas() {
-  using SetThreads = void (*)(int);
-  if (auto* f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) {
-    f(1);
-  }
-}
 }  // namespace
 
 namespace {
