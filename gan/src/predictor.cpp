@@ -1,5 +1,6 @@
 #include "cganrrt/gan/predictor.hpp"
 
+#include <torch/csrc/jit/runtime/graph_executor.h>
 #include <torch/script.h>
 
 #include <filesystem>
@@ -86,6 +87,9 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
     throw core::InputError(path + ": no such model file (train one with cganrrt train)");
   }
   use_all_cores();
+  // The profiling executor re-optimises the graph on the first calls (~150 ms here); a fixed
+  // graph runs the first prediction at the speed of the later ones.
+  torch::jit::setGraphExecutorOptimize(false);
   auto impl = std::make_unique<Impl>();
   try {
     impl->device = torch::Device(device);
