@@ -7,6 +7,7 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/map_io.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace cganrrt::core {
 namespace {
@@ -14,15 +15,7 @@ namespace fs = std::filesystem;
 
 class MapIo : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("cganrrt_map_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return scratch_.path(name); }
   void write(const std::string& name, const std::string& text) const {
     std::ofstream(path(name), std::ios::binary) << text;
   }
@@ -34,7 +27,7 @@ class MapIo : public ::testing::Test {
     }
     return "no error";
   }
-  fs::path dir_;
+  testing::ScratchDir scratch_{"cganrrt_map_io"};
 };
 
 TEST_F(MapIo, ImageDarkPixelsAreObstaclesColouredMarksAreFree) {
@@ -140,7 +133,7 @@ TEST_F(MapIo, AtomicWriteLeavesNoTemporaryFiles) {
   write_file_atomic(path("a.txt"), "bye");
   EXPECT_EQ(read_file(path("a.txt")), "bye");
   int files = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++files;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(scratch_.root())) ++files;
   EXPECT_EQ(files, 1);
   EXPECT_THROW(write_file_atomic(path("no/such/dir/a.txt"), "x"), InputError);
 }

@@ -8,6 +8,7 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/datagen/dataset.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace cganrrt::datagen {
 namespace {
@@ -30,15 +31,7 @@ DatagenConfig small_config() {
 
 class Dataset : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::path(::testing::TempDir()) /
-            (std::string("cganrrt_dataset_") +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  std::string dir(const std::string& name) const { return (root_ / name).string(); }
+  std::string dir(const std::string& name) const { return scratch_.path(name); }
   RunReport run(const std::string& name, int threads, int shard = 0, int shards = 1,
                 std::function<bool()> stop = {}) const {
     RunOptions o;
@@ -60,7 +53,7 @@ class Dataset : public ::testing::Test {
     }
     return out;
   }
-  fs::path root_;
+  testing::ScratchDir scratch_{"cganrrt_dataset"};
 };
 
 TEST_F(Dataset, LayoutManifestAndImages) {

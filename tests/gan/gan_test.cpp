@@ -17,6 +17,7 @@
 #include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/gan/torchscript.hpp"
 #include "cganrrt/gan/trainer.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace cganrrt::gan {
 namespace {
@@ -33,16 +34,8 @@ ModelConfig tiny_model() {
 
 class Gan : public ::testing::Test {
  protected:
-  void SetUp() override {
-    torch::set_num_threads(1);
-    root_ = fs::path(::testing::TempDir()) /
-            (std::string("cganrrt_gan_") +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  std::string path(const std::string& name) const { return (root_ / name).string(); }
+  void SetUp() override { torch::set_num_threads(1); }
+  std::string path(const std::string& name) const { return scratch_.path(name); }
 
   // A synthetic aligned dataset: a black bar, red and blue discs, and a green line between them.
   std::string make_dataset(int train, int val) const {
@@ -83,7 +76,7 @@ class Gan : public ::testing::Test {
     c.train.sample_images = 1;
     return c;
   }
-  fs::path root_;
+  testing::ScratchDir scratch_{"cganrrt_gan"};
 };
 
 TEST_F(Gan, ShapesAndLayerRules) {
