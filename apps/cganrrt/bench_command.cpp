@@ -140,11 +140,7 @@ void convergence_plot(const std::map<std::string, std::vector<RunRecord>>& runs,
 }
 
 int run_bench(const BenchOptions& o) {
-  const fs::path out(o.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw core::InputError(o.out + ": cannot create: " + ec.message());
-  core::check_writable((out / "bench.json").string());
+  const fs::path out = prepare_output_dir(o.out, "bench.json");
   std::vector<datagen::DatasetEntry> all = datagen::read_dataset(o.data, o.splits, 0);
   std::map<std::string, int> per_family;
   std::vector<datagen::DatasetEntry> entries;

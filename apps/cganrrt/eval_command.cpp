@@ -93,11 +93,7 @@ struct Tally {
 };
 
 int run_eval(const EvalOptions& o) {
-  const fs::path out(o.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw core::InputError(o.out + ": cannot create: " + ec.message());
-  core::check_writable((out / "eval.json").string());
+  const fs::path out = prepare_output_dir(o.out, "eval.json");
   const std::vector<datagen::DatasetEntry> entries =
       datagen::read_dataset(o.data, o.splits, o.limit);
   RegionPredictor predictor(o.model, o.device, !o.deterministic, !o.deterministic);

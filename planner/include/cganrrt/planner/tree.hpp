@@ -29,7 +29,6 @@ class Tree {
   double cost(NodeId n) const { return nodes_[n].cost; }
 
   NodeId nearest(core::Point2 q) const { return index_.nearest(q); }
-  void near(core::Point2 q, double r, std::vector<NodeId>& out) const { index_.within(q, r, out); }
   // Calls visit(node, squared distance) for every node within distance r of q.
   template <class Visit>
   void for_each_near(core::Point2 q, double r, Visit&& visit) const {
