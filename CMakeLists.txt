@@ -12,6 +12,25 @@ endif()
 option(CGANRRT_WITH_TORCH "Build the GAN module and everything that needs LibTorch" ON)
 option(CGANRRT_WITH_OMPL "Build the OMPL comparison benchmark when libompl-dev is present" ON)
 option(CGANRRT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CGANRRT_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+set(CGANRRT_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+
+if(CGANRRT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CGANRRT_FUZZ needs clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++ or the 'fuzz' preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(NOT CGANRRT_SANITIZE)
+    set(CGANRRT_SANITIZE "address,undefined")
+  endif()
+endif()
+if(CGANRRT_SANITIZE)
+  # Any report fails the run: no recovery, and frames kept for readable stacks.
+  add_compile_options(-fsanitize=${CGANRRT_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${CGANRRT_SANITIZE})
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -1,6 +1,6 @@
 # The conditional GAN (LibTorch). Only this module and the apps that train or predict see torch.
-# The colour filter and region scores need no torch: a library of their own.
-add_library(cganrrt_gan_metrics src/metrics.cpp)
+# The colour filter, region scores and model-config checks need no torch: a library of their own.
+add_library(cganrrt_gan_metrics src/metrics.cpp src/model_config.cpp)
 add_library(cganrrt::gan_metrics ALIAS cganrrt_gan_metrics)
 target_include_directories(cganrrt_gan_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cganrrt_gan_metrics PUBLIC cganrrt::core)

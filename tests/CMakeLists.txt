@@ -32,6 +32,7 @@ if(CGANRRT_WITH_TORCH)
 endif()
 
 add_subdirectory(apps)
+add_subdirectory(fuzz)
 
 add_test(NAME format_check
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})

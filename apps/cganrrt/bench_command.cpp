@@ -16,6 +16,7 @@
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
+#include "cli_checks.hpp"
 #include "guidance.hpp"
 #include "progress.hpp"
 #include "report.hpp"
@@ -140,14 +141,15 @@ void convergence_plot(const std::map<std::string, std::vector<RunRecord>>& runs,
 }
 
 int run_bench(const BenchOptions& o) {
-  const fs::path out = prepare_output_dir(o.out, "bench.json");
   std::vector<datagen::DatasetEntry> all = datagen::read_dataset(o.data, o.splits, 0);
   std::map<std::string, int> per_family;
   std::vector<datagen::DatasetEntry> entries;
   for (auto& e : all) {
     if (per_family[e.family]++ < o.problems) entries.push_back(std::move(e));
   }
+  datagen::check_images(entries);
   RegionPredictor predictor(o.model, o.device, true, true);
+  const fs::path out = prepare_output_dir(o.out, "bench.json");
   const std::vector<PlannerKind> planners{PlannerKind::kRrtStar, PlannerKind::kCganRrtStar};
   std::map<std::string, std::vector<RunRecord>> runs;  // by planner name
   Progress bar("bench", "problems");
@@ -286,16 +288,16 @@ void setup_bench_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--problems", o->problems, "Problems per family")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive());
   cmd->add_option("--seeds", o->seeds, "Seeds per problem and planner")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive());
   cmd->add_option("--time-limit", o->time_limit, "Seconds per run (runs stop within 1%)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive());
   cmd->add_option("--guidance-share", o->guidance_share, "Share of guided samples")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(cli::range(0.0, 1.0));
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->callback([o] {
     const int rc = run_bench(*o);

@@ -14,6 +14,7 @@
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/datagen/dataset.hpp"
+#include "cli_checks.hpp"
 #include "progress.hpp"
 
 namespace cganrrt::apps {
@@ -141,12 +142,12 @@ void setup_datagen_command(CLI::App& app) {
       app.add_subcommand("datagen", "Build the dataset: maps, start/goal, 50-RRT truth");
   cmd->add_option("--config", o->config, "YAML dataset config (defaults: the paper preset)");
   cmd->add_option("--maps", o->maps, "Training maps; the other splits keep their ratio")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::positive());
   cmd->add_option("--out", o->out, "Dataset directory (pix2pix aligned layout)");
   cmd->add_option("--seed", o->seed, "Dataset seed (overrides the config)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::non_negative());
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive());
   cmd->add_option("--shard", o->shard, "Write only shard I of K (I/K), e.g. one job of an array");
   cmd->add_flag("--merge", o->merge, "Join the shard manifests in --out into manifest.jsonl");
   cmd->add_flag("--print-config", o->print_config, "Print the resolved config and exit");

@@ -19,6 +19,7 @@
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
+#include "cli_checks.hpp"
 #include "guidance.hpp"
 #include "progress.hpp"
 #include "report.hpp"
@@ -93,10 +94,11 @@ struct Tally {
 };
 
 int run_eval(const EvalOptions& o) {
-  const fs::path out = prepare_output_dir(o.out, "eval.json");
   const std::vector<datagen::DatasetEntry> entries =
       datagen::read_dataset(o.data, o.splits, o.limit);
+  datagen::check_images(entries);
   RegionPredictor predictor(o.model, o.device, !o.deterministic, !o.deterministic);
+  const fs::path out = prepare_output_dir(o.out, "eval.json");
 
   std::map<std::string, Tally> by_split;
   std::map<std::string, Tally> by_family;
@@ -171,10 +173,10 @@ void setup_eval_command(CLI::App& app) {
   cmd->add_option("--splits", o->splits, "Splits to evaluate")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--limit", o->limit, "Maps per split (0 = all)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--limit", o->limit, "Maps per split (0 = all)")->check(cli::non_negative());
   cmd->add_option("--rrt-iterations", o->rrt_iterations, "RRT budget in the predicted region")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive());
   cmd->add_option("--seed", o->seed, "Seed of the RRT runs")->capture_default_str();
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_option("--grid", o->grid_per_family, "Maps per family in grid.png")

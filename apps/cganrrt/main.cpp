@@ -39,7 +39,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" with exit code 0; real usage errors get one line.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    spdlog::error("{} (see cganrrt --help)", e.what());
+    return 2;
   } catch (const cganrrt::core::Error& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -9,6 +9,8 @@
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/datagen/families.hpp"
 
+#include "cli_checks.hpp"
+
 namespace cganrrt::apps {
 namespace {
 
@@ -54,7 +56,7 @@ void setup_makemap_command(CLI::App& app) {
   cmd->add_option("--seed", options->seed, "Random seed")->capture_default_str();
   cmd->add_option("--size", options->size, "Map width and height in pixels")
       ->capture_default_str()
-      ->check(CLI::Range(16, 4096));
+      ->check(cli::range(16, 4096));
   cmd->add_option("--out", options->out, "Output PNG")->required();
   cmd->callback([options] { run_makemap(*options); });
 }

@@ -16,6 +16,7 @@
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
+#include "cli_checks.hpp"
 #include "guidance.hpp"
 #include "json_archive.hpp"
 #include "point_arg.hpp"
@@ -105,6 +106,10 @@ int run_plan(const PlanOptions& o) {
   const planner::Problem problem{parse_point(o.start, "--start"), parse_point(o.goal, "--goal")};
   check_point_on_map(map, problem.start, "--start", o.map);
   check_point_on_map(map, problem.goal, "--goal", o.map);
+  if (core::distance(problem.start, problem.goal) < 1e-9) {
+    throw core::InputError("--start and --goal are the same point (" + o.start +
+                           "); there is nothing to plan");
+  }
 
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
@@ -215,7 +220,7 @@ void setup_plan_command(CLI::App& app) {
   cmd->add_option("--guidance-share", options->guidance_share,
                   "Share of samples drawn from the predicted region")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(cli::range(0.0, 1.0));
   cmd->add_option("--heatmap", options->heatmap,
                   "Write the sampling weight map (8-bit grayscale PNG, 0 = never sampled)");
   cmd->add_flag("--deterministic", options->deterministic,
@@ -224,18 +229,18 @@ void setup_plan_command(CLI::App& app) {
   cmd->add_option("--seed", options->seed, "Random seed")->capture_default_str();
   cmd->add_option("--iterations", options->iterations, "Iteration budget")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive());
   cmd->add_option("--time-limit", options->time_limit, "Time budget in seconds")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive());
   cmd->add_option("--stop-within", options->stop_within,
                   "Stop once the path is within PCT percent of the exact optimum")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::non_negative());
   cmd->add_option("--json", options->json, "Write the run's record as JSON");
   cmd->add_option("--image", options->image, "Write a picture of map, tree, path and optimum");
   cmd->add_option("--image-scale", options->image_scale, "Picture pixels per map pixel")
       ->capture_default_str()
-      ->check(CLI::Range(1, 8));
+      ->check(cli::range(1, 8));
   cmd->callback([options] {
     const int rc = run_plan(*options);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -13,6 +13,7 @@
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/trainer.hpp"
+#include "cli_checks.hpp"
 #include "guidance.hpp"
 #include "progress.hpp"
 
@@ -142,7 +143,7 @@ void setup_train_command(CLI::App& app) {
   cmd->add_option("--benchmark", o->benchmark_steps,
                   "Time N training steps of the config's model on random data (and the Python "
                   "reference) instead of training")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive());
   cmd->add_option("--device", o->device, "cpu or cuda (needs a CUDA LibTorch)")
       ->capture_default_str();
   cmd->callback([o] {

@@ -235,7 +235,8 @@ bool ConfigReader::push(const char* key) {
 void ConfigReader::pop() {
   const Impl::Frame& frame = impl_->stack.back();
   for (const auto& item : frame.node) {
-    const std::string name = item.first.as<std::string>();
+    if (!item.first.IsScalar()) fail("?", "a key must be a plain name, not a list or mapping");
+    const std::string name = item.first.Scalar();
     if (std::find(frame.known.begin(), frame.known.end(), name) != frame.known.end()) continue;
     std::string best;
     std::size_t best_distance = 3;

@@ -25,6 +25,7 @@ std::string parent_of(const std::string& path) {
 void check_writable(const std::string& path) {
   const std::string dir = parent_of(path);
   std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path + ": cannot write: it is a directory");
   if (!fs::is_directory(dir, ec)) {
     throw InputError(path + ": cannot write: directory '" + dir +
                      "' does not exist (create it first)");
@@ -37,7 +38,6 @@ void check_writable(const std::string& path) {
 
 void write_file_atomic(const std::string& path, std::string_view bytes) {
   check_writable(path);
-  if (fs::is_directory(path)) throw InputError(path + ": cannot write: it is a directory");
   std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" +
                     std::to_string(std::random_device{}() & 0xffffff);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);

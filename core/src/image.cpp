@@ -1,5 +1,6 @@
 #include "cganrrt/core/image.hpp"
 
+#include <cctype>
 #include <cstring>
 
 #include <opencv2/core.hpp>
@@ -22,27 +23,123 @@ RgbImage::RgbImage(int w, int h, Rgb fill) : width(w), height(h) {
 }
 
 namespace {
-// Width and height from a PNG header, so that absurd sizes are refused before decoding.
-bool png_header_size(const std::string& bytes, std::int64_t& w, std::int64_t& h) {
-  static const unsigned char kSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (bytes.size() < 24 || std::memcmp(bytes.data(), kSig, 8) != 0) return false;
-  const auto be32 = [&](std::size_t at) {
-    std::int64_t v = 0;
-    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
-    return v;
-  };
-  w = be32(16);
-  h = be32(20);
+std::int64_t be(std::string_view b, std::size_t at, int n) {
+  std::int64_t v = 0;
+  for (int i = 0; i < n; ++i) v = (v << 8) | static_cast<unsigned char>(b[at + i]);
+  return v;
+}
+std::int64_t le(std::string_view b, std::size_t at, int n) {
+  std::int64_t v = 0;
+  for (int i = n - 1; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(b[at + i]);
+  return v;
+}
+
+// Netpbm (P1-P6): magic, then width and height as decimal text with # comments between.
+bool pnm_size(std::string_view b, std::int64_t& w, std::int64_t& h) {
+  std::size_t i = 2;
+  std::int64_t v[2] = {-1, -1};
+  for (std::int64_t& out : v) {
+    while (i < b.size() && (std::isspace(static_cast<unsigned char>(b[i])) || b[i] == '#')) {
+      if (b[i] == '#') {
+        while (i < b.size() && b[i] != '\n') ++i;
+      } else {
+        ++i;
+      }
+    }
+    std::int64_t n = 0;
+    int digits = 0;
+    for (; i < b.size() && std::isdigit(static_cast<unsigned char>(b[i])) && digits < 12; ++i) {
+      n = n * 10 + (b[i] - '0');
+      ++digits;
+    }
+    if (digits == 0) return false;
+    out = n;
+  }
+  w = v[0];
+  h = v[1];
   return true;
+}
+
+// JPEG: the size is in the first start-of-frame segment.
+bool jpeg_size(std::string_view b, std::int64_t& w, std::int64_t& h) {
+  std::size_t i = 2;
+  while (i + 4 <= b.size()) {
+    if (static_cast<unsigned char>(b[i]) != 0xFF) return false;
+    const auto marker = static_cast<unsigned char>(b[i + 1]);
+    if (marker == 0xFF) {
+      ++i;
+      continue;
+    }
+    if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD9)) {
+      i += 2;
+      continue;
+    }
+    const std::int64_t length = be(b, i + 2, 2);
+    const bool sof =
+        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    if (sof) {
+      if (i + 9 > b.size()) return false;
+      h = be(b, i + 5, 2);
+      w = be(b, i + 7, 2);
+      return true;
+    }
+    i += 2 + static_cast<std::size_t>(length);
+  }
+  return false;
+}
+
+enum class Header { kUnknownFormat, kNoSize, kSize };
+
+// The formats map images come in, with their size read from the header so that absurd sizes are
+// refused before any decoder allocates. Other formats OpenCV could decode are refused outright.
+Header image_header_size(std::string_view b, std::int64_t& w, std::int64_t& h) {
+  static const char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+  if (b.size() >= 8 && std::memcmp(b.data(), kPng, 8) == 0) {
+    if (b.size() < 24) return Header::kNoSize;
+    w = be(b, 16, 4);
+    h = be(b, 20, 4);
+    return Header::kSize;
+  }
+  if (b.size() >= 3 && static_cast<unsigned char>(b[0]) == 0xFF &&
+      static_cast<unsigned char>(b[1]) == 0xD8) {
+    return jpeg_size(b, w, h) ? Header::kSize : Header::kNoSize;
+  }
+  if (b.size() >= 2 && b[0] == 'B' && b[1] == 'M') {
+    if (b.size() < 26) return Header::kNoSize;
+    if (le(b, 14, 4) == 12) {
+      w = le(b, 18, 2);
+      h = le(b, 20, 2);
+    } else {
+      w = le(b, 18, 4);
+      h = le(b, 22, 4);
+      if (h >= (std::int64_t{1} << 31)) h = (std::int64_t{1} << 32) - h;  // top-down rows
+      if (w >= (std::int64_t{1} << 31)) w = -1;
+    }
+    return Header::kSize;
+  }
+  if (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6') {
+    return pnm_size(b, w, h) ? Header::kSize : Header::kNoSize;
+  }
+  return Header::kUnknownFormat;
 }
 }  // namespace
 
-RgbImage load_rgb_image(const std::string& path) {
-  const std::string bytes = read_file(path);
+RgbImage load_rgb_image(const std::string& path) { return decode_rgb_image(read_file(path), path); }
+
+RgbImage decode_rgb_image(std::string_view bytes, const std::string& path) {
   if (bytes.empty()) throw InputError(path + ": the file is empty, expected an image");
+  if (bytes.size() > std::size_t{1} << 30) {
+    throw InputError(path + ": " + std::to_string(bytes.size()) +
+                     " bytes is larger than any map image this tool reads (1 GiB)");
+  }
   std::int64_t w = 0;
   std::int64_t h = 0;
-  if (png_header_size(bytes, w, h) && (w <= 0 || h <= 0 || w * h > kMaxImagePixels)) {
+  const Header header = image_header_size(bytes, w, h);
+  if (header == Header::kUnknownFormat) {
+    throw InputError(path + ": not a readable image (expected PNG, JPEG, BMP or PGM/PPM/PBM)");
+  }
+  if (header == Header::kSize &&
+      (w <= 0 || h <= 0 || w > kMaxImagePixels || h > kMaxImagePixels || w * h > kMaxImagePixels)) {
     throw InputError(path + ": image of " + std::to_string(w) + "x" + std::to_string(h) +
                      " pixels is larger than the limit of " + std::to_string(kMaxImagePixels) +
                      " pixels");

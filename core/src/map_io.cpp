@@ -59,8 +59,7 @@ OccupancyGrid load_image_map(const std::string& path) {
   return occupancy_from_image(load_rgb_image(path));
 }
 
-OccupancyGrid load_ros_map(const std::string& yaml_path) {
-  const std::string text = read_file(yaml_path);
+RosMapInfo parse_ros_map_yaml(const std::string& text, const std::string& yaml_path) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -82,40 +81,52 @@ OccupancyGrid load_ros_map(const std::string& yaml_path) {
   if (!root["image"].IsDefined() || !root["image"].IsScalar()) {
     throw InputError(yaml_path + ": image: missing; a ROS map YAML names its image file");
   }
+  RosMapInfo info;
+  info.image = root["image"].Scalar();
   const double negate = scalar("negate", 0.0);
-  const double occupied_thresh = scalar("occupied_thresh", 0.65);
-  const double free_thresh = scalar("free_thresh", 0.196);
+  info.occupied_thresh = scalar("occupied_thresh", 0.65);
+  info.free_thresh = scalar("free_thresh", 0.196);
   scalar("resolution", 1.0);
-  if (!(occupied_thresh >= 0 && occupied_thresh <= 1) || !(free_thresh >= 0 && free_thresh <= 1) ||
-      free_thresh > occupied_thresh) {
+  if (!(info.occupied_thresh >= 0 && info.occupied_thresh <= 1) ||
+      !(info.free_thresh >= 0 && info.free_thresh <= 1) ||
+      info.free_thresh > info.occupied_thresh) {
     throw InputError(yaml_path + ": expected 0 <= free_thresh <= occupied_thresh <= 1, got " +
-                     std::to_string(free_thresh) + " and " + std::to_string(occupied_thresh));
+                     std::to_string(info.free_thresh) + " and " +
+                     std::to_string(info.occupied_thresh));
   }
   if (negate != 0 && negate != 1) {
     throw InputError(yaml_path + ": negate: expected 0 or 1, got " + std::to_string(negate));
   }
+  info.negate = negate != 0;
   if (const YAML::Node mode = root["mode"]; mode.IsDefined()) {
-    const std::string m = mode.Scalar();
+    const std::string m = mode.IsScalar() ? mode.Scalar() : std::string("a list or mapping");
     if (m != "trinary" && m != "scale") {
       throw InputError(yaml_path + ": mode: '" + m +
                        "' is not supported; use trinary or scale (unknown cells are obstacles)");
     }
   }
-  fs::path image_path = root["image"].Scalar();
-  if (image_path.is_relative()) image_path = fs::path(yaml_path).parent_path() / image_path;
-  const RgbImage image = load_rgb_image(image_path.string());
+  return info;
+}
+
+OccupancyGrid ros_occupancy(const RgbImage& image, const RosMapInfo& info) {
   OccupancyGrid map(image.width, image.height);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const Rgb c = image.at(x, y);
       const double v = (c.r + c.g + c.b) / 3.0;
-      const double p = negate != 0 ? v / 255.0 : (255.0 - v) / 255.0;
-      const bool free = p < free_thresh;
-      if (!free) map.set_occupied(x, y, true);  // occupied or unknown
+      const double p = info.negate ? v / 255.0 : (255.0 - v) / 255.0;
+      if (!(p < info.free_thresh)) map.set_occupied(x, y, true);  // occupied or unknown
     }
   }
   map.update_clearance();
   return map;
+}
+
+OccupancyGrid load_ros_map(const std::string& yaml_path) {
+  const RosMapInfo info = parse_ros_map_yaml(read_file(yaml_path), yaml_path);
+  fs::path image_path = info.image;
+  if (image_path.is_relative()) image_path = fs::path(yaml_path).parent_path() / image_path;
+  return ros_occupancy(load_rgb_image(image_path.string()), info);
 }
 
 OccupancyGrid parse_movingai_map(const std::string& text, const std::string& source) {
@@ -148,8 +159,8 @@ OccupancyGrid parse_movingai_map(const std::string& text, const std::string& sou
       saw_type = true;
     } else if (key == "height" || key == "width") {
       long v = -1;
-      if (!(words >> v) || v <= 0 || v > 16384) {
-        fail(key + ": expected a size between 1 and 16384");
+      if (!(words >> v) || v <= 0 || v > 8192) {
+        fail(key + ": expected a size between 1 and 8192");
       }
       (key == "height" ? height : width) = v;
     } else {

@@ -3,6 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,6 +15,40 @@
 
 namespace cganrrt::datagen {
 namespace fs = std::filesystem;
+
+DatasetEntry parse_manifest_entry(const std::string& line, const std::string& dir,
+                                  const std::string& where) {
+  const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+  const auto bad = [&](const std::string& why) { return core::InputError(where + ": " + why); };
+  if (j.is_discarded() || !j.is_object()) throw bad("not a JSON object");
+  DatasetEntry e;
+  try {
+    e.split = j.at("split").get<std::string>();
+    e.index = j.at("index").get<std::size_t>();
+    e.family = j.at("family").get<std::string>();
+    const fs::path file = j.at("file").get<std::string>();
+    if (file.empty() || file.is_absolute() ||
+        std::any_of(file.begin(), file.end(), [](const fs::path& p) { return p == ".."; })) {
+      throw bad("file '" + file.string() + "' must be a path inside the dataset directory");
+    }
+    e.file = (fs::path(dir) / file).string();
+    const auto point = [&](const char* key) {
+      const auto& p = j.at(key);
+      if (!p.is_array() || p.size() != 2) throw bad(std::string(key) + ": expected [x, y]");
+      return core::Point2{p.at(0).get<double>(), p.at(1).get<double>()};
+    };
+    e.problem = {point("start"), point("goal")};
+    e.optimal_length = j.at("optimal_length").get<double>();
+  } catch (const nlohmann::json::exception& ex) {
+    throw bad(std::string("missing or wrong field: ") + ex.what());
+  }
+  for (const double v : {e.problem.start.x, e.problem.start.y, e.problem.goal.x, e.problem.goal.y,
+                         e.optimal_length}) {
+    if (!std::isfinite(v) || v < 0)
+      throw bad("start, goal and optimal_length must be finite, >= 0");
+  }
+  return e;
+}
 
 std::vector<DatasetEntry> read_dataset(const std::string& dir,
                                        const std::vector<std::string>& splits, int limit) {
@@ -28,34 +65,40 @@ std::vector<DatasetEntry> read_dataset(const std::string& dir,
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
-    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-    const auto bad = [&](const std::string& why) {
-      return core::InputError(manifest.string() + ": line " + std::to_string(line_no) + ": " + why);
-    };
-    if (j.is_discarded() || !j.is_object()) throw bad("not a JSON object");
-    try {
-      DatasetEntry e;
-      e.split = j.at("split").get<std::string>();
-      if (std::find(splits.begin(), splits.end(), e.split) == splits.end()) continue;
-      if (limit > 0 && taken[e.split] >= limit) continue;
-      e.index = j.at("index").get<std::size_t>();
-      e.family = j.at("family").get<std::string>();
-      e.file = (fs::path(dir) / j.at("file").get<std::string>()).string();
-      const auto& s = j.at("start");
-      const auto& g = j.at("goal");
-      e.problem = {{s.at(0).get<double>(), s.at(1).get<double>()},
-                   {g.at(0).get<double>(), g.at(1).get<double>()}};
-      e.optimal_length = j.at("optimal_length").get<double>();
-      ++taken[e.split];
-      out.push_back(std::move(e));
-    } catch (const nlohmann::json::exception& ex) {
-      throw bad(std::string("missing or wrong field: ") + ex.what());
-    }
+    DatasetEntry e =
+        parse_manifest_entry(line, dir, manifest.string() + ": line " + std::to_string(line_no));
+    if (std::find(splits.begin(), splits.end(), e.split) == splits.end()) continue;
+    if (limit > 0 && taken[e.split] >= limit) continue;
+    ++taken[e.split];
+    out.push_back(std::move(e));
   }
   for (const auto& s : splits) {
     if (!taken.count(s)) throw core::InputError(manifest.string() + ": no samples of split " + s);
   }
   return out;
+}
+
+void check_images(const std::vector<DatasetEntry>& entries) {
+  for (const DatasetEntry& e : entries) {
+    std::ifstream in(e.file, std::ios::binary);
+    if (!in) throw core::InputError(e.file + ": no such file (listed in the dataset manifest)");
+    unsigned char head[24] = {};
+    in.read(reinterpret_cast<char*>(head), sizeof head);
+    static const unsigned char kSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (in.gcount() != sizeof head || std::memcmp(head, kSig, 8) != 0) {
+      throw core::InputError(e.file + ": not a PNG image (truncated or replaced?)");
+    }
+    const auto be32 = [&](int at) {
+      return (std::uint32_t{head[at]} << 24) | (std::uint32_t{head[at + 1]} << 16) |
+             (std::uint32_t{head[at + 2]} << 8) | std::uint32_t{head[at + 3]};
+    };
+    const std::uint32_t w = be32(16);
+    const std::uint32_t h = be32(20);
+    if (h == 0 || w != 2 * h) {
+      throw core::InputError(e.file + ": expected input and target side by side (2:1), got " +
+                             std::to_string(w) + "x" + std::to_string(h));
+    }
+  }
 }
 
 DatasetSample load_sample(const DatasetEntry& entry) {

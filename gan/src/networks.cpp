@@ -6,19 +6,6 @@
 
 namespace cganrrt::gan {
 
-void ModelConfig::validate(const std::string& source) const {
-  const auto fail = [&](const std::string& key, const std::string& message) {
-    throw core::ConfigError(source + ": model." + key + ": " + message);
-  };
-  if (image_size % (1 << levels) != 0) {
-    fail("image_size", "must be divisible by 2^levels = " + std::to_string(1 << levels) +
-                           " (the U-Net halves it levels times), got " +
-                           std::to_string(image_size));
-  }
-  if (levels < 5) fail("levels", "must be at least 5 (three dropout blocks plus ends)");
-  if ((image_size >> d_layers) < 4) fail("d_layers", "leaves the discriminator under 4 px");
-}
-
 namespace {
 namespace nn = torch::nn;
 

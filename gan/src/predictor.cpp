@@ -12,48 +12,6 @@
 
 namespace cganrrt::gan {
 
-namespace {
-struct Meta {
-  std::string format;
-  int version = 0;
-  ModelConfig model;
-  std::string dropout_rule;
-  std::string colors;
-  template <class A>
-  void serialize(A& a) {
-    a.visit("format", format);
-    a.visit("version", version);
-    a.visit("model", model);
-    a.visit("dropout_rule", dropout_rule);
-    a.visit("colors", colors);
-  }
-};
-}  // namespace
-
-ModelConfig parse_generator_metadata(const std::string& json, const std::string& source) {
-  // JSON is YAML, so the strict config reader checks every key and value.
-  Meta meta;
-  try {
-    meta = core::ConfigReader::read_string<Meta>(json, source + " metadata");
-  } catch (const core::ConfigError& e) {
-    throw core::InputError(std::string(e.what()) + " (is it a cganrrt generator?)");
-  }
-  if (meta.format != "cganrrt-generator") {
-    throw core::InputError(source + ": metadata format '" + meta.format +
-                           "' is not a cganrrt generator");
-  }
-  if (meta.version != 1) {
-    throw core::InputError(source + ": generator format version " + std::to_string(meta.version) +
-                           " is not supported (expected 1); re-export it with this cganrrt");
-  }
-  try {
-    meta.model.validate(source + " metadata");
-  } catch (const core::ConfigError& e) {
-    throw core::InputError(e.what());
-  }
-  return meta.model;
-}
-
 struct Predictor::Impl {
   torch::jit::Module module;
   ModelConfig config;

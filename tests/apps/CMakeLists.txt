@@ -4,9 +4,19 @@ set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/../data)
 set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(MAKE_DIRECTORY ${OUT})
 
-# cganrrt_cli_test(<name> <exit code> <regex> <args...>)
+# cganrrt_cli_test(<name> <exit code> <regex> [ABSENT <path>] <args...>): the run must exit with
+# <exit code>, print a line matching <regex>, and (with ABSENT) leave <path> nonexistent.
 function(cganrrt_cli_test name rc regex)
-  add_test(NAME cli.${name} COMMAND ${EXPECT} ${rc} ${regex} $<TARGET_FILE:cganrrt> ${ARGN})
+  set(args ${ARGN})
+  set(absent)
+  list(GET args 0 first)
+  if(first STREQUAL "ABSENT")
+    list(GET args 1 path)
+    set(absent --absent ${path})
+    list(REMOVE_AT args 0 1)
+  endif()
+  add_test(NAME cli.${name}
+           COMMAND ${EXPECT} ${absent} ${rc} ${regex} $<TARGET_FILE:cganrrt> ${args})
   set_tests_properties(cli.${name} PROPERTIES LABELS integration)
 endfunction()
 
@@ -20,7 +30,8 @@ add_test(NAME cli.json_keys
   COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --seed 4 --iterations 5000 --json ${OUT}/keys.json && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_plan_json.py ${OUT}/keys.json")
 set_tests_properties(cli.json_keys PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "\nok\n")
 cganrrt_cli_test(start_in_obstacle 1 "--start 32,32 lies inside an obstacle"
-  plan --map ${DATA}/wall.png --start 32,32 --goal 56,32)
+  ABSENT ${OUT}/obstacle.json
+  plan --map ${DATA}/wall.png --start 32,32 --goal 56,32 --json ${OUT}/obstacle.json)
 cganrrt_cli_test(goal_outside 1 "--goal 99,3 is outside the 64x64 map"
   plan --map ${DATA}/wall.png --start 8,32 --goal 99,3)
 cganrrt_cli_test(start_malformed 1 "--start: expected X,Y"
@@ -28,7 +39,8 @@ cganrrt_cli_test(start_malformed 1 "--start: expected X,Y"
 cganrrt_cli_test(start_nan 1 "--start: expected X,Y with two finite numbers"
   plan --map ${DATA}/wall.png --start nan,3 --goal 56,32)
 cganrrt_cli_test(unreachable 1 "cannot be reached"
-  plan --map ${DATA}/enclosed.png --start 4,4 --goal 40,40)
+  ABSENT ${OUT}/unreachable.png
+  plan --map ${DATA}/enclosed.png --start 4,4 --goal 40,40 --image ${OUT}/unreachable.png)
 cganrrt_cli_test(missing_map 1 "no such file"
   plan --map ${DATA}/nothere.png --start 4,4 --goal 40,40)
 cganrrt_cli_test(not_an_image 1 "not a readable image"
@@ -47,15 +59,93 @@ add_test(NAME cli.datagen_small
   COMMAND sh -c "rm -rf ${OUT}/ds && $<TARGET_FILE:cganrrt> datagen --maps 3 --out ${OUT}/ds --threads 2 && $<TARGET_FILE:cganrrt> datagen --maps 3 --out ${OUT}/ds 2>&1 | grep -q '0 new, 6 kept' && test $(wc -l < ${OUT}/ds/manifest.jsonl) -eq 6 && ls ${OUT}/ds/test_unseen/000005.png && echo datagen-ok")
 set_tests_properties(cli.datagen_small PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "datagen-ok")
 cganrrt_cli_test(datagen_bad_shard 1 "--shard: expected I/K"
-  datagen --maps 3 --out ${OUT}/ds_bad --shard 3/2)
+  ABSENT ${OUT}/ds_bad datagen --maps 3 --out ${OUT}/ds_bad --shard 3/2)
 cganrrt_cli_test(datagen_config_typo 1 "families.maze.wal: unknown key .did you mean 'wall'"
-  datagen --maps 3 --out ${OUT}/ds_typo --config ${DATA}/datagen_typo.yaml)
+  ABSENT ${OUT}/ds_typo datagen --maps 3 --out ${OUT}/ds_typo --config ${DATA}/datagen_typo.yaml)
 cganrrt_cli_test(datagen_impossible 1 "problem.min_distance: no two points"
-  datagen --maps 3 --out ${OUT}/ds_imp --config ${DATA}/datagen_impossible.yaml)
+  ABSENT ${OUT}/ds_imp datagen --maps 3 --out ${OUT}/ds_imp --config ${DATA}/datagen_impossible.yaml)
 cganrrt_cli_test(datagen_unwritable 1 "cannot create the output directory"
   datagen --maps 3 --out /proc/cganrrt/ds)
 cganrrt_cli_test(datagen_merge_not_a_dataset 1 "no datagen.yaml"
   datagen --merge --out ${OUT}/not_a_dataset)
+
+# The bad-input suite: broken, huge and wrong-format maps, bad points and numbers, bad configs,
+# unwritable outputs. Each must fail with one clear line and no output left behind.
+set(BAD ${DATA}/bad)
+set(WALL --map ${DATA}/wall.png --start 8,32 --goal 56,32)
+cganrrt_cli_test(map_empty 1 "the file is empty, expected an image"
+  plan --map ${BAD}/empty.png --start 1,1 --goal 5,5)
+cganrrt_cli_test(map_truncated 1 "truncated.png: not a readable image"
+  plan --map ${BAD}/truncated.png --start 1,1 --goal 5,5)
+cganrrt_cli_test(map_huge_header 1 "image of 50000x50000 pixels is larger than the limit"
+  plan --map ${BAD}/huge_header.png --start 1,1 --goal 5,5)
+cganrrt_cli_test(map_text_as_movingai 1 "not_a_map.map: line 1: unexpected header line"
+  plan --map ${BAD}/not_a_map.map --start 1,1 --goal 5,5)
+cganrrt_cli_test(map_png_as_movingai 1 "png.map: line 1: unexpected header line"
+  plan --map ${OUT}/png.map --start 1,1 --goal 5,5)
+cganrrt_cli_test(map_png_as_ros 1 "png.yaml: .*(not valid YAML|expected a ROS map_server YAML)"
+  plan --map ${OUT}/png.yaml --start 1,1 --goal 5,5)
+cganrrt_cli_test(movingai_short 1 "short_rows.map: line 6: expected 4 map rows, found 2"
+  plan --map ${BAD}/short_rows.map --start 1,1 --goal 2,2)
+cganrrt_cli_test(ros_no_image 1 "image: missing. a ROS map YAML names its image file"
+  plan --map ${BAD}/ros_no_image.yaml --start 1,1 --goal 5,5)
+cganrrt_cli_test(ros_missing_pgm 1 "nothere.pgm: no such file"
+  plan --map ${BAD}/ros_missing_pgm.yaml --start 1,1 --goal 5,5)
+cganrrt_cli_test(ros_bad_negate 1 "negate: expected 0 or 1"
+  plan --map ${BAD}/ros_bad_negate.yaml --start 1,1 --goal 5,5)
+cganrrt_cli_test(start_equals_goal 1 "--start and --goal are the same point"
+  plan --map ${DATA}/wall.png --start 8,32 --goal 8,32)
+cganrrt_cli_test(goal_inf 1 "--goal: expected X,Y with two finite numbers"
+  plan --map ${DATA}/wall.png --start 8,32 --goal inf,3)
+cganrrt_cli_test(start_three_numbers 1 "--start: expected X,Y .* got '8,32,1'"
+  plan --map ${DATA}/wall.png --start 8,32,1 --goal 56,32)
+cganrrt_cli_test(start_negative 1 "--start -1,32 is outside the 64x64 map"
+  plan --map ${DATA}/wall.png --start -1,32 --goal 56,32)
+cganrrt_cli_test(iterations_negative 2 "--iterations: expected a number > 0, got '-5'"
+  plan ${WALL} --iterations -5)
+cganrrt_cli_test(time_limit_zero 2 "--time-limit: expected a number > 0, got '0'"
+  plan ${WALL} --time-limit 0)
+cganrrt_cli_test(stop_within_text 2 "--stop-within: .*'five'"
+  plan ${WALL} --stop-within five)
+cganrrt_cli_test(guidance_share_absurd 2 "--guidance-share: expected a number from 0 to 1"
+  plan ${WALL} --planner cgan-rrtstar --guidance-share 1.5)
+cganrrt_cli_test(missing_required 2 "--map is required"
+  plan --start 1,1 --goal 5,5)
+cganrrt_cli_test(config_wrong_type 1 "planner.step_size: expected a number, got 'six'"
+  plan ${WALL} --config ${BAD}/plan_wrong_type.yaml)
+cganrrt_cli_test(config_negative 1 "planner.step_size: expected a number > 0, got -6"
+  plan ${WALL} --config ${BAD}/plan_negative.yaml)
+cganrrt_cli_test(config_not_yaml 1 "not_yaml.yaml: line 2: not valid YAML"
+  plan ${WALL} --config ${BAD}/not_yaml.yaml)
+cganrrt_cli_test(config_missing 1 "nothere.yaml: no such file"
+  plan ${WALL} --config ${BAD}/nothere.yaml)
+cganrrt_cli_test(json_is_directory 1 "cannot write: it is a directory"
+  plan ${WALL} --json ${OUT})
+cganrrt_cli_test(image_unwritable_keeps_json_away 1 "cannot write: directory '/nonexistent'"
+  ABSENT ${OUT}/early.json plan ${WALL} --json ${OUT}/early.json --image /nonexistent/x.png)
+cganrrt_cli_test(datagen_zero_maps 2 "--maps: expected a number > 0, got '0'"
+  ABSENT ${OUT}/ds_zero datagen --maps 0 --out ${OUT}/ds_zero)
+cganrrt_cli_test(datagen_wrong_key 1 "datagen_wrong_type.yaml: maps: unknown key"
+  ABSENT ${OUT}/ds_key datagen --maps 3 --out ${OUT}/ds_key --config ${BAD}/datagen_wrong_type.yaml)
+cganrrt_cli_test(datagen_other_config 1 "holds a dataset made with a different configuration"
+  datagen --maps 3 --seed 99 --out ${OUT}/ds)
+set_tests_properties(cli.datagen_other_config PROPERTIES FIXTURES_REQUIRED small_dataset)
+cganrrt_cli_test(makemap_bad_family 1 "--family: expected one of rectangles, walls, maze"
+  ABSENT ${OUT}/makemap_bad.png makemap --family nope --out ${OUT}/makemap_bad.png)
+cganrrt_cli_test(eval_no_dataset 1 "nothing/manifest.jsonl: cannot open"
+  ABSENT ${OUT}/eval_nothing eval --data ${OUT}/nothing --out ${OUT}/eval_nothing)
+cganrrt_cli_test(bench_no_dataset 1 "nothing/manifest.jsonl: cannot open"
+  ABSENT ${OUT}/bench_nothing bench --data ${OUT}/nothing --out ${OUT}/bench_nothing)
+cganrrt_cli_test(unknown_subcommand 2 "subcommand is required|not expected"
+  fly)
+
+# Map files of the wrong format under a map extension.
+add_test(NAME cli.wrong_format_setup
+  COMMAND sh -c "cp ${DATA}/wall.png ${OUT}/png.map && cp ${DATA}/wall.png ${OUT}/png.yaml")
+set_tests_properties(cli.wrong_format_setup PROPERTIES LABELS integration FIXTURES_SETUP wrong_format)
+set_tests_properties(cli.map_png_as_movingai cli.map_png_as_ros PROPERTIES
+  FIXTURES_REQUIRED wrong_format)
+set_tests_properties(cli.datagen_small PROPERTIES FIXTURES_SETUP small_dataset)
 
 if(CGANRRT_WITH_TORCH)
   # datagen -> train -> gen.pt, through the binary.
@@ -74,6 +164,24 @@ if(CGANRRT_WITH_TORCH)
   set_tests_properties(cli.plan_cgan_wrong_size PROPERTIES FIXTURES_REQUIRED tiny_model)
   cganrrt_cli_test(plan_cgan_foreign_model 1 "not a readable TorchScript model"
     plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${DATA}/wall.png)
+  # Broken copies of the 64 px dataset (one image missing, one of the wrong size, a torn
+  # manifest) and a truncated model: eval must refuse each before writing anything.
+  add_test(NAME cli.bad_datasets_setup
+    COMMAND sh -c "for d in missing missized torn; do rm -rf ${OUT}/ds64_$d && cp -r ${OUT}/ds64 ${OUT}/ds64_$d; done && rm ${OUT}/ds64_missing/test_seen/000016.png && cp ${DATA}/wall.png ${OUT}/ds64_missized/test_seen/000016.png && head -c 100 ${OUT}/ds64/manifest.jsonl > ${OUT}/ds64_torn/manifest.jsonl && head -c 3000 ${OUT}/run64/gen.pt > ${OUT}/truncated.pt")
+  set_tests_properties(cli.bad_datasets_setup PROPERTIES LABELS integration
+    FIXTURES_SETUP bad_datasets FIXTURES_REQUIRED tiny_model)
+  set(regex_missing "000016.png: no such file .listed in the dataset manifest")
+  set(regex_missized "000016.png: expected input and target side by side")
+  set(regex_torn "manifest.jsonl: line 1: not a JSON object")
+  foreach(kind missing missized torn)
+    cganrrt_cli_test(eval_dataset_${kind} 1 "${regex_${kind}}" ABSENT ${OUT}/eval_${kind}
+      eval --data ${OUT}/ds64_${kind} --model ${OUT}/run64/gen.pt --out ${OUT}/eval_${kind})
+    set_tests_properties(cli.eval_dataset_${kind} PROPERTIES FIXTURES_REQUIRED bad_datasets)
+  endforeach()
+  cganrrt_cli_test(plan_truncated_model 1 "truncated.pt: not a readable TorchScript model"
+    ABSENT ${OUT}/trunc.json
+    plan ${WALL} --planner cgan-rrtstar --model ${OUT}/truncated.pt --json ${OUT}/trunc.json)
+  set_tests_properties(cli.plan_truncated_model PROPERTIES FIXTURES_REQUIRED bad_datasets)
   cganrrt_cli_test(train_missing_data 1 "no training images"
     train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${OUT}/nothing --out ${OUT}/run_nodata)
   cganrrt_cli_test(train_config_typo 1 "model.ngff: unknown key .did you mean 'ngf'"

@@ -109,7 +109,7 @@ TEST_F(MapIo, MovingAiErrorsNameTheLine) {
   write("type.map", "type hex\nheight 1\nwidth 1\nmap\n.\n");
   EXPECT_NE(error_of("type.map").find("type 'hex' is not supported"), std::string::npos);
   write("huge.map", "type octile\nheight 50000\nwidth 50000\nmap\n");
-  EXPECT_NE(error_of("huge.map").find("between 1 and 16384"), std::string::npos);
+  EXPECT_NE(error_of("huge.map").find("between 1 and 8192"), std::string::npos);
 }
 
 TEST_F(MapIo, BrokenImagesAreClearErrors) {
@@ -125,6 +125,20 @@ TEST_F(MapIo, BrokenImagesAreClearErrors) {
   huge += std::string(20, '\0');
   write("huge.png", huge);
   EXPECT_NE(error_of("huge.png").find("larger than the limit"), std::string::npos);
+  // So are huge Netpbm, BMP and JPEG headers (found by fuzzing: the decoder tried to allocate).
+  write("huge.pgm", "P5\n# comment\n362222 2222\n255\n");
+  EXPECT_NE(error_of("huge.pgm").find("362222x2222 pixels is larger"), std::string::npos);
+  std::string bmp = "BM" + std::string(12, '\0') + std::string("\x28\0\0\0", 4) +
+                    std::string("\x50\xc3\0\0\x50\xc3\0\0", 8) + std::string(30, '\0');
+  write("huge.bmp", bmp);
+  EXPECT_NE(error_of("huge.bmp").find("50000x50000 pixels"), std::string::npos);
+  const std::string jpeg =
+      std::string("\xff\xd8\xff\xc0\x00\x11\x08\xc3\x50\xc3\x50", 11) + std::string(20, '\0');
+  write("huge.jpg", jpeg);
+  EXPECT_NE(error_of("huge.jpg").find("50000x50000 pixels"), std::string::npos);
+  // Formats that are not map images are refused rather than handed to a decoder.
+  write("anim.gif", "GIF89a\x10\x00\x10\x00");
+  EXPECT_NE(error_of("anim.gif").find("expected PNG, JPEG, BMP or PGM"), std::string::npos);
 }
 
 TEST_F(MapIo, AtomicWriteLeavesNoTemporaryFiles) {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cganrrt::core {
@@ -10,7 +11,7 @@ struct Rgb {
   std::uint8_t r = 0;
   std::uint8_t g = 0;
   std::uint8_t b = 0;
-  friend bool operator==(Rgb a, Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+  friend bool operator==(Rgb p, Rgb q) { return p.r == q.r && p.g == q.g && p.b == q.b; }
 };
 
 // 8-bit RGB image, row-major, 3 bytes per pixel. Kept free of OpenCV types so that only core's
@@ -34,11 +35,14 @@ struct RgbImage {
   }
 };
 
-// Largest image any loader accepts (pixels); larger inputs are refused before decoding.
-inline constexpr std::int64_t kMaxImagePixels = std::int64_t{16384} * 16384;
+// Largest map any loader accepts (pixels, 8192 x 8192); larger inputs are refused before decoding.
+// At this size an image takes 192 MiB as RGB and planning structures about as much again.
+inline constexpr std::int64_t kMaxImagePixels = std::int64_t{8192} * 8192;
 
 // Reads a PNG/JPEG/BMP/PGM... as RGB. Throws InputError naming the file on any failure.
 RgbImage load_rgb_image(const std::string& path);
+// Decodes image bytes held in memory; `source` names them in errors.
+RgbImage decode_rgb_image(std::string_view bytes, const std::string& source);
 // Encodes to PNG in memory (deterministic bytes for the same image).
 std::vector<std::uint8_t> encode_png(const RgbImage& image, int compression = 3);
 // Writes a PNG atomically (temporary file + rename). Throws InputError if it cannot be written.

@@ -23,6 +23,15 @@ OccupancyGrid occupancy_from_image(const struct RgbImage& image);
 // trinary|scale). Occupancy probability p = (255 - v) / 255, or v / 255 with negate: 1;
 // p > occupied_thresh is occupied, p < free_thresh is free, and unknown cells count as obstacles.
 OccupancyGrid load_ros_map(const std::string& yaml_path);
+struct RosMapInfo {
+  std::string image;  // as written in the YAML (relative to the YAML's directory)
+  bool negate = false;
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.196;
+};
+// The two halves of load_ros_map: the checked YAML, and the occupancy of its decoded image.
+RosMapInfo parse_ros_map_yaml(const std::string& text, const std::string& yaml_path);
+OccupancyGrid ros_occupancy(const struct RgbImage& image, const RosMapInfo& info);
 
 // MovingAI .map: "type octile", "height H", "width W", "map", then H rows; '.', 'G', 'S' are
 // passable and '@', 'O', 'T', 'W' blocked. LF or CRLF line ends.

@@ -19,10 +19,18 @@ struct DatasetEntry {
   double optimal_length = 0.0;
 };
 
+// One manifest line; `where` names the file and line in errors. Paths must stay inside `dir`.
+DatasetEntry parse_manifest_entry(const std::string& line, const std::string& dir,
+                                  const std::string& where);
+
 // Entries of the given splits in index order, at most `limit` per split (0 = all). Throws
 // core::InputError naming the file and line for a missing or malformed manifest.
 std::vector<DatasetEntry> read_dataset(const std::string& dir,
                                        const std::vector<std::string>& splits, int limit);
+
+// Checks, by their PNG headers only, that every entry's image exists and is 2:1, so that a long
+// evaluation fails before it starts instead of at the broken sample.
+void check_images(const std::vector<DatasetEntry>& entries);
 
 struct DatasetSample {
   core::RgbImage input;   // map + start + goal

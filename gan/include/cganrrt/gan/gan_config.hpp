@@ -92,4 +92,8 @@ struct GanConfig {
   }
 };
 
+// Parses and checks gen.pt metadata (JSON); `source` names the file in errors. Throws
+// core::InputError for anything that is not the metadata of a cganrrt generator.
+ModelConfig parse_generator_metadata(const std::string& json, const std::string& source);
+
 }  // namespace cganrrt::gan

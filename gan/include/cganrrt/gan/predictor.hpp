@@ -32,7 +32,4 @@ class Predictor {
   std::unique_ptr<Impl> impl_;
 };
 
-// Parses and checks gen.pt metadata (JSON); `source` names the file in errors.
-ModelConfig parse_generator_metadata(const std::string& json, const std::string& source);
-
 }  // namespace cganrrt::gan

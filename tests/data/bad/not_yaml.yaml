@@ -1,0 +1,2 @@
+planner: [unclosed
+  - : :

@@ -1,0 +1,2 @@
+planner:
+  step_size: six

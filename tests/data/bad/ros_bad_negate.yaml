@@ -1,0 +1,2 @@
+image: ../ros/map.pgm
+negate: 2

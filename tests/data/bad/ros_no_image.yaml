@@ -1,0 +1,3 @@
+resolution: 0.05
+origin: [0, 0, 0]
+negate: 0

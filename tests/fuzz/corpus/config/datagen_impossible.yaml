@@ -1,0 +1,2 @@
+problem:
+  min_distance: 5000

@@ -1,0 +1,3 @@
+families:
+  maze:
+    wal: 3

@@ -1,0 +1,2 @@
+model:
+  image_size: 200

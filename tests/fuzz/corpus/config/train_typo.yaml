@@ -1,0 +1,2 @@
+model:
+  ngff: 4
