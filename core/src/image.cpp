@@ -91,7 +91,8 @@ bool jpeg_size(std::string_view b, std::int64_t& w, std::int64_t& h) {
 enum class Header { kUnknownFormat, kNoSize, kSize };
 
 // The formats map images come in, with their size read from the header so that absurd sizes are
-// refused before any decoder allocates. Other formats OpenCV could decode are refused outright.
+// refused before any decoder allocates. Other formats OpenCV could decode, and headers whose size
+// cannot be read (decoders are more lenient than the format), are refused outright.
 Header image_header_size(std::string_view b, std::int64_t& w, std::int64_t& h) {
   static const char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
   if (b.size() >= 8 && std::memcmp(b.data(), kPng, 8) == 0) {
@@ -138,8 +139,10 @@ RgbImage decode_rgb_image(std::string_view bytes, const std::string& path) {
   if (header == Header::kUnknownFormat) {
     throw InputError(path + ": not a readable image (expected PNG, JPEG, BMP or PGM/PPM/PBM)");
   }
-  if (header == Header::kSize &&
-      (w <= 0 || h <= 0 || w > kMaxImagePixels || h > kMaxImagePixels || w * h > kMaxImagePixels)) {
+  if (header == Header::kNoSize) {
+    throw InputError(path + ": not a readable image: its header is truncated or malformed");
+  }
+  if (w <= 0 || h <= 0 || w > kMaxImagePixels || h > kMaxImagePixels || w * h > kMaxImagePixels) {
     throw InputError(path + ": image of " + std::to_string(w) + "x" + std::to_string(h) +
                      " pixels is larger than the limit of " + std::to_string(kMaxImagePixels) +
                      " pixels");

@@ -191,7 +191,7 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
   return s;
 }
 
-std::string manifest_line(const Sample& s) {
+std::string manifest_line(const Sample& s, std::size_t image_bytes) {
   nlohmann::json j = {{"index", s.index},
                       {"split", kSplitNames[s.split]},
                       {"family", std::string(core::enum_name(s.family))},
@@ -201,7 +201,8 @@ std::string manifest_line(const Sample& s) {
                       {"goal", {s.problem.goal.x, s.problem.goal.y}},
                       {"optimal_length", s.optimal_length},
                       {"rrt_lengths", s.rrt_lengths},
-                      {"map_attempts", s.map_attempts}};
+                      {"map_attempts", s.map_attempts},
+                      {"bytes", image_bytes}};
   return j.dump();
 }
 
@@ -213,8 +214,9 @@ std::string manifest_name(int shard_index, int shard_count) {
 
 namespace {
 
-// Lines of a manifest that parse and whose image exists, by index. A torn last line (a killed
-// run) or a line whose image is gone is dropped, so that sample is made again.
+// Lines of a manifest that parse and whose image exists with the size the line records, by index.
+// A torn last line (a killed run) or a line whose image is gone or of another size is dropped, so
+// that sample is made again.
 std::map<std::size_t, std::string> read_manifest(const fs::path& file, const fs::path& dir) {
   std::map<std::size_t, std::string> lines;
   std::ifstream in(file);
@@ -226,7 +228,10 @@ std::map<std::size_t, std::string> read_manifest(const fs::path& file, const fs:
     }
     const fs::path image = dir / j["file"].get<std::string>();
     std::error_code ec;
-    if (!fs::is_regular_file(image, ec) || fs::file_size(image, ec) == 0) continue;
+    if (!fs::is_regular_file(image, ec)) continue;
+    const std::uintmax_t size = fs::file_size(image, ec);
+    if (ec || size == 0) continue;
+    if (j.contains("bytes") && (!j["bytes"].is_number_unsigned() || j["bytes"] != size)) continue;
     lines[j["index"].get<std::size_t>()] = line;
   }
   return lines;
@@ -348,7 +353,7 @@ RunReport run_datagen(const DatagenConfig& config, const RunOptions& options) {
         core::write_file_atomic(
             (out / sample_file(s.index, s.split)).string(),
             std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-        const std::string line = manifest_line(s);
+        const std::string line = manifest_line(s, png.size());
         std::lock_guard<std::mutex> lock(mutex);
         appender.append(line);
         done[s.index] = line;

@@ -39,6 +39,7 @@ DatasetEntry parse_manifest_entry(const std::string& line, const std::string& di
     };
     e.problem = {point("start"), point("goal")};
     e.optimal_length = j.at("optimal_length").get<double>();
+    if (j.contains("bytes")) e.bytes = j.at("bytes").get<std::int64_t>();
   } catch (const nlohmann::json::exception& ex) {
     throw bad(std::string("missing or wrong field: ") + ex.what());
   }
@@ -97,6 +98,12 @@ void check_images(const std::vector<DatasetEntry>& entries) {
     if (h == 0 || w != 2 * h) {
       throw core::InputError(e.file + ": expected input and target side by side (2:1), got " +
                              std::to_string(w) + "x" + std::to_string(h));
+    }
+    in.seekg(0, std::ios::end);
+    if (e.bytes >= 0 && static_cast<std::int64_t>(in.tellg()) != e.bytes) {
+      throw core::InputError(e.file + ": " + std::to_string(static_cast<std::int64_t>(in.tellg())) +
+                             " bytes, but the manifest recorded " + std::to_string(e.bytes) +
+                             " (truncated or replaced?)");
     }
   }
 }

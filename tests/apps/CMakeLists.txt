@@ -69,6 +69,12 @@ cganrrt_cli_test(datagen_unwritable 1 "cannot create the output directory"
 cganrrt_cli_test(datagen_merge_not_a_dataset 1 "no datagen.yaml"
   datagen --merge --out ${OUT}/not_a_dataset)
 
+# SIGKILL at random moments, restart, and compare with an uninterrupted run.
+add_test(NAME cli.datagen_kill_resume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh datagen $<TARGET_FILE:cganrrt> ${OUT}/kill_datagen ${DATA} 6)
+set_tests_properties(cli.datagen_kill_resume PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "kill-resume-ok")
+
 # The bad-input suite: broken, huge and wrong-format maps, bad points and numbers, bad configs,
 # unwritable outputs. Each must fail with one clear line and no output left behind.
 set(BAD ${DATA}/bad)
@@ -164,16 +170,21 @@ if(CGANRRT_WITH_TORCH)
   set_tests_properties(cli.plan_cgan_wrong_size PROPERTIES FIXTURES_REQUIRED tiny_model)
   cganrrt_cli_test(plan_cgan_foreign_model 1 "not a readable TorchScript model"
     plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${DATA}/wall.png)
-  # Broken copies of the 64 px dataset (one image missing, one of the wrong size, a torn
-  # manifest) and a truncated model: eval must refuse each before writing anything.
+  add_test(NAME cli.train_kill_resume
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh train $<TARGET_FILE:cganrrt> ${OUT}/kill_train ${DATA} 6)
+  set_tests_properties(cli.train_kill_resume PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "kill-resume-ok")
+  # Broken copies of the 64 px dataset (one image missing, one of the wrong size, one truncated, a
+  # torn manifest) and a truncated model: eval must refuse each before writing anything.
   add_test(NAME cli.bad_datasets_setup
-    COMMAND sh -c "for d in missing missized torn; do rm -rf ${OUT}/ds64_$d && cp -r ${OUT}/ds64 ${OUT}/ds64_$d; done && rm ${OUT}/ds64_missing/test_seen/000016.png && cp ${DATA}/wall.png ${OUT}/ds64_missized/test_seen/000016.png && head -c 100 ${OUT}/ds64/manifest.jsonl > ${OUT}/ds64_torn/manifest.jsonl && head -c 3000 ${OUT}/run64/gen.pt > ${OUT}/truncated.pt")
+    COMMAND sh -c "for d in missing missized truncated torn; do rm -rf ${OUT}/ds64_$d && cp -r ${OUT}/ds64 ${OUT}/ds64_$d; done && rm ${OUT}/ds64_missing/test_seen/000016.png && head -c 400 ${OUT}/ds64/test_seen/000016.png > ${OUT}/ds64_truncated/test_seen/000016.png && cp ${DATA}/wall.png ${OUT}/ds64_missized/test_seen/000016.png && head -c 100 ${OUT}/ds64/manifest.jsonl > ${OUT}/ds64_torn/manifest.jsonl && head -c 3000 ${OUT}/run64/gen.pt > ${OUT}/truncated.pt")
   set_tests_properties(cli.bad_datasets_setup PROPERTIES LABELS integration
     FIXTURES_SETUP bad_datasets FIXTURES_REQUIRED tiny_model)
   set(regex_missing "000016.png: no such file .listed in the dataset manifest")
   set(regex_missized "000016.png: expected input and target side by side")
+  set(regex_truncated "000016.png: 400 bytes, but the manifest recorded")
   set(regex_torn "manifest.jsonl: line 1: not a JSON object")
-  foreach(kind missing missized torn)
+  foreach(kind missing missized truncated torn)
     cganrrt_cli_test(eval_dataset_${kind} 1 "${regex_${kind}}" ABSENT ${OUT}/eval_${kind}
       eval --data ${OUT}/ds64_${kind} --model ${OUT}/run64/gen.pt --out ${OUT}/eval_${kind})
     set_tests_properties(cli.eval_dataset_${kind} PROPERTIES FIXTURES_REQUIRED bad_datasets)

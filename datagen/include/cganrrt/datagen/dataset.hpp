@@ -132,8 +132,9 @@ struct StageTimes {
 
 Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* times = nullptr);
 
-// The manifest line of a sample (JSON, no newline).
-std::string manifest_line(const Sample& sample);
+// The manifest line of a sample (JSON, no newline); `image_bytes` is the size of its PNG, checked
+// when a run resumes and when a dataset is read.
+std::string manifest_line(const Sample& sample, std::size_t image_bytes);
 
 struct RunOptions {
   std::string out;

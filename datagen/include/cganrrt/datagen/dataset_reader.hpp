@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct DatasetEntry {
   std::string file;  // absolute or relative to the working directory
   planner::Problem problem;
   double optimal_length = 0.0;
+  std::int64_t bytes = -1;  // size of the image file; -1 for datasets made before it was recorded
 };
 
 // One manifest line; `where` names the file and line in errors. Paths must stay inside `dir`.
