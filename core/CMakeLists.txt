@@ -5,6 +5,7 @@ add_library(cganrrt_core
   src/geometry.cpp
   src/image.cpp
   src/map_io.cpp
+  src/memory.cpp
   src/occupancy.cpp
   src/render.cpp
   src/rng.cpp

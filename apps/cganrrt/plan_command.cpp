@@ -13,6 +13,7 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/map_io.hpp"
+#include "cganrrt/core/memory.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
@@ -35,6 +36,7 @@ struct PlanOptions {
   std::size_t iterations = 200000;
   double time_limit = 30.0;
   double stop_within = -1.0;
+  double optimum_time_limit = 10.0;
   std::string json;
   std::string image;
   int image_scale = 3;
@@ -81,7 +83,7 @@ void write_picture(const std::string& file, const core::OccupancyGrid& map,
     b = s * b;
   }
   core::draw_segments(image, edges, core::colors::kTree, 1, true);
-  if (optimum.exists) {
+  if (!optimum.path.empty()) {
     core::draw_polyline(image, scaled(optimum.path, s), {255, 140, 0}, std::max(1, scale / 2),
                         true);
   }
@@ -111,16 +113,51 @@ int run_plan(const PlanOptions& o) {
                            "); there is nothing to plan");
   }
 
+  // Refuse what would not fit, before the planner grows its tree into the out-of-memory killer.
+  const std::uint64_t pixels = static_cast<std::uint64_t>(map.width()) * map.height();
+  const std::uint64_t nodes = static_cast<std::uint64_t>(o.iterations) + 2;
+  std::uint64_t need = pixels * core::bytes_per::kMapPixel + nodes * core::bytes_per::kTreeNode;
+  if (is_guided(kind)) need += pixels * core::bytes_per::kHeatmapPixel;
+  if (!o.image.empty()) {
+    need += pixels * 3 * static_cast<std::uint64_t>(o.image_scale * o.image_scale);
+  }
+  core::check_memory(
+      need,
+      std::to_string(pixels) + " map pixels and up to " + std::to_string(nodes) + " tree nodes",
+      "lower --iterations, --image-scale or the map size");
+
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const planner::OptimalPath optimum = planner::shortest_path(map, problem.start, problem.goal);
+  planner::OptimumBudget budget;
+  budget.seconds = o.optimum_time_limit;
+  // The optimum's open list may take a quarter of what is available, at most its default cap.
+  if (const std::uint64_t available = core::available_memory_bytes(); available > 0) {
+    budget.max_open = std::min<std::size_t>(budget.max_open, available / 4 / 24);
+  }
+  const planner::OptimalPath optimum =
+      planner::shortest_path(map, problem.start, problem.goal, budget);
   const double optimum_time = std::chrono::duration<double>(Clock::now() - t0).count();
   if (!optimum.exists) {
     throw core::InputError(o.map + ": the goal " + o.goal + " cannot be reached from the start " +
                            o.start + " (no collision-free path exists)");
   }
-  spdlog::info("map {}x{}, exact optimum {:.3f} px ({} corners, {:.1f} ms)", map.width(),
-               map.height(), optimum.length, optimum.corners, optimum_time * 1e3);
+  if (optimum.over_budget) {
+    if (o.stop_within >= 0) {
+      throw core::InputError(
+          "--stop-within needs the exact optimum, which was not found within "
+          "--optimum-time-limit " +
+          std::to_string(o.optimum_time_limit) + " s on this map (" +
+          std::to_string(optimum.corners) +
+          " obstacle corners); raise it or use --iterations/--time-limit");
+    }
+    spdlog::warn(
+        "map {}x{}: the exact optimum was not found within {:.1f} s ({} obstacle "
+        "corners); planning without it (optimal_length: null)",
+        map.width(), map.height(), optimum_time, optimum.corners);
+  } else {
+    spdlog::info("map {}x{}, exact optimum {:.3f} px ({} corners, {:.1f} ms)", map.width(),
+                 map.height(), optimum.length, optimum.corners, optimum_time * 1e3);
+  }
 
   // Guidance: the generator's predicted region as a sampling weight.
   std::optional<Prediction> prediction;
@@ -155,11 +192,15 @@ int run_plan(const PlanOptions& o) {
   add_inference_time(result, inference_s);
 
   if (result.status == planner::PlanStatus::kSolved) {
+    const std::string above =
+        optimum.over_budget || optimum.length <= 0
+            ? std::string("optimum unknown")
+            : fmt::format("{:.2f}% above optimum", 100 * (result.length / optimum.length - 1));
     spdlog::info(
-        "{}: solved, length {:.3f} ({:.2f}% above optimum), {} iterations, {} nodes, "
+        "{}: solved, length {:.3f} ({}), {} iterations, {} nodes, "
         "{:.3f} s; first solution {:.3f} at {:.4f} s",
-        o.planner, result.length, 100 * (result.length / optimum.length - 1), result.iterations,
-        result.nodes, result.time_s, result.first_solution->length, result.first_solution->time_s);
+        o.planner, result.length, above, result.iterations, result.nodes, result.time_s,
+        result.first_solution->length, result.first_solution->time_s);
   } else {
     spdlog::warn("{}: {} after {} iterations and {:.3f} s", o.planner,
                  core::enum_name(result.status), result.iterations, result.time_s);
@@ -167,8 +208,9 @@ int run_plan(const PlanOptions& o) {
 
   if (!o.json.empty()) {
     nlohmann::json j = to_json(result);
-    j["optimal_length"] = optimum.length;
+    j["optimal_length"] = optimum.over_budget ? nlohmann::json() : nlohmann::json(optimum.length);
     j["optimal_path"] = to_json(optimum.path);
+    j["optimum_over_budget"] = optimum.over_budget;
     j["optimum_time_s"] = optimum_time;
     j["seed"] = o.seed;
     j["planner"] = o.planner;
@@ -237,6 +279,10 @@ void setup_plan_command(CLI::App& app) {
                   "Stop once the path is within PCT percent of the exact optimum")
       ->check(cli::non_negative());
   cmd->add_option("--json", options->json, "Write the run's record as JSON");
+  cmd->add_option("--optimum-time-limit", options->optimum_time_limit,
+                  "Seconds for the exact optimum; beyond it, plan without one")
+      ->capture_default_str()
+      ->check(cli::positive());
   cmd->add_option("--image", options->image, "Write a picture of map, tree, path and optimum");
   cmd->add_option("--image-scale", options->image_scale, "Picture pixels per map pixel")
       ->capture_default_str()

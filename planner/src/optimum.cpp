@@ -1,6 +1,8 @@
 #include "cganrrt/planner/optimum.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <queue>
 #include <vector>
@@ -32,17 +34,72 @@ struct Entry {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
+// The free pixels a point touches: the one it lies in, or the two or four around an edge or vertex.
+template <class F>
+void touching_free_pixels(const core::OccupancyGrid& map, core::Point2 p, F&& f) {
+  const auto span = [](double v, int out[2]) {
+    const int fl = static_cast<int>(std::floor(v));
+    out[0] = fl;
+    out[1] = (v == fl) ? fl - 1 : fl;
+  };
+  int xs[2];
+  int ys[2];
+  span(p.x, xs);
+  span(p.y, ys);
+  for (const int y : ys) {
+    for (const int x : xs) {
+      if (!map.occupied(x, y)) f(x, y);
+    }
+  }
+}
+
 }  // namespace
 
-OptimalPath shortest_path(const core::OccupancyGrid& map, core::Point2 start, core::Point2 goal) {
+bool reachable(const core::OccupancyGrid& map, core::Point2 start, core::Point2 goal) {
+  if (!map.point_free(start) || !map.point_free(goal)) return false;
+  const int w = map.width();
+  const auto id = [w](int x, int y) { return static_cast<std::size_t>(y) * w + x; };
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(w) * map.height(), 0);
+  std::vector<std::uint32_t> stack;
+  touching_free_pixels(map, start, [&](int x, int y) {
+    if (!seen[id(x, y)]) {
+      seen[id(x, y)] = 1;
+      stack.push_back(static_cast<std::uint32_t>(id(x, y)));
+    }
+  });
+  while (!stack.empty()) {
+    const std::uint32_t c = stack.back();
+    stack.pop_back();
+    const int x = static_cast<int>(c % static_cast<std::uint32_t>(w));
+    const int y = static_cast<int>(c / static_cast<std::uint32_t>(w));
+    const int nx[4] = {x - 1, x + 1, x, x};
+    const int ny[4] = {y, y, y - 1, y + 1};
+    for (int k = 0; k < 4; ++k) {
+      if (map.occupied(nx[k], ny[k]) || seen[id(nx[k], ny[k])]) continue;
+      seen[id(nx[k], ny[k])] = 1;
+      stack.push_back(static_cast<std::uint32_t>(id(nx[k], ny[k])));
+    }
+  }
+  bool found = false;
+  touching_free_pixels(map, goal, [&](int x, int y) { found = found || seen[id(x, y)]; });
+  return found;
+}
+
+OptimalPath shortest_path(const core::OccupancyGrid& map, core::Point2 start, core::Point2 goal,
+                          const OptimumBudget& budget) {
   OptimalPath out;
-  if (!map.point_free(start) || !map.point_free(goal)) return out;
+  if (!reachable(map, start, goal)) return out;
   if (start == goal) {
     out.exists = true;
     out.path = {start, goal};
     out.length = 0.0;
     return out;
   }
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const auto over = [&] {
+    return std::chrono::duration<double>(Clock::now() - t0).count() > budget.seconds;
+  };
 
   std::vector<Vertex> vertices{{start, 0, 0}, {goal, 0, 0}};
   for (int vy = 1; vy < map.height(); ++vy) {
@@ -79,6 +136,12 @@ OptimalPath shortest_path(const core::OccupancyGrid& map, core::Point2 start, co
     parent[e.node] = e.parent;
     ++out.expanded;
     if (e.node == 1) break;
+    if (open.size() > budget.max_open || over()) {  // each expansion is O(corners) anyway
+      out.exists = true;                            // reachable, as checked above
+      out.over_budget = true;
+      out.path.clear();
+      return out;
+    }
     const Vertex& u = vertices[e.node];
     for (std::uint32_t v = 1; v < n; ++v) {
       if (closed[v]) continue;

@@ -145,6 +145,17 @@ cganrrt_cli_test(bench_no_dataset 1 "nothing/manifest.jsonl: cannot open"
 cganrrt_cli_test(unknown_subcommand 2 "subcommand is required|not expected"
   fly)
 
+# Limits: a job that would not fit in memory is refused up front; an exact optimum over its time
+# budget is reported as unknown (null) while planning goes on, unless --stop-within needs it.
+cganrrt_cli_test(memory_refused 1 "this job needs about .* GiB .*lower --iterations"
+  ABSENT ${OUT}/huge_job.json plan ${WALL} --iterations 100000000000 --json ${OUT}/huge_job.json)
+add_test(NAME cli.optimum_over_budget
+  COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --optimum-time-limit 1e-9 --iterations 3000 --json ${OUT}/nobudget.json && grep -q 'optimal_length.: null' ${OUT}/nobudget.json && echo budget-ok")
+set_tests_properties(cli.optimum_over_budget PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "budget-ok")
+cganrrt_cli_test(stop_within_over_budget 1 "--stop-within needs the exact optimum"
+  plan ${WALL} --optimum-time-limit 1e-9 --stop-within 5)
+
 # Map files of the wrong format under a map extension.
 add_test(NAME cli.wrong_format_setup
   COMMAND sh -c "cp ${DATA}/wall.png ${OUT}/png.map && cp ${DATA}/wall.png ${OUT}/png.yaml")

@@ -105,5 +105,50 @@ TEST(Optimum, MatchesBruteForceOnRandomMaps) {
   EXPECT_GT(with_path, 20);
 }
 
+// Start and goal on pixel edges and corners too: the flood fill that decides reachability must
+// agree with the exact brute force there as well.
+TEST(Optimum, ReachabilityMatchesBruteForceOnEdgesAndCorners) {
+  core::Rng rng(33);
+  int tried = 0;
+  for (int trial = 0; trial < 200 && tried < 60; ++trial) {
+    const int w = 8 + static_cast<int>(rng.below(5));
+    const int h = 8 + static_cast<int>(rng.below(5));
+    core::OccupancyGrid map(w, h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) map.set_occupied(x, y, rng.uniform() < 0.3);
+    }
+    const auto coord = [&](int n) { return 0.5 * static_cast<double>(1 + rng.below(2 * n - 1)); };
+    const core::Point2 s{coord(w), coord(h)};
+    const core::Point2 g{coord(w), coord(h)};
+    if (!map.point_free(s) || !map.point_free(g) || s == g) continue;
+    ++tried;
+    const double expected = brute_force_length(map, s, g);
+    EXPECT_EQ(reachable(map, s, g), std::isfinite(expected)) << "trial " << trial;
+  }
+  EXPECT_GE(tried, 60);
+}
+
+TEST(Optimum, GivesUpOverBudgetButKnowsThePathExists) {
+  const auto m = testing::ascii_map({
+      "S.......",
+      ".##.###.",
+      ".#...#..",
+      ".#.#.#.#",
+      "...#...G",
+  });
+  OptimumBudget none;
+  none.seconds = 0;
+  const OptimalPath p = shortest_path(m.map, m.start, m.goal, none);
+  EXPECT_TRUE(p.exists);
+  EXPECT_TRUE(p.over_budget);
+  EXPECT_TRUE(p.path.empty());
+  OptimumBudget tiny_queue;
+  tiny_queue.max_open = 1;
+  EXPECT_TRUE(shortest_path(m.map, m.start, m.goal, tiny_queue).over_budget);
+  const OptimalPath full = shortest_path(m.map, m.start, m.goal);
+  EXPECT_TRUE(full.exists);
+  EXPECT_FALSE(full.over_budget);
+}
+
 }  // namespace
 }  // namespace cganrrt::planner

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace cganrrt::core {
+
+// What the large structures cost, for the up-front memory check of a job (docs/reliability.md
+// gives the measured figures).
+namespace bytes_per {
+inline constexpr std::uint64_t kMapPixel = 16;      // occupancy + clearance + decode and flood fill
+inline constexpr std::uint64_t kHeatmapPixel = 16;  // weights, alias table and prediction image
+inline constexpr std::uint64_t kTreeNode = 100;     // 48 in use, vectors grow by doubling
+}  // namespace bytes_per
+
+// Memory the system can still give this process without swapping (MemAvailable of /proc/meminfo,
+// or CGANRRT_MEMORY_LIMIT in bytes when set), or 0 when unknown.
+std::uint64_t available_memory_bytes();
+
+// Throws InputError when a job needing about `bytes` (itemised in `what`) would not fit into 80%
+// of the available memory, instead of letting the system kill it later.
+void check_memory(std::uint64_t bytes, const std::string& what, const std::string& fix);
+
+std::string format_bytes(std::uint64_t bytes);
+
+}  // namespace cganrrt::core
