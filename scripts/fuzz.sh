@@ -10,7 +10,7 @@ seconds=${1:-600}
 shift || true
 harnesses=("$@")
 [[ ${#harnesses[@]} -gt 0 ]] || harnesses=(image_map ros_map movingai_map config manifest model_metadata)
-"$root/scripts/setup.sh"
+"$root/scripts/setup.sh" --fuzz
 cd "$root"
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz

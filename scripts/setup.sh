@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package cganrrt needs. Idempotent and quiet: does nothing when all are present.
-# Usage: scripts/setup.sh [--with-gan]   (CGANRRT_SKIP_SETUP=1 skips it entirely)
+# Usage: scripts/setup.sh [--fuzz]   (--fuzz adds clang and libFuzzer for scripts/fuzz.sh;
+# CGANRRT_SKIP_SETUP=1 skips it entirely)
 set -euo pipefail
 
 [[ ${CGANRRT_SKIP_SETUP:-0} == 1 ]] && exit 0
@@ -12,6 +13,7 @@ packages=(
   libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libtorch-dev libopenblas0-pthread python3-torch
 )
+[[ ${1:-} == --fuzz ]] && packages+=(clang libclang-rt-dev)
 
 missing=()
 for p in "${packages[@]}"; do

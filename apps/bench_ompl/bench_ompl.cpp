@@ -1,7 +1,8 @@
 // Side-by-side benchmark: our RRT* against OMPL's RRT* (k-nearest default and r-disc), Informed
 // RRT* and BIT*, on the same maps, start, goal, range and collision semantics (OMPL's motion
 // validator calls our exact segment check), over several seeds. Prints medians and the ratios
-// ours / OMPL r-disc.
+// ours / OMPL r-disc. With --data, the maps are a dataset's test problems, pooled by family (the
+// same problems `cganrrt bench` takes, for Table I).
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/datagen/problem.hpp"
 #include "cganrrt/planner/optimum.hpp"
@@ -49,8 +51,15 @@ struct BenchMap {
   double optimum = kInf;
 };
 
+// Maps whose runs are pooled into one table (one map, or the problems of one family).
+struct Group {
+  std::string title;
+  std::vector<BenchMap> maps;
+};
+
 // One run of one planner: the cost (to the exact goal) over time.
 struct Run {
+  double optimum = kInf;                         // of the run's map, to normalise costs
   double iterations_per_s = kInf;                // kInf when the planner has no iteration count
   std::vector<std::pair<double, double>> trace;  // (seconds, cost), decreasing cost
   double first_time() const { return trace.empty() ? kInf : trace.front().first; }
@@ -220,7 +229,7 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-std::vector<BenchMap> make_maps() {
+std::vector<Group> make_maps() {
   using namespace cganrrt;
   std::vector<BenchMap> maps;
   datagen::FamiliesConfig families;
@@ -257,12 +266,38 @@ std::vector<BenchMap> make_maps() {
                {239.5, 239.5}};
     maps.push_back(std::move(m));
   }
+  std::vector<Group> groups;
   for (auto& m : maps) {
     const auto opt = planner::shortest_path(m.map, m.start, m.goal);
     CGANRRT_CHECK(opt.exists, "benchmark map " << m.name << " has no path");
     m.optimum = opt.length;
+    char title[160];
+    std::snprintf(title, sizeof title, "%s: start (%.1f, %.1f), goal (%.1f, %.1f), optimum %.2f px",
+                  m.name.c_str(), m.start.x, m.start.y, m.goal.x, m.goal.y, m.optimum);
+    groups.push_back({title, {}});
+    groups.back().maps.push_back(std::move(m));
   }
-  return maps;
+  return groups;
+}
+
+// The first `problems` problems of each family in the given splits, in index order.
+std::vector<Group> dataset_groups(const std::string& dir, const std::vector<std::string>& splits,
+                                  int problems) {
+  using namespace cganrrt;
+  std::map<std::string, Group> by_family;
+  for (const auto& e : datagen::read_dataset(dir, splits, 0)) {
+    Group& g = by_family[e.family];
+    if (static_cast<int>(g.maps.size()) >= problems) continue;
+    datagen::DatasetSample s = datagen::load_sample(e);
+    g.maps.push_back(
+        {e.family, std::move(s.map), e.problem.start, e.problem.goal, e.optimal_length});
+  }
+  std::vector<Group> groups;
+  for (auto& [family, g] : by_family) {
+    g.title = family + ": " + std::to_string(g.maps.size()) + " problems of " + dir;
+    groups.push_back(std::move(g));
+  }
+  return groups;
 }
 
 std::string fmt_ms(double s) {
@@ -283,11 +318,19 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   bool ours_only = false;
   app.add_flag("--ours-only", ours_only, "Run only our planner (for profiling)");
+  std::string data;
+  std::vector<std::string> splits{"test_seen", "test_unseen"};
+  int problems = 20;
+  app.add_option("--data", data, "A dataset: benchmark its test problems, pooled by family");
+  app.add_option("--splits", splits, "Splits to take problems from (with --data)")->delimiter(',');
+  app.add_option("--problems", problems, "Problems per family (with --data)")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
 
   try {
-    const std::vector<BenchMap> maps = make_maps();
+    const std::vector<Group> groups =
+        data.empty() ? make_maps() : dataset_groups(data, splits, problems);
     std::printf(
         "# cganrrt RRT* vs OMPL 1.5, range %.0f, goal radius %.0f, %d seeds, %.1f s limit\n",
         kRange, kGoalRadius, seeds, seconds);
@@ -296,9 +339,8 @@ int main(int argc, char** argv) {
         "row says otherwise; every run stops early once within 1%% of the optimum.\n");
     std::printf("Medians over seeds; 'not reached' when fewer than half the runs got there.\n");
     std::printf("Times to within 5%% / 1%% of the exact optimum; costs to the exact goal point.\n");
-    for (const auto& m : maps) {
-      std::printf("\n## %s: start (%.1f, %.1f), goal (%.1f, %.1f), optimum %.2f px\n\n",
-                  m.name.c_str(), m.start.x, m.start.y, m.goal.x, m.goal.y, m.optimum);
+    for (const auto& group : groups) {
+      std::printf("\n## %s\n\n", group.title.c_str());
       std::printf(
           "| planner | iterations/s | first solution | first cost / opt | to 5%% | to 1%% |\n");
       std::printf("|---|---|---|---|---|---|\n");
@@ -308,9 +350,9 @@ int main(int argc, char** argv) {
         for (const auto& r : runs) {
           ips.push_back(r.iterations_per_s);
           first_t.push_back(r.first_time());
-          first_c.push_back(r.first_cost() / m.optimum);
-          t5.push_back(r.time_within(m.optimum * 1.05));
-          t1.push_back(r.time_within(m.optimum * 1.01));
+          first_c.push_back(r.first_cost() / r.optimum);
+          t5.push_back(r.time_within(r.optimum * 1.05));
+          t1.push_back(r.time_within(r.optimum * 1.01));
         }
         const double med_ips = median(ips);
         char ips_text[32] = "n/a";
@@ -321,25 +363,37 @@ int main(int argc, char** argv) {
                     fmt_ms(median(t1)).c_str());
         summary[name] = {med_ips, median(t5)};
       };
-      std::vector<Run> ours;
-      for (int s = 1; s <= seeds; ++s)
-        ours.push_back(run_ours(m, static_cast<std::uint64_t>(s), seconds));
-      report("cganrrt RRT*", ours);
+      // Every map of the group with every seed.
+      const auto runs_of = [&](const std::function<Run(const BenchMap&, int)>& one) {
+        std::vector<Run> runs;
+        for (const auto& m : group.maps) {
+          for (int s = 1; s <= seeds; ++s) {
+            runs.push_back(one(m, s));
+            runs.back().optimum = m.optimum;
+          }
+        }
+        return runs;
+      };
+      report("cganrrt RRT*", runs_of([&](const BenchMap& m, int s) {
+               return run_ours(m, static_cast<std::uint64_t>(s), seconds);
+             }));
       if (ours_only) continue;
       for (OmplPlanner p : {OmplPlanner::kRrtStarKNearest, OmplPlanner::kRrtStarRDisc,
                             OmplPlanner::kRrtStarRDiscDiscrete, OmplPlanner::kInformedRrtStar,
                             OmplPlanner::kBitStar}) {
-        std::vector<Run> runs;
-        for (int s = 1; s <= seeds; ++s)
-          runs.push_back(run_ompl(m, p, static_cast<unsigned>(s), seconds));
-        report(name_of(p), runs);
+        report(name_of(p), runs_of([&](const BenchMap& m, int s) {
+                 return run_ompl(m, p, static_cast<unsigned>(s), seconds);
+               }));
       }
       const auto& us = summary["cganrrt RRT*"];
       for (OmplPlanner p : {OmplPlanner::kRrtStarRDisc, OmplPlanner::kRrtStarRDiscDiscrete,
                             OmplPlanner::kRrtStarKNearest}) {
         const auto& them = summary[name_of(p)];
-        std::printf("\nours / %s: iterations/s %.1fx, time to 5%% %.1fx faster", name_of(p).c_str(),
-                    us.first / them.first, them.second / us.second);
+        const double speed = them.second / us.second;
+        char t5_text[48] = "n/a (not reached by both)";
+        if (std::isfinite(speed)) std::snprintf(t5_text, sizeof t5_text, "%.1fx faster", speed);
+        std::printf("\nours / %s: iterations/s %.1fx, time to 5%% %s", name_of(p).c_str(),
+                    us.first / them.first, t5_text);
       }
       std::printf("\n");
     }
