@@ -65,6 +65,12 @@ TEST(Collision, PointRules) {
   EXPECT_FALSE(m.map.point_free({-0.1, 1.5}));
   EXPECT_FALSE(m.map.point_free({1.5, 3.1}));
   EXPECT_FALSE(m.map.point_free({std::nan(""), 1.0}));
+  // Cells any distance outside the map are occupied (found by AddressSanitizer: a clearance disc
+  // of radius 2 read past the one-cell padding).
+  EXPECT_TRUE(m.map.occupied(-1, 1));
+  EXPECT_TRUE(m.map.occupied(-5, 1));
+  EXPECT_TRUE(m.map.occupied(1, 100));
+  EXPECT_TRUE(m.map.occupied(-1000, -1000));
 }
 
 TEST(Collision, HandCases) {

@@ -30,8 +30,11 @@ class OccupancyGrid {
   int height() const { return height_; }
   bool empty() const { return width_ == 0; }
 
-  // Cells outside the map report occupied.
-  bool occupied(int x, int y) const { return padded_[padded_index(x, y)] != 0; }
+  // Cells outside the map report occupied (any distance out: the padding is one cell wide).
+  bool occupied(int x, int y) const {
+    if (x < -1 || y < -1 || x > width_ || y > height_) return true;
+    return padded_[padded_index(x, y)] != 0;
+  }
   // Editing a map switches off the clearance fast path until update_clearance() is called.
   void set_occupied(int x, int y, bool value);
   // Fills the cells of the axis-aligned rectangle [x0, x1) x [y0, y1), clipped to the map.
