@@ -1,0 +1,181 @@
+#!/usr/bin/env python3
+"""Writes docs/RESULTS.md from the outputs of scripts/results.sh.
+
+Reads results/eval/eval.{json,md}, results/bench/bench.{json,md}, results/ompl/ompl.md (when the
+OMPL benchmark was built) and the bundled model's loss history. Every figure in the document comes
+from those files; nothing is typed in by hand except the paper's and pathgan's published numbers.
+"""
+import json
+import math
+import sys
+from pathlib import Path
+
+root = Path(__file__).resolve().parent.parent
+results = root / "results"
+ev = json.loads((results / "eval/eval.json").read_text())
+eval_md = (results / "eval/eval.md").read_text().strip()
+bench = json.loads((results / "bench/bench.json").read_text())
+bench_md = (results / "bench/bench.md").read_text().strip()
+ompl_file = results / "ompl/ompl.md"
+losses = (root / "models/default/losses.csv").read_text().strip().splitlines()
+epochs_done = len(losses) - 1
+header = losses[0].split(",")
+val_iou = [float(line.split(",")[header.index("val_iou")]) for line in losses[1:]]
+config = (root / "models/default/config.yaml").read_text()
+total_epochs = sum(int(line.split(":")[1]) for line in config.splitlines()
+                   if line.strip().startswith(("epochs:", "epochs_decay:")))
+
+
+def pct(x):
+    return f"{100 * x:.1f}%"
+
+
+def finite(v):
+    return isinstance(v, (int, float)) and math.isfinite(v)
+
+
+def fmt(v, spec):
+    return spec % v if finite(v) else "-"
+
+
+def met(ok):
+    return "met" if ok else "not met"
+
+
+seen, unseen = ev["splits"]["test_seen"], ev["splits"]["test_unseen"]
+families = bench["families"]
+runs_per_family = {f: d["rrtstar"]["runs"] for f, d in families.items()}
+seeds = bench["seeds"]
+problems = max(runs_per_family.values()) // seeds
+
+rows, nodes_met, time_met, init_met, never_worse = [], [], [], [], []
+for fam, d in families.items():
+    r, c = d["rrtstar"], d["cgan-rrtstar"]
+    n_r, n_c = r["nodes_1pct"][1], c["nodes_1pct"][1]
+    t_r, t_c = r["time_1pct_s"][1], c["time_1pct_s"][1]
+    i_r, i_c = r["initial_over_optimum"][1], c["initial_over_optimum"][1]
+    nodes_ok = finite(n_r) and finite(n_c) and n_c <= 0.5 * n_r
+    init_ok = i_c < i_r
+    time_ok = finite(t_c) and (not finite(t_r) or t_c < t_r)
+    worse = not (finite(t_c) and finite(n_c)) or t_c > t_r or n_c > n_r or i_c > i_r
+    for ok, names in ((nodes_ok, nodes_met), (init_ok, init_met), (time_ok, time_met),
+                      (not worse, never_worse)):
+        if ok:
+            names.append(fam)
+    ratio = f" ({n_c / n_r:.2f}x)" if finite(n_r) and finite(n_c) else ""
+    rows.append(
+        f"| {fam} | {fmt(n_r, '%.0f')} / {fmt(n_c, '%.0f')}{ratio} ({met(nodes_ok)}) | "
+        f"{fmt(i_r, '%.3f')} / {fmt(i_c, '%.3f')} ({met(init_ok)}) | "
+        f"{fmt(t_r, '%.3f')} / {fmt(t_c, '%.3f')} ({met(time_ok)}) | {'yes' if worse else 'no'} |")
+n_fam = len(families)
+inference_ms = (seen["inference_ms"] + unseen["inference_ms"]) / 2
+fam_conn = {f: v["connectivity"] for f, v in ev["families"].items()}
+worst_fam = min(fam_conn, key=fam_conn.get)
+rrt_t1 = sorted(d["rrtstar"]["time_1pct_s"][1] for d in families.values())
+
+summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (paper 91.8%, target 95%:
+  {met(seen['connectivity'] >= 0.95)}; weakest family {worst_fam} at {pct(fam_conn[worst_fam])}),
+  {pct(unseen['connectivity'])} on unseen families (paper 77.8%, target 85%:
+  {met(unseen['connectivity'] >= 0.85)}). Share of the exact optimal path inside the predicted
+  region: {pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen
+  (target 90%: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= 0.9)}).
+- The model had {epochs_done} of its {total_epochs} epochs; validation IoU per epoch:
+  {', '.join(f'{v:.3f}' for v in val_iou)} (`models/default/losses.csv`).
+- Table I ({problems} problems per family x {seeds} seeds): at most half the nodes of RRT* to
+  within 1% on {len(nodes_met)} of {n_fam} families ({', '.join(nodes_met) or 'none'}); a shorter
+  initial path on {len(init_met)} of {n_fam}; less wall time including inference on
+  {len(time_met)} of {n_fam} ({', '.join(time_met) or 'none'}); no median worse than RRT* on
+  {len(never_worse)} of {n_fam}. Our RRT* reaches 1% of the optimum in
+  {rrt_t1[0] * 1e3:.0f}-{rrt_t1[-1] * 1e3:.0f} ms on these 256 px maps, so the generator's
+  ~{inference_ms:.0f} ms of inference on 2 CPU cores is a large part of CGAN-RRT*'s time; the
+  paper's RRT* took minutes, where inference is negligible."""
+
+targets = "\n".join(rows)
+ompl_section = ""
+if ompl_file.exists():
+    ompl_section = f"""
+## OMPL on the same problems
+
+`cganrrt-bench-ompl --data` runs our RRT* and OMPL's RRT* (k-nearest default, r-disc), Informed
+RRT* and BIT* on the same test problems (the first of each family, as `cganrrt bench` takes them),
+with the same range, goal radius and exact collision check, pooled per family. Compare its times
+with CGAN-RRT*'s in Table I above (that table's time includes inference):
+
+{ompl_file.read_text().strip()}
+"""
+
+doc = f"""# Results
+
+Measured on the project's 2-core Debian 12 machine (no GPU) with the bundled model
+`models/default/gen.pt`: `configs/cpu.yaml` (U-Net ngf 16, 8 levels, PatchGAN ndf 16) trained on
+the paper-preset dataset (`configs/datagen.yaml`, seed 1: 12,000 training maps of rectangles, walls
+and mazes) for **{epochs_done} of its {total_epochs} epochs** (its loss history is
+`models/default/losses.csv`). This whole page is generated by
+
+```sh
+scripts/results.sh          # cganrrt eval, cganrrt bench, cganrrt-bench-ompl --data, then this page
+```
+
+which writes `results/eval/eval.{{json,md}}`, `results/bench/bench.{{json,md}}` and
+`results/ompl/ompl.md`, copies the pictures here and runs `scripts/results_doc.py`. The test maps
+are the dataset's `test_seen` (500 maps of the training families) and `test_unseen` (500 maps of
+bug traps and blobs, never trained on).
+
+## Summary
+
+{summary}
+
+## Connectivity test (the paper's Fig. 5 test)
+
+The predicted region (green pixels of the generator's output, on real free space, plus the start
+and goal discs) is taken as the only free space, and our RRT (step 6) runs in it with a budget of
+{ev['rrt_iterations']:,} iterations; success when it connects start and goal. Stricter than the
+paper in one way: predicted pixels on real obstacles do not count as free. Dropout and batch
+statistics stay active as in the paper (seeded, so a rerun gives the same table).
+
+| | seen families | unseen families |
+|---|---|---|
+| paper (CGAN, 500 + 500 maps) | 91.8% | 77.8% |
+| pathgan, SAGAN model (64 px maps) | 65.8% | 54.5% |
+| pathgan, pix2pix model (64 px maps) | 65.4% | 67.4% |
+| **cganrrt, bundled model** | **{pct(seen['connectivity'])}** | **{pct(unseen['connectivity'])}** |
+| target | >= 95% | >= 85% |
+
+Region scores against the ground truth (the union of 50 RRT paths) and the share of the exact
+optimal path inside the predicted region:
+
+{eval_md}
+
+Input | ground truth | prediction, three maps per family (`results/eval/grid.png`):
+
+![](images/eval_grid.png)
+
+## Table I, done properly
+
+CGAN-RRT* (RRT* drawing each sample from the predicted region with probability 0.5, uniformly
+otherwise; time includes the generator's inference) against RRT* (the same code, same seeds), on
+{problems} problems per family x {seeds} seeds, each run stopping within 1% of the exact optimum or
+after {bench['time_limit_s']:g} s. "Converged" = within 1% of the exact optimum (5% also shown);
+medians and quartiles over runs that got there ("-" when fewer than half did).
+
+{bench_md}
+
+The paper's Table I for comparison (its own maps; time to the optimal path in seconds, nodes,
+initial path length, optimal length): map 1 CGAN-RRT* 136 s / 7272 / 552 vs RRT* 708 s / 17924 /
+589 (optimum 527); map 2 192 / 9312 / 504 vs 419 / 13680 / 815 (435); map 3 206 / 8876 / 573 vs
+1229 / 23006 / 608 (535); map 4 75 / 5170 / 444 vs 710 / 18164 / 513 (420).
+
+**Targets per family (RRT* / CGAN-RRT*): at most half the nodes to within 1%, a shorter initial
+path, less wall time including inference, and never a worse median:**
+
+| family | nodes to 1% | initial length / optimum | time to 1% (s) | a median worse with guidance |
+|---|---|---|---|---|
+{targets}
+
+Convergence (path length / exact optimum against time, median and quartiles over all runs):
+
+![](images/convergence.png)
+{ompl_section}"""
+(root / "docs/RESULTS.md").write_text(doc)
+print(f"results_doc: wrote docs/RESULTS.md ({epochs_done} epochs, {problems} problems x {seeds} seeds)")
+sys.exit(0)
