@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct BenchOptions {
+  int samples = 1;  // generator samples merged per prediction
   std::string data;
   std::string model;
   std::string device = "cpu";
@@ -149,6 +150,7 @@ int run_bench(const BenchOptions& o) {
   }
   datagen::check_images(entries);
   RegionPredictor predictor(o.model, o.device, true, true);
+  predictor.set_samples(o.samples);
   const fs::path out = prepare_output_dir(o.out, "bench.json");
   const std::vector<PlannerKind> planners{PlannerKind::kRrtStar, PlannerKind::kCganRrtStar};
   std::map<std::string, std::vector<RunRecord>> runs;  // by planner name
@@ -282,6 +284,10 @@ void setup_bench_command(CLI::App& app) {
       app.add_subcommand("bench", "Table I: CGAN-RRT* vs RRT* against the exact optimum");
   cmd->add_option("--data", o->data, "Dataset directory (from cganrrt datagen)")->required();
   cmd->add_option("--model", o->model, "gen.pt (default: the bundled model)");
+  cmd->add_option("--samples", o->samples,
+                  "Generator samples (dropout noise) merged per prediction")
+      ->capture_default_str()
+      ->check(cli::range(1, 64));
   cmd->add_option("--device", o->device, "cpu or cuda")->capture_default_str();
   cmd->add_option("--splits", o->splits, "Splits to draw problems from")
       ->delimiter(',')

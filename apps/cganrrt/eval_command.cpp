@@ -29,6 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvalOptions {
+  int samples = 1;  // generator samples merged per prediction
   std::string data;
   std::string model;
   std::string device = "cpu";
@@ -98,6 +99,7 @@ int run_eval(const EvalOptions& o) {
       datagen::read_dataset(o.data, o.splits, o.limit);
   datagen::check_images(entries);
   RegionPredictor predictor(o.model, o.device, !o.deterministic, !o.deterministic);
+  predictor.set_samples(o.samples);
   const fs::path out = prepare_output_dir(o.out, "eval.json");
 
   std::map<std::string, Tally> by_split;
@@ -169,6 +171,10 @@ void setup_eval_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "Connectivity test and region scores of a model");
   cmd->add_option("--data", o->data, "Dataset directory (from cganrrt datagen)")->required();
   cmd->add_option("--model", o->model, "gen.pt (default: the bundled model)");
+  cmd->add_option("--samples", o->samples,
+                  "Generator samples (dropout noise) merged per prediction")
+      ->capture_default_str()
+      ->check(cli::range(1, 64));
   cmd->add_option("--device", o->device, "cpu or cuda")->capture_default_str();
   cmd->add_option("--splits", o->splits, "Splits to evaluate")
       ->delimiter(',')

@@ -105,6 +105,10 @@ RegionPredictor::RegionPredictor(const std::string& model, const std::string& de
 }
 RegionPredictor::~RegionPredictor() { delete impl_; }
 void RegionPredictor::seed(std::uint64_t seed) { gan::Predictor::seed(seed); }
+void RegionPredictor::set_samples(int k) {
+  CGANRRT_CHECK(k >= 1, "samples must be at least 1, got " << k);
+  samples_ = k;
+}
 
 Prediction RegionPredictor::predict(const core::OccupancyGrid& map,
                                     const planner::Problem& problem) {
@@ -129,6 +133,21 @@ Prediction RegionPredictor::predict_image(const core::RgbImage& input,
   Prediction p;
   p.output = impl_->predictor.predict(input);
   p.weight = gan::region_weights(p.output, map);
+  for (int k = 1; k < samples_; ++k) {
+    const core::RgbImage more = impl_->predictor.predict(input);
+    const core::Grid<float> w = gan::region_weights(more, map);
+    for (int y = 0; y < map.height(); ++y) {
+      for (int x = 0; x < map.width(); ++x) {
+        p.weight(x, y) += w(x, y);
+        if (gan::is_green(more.at(x, y)) && !gan::is_green(p.output.at(x, y))) {
+          p.output.set(x, y, core::colors::kPath);
+        }
+      }
+    }
+  }
+  if (samples_ > 1) {
+    for (float& v : p.weight.cells()) v /= static_cast<float>(samples_);
+  }
   p.inference_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return p;
 }
@@ -141,6 +160,7 @@ RegionPredictor::RegionPredictor(const std::string&, const std::string&, bool, b
 }
 RegionPredictor::~RegionPredictor() = default;
 void RegionPredictor::seed(std::uint64_t) {}
+void RegionPredictor::set_samples(int) {}
 Prediction RegionPredictor::predict(const core::OccupancyGrid&, const planner::Problem&) {
   return {};
 }

@@ -58,9 +58,14 @@ class RegionPredictor {
   const std::string& path() const { return path_; }
   // Seeds the generator's dropout noise.
   void seed(std::uint64_t seed);
+  // Runs the generator `k` times per prediction (independent dropout noise) and merges them: the
+  // weight is the share of samples that drew a pixel green, and the output image shows the union
+  // of their green regions. k = 1 is the paper's single prediction.
+  void set_samples(int k);
 
  private:
   struct Impl;
+  int samples_ = 1;
   std::string path_;
   Impl* impl_ = nullptr;
 };

@@ -27,6 +27,7 @@ namespace cganrrt::apps {
 namespace {
 
 struct PlanOptions {
+  int samples = 1;  // generator samples merged per prediction
   std::string map;
   std::string start;
   std::string goal;
@@ -164,6 +165,7 @@ int run_plan(const PlanOptions& o) {
   std::string model_path;
   if (is_guided(kind)) {
     RegionPredictor predictor(o.model, o.device, !o.deterministic, !o.deterministic);
+    predictor.set_samples(o.samples);
     model_path = predictor.path();
     prediction = predictor.predict(map, problem);
     spdlog::info(
@@ -257,6 +259,10 @@ void setup_plan_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--model", options->model,
                   "gen.pt for the cgan planners (default: the bundled model, or $CGANRRT_MODEL)");
+  cmd->add_option("--samples", options->samples,
+                  "Generator samples (dropout noise) merged per prediction")
+      ->capture_default_str()
+      ->check(cli::range(1, 64));
   cmd->add_option("--device", options->device, "cpu or cuda, for the generator")
       ->capture_default_str();
   cmd->add_option("--guidance-share", options->guidance_share,
