@@ -34,8 +34,11 @@ std::optional<SampledProblem> sample_problem(const core::OccupancyGrid& map,
     const core::Point2 s = candidates[rng.below(candidates.size())];
     const core::Point2 g = candidates[rng.below(candidates.size())];
     if (core::squared_distance(s, g) < min_d2) continue;
-    planner::OptimalPath optimum = planner::shortest_path(map, s, g);
-    if (!optimum.exists) continue;
+    // A budget so that no map can stall a run: a pair whose optimum takes longer is redrawn.
+    planner::OptimumBudget budget;
+    budget.seconds = 30.0;
+    planner::OptimalPath optimum = planner::shortest_path(map, s, g, budget);
+    if (!optimum.exists || optimum.over_budget) continue;
     return SampledProblem{{s, g}, std::move(optimum)};
   }
   return std::nullopt;
