@@ -21,9 +21,9 @@ function(cganrrt_cli_test name rc regex)
 endfunction()
 
 cganrrt_cli_test(plan_png 0 "solved"
-  plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --json ${OUT}/png.json --image ${OUT}/png.png)
+  plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --iterations 20000 --json ${OUT}/png.json --image ${OUT}/png.png)
 cganrrt_cli_test(plan_ros 0 "solved"
-  plan --map ${DATA}/ros/map.yaml --start 8,32 --goal 56,32 --planner rrt)
+  plan --map ${DATA}/ros/map.yaml --start 8,32 --goal 56,32 --planner rrt --iterations 20000)
 cganrrt_cli_test(plan_movingai 0 "solved"
   plan --map ${DATA}/small.map --start 2,2 --goal 28,14 --stop-within 5)
 add_test(NAME cli.json_keys

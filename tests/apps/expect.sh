@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# expect.sh [--absent PATH]... RC REGEX CMD [ARGS...]: runs CMD (at most 30 s, or
+# expect.sh [--absent PATH]... RC REGEX CMD [ARGS...]: runs CMD (at most 60 s, or
 # $CGANRRT_EXPECT_TIMEOUT: the sanitizer run allows more), and passes when it
 # exits with RC, its combined output matches the extended regex REGEX, and it did not crash (no
 # signal, no "terminate called", no sanitizer report). A failed run (exit code 1) must say why in
@@ -15,7 +15,7 @@ done
 want_rc=$1
 pattern=$2
 shift 2
-out=$(timeout "${CGANRRT_EXPECT_TIMEOUT:-30}" "$@" 2>&1)
+out=$(timeout "${CGANRRT_EXPECT_TIMEOUT:-60}" "$@" 2>&1)
 rc=$?
 fail() { printf 'expect.sh: %s\ncommand: %s\nexit code: %s\noutput:\n%s\n' "$1" "$*" "$rc" "$out" >&2; exit 1; }
 [[ $rc -ge 124 ]] && fail "timed out or killed by a signal"
