@@ -38,6 +38,13 @@ def fmt(v, spec):
     return spec % v if finite(v) else "-"
 
 
+def problems_ompl(md):
+    for line in md.splitlines():
+        if line.startswith("### ") and " problems of " in line:
+            return int(line.split(": ")[1].split()[0])
+    return 0
+
+
 def met(ok):
     return "met" if ok else "not met"
 
@@ -91,8 +98,39 @@ summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (pape
   paper's RRT* took minutes, where inference is negligible."""
 
 targets = "\n".join(rows)
+
+
+def ms(text):
+    """'12.5 ms' -> seconds; 'not reached' -> inf."""
+    return float(text.split()[0]) / 1e3 if text.endswith("ms") else math.inf
+
+
 ompl_section = ""
 if ompl_file.exists():
+    # The benchmark's own headings become subsections here, its ratio lines a list; its times to
+    # 1% per family are compared with CGAN-RRT*'s in the summary.
+    lines, family, t1 = [], None, {}
+    for line in ompl_file.read_text().strip().splitlines():
+        if line.startswith("# "):
+            line = line[2:]
+        elif line.startswith("## "):
+            family = line[3:].split(":")[0]
+            line = "### " + line[3:]
+        elif line.startswith("ours / "):
+            line = "- " + line
+        elif line.startswith("| ") and family and not line.startswith(("| planner", "|---")):
+            cells = [c.strip() for c in line.strip("|").split("|")]
+            t1.setdefault(family, {})[cells[0]] = ms(cells[5])
+        lines.append(line)
+    ompl_md = "\n".join(lines)
+    bit_faster = [f for f in families if t1.get(f, {}).get("OMPL BIT*", math.inf)
+                  < families[f]["cgan-rrtstar"]["time_1pct_s"][1]]
+    ours_vs_rdisc = [f"{f} {t1[f]['OMPL RRT* (r-disc)'] / t1[f]['cganrrt RRT*']:.1f}x" for f in t1
+                     if finite(t1[f].get("OMPL RRT* (r-disc)")) and finite(t1[f].get("cganrrt RRT*"))]
+    summary += f"""
+- OMPL on the first {problems_ompl(ompl_md)} problems per family: our RRT* reaches 1% of the
+  optimum faster than OMPL's RRT* (r-disc) by {', '.join(ours_vs_rdisc)}; OMPL's BIT* reaches it
+  before CGAN-RRT* on {len(bit_faster)} of {n_fam} families ({', '.join(bit_faster) or 'none'})."""
     ompl_section = f"""
 ## OMPL on the same problems
 
@@ -101,7 +139,7 @@ RRT* and BIT* on the same test problems (the first of each family, as `cganrrt b
 with the same range, goal radius and exact collision check, pooled per family. Compare its times
 with CGAN-RRT*'s in Table I above (that table's time includes inference):
 
-{ompl_file.read_text().strip()}
+{ompl_md}
 """
 
 doc = f"""# Results
