@@ -88,18 +88,16 @@ bool jpeg_size(std::string_view b, std::int64_t& w, std::int64_t& h) {
   return false;
 }
 
+constexpr char kPngSignature[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+
 enum class Header { kUnknownFormat, kNoSize, kSize };
 
 // The formats map images come in, with their size read from the header so that absurd sizes are
 // refused before any decoder allocates. Other formats OpenCV could decode, and headers whose size
 // cannot be read (decoders are more lenient than the format), are refused outright.
 Header image_header_size(std::string_view b, std::int64_t& w, std::int64_t& h) {
-  static const char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
-  if (b.size() >= 8 && std::memcmp(b.data(), kPng, 8) == 0) {
-    if (b.size() < 24) return Header::kNoSize;
-    w = be(b, 16, 4);
-    h = be(b, 20, 4);
-    return Header::kSize;
+  if (b.size() >= 8 && std::memcmp(b.data(), kPngSignature, 8) == 0) {
+    return png_size(b, w, h) ? Header::kSize : Header::kNoSize;
   }
   if (b.size() >= 3 && static_cast<unsigned char>(b[0]) == 0xFF &&
       static_cast<unsigned char>(b[1]) == 0xD8) {
@@ -124,6 +122,13 @@ Header image_header_size(std::string_view b, std::int64_t& w, std::int64_t& h) {
   return Header::kUnknownFormat;
 }
 }  // namespace
+
+bool png_size(std::string_view b, std::int64_t& width, std::int64_t& height) {
+  if (b.size() < 24 || std::memcmp(b.data(), kPngSignature, 8) != 0) return false;
+  width = be(b, 16, 4);
+  height = be(b, 20, 4);
+  return true;
+}
 
 RgbImage load_rgb_image(const std::string& path) { return decode_rgb_image(read_file(path), path); }
 

@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/image.hpp"
 #include "cganrrt/core/map_io.hpp"
 
 namespace cganrrt::datagen {
@@ -83,18 +83,13 @@ void check_images(const std::vector<DatasetEntry>& entries) {
   for (const DatasetEntry& e : entries) {
     std::ifstream in(e.file, std::ios::binary);
     if (!in) throw core::InputError(e.file + ": no such file (listed in the dataset manifest)");
-    unsigned char head[24] = {};
-    in.read(reinterpret_cast<char*>(head), sizeof head);
-    static const unsigned char kSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (in.gcount() != sizeof head || std::memcmp(head, kSig, 8) != 0) {
+    char head[24] = {};
+    in.read(head, sizeof head);
+    std::int64_t w = 0;
+    std::int64_t h = 0;
+    if (!core::png_size(std::string_view(head, static_cast<std::size_t>(in.gcount())), w, h)) {
       throw core::InputError(e.file + ": not a PNG image (truncated or replaced?)");
     }
-    const auto be32 = [&](int at) {
-      return (std::uint32_t{head[at]} << 24) | (std::uint32_t{head[at + 1]} << 16) |
-             (std::uint32_t{head[at + 2]} << 8) | std::uint32_t{head[at + 3]};
-    };
-    const std::uint32_t w = be32(16);
-    const std::uint32_t h = be32(20);
     if (h == 0 || w != 2 * h) {
       throw core::InputError(e.file + ": expected input and target side by side (2:1), got " +
                              std::to_string(w) + "x" + std::to_string(h));

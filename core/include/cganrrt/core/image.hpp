@@ -39,6 +39,10 @@ struct RgbImage {
 // At this size an image takes 192 MiB as RGB and planning structures about as much again.
 inline constexpr std::int64_t kMaxImagePixels = std::int64_t{8192} * 8192;
 
+// Width and height from the first bytes of a PNG (at least 24); false when they are not a PNG
+// header.
+bool png_size(std::string_view bytes, std::int64_t& width, std::int64_t& height);
+
 // Reads a PNG/JPEG/BMP/PGM... as RGB. Throws InputError naming the file on any failure.
 RgbImage load_rgb_image(const std::string& path);
 // Decodes image bytes held in memory; `source` names them in errors.
