@@ -18,7 +18,7 @@ cganrrt_add_gtest(core_tests LABEL unit
   LIBS cganrrt::core)
 
 cganrrt_add_gtest(planner_tests LABEL unit
-  SOURCES planner/point_index_test.cpp planner/sampler_test.cpp planner/termination_test.cpp
+  SOURCES planner/point_index_test.cpp planner/tree_test.cpp planner/sampler_test.cpp planner/termination_test.cpp
           planner/optimum_test.cpp planner/conformance_test.cpp
   LIBS cganrrt::planner)
 

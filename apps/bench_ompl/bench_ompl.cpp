@@ -42,6 +42,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRange = 6.0;
 constexpr double kGoalRadius = 3.0;
+constexpr double kGoalBias = 0.05;  // OMPL RRT*'s default, set on both sides
 
 struct BenchMap {
   std::string name;
@@ -180,6 +181,7 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
     case OmplPlanner::kRrtStarRDiscDiscrete: {
       auto p = std::make_shared<og::RRTstar>(si);
       p->setRange(kRange);
+      p->setGoalBias(kGoalBias);
       p->setKNearest(which == OmplPlanner::kRrtStarKNearest);
       rrt_star = p.get();
       planner = p;
@@ -188,6 +190,7 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
     case OmplPlanner::kInformedRrtStar: {
       auto p = std::make_shared<og::InformedRRTstar>(si);
       p->setRange(kRange);
+      p->setGoalBias(kGoalBias);
       rrt_star = p.get();
       planner = p;
       break;
@@ -210,10 +213,12 @@ Run run_ours(const BenchMap& m, std::uint64_t seed, double seconds) {
   config.step_size = kRange;
   config.goal_radius = kGoalRadius;
   cganrrt::planner::TreePlanner planner(m.map, config);
-  cganrrt::planner::UniformSampler sampler(m.map);
+  cganrrt::planner::Guidance guidance;
+  guidance.goal_bias = kGoalBias;
+  const auto sampler = cganrrt::planner::make_sampler(m.map, guidance);
   cganrrt::core::Rng rng(seed);
   const auto r = planner.solve(
-      {m.start, m.goal}, sampler, rng,
+      {m.start, m.goal}, *sampler, rng,
       cganrrt::planner::seconds(seconds) | cganrrt::planner::cost_below(m.optimum * 1.01));
   Run run;
   run.iterations_per_s = static_cast<double>(r.iterations) / r.time_s;
@@ -332,8 +337,9 @@ int main(int argc, char** argv) {
     const std::vector<Group> groups =
         data.empty() ? make_maps() : dataset_groups(data, splits, problems);
     std::printf(
-        "# cganrrt RRT* vs OMPL 1.5, range %.0f, goal radius %.0f, %d seeds, %.1f s limit\n",
-        kRange, kGoalRadius, seeds, seconds);
+        "# cganrrt RRT* vs OMPL 1.5, range %.0f, goal radius %.0f, goal bias %.2f (both "
+        "sides; BIT* has none), %d seeds, %.1f s limit\n",
+        kRange, kGoalRadius, kGoalBias, seeds, seconds);
     std::printf(
         "OMPL planners use our exact segment check as their motion validator unless the\n"
         "row says otherwise; every run stops early once within 1%% of the optimum.\n");

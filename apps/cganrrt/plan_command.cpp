@@ -44,6 +44,7 @@ struct PlanOptions {
   std::string model;
   std::string device = "cpu";
   double guidance_share = 0.5;
+  double goal_bias = 0.0;
   std::string heatmap;
   bool deterministic = false;
 };
@@ -187,6 +188,7 @@ int run_plan(const PlanOptions& o) {
   guidance.heatmap = prediction ? &prediction->weight : nullptr;
   guidance.heatmap_share = o.guidance_share;
   guidance.informed = is_informed(kind);
+  guidance.goal_bias = o.goal_bias;
   const auto sampler = planner::make_sampler(map, guidance);
   planner::TreePlanner tree_planner(map, config);
   core::Rng rng(o.seed);
@@ -221,6 +223,7 @@ int run_plan(const PlanOptions& o) {
     j["goal"] = {problem.goal.x, problem.goal.y};
     j["termination"] = stop.describe();
     j["config"] = JsonArchive::to_json(config);
+    j["goal_bias"] = o.goal_bias;
     if (prediction) {
       j["inference_s"] = inference_s;
       j["model"] = model_path;
@@ -269,6 +272,10 @@ void setup_plan_command(CLI::App& app) {
                   "Share of samples drawn from the predicted region")
       ->capture_default_str()
       ->check(cli::range(0.0, 1.0));
+  cmd->add_option("--goal-bias", options->goal_bias,
+                  "Share of samples that are the goal itself (OMPL's RRT* uses 0.05)")
+      ->capture_default_str()
+      ->check(cli::range(0.0, 0.99));
   cmd->add_option("--heatmap", options->heatmap,
                   "Write the sampling weight map (8-bit grayscale PNG, 0 = never sampled)");
   cmd->add_flag("--deterministic", options->deterministic,

@@ -36,9 +36,22 @@ void check_writable(const std::string& path) {
   }
 }
 
+namespace {
+constexpr std::string_view kTemporaryMark = ".tmp-";
+}  // namespace
+
+void remove_stale_temporaries(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.path().filename().string().find(kTemporaryMark) != std::string::npos) {
+      std::filesystem::remove(entry.path(), ec);
+    }
+  }
+}
+
 void write_file_atomic(const std::string& path, std::string_view bytes) {
   check_writable(path);
-  std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" +
+  std::string tmp = path + std::string(kTemporaryMark) + std::to_string(::getpid()) + "-" +
                     std::to_string(std::random_device{}() & 0xffffff);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {

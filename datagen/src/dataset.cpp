@@ -267,13 +267,8 @@ void prepare_directory(const DatagenConfig& config, const fs::path& out) {
     core::write_file_atomic(resolved.string(), yaml);
   }
   // Temporary files of a killed run are never read; remove them.
-  for (const char* split : kSplitNames) {
-    for (const auto& entry : fs::directory_iterator(out / split, ec)) {
-      if (entry.path().filename().string().find(".tmp-") != std::string::npos) {
-        fs::remove(entry.path(), ec);
-      }
-    }
-  }
+  core::remove_stale_temporaries(out.string());
+  for (const char* split : kSplitNames) core::remove_stale_temporaries((out / split).string());
 }
 
 class Appender {

@@ -315,6 +315,9 @@ class Run {
     if (ec) {
       throw core::InputError(out_.string() + ": cannot create the run directory: " + ec.message());
     }
+    // Temporary files of a killed run are never read; remove them.
+    core::remove_stale_temporaries(out_.string());
+    core::remove_stale_temporaries((out_ / "samples").string());
     Position pos;
     if (options_.resume) pos = load_checkpoint(checkpoint);
     core::write_file_atomic((out_ / "config.yaml").string(), config_yaml());
@@ -370,13 +373,14 @@ class Run {
       core::write_file_atomic((out_ / "losses.csv").string(), history_csv());
       const bool best = e.val_iou > best_iou_;
       if (best) best_iou_ = e.val_iou;
+      // The checkpoint goes last: a run killed before it repeats this epoch (with the same
+      // result) and rewrites best.pt and gen.pt, so they never lag behind the checkpoint.
       Position next_pos{pos.epoch + 1, 0, 0, 0, 0, 0};
-      save_checkpoint(checkpoint, next_pos);
       if (best) {
-        fs::copy_file(checkpoint, out_ / "best.pt.tmp", fs::copy_options::overwrite_existing);
-        fs::rename(out_ / "best.pt.tmp", out_ / "best.pt");
+        save_checkpoint(out_ / "best.pt", next_pos);
         export_generator(g_, (out_ / "gen.pt").string());
       }
+      save_checkpoint(checkpoint, next_pos);
       pos.sum_d = pos.sum_gan = pos.sum_l1 = pos.seconds = 0;
     }
     report.epochs = history_;

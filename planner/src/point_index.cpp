@@ -20,7 +20,7 @@ PointIndex::PointIndex(double width, double height, double min_cell)
 }
 
 void PointIndex::clear() {
-  entries_.clear();
+  points_.clear();
   rebuild(std::max(min_cell_, std::min(kInitialCell, std::max(width_, height_))));
 }
 
@@ -29,39 +29,34 @@ void PointIndex::rebuild(double cell) {
   inv_cell_ = 1.0 / cell;
   cols_ = std::max(1, static_cast<int>(std::ceil(width_ / cell)));
   rows_ = std::max(1, static_cast<int>(std::ceil(height_ / cell)));
-  head_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), -1);
-  for (std::size_t i = 0; i < entries_.size(); ++i) {
-    const core::Point2 p = entries_[i].p;
-    const std::size_t b = static_cast<std::size_t>(row(p.y)) * cols_ + col(p.x);
-    entries_[i].next = head_[b];
-    head_[b] = static_cast<std::int32_t>(i);
+  buckets_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), Bucket{});
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    bucket_of(points_[i]).push_back({points_[i], static_cast<std::uint32_t>(i)});
   }
 }
 
 std::uint32_t PointIndex::insert(core::Point2 p) {
-  const auto id = static_cast<std::uint32_t>(entries_.size());
-  const std::size_t b = static_cast<std::size_t>(row(p.y)) * cols_ + col(p.x);
-  entries_.push_back({p, head_[b]});
-  head_[b] = static_cast<std::int32_t>(id);
-  if (entries_.size() > kMaxMeanPerBucket * head_.size() && cell_ * 0.5 >= min_cell_) {
+  const auto id = static_cast<std::uint32_t>(points_.size());
+  points_.push_back(p);
+  bucket_of(p).push_back({p, id});
+  if (points_.size() > kMaxMeanPerBucket * buckets_.size() && cell_ * 0.5 >= min_cell_) {
     rebuild(cell_ * 0.5);
   }
   return id;
 }
 
 std::uint32_t PointIndex::nearest(core::Point2 q) const {
-  CGANRRT_CHECK(!entries_.empty(), "nearest() on an empty index");
+  CGANRRT_CHECK(!points_.empty(), "nearest() on an empty index");
   const int c0 = col(q.x);
   const int r0 = row(q.y);
   double best = std::numeric_limits<double>::infinity();
-  std::int32_t best_id = -1;
+  std::int64_t best_id = -1;
   const auto scan = [&](int c, int r) {
-    for (std::int32_t i = head_[static_cast<std::size_t>(r) * cols_ + c]; i >= 0;
-         i = entries_[i].next) {
-      const double d = core::squared_distance(entries_[i].p, q);
+    for (const Slot& s : buckets_[static_cast<std::size_t>(r) * cols_ + c]) {
+      const double d = core::squared_distance(s.p, q);
       if (d < best) {
         best = d;
-        best_id = i;
+        best_id = s.id;
       }
     }
   };

@@ -160,6 +160,13 @@ std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guid
         {1.0 - guidance.heatmap_share, sampler}});
   }
   if (guidance.informed) sampler = std::make_shared<InformedSampler>(sampler, map);
+  CGANRRT_CHECK(guidance.goal_bias >= 0.0 && guidance.goal_bias < 1.0,
+                "goal bias must be in [0, 1), got " << guidance.goal_bias);
+  if (guidance.goal_bias > 0) {
+    sampler = std::make_shared<MixtureSampler>(std::vector<MixtureSampler::Component>{
+        {guidance.goal_bias, std::make_shared<GoalSampler>()},
+        {1.0 - guidance.goal_bias, sampler}});
+  }
   return sampler;
 }
 

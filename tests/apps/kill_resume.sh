@@ -40,7 +40,11 @@ for ((k = 0; k < kills; ++k)); do
   # A random moment within the uninterrupted run's duration.
   delay=$(awk -v t="$ref_seconds" -v r="$RANDOM" 'BEGIN { printf "%.3f", t * (r % 1000) / 1000 }')
   sleep "$delay"
-  if kill -9 "$pid" 2>/dev/null; then
+  if kill -0 "$pid" 2>/dev/null; then
+    # $pid is the background subshell; kill its child (the job) first, or the job would live on
+    # as an orphan and race the next restart.
+    pkill -KILL -P "$pid" 2>/dev/null || true
+    kill -9 "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
     killed=$((killed + 1))
     echo "kill $k after ${delay}s" >>"$log"

@@ -123,5 +123,20 @@ TEST(MakeSampler, EmptyHeatmapFallsBackToUniform) {
   EXPECT_GT(max_x, 14.0);
 }
 
+TEST(MakeSampler, GoalBiasDrawsTheGoalAtItsShare) {
+  const core::OccupancyGrid map(16, 16);
+  Guidance g;
+  g.goal_bias = 0.2;
+  const auto sampler = make_sampler(map, g);
+  core::Rng rng(3);
+  const SampleContext ctx{{1, 1}, {7.25, 9.5}, 0, std::numeric_limits<double>::infinity()};
+  int goals = 0;
+  for (int i = 0; i < 10000; ++i) goals += sampler->sample(ctx, rng) == ctx.goal;
+  // Binomial(10000, 0.2): standard deviation 40.
+  EXPECT_NEAR(goals, 2000, 200);
+  g.goal_bias = 1.0;
+  EXPECT_THROW(make_sampler(map, g), core::Error);
+}
+
 }  // namespace
 }  // namespace cganrrt::planner

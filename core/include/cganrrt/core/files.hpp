@@ -10,6 +10,10 @@ namespace cganrrt::core {
 // and the system error (and suggesting a fix) when the directory is missing or not writable.
 void write_file_atomic(const std::string& path, std::string_view bytes);
 
+// Removes the temporary files that write_file_atomic leaves in `dir` when its process is killed
+// mid-write (they are never read); quietly does nothing if `dir` does not exist.
+void remove_stale_temporaries(const std::string& dir);
+
 // Whole file as bytes; throws InputError naming the path if it cannot be read.
 std::string read_file(const std::string& path);
 

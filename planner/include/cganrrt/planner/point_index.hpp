@@ -10,7 +10,9 @@ namespace cganrrt::planner {
 // Dynamic nearest-neighbour and radius index for 2-D points inside a known box, built for RRT
 // trees: points arrive one at a time and are never removed. Uniform buckets whose size halves as
 // the point count grows (amortised O(1) insertion); nearest is an exact ring search, radius a
-// scan of the covered buckets. Exact: tested against brute force.
+// scan of the covered buckets. Each bucket keeps its points in one contiguous array, so a query
+// reads a few short runs of memory instead of chasing a linked list. Exact: tested against brute
+// force.
 class PointIndex {
  public:
   // Box [0, width] x [0, height]; buckets never get smaller than min_cell.
@@ -19,8 +21,8 @@ class PointIndex {
   void clear();
   // Returns the new point's id (ids count up from 0).
   std::uint32_t insert(core::Point2 p);
-  std::size_t size() const { return entries_.size(); }
-  core::Point2 point(std::uint32_t id) const { return entries_[id].p; }
+  std::size_t size() const { return points_.size(); }
+  core::Point2 point(std::uint32_t id) const { return points_[id]; }
 
   // Id of a closest point to q; the index must not be empty.
   std::uint32_t nearest(core::Point2 q) const;
@@ -37,17 +39,23 @@ class PointIndex {
     const int r_lo = row(q.y - r);
     const int r_hi = row(q.y + r);
     for (int rr = r_lo; rr <= r_hi; ++rr) {
-      const std::int32_t* heads = &head_[static_cast<std::size_t>(rr) * cols_];
+      const Bucket* row_buckets = &buckets_[static_cast<std::size_t>(rr) * cols_];
       for (int c = c_lo; c <= c_hi; ++c) {
-        for (std::int32_t i = heads[c]; i >= 0; i = entries_[i].next) {
-          const double d2 = core::squared_distance(entries_[i].p, q);
-          if (d2 <= r2) visit(static_cast<std::uint32_t>(i), d2);
+        for (const Slot& s : row_buckets[c]) {
+          const double d2 = core::squared_distance(s.p, q);
+          if (d2 <= r2) visit(s.id, d2);
         }
       }
     }
   }
 
  private:
+  struct Slot {
+    core::Point2 p;
+    std::uint32_t id;
+  };
+  using Bucket = std::vector<Slot>;
+
   void rebuild(double cell);
   int col(double x) const {
     const int c = static_cast<int>(x * inv_cell_);
@@ -57,6 +65,9 @@ class PointIndex {
     const int r = static_cast<int>(y * inv_cell_);
     return r < 0 ? 0 : (r >= rows_ ? rows_ - 1 : r);
   }
+  Bucket& bucket_of(core::Point2 p) {
+    return buckets_[static_cast<std::size_t>(row(p.y)) * cols_ + col(p.x)];
+  }
 
   double width_;
   double height_;
@@ -65,12 +76,8 @@ class PointIndex {
   double inv_cell_ = 0.0;
   int cols_ = 0;
   int rows_ = 0;
-  struct Entry {
-    core::Point2 p;
-    std::int32_t next;  // next point in the same bucket, -1 ends
-  };
-  std::vector<Entry> entries_;      // by id; point and link share a cache line
-  std::vector<std::int32_t> head_;  // first point of each bucket, -1 if empty
+  std::vector<core::Point2> points_;  // by id
+  std::vector<Bucket> buckets_;       // row-major; each holds copies of its points
 };
 
 }  // namespace cganrrt::planner

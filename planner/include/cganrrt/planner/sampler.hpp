@@ -89,6 +89,13 @@ class MixtureSampler final : public Sampler {
   std::vector<double> cumulative_;
 };
 
+// Always the goal point: mixed in with a small weight it is the classic goal bias (OMPL's RRT*
+// draws the goal 5% of the time).
+class GoalSampler final : public Sampler {
+ public:
+  core::Point2 sample(const SampleContext& ctx, core::Rng&) override { return ctx.goal; }
+};
+
 // Informed sampling (Gammell et al. 2014) as a wrapper: before the first solution it draws from
 // `inner`; afterwards only points that could still shorten the path, inside the ellipse with foci
 // start and goal and major axis the best cost: draws of `inner` are kept when inside, and after a
@@ -104,11 +111,13 @@ class InformedSampler final : public Sampler {
 };
 
 // What a planner samples from: uniform over the free space, optionally mixed with a heatmap
-// (the share of draws it gets) and optionally informed.
+// (the share of draws it gets), optionally informed, optionally goal-biased (the share of draws
+// that are the goal itself; 0 in the paper).
 struct Guidance {
   const core::Grid<float>* heatmap = nullptr;  // no guidance when null or without mass
   double heatmap_share = 0.5;
   bool informed = false;
+  double goal_bias = 0.0;
 };
 std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guidance& guidance);
 

@@ -23,10 +23,10 @@ class Tree {
   // Moves `node` under `new_parent` with cost-to-come `new_cost`, shifting all its descendants.
   void reparent(NodeId node, NodeId new_parent, double new_cost);
 
-  std::size_t size() const { return nodes_.size(); }
+  std::size_t size() const { return cost_.size(); }
   core::Point2 point(NodeId n) const { return index_.point(n); }
-  NodeId parent(NodeId n) const { return nodes_[n].parent; }
-  double cost(NodeId n) const { return nodes_[n].cost; }
+  NodeId parent(NodeId n) const { return parent_[n]; }
+  double cost(NodeId n) const { return cost_[n]; }
 
   NodeId nearest(core::Point2 q) const { return index_.nearest(q); }
   // Calls visit(node, squared distance) for every node within distance r of q.
@@ -41,16 +41,17 @@ class Tree {
  private:
   void unlink_child(NodeId parent, NodeId child);
 
-  // One record per node, so that walking a subtree touches one cache line per node.
-  struct Node {
-    double cost;
-    NodeId parent;
+  // Structure of arrays: the hot loops (cost lookups of neighbours, the subtree walk after a
+  // re-parenting) read only costs and child links, densely packed.
+  struct Links {
     NodeId first_child;
     NodeId next_sibling;
   };
   PointIndex index_;
-  std::vector<Node> nodes_;
-  std::vector<NodeId> stack_;
+  std::vector<double> cost_;
+  std::vector<NodeId> parent_;
+  std::vector<Links> links_;
+  std::vector<NodeId> queue_;
 };
 
 }  // namespace cganrrt::planner
