@@ -136,7 +136,8 @@ if ompl_file.exists():
 
 `cganrrt-bench-ompl --data` runs our RRT* and OMPL's RRT* (k-nearest default, r-disc), Informed
 RRT* and BIT* on the same test problems (the first of each family, as `cganrrt bench` takes them),
-with the same range, goal radius and exact collision check, pooled per family. Compare its times
+with the same range, goal radius, exact collision check and goal bias (0.05, OMPL's default, on
+both sides; Table I's planners have none, as in the paper), pooled per family. Compare its times
 with CGAN-RRT*'s in Table I above (that table's time includes inference):
 
 {ompl_md}
