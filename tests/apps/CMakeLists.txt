@@ -24,6 +24,8 @@ cganrrt_cli_test(plan_png 0 "solved"
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --iterations 20000 --json ${OUT}/png.json --image ${OUT}/png.png)
 cganrrt_cli_test(plan_ros 0 "solved"
   plan --map ${DATA}/ros/map.yaml --start 8,32 --goal 56,32 --planner rrt --iterations 20000)
+cganrrt_cli_test(plan_goal_bias 0 "solved"
+  plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --goal-bias 0.05 --iterations 20000)
 cganrrt_cli_test(plan_movingai 0 "solved"
   plan --map ${DATA}/small.map --start 2,2 --goal 28,14 --stop-within 5)
 add_test(NAME cli.json_keys
@@ -115,6 +117,8 @@ cganrrt_cli_test(stop_within_text 2 "--stop-within: .*'five'"
   plan ${WALL} --stop-within five)
 cganrrt_cli_test(guidance_share_absurd 2 "--guidance-share: expected a number from 0 to 1"
   plan ${WALL} --planner cgan-rrtstar --guidance-share 1.5)
+cganrrt_cli_test(goal_bias_one 2 "--goal-bias: expected a number from 0 to 0.99"
+  plan ${WALL} --goal-bias 1)
 cganrrt_cli_test(missing_required 2 "--map is required"
   plan --start 1,1 --goal 5,5)
 cganrrt_cli_test(config_wrong_type 1 "planner.step_size: expected a number, got 'six'"
