@@ -10,7 +10,7 @@ namespace cganrrt::core {
 namespace bytes_per {
 inline constexpr std::uint64_t kMapPixel = 16;      // occupancy + clearance + decode and flood fill
 inline constexpr std::uint64_t kHeatmapPixel = 16;  // weights, alias table and prediction image
-inline constexpr std::uint64_t kTreeNode = 100;     // 48 in use, vectors grow by doubling
+inline constexpr std::uint64_t kTreeNode = 100;     // 64 in use, vectors grow by doubling
 }  // namespace bytes_per
 
 // Memory the system can still give this process without swapping (MemAvailable of /proc/meminfo,
