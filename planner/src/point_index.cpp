@@ -10,6 +10,8 @@ namespace cganrrt::planner {
 namespace {
 constexpr double kInitialCell = 32.0;
 constexpr std::size_t kMaxMeanPerBucket = 2;
+constexpr std::size_t kRecentShare = 4;  // compact when recent points exceed packed / 4
+constexpr std::size_t kMinRecent = 64;
 }  // namespace
 
 PointIndex::PointIndex(double width, double height, double min_cell)
@@ -29,18 +31,34 @@ void PointIndex::rebuild(double cell) {
   inv_cell_ = 1.0 / cell;
   cols_ = std::max(1, static_cast<int>(std::ceil(width_ / cell)));
   rows_ = std::max(1, static_cast<int>(std::ceil(height_ / cell)));
-  buckets_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), Bucket{});
+  recent_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), {});
+  compact();
+}
+
+void PointIndex::compact() {
+  // Counting sort of all points by bucket; ids ascend within a bucket.
+  const std::size_t buckets = recent_.size();
+  start_.assign(buckets + 1, 0);
+  for (const core::Point2& p : points_) ++start_[bucket_of(p) + 1];
+  for (std::size_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
+  packed_.resize(points_.size());
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    bucket_of(points_[i]).push_back({points_[i], static_cast<std::uint32_t>(i)});
+    packed_[fill[bucket_of(points_[i])]++] = {points_[i], static_cast<std::uint32_t>(i)};
   }
+  for (auto& r : recent_) r.clear();
+  recent_count_ = 0;
 }
 
 std::uint32_t PointIndex::insert(core::Point2 p) {
   const auto id = static_cast<std::uint32_t>(points_.size());
   points_.push_back(p);
-  bucket_of(p).push_back({p, id});
-  if (points_.size() > kMaxMeanPerBucket * buckets_.size() && cell_ * 0.5 >= min_cell_) {
+  recent_[bucket_of(p)].push_back({p, id});
+  ++recent_count_;
+  if (points_.size() > kMaxMeanPerBucket * recent_.size() && cell_ * 0.5 >= min_cell_) {
     rebuild(cell_ * 0.5);
+  } else if (recent_count_ > kMinRecent && recent_count_ * kRecentShare > packed_.size()) {
+    compact();
   }
   return id;
 }
@@ -52,13 +70,13 @@ std::uint32_t PointIndex::nearest(core::Point2 q) const {
   double best = std::numeric_limits<double>::infinity();
   std::int64_t best_id = -1;
   const auto scan = [&](int c, int r) {
-    for (const Slot& s : buckets_[static_cast<std::size_t>(r) * cols_ + c]) {
+    for_each_in_bucket(static_cast<std::size_t>(r) * cols_ + c, [&](const Slot& s) {
       const double d = core::squared_distance(s.p, q);
-      if (d < best) {
+      if (d < best || (d == best && s.id < best_id)) {
         best = d;
         best_id = s.id;
       }
-    }
+    });
   };
   const int max_ring = std::max({c0, cols_ - 1 - c0, r0, rows_ - 1 - r0});
   for (int k = 0; k <= max_ring; ++k) {

@@ -9,10 +9,11 @@ namespace cganrrt::planner {
 
 // Dynamic nearest-neighbour and radius index for 2-D points inside a known box, built for RRT
 // trees: points arrive one at a time and are never removed. Uniform buckets whose size halves as
-// the point count grows (amortised O(1) insertion); nearest is an exact ring search, radius a
-// scan of the covered buckets. Each bucket keeps its points in one contiguous array, so a query
-// reads a few short runs of memory instead of chasing a linked list. Exact: tested against brute
-// force.
+// the point count grows; nearest is an exact ring search, radius a scan of the covered buckets.
+// Most points live in one array sorted by bucket (row-major), so the buckets of a row that a
+// query covers are one contiguous run of memory; points inserted since the last compaction wait
+// in small per-bucket arrays, and a compaction (when they reach a quarter of the sorted ones)
+// merges them in: amortised O(1) per insertion. Exact: tested against brute force.
 class PointIndex {
  public:
   // Box [0, width] x [0, height]; buckets never get smaller than min_cell.
@@ -38,13 +39,17 @@ class PointIndex {
     const int c_hi = col(q.x + r);
     const int r_lo = row(q.y - r);
     const int r_hi = row(q.y + r);
+    const auto test = [&](const Slot& s) {
+      const double d2 = core::squared_distance(s.p, q);
+      if (d2 <= r2) visit(s.id, d2);
+    };
     for (int rr = r_lo; rr <= r_hi; ++rr) {
-      const Bucket* row_buckets = &buckets_[static_cast<std::size_t>(rr) * cols_];
-      for (int c = c_lo; c <= c_hi; ++c) {
-        for (const Slot& s : row_buckets[c]) {
-          const double d2 = core::squared_distance(s.p, q);
-          if (d2 <= r2) visit(s.id, d2);
-        }
+      const std::size_t b0 = static_cast<std::size_t>(rr) * cols_ + c_lo;
+      const std::size_t b1 = static_cast<std::size_t>(rr) * cols_ + c_hi;
+      const Slot* const end = packed_.data() + start_[b1 + 1];
+      for (const Slot* s = packed_.data() + start_[b0]; s != end; ++s) test(*s);
+      for (std::size_t b = b0; b <= b1; ++b) {
+        for (const Slot& s : recent_[b]) test(s);
       }
     }
   }
@@ -54,9 +59,9 @@ class PointIndex {
     core::Point2 p;
     std::uint32_t id;
   };
-  using Bucket = std::vector<Slot>;
 
   void rebuild(double cell);
+  void compact();
   int col(double x) const {
     const int c = static_cast<int>(x * inv_cell_);
     return c < 0 ? 0 : (c >= cols_ ? cols_ - 1 : c);
@@ -65,8 +70,13 @@ class PointIndex {
     const int r = static_cast<int>(y * inv_cell_);
     return r < 0 ? 0 : (r >= rows_ ? rows_ - 1 : r);
   }
-  Bucket& bucket_of(core::Point2 p) {
-    return buckets_[static_cast<std::size_t>(row(p.y)) * cols_ + col(p.x)];
+  std::size_t bucket_of(core::Point2 p) const {
+    return static_cast<std::size_t>(row(p.y)) * cols_ + col(p.x);
+  }
+  template <class Visit>
+  void for_each_in_bucket(std::size_t b, Visit&& visit) const {
+    for (std::uint32_t i = start_[b]; i < start_[b + 1]; ++i) visit(packed_[i]);
+    for (const Slot& s : recent_[b]) visit(s);
   }
 
   double width_;
@@ -76,8 +86,11 @@ class PointIndex {
   double inv_cell_ = 0.0;
   int cols_ = 0;
   int rows_ = 0;
-  std::vector<core::Point2> points_;  // by id
-  std::vector<Bucket> buckets_;       // row-major; each holds copies of its points
+  std::vector<core::Point2> points_;       // by id
+  std::vector<Slot> packed_;               // points up to the last compaction, by bucket
+  std::vector<std::uint32_t> start_;       // bucket b's packed points: [start_[b], start_[b+1])
+  std::vector<std::vector<Slot>> recent_;  // per bucket, points since the last compaction
+  std::size_t recent_count_ = 0;
 };
 
 }  // namespace cganrrt::planner
