@@ -13,6 +13,10 @@ bin=$root/build/apps/cganrrt/cganrrt
 ompl=$root/build/apps/bench_ompl/cganrrt-bench-ompl
 model=${1:-$root/models/default/gen.pt}
 data=${2:-$root/data/paper}
+mkdir -p "$root/results"
+# The code the figures come from (a "+changes" suffix when the tree had uncommitted edits).
+git -C "$root" describe --always --dirty=+changes >"$root/results/commit.txt" 2>/dev/null ||
+  echo unknown >"$root/results/commit.txt"
 [[ -f $data/manifest.jsonl ]] || "$bin" datagen --config "$root/configs/datagen.yaml" --out "$data"
 "$bin" eval --data "$data" --model "$model" --out "$root/results/eval"
 "$bin" bench --data "$data" --model "$model" --out "$root/results/bench" \

@@ -17,6 +17,8 @@ eval_md = (results / "eval/eval.md").read_text().strip()
 bench = json.loads((results / "bench/bench.json").read_text())
 bench_md = (results / "bench/bench.md").read_text().strip()
 ompl_file = results / "ompl/ompl.md"
+commit_file = results / "commit.txt"
+commit = commit_file.read_text().strip() if commit_file.exists() else "unknown"
 losses = (root / "models/default/losses.csv").read_text().strip().splitlines()
 epochs_done = len(losses) - 1
 header = losses[0].split(",")
@@ -147,7 +149,7 @@ with CGAN-RRT*'s in Table I above (that table's time includes inference):
 
 doc = f"""# Results
 
-Measured on the project's 2-core Debian 12 machine (no GPU) with the bundled model
+Measured on the project's 2-core Debian 12 machine (no GPU), code at commit `{commit}`, with the bundled model
 `models/default/gen.pt`: `configs/cpu.yaml` (U-Net ngf 16, 8 levels, PatchGAN ndf 16) trained on
 the paper-preset dataset (`configs/datagen.yaml`, seed 1: 12,000 training maps of rectangles, walls
 and mazes) for **{epochs_done} of its {total_epochs} epochs**, keeping epoch {best_epoch}, the one
