@@ -152,21 +152,22 @@ core::Point2 InformedSampler::sample(const SampleContext& ctx, core::Rng& rng) {
 }
 
 std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guidance& guidance) {
+  CGANRRT_CHECK(guidance.goal_bias >= 0.0 && guidance.goal_bias < 1.0,
+                "goal bias must be in [0, 1), got " << guidance.goal_bias);
+  // `share` of the draws from `first`, the rest from `rest`.
+  const auto mix = [](double share, std::shared_ptr<Sampler> first, std::shared_ptr<Sampler> rest) {
+    return std::make_shared<MixtureSampler>(std::vector<MixtureSampler::Component>{
+        {share, std::move(first)}, {1.0 - share, std::move(rest)}});
+  };
   std::shared_ptr<Sampler> sampler = std::make_shared<UniformSampler>(map);
   if (guidance.heatmap != nullptr && HeatmapSampler::has_mass(*guidance.heatmap) &&
       guidance.heatmap_share > 0) {
-    sampler = std::make_shared<MixtureSampler>(std::vector<MixtureSampler::Component>{
-        {guidance.heatmap_share, std::make_shared<HeatmapSampler>(*guidance.heatmap)},
-        {1.0 - guidance.heatmap_share, sampler}});
+    sampler =
+        mix(guidance.heatmap_share, std::make_shared<HeatmapSampler>(*guidance.heatmap), sampler);
   }
   if (guidance.informed) sampler = std::make_shared<InformedSampler>(sampler, map);
-  CGANRRT_CHECK(guidance.goal_bias >= 0.0 && guidance.goal_bias < 1.0,
-                "goal bias must be in [0, 1), got " << guidance.goal_bias);
-  if (guidance.goal_bias > 0) {
-    sampler = std::make_shared<MixtureSampler>(std::vector<MixtureSampler::Component>{
-        {guidance.goal_bias, std::make_shared<GoalSampler>()},
-        {1.0 - guidance.goal_bias, sampler}});
-  }
+  if (guidance.goal_bias > 0)
+    sampler = mix(guidance.goal_bias, std::make_shared<GoalSampler>(), sampler);
   return sampler;
 }
 

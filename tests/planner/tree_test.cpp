@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <vector>
-
 #include "cganrrt/core/rng.hpp"
 
 namespace cganrrt::planner {
