@@ -29,6 +29,7 @@ struct TrainCommandOptions {
   std::string data;
   std::string out = "runs/train";
   bool resume = false;
+  std::string init;
   std::string device = "cpu";
 };
 
@@ -86,6 +87,8 @@ int run_train(const TrainCommandOptions& o) {
   gan::TrainOptions options;
   options.out = o.out;
   options.resume = o.resume;
+  options.init_from = o.init;
+  if (!o.init.empty()) spdlog::info("starting from the weights of {}", o.init);
   options.device = o.device;
   options.source = o.config;
   std::signal(SIGINT, on_train_signal);
@@ -125,8 +128,9 @@ int run_train(const TrainCommandOptions& o) {
     spdlog::warn("stopped; checkpoint written to {}/checkpoint.pt; continue with --resume", o.out);
     return 130;
   }
-  spdlog::info("done: best validation IoU {:.4f}; generator exported to {}/gen.pt", r.best_iou,
-               o.out);
+  spdlog::info(
+      "done: best validation score {:.4f} (train.select_by); generator exported to {}/gen.pt",
+      r.best_score, o.out);
   return 0;
 }
 
@@ -140,6 +144,10 @@ void setup_train_command(CLI::App& app) {
   cmd->add_option("--data", o->data, "Dataset directory (overrides train.data)");
   cmd->add_option("--out", o->out, "Run directory")->capture_default_str();
   cmd->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");
+  cmd->add_option("--init", o->init,
+                  "Start a new run from the G and D weights of another run's checkpoint.pt or "
+                  "best.pt (same model section; fresh optimizers and this config's schedule): "
+                  "fine-tuning, or training longer");
   cmd->add_option("--benchmark", o->benchmark_steps,
                   "Time N training steps of the config's model on random data (and the Python "
                   "reference) instead of training")

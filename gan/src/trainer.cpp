@@ -232,7 +232,7 @@ class Run {
                   torch::tensor({static_cast<double>(pos.epoch), static_cast<double>(pos.step),
                                  pos.sum_d, pos.sum_gan, pos.sum_l1, pos.seconds},
                                 torch::kFloat64));
-    archive.write("best_iou", torch::tensor(best_iou_, torch::kFloat64));
+    archive.write("best_score", torch::tensor(best_score_, torch::kFloat64));
     archive.write("rng", at::detail::getDefaultCPUGenerator().get_state());
     archive.write("config", c10::IValue(config_yaml()));
     archive.write("history", c10::IValue(history_csv()));
@@ -241,15 +241,72 @@ class Run {
     core::write_file_atomic(file.string(), bytes.str());
   }
 
-  Position load_checkpoint(const fs::path& file) {
+  static torch::serialize::InputArchive open_archive(const fs::path& file,
+                                                     const torch::Device& device) {
     torch::serialize::InputArchive archive;
     try {
-      archive.load_from(file.string(), device_);
+      archive.load_from(file.string(), device);
     } catch (const c10::Error& e) {
       const std::string what = e.what_without_backtrace();
       throw core::InputError(file.string() +
                              ": not a readable checkpoint: " + what.substr(0, what.find('\n')));
     }
+    return archive;
+  }
+
+  // Starts this run from the weights of another run's checkpoint with the same model.
+  void load_weights(const fs::path& file) {
+    if (!fs::is_regular_file(file)) {
+      throw core::InputError(file.string() +
+                             ": no such checkpoint (--init takes a run's "
+                             "checkpoint.pt or best.pt)");
+    }
+    torch::serialize::InputArchive archive = open_archive(file, device_);
+    c10::IValue config_text;
+    if (!archive.try_read("config", config_text) || !config_text.isString()) {
+      throw core::InputError(file.string() +
+                             ": not a cganrrt training checkpoint (an exported gen.pt holds the "
+                             "generator only; use the run's checkpoint.pt or best.pt)");
+    }
+    GanConfig theirs;
+    try {
+      theirs = core::ConfigReader::read_string<GanConfig>(config_text.toStringRef(),
+                                                          file.string() + " (its config)");
+    } catch (const core::ConfigError& e) {
+      throw core::InputError(std::string(e.what()) + " (written by another cganrrt version?)");
+    }
+    const std::string diff = model_differences(theirs.model, config_.model);
+    if (!diff.empty()) {
+      throw core::InputError(file.string() + ": its model differs from " + options_.source +
+                             " in " + diff + "; --init needs the same model section");
+    }
+    torch::serialize::InputArchive g, d;
+    archive.read("generator", g);
+    archive.read("discriminator", d);
+    g_->load(g);
+    d_->load(d);
+  }
+
+  // "ngf (checkpoint 16, config 32), ..." for the model keys whose values differ.
+  static std::string model_differences(ModelConfig a, ModelConfig b) {
+    std::istringstream ya(core::ConfigWriter::to_yaml(a));
+    std::istringstream yb(core::ConfigWriter::to_yaml(b));
+    std::string la, lb, out;
+    while (std::getline(ya, la) && std::getline(yb, lb)) {
+      if (la == lb) continue;
+      const std::size_t colon = la.find(':');
+      const auto value = [](const std::string& line) {
+        const std::size_t c = line.find(':');
+        return c == std::string::npos ? line : line.substr(std::min(line.size(), c + 2));
+      };
+      out += (out.empty() ? "" : ", ") + la.substr(0, colon) + " (checkpoint " + value(la) +
+             ", config " + value(lb) + ")";
+    }
+    return out;
+  }
+
+  Position load_checkpoint(const fs::path& file) {
+    torch::serialize::InputArchive archive = open_archive(file, device_);
     c10::IValue config_text;
     archive.read("config", config_text);
     if (config_text.toStringRef() != config_yaml()) {
@@ -268,11 +325,11 @@ class Run {
     opt_d_.load(od);
     torch::Tensor pos_t, best_t, rng;
     archive.read("position", pos_t);
-    archive.read("best_iou", best_t);
+    if (!archive.try_read("best_score", best_t)) archive.read("best_iou", best_t);  // older runs
     archive.read("rng", rng);
     at::Generator generator = at::detail::getDefaultCPUGenerator();
     generator.set_state(rng);
-    best_iou_ = best_t.item<double>();
+    best_score_ = best_t.item<double>();
     c10::IValue history;
     archive.read("history", history);
     parse_history(history.toStringRef());
@@ -292,6 +349,14 @@ class Run {
                              ": already holds a training run; pass --resume to continue it or "
                              "choose a new --out");
     }
+    if (!options_.init_from.empty()) {
+      if (options_.resume) {
+        throw core::InputError(
+            "--init starts a new run from another run's weights and --resume continues this "
+            "run; pass one of them");
+      }
+      load_weights(options_.init_from);
+    }
     const fs::path data(t.data);
     std::vector<std::string> train_files = list_images(data / "train");
     if (train_files.empty()) {
@@ -306,6 +371,12 @@ class Run {
     std::vector<std::string> val_files = list_images(data / "val");
     if (val_files.size() > static_cast<std::size_t>(t.val_samples)) {
       val_files.resize(static_cast<std::size_t>(t.val_samples));
+    }
+    if (t.select_by == SelectBy::kConnectivity &&
+        (!options_.validation_check || t.val_samples == 0)) {
+      throw core::InputError(options_.source +
+                             ": train.select_by connectivity needs validation samples and the "
+                             "connectivity check (cganrrt train provides it)");
     }
     // Fail on a mis-sized dataset before any training.
     load_pair(train_files.front(), config_.model.image_size, false, false);
@@ -344,7 +415,7 @@ class Run {
           next.wait();
           save_checkpoint(checkpoint, pos);
           report.epochs = history_;
-          report.best_iou = best_iou_;
+          report.best_score = best_score_;
           return report;
         }
         const auto t0 = Clock::now();
@@ -371,8 +442,9 @@ class Run {
       validate(val_files, e);
       history_.push_back(e);
       core::write_file_atomic((out_ / "losses.csv").string(), history_csv());
-      const bool best = e.val_iou > best_iou_;
-      if (best) best_iou_ = e.val_iou;
+      const double score = selection_score(e);
+      const bool best = score > best_score_;
+      if (best) best_score_ = score;
       // The checkpoint goes last: a run killed before it repeats this epoch (with the same
       // result) and rewrites best.pt and gen.pt, so they never lag behind the checkpoint.
       Position next_pos{pos.epoch + 1, 0, 0, 0, 0, 0};
@@ -385,7 +457,7 @@ class Run {
     }
     report.epochs = history_;
     report.complete = true;
-    report.best_iou = best_iou_;
+    report.best_score = best_score_;
     return report;
   }
 
@@ -435,6 +507,11 @@ class Run {
     g_->train();
   }
 
+  double selection_score(const EpochStats& e) const {
+    if (config_.train.select_by == SelectBy::kIou) return e.val_iou;
+    return e.val_connectivity + 1e-6 * e.val_iou;  // IoU only breaks ties
+  }
+
   std::string config_yaml() const {
     GanConfig copy = config_;
     return core::ConfigWriter::to_yaml(copy);
@@ -471,7 +548,7 @@ class Run {
   torch::optim::Adam opt_g_;
   torch::optim::Adam opt_d_;
   std::vector<EpochStats> history_;
-  double best_iou_ = -1.0;
+  double best_score_ = -1.0;
 };
 
 }  // namespace

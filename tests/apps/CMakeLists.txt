@@ -217,6 +217,9 @@ if(CGANRRT_WITH_TORCH)
     train --config ${DATA}/train_typo.yaml --out ${OUT}/run_typo)
   cganrrt_cli_test(train_bad_size 1 "model.image_size: must be divisible by 2.levels"
     train --config ${DATA}/train_bad_size.yaml --out ${OUT}/run_size)
+  cganrrt_cli_test(train_init_from_gen_pt 1 "not a cganrrt training checkpoint"
+    train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${OUT}/nothing --out ${OUT}/run_init
+    --init ${PROJECT_SOURCE_DIR}/models/default/gen.pt)
   cganrrt_cli_test(train_resume_nothing 1 "nothing to resume"
     train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${DATA} --out ${OUT}/run_none --resume)
 endif()

@@ -265,6 +265,103 @@ TEST_F(Gan, ResumeEqualsAnUninterruptedRun) {
   }
 }
 
+// The generator weights stored in a run's checkpoint.
+std::vector<torch::Tensor> checkpoint_generator(const ModelConfig& model, const std::string& file) {
+  torch::serialize::InputArchive archive;
+  archive.load_from(file);
+  torch::serialize::InputArchive g;
+  archive.read("generator", g);
+  UNetGenerator gen(model);
+  gen->load(g);
+  std::vector<torch::Tensor> out;
+  for (const auto& p : gen->parameters()) out.push_back(p.detach().clone());
+  return out;
+}
+
+TEST_F(Gan, InitStartsANewRunFromAnotherRunsWeights) {
+  const std::string data = make_dataset(6, 2);
+  GanConfig c = tiny_config(data);
+  c.train.epochs_decay = 0;
+  TrainOptions first;
+  first.out = path("first");
+  ASSERT_TRUE(train(c, first).complete);
+
+  // A new run (another schedule and seed) stopped before its first step holds the first run's
+  // generator, not a fresh one.
+  GanConfig next = c;
+  next.train.lr = 1e-4;
+  next.train.seed = 7;
+  TrainOptions init;
+  init.out = path("second");
+  init.init_from = path("first/checkpoint.pt");
+  init.should_stop = [] { return true; };
+  EXPECT_FALSE(train(next, init).complete);
+  const auto a = checkpoint_generator(c.model, path("first/checkpoint.pt"));
+  const auto b = checkpoint_generator(c.model, path("second/checkpoint.pt"));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(torch::equal(a[i], b[i])) << i;
+  // and it trains on from there like any run.
+  init.out = path("third");
+  init.should_stop = nullptr;
+  const TrainReport r = train(next, init);
+  ASSERT_TRUE(r.complete);
+  EXPECT_EQ(r.epochs.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.epochs[0].lr, 1e-4);
+
+  const auto error_of = [&](const GanConfig& config, TrainOptions o) -> std::string {
+    try {
+      train(config, o);
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  GanConfig wider = c;
+  wider.model.ngf = 8;
+  TrainOptions bad;
+  bad.out = path("bad");
+  bad.init_from = path("first/checkpoint.pt");
+  EXPECT_NE(error_of(wider, bad).find("ngf (checkpoint 4, config 8)"), std::string::npos)
+      << error_of(wider, bad);
+  bad.init_from = path("first/gen.pt");
+  EXPECT_NE(error_of(c, bad).find("not a cganrrt training checkpoint"), std::string::npos)
+      << error_of(c, bad);
+  bad.init_from = path("first/none.pt");
+  EXPECT_NE(error_of(c, bad).find("no such checkpoint"), std::string::npos);
+  bad.init_from = path("first/checkpoint.pt");
+  bad.out = path("first");
+  bad.resume = true;
+  EXPECT_NE(error_of(c, bad).find("pass one of them"), std::string::npos);
+  // None of the refused runs wrote anything.
+  EXPECT_FALSE(fs::exists(path("bad")));
+}
+
+TEST_F(Gan, SelectByConnectivityExportsTheEpochThatConnects) {
+  const std::string data = make_dataset(6, 2);
+  GanConfig c = tiny_config(data);
+  c.train.select_by = SelectBy::kConnectivity;
+  TrainOptions o;
+  o.out = path("run");
+  EXPECT_THROW(train(c, o), core::InputError);  // no connectivity check to select by
+  // Only the first epoch's predictions "connect": its weights are exported even when the second
+  // epoch's IoU is higher.
+  int calls = 0;
+  o.validation_check = [&](const core::RgbImage&, const core::RgbImage&, const core::RgbImage&) {
+    return ++calls <= c.train.val_samples;
+  };
+  const TrainReport r = train(c, o);
+  ASSERT_TRUE(r.complete);
+  ASSERT_EQ(r.epochs.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.epochs[0].val_connectivity, 1.0);
+  EXPECT_DOUBLE_EQ(r.epochs[1].val_connectivity, 0.0);
+  EXPECT_NEAR(r.best_score, 1.0, 1e-5);
+  torch::serialize::InputArchive best;
+  best.load_from(path("run/best.pt"));
+  torch::Tensor position;
+  best.read("position", position);
+  EXPECT_EQ(position[0].item<double>(), 1.0);  // written after epoch 1
+}
+
 TEST_F(Gan, MisSizedDatasetIsRefusedBeforeTraining) {
   const std::string data = make_dataset(2, 1);
   GanConfig c = tiny_config(data);
@@ -294,7 +391,8 @@ TEST(GanMetrics, IouAndDice) {
   EXPECT_FALSE(is_green({0, 0, 255}));
 }
 
-// Python's torch.jit.load runs the same file to the same output (Debian's python3-torch).
+// Python's torch.jit.load runs the same file to the same output (Debian's python3-torch), up to
+// float summation order: the two processes may run OpenBLAS on different thread counts.
 TEST_F(Gan, PythonLoadsTheExportWhenAvailable) {
   if (std::system("/usr/bin/python3 -c 'import torch' >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "python3-torch is not installed";
@@ -320,7 +418,7 @@ TEST_F(Gan, PythonLoadsTheExportWhenAvailable) {
       "y = torch.from_file(sys.argv[3], size=3*64*64, dtype=torch.float32).view(1, 3, 64, 64)\n"
       "d = (m(x) - y).abs().max().item()\n"
       "print('maxdiff', d)\n"
-      "sys.exit(0 if d == 0 else 1)\n";
+      "sys.exit(0 if d <= 1e-6 else 1)\n";
   core::write_file_atomic(path("check.py"), script);
   const std::string cmd = "/usr/bin/python3 " + path("check.py") + " " + path("gen.pt") + " " +
                           path("x.bin") + " " + path("y.bin");

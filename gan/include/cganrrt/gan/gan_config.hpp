@@ -46,6 +46,13 @@ struct ModelConfig {
   void validate(const std::string& source) const;
 };
 
+// The validation score that picks the exported epoch: IoU of the green region, or the connectivity
+// test (needs TrainOptions::validation_check; ties broken by IoU).
+enum class SelectBy { kIou, kConnectivity };
+constexpr std::array<std::pair<SelectBy, std::string_view>, 2> enum_names(SelectBy) {
+  return {{{SelectBy::kIou, "iou"}, {SelectBy::kConnectivity, "connectivity"}}};
+}
+
 struct TrainConfig {
   std::string data = "data/paper";  // a datagen directory
   int batch_size = 1;
@@ -61,7 +68,8 @@ struct TrainConfig {
   std::uint64_t seed = 1;
   int max_train_samples = 0;  // 0 = the whole train split
   int val_samples = 64;       // validation images per epoch (IoU, Dice)
-  int sample_images = 4;      // input | target | output rows written per epoch
+  SelectBy select_by = SelectBy::kIou;
+  int sample_images = 4;  // input | target | output rows written per epoch
   template <class A>
   void serialize(A& a) {
     a.visit("data", data);
@@ -78,6 +86,7 @@ struct TrainConfig {
     a.visit("seed", seed);
     a.visit("max_train_samples", max_train_samples, core::non_negative());
     a.visit("val_samples", val_samples, core::non_negative());
+    a.visit("select_by", select_by);
     a.visit("sample_images", sample_images, core::between(0, 64));
   }
 };

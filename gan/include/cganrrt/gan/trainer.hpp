@@ -13,6 +13,10 @@ namespace cganrrt::gan {
 struct TrainOptions {
   std::string out;  // run directory: config.yaml, losses.csv, checkpoint.pt, best.pt, gen.pt
   bool resume = false;
+  // checkpoint.pt or best.pt of an earlier run with the same model section: a new run starts from
+  // its generator and discriminator weights (fresh optimizers, this config's schedule), e.g. to
+  // fine-tune the bundled model on other maps or to train it longer. Not with resume.
+  std::string init_from;
   std::string device = "cpu";
   std::string source = "config";  // names the config in messages
   // Polled between steps; true stops after writing a checkpoint (SIGINT/SIGTERM).
@@ -42,13 +46,13 @@ struct EpochStats {
 struct TrainReport {
   std::vector<EpochStats> epochs;  // every finished epoch, resumed runs included
   bool complete = false;           // all epochs done (false when stopped)
-  double best_iou = -1.0;
+  double best_score = -1.0;        // of the exported epoch, by train.select_by
 };
 
 // Trains the conditional GAN on a datagen directory (train split; val split for metrics).
 // Checkpoints (G, D, both optimizers, epoch and step, RNG state, resolved config, loss history)
 // are written atomically at every epoch end and when stopped; resume continues exactly where the
-// run stopped. gen.pt is exported from the checkpoint with the best validation IoU.
+// run stopped. gen.pt is exported from the epoch with the best validation score (select_by).
 TrainReport train(const GanConfig& config, const TrainOptions& options);
 
 // Throughput of the training step (forward G, D update, G update) on random data of the config's
