@@ -53,14 +53,28 @@ def met(ok):
 
 
 seen, unseen = ev["splits"]["test_seen"], ev["splits"]["test_unseen"]
+# The same model with 4 dropout samples merged per prediction (cganrrt eval --samples 4).
+merged_file = results / "eval_samples4/eval.json"
+merged_row = ""
+if merged_file.exists():
+    m = json.loads(merged_file.read_text())["splits"]
+    merged_row = (f"| cganrrt, bundled model, 4 dropout samples merged (`eval --samples 4`; "
+                  f"optimal path inside {pct(m['test_seen']['optimal_path_share'])} / "
+                  f"{pct(m['test_unseen']['optimal_path_share'])}, "
+                  f"{m['test_seen']['inference_ms']:.0f} ms) | {pct(m['test_seen']['connectivity'])} | "
+                  f"{pct(m['test_unseen']['connectivity'])} |\n")
 families = bench["families"]
 runs_per_family = {f: d["rrtstar"]["runs"] for f, d in families.items()}
 seeds = bench["seeds"]
 problems = max(runs_per_family.values()) // seeds
 
-rows, nodes_met, time_met, init_met, never_worse = [], [], [], [], []
+rows, nodes_met, time_met, init_met, never_worse, overlap_met = [], [], [], [], [], []
 for fam, d in families.items():
     r, c = d["rrtstar"], d["cgan-rrtstar"]
+    t_o = d.get("cgan-rrtstar-overlap", {}).get("time_1pct_s", [math.inf] * 3)[1]
+    overlap_ok = finite(t_o) and (not finite(r["time_1pct_s"][1]) or t_o < r["time_1pct_s"][1])
+    if overlap_ok:
+        overlap_met.append(fam)
     n_r, n_c = r["nodes_1pct"][1], c["nodes_1pct"][1]
     t_r, t_c = r["time_1pct_s"][1], c["time_1pct_s"][1]
     i_r, i_c = r["initial_over_optimum"][1], c["initial_over_optimum"][1]
@@ -76,7 +90,8 @@ for fam, d in families.items():
     rows.append(
         f"| {fam} | {fmt(n_r, '%.0f')} / {fmt(n_c, '%.0f')}{ratio} ({met(nodes_ok)}) | "
         f"{fmt(i_r, '%.3f')} / {fmt(i_c, '%.3f')} ({met(init_ok)}) | "
-        f"{fmt(t_r, '%.3f')} / {fmt(t_c, '%.3f')} ({met(time_ok)}) | {'yes' if worse else 'no'} |")
+        f"{fmt(t_r, '%.3f')} / {fmt(t_c, '%.3f')} ({met(time_ok)}) | {'yes' if worse else 'no'} | "
+        f"{fmt(t_o, '%.3f')} ({met(overlap_ok)}) |")
 n_fam = len(families)
 inference_ms = (seen["inference_ms"] + unseen["inference_ms"]) / 2
 fam_conn = {f: v["connectivity"] for f, v in ev["families"].items()}
@@ -99,7 +114,13 @@ summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (pape
   {len(never_worse)} of {n_fam}. Our RRT* reaches 1% of the optimum in
   {rrt_t1[0] * 1e3:.0f}-{rrt_t1[-1] * 1e3:.0f} ms on these 256 px maps, so the generator's
   ~{inference_ms:.0f} ms of inference on 2 CPU cores is a large part of CGAN-RRT*'s time; the
-  paper's RRT* took minutes, where inference is negligible."""
+  paper's RRT* took minutes, where inference is negligible.
+- With the prediction overlapped with planning (`--inference overlap`: the generator runs on the
+  second core while RRT* starts with uniform samples, guided ones from when it is ready),
+  CGAN-RRT* takes less wall time than RRT* to within 1% on {len(overlap_met)} of {n_fam} families
+  ({', '.join(overlap_met) or 'none'}). Its nodes and initial path are RRT*'s until the prediction
+  arrives, so this variant is for wall time; the node and initial-path targets above are those of
+  the paper's order (predict, then plan)."""
 
 targets = "\n".join(rows)
 
@@ -182,7 +203,7 @@ statistics stay active as in the paper (seeded, so a rerun gives the same table)
 | pathgan, SAGAN model (64 px maps) | 65.8% | 54.5% |
 | pathgan, pix2pix model (64 px maps) | 65.4% | 67.4% |
 | **cganrrt, bundled model** | **{pct(seen['connectivity'])}** | **{pct(unseen['connectivity'])}** |
-| target | >= 95% | >= 85% |
+{merged_row}| target | >= 95% | >= 85% |
 
 Region scores against the ground truth (the union of 50 RRT paths) and the share of the exact
 optimal path inside the predicted region:
@@ -196,7 +217,9 @@ Input | ground truth | prediction, three maps per family (`results/eval/grid.png
 ## Table I, done properly
 
 CGAN-RRT* (RRT* drawing each sample from the predicted region with probability 0.5, uniformly
-otherwise; time includes the generator's inference) against RRT* (the same code, same seeds), on
+otherwise; time includes the generator's inference) against RRT* (the same code, same seeds);
+`cgan-rrtstar-overlap` is the same planner with the prediction running on the second core while
+planning starts with uniform samples (`cganrrt plan --inference overlap`). On
 {problems} problems per family x {seeds} seeds, each run stopping within 1% of the exact optimum or
 after {bench['time_limit_s']:g} s. "Converged" = within 1% of the exact optimum (5% also shown);
 medians and quartiles over runs that got there ("-" when fewer than half did).
@@ -211,8 +234,8 @@ initial path length, optimal length): map 1 CGAN-RRT* 136 s / 7272 / 552 vs RRT*
 **Targets per family (RRT* / CGAN-RRT*): at most half the nodes to within 1%, a shorter initial
 path, less wall time including inference, and never a worse median:**
 
-| family | nodes to 1% | initial length / optimum | time to 1% (s) | a median worse with guidance |
-|---|---|---|---|---|
+| family | nodes to 1% | initial length / optimum | time to 1% (s) | a median worse with guidance | time to 1%, inference overlapped (s) |
+|---|---|---|---|---|---|
 {targets}
 
 Convergence (path length / exact optimum against time, median and quartiles over all runs):

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -37,6 +38,7 @@ struct BenchOptions {
   double time_limit = 3.0;
   double guidance_share = 0.5;
   std::string out = "results/bench";
+  bool overlap = true;  // also run CGAN-RRT* with inference overlapped
 };
 
 struct RunRecord {
@@ -152,37 +154,44 @@ int run_bench(const BenchOptions& o) {
   RegionPredictor predictor(o.model, o.device, true, true);
   predictor.set_samples(o.samples);
   const fs::path out = prepare_output_dir(o.out, "bench.json");
-  const std::vector<PlannerKind> planners{PlannerKind::kRrtStar, PlannerKind::kCganRrtStar};
+  // RRT*, CGAN-RRT* predicting first (the paper) and CGAN-RRT* predicting while it plans.
+  struct Variant {
+    std::string name;
+    bool guided;
+    InferenceMode mode;
+  };
+  const std::vector<Variant> variants{{"rrtstar", false, InferenceMode::kBefore},
+                                      {"cgan-rrtstar", true, InferenceMode::kBefore},
+                                      {"cgan-rrtstar-overlap", true, InferenceMode::kOverlap}};
   std::map<std::string, std::vector<RunRecord>> runs;  // by planner name
   Progress bar("bench", "problems");
   std::size_t done = 0;
   for (const auto& e : entries) {
     const datagen::DatasetSample s = datagen::load_sample(e);
-    for (const PlannerKind kind : planners) {
+    for (const Variant& v : variants) {
+      if (v.mode == InferenceMode::kOverlap && !o.overlap) continue;
       for (int seed = 1; seed <= o.seeds; ++seed) {
         RunRecord rec;
         rec.family = e.family;
         rec.problem = e.index;
         rec.optimum = e.optimal_length;
-        std::optional<Prediction> p;
-        if (is_guided(kind)) {
+        std::function<Prediction()> predict;
+        if (v.guided) {
           predictor.seed(static_cast<std::uint64_t>(seed) * 7919 + e.index);
-          p = predictor.predict_image(s.input, s.map);
-          rec.inference_s = p->inference_s;
+          predict = [&] { return predictor.predict_image(s.input, s.map); };
         }
         planner::Guidance g;
-        g.heatmap = p ? &p->weight : nullptr;
         g.heatmap_share = o.guidance_share;
-        const auto sampler = planner::make_sampler(s.map, g);
         planner::PlannerConfig config;
-        config.connection = connection_of(kind);
+        config.connection = planner::Connection::kRrtStar;
         planner::TreePlanner tp(s.map, config);
         core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), e.index);
-        rec.result = tp.solve(e.problem, *sampler, rng,
-                              planner::seconds(std::max(1e-3, o.time_limit - rec.inference_s)) |
-                                  planner::cost_below(e.optimal_length * 1.01));
-        add_inference_time(rec.result, rec.inference_s);
-        runs[std::string(core::enum_name(kind))].push_back(std::move(rec));
+        GuidedRun run =
+            plan_guided(tp, e.problem, s.map, g, predict, v.mode,
+                        planner::cost_below(e.optimal_length * 1.01), o.time_limit, rng);
+        rec.result = std::move(run.result);
+        rec.inference_s = run.prediction ? run.prediction->inference_s : 0.0;
+        runs[v.name].push_back(std::move(rec));
       }
     }
     ++done;
@@ -204,10 +213,11 @@ int run_bench(const BenchOptions& o) {
   for (const auto& [f, n] : per_family) families.push_back(f);
   for (const auto& family : families) {
     for (const auto& [name, rs] : runs) {
-      std::vector<double> t1, n1, t5, n5, init;
+      std::vector<double> t1, n1, t5, n5, init, inference;
       int reached = 0;
       for (const auto& r : rs) {
         if (r.family != family) continue;
+        inference.push_back(r.inference_s);
         const auto a = r.reach(1.01);
         const auto b = r.reach(1.05);
         t1.push_back(a.first);
@@ -225,7 +235,8 @@ int run_bench(const BenchOptions& o) {
           {"time_5pct_s", {quantile(t5, 0.25), quantile(t5, 0.5), quantile(t5, 0.75)}},
           {"nodes_5pct", {quantile(n5, 0.25), quantile(n5, 0.5), quantile(n5, 0.75)}},
           {"initial_over_optimum",
-           {quantile(init, 0.25), quantile(init, 0.5), quantile(init, 0.75)}}};
+           {quantile(init, 0.25), quantile(init, 0.5), quantile(init, 0.75)}},
+          {"inference_s", quantile(inference, 0.5)}};
       md << "| " << family << " | " << name << " | " << t1.size() << " | "
          << fmt(100.0 * reached / static_cast<double>(std::max<std::size_t>(1, t1.size())),
                 "%.0f%%")
@@ -305,6 +316,10 @@ void setup_bench_command(CLI::App& app) {
       ->capture_default_str()
       ->check(cli::range(0.0, 1.0));
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
+  cmd->add_flag("--overlap,!--no-overlap", o->overlap,
+                "Also run cgan-rrtstar-overlap: the prediction on a second core while planning "
+                "starts (plan --inference overlap)")
+      ->capture_default_str();
   cmd->callback([o] {
     const int rc = run_bench(*o);
     if (rc != 0) throw CLI::RuntimeError(rc);

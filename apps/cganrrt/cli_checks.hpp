@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "cganrrt/core/enum.hpp"
+
 namespace cganrrt::apps::cli {
 
 // lo <= value <= hi (lo < value when lo_open).
@@ -31,6 +33,17 @@ inline CLI::Validator range(double lo, double hi) {
   std::ostringstream what;
   what << "a number from " << lo << " to " << hi;
   return number_check(lo, hi, false, what.str());
+}
+
+// One of an enum's names (core::enum_names).
+template <class E>
+CLI::Validator one_of() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (core::parse_enum<E>(text)) return {};
+        return "expected one of " + core::enum_choices<E>() + ", got '" + text + "'";
+      },
+      core::enum_choices<E>());
 }
 
 }  // namespace cganrrt::apps::cli

@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <thread>
+
+#include <spdlog/spdlog.h>
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
@@ -87,12 +90,81 @@ void add_inference_time(planner::PlanResult& result, double inference_s) {
   for (auto& m : result.improvements) m.time_s += inference_s;
 }
 
+namespace {
+void set_inference_threads(int n);
+bool usable(const Prediction& p) {
+  if (planner::HeatmapSampler::has_mass(p.weight)) return true;
+  spdlog::warn("the predicted region is empty; sampling uniformly");
+  return false;
+}
+}  // namespace
+
+GuidedRun plan_guided(planner::TreePlanner& tree_planner, const planner::Problem& problem,
+                      const core::OccupancyGrid& map, planner::Guidance guidance,
+                      const std::function<Prediction()>& predict, InferenceMode mode,
+                      const planner::Termination& stop, double time_limit, core::Rng& rng) {
+  GuidedRun run;
+  guidance.heatmap = nullptr;
+  if (!predict || mode == InferenceMode::kBefore) {
+    if (predict) {
+      run.prediction = predict();
+      if (usable(*run.prediction)) guidance.heatmap = &run.prediction->weight;
+      run.guided_from_iteration = guidance.heatmap ? 1 : 0;
+    }
+    const double inference_s = run.prediction ? run.prediction->inference_s : 0.0;
+    const auto sampler = planner::make_sampler(map, guidance);
+    run.result = tree_planner.solve(
+        problem, *sampler, rng, stop | planner::seconds(std::max(1e-3, time_limit - inference_s)));
+    add_inference_time(run.result, inference_s);
+    return run;
+  }
+  // Overlapped: the planner starts on the unguided sampler while a worker predicts and hands
+  // the guided one over. The worker's start-up before the planner's clock starts is added.
+  const auto t0 = std::chrono::steady_clock::now();
+  planner::HandoverSampler sampler(planner::make_sampler(map, guidance));
+  std::exception_ptr failure;
+  std::thread worker([&] {
+    try {
+      set_inference_threads(1);
+      Prediction p = predict();
+      if (usable(p)) {
+        run.prediction = std::move(p);
+        planner::Guidance g = guidance;
+        g.heatmap = &run.prediction->weight;
+        sampler.hand_over(planner::make_sampler(map, g));
+      } else {
+        run.prediction = std::move(p);
+      }
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  const double head_start =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  try {
+    run.result = tree_planner.solve(
+        problem, sampler, rng, stop | planner::seconds(std::max(1e-3, time_limit - head_start)));
+  } catch (...) {
+    worker.join();
+    throw;
+  }
+  worker.join();
+  if (failure) std::rethrow_exception(failure);
+  add_inference_time(run.result, head_start);
+  run.guided_from_iteration = sampler.handover_iteration();
+  return run;
+}
+
 std::string default_model_path() {
   if (const char* env = std::getenv("CGANRRT_MODEL"); env != nullptr && *env != 0) return env;
   return CGANRRT_DEFAULT_MODEL;
 }
 
 #ifdef CGANRRT_WITH_TORCH
+namespace {
+void set_inference_threads(int n) { gan::Predictor::set_threads(n); }
+}  // namespace
+
 struct RegionPredictor::Impl {
   gan::Predictor predictor;
 };
@@ -152,6 +224,9 @@ Prediction RegionPredictor::predict_image(const core::RgbImage& input,
   return p;
 }
 #else
+namespace {
+void set_inference_threads(int) {}
+}  // namespace
 struct RegionPredictor::Impl {};
 RegionPredictor::RegionPredictor(const std::string&, const std::string&, bool, bool) {
   throw core::InputError(

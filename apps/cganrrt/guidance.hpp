@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -9,6 +10,8 @@
 #include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/planner/sampler.hpp"
+#include "cganrrt/planner/termination.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::apps {
@@ -80,6 +83,32 @@ bool connects_in_region(const core::OccupancyGrid& region, const planner::Proble
                         std::size_t iterations, std::uint64_t seed);
 // Start and goal read back from an input image: the centroids of its red and blue discs.
 std::optional<planner::Problem> problem_from_image(const core::RgbImage& input);
+
+// How a guided run spends its prediction time.
+enum class InferenceMode {
+  kBefore,   // predict, then plan (the paper): the run's times include the inference time
+  kOverlap,  // predict on a worker thread (one LibTorch thread) while the planner starts with
+             // unguided samples; guided samples from the moment the prediction is ready. Faster
+             // wall time on two or more cores; not repeatable run to run (the switch moment
+             // depends on timing).
+};
+constexpr std::array<std::pair<InferenceMode, std::string_view>, 2> enum_names(InferenceMode) {
+  return {{{InferenceMode::kBefore, "before"}, {InferenceMode::kOverlap, "overlap"}}};
+}
+
+struct GuidedRun {
+  planner::PlanResult result;  // times include whatever the planner waited for
+  std::optional<Prediction> prediction;
+  std::size_t guided_from_iteration = 0;  // first iteration with guided samples; 0 = none
+};
+
+// One planning run: unguided when `predict` is empty, else guided by its prediction (a weight
+// without mass falls back to uniform sampling, with a warning). `stop` is the termination
+// without a time budget; `time_limit` (seconds) bounds the whole run, inference included.
+GuidedRun plan_guided(planner::TreePlanner& planner, const planner::Problem& problem,
+                      const core::OccupancyGrid& map, planner::Guidance guidance,
+                      const std::function<Prediction()>& predict, InferenceMode mode,
+                      const planner::Termination& stop, double time_limit, core::Rng& rng);
 
 // Adds the inference time to a run's times (total, first solution, improvements): a user of a
 // guided planner waits for both.

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -47,6 +48,7 @@ struct PlanOptions {
   double goal_bias = 0.0;
   std::string heatmap;
   bool deterministic = false;
+  std::string inference = "before";
 };
 
 // A file with an optional `planner:` section (see PlannerConfig).
@@ -162,38 +164,40 @@ int run_plan(const PlanOptions& o) {
   }
 
   // Guidance: the generator's predicted region as a sampling weight.
-  std::optional<Prediction> prediction;
+  std::optional<RegionPredictor> predictor;
+  std::function<Prediction()> predict;
   std::string model_path;
   if (is_guided(kind)) {
-    RegionPredictor predictor(o.model, o.device, !o.deterministic, !o.deterministic);
-    predictor.set_samples(o.samples);
-    model_path = predictor.path();
-    prediction = predictor.predict(map, problem);
-    spdlog::info(
-        "{}: predicted region of {:.0f} px in {:.1f} ms", model_path,
-        std::accumulate(prediction->weight.cells().begin(), prediction->weight.cells().end(), 0.0),
-        prediction->inference_s * 1e3);
-    if (!planner::HeatmapSampler::has_mass(prediction->weight)) {
-      spdlog::warn("the predicted region is empty; sampling uniformly");
-    }
+    predictor.emplace(o.model, o.device, !o.deterministic, !o.deterministic);
+    predictor->set_samples(o.samples);
+    model_path = predictor->path();
+    predict = [&] { return predictor->predict(map, problem); };
   }
-  const double inference_s = prediction ? prediction->inference_s : 0.0;
-
-  planner::Termination stop = planner::iterations(o.iterations) |
-                              planner::seconds(std::max(1e-3, o.time_limit - inference_s));
+  planner::Termination stop = planner::iterations(o.iterations);
   if (o.stop_within >= 0) {
     stop = stop | planner::cost_below(optimum.length * (1 + o.stop_within / 100));
   }
   planner::Guidance guidance;
-  guidance.heatmap = prediction ? &prediction->weight : nullptr;
   guidance.heatmap_share = o.guidance_share;
   guidance.informed = is_informed(kind);
   guidance.goal_bias = o.goal_bias;
-  const auto sampler = planner::make_sampler(map, guidance);
   planner::TreePlanner tree_planner(map, config);
   core::Rng rng(o.seed);
-  planner::PlanResult result = tree_planner.solve(problem, *sampler, rng, stop);
-  add_inference_time(result, inference_s);
+  GuidedRun run =
+      plan_guided(tree_planner, problem, map, guidance, predict,
+                  *core::parse_enum<InferenceMode>(o.inference), stop, o.time_limit, rng);
+  const planner::PlanResult& result = run.result;
+  const std::optional<Prediction>& prediction = run.prediction;
+  const double inference_s = prediction ? prediction->inference_s : 0.0;
+  if (prediction) {
+    spdlog::info(
+        "{}: predicted region of {:.0f} px in {:.1f} ms{}", model_path,
+        std::accumulate(prediction->weight.cells().begin(), prediction->weight.cells().end(), 0.0),
+        inference_s * 1e3,
+        o.inference == "overlap"
+            ? fmt::format(", while planning (guided from iteration {})", run.guided_from_iteration)
+            : std::string());
+  }
 
   if (result.status == planner::PlanStatus::kSolved) {
     const std::string above =
@@ -226,6 +230,8 @@ int run_plan(const PlanOptions& o) {
     j["goal_bias"] = o.goal_bias;
     if (prediction) {
       j["inference_s"] = inference_s;
+      j["inference"] = o.inference;
+      j["guided_from_iteration"] = run.guided_from_iteration;
       j["model"] = model_path;
       j["guidance_share"] = o.guidance_share;
     }
@@ -280,6 +286,12 @@ void setup_plan_command(CLI::App& app) {
                   "Write the sampling weight map (8-bit grayscale PNG, 0 = never sampled)");
   cmd->add_flag("--deterministic", options->deterministic,
                 "Predict with dropout and batch statistics off (the paper keeps them on)");
+  cmd->add_option("--inference", options->inference,
+                  "before: predict, then plan (the paper; repeatable); overlap: plan with uniform "
+                  "samples while the generator runs on a second core, guided once it is ready "
+                  "(faster; not repeatable)")
+      ->capture_default_str()
+      ->check(cli::one_of<InferenceMode>());
   cmd->add_option("--config", options->config, "YAML file with a planner: section");
   cmd->add_option("--seed", options->seed, "Random seed")->capture_default_str();
   cmd->add_option("--iterations", options->iterations, "Iteration budget")

@@ -87,6 +87,11 @@ void Predictor::set_inference_modes(bool dropout, bool batch_stats) {
 
 void Predictor::seed(std::uint64_t seed) { torch::manual_seed(seed); }
 
+void Predictor::set_threads(int n) {
+  CGANRRT_CHECK(n >= 1, "threads must be at least 1, got " << n);
+  torch::set_num_threads(n);
+}
+
 core::RgbImage Predictor::predict(const core::RgbImage& input) {
   const int size = impl_->config.image_size;
   if (input.width != size || input.height != size) {

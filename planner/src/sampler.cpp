@@ -1,5 +1,6 @@
 #include "cganrrt/planner/sampler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -149,6 +150,24 @@ core::Point2 InformedSampler::sample(const SampleContext& ctx, core::Rng& rng) {
     if (map_.point_free(p) && p.x < map_.width() && p.y < map_.height()) return p;
   }
   return inner_->sample(ctx, rng);
+}
+
+HandoverSampler::HandoverSampler(std::shared_ptr<Sampler> first) : first_(std::move(first)) {
+  CGANRRT_CHECK(first_ != nullptr, "HandoverSampler needs a first sampler");
+}
+
+void HandoverSampler::hand_over(std::shared_ptr<Sampler> next) {
+  CGANRRT_CHECK(next != nullptr, "hand_over needs a sampler");
+  CGANRRT_CHECK(ready_.load(std::memory_order_relaxed) == nullptr, "hand_over happens once");
+  next_ = std::move(next);
+  ready_.store(next_.get(), std::memory_order_release);
+}
+
+core::Point2 HandoverSampler::sample(const SampleContext& ctx, core::Rng& rng) {
+  Sampler* const next = ready_.load(std::memory_order_acquire);
+  if (next == nullptr) return first_->sample(ctx, rng);
+  if (handover_iteration_ == 0) handover_iteration_ = std::max<std::size_t>(1, ctx.iteration);
+  return next->sample(ctx, rng);
 }
 
 std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guidance& guidance) {

@@ -117,6 +117,8 @@ cganrrt_cli_test(stop_within_text 2 "--stop-within: .*'five'"
   plan ${WALL} --stop-within five)
 cganrrt_cli_test(guidance_share_absurd 2 "--guidance-share: expected a number from 0 to 1"
   plan ${WALL} --planner cgan-rrtstar --guidance-share 1.5)
+cganrrt_cli_test(inference_mode_typo 2 "--inference: expected one of before, overlap, got 'later'"
+  plan ${WALL} --inference later)
 cganrrt_cli_test(goal_bias_one 2 "--goal-bias: expected a number from 0 to 0.99"
   plan ${WALL} --goal-bias 1)
 cganrrt_cli_test(missing_required 2 "--map is required"
@@ -180,6 +182,16 @@ if(CGANRRT_WITH_TORCH)
     COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 3000 --json ${OUT}/cgan.json --heatmap ${OUT}/cgan_heat.png --image ${OUT}/cgan.png && grep -q inference_s ${OUT}/cgan.json && test -s ${OUT}/cgan_heat.png && echo cgan-ok")
   set_tests_properties(cli.plan_cgan PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "cgan-ok"
                        FIXTURES_REQUIRED tiny_model)
+  # The prediction overlapped with planning: solves, and the JSON says how it was guided.
+  add_test(NAME cli.plan_cgan_overlap
+    COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 3000 --inference overlap --json ${OUT}/overlap.json && grep -q '\"inference\": \"overlap\"' ${OUT}/overlap.json && grep -q guided_from_iteration ${OUT}/overlap.json && echo overlap-ok")
+  set_tests_properties(cli.plan_cgan_overlap PROPERTIES LABELS integration
+                       PASS_REGULAR_EXPRESSION "overlap-ok" FIXTURES_REQUIRED tiny_model)
+  # Table I end to end on the 64 px dataset: RRT*, CGAN-RRT* and its overlapped variant.
+  add_test(NAME cli.bench_tiny
+    COMMAND sh -c "rm -rf ${OUT}/bench64 && $<TARGET_FILE:cganrrt> bench --data ${OUT}/ds64 --model ${OUT}/run64/gen.pt --problems 2 --seeds 1 --time-limit 0.2 --out ${OUT}/bench64 && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); names = set(); [names.update(v) for v in j['families'].values()]; assert names == {'rrtstar', 'cgan-rrtstar', 'cgan-rrtstar-overlap'}, names; print('bench-ok')\" ${OUT}/bench64/bench.json")
+  set_tests_properties(cli.bench_tiny PROPERTIES LABELS integration
+                       PASS_REGULAR_EXPRESSION "bench-ok" FIXTURES_REQUIRED tiny_model)
   cganrrt_cli_test(plan_cgan_samples 0 "solved"
     plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 2000 --samples 3)
   set_tests_properties(cli.plan_cgan_samples PROPERTIES FIXTURES_REQUIRED tiny_model)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <thread>
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/planner/sampler.hpp"
@@ -31,6 +32,49 @@ TEST(AliasTable, RejectsBadWeights) {
   EXPECT_THROW(AliasTable({0, 0}), core::InputError);
   EXPECT_THROW(AliasTable({1, -1}), core::InputError);
   EXPECT_THROW(AliasTable({1, std::nan("")}), core::InputError);
+}
+
+// Always the same point: tells which sampler a draw came from.
+class PointSampler final : public Sampler {
+ public:
+  explicit PointSampler(core::Point2 p) : p_(p) {}
+  core::Point2 sample(const SampleContext&, core::Rng&) override { return p_; }
+
+ private:
+  core::Point2 p_;
+};
+
+TEST(HandoverSampler, DrawsFromTheFirstUntilAnotherThreadHandsOver) {
+  HandoverSampler sampler(std::make_shared<PointSampler>(core::Point2{1, 1}));
+  core::Rng rng(1);
+  SampleContext ctx = kCtx;
+  for (ctx.iteration = 1; ctx.iteration <= 10; ++ctx.iteration) {
+    EXPECT_EQ(sampler.sample(ctx, rng), (core::Point2{1, 1}));
+  }
+  EXPECT_EQ(sampler.handover_iteration(), 0u);
+  std::atomic<bool> done{false};
+  std::thread worker([&] {
+    sampler.hand_over(std::make_shared<PointSampler>(core::Point2{2, 2}));
+    done = true;
+  });
+  // Draws while the other thread hands over: first-sampler points, then only the new one.
+  bool switched = false;
+  for (; !switched || !done; ++ctx.iteration) {
+    const core::Point2 p = sampler.sample(ctx, rng);
+    if (switched) {
+      EXPECT_EQ(p, (core::Point2{2, 2}));
+    }
+    if (p == core::Point2{2, 2} && !switched) {
+      switched = true;
+      EXPECT_EQ(sampler.handover_iteration(), ctx.iteration);
+    }
+  }
+  worker.join();
+  const std::size_t at = sampler.handover_iteration();
+  EXPECT_GT(at, 10u);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(sampler.sample(ctx, rng), (core::Point2{2, 2}));
+  EXPECT_EQ(sampler.handover_iteration(), at);
+  EXPECT_THROW(sampler.hand_over(std::make_shared<PointSampler>(core::Point2{3, 3})), core::Error);
 }
 
 TEST(UniformSampler, OnlyFreePixelsAndCoversThem) {

@@ -25,6 +25,9 @@ class Predictor {
   void set_inference_modes(bool dropout, bool batch_stats);
   // Seeds the dropout noise, so a prediction can be repeated.
   static void seed(std::uint64_t seed);
+  // LibTorch's intra-op threads for predictions made on the calling thread (load() sets all
+  // cores; OpenMP keeps the count per thread, so a worker thread sets its own).
+  static void set_threads(int n);
 
  private:
   struct Impl;

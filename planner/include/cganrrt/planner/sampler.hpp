@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -108,6 +109,25 @@ class InformedSampler final : public Sampler {
  private:
   std::shared_ptr<Sampler> inner_;
   const core::OccupancyGrid& map_;
+};
+
+// Draws from `first` until another thread hands over a sampler, then from that one: planning can
+// start while its guidance (a generator's prediction) is still being computed. The handover is
+// thread-safe and happens at most once; the owner joins the handing thread before destroying it.
+class HandoverSampler final : public Sampler {
+ public:
+  explicit HandoverSampler(std::shared_ptr<Sampler> first);
+  // Callable from any thread, once.
+  void hand_over(std::shared_ptr<Sampler> next);
+  core::Point2 sample(const SampleContext& ctx, core::Rng& rng) override;
+  // The iteration of the first draw from the handed-over sampler; 0 while there was none.
+  std::size_t handover_iteration() const { return handover_iteration_; }
+
+ private:
+  std::shared_ptr<Sampler> first_;
+  std::shared_ptr<Sampler> next_;
+  std::atomic<Sampler*> ready_{nullptr};
+  std::size_t handover_iteration_ = 0;
 };
 
 // What a planner samples from: uniform over the free space, optionally mixed with a heatmap
