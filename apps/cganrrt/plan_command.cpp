@@ -167,9 +167,14 @@ int run_plan(const PlanOptions& o) {
   std::optional<RegionPredictor> predictor;
   std::function<Prediction()> predict;
   std::string model_path;
+  double model_load_s = 0.0;
   if (is_guided(kind)) {
+    const auto load_start = std::chrono::steady_clock::now();
     predictor.emplace(o.model, o.device, !o.deterministic, !o.deterministic);
+    model_load_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     predictor->set_samples(o.samples);
+    predictor->seed(o.seed);  // the dropout noise follows --seed too
     model_path = predictor->path();
     predict = [&] { return predictor->predict(map, problem); };
   }
@@ -230,6 +235,7 @@ int run_plan(const PlanOptions& o) {
     j["goal_bias"] = o.goal_bias;
     if (prediction) {
       j["inference_s"] = inference_s;
+      j["model_load_s"] = model_load_s;  // loading gen.pt and a warm-up prediction; not in time_s
       j["inference"] = o.inference;
       j["guided_from_iteration"] = run.guided_from_iteration;
       j["model"] = model_path;

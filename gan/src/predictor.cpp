@@ -75,6 +75,16 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
   const std::int64_t inner = c.ngf * (1 << std::min(c.levels - 1, 3));
   check_shape(impl->module, "down" + std::to_string(c.levels - 1) + "_weight",
               {inner, c.ngf * (1 << std::min(c.levels - 2, 3)), 4, 4}, path);
+  // The first forward pass sets up LibTorch's kernels and buffers (~100 ms here, about 7x a later
+  // one); running it now keeps that one-time cost in load() and out of every prediction.
+  try {
+    torch::NoGradGuard no_grad;
+    impl->module.forward({torch::zeros({1, 3, c.image_size, c.image_size}, impl->device)});
+  } catch (const c10::Error& e) {
+    const std::string what = e.what_without_backtrace();
+    throw core::InputError(path +
+                           ": the generator failed to run: " + what.substr(0, what.find('\n')));
+  }
   return Predictor(std::move(impl));
 }
 

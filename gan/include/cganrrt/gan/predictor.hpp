@@ -13,7 +13,7 @@ namespace cganrrt::gan {
 class Predictor {
  public:
   // Throws core::InputError naming the file when it is missing, truncated, not TorchScript, not a
-  // cganrrt generator, or its metadata and tensor shapes disagree.
+  // cganrrt generator, or its metadata and tensor shapes disagree. Runs one warm-up prediction.
   static Predictor load(const std::string& path, const std::string& device = "cpu");
   Predictor(Predictor&&) noexcept;
   Predictor& operator=(Predictor&&) noexcept;
