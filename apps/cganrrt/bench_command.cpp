@@ -163,6 +163,8 @@ int run_bench(const BenchOptions& o) {
   const std::vector<Variant> variants{{"rrtstar", false, InferenceMode::kBefore},
                                       {"cgan-rrtstar", true, InferenceMode::kBefore},
                                       {"cgan-rrtstar-overlap", true, InferenceMode::kOverlap}};
+  std::unique_ptr<InferenceThread> background;
+  if (o.overlap) background = std::make_unique<InferenceThread>(predictor);
   std::map<std::string, std::vector<RunRecord>> runs;  // by planner name
   Progress bar("bench", "problems");
   std::size_t done = 0;
@@ -187,7 +189,7 @@ int run_bench(const BenchOptions& o) {
         planner::TreePlanner tp(s.map, config);
         core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), e.index);
         GuidedRun run =
-            plan_guided(tp, e.problem, s.map, g, predict, v.mode,
+            plan_guided(tp, e.problem, s.map, g, predict, v.mode, background.get(),
                         planner::cost_below(e.optimal_length * 1.01), o.time_limit, rng);
         rec.result = std::move(run.result);
         rec.inference_s = run.prediction ? run.prediction->inference_s : 0.0;

@@ -99,10 +99,52 @@ bool usable(const Prediction& p) {
 }
 }  // namespace
 
+InferenceThread::InferenceThread(RegionPredictor& predictor) : thread_([this] { loop(); }) {
+  submit([&predictor] {
+    set_inference_threads(1);
+    predictor.warm_up();
+  }).get();
+}
+
+InferenceThread::~InferenceThread() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_one();
+  thread_.join();
+}
+
+std::future<void> InferenceThread::submit(std::function<void()> job) {
+  std::packaged_task<void()> task(std::move(job));
+  std::future<void> done = task.get_future();
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    jobs_.push_back(std::move(task));
+  }
+  wake_.notify_one();
+  return done;
+}
+
+void InferenceThread::loop() {
+  for (;;) {
+    std::packaged_task<void()> task;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
+      if (jobs_.empty()) return;
+      task = std::move(jobs_.front());
+      jobs_.pop_front();
+    }
+    task();
+  }
+}
+
 GuidedRun plan_guided(planner::TreePlanner& tree_planner, const planner::Problem& problem,
                       const core::OccupancyGrid& map, planner::Guidance guidance,
                       const std::function<Prediction()>& predict, InferenceMode mode,
-                      const planner::Termination& stop, double time_limit, core::Rng& rng) {
+                      InferenceThread* background, const planner::Termination& stop,
+                      double time_limit, core::Rng& rng) {
   GuidedRun run;
   guidance.heatmap = nullptr;
   if (!predict || mode == InferenceMode::kBefore) {
@@ -118,25 +160,17 @@ GuidedRun plan_guided(planner::TreePlanner& tree_planner, const planner::Problem
     add_inference_time(run.result, inference_s);
     return run;
   }
-  // Overlapped: the planner starts on the unguided sampler while a worker predicts and hands
-  // the guided one over. The worker's start-up before the planner's clock starts is added.
+  CGANRRT_CHECK(background != nullptr, "overlapped inference needs an inference thread");
+  // The planner starts on the unguided sampler while the inference thread predicts and hands the
+  // guided one over. The time from queuing the job to the planner's start is added to the run.
   const auto t0 = std::chrono::steady_clock::now();
   planner::HandoverSampler sampler(planner::make_sampler(map, guidance));
-  std::exception_ptr failure;
-  std::thread worker([&] {
-    try {
-      set_inference_threads(1);
-      Prediction p = predict();
-      if (usable(p)) {
-        run.prediction = std::move(p);
-        planner::Guidance g = guidance;
-        g.heatmap = &run.prediction->weight;
-        sampler.hand_over(planner::make_sampler(map, g));
-      } else {
-        run.prediction = std::move(p);
-      }
-    } catch (...) {
-      failure = std::current_exception();
+  std::future<void> done = background->submit([&] {
+    run.prediction = predict();
+    if (usable(*run.prediction)) {
+      planner::Guidance g = guidance;
+      g.heatmap = &run.prediction->weight;
+      sampler.hand_over(planner::make_sampler(map, g));
     }
   });
   const double head_start =
@@ -145,11 +179,10 @@ GuidedRun plan_guided(planner::TreePlanner& tree_planner, const planner::Problem
     run.result = tree_planner.solve(
         problem, sampler, rng, stop | planner::seconds(std::max(1e-3, time_limit - head_start)));
   } catch (...) {
-    worker.join();
+    done.wait();
     throw;
   }
-  worker.join();
-  if (failure) std::rethrow_exception(failure);
+  done.get();  // the prediction (or what it threw)
   add_inference_time(run.result, head_start);
   run.guided_from_iteration = sampler.handover_iteration();
   return run;
@@ -177,6 +210,7 @@ RegionPredictor::RegionPredictor(const std::string& model, const std::string& de
 }
 RegionPredictor::~RegionPredictor() { delete impl_; }
 void RegionPredictor::seed(std::uint64_t seed) { gan::Predictor::seed(seed); }
+void RegionPredictor::warm_up() { impl_->predictor.warm_up(); }
 void RegionPredictor::set_samples(int k) {
   CGANRRT_CHECK(k >= 1, "samples must be at least 1, got " << k);
   samples_ = k;
@@ -236,6 +270,7 @@ RegionPredictor::RegionPredictor(const std::string&, const std::string&, bool, b
 RegionPredictor::~RegionPredictor() = default;
 void RegionPredictor::seed(std::uint64_t) {}
 void RegionPredictor::set_samples(int) {}
+void RegionPredictor::warm_up() {}
 Prediction RegionPredictor::predict(const core::OccupancyGrid&, const planner::Problem&) {
   return {};
 }

@@ -1,10 +1,15 @@
 #pragma once
 
 #include <array>
+#include <condition_variable>
+#include <deque>
 #include <functional>
+#include <future>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 
 #include "cganrrt/core/grid.hpp"
@@ -65,6 +70,8 @@ class RegionPredictor {
   // weight is the share of samples that drew a pixel green, and the output image shows the union
   // of their green regions. k = 1 is the paper's single prediction.
   void set_samples(int k);
+  // A prediction on a blank input (see gan::Predictor::warm_up), on the calling thread.
+  void warm_up();
 
  private:
   struct Impl;
@@ -96,6 +103,27 @@ constexpr std::array<std::pair<InferenceMode, std::string_view>, 2> enum_names(I
   return {{{InferenceMode::kBefore, "before"}, {InferenceMode::kOverlap, "overlap"}}};
 }
 
+// One long-lived thread for predictions that overlap planning, on one LibTorch thread so that
+// the planner keeps the other core. LibTorch sets itself up per thread (a fresh thread's first
+// prediction costs ~100 ms), so the thread is made and warmed up once, in the constructor.
+class InferenceThread {
+ public:
+  explicit InferenceThread(RegionPredictor& predictor);
+  ~InferenceThread();  // runs the queued jobs, then joins
+  InferenceThread(const InferenceThread&) = delete;
+  InferenceThread& operator=(const InferenceThread&) = delete;
+  // The future rethrows what the job threw.
+  std::future<void> submit(std::function<void()> job);
+
+ private:
+  void loop();
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<std::packaged_task<void()>> jobs_;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
 struct GuidedRun {
   planner::PlanResult result;  // times include whatever the planner waited for
   std::optional<Prediction> prediction;
@@ -103,12 +131,14 @@ struct GuidedRun {
 };
 
 // One planning run: unguided when `predict` is empty, else guided by its prediction (a weight
-// without mass falls back to uniform sampling, with a warning). `stop` is the termination
-// without a time budget; `time_limit` (seconds) bounds the whole run, inference included.
+// without mass falls back to uniform sampling, with a warning). kOverlap runs `predict` on
+// `background` (required then). `stop` is the termination without a time budget; `time_limit`
+// (seconds) bounds the whole run, inference included.
 GuidedRun plan_guided(planner::TreePlanner& planner, const planner::Problem& problem,
                       const core::OccupancyGrid& map, planner::Guidance guidance,
                       const std::function<Prediction()>& predict, InferenceMode mode,
-                      const planner::Termination& stop, double time_limit, core::Rng& rng);
+                      InferenceThread* background, const planner::Termination& stop,
+                      double time_limit, core::Rng& rng);
 
 // Adds the inference time to a run's times (total, first solution, improvements): a user of a
 // guided planner waits for both.

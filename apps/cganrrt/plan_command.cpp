@@ -164,13 +164,16 @@ int run_plan(const PlanOptions& o) {
   }
 
   // Guidance: the generator's predicted region as a sampling weight.
+  const InferenceMode mode = *core::parse_enum<InferenceMode>(o.inference);
   std::optional<RegionPredictor> predictor;
+  std::unique_ptr<InferenceThread> background;
   std::function<Prediction()> predict;
   std::string model_path;
   double model_load_s = 0.0;
   if (is_guided(kind)) {
     const auto load_start = std::chrono::steady_clock::now();
     predictor.emplace(o.model, o.device, !o.deterministic, !o.deterministic);
+    if (mode == InferenceMode::kOverlap) background = std::make_unique<InferenceThread>(*predictor);
     model_load_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     predictor->set_samples(o.samples);
@@ -188,9 +191,8 @@ int run_plan(const PlanOptions& o) {
   guidance.goal_bias = o.goal_bias;
   planner::TreePlanner tree_planner(map, config);
   core::Rng rng(o.seed);
-  GuidedRun run =
-      plan_guided(tree_planner, problem, map, guidance, predict,
-                  *core::parse_enum<InferenceMode>(o.inference), stop, o.time_limit, rng);
+  GuidedRun run = plan_guided(tree_planner, problem, map, guidance, predict, mode, background.get(),
+                              stop, o.time_limit, rng);
   const planner::PlanResult& result = run.result;
   const std::optional<Prediction>& prediction = run.prediction;
   const double inference_s = prediction ? prediction->inference_s : 0.0;
@@ -199,7 +201,7 @@ int run_plan(const PlanOptions& o) {
         "{}: predicted region of {:.0f} px in {:.1f} ms{}", model_path,
         std::accumulate(prediction->weight.cells().begin(), prediction->weight.cells().end(), 0.0),
         inference_s * 1e3,
-        o.inference == "overlap"
+        mode == InferenceMode::kOverlap
             ? fmt::format(", while planning (guided from iteration {})", run.guided_from_iteration)
             : std::string());
   }

@@ -75,17 +75,13 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
   const std::int64_t inner = c.ngf * (1 << std::min(c.levels - 1, 3));
   check_shape(impl->module, "down" + std::to_string(c.levels - 1) + "_weight",
               {inner, c.ngf * (1 << std::min(c.levels - 2, 3)), 4, 4}, path);
-  // The first forward pass sets up LibTorch's kernels and buffers (~100 ms here, about 7x a later
-  // one); running it now keeps that one-time cost in load() and out of every prediction.
+  Predictor predictor(std::move(impl));
   try {
-    torch::NoGradGuard no_grad;
-    impl->module.forward({torch::zeros({1, 3, c.image_size, c.image_size}, impl->device)});
-  } catch (const c10::Error& e) {
-    const std::string what = e.what_without_backtrace();
-    throw core::InputError(path +
-                           ": the generator failed to run: " + what.substr(0, what.find('\n')));
+    predictor.warm_up();
+  } catch (const core::InputError& e) {
+    throw core::InputError(path + ": " + e.what());
   }
-  return Predictor(std::move(impl));
+  return predictor;
 }
 
 const ModelConfig& Predictor::config() const { return impl_->config; }
@@ -96,6 +92,17 @@ void Predictor::set_inference_modes(bool dropout, bool batch_stats) {
 }
 
 void Predictor::seed(std::uint64_t seed) { torch::manual_seed(seed); }
+
+void Predictor::warm_up() {
+  const int s = impl_->config.image_size;
+  try {
+    torch::NoGradGuard no_grad;
+    impl_->module.forward({torch::zeros({1, 3, s, s}, impl_->device)});
+  } catch (const c10::Error& e) {
+    const std::string what = e.what_without_backtrace();
+    throw core::InputError("the generator failed to run: " + what.substr(0, what.find('\n')));
+  }
+}
 
 void Predictor::set_threads(int n) {
   CGANRRT_CHECK(n >= 1, "threads must be at least 1, got " << n);

@@ -25,6 +25,10 @@ class Predictor {
   void set_inference_modes(bool dropout, bool batch_stats);
   // Seeds the dropout noise, so a prediction can be repeated.
   static void seed(std::uint64_t seed);
+  // One prediction on a blank image: the first forward pass on a thread sets up LibTorch's kernels
+  // and buffers (~100 ms here, about 7x a later one), so load() and a new prediction thread call
+  // this to keep that one-time cost out of the predictions that are timed.
+  void warm_up();
   // LibTorch's intra-op threads for predictions made on the calling thread (load() sets all
   // cores; OpenMP keeps the count per thread, so a worker thread sets its own).
   static void set_threads(int n);
