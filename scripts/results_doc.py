@@ -93,7 +93,9 @@ for fam, d in families.items():
         f"{fmt(t_r, '%.3f')} / {fmt(t_c, '%.3f')} ({met(time_ok)}) | {'yes' if worse else 'no'} | "
         f"{fmt(t_o, '%.3f')} ({met(overlap_ok)}) |")
 n_fam = len(families)
-inference_ms = (seen["inference_ms"] + unseen["inference_ms"]) / 2
+# The generator's time per prediction in the benchmark (median over its runs, per family).
+inference_ms = 1e3 * sorted(d["cgan-rrtstar"].get("inference_s", 0.0)
+                            for d in families.values())[len(families) // 2]
 fam_conn = {f: v["connectivity"] for f, v in ev["families"].items()}
 worst_fam = min(fam_conn, key=fam_conn.get)
 rrt_t1 = sorted(d["rrtstar"]["time_1pct_s"][1] for d in families.values())
