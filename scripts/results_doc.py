@@ -93,6 +93,9 @@ for fam, d in families.items():
         f"{fmt(t_r, '%.3f')} / {fmt(t_c, '%.3f')} ({met(time_ok)}) | {'yes' if worse else 'no'} | "
         f"{fmt(t_o, '%.3f')} ({met(overlap_ok)}) |")
 n_fam = len(families)
+t5_ratios = sorted(d["cgan-rrtstar-overlap"]["time_5pct_s"][1] / d["rrtstar"]["time_5pct_s"][1]
+                   for d in families.values() if "cgan-rrtstar-overlap" in d)
+t5_overlap = (f"{t5_ratios[0]:.2f}-{t5_ratios[-1]:.2f}x" if t5_ratios else "n/a")
 # The generator's time per prediction in the benchmark (median over its runs, per family).
 inference_ms = 1e3 * sorted(d["cgan-rrtstar"].get("inference_s", 0.0)
                             for d in families.values())[len(families) // 2]
@@ -122,7 +125,9 @@ summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (pape
   CGAN-RRT* takes less wall time than RRT* to within 1% on {len(overlap_met)} of {n_fam} families
   ({', '.join(overlap_met) or 'none'}). Its nodes and initial path are RRT*'s until the prediction
   arrives, so this variant is for wall time; the node and initial-path targets above are those of
-  the paper's order (predict, then plan)."""
+  the paper's order (predict, then plan). Before the prediction is ready it is RRT* sharing the
+  machine with the generator: its median time to within 5% (reached before the prediction on
+  these maps) is {t5_overlap} that of RRT*."""
 
 targets = "\n".join(rows)
 
