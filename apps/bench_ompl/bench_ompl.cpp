@@ -344,6 +344,7 @@ int main(int argc, char** argv) {
         "OMPL planners use our exact segment check as their motion validator unless the\n"
         "row says otherwise; every run stops early once within 1%% of the optimum.\n");
     std::printf("Medians over seeds; 'not reached' when fewer than half the runs got there.\n");
+    std::printf("The planners take turns on every map and seed (ours, then each OMPL planner).\n");
     std::printf("Times to within 5%% / 1%% of the exact optimum; costs to the exact goal point.\n");
     for (const auto& group : groups) {
       std::printf("\n## %s\n\n", group.title.c_str());
@@ -369,28 +370,32 @@ int main(int argc, char** argv) {
                     fmt_ms(median(t1)).c_str());
         summary[name] = {med_ips, median(t5)};
       };
-      // Every map of the group with every seed.
-      const auto runs_of = [&](const std::function<Run(const BenchMap&, int)>& one) {
-        std::vector<Run> runs;
-        for (const auto& m : group.maps) {
-          for (int s = 1; s <= seeds; ++s) {
-            runs.push_back(one(m, s));
-            runs.back().optimum = m.optimum;
+      // The planners take turns on every map and seed, so that a slower or faster spell of the
+      // machine falls on all of them alike instead of on one planner's block of runs.
+      std::vector<std::pair<std::string, std::function<Run(const BenchMap&, int)>>> planners{
+          {"cganrrt RRT*", [&](const BenchMap& m, int s) {
+             return run_ours(m, static_cast<std::uint64_t>(s), seconds);
+           }}};
+      if (!ours_only) {
+        for (OmplPlanner p : {OmplPlanner::kRrtStarKNearest, OmplPlanner::kRrtStarRDisc,
+                              OmplPlanner::kRrtStarRDiscDiscrete, OmplPlanner::kInformedRrtStar,
+                              OmplPlanner::kBitStar}) {
+          planners.emplace_back(name_of(p), [&, p](const BenchMap& m, int s) {
+            return run_ompl(m, p, static_cast<unsigned>(s), seconds);
+          });
+        }
+      }
+      std::vector<std::vector<Run>> runs(planners.size());
+      for (const auto& m : group.maps) {
+        for (int s = 1; s <= seeds; ++s) {
+          for (std::size_t k = 0; k < planners.size(); ++k) {
+            runs[k].push_back(planners[k].second(m, s));
+            runs[k].back().optimum = m.optimum;
           }
         }
-        return runs;
-      };
-      report("cganrrt RRT*", runs_of([&](const BenchMap& m, int s) {
-               return run_ours(m, static_cast<std::uint64_t>(s), seconds);
-             }));
-      if (ours_only) continue;
-      for (OmplPlanner p : {OmplPlanner::kRrtStarKNearest, OmplPlanner::kRrtStarRDisc,
-                            OmplPlanner::kRrtStarRDiscDiscrete, OmplPlanner::kInformedRrtStar,
-                            OmplPlanner::kBitStar}) {
-        report(name_of(p), runs_of([&](const BenchMap& m, int s) {
-                 return run_ompl(m, p, static_cast<unsigned>(s), seconds);
-               }));
       }
+      for (std::size_t k = 0; k < planners.size(); ++k) report(planners[k].first, runs[k]);
+      if (ours_only) continue;
       const auto& us = summary["cganrrt RRT*"];
       for (OmplPlanner p : {OmplPlanner::kRrtStarRDisc, OmplPlanner::kRrtStarRDiscDiscrete,
                             OmplPlanner::kRrtStarKNearest}) {
