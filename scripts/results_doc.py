@@ -148,7 +148,7 @@ if ompl_file.exists():
         elif line.startswith("## "):
             family = line[3:].split(":")[0]
             line = "### " + line[3:]
-        elif line.startswith("ours / "):
+        elif line.startswith(("ours / ", "cganrrt RRT*")) and " / OMPL" in line:
             line = "- " + line
         elif line.startswith("| ") and family and not line.startswith(("| planner", "|---")):
             cells = [c.strip() for c in line.strip("|").split("|")]

@@ -208,13 +208,19 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
   return run;
 }
 
-Run run_ours(const BenchMap& m, std::uint64_t seed, double seconds) {
+// Our RRT* with its default sampler (uniform over the free space) and with OMPL's (uniform over
+// the whole box, obstacles included: the same sampling distribution as the OMPL planners).
+const std::string kOurs = "cganrrt RRT*";
+const std::string kOursBox = "cganrrt RRT* (whole-box sampling, as OMPL)";
+
+Run run_ours(const BenchMap& m, std::uint64_t seed, double seconds, bool whole_box) {
   cganrrt::planner::PlannerConfig config;
   config.step_size = kRange;
   config.goal_radius = kGoalRadius;
   cganrrt::planner::TreePlanner planner(m.map, config);
   cganrrt::planner::Guidance guidance;
   guidance.goal_bias = kGoalBias;
+  guidance.whole_box = whole_box;
   const auto sampler = cganrrt::planner::make_sampler(m.map, guidance);
   cganrrt::core::Rng rng(seed);
   const auto r = planner.solve(
@@ -373,8 +379,12 @@ int main(int argc, char** argv) {
       // The planners take turns on every map and seed, so that a slower or faster spell of the
       // machine falls on all of them alike instead of on one planner's block of runs.
       std::vector<std::pair<std::string, std::function<Run(const BenchMap&, int)>>> planners{
-          {"cganrrt RRT*", [&](const BenchMap& m, int s) {
-             return run_ours(m, static_cast<std::uint64_t>(s), seconds);
+          {kOurs,
+           [&](const BenchMap& m, int s) {
+             return run_ours(m, static_cast<std::uint64_t>(s), seconds, false);
+           }},
+          {kOursBox, [&](const BenchMap& m, int s) {
+             return run_ours(m, static_cast<std::uint64_t>(s), seconds, true);
            }}};
       if (!ours_only) {
         for (OmplPlanner p : {OmplPlanner::kRrtStarKNearest, OmplPlanner::kRrtStarRDisc,
@@ -396,16 +406,22 @@ int main(int argc, char** argv) {
       }
       for (std::size_t k = 0; k < planners.size(); ++k) report(planners[k].first, runs[k]);
       if (ours_only) continue;
-      const auto& us = summary["cganrrt RRT*"];
-      for (OmplPlanner p : {OmplPlanner::kRrtStarRDisc, OmplPlanner::kRrtStarRDiscDiscrete,
-                            OmplPlanner::kRrtStarKNearest}) {
-        const auto& them = summary[name_of(p)];
+      // Like for like first: our RRT* sampling the whole box as OMPL does; then our default
+      // (free-space sampling) against OMPL's r-disc RRT*.
+      const auto ratio = [&](const std::string& ours, const std::string& theirs) {
+        const auto& us = summary[ours];
+        const auto& them = summary[theirs];
         const double speed = them.second / us.second;
         char t5_text[48] = "n/a (not reached by both)";
         if (std::isfinite(speed)) std::snprintf(t5_text, sizeof t5_text, "%.1fx faster", speed);
-        std::printf("\nours / %s: iterations/s %.1fx, time to 5%% %s", name_of(p).c_str(),
+        std::printf("\n%s / %s: iterations/s %.1fx, time to 5%% %s", ours.c_str(), theirs.c_str(),
                     us.first / them.first, t5_text);
+      };
+      for (OmplPlanner p : {OmplPlanner::kRrtStarRDisc, OmplPlanner::kRrtStarRDiscDiscrete,
+                            OmplPlanner::kRrtStarKNearest}) {
+        ratio(kOursBox, name_of(p));
       }
+      ratio(kOurs, name_of(OmplPlanner::kRrtStarRDisc));
       std::printf("\n");
     }
   } catch (const std::exception& e) {

@@ -91,6 +91,13 @@ bool connects_in_region(const core::OccupancyGrid& region, const planner::Proble
 // Start and goal read back from an input image: the centroids of its red and blue discs.
 std::optional<planner::Problem> problem_from_image(const core::RgbImage& input);
 
+// The uniform part of every sampler: over the free space (the default), or over the map's whole
+// box, obstacles included, as OMPL samples (a draw in an obstacle still steers the tree toward it).
+enum class UniformKind { kFree, kBox };
+constexpr std::array<std::pair<UniformKind, std::string_view>, 2> enum_names(UniformKind) {
+  return {{{UniformKind::kFree, "free"}, {UniformKind::kBox, "box"}}};
+}
+
 // How a guided run spends its prediction time.
 enum class InferenceMode {
   kBefore,   // predict, then plan (the paper): the run's times include the inference time

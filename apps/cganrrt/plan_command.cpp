@@ -49,6 +49,7 @@ struct PlanOptions {
   std::string heatmap;
   bool deterministic = false;
   std::string inference = "before";
+  std::string uniform = "free";
 };
 
 // A file with an optional `planner:` section (see PlannerConfig).
@@ -189,6 +190,7 @@ int run_plan(const PlanOptions& o) {
   guidance.heatmap_share = o.guidance_share;
   guidance.informed = is_informed(kind);
   guidance.goal_bias = o.goal_bias;
+  guidance.whole_box = *core::parse_enum<UniformKind>(o.uniform) == UniformKind::kBox;
   planner::TreePlanner tree_planner(map, config);
   core::Rng rng(o.seed);
   GuidedRun run = plan_guided(tree_planner, problem, map, guidance, predict, mode, background.get(),
@@ -235,6 +237,7 @@ int run_plan(const PlanOptions& o) {
     j["termination"] = stop.describe();
     j["config"] = JsonArchive::to_json(config);
     j["goal_bias"] = o.goal_bias;
+    j["uniform"] = o.uniform;
     if (prediction) {
       j["inference_s"] = inference_s;
       j["model_load_s"] = model_load_s;  // loading gen.pt and a warm-up prediction; not in time_s
@@ -300,6 +303,11 @@ void setup_plan_command(CLI::App& app) {
                   "(faster; not repeatable)")
       ->capture_default_str()
       ->check(cli::one_of<InferenceMode>());
+  cmd->add_option("--uniform", options->uniform,
+                  "The uniform samples: over the free space, or over the whole map box with "
+                  "obstacles (as OMPL samples)")
+      ->capture_default_str()
+      ->check(cli::one_of<UniformKind>());
   cmd->add_option("--config", options->config, "YAML file with a planner: section");
   cmd->add_option("--seed", options->seed, "Random seed")->capture_default_str();
   cmd->add_option("--iterations", options->iterations, "Iteration budget")

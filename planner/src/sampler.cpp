@@ -68,6 +68,14 @@ core::Point2 UniformSampler::sample(const SampleContext&, core::Rng& rng) {
   return jitter_in_cell(free_cells_[rng.below(free_cells_.size())], width_, rng);
 }
 
+BoxSampler::BoxSampler(const core::OccupancyGrid& map)
+    : width_(map.width()), height_(map.height()) {}
+
+core::Point2 BoxSampler::sample(const SampleContext&, core::Rng& rng) {
+  const double x = rng.uniform() * width_;
+  return {x, rng.uniform() * height_};
+}
+
 bool HeatmapSampler::has_mass(const core::Grid<float>& weights) {
   for (const float w : weights.cells()) {
     if (w > 0.0f && std::isfinite(w)) return true;
@@ -178,7 +186,12 @@ std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guid
     return std::make_shared<MixtureSampler>(std::vector<MixtureSampler::Component>{
         {share, std::move(first)}, {1.0 - share, std::move(rest)}});
   };
-  std::shared_ptr<Sampler> sampler = std::make_shared<UniformSampler>(map);
+  std::shared_ptr<Sampler> sampler;
+  if (guidance.whole_box) {
+    sampler = std::make_shared<BoxSampler>(map);
+  } else {
+    sampler = std::make_shared<UniformSampler>(map);
+  }
   if (guidance.heatmap != nullptr && HeatmapSampler::has_mass(*guidance.heatmap) &&
       guidance.heatmap_share > 0) {
     sampler =

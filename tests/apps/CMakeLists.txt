@@ -24,6 +24,10 @@ cganrrt_cli_test(plan_png 0 "solved"
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --iterations 20000 --json ${OUT}/png.json --image ${OUT}/png.png)
 cganrrt_cli_test(plan_ros 0 "solved"
   plan --map ${DATA}/ros/map.yaml --start 8,32 --goal 56,32 --planner rrt --iterations 20000)
+cganrrt_cli_test(plan_uniform_box 0 "solved"
+  plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --seed 2 --iterations 20000 --uniform box)
+cganrrt_cli_test(uniform_typo 2 "--uniform: expected one of free, box, got 'all'"
+  plan ${WALL} --uniform all)
 cganrrt_cli_test(plan_goal_bias 0 "solved"
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --goal-bias 0.05 --iterations 20000)
 cganrrt_cli_test(plan_movingai 0 "solved"

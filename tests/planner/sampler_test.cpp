@@ -77,6 +77,27 @@ TEST(HandoverSampler, DrawsFromTheFirstUntilAnotherThreadHandsOver) {
   EXPECT_THROW(sampler.hand_over(std::make_shared<PointSampler>(core::Point2{3, 3})), core::Error);
 }
 
+TEST(BoxSampler, WholeBoxObstaclesIncluded) {
+  const auto m = testing::fixture_single_wall();
+  BoxSampler sampler(m.map);
+  core::Rng rng(4);
+  int in_obstacle = 0;
+  constexpr int kDraws = 20000;
+  for (int i = 0; i < kDraws; ++i) {
+    const core::Point2 p = sampler.sample(kCtx, rng);
+    ASSERT_GE(p.x, 0.0);
+    ASSERT_LT(p.x, m.map.width());
+    ASSERT_GE(p.y, 0.0);
+    ASSERT_LT(p.y, m.map.height());
+    in_obstacle += m.map.occupied(static_cast<int>(p.x), static_cast<int>(p.y));
+  }
+  // The share of draws in obstacles is the share of obstacle pixels.
+  const double share =
+      1.0 - static_cast<double>(m.map.free_cell_count()) / (m.map.width() * m.map.height());
+  EXPECT_NEAR(in_obstacle / double(kDraws), share, 0.02);
+  EXPECT_GT(in_obstacle, 0);
+}
+
 TEST(UniformSampler, OnlyFreePixelsAndCoversThem) {
   const auto m = testing::fixture_single_wall();
   UniformSampler sampler(m.map);

@@ -58,6 +58,18 @@ class UniformSampler final : public Sampler {
   std::vector<std::uint32_t> free_cells_;
 };
 
+// Uniform over the map's whole box [0, W) x [0, H), obstacles included, as OMPL's planners sample:
+// a draw inside an obstacle still extends the tree toward it (the steered point may be free).
+class BoxSampler final : public Sampler {
+ public:
+  explicit BoxSampler(const core::OccupancyGrid& map);
+  core::Point2 sample(const SampleContext& ctx, core::Rng& rng) override;
+
+ private:
+  double width_;
+  double height_;
+};
+
 // Pixels drawn in proportion to a weight map (any non-negative weights, e.g. a GAN's predicted
 // path region or a ground-truth mask), then a uniform point inside the pixel.
 class HeatmapSampler final : public Sampler {
@@ -138,6 +150,7 @@ struct Guidance {
   double heatmap_share = 0.5;
   bool informed = false;
   double goal_bias = 0.0;
+  bool whole_box = false;  // the uniform part: BoxSampler instead of the free space
 };
 std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guidance& guidance);
 
