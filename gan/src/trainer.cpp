@@ -292,15 +292,17 @@ class Run {
     std::istringstream ya(core::ConfigWriter::to_yaml(a));
     std::istringstream yb(core::ConfigWriter::to_yaml(b));
     std::string la, lb, out;
+    // "key: value" -> key, value
+    const auto split = [](const std::string& line) {
+      const std::size_t c = line.find(':');
+      if (c == std::string::npos) return std::make_pair(line, std::string());
+      return std::make_pair(line.substr(0, c), line.substr(std::min(line.size(), c + 2)));
+    };
     while (std::getline(ya, la) && std::getline(yb, lb)) {
       if (la == lb) continue;
-      const std::size_t colon = la.find(':');
-      const auto value = [](const std::string& line) {
-        const std::size_t c = line.find(':');
-        return c == std::string::npos ? line : line.substr(std::min(line.size(), c + 2));
-      };
-      out += (out.empty() ? "" : ", ") + la.substr(0, colon) + " (checkpoint " + value(la) +
-             ", config " + value(lb) + ")";
+      const auto [key, theirs] = split(la);
+      out += (out.empty() ? "" : ", ") + key + " (checkpoint " + theirs + ", config " +
+             split(lb).second + ")";
     }
     return out;
   }
