@@ -63,11 +63,18 @@ struct Run {
   double optimum = kInf;                         // of the run's map, to normalise costs
   double iterations_per_s = kInf;                // kInf when the planner has no iteration count
   std::vector<std::pair<double, double>> trace;  // (seconds, cost), decreasing cost
+  std::vector<double> trace_iterations;          // iterations at each trace entry (RRT* only)
   double first_time() const { return trace.empty() ? kInf : trace.front().first; }
   double first_cost() const { return trace.empty() ? kInf : trace.front().second; }
   double time_within(double target) const {
     for (const auto& [t, c] : trace) {
       if (c <= target) return t;
+    }
+    return kInf;
+  }
+  double iterations_within(double target) const {
+    for (std::size_t i = 0; i < trace.size() && i < trace_iterations.size(); ++i) {
+      if (trace[i].second <= target) return trace_iterations[i];
     }
     return kInf;
   }
@@ -154,6 +161,7 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
   Run run;
   using Clock = std::chrono::steady_clock;
   Clock::time_point t0;
+  og::RRTstar* rrt_star = nullptr;
   pdef->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost&) {
         // Costs are measured to the exact goal point, as for our planner: OMPL stops within the
@@ -170,11 +178,15 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
           cost += cganrrt::core::distance(pts.back(), m.goal);
         }
         const double t = std::chrono::duration<double>(Clock::now() - t0).count();
-        if (run.trace.empty() || cost < run.trace.back().second) run.trace.emplace_back(t, cost);
+        if (run.trace.empty() || cost < run.trace.back().second) {
+          run.trace.emplace_back(t, cost);
+          if (rrt_star != nullptr) {
+            run.trace_iterations.push_back(static_cast<double>(rrt_star->numIterations()));
+          }
+        }
       });
 
   std::shared_ptr<ob::Planner> planner;
-  og::RRTstar* rrt_star = nullptr;
   switch (which) {
     case OmplPlanner::kRrtStarKNearest:
     case OmplPlanner::kRrtStarRDisc:
@@ -228,8 +240,14 @@ Run run_ours(const BenchMap& m, std::uint64_t seed, double seconds, bool whole_b
       cganrrt::planner::seconds(seconds) | cganrrt::planner::cost_below(m.optimum * 1.01));
   Run run;
   run.iterations_per_s = static_cast<double>(r.iterations) / r.time_s;
-  if (r.first_solution) run.trace.emplace_back(r.first_solution->time_s, r.first_solution->length);
-  for (const auto& imp : r.improvements) run.trace.emplace_back(imp.time_s, imp.length);
+  if (r.first_solution) {
+    run.trace.emplace_back(r.first_solution->time_s, r.first_solution->length);
+    run.trace_iterations.push_back(static_cast<double>(r.first_solution->iteration));
+  }
+  for (const auto& imp : r.improvements) {
+    run.trace.emplace_back(imp.time_s, imp.length);
+    run.trace_iterations.push_back(static_cast<double>(imp.iteration));
+  }
   return run;
 }
 
@@ -355,25 +373,30 @@ int main(int argc, char** argv) {
     for (const auto& group : groups) {
       std::printf("\n## %s\n\n", group.title.c_str());
       std::printf(
-          "| planner | iterations/s | first solution | first cost / opt | to 5%% | to 1%% |\n");
-      std::printf("|---|---|---|---|---|---|\n");
+          "| planner | iterations/s | first solution | first cost / opt | to 5%% | to 1%% | "
+          "iterations to 5%% |\n");
+      std::printf("|---|---|---|---|---|---|---|\n");
       std::map<std::string, std::pair<double, double>> summary;  // it/s, t5
       const auto report = [&](const std::string& name, const std::vector<Run>& runs) {
-        std::vector<double> ips, first_t, first_c, t5, t1;
+        std::vector<double> ips, first_t, first_c, t5, t1, i5;
         for (const auto& r : runs) {
           ips.push_back(r.iterations_per_s);
           first_t.push_back(r.first_time());
           first_c.push_back(r.first_cost() / r.optimum);
           t5.push_back(r.time_within(r.optimum * 1.05));
           t1.push_back(r.time_within(r.optimum * 1.01));
+          i5.push_back(r.iterations_within(r.optimum * 1.05));
         }
         const double med_ips = median(ips);
         char ips_text[32] = "n/a";
         if (std::isfinite(med_ips))
           std::snprintf(ips_text, sizeof ips_text, "%.0f k", med_ips / 1e3);
-        std::printf("| %s | %s | %s | %.3f | %s | %s |\n", name.c_str(), ips_text,
+        const double med_i5 = median(i5);
+        char i5_text[32] = "n/a";
+        if (std::isfinite(med_i5)) std::snprintf(i5_text, sizeof i5_text, "%.0f", med_i5);
+        std::printf("| %s | %s | %s | %.3f | %s | %s | %s |\n", name.c_str(), ips_text,
                     fmt_ms(median(first_t)).c_str(), median(first_c), fmt_ms(median(t5)).c_str(),
-                    fmt_ms(median(t1)).c_str());
+                    fmt_ms(median(t1)).c_str(), i5_text);
         summary[name] = {med_ips, median(t5)};
       };
       // The planners take turns on every map and seed, so that a slower or faster spell of the
