@@ -5,8 +5,10 @@
 // same problems `cganrrt bench` takes, for Table I).
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
@@ -62,8 +64,10 @@ struct Group {
 struct Run {
   double optimum = kInf;                         // of the run's map, to normalise costs
   double iterations_per_s = kInf;                // kInf when the planner has no iteration count
-  std::vector<std::pair<double, double>> trace;  // (seconds, cost), decreasing cost
+  std::vector<std::pair<double, double>> trace;  // (seconds, cost) of each new solution
   std::vector<double> trace_iterations;          // iterations at each trace entry (RRT* only)
+  // OMPL solutions not measured to the goal, or measured unlike the final path (a bench bug)
+  int unmatched = 0;
   double first_time() const { return trace.empty() ? kInf : trace.front().first; }
   double first_cost() const { return trace.empty() ? kInf : trace.front().second; }
   double time_within(double target) const {
@@ -103,6 +107,45 @@ class ExactMotionValidator : public ob::MotionValidator {
  private:
   const OccupancyGrid& map_;
 };
+
+// OMPL's goal state with its goal radius, remembering every tree state it accepted: OMPL's RRT*
+// reports an improved solution without its last node (see the callback in run_ompl), which is then
+// found among these.
+class RecordingGoal : public ob::GoalState {
+ public:
+  using ob::GoalState::GoalState;
+  bool isSatisfied(const ob::State* st, double* distance) const override {
+    const bool inside = ob::GoalState::isSatisfied(st, distance);
+    if (inside) accepted.push_back(to_point(st));
+    return inside;
+  }
+  mutable std::vector<Point2> accepted;
+};
+
+// The cost to the exact goal of the solution OMPL's RRT* reports to its intermediate-solution
+// callback. That path holds neither the start nor the solution's goal-region node g ("do not
+// include goal state", RRTstar.cpp), and `cost` is g's exact cost; g is the accepted state at
+// distance cost - cost(last) from the path's last node. NaN if no accepted state fits.
+double rrt_star_cost_to_goal(const std::vector<Point2>& middle, double cost, const BenchMap& m,
+                             const std::vector<Point2>& accepted) {
+  Point2 last = m.start;
+  double to_last = 0.0;
+  for (const Point2& p : middle) {
+    to_last += cganrrt::core::distance(last, p);
+    last = p;
+  }
+  const double hop = cost - to_last;  // |last - g|
+  double best_gap = 1e-6 * std::max(1.0, cost);
+  double result = std::numeric_limits<double>::quiet_NaN();
+  for (const Point2& g : accepted) {
+    const double gap = std::abs(cganrrt::core::distance(last, g) - hop);
+    if (gap > best_gap) continue;
+    if (!m.map.segment_free(g, m.goal)) continue;
+    best_gap = gap;
+    result = cost + cganrrt::core::distance(g, m.goal);
+  }
+  return result;
+}
 
 enum class OmplPlanner {
   kRrtStarKNearest,
@@ -153,38 +196,54 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
   goal[0] = m.goal.x;
   goal[1] = m.goal.y;
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(start, goal, kGoalRadius);
+  pdef->addStartState(start);
+  auto recording_goal = std::make_shared<RecordingGoal>(si);
+  recording_goal->setState(goal);
+  recording_goal->setThreshold(kGoalRadius);
+  pdef->setGoal(recording_goal);
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-  objective->setCostThreshold(ob::Cost(m.optimum * 1.01));  // stop once within 1%
+  // Stop once within 1% measured to the exact goal: OMPL stops on the cost of its goal-region
+  // node, at most the goal radius short of that.
+  objective->setCostThreshold(ob::Cost(m.optimum * 1.01 - kGoalRadius));
   pdef->setOptimizationObjective(objective);
 
   Run run;
   using Clock = std::chrono::steady_clock;
   Clock::time_point t0;
   og::RRTstar* rrt_star = nullptr;
-  pdef->setIntermediateSolutionCallback(
-      [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost&) {
-        // Costs are measured to the exact goal point, as for our planner: OMPL stops within the
-        // goal radius, so the last hop is added.
-        std::vector<Point2> pts;
-        for (auto it = states.rbegin(); it != states.rend(); ++it) pts.push_back(to_point(*it));
-        if (pts.empty()) return;
-        if (pts.front() == m.goal) std::reverse(pts.begin(), pts.end());
-        double cost = 0.0;
-        for (std::size_t i = 1; i < pts.size(); ++i)
-          cost += cganrrt::core::distance(pts[i - 1], pts[i]);
-        if (pts.back() != m.goal) {
-          if (!m.map.segment_free(pts.back(), m.goal)) return;
-          cost += cganrrt::core::distance(pts.back(), m.goal);
-        }
-        const double t = std::chrono::duration<double>(Clock::now() - t0).count();
-        if (run.trace.empty() || cost < run.trace.back().second) {
-          run.trace.emplace_back(t, cost);
-          if (rrt_star != nullptr) {
-            run.trace_iterations.push_back(static_cast<double>(rrt_star->numIterations()));
-          }
-        }
-      });
+  pdef->setIntermediateSolutionCallback([&](const ob::Planner*,
+                                            const std::vector<const ob::State*>& states,
+                                            const ob::Cost& reported) {
+    // Costs are measured to the exact goal point, as for our planner.
+    std::vector<Point2> pts;
+    for (auto it = states.rbegin(); it != states.rend(); ++it) pts.push_back(to_point(*it));
+    double cost = kInf;
+    if (rrt_star != nullptr) {
+      // RRT* and Informed RRT*: the path without its ends, goal side first (reversed above).
+      cost = rrt_star_cost_to_goal(pts, reported.value(), m, recording_goal->accepted);
+      if (std::isnan(cost)) {
+        ++run.unmatched;
+        return;
+      }
+    } else {
+      // BIT*: the whole path, from the goal (its exact point) to the start.
+      if (pts.empty()) return;
+      if (pts.front() == m.goal) std::reverse(pts.begin(), pts.end());
+      cost = 0.0;
+      for (std::size_t i = 1; i < pts.size(); ++i)
+        cost += cganrrt::core::distance(pts[i - 1], pts[i]);
+      if (pts.back() != m.goal) {
+        if (!m.map.segment_free(pts.back(), m.goal)) return;
+        cost += cganrrt::core::distance(pts.back(), m.goal);
+      }
+    }
+    // Every reported solution is traced, even a dearer one: OMPL ranks its goal-region nodes by
+    // their own cost, so a new best can be longer to the exact goal than the one before.
+    const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+    run.trace.emplace_back(t, cost);
+    if (rrt_star != nullptr)
+      run.trace_iterations.push_back(static_cast<double>(rrt_star->numIterations()));
+  });
 
   std::shared_ptr<ob::Planner> planner;
   switch (which) {
@@ -217,6 +276,19 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
   planner->solve(ob::timedPlannerTerminationCondition(seconds));
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
   if (rrt_star != nullptr) run.iterations_per_s = rrt_star->numIterations() / elapsed;
+  // Self-check of the callback's measurement: the final solution path is complete (start to goal
+  // or goal-region node), and its cost to the exact goal is the last traced cost.
+  if (pdef->hasExactSolution() && !run.trace.empty()) {
+    const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    std::vector<Point2> pts;
+    for (std::size_t i = 0; i < path->getStateCount(); ++i)
+      pts.push_back(to_point(path->getState(i)));
+    double cost = cganrrt::core::distance(pts.back(), m.goal);
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      cost += cganrrt::core::distance(pts[i - 1], pts[i]);
+    if (pts.front() != m.start || std::abs(cost - run.trace.back().second) > 1e-6 * cost)
+      ++run.unmatched;
+  }
   return run;
 }
 
@@ -354,7 +426,19 @@ int main(int argc, char** argv) {
   app.add_option("--splits", splits, "Splits to take problems from (with --data)")->delimiter(',');
   app.add_option("--problems", problems, "Problems per family (with --data)")
       ->check(CLI::PositiveNumber);
+  std::vector<std::string> only_maps;
+  std::vector<std::string> only_planners;
+  app.add_option("--maps", only_maps, "Only maps whose title contains one of these texts")
+      ->delimiter(',');
+  app.add_option("--planners", only_planners,
+                 "Only planners whose name contains one of these texts (e.g. 'whole-box,r-disc)')")
+      ->delimiter(',');
   CLI11_PARSE(app, argc, argv);
+  const auto selected = [](const std::string& name, const std::vector<std::string>& texts) {
+    return texts.empty() || std::any_of(texts.begin(), texts.end(), [&](const std::string& t) {
+             return name.find(t) != std::string::npos;
+           });
+  };
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
 
   try {
@@ -371,6 +455,7 @@ int main(int argc, char** argv) {
     std::printf("The planners take turns on every map and seed (ours, then each OMPL planner).\n");
     std::printf("Times to within 5%% / 1%% of the exact optimum; costs to the exact goal point.\n");
     for (const auto& group : groups) {
+      if (!selected(group.title, only_maps)) continue;
       std::printf("\n## %s\n\n", group.title.c_str());
       std::printf(
           "| planner | iterations/s | first solution | first cost / opt | to 5%% | to 1%% | "
@@ -398,6 +483,12 @@ int main(int argc, char** argv) {
                     fmt_ms(median(first_t)).c_str(), median(first_c), fmt_ms(median(t5)).c_str(),
                     fmt_ms(median(t1)).c_str(), i5_text);
         summary[name] = {med_ips, median(t5)};
+        int unmatched = 0;
+        for (const auto& r : runs) unmatched += r.unmatched;
+        if (unmatched > 0) {
+          spdlog::warn("{}: {} solutions could not be measured to the goal (see run_ompl)", name,
+                       unmatched);
+        }
       };
       // The planners take turns on every map and seed, so that a slower or faster spell of the
       // machine falls on all of them alike instead of on one planner's block of runs.
@@ -418,6 +509,10 @@ int main(int argc, char** argv) {
           });
         }
       }
+      planners.erase(
+          std::remove_if(planners.begin(), planners.end(),
+                         [&](const auto& p) { return !selected(p.first, only_planners); }),
+          planners.end());
       std::vector<std::vector<Run>> runs(planners.size());
       for (const auto& m : group.maps) {
         for (int s = 1; s <= seeds; ++s) {
@@ -432,6 +527,7 @@ int main(int argc, char** argv) {
       // Like for like first: our RRT* sampling the whole box as OMPL does; then our default
       // (free-space sampling) against OMPL's r-disc RRT*.
       const auto ratio = [&](const std::string& ours, const std::string& theirs) {
+        if (summary.count(ours) == 0 || summary.count(theirs) == 0) return;
         const auto& us = summary[ours];
         const auto& them = summary[theirs];
         const double speed = them.second / us.second;

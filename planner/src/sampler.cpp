@@ -178,9 +178,17 @@ core::Point2 HandoverSampler::sample(const SampleContext& ctx, core::Rng& rng) {
   return next->sample(ctx, rng);
 }
 
+GoalBiasSampler::GoalBiasSampler(double share, std::shared_ptr<Sampler> inner)
+    : share_(share), inner_(std::move(inner)) {
+  CGANRRT_CHECK(share >= 0.0 && share < 1.0, "goal bias must be in [0, 1), got " << share);
+}
+
+core::Point2 GoalBiasSampler::sample(const SampleContext& ctx, core::Rng& rng) {
+  if (!std::isfinite(ctx.best_cost) && rng.uniform() < share_) return ctx.goal;
+  return inner_->sample(ctx, rng);
+}
+
 std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guidance& guidance) {
-  CGANRRT_CHECK(guidance.goal_bias >= 0.0 && guidance.goal_bias < 1.0,
-                "goal bias must be in [0, 1), got " << guidance.goal_bias);
   // `share` of the draws from `first`, the rest from `rest`.
   const auto mix = [](double share, std::shared_ptr<Sampler> first, std::shared_ptr<Sampler> rest) {
     return std::make_shared<MixtureSampler>(std::vector<MixtureSampler::Component>{
@@ -198,8 +206,8 @@ std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guid
         mix(guidance.heatmap_share, std::make_shared<HeatmapSampler>(*guidance.heatmap), sampler);
   }
   if (guidance.informed) sampler = std::make_shared<InformedSampler>(sampler, map);
-  if (guidance.goal_bias > 0)
-    sampler = mix(guidance.goal_bias, std::make_shared<GoalSampler>(), sampler);
+  if (guidance.goal_bias != 0)  // the constructor checks the range
+    sampler = std::make_shared<GoalBiasSampler>(guidance.goal_bias, sampler);
   return sampler;
 }
 

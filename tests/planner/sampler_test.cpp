@@ -201,6 +201,19 @@ TEST(MakeSampler, GoalBiasDrawsTheGoalAtItsShare) {
   EXPECT_NEAR(goals, 2000, 200);
   g.goal_bias = 1.0;
   EXPECT_THROW(make_sampler(map, g), core::Error);
+  g.goal_bias = -0.1;
+  EXPECT_THROW(make_sampler(map, g), core::Error);
+}
+
+TEST(MakeSampler, GoalBiasStopsOnceASolutionExists) {
+  // As in OMPL's RRT*: once the goal is in the tree, drawing it again adds nothing.
+  const core::OccupancyGrid map(16, 16);
+  Guidance g;
+  g.goal_bias = 0.5;
+  const auto sampler = make_sampler(map, g);
+  core::Rng rng(4);
+  const SampleContext solved{{1, 1}, {7.25, 9.5}, 10, 12.0};
+  for (int i = 0; i < 1000; ++i) ASSERT_NE(sampler->sample(solved, rng), solved.goal);
 }
 
 }  // namespace

@@ -102,11 +102,18 @@ class MixtureSampler final : public Sampler {
   std::vector<double> cumulative_;
 };
 
-// Always the goal point: mixed in with a small weight it is the classic goal bias (OMPL's RRT*
-// draws the goal 5% of the time).
-class GoalSampler final : public Sampler {
+// The classic goal bias: until the first solution, the goal point itself with probability `share`
+// (OMPL's RRT* uses 0.05), otherwise a draw of `inner`. Once a solution exists every draw is
+// `inner`'s, as in OMPL: the goal is then a tree node, so drawing it again adds nothing.
+class GoalBiasSampler final : public Sampler {
  public:
-  core::Point2 sample(const SampleContext& ctx, core::Rng&) override { return ctx.goal; }
+  // Throws core::Error unless 0 <= share < 1.
+  GoalBiasSampler(double share, std::shared_ptr<Sampler> inner);
+  core::Point2 sample(const SampleContext& ctx, core::Rng& rng) override;
+
+ private:
+  double share_;
+  std::shared_ptr<Sampler> inner_;
 };
 
 // Informed sampling (Gammell et al. 2014) as a wrapper: before the first solution it draws from
@@ -144,7 +151,7 @@ class HandoverSampler final : public Sampler {
 
 // What a planner samples from: uniform over the free space, optionally mixed with a heatmap
 // (the share of draws it gets), optionally informed, optionally goal-biased (the share of draws
-// that are the goal itself; 0 in the paper).
+// that are the goal itself until the first solution; 0 in the paper).
 struct Guidance {
   const core::Grid<float>* heatmap = nullptr;  // no guidance when null or without mass
   double heatmap_share = 0.5;
