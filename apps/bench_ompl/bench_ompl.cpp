@@ -62,8 +62,8 @@ struct Group {
 
 // One run of one planner: the cost (to the exact goal) over time.
 struct Run {
-  double optimum = kInf;                         // of the run's map, to normalise costs
-  double iterations_per_s = kInf;                // kInf when the planner has no iteration count
+  double optimum = kInf;           // of the run's map, to normalise costs
+  double iterations_per_s = kInf;  // over the whole run; kInf when the planner has no count
   std::vector<std::pair<double, double>> trace;  // (seconds, cost) of each new solution
   std::vector<double> trace_iterations;          // iterations at each trace entry (RRT* only)
   // OMPL solutions not measured to the goal, or measured unlike the final path (a bench bug)
@@ -452,20 +452,29 @@ int main(int argc, char** argv) {
         "OMPL planners use our exact segment check as their motion validator unless the\n"
         "row says otherwise; every run stops early once within 1%% of the optimum.\n");
     std::printf("Medians over seeds; 'not reached' when fewer than half the runs got there.\n");
+    std::printf(
+        "Iterations/s are counted up to within 5%% (over the whole run when never), so that\n"
+        "every planner is timed over trees of similar size.\n");
     std::printf("The planners take turns on every map and seed (ours, then each OMPL planner).\n");
     std::printf("Times to within 5%% / 1%% of the exact optimum; costs to the exact goal point.\n");
     for (const auto& group : groups) {
       if (!selected(group.title, only_maps)) continue;
       std::printf("\n## %s\n\n", group.title.c_str());
       std::printf(
-          "| planner | iterations/s | first solution | first cost / opt | to 5%% | to 1%% | "
+          "| planner | iterations/s to 5%% | first solution | first cost / opt | to 5%% | to 1%% | "
           "iterations to 5%% |\n");
       std::printf("|---|---|---|---|---|---|---|\n");
       std::map<std::string, std::pair<double, double>> summary;  // it/s, t5
       const auto report = [&](const std::string& name, const std::vector<Run>& runs) {
         std::vector<double> ips, first_t, first_c, t5, t1, i5;
         for (const auto& r : runs) {
-          ips.push_back(r.iterations_per_s);
+          // The rate over the same work for every planner: up to within 5% (the whole run when
+          // never), since an iteration gets dearer as the tree grows.
+          const double i = r.iterations_within(r.optimum * 1.05);
+          const double t = r.time_within(r.optimum * 1.05);
+          ips.push_back(std::isfinite(i) && std::isfinite(r.iterations_per_s) && t > 0
+                            ? i / t
+                            : r.iterations_per_s);
           first_t.push_back(r.first_time());
           first_c.push_back(r.first_cost() / r.optimum);
           t5.push_back(r.time_within(r.optimum * 1.05));
