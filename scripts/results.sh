@@ -8,27 +8,39 @@
 # is built, results/ompl (OMPL's planners on the first OMPL_PROBLEMS (20) of those problems);
 # copies the pictures to docs/images and writes docs/RESULTS.md (scripts/results_doc.py).
 # Timings need an otherwise idle machine.
+# RESULTS_ONLY=ompl reruns only the OMPL benchmark and rewrites the page from the other sections'
+# existing outputs; each section keeps the commit it was measured at (results/*/commit.txt).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/apps/cganrrt/cganrrt
 ompl=$root/build/apps/bench_ompl/cganrrt-bench-ompl
 model=${1:-$root/models/default/gen.pt}
 data=${2:-$root/data/paper}
+only=${RESULTS_ONLY:-}
+[[ -z $only || $only == ompl ]] || { echo "RESULTS_ONLY must be empty or 'ompl', got '$only'" >&2; exit 2; }
 mkdir -p "$root/results"
-# The code the figures come from (a "+changes" suffix when the tree had uncommitted edits).
-git -C "$root" describe --always --dirty=+changes >"$root/results/commit.txt" 2>/dev/null ||
-  echo unknown >"$root/results/commit.txt"
+# The code a section's figures come from (a "+changes" suffix when the tree had uncommitted edits).
+stamp() {
+  git -C "$root" describe --always --dirty=+changes >"$1/commit.txt" 2>/dev/null ||
+    echo unknown >"$1/commit.txt"
+}
 [[ -f $data/manifest.jsonl ]] || "$bin" datagen --config "$root/configs/datagen.yaml" --out "$data"
-"$bin" eval --data "$data" --model "$model" --out "$root/results/eval"
-"$bin" eval --data "$data" --model "$model" --samples 4 --grid 0 --out "$root/results/eval_samples4"
-"$bin" bench --data "$data" --model "$model" --out "$root/results/bench" \
-  --problems "${BENCH_PROBLEMS:-100}" --seeds "${BENCH_SEEDS:-2}" --time-limit 3
+if [[ -z $only ]]; then
+  "$bin" eval --data "$data" --model "$model" --out "$root/results/eval"
+  "$bin" eval --data "$data" --model "$model" --samples 4 --grid 0 --out "$root/results/eval_samples4"
+  "$bin" bench --data "$data" --model "$model" --out "$root/results/bench" \
+    --problems "${BENCH_PROBLEMS:-100}" --seeds "${BENCH_SEEDS:-2}" --time-limit 3
+  stamp "$root/results"
+fi
 if [[ -x $ompl ]]; then
   mkdir -p "$root/results/ompl"
   "$ompl" --data "$data" --problems "${OMPL_PROBLEMS:-20}" --seeds "${BENCH_SEEDS:-2}" \
     --seconds 1 >"$root/results/ompl/ompl.md.tmp"
   mv "$root/results/ompl/ompl.md.tmp" "$root/results/ompl/ompl.md"
+  stamp "$root/results/ompl"
 fi
-cp "$root/results/eval/grid.png" "$root/docs/images/eval_grid.png"
-cp "$root/results/bench/convergence.png" "$root/docs/images/convergence.png"
+if [[ -z $only ]]; then
+  cp "$root/results/eval/grid.png" "$root/docs/images/eval_grid.png"
+  cp "$root/results/bench/convergence.png" "$root/docs/images/convergence.png"
+fi
 python3 "$root/scripts/results_doc.py"

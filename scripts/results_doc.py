@@ -19,6 +19,8 @@ bench_md = (results / "bench/bench.md").read_text().strip()
 ompl_file = results / "ompl/ompl.md"
 commit_file = results / "commit.txt"
 commit = commit_file.read_text().strip() if commit_file.exists() else "unknown"
+ompl_commit_file = results / "ompl/commit.txt"
+ompl_commit = ompl_commit_file.read_text().strip() if ompl_commit_file.exists() else commit
 losses = (root / "models/default/losses.csv").read_text().strip().splitlines()
 epochs_done = len(losses) - 1
 header = losses[0].split(",")
@@ -163,14 +165,16 @@ if ompl_file.exists():
 - OMPL on the first {problems_ompl(ompl_md)} problems per family: our RRT* reaches 1% of the
   optimum faster than OMPL's RRT* (r-disc) by {', '.join(ours_vs_rdisc)}; OMPL's BIT* reaches it
   before CGAN-RRT* on {len(bit_faster)} of {n_fam} families ({', '.join(bit_faster) or 'none'})."""
+    ompl_when = "" if ompl_commit == commit else f" Measured at commit `{ompl_commit}`."
     ompl_section = f"""
 ## OMPL on the same problems
 
 `cganrrt-bench-ompl --data` runs our RRT* and OMPL's RRT* (k-nearest default, r-disc), Informed
 RRT* and BIT* on the same test problems (the first of each family, as `cganrrt bench` takes them),
 with the same range, goal radius, exact collision check and goal bias (0.05, OMPL's default, on
-both sides; Table I's planners have none, as in the paper), pooled per family. Compare its times
-with CGAN-RRT*'s in Table I above (that table's time includes inference):
+both sides, until the first solution as OMPL does; Table I's planners have none, as in the paper),
+pooled per family; costs are measured to the exact goal point. Compare its times
+with CGAN-RRT*'s in Table I above (that table's time includes inference).{ompl_when}
 
 {ompl_md}
 """
