@@ -25,19 +25,20 @@ stamp() {
     echo unknown >"$1/commit.txt"
 }
 [[ -f $data/manifest.jsonl ]] || "$bin" datagen --config "$root/configs/datagen.yaml" --out "$data"
+# Stamped before the runs, so that edits made while they run do not count.
 if [[ -z $only ]]; then
+  stamp "$root/results"
   "$bin" eval --data "$data" --model "$model" --out "$root/results/eval"
   "$bin" eval --data "$data" --model "$model" --samples 4 --grid 0 --out "$root/results/eval_samples4"
   "$bin" bench --data "$data" --model "$model" --out "$root/results/bench" \
     --problems "${BENCH_PROBLEMS:-100}" --seeds "${BENCH_SEEDS:-2}" --time-limit 3
-  stamp "$root/results"
 fi
 if [[ -x $ompl ]]; then
   mkdir -p "$root/results/ompl"
+  stamp "$root/results/ompl"
   "$ompl" --data "$data" --problems "${OMPL_PROBLEMS:-20}" --seeds "${BENCH_SEEDS:-2}" \
     --seconds 1 >"$root/results/ompl/ompl.md.tmp"
   mv "$root/results/ompl/ompl.md.tmp" "$root/results/ompl/ompl.md"
-  stamp "$root/results/ompl"
 fi
 if [[ -z $only ]]; then
   cp "$root/results/eval/grid.png" "$root/docs/images/eval_grid.png"

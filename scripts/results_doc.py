@@ -159,8 +159,10 @@ if ompl_file.exists():
     ompl_md = "\n".join(lines)
     bit_faster = [f for f in families if t1.get(f, {}).get("OMPL BIT*", math.inf)
                   < families[f]["cgan-rrtstar"]["time_1pct_s"][1]]
-    ours_vs_rdisc = [f"{f} {t1[f]['OMPL RRT* (r-disc)'] / t1[f]['cganrrt RRT*']:.1f}x" for f in t1
-                     if finite(t1[f].get("OMPL RRT* (r-disc)")) and finite(t1[f].get("cganrrt RRT*"))]
+    ours_vs_rdisc = [
+        (f"{f} {t1[f]['OMPL RRT* (r-disc)'] / t1[f]['cganrrt RRT*']:.1f}x"
+         if finite(t1[f].get("OMPL RRT* (r-disc)")) else f"{f} (OMPL's not within 1% in 1 s)")
+        for f in t1 if finite(t1[f].get("cganrrt RRT*"))]
     summary += f"""
 - OMPL on the first {problems_ompl(ompl_md)} problems per family: our RRT* reaches 1% of the
   optimum faster than OMPL's RRT* (r-disc) by {', '.join(ours_vs_rdisc)}; OMPL's BIT* reaches it
