@@ -1,4 +1,7 @@
 add_subdirectory(cganrrt)
+if(CGANRRT_WITH_TORCH)
+  add_subdirectory(bench_inference)
+endif()
 if(ompl_FOUND OR OMPL_FOUND)
   add_subdirectory(bench_ompl)
 else()

@@ -281,8 +281,7 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
   if (pdef->hasExactSolution() && !run.trace.empty()) {
     const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
     std::vector<Point2> pts;
-    for (std::size_t i = 0; i < path->getStateCount(); ++i)
-      pts.push_back(to_point(path->getState(i)));
+    for (unsigned i = 0; i < path->getStateCount(); ++i) pts.push_back(to_point(path->getState(i)));
     double cost = cganrrt::core::distance(pts.back(), m.goal);
     for (std::size_t i = 1; i < pts.size(); ++i)
       cost += cganrrt::core::distance(pts[i - 1], pts[i]);

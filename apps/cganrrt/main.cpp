@@ -1,4 +1,3 @@
-#include <malloc.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -7,6 +6,7 @@
 
 #include "bench_command.hpp"
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/memory.hpp"
 #include "datagen_command.hpp"
 #include "eval_command.hpp"
 #include "makemap_command.hpp"
@@ -16,11 +16,7 @@
 #endif
 
 int main(int argc, char** argv) {
-  // Keep large tensor buffers mapped between steps instead of returning them to the system on
-  // every free (glibc's default makes LibTorch training ~1.5x slower).
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_TOP_PAD, 256 << 20);
+  cganrrt::core::keep_large_buffers_mapped();
   spdlog::set_default_logger(spdlog::stderr_color_mt("cganrrt"));
   spdlog::set_pattern("%^[%l]%$ %v");
   CLI::App app{"cganrrt: learned sampling-based path planning (CGAN-RRT*)"};

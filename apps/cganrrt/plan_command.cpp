@@ -289,8 +289,10 @@ void setup_plan_command(CLI::App& app) {
                   "Share of samples drawn from the predicted region")
       ->capture_default_str()
       ->check(cli::range(0.0, 1.0));
-  cmd->add_option("--goal-bias", options->goal_bias,
-                  "Share of samples that are the goal itself (OMPL's RRT* uses 0.05)")
+  cmd->add_option(
+         "--goal-bias", options->goal_bias,
+         "Share of samples that are the goal itself, until the first solution (OMPL's RRT* uses "
+         "0.05)")
       ->capture_default_str()
       ->check(cli::range(0.0, 0.99));
   cmd->add_option("--heatmap", options->heatmap,

@@ -1,5 +1,7 @@
 #include "cganrrt/core/memory.hpp"
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -41,6 +43,12 @@ void check_memory(std::uint64_t bytes, const std::string& what, const std::strin
   if (available == 0 || static_cast<double>(bytes) <= 0.8 * static_cast<double>(available)) return;
   throw InputError("this job needs about " + format_bytes(bytes) + " (" + what + ") but only " +
                    format_bytes(available) + " of memory is available; " + fix);
+}
+
+void keep_large_buffers_mapped() {
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 256 << 20);
 }
 
 }  // namespace cganrrt::core

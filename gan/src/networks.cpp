@@ -46,7 +46,7 @@ UNetGeneratorImpl::UNetGeneratorImpl(const ModelConfig& config)
 int UNetGeneratorImpl::width(int level) const { return config_.ngf * (1 << std::min(level, 3)); }
 
 bool UNetGeneratorImpl::has_dropout(int up_level) const {
-  return up_level >= config_.levels - 4 && up_level <= config_.levels - 2;
+  return decoder_has_dropout(config_, up_level);
 }
 
 void UNetGeneratorImpl::set_inference_modes(bool dropout, bool batch_stats) {

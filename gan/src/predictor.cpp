@@ -4,18 +4,30 @@
 #include <torch/script.h>
 
 #include <filesystem>
+#include <optional>
+#include <vector>
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
+#include "cganrrt/gan/torchscript.hpp"
 #include "tensor_image.hpp"
 #include "threads.hpp"
 
 namespace cganrrt::gan {
 
 struct Predictor::Impl {
-  torch::jit::Module module;
+  torch::jit::Module module;  // as exported
+  // On the CPU, the same generator with the decoder blocks of at least 16 px input rewritten as
+  // 3x3 convolution + pixel shuffle (gan::inference_module): LibTorch runs a transposed
+  // convolution on one thread, the rewrite on all of them, so it is faster from 2 threads on and
+  // slower on one (cganrrt-bench-inference, docs/benchmarks.md). Empty on other devices.
+  std::optional<torch::jit::Module> multi_threaded;
   ModelConfig config;
   torch::Device device{torch::kCPU};
+
+  torch::jit::Module& for_this_thread() {
+    return multi_threaded && torch::get_num_threads() >= 2 ? *multi_threaded : module;
+  }
 };
 
 Predictor::Predictor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -75,6 +87,11 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
   const std::int64_t inner = c.ngf * (1 << std::min(c.levels - 1, 3));
   check_shape(impl->module, "down" + std::to_string(c.levels - 1) + "_weight",
               {inner, c.ngf * (1 << std::min(c.levels - 2, 3)), 4, 4}, path);
+  if (impl->device.is_cpu()) {
+    std::vector<bool> blocks;
+    for (int i = 0; i < c.levels; ++i) blocks.push_back((c.image_size >> (i + 1)) >= 16);
+    impl->multi_threaded = inference_module(impl->module, c, blocks);
+  }
   Predictor predictor(std::move(impl));
   try {
     predictor.warm_up();
@@ -89,6 +106,10 @@ const ModelConfig& Predictor::config() const { return impl_->config; }
 void Predictor::set_inference_modes(bool dropout, bool batch_stats) {
   impl_->module.setattr("dropout_active", dropout);
   impl_->module.setattr("batch_stats", batch_stats);
+  if (impl_->multi_threaded) {
+    impl_->multi_threaded->setattr("dropout_active", dropout);
+    impl_->multi_threaded->setattr("batch_stats", batch_stats);
+  }
 }
 
 void Predictor::seed(std::uint64_t seed) { torch::manual_seed(seed); }
@@ -97,7 +118,7 @@ void Predictor::warm_up() {
   const int s = impl_->config.image_size;
   try {
     torch::NoGradGuard no_grad;
-    impl_->module.forward({torch::zeros({1, 3, s, s}, impl_->device)});
+    impl_->for_this_thread().forward({torch::zeros({1, 3, s, s}, impl_->device)});
   } catch (const c10::Error& e) {
     const std::string what = e.what_without_backtrace();
     throw core::InputError("the generator failed to run: " + what.substr(0, what.find('\n')));
@@ -119,7 +140,7 @@ core::RgbImage Predictor::predict(const core::RgbImage& input) {
   torch::NoGradGuard no_grad;
   try {
     const torch::Tensor out =
-        impl_->module.forward({to_tensor(input).to(impl_->device)}).toTensor();
+        impl_->for_this_thread().forward({to_tensor(input).to(impl_->device)}).toTensor();
     return to_image(out);
   } catch (const c10::Error& e) {
     const std::string what = e.what_without_backtrace();

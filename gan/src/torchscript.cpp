@@ -6,6 +6,7 @@
 
 #include <sstream>
 
+#include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 
 namespace cganrrt::gan {
@@ -24,9 +25,9 @@ std::string norm_args(const std::string& prefix) {
          "_running_mean, self." + prefix + "_running_var";
 }
 
-// TorchScript source of the U-Net forward pass, the same operations as UNetGeneratorImpl.
-std::string forward_source(UNetGeneratorImpl& g) {
-  const ModelConfig& c = g.config();
+// TorchScript source of the U-Net forward pass, the same operations as UNetGeneratorImpl. Decoder
+// blocks with phase_blocks[i] set use the rewritten convolution (see inference_module).
+std::string forward_source(const ModelConfig& c, const std::vector<bool>& phase_blocks) {
   const int n = c.levels;
   std::ostringstream s;
   s << "def norm(self, x: Tensor, w: Tensor, b: Tensor, m: Tensor, v: Tensor) -> Tensor:\n"
@@ -45,18 +46,30 @@ std::string forward_source(UNetGeneratorImpl& g) {
   s << "    y = s" << n - 1 << "\n";
   for (int i = n - 1; i >= 0; --i) {
     if (i < n - 1) s << "    y = torch.cat([s" << i << ", y], 1)\n";
-    s << "    y = torch.conv_transpose2d(torch.relu(y), self.up" << i << "_weight, "
-      << (i == 0 ? "self.up0_bias" : "None") << ", [2, 2], [1, 1])\n";
+    const std::string up = "self.up" + std::to_string(i);
+    if (phase_blocks[static_cast<std::size_t>(i)]) {
+      s << "    y = torch.pixel_shuffle(torch.conv2d(torch.relu(y), " << up << "_phase, "
+        << (i == 0 ? up + "_phase_bias" : "None") << ", [1, 1], [1, 1]), 2)\n";
+    } else {
+      s << "    y = torch.conv_transpose2d(torch.relu(y), " << up << "_weight, "
+        << (i == 0 ? up + "_bias" : "None") << ", [2, 2], [1, 1])\n";
+    }
     if (i == 0) {
       s << "    return torch.tanh(y)\n";
       break;
     }
     s << "    y = self.norm(y, " << norm_args("up_norm" + std::to_string(i)) << ")\n";
-    if (g.has_dropout(i)) {
+    if (decoder_has_dropout(c, i)) {
       s << "    y = torch.dropout(y, " << c.dropout << ", self.dropout_active or self.training)\n";
     }
   }
   return s.str();
+}
+
+void register_inference_attributes(torch::jit::Module& module, bool dropout, bool batch_stats) {
+  module.register_attribute("training", c10::BoolType::get(), false);
+  module.register_attribute("dropout_active", c10::BoolType::get(), dropout);
+  module.register_attribute("batch_stats", c10::BoolType::get(), batch_stats);
 }
 
 }  // namespace
@@ -94,14 +107,62 @@ void export_generator(UNetGenerator& generator, const std::string& path) {
     module.register_buffer(flat(b.key()), b.value().detach().clone());
   }
   const ModelConfig& c = generator->config();
-  module.register_attribute("training", c10::BoolType::get(), false);
-  module.register_attribute("dropout_active", c10::BoolType::get(), c.dropout_at_inference);
-  module.register_attribute("batch_stats", c10::BoolType::get(), c.batch_stats_at_inference);
-  module.define(forward_source(*generator));
+  register_inference_attributes(module, c.dropout_at_inference, c.batch_stats_at_inference);
+  module.define(forward_source(c, std::vector<bool>(static_cast<std::size_t>(c.levels), false)));
   std::ostringstream bytes;
   torch::jit::ExtraFilesMap extra{{"cganrrt.json", generator_metadata(c)}};
   module.save(bytes, extra);
   core::write_file_atomic(path, bytes.str());
+}
+
+torch::Tensor phase_weights(const torch::Tensor& transposed) {
+  const std::int64_t in = transposed.size(0);
+  const std::int64_t out = transposed.size(1);
+  // Output pixel 2 y + a takes input rows y - 1 and y (a = 0: kernel rows 3 and 1) or y and y + 1
+  // (a = 1: kernel rows 2 and 0): the kernel row of each 3x3 tap per phase, -1 for none. The
+  // same holds for columns.
+  constexpr int kTap[2][3] = {{3, 1, -1}, {-1, 2, 0}};
+  torch::Tensor w = torch::zeros({out, 2, 2, in, 3, 3}, transposed.options());
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) {
+      for (int dy = 0; dy < 3; ++dy) {
+        for (int dx = 0; dx < 3; ++dx) {
+          if (kTap[a][dy] < 0 || kTap[b][dx] < 0) continue;
+          w.select(1, a).select(1, b).select(2, dy).select(2, dx).copy_(
+              transposed.select(2, kTap[a][dy]).select(2, kTap[b][dx]).t());
+        }
+      }
+    }
+  }
+  return w.reshape({4 * out, in, 3, 3}).contiguous();
+}
+
+torch::jit::Module inference_module(const torch::jit::Module& exported, const ModelConfig& config,
+                                    const std::vector<bool>& phase_blocks) {
+  CGANRRT_CHECK(phase_blocks.size() == static_cast<std::size_t>(config.levels),
+                "phase_blocks needs one entry per level (" << config.levels << "), got "
+                                                           << phase_blocks.size());
+  torch::NoGradGuard no_grad;
+  torch::jit::Module module("cganrrt_generator_inference");
+  for (const auto& p : exported.named_parameters(/*recurse=*/false)) {
+    module.register_parameter(p.name, p.value, false);
+  }
+  for (const auto& b : exported.named_buffers(/*recurse=*/false)) {
+    module.register_buffer(b.name, b.value);
+  }
+  register_inference_attributes(module, exported.attr("dropout_active").toBool(),
+                                exported.attr("batch_stats").toBool());
+  for (int i = 0; i < config.levels; ++i) {
+    if (!phase_blocks[static_cast<std::size_t>(i)]) continue;
+    const std::string up = "up" + std::to_string(i);
+    module.register_buffer(up + "_phase", phase_weights(exported.attr(up + "_weight").toTensor()));
+    if (i == 0) {
+      module.register_buffer(up + "_phase_bias",
+                             exported.attr(up + "_bias").toTensor().repeat_interleave(4));
+    }
+  }
+  module.define(forward_source(config, phase_blocks));
+  return module;
 }
 
 }  // namespace cganrrt::gan

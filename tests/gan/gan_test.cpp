@@ -154,6 +154,50 @@ TEST_F(Gan, TorchScriptMatchesTheFrontendExactly) {
   }
 }
 
+TEST_F(Gan, PhaseWeightsTurnATransposedConvolutionIntoConvolutionAndPixelShuffle) {
+  torch::manual_seed(5);
+  for (const bool bias : {false, true}) {
+    const torch::Tensor w = torch::randn({6, 5, 4, 4});
+    const torch::Tensor b = torch::randn({5});
+    const torch::Tensor x = torch::randn({2, 6, 7, 9});
+    const torch::Tensor expected = torch::conv_transpose2d(x, w, bias ? b : torch::Tensor(), 2, 1);
+    const torch::Tensor got = torch::pixel_shuffle(
+        torch::conv2d(x, phase_weights(w), bias ? b.repeat_interleave(4) : torch::Tensor(), 1, 1),
+        2);
+    ASSERT_EQ(got.sizes(), expected.sizes());
+    EXPECT_LT((got - expected).abs().max().item<float>(), 1e-5f) << "bias " << bias;
+  }
+}
+
+TEST_F(Gan, InferenceModuleComputesTheExportedForward) {
+  UNetGenerator g(tiny_model());
+  init_weights(*g, 2);
+  g->train();
+  g->forward(torch::randn({4, 3, 64, 64}));
+  export_generator(g, path("gen.pt"));
+  torch::jit::Module exported = torch::jit::load(path("gen.pt"));
+  const ModelConfig c = tiny_model();
+  std::vector<bool> blocks(static_cast<std::size_t>(c.levels), true);
+  blocks[2] = false;  // a mixed module: some blocks rewritten, some not
+  torch::jit::Module fast = inference_module(exported, c, blocks);
+  const torch::Tensor x = torch::randn({1, 3, 64, 64});
+  torch::NoGradGuard no_grad;
+  for (const bool batch_stats : {false, true}) {
+    for (torch::jit::Module* m : {&exported, &fast}) {
+      m->setattr("dropout_active", false);
+      m->setattr("batch_stats", batch_stats);
+    }
+    const torch::Tensor a = exported.forward({x}).toTensor();
+    const torch::Tensor b = fast.forward({x}).toTensor();
+    EXPECT_LT((a - b).abs().max().item<float>(), 1e-4f) << "batch_stats " << batch_stats;
+  }
+  // Dropout follows the attribute: on, two passes differ.
+  fast.setattr("dropout_active", true);
+  EXPECT_GT((fast.forward({x}).toTensor() - fast.forward({x}).toTensor()).abs().max().item<float>(),
+            0.0f);
+  EXPECT_THROW(inference_module(exported, c, {true}), core::Error);
+}
+
 TEST_F(Gan, PredictorLoadsMetadataAndRuns) {
   UNetGenerator g(tiny_model());
   init_weights(*g, 2);

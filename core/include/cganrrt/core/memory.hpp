@@ -23,4 +23,9 @@ void check_memory(std::uint64_t bytes, const std::string& what, const std::strin
 
 std::string format_bytes(std::uint64_t bytes);
 
+// Tells glibc's malloc to keep large buffers mapped between uses instead of returning them to the
+// system on every free: LibTorch allocates and frees its tensors on every pass, and with glibc's
+// default, training is ~1.5x slower and inference times scatter. Call once at the start of main.
+void keep_large_buffers_mapped();
+
 }  // namespace cganrrt::core

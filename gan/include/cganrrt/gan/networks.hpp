@@ -9,6 +9,11 @@
 
 namespace cganrrt::gan {
 
+// Whether decoder block `up_level` has dropout: the three blocks after the innermost one.
+inline bool decoder_has_dropout(const ModelConfig& config, int up_level) {
+  return up_level >= config.levels - 4 && up_level <= config.levels - 2;
+}
+
 // The pix2pix U-Net. Encoder: C(ngf) without norm, then LeakyReLU(0.2) -> Conv -> BatchNorm with
 // widths doubling up to 8 ngf; the innermost block has no norm. Decoder: ReLU -> ConvTranspose ->
 // BatchNorm (+ Dropout in the three blocks after the innermost), skip connections by

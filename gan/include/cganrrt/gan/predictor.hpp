@@ -30,7 +30,9 @@ class Predictor {
   // this to keep that one-time cost out of the predictions that are timed.
   void warm_up();
   // LibTorch's intra-op threads for predictions made on the calling thread (load() sets all
-  // cores; OpenMP keeps the count per thread, so a worker thread sets its own).
+  // cores; OpenMP keeps the count per thread, so a worker thread sets its own). With 2 or more on
+  // the CPU, predictions run a decoder rewritten for threads (gan::inference_module; the same
+  // results up to float rounding).
   static void set_threads(int n);
 
  private:

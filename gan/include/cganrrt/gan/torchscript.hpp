@@ -1,6 +1,9 @@
 #pragma once
 
+#include <torch/script.h>
+
 #include <string>
+#include <vector>
 
 #include "cganrrt/gan/networks.hpp"
 
@@ -12,6 +15,19 @@ namespace cganrrt::gan {
 // and the metadata file "cganrrt.json" (format, version, model config, colour convention).
 // Written atomically.
 void export_generator(UNetGenerator& generator, const std::string& path);
+
+// The module Predictor runs on the CPU: the exported one's parameters (shared, not copied) and
+// attributes, with the decoder's transposed convolutions (kernel 4, stride 2, padding 1) of the
+// blocks named in `phase_blocks` rewritten as one 3x3 convolution with four times the output
+// channels (one per output pixel phase) and a pixel shuffle. The results are the same up to float
+// rounding; LibTorch runs these transposed convolutions with a slow single-threaded kernel on the
+// CPU, the rewrite with its multi-threaded convolution.
+torch::jit::Module inference_module(const torch::jit::Module& exported, const ModelConfig& config,
+                                    const std::vector<bool>& phase_blocks);
+
+// The weights of that 3x3 convolution for a transposed convolution's [in, out, 4, 4] weights:
+// [4 out, in, 3, 3], output channel 4 c + 2 a + b being pixel (2 y + a, 2 x + b) of channel c.
+torch::Tensor phase_weights(const torch::Tensor& transposed);
 
 // The metadata text export_generator stores.
 std::string generator_metadata(const ModelConfig& config);

@@ -1,0 +1,114 @@
+// The generator's forward pass on the CPU as exported (transposed convolutions in the decoder) and
+// with decoder blocks rewritten as 3x3 convolution + pixel shuffle (gan::inference_module), side
+// by side in one process, at each thread count: the whole rewrite, then each block rewritten
+// alone, with the largest difference between the outputs. The modules take turns pass by pass.
+#include <spdlog/spdlog.h>
+#include <torch/script.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cganrrt/core/memory.hpp"
+#include "cganrrt/gan/predictor.hpp"
+#include "cganrrt/gan/torchscript.hpp"
+
+namespace {
+
+using cganrrt::gan::ModelConfig;
+
+// Median milliseconds of `reps` forward passes of each module, the modules taking turns on every
+// pass so that a slow spell of the machine falls on all of them alike; a few untimed passes first.
+std::vector<double> median_ms(std::vector<torch::jit::Module*> modules, const torch::Tensor& x,
+                              int reps) {
+  torch::NoGradGuard no_grad;
+  for (int i = 0; i < 5; ++i) {
+    for (torch::jit::Module* m : modules) m->forward({x});
+  }
+  std::vector<std::vector<double>> ms(modules.size());
+  for (int i = 0; i < reps; ++i) {
+    for (std::size_t k = 0; k < modules.size(); ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      modules[k]->forward({x});
+      ms[k].push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  std::vector<double> medians;
+  for (auto& v : ms) {
+    std::sort(v.begin(), v.end());
+    medians.push_back(v[v.size() / 2]);
+  }
+  return medians;
+}
+
+int run(const std::string& path, const std::vector<int>& threads, int reps) {
+  // Loading through the Predictor validates the file and sets up LibTorch as `plan` does.
+  const ModelConfig config = cganrrt::gan::Predictor::load(path).config();
+  torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
+  torch::jit::Module exported = torch::jit::load(path, torch::kCPU, extra);
+  // Deterministic, so that the outputs can be compared; the timing is the same either way.
+  exported.setattr("dropout_active", false);
+  exported.setattr("batch_stats", false);
+  const auto levels = static_cast<std::size_t>(config.levels);
+  torch::jit::Module all =
+      cganrrt::gan::inference_module(exported, config, std::vector<bool>(levels, true));
+  std::vector<torch::jit::Module> single;
+  for (std::size_t i = 0; i < levels; ++i) {
+    std::vector<bool> blocks(levels, false);
+    blocks[i] = true;
+    single.push_back(cganrrt::gan::inference_module(exported, config, blocks));
+  }
+  torch::manual_seed(1);
+  const torch::Tensor x = torch::rand({1, 3, config.image_size, config.image_size}) * 2 - 1;
+  double diff = 0;
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor a = exported.forward({x}).toTensor();
+    diff = (a - all.forward({x}).toTensor()).abs().max().item<double>();
+  }
+  std::printf("model: %s (%d px, ngf %d, %d levels), %d timed passes per figure (median)\n",
+              path.c_str(), config.image_size, config.ngf, config.levels, reps);
+  std::printf("largest |output difference|, all blocks rewritten: %.2e (outputs in [-1, 1])\n",
+              diff);
+  for (const int t : threads) {
+    cganrrt::gan::Predictor::set_threads(t);
+    std::vector<torch::jit::Module*> modules{&exported, &all};
+    for (auto& m : single) modules.push_back(&m);
+    const std::vector<double> ms = median_ms(modules, x, reps);
+    const double base = ms[0];
+    const double fast = ms[1];
+    std::printf("\n%d thread(s): transposed %.2f ms, all blocks rewritten %.2f ms: %.2fx\n", t,
+                base, fast, base / fast);
+    for (std::size_t i = levels; i-- > 0;) {
+      const int side = config.image_size >> (i + 1);
+      std::printf("  only up%zu rewritten (%d px in): %.2f ms (%+.2f ms)\n", i, side, ms[2 + i],
+                  ms[2 + i] - base);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cganrrt::core::keep_large_buffers_mapped();  // as the cganrrt executable does
+  CLI::App app{
+      "Generator inference: transposed convolutions against the 3x3 + pixel shuffle rewrite"};
+  std::string model;
+  std::vector<int> threads{1, 2};
+  int reps = 30;
+  app.add_option("--model", model, "gen.pt")->required()->check(CLI::ExistingFile);
+  app.add_option("--threads", threads, "LibTorch thread counts")->delimiter(',');
+  app.add_option("--reps", reps, "Timed passes per figure")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(model, threads, reps);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}
