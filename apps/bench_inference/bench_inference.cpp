@@ -56,6 +56,8 @@ int run(const std::string& path, const std::vector<int>& threads, int reps) {
   const auto levels = static_cast<std::size_t>(config.levels);
   torch::jit::Module all =
       cganrrt::gan::inference_module(exported, config, std::vector<bool>(levels, true));
+  torch::jit::Module chosen =
+      cganrrt::gan::inference_module(exported, config, cganrrt::gan::multi_threaded_blocks(config));
   std::vector<torch::jit::Module> single;
   for (std::size_t i = 0; i < levels; ++i) {
     std::vector<bool> blocks(levels, false);
@@ -76,17 +78,19 @@ int run(const std::string& path, const std::vector<int>& threads, int reps) {
               diff);
   for (const int t : threads) {
     cganrrt::gan::Predictor::set_threads(t);
-    std::vector<torch::jit::Module*> modules{&exported, &all};
+    std::vector<torch::jit::Module*> modules{&exported, &all, &chosen};
     for (auto& m : single) modules.push_back(&m);
     const std::vector<double> ms = median_ms(modules, x, reps);
     const double base = ms[0];
-    const double fast = ms[1];
-    std::printf("\n%d thread(s): transposed %.2f ms, all blocks rewritten %.2f ms: %.2fx\n", t,
-                base, fast, base / fast);
+    std::printf(
+        "\n%d thread(s): transposed %.2f ms; all blocks rewritten %.2f ms (%.2fx); blocks "
+        "of >= 16 px input rewritten (the Predictor's choice from 2 threads on) %.2f ms "
+        "(%.2fx)\n",
+        t, base, ms[1], base / ms[1], ms[2], base / ms[2]);
     for (std::size_t i = levels; i-- > 0;) {
       const int side = config.image_size >> (i + 1);
-      std::printf("  only up%zu rewritten (%d px in): %.2f ms (%+.2f ms)\n", i, side, ms[2 + i],
-                  ms[2 + i] - base);
+      std::printf("  only up%zu rewritten (%d px in): %.2f ms (%+.2f ms)\n", i, side, ms[3 + i],
+                  ms[3 + i] - base);
     }
   }
   return 0;

@@ -17,7 +17,7 @@ namespace cganrrt::gan {
 
 struct Predictor::Impl {
   torch::jit::Module module;  // as exported
-  // On the CPU, the same generator with the decoder blocks of at least 16 px input rewritten as
+  // On the CPU, the same generator with the decoder blocks of multi_threaded_blocks rewritten as
   // 3x3 convolution + pixel shuffle (gan::inference_module): LibTorch runs a transposed
   // convolution on one thread, the rewrite on all of them, so it is faster from 2 threads on and
   // slower on one (cganrrt-bench-inference, docs/benchmarks.md). Empty on other devices.
@@ -88,9 +88,7 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
   check_shape(impl->module, "down" + std::to_string(c.levels - 1) + "_weight",
               {inner, c.ngf * (1 << std::min(c.levels - 2, 3)), 4, 4}, path);
   if (impl->device.is_cpu()) {
-    std::vector<bool> blocks;
-    for (int i = 0; i < c.levels; ++i) blocks.push_back((c.image_size >> (i + 1)) >= 16);
-    impl->multi_threaded = inference_module(impl->module, c, blocks);
+    impl->multi_threaded = inference_module(impl->module, c, multi_threaded_blocks(c));
   }
   Predictor predictor(std::move(impl));
   try {

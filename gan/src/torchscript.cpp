@@ -115,6 +115,12 @@ void export_generator(UNetGenerator& generator, const std::string& path) {
   core::write_file_atomic(path, bytes.str());
 }
 
+std::vector<bool> multi_threaded_blocks(const ModelConfig& config) {
+  std::vector<bool> blocks;
+  for (int i = 0; i < config.levels; ++i) blocks.push_back((config.image_size >> (i + 1)) >= 16);
+  return blocks;
+}
+
 torch::Tensor phase_weights(const torch::Tensor& transposed) {
   const std::int64_t in = transposed.size(0);
   const std::int64_t out = transposed.size(1);

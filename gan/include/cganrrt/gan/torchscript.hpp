@@ -25,6 +25,10 @@ void export_generator(UNetGenerator& generator, const std::string& path);
 torch::jit::Module inference_module(const torch::jit::Module& exported, const ModelConfig& config,
                                     const std::vector<bool>& phase_blocks);
 
+// The blocks Predictor rewrites when it predicts with 2 or more threads: those with an input of at
+// least 16 px (measured by cganrrt-bench-inference: smaller ones are faster as they are).
+std::vector<bool> multi_threaded_blocks(const ModelConfig& config);
+
 // The weights of that 3x3 convolution for a transposed convolution's [in, out, 4, 4] weights:
 // [4 out, in, 3, 3], output channel 4 c + 2 a + b being pixel (2 y + a, 2 x + b) of channel c.
 torch::Tensor phase_weights(const torch::Tensor& transposed);
