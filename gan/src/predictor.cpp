@@ -87,8 +87,20 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
   const std::int64_t inner = c.ngf * (1 << std::min(c.levels - 1, 3));
   check_shape(impl->module, "down" + std::to_string(c.levels - 1) + "_weight",
               {inner, c.ngf * (1 << std::min(c.levels - 2, 3)), 4, 4}, path);
+  for (const char* attribute : {"dropout_active", "batch_stats"}) {
+    if (!impl->module.hasattr(attribute)) {
+      throw core::InputError(path + ": the attribute " + attribute +
+                             " is missing; not a cganrrt generator");
+    }
+  }
   if (impl->device.is_cpu()) {
-    impl->multi_threaded = inference_module(impl->module, c, multi_threaded_blocks(c));
+    try {
+      impl->multi_threaded = inference_module(impl->module, c, multi_threaded_blocks(c));
+    } catch (const std::exception& e) {  // c10::Error, torch::jit::ObjectAttributeError
+      const std::string what = e.what();
+      throw core::InputError(
+          path + ": not a complete cganrrt generator: " + what.substr(0, what.find('\n')));
+    }
   }
   Predictor predictor(std::move(impl));
   try {

@@ -209,6 +209,22 @@ TEST_F(Gan, PredictorLoadsMetadataAndRuns) {
   const core::RgbImage out = p.predict(core::RgbImage(64, 64));
   EXPECT_EQ(out.width, 64);
   EXPECT_THROW(p.predict(core::RgbImage(32, 32)), core::InputError);
+  // With 2 threads the Predictor runs the rewritten decoder, with 1 the module as exported: the
+  // same image, up to a rounding step on a channel here and there.
+  p.set_inference_modes(false, false);
+  core::RgbImage input = core::render_map(core::OccupancyGrid(64, 64));
+  core::draw_disc(input, {10, 10}, 3, core::colors::kStart);
+  Predictor::set_threads(1);
+  const core::RgbImage one = p.predict(input);
+  Predictor::set_threads(2);
+  const core::RgbImage two = p.predict(input);
+  Predictor::set_threads(1);
+  int off = 0;
+  for (std::size_t i = 0; i < one.pixels.size(); ++i) {
+    ASSERT_LE(std::abs(int{one.pixels[i]} - int{two.pixels[i]}), 1) << "byte " << i;
+    off += one.pixels[i] != two.pixels[i];
+  }
+  EXPECT_LT(off, static_cast<int>(one.pixels.size()) / 100);
 }
 
 TEST_F(Gan, BadModelFilesAreClearErrors) {
@@ -244,6 +260,21 @@ TEST_F(Gan, BadModelFilesAreClearErrors) {
   m.save(path("badmeta.pt"),
          {{"cganrrt.json", "{\"format\": \"cganrrt-generator\", \"vers\": 1}"}});
   EXPECT_NE(error_of(path("badmeta.pt")).find("unknown key"), std::string::npos);
+  // A generator with a decoder tensor missing (the shapes checked up front are all there).
+  torch::jit::Module partial("partial");
+  for (const auto& p : m.named_parameters(false)) {
+    if (p.name != "up1_weight") partial.register_parameter(p.name, p.value, false);
+  }
+  for (const auto& b : m.named_buffers(false)) partial.register_buffer(b.name, b.value);
+  partial.define("def forward(self, x: Tensor) -> Tensor:\n    return x\n");
+  partial.save(path("partial.pt"), {{"cganrrt.json", generator_metadata(tiny_model())}});
+  EXPECT_NE(error_of(path("partial.pt")).find("the attribute dropout_active is missing"),
+            std::string::npos);
+  partial.register_attribute("dropout_active", c10::BoolType::get(), true);
+  partial.register_attribute("batch_stats", c10::BoolType::get(), true);
+  partial.save(path("partial.pt"), {{"cganrrt.json", generator_metadata(tiny_model())}});
+  EXPECT_NE(error_of(path("partial.pt")).find("not a complete cganrrt generator"),
+            std::string::npos);
 }
 
 TEST_F(Gan, OneEpochChangesParametersWithFiniteLosses) {
