@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/geometry.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/datagen/problem.hpp"
@@ -128,13 +129,10 @@ class RecordingGoal : public ob::GoalState {
 // distance cost - cost(last) from the path's last node. NaN if no accepted state fits.
 double rrt_star_cost_to_goal(const std::vector<Point2>& middle, double cost, const BenchMap& m,
                              const std::vector<Point2>& accepted) {
-  Point2 last = m.start;
-  double to_last = 0.0;
-  for (const Point2& p : middle) {
-    to_last += cganrrt::core::distance(last, p);
-    last = p;
-  }
-  const double hop = cost - to_last;  // |last - g|
+  cganrrt::core::Path to_last{m.start};
+  to_last.insert(to_last.end(), middle.begin(), middle.end());
+  const Point2 last = to_last.back();
+  const double hop = cost - cganrrt::core::path_length(to_last);  // |last - g|
   double best_gap = 1e-6 * std::max(1.0, cost);
   double result = std::numeric_limits<double>::quiet_NaN();
   for (const Point2& g : accepted) {
@@ -229,9 +227,7 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
       // BIT*: the whole path, from the goal (its exact point) to the start.
       if (pts.empty()) return;
       if (pts.front() == m.goal) std::reverse(pts.begin(), pts.end());
-      cost = 0.0;
-      for (std::size_t i = 1; i < pts.size(); ++i)
-        cost += cganrrt::core::distance(pts[i - 1], pts[i]);
+      cost = cganrrt::core::path_length(pts);
       if (pts.back() != m.goal) {
         if (!m.map.segment_free(pts.back(), m.goal)) return;
         cost += cganrrt::core::distance(pts.back(), m.goal);
@@ -282,9 +278,8 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
     const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
     std::vector<Point2> pts;
     for (unsigned i = 0; i < path->getStateCount(); ++i) pts.push_back(to_point(path->getState(i)));
-    double cost = cganrrt::core::distance(pts.back(), m.goal);
-    for (std::size_t i = 1; i < pts.size(); ++i)
-      cost += cganrrt::core::distance(pts[i - 1], pts[i]);
+    const double cost =
+        cganrrt::core::path_length(pts) + cganrrt::core::distance(pts.back(), m.goal);
     if (pts.front() != m.start || std::abs(cost - run.trace.back().second) > 1e-6 * cost)
       ++run.unmatched;
   }

@@ -114,12 +114,12 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
 const ModelConfig& Predictor::config() const { return impl_->config; }
 
 void Predictor::set_inference_modes(bool dropout, bool batch_stats) {
-  impl_->module.setattr("dropout_active", dropout);
-  impl_->module.setattr("batch_stats", batch_stats);
-  if (impl_->multi_threaded) {
-    impl_->multi_threaded->setattr("dropout_active", dropout);
-    impl_->multi_threaded->setattr("batch_stats", batch_stats);
-  }
+  const auto set = [&](torch::jit::Module& m) {
+    m.setattr("dropout_active", dropout);
+    m.setattr("batch_stats", batch_stats);
+  };
+  set(impl_->module);
+  if (impl_->multi_threaded) set(*impl_->multi_threaded);
 }
 
 void Predictor::seed(std::uint64_t seed) { torch::manual_seed(seed); }
