@@ -189,11 +189,6 @@ core::Point2 GoalBiasSampler::sample(const SampleContext& ctx, core::Rng& rng) {
 }
 
 std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guidance& guidance) {
-  // `share` of the draws from `first`, the rest from `rest`.
-  const auto mix = [](double share, std::shared_ptr<Sampler> first, std::shared_ptr<Sampler> rest) {
-    return std::make_shared<MixtureSampler>(std::vector<MixtureSampler::Component>{
-        {share, std::move(first)}, {1.0 - share, std::move(rest)}});
-  };
   std::shared_ptr<Sampler> sampler;
   if (guidance.whole_box) {
     sampler = std::make_shared<BoxSampler>(map);
@@ -202,8 +197,9 @@ std::shared_ptr<Sampler> make_sampler(const core::OccupancyGrid& map, const Guid
   }
   if (guidance.heatmap != nullptr && HeatmapSampler::has_mass(*guidance.heatmap) &&
       guidance.heatmap_share > 0) {
-    sampler =
-        mix(guidance.heatmap_share, std::make_shared<HeatmapSampler>(*guidance.heatmap), sampler);
+    const double share = guidance.heatmap_share;
+    sampler = std::make_shared<MixtureSampler>(std::vector<MixtureSampler::Component>{
+        {share, std::make_shared<HeatmapSampler>(*guidance.heatmap)}, {1.0 - share, sampler}});
   }
   if (guidance.informed) sampler = std::make_shared<InformedSampler>(sampler, map);
   if (guidance.goal_bias != 0)  // the constructor checks the range
