@@ -3,7 +3,7 @@
 add_library(cganrrt_gan_metrics src/metrics.cpp src/model_config.cpp)
 add_library(cganrrt::gan_metrics ALIAS cganrrt_gan_metrics)
 target_include_directories(cganrrt_gan_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cganrrt_gan_metrics PUBLIC cganrrt::core)
+target_link_libraries(cganrrt_gan_metrics PUBLIC cganrrt::core PRIVATE opencv_core opencv_imgproc)
 cganrrt_set_warnings(cganrrt_gan_metrics)
 
 if(NOT CGANRRT_WITH_TORCH)

@@ -26,6 +26,8 @@ cganrrt_add_gtest(datagen_tests LABEL unit
   SOURCES datagen/families_test.cpp datagen/dataset_test.cpp
   LIBS cganrrt::datagen)
 
+cganrrt_add_gtest(gan_metrics_tests LABEL unit SOURCES gan/metrics_test.cpp LIBS cganrrt::gan_metrics)
+
 if(CGANRRT_WITH_TORCH)
   cganrrt_add_gtest(gan_tests LABEL unit SOURCES gan/gan_test.cpp LIBS cganrrt::gan)
   target_compile_options(gan_tests PRIVATE -Wno-unused-parameter -Wno-conversion)

@@ -19,6 +19,7 @@
 #include "cganrrt/planner/tree_planner.hpp"
 #include "cli_checks.hpp"
 #include "guidance.hpp"
+#include "model_options.hpp"
 #include "progress.hpp"
 #include "report.hpp"
 
@@ -28,10 +29,8 @@ namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct BenchOptions {
-  int samples = 1;  // generator samples merged per prediction
+  ModelOptions model;
   std::string data;
-  std::string model;
-  std::string device = "cpu";
   std::vector<std::string> splits{"test_seen", "test_unseen"};
   int problems = 100;  // per family
   int seeds = 3;
@@ -151,8 +150,8 @@ int run_bench(const BenchOptions& o) {
     if (per_family[e.family]++ < o.problems) entries.push_back(std::move(e));
   }
   datagen::check_images(entries);
-  RegionPredictor predictor(o.model, o.device, true, true);
-  predictor.set_samples(o.samples);
+  RegionPredictor predictor(o.model.model, o.model.device, true, true);
+  apply_model_options(predictor, o.model);
   const fs::path out = prepare_output_dir(o.out, "bench.json");
   // RRT*, CGAN-RRT* predicting first (the paper) and CGAN-RRT* predicting while it plans.
   struct Variant {
@@ -205,6 +204,8 @@ int run_bench(const BenchOptions& o) {
   nlohmann::json j;
   j["data"] = o.data;
   j["model"] = predictor.path();
+  j["samples"] = o.model.samples;
+  j["region_grow"] = o.model.region_grow;
   j["seeds"] = o.seeds;
   j["time_limit_s"] = o.time_limit;
   std::ostringstream md;
@@ -296,12 +297,7 @@ void setup_bench_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("bench", "Table I: CGAN-RRT* vs RRT* against the exact optimum");
   cmd->add_option("--data", o->data, "Dataset directory (from cganrrt datagen)")->required();
-  cmd->add_option("--model", o->model, "gen.pt (default: the bundled model)");
-  cmd->add_option("--samples", o->samples,
-                  "Generator samples (dropout noise) merged per prediction")
-      ->capture_default_str()
-      ->check(cli::range(1, 64));
-  cmd->add_option("--device", o->device, "cpu or cuda")->capture_default_str();
+  add_model_options(*cmd, o->model);
   cmd->add_option("--splits", o->splits, "Splits to draw problems from")
       ->delimiter(',')
       ->capture_default_str();

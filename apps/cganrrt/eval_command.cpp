@@ -21,6 +21,7 @@
 #include "cganrrt/planner/tree_planner.hpp"
 #include "cli_checks.hpp"
 #include "guidance.hpp"
+#include "model_options.hpp"
 #include "progress.hpp"
 #include "report.hpp"
 
@@ -29,10 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvalOptions {
-  int samples = 1;  // generator samples merged per prediction
+  ModelOptions model;
   std::string data;
-  std::string model;
-  std::string device = "cpu";
   std::vector<std::string> splits{"test_seen", "test_unseen"};
   int limit = 0;
   std::size_t rrt_iterations = 20000;
@@ -68,12 +67,26 @@ double share_inside(const core::Path& path, const core::OccupancyGrid& region) {
   return total == 0 ? 1.0 : static_cast<double>(inside) / static_cast<double>(total);
 }
 
+// Share of the map's free cells that are free in `region`.
+double free_share(const core::OccupancyGrid& region, const core::OccupancyGrid& map) {
+  std::size_t in = 0;
+  std::size_t free = 0;
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      if (map.occupied(x, y)) continue;
+      ++free;
+      in += !region.occupied(x, y);
+    }
+  }
+  return free == 0 ? 0.0 : static_cast<double>(in) / static_cast<double>(free);
+}
+
 struct Tally {
   int n = 0;
   int connected = 0;
-  double iou = 0, dice = 0, share = 0, inference = 0;
+  double iou = 0, dice = 0, share = 0, inference = 0, area = 0, truth_area = 0;
   int share90 = 0;
-  void add(bool ok, double i, double d, double s, double t) {
+  void add(bool ok, double i, double d, double s, double t, double a, double ta) {
     ++n;
     connected += ok;
     iou += i;
@@ -81,6 +94,8 @@ struct Tally {
     share += s;
     share90 += s >= 0.9;
     inference += t;
+    area += a;
+    truth_area += ta;
   }
   nlohmann::json json() const {
     const double m = std::max(1, n);
@@ -90,6 +105,8 @@ struct Tally {
             {"dice", dice / m},
             {"optimal_path_share", share / m},
             {"maps_with_90pct_of_optimum_inside", share90 / m},
+            {"region_area", area / m},
+            {"truth_area", truth_area / m},
             {"inference_ms", 1e3 * inference / m}};
   }
 };
@@ -98,8 +115,8 @@ int run_eval(const EvalOptions& o) {
   const std::vector<datagen::DatasetEntry> entries =
       datagen::read_dataset(o.data, o.splits, o.limit);
   datagen::check_images(entries);
-  RegionPredictor predictor(o.model, o.device, !o.deterministic, !o.deterministic);
-  predictor.set_samples(o.samples);
+  RegionPredictor predictor(o.model.model, o.model.device, !o.deterministic, !o.deterministic);
+  apply_model_options(predictor, o.model);
   const fs::path out = prepare_output_dir(o.out, "eval.json");
 
   std::map<std::string, Tally> by_split;
@@ -118,8 +135,12 @@ int run_eval(const EvalOptions& o) {
     const planner::OptimalPath optimum =
         planner::shortest_path(s.map, e.problem.start, e.problem.goal);
     const double share = optimum.exists ? share_inside(optimum.path, region) : 0.0;
-    by_split[e.split].add(connected, scores.iou, scores.dice, share, p.inference_s);
-    by_family[e.family].add(connected, scores.iou, scores.dice, share, p.inference_s);
+    const double area = free_share(region, s.map);
+    const double truth_area =
+        free_share(region_map(s.map, gan::region_weights(s.target, s.map), e.problem, 5.0), s.map);
+    for (Tally* t : {&by_split[e.split], &by_family[e.family]}) {
+      t->add(connected, scores.iou, scores.dice, share, p.inference_s, area, truth_area);
+    }
     auto& rows = grid_rows[e.family];
     if (static_cast<int>(rows.size()) < o.grid_per_family) {
       rows.push_back(core::hconcat(core::hconcat(s.input, s.target), p.output));
@@ -134,20 +155,25 @@ int run_eval(const EvalOptions& o) {
   j["model"] = predictor.path();
   j["rrt_iterations"] = o.rrt_iterations;
   j["deterministic"] = o.deterministic;
+  j["samples"] = o.model.samples;
+  j["region_grow"] = o.model.region_grow;
   for (const auto& [k, t] : by_split) j["splits"][k] = t.json();
   for (const auto& [k, t] : by_family) j["families"][k] = t.json();
   write_json((out / "eval.json").string(), j);
 
   std::ostringstream md;
   md << "| set | maps | connectivity | IoU | Dice | optimal path inside (mean) | maps with >= 90% "
-        "inside | inference ms |\n|---|---|---|---|---|---|---|---|\n";
+        "inside | region / free space | ground truth / free space | inference ms "
+        "|\n|---|---|---|---|---|---|---|---|---|---|\n";
   const auto row = [&](const std::string& name, const Tally& t) {
     const nlohmann::json v = t.json();
     char buf[256];
-    std::snprintf(buf, sizeof buf, "| %s | %d | %.1f%% | %.3f | %.3f | %.1f%% | %.1f%% | %.1f |\n",
+    std::snprintf(buf, sizeof buf,
+                  "| %s | %d | %.1f%% | %.3f | %.3f | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.1f |\n",
                   name.c_str(), t.n, 100 * v["connectivity"].get<double>(), v["iou"].get<double>(),
                   v["dice"].get<double>(), 100 * v["optimal_path_share"].get<double>(),
                   100 * v["maps_with_90pct_of_optimum_inside"].get<double>(),
+                  100 * v["region_area"].get<double>(), 100 * v["truth_area"].get<double>(),
                   v["inference_ms"].get<double>());
     md << buf;
   };
@@ -170,12 +196,7 @@ void setup_eval_command(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand("eval", "Connectivity test and region scores of a model");
   cmd->add_option("--data", o->data, "Dataset directory (from cganrrt datagen)")->required();
-  cmd->add_option("--model", o->model, "gen.pt (default: the bundled model)");
-  cmd->add_option("--samples", o->samples,
-                  "Generator samples (dropout noise) merged per prediction")
-      ->capture_default_str()
-      ->check(cli::range(1, 64));
-  cmd->add_option("--device", o->device, "cpu or cuda")->capture_default_str();
+  add_model_options(*cmd, o->model);
   cmd->add_option("--splits", o->splits, "Splits to evaluate")
       ->delimiter(',')
       ->capture_default_str();

@@ -215,6 +215,10 @@ void RegionPredictor::set_samples(int k) {
   CGANRRT_CHECK(k >= 1, "samples must be at least 1, got " << k);
   samples_ = k;
 }
+void RegionPredictor::set_region_grow(int px) {
+  CGANRRT_CHECK(px >= 0, "region growth must be non-negative, got " << px);
+  grow_px_ = px;
+}
 
 Prediction RegionPredictor::predict(const core::OccupancyGrid& map,
                                     const planner::Problem& problem) {
@@ -238,10 +242,10 @@ Prediction RegionPredictor::predict_image(const core::RgbImage& input,
   const auto t0 = std::chrono::steady_clock::now();
   Prediction p;
   p.output = impl_->predictor.predict(input);
-  p.weight = gan::region_weights(p.output, map);
+  p.weight = gan::region_weights(p.output, map, grow_px_);
   for (int k = 1; k < samples_; ++k) {
     const core::RgbImage more = impl_->predictor.predict(input);
-    const core::Grid<float> w = gan::region_weights(more, map);
+    const core::Grid<float> w = gan::region_weights(more, map, grow_px_);
     for (int y = 0; y < map.height(); ++y) {
       for (int x = 0; x < map.width(); ++x) {
         p.weight(x, y) += w(x, y);
@@ -270,6 +274,7 @@ RegionPredictor::RegionPredictor(const std::string&, const std::string&, bool, b
 RegionPredictor::~RegionPredictor() = default;
 void RegionPredictor::seed(std::uint64_t) {}
 void RegionPredictor::set_samples(int) {}
+void RegionPredictor::set_region_grow(int) {}
 void RegionPredictor::warm_up() {}
 Prediction RegionPredictor::predict(const core::OccupancyGrid&, const planner::Problem&) {
   return {};

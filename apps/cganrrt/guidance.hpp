@@ -70,12 +70,17 @@ class RegionPredictor {
   // weight is the share of samples that drew a pixel green, and the output image shows the union
   // of their green regions. k = 1 is the paper's single prediction.
   void set_samples(int k);
+  // Grows each predicted region by `px` pixels through free space (gan::grow_region) before it
+  // becomes the sampling weight; 0 (the default) is the paper's region. The output image is not
+  // changed, so IoU and Dice still score the generator itself.
+  void set_region_grow(int px);
   // A prediction on a blank input (see gan::Predictor::warm_up), on the calling thread.
   void warm_up();
 
  private:
   struct Impl;
   int samples_ = 1;
+  int grow_px_ = 0;
   std::string path_;
   Impl* impl_ = nullptr;
 };

@@ -21,6 +21,7 @@
 #include "cli_checks.hpp"
 #include "guidance.hpp"
 #include "json_archive.hpp"
+#include "model_options.hpp"
 #include "point_arg.hpp"
 #include "report.hpp"
 
@@ -28,7 +29,7 @@ namespace cganrrt::apps {
 namespace {
 
 struct PlanOptions {
-  int samples = 1;  // generator samples merged per prediction
+  ModelOptions model;
   std::string map;
   std::string start;
   std::string goal;
@@ -42,8 +43,6 @@ struct PlanOptions {
   std::string json;
   std::string image;
   int image_scale = 3;
-  std::string model;
-  std::string device = "cpu";
   double guidance_share = 0.5;
   double goal_bias = 0.0;
   std::string heatmap;
@@ -173,11 +172,11 @@ int run_plan(const PlanOptions& o) {
   double model_load_s = 0.0;
   if (is_guided(kind)) {
     const auto load_start = std::chrono::steady_clock::now();
-    predictor.emplace(o.model, o.device, !o.deterministic, !o.deterministic);
+    predictor.emplace(o.model.model, o.model.device, !o.deterministic, !o.deterministic);
     if (mode == InferenceMode::kOverlap) background = std::make_unique<InferenceThread>(*predictor);
     model_load_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
-    predictor->set_samples(o.samples);
+    apply_model_options(*predictor, o.model);
     predictor->seed(o.seed);  // the dropout noise follows --seed too
     model_path = predictor->path();
     predict = [&] { return predictor->predict(map, problem); };
@@ -244,6 +243,8 @@ int run_plan(const PlanOptions& o) {
       j["inference"] = o.inference;
       j["guided_from_iteration"] = run.guided_from_iteration;
       j["model"] = model_path;
+      j["samples"] = o.model.samples;
+      j["region_grow"] = o.model.region_grow;
       j["guidance_share"] = o.guidance_share;
     }
     write_json(o.json, j);
@@ -277,14 +278,7 @@ void setup_plan_command(CLI::App& app) {
   cmd->add_option("--goal", options->goal, "Goal point X,Y in pixels")->required();
   cmd->add_option("--planner", options->planner, core::enum_choices<PlannerKind>())
       ->capture_default_str();
-  cmd->add_option("--model", options->model,
-                  "gen.pt for the cgan planners (default: the bundled model, or $CGANRRT_MODEL)");
-  cmd->add_option("--samples", options->samples,
-                  "Generator samples (dropout noise) merged per prediction")
-      ->capture_default_str()
-      ->check(cli::range(1, 64));
-  cmd->add_option("--device", options->device, "cpu or cuda, for the generator")
-      ->capture_default_str();
+  add_model_options(*cmd, options->model);
   cmd->add_option("--guidance-share", options->guidance_share,
                   "Share of samples drawn from the predicted region")
       ->capture_default_str()

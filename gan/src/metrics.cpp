@@ -1,5 +1,9 @@
 #include "cganrrt/gan/metrics.hpp"
 
+#include <opencv2/imgproc.hpp>
+
+#include <cstdint>
+
 #include "cganrrt/core/error.hpp"
 
 namespace cganrrt::gan {
@@ -12,7 +16,8 @@ core::Grid<std::uint8_t> green_mask(const core::RgbImage& image) {
   return mask;
 }
 
-core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map) {
+core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map,
+                                 int grow_px) {
   CGANRRT_CHECK(output.width == map.width() && output.height == map.height(),
                 "generator output " << output.width << "x" << output.height
                                     << " does not match the map " << map.width() << "x"
@@ -23,7 +28,36 @@ core::Grid<float> region_weights(const core::RgbImage& output, const core::Occup
       if (!map.occupied(x, y) && is_green(output.at(x, y))) w(x, y) = 1.0f;
     }
   }
+  grow_region(w, map, grow_px);
   return w;
+}
+
+void grow_region(core::Grid<float>& region, const core::OccupancyGrid& map, int px, float value) {
+  CGANRRT_CHECK(px >= 0, "region growth must be non-negative, got " << px);
+  CGANRRT_CHECK(region.width() == map.width() && region.height() == map.height(),
+                "region " << region.width() << "x" << region.height() << " does not match the map "
+                          << map.width() << "x" << map.height());
+  if (px == 0) return;
+  cv::Mat in(map.height(), map.width(), CV_8U);
+  cv::Mat free(map.height(), map.width(), CV_8U);
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      in.at<std::uint8_t>(y, x) = region(x, y) > 0 ? 255 : 0;
+      free.at<std::uint8_t>(y, x) = map.occupied(x, y) ? 0 : 255;
+    }
+  }
+  const cv::Mat square = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  const cv::Mat diamond = cv::getStructuringElement(cv::MORPH_CROSS, {3, 3});
+  cv::Mat grown;
+  for (int round = 0; round < px; ++round) {
+    cv::dilate(in, grown, round % 2 == 0 ? square : diamond);
+    cv::bitwise_and(grown, free, in);
+  }
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      if (in.at<std::uint8_t>(y, x) != 0 && !(region(x, y) > 0)) region(x, y) = value;
+    }
+  }
 }
 
 RegionScores region_scores(const core::Grid<std::uint8_t>& predicted,

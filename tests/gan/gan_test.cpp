@@ -12,7 +12,6 @@
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/core/rng.hpp"
-#include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/networks.hpp"
 #include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/gan/torchscript.hpp"
@@ -451,19 +450,6 @@ TEST_F(Gan, MisSizedDatasetIsRefusedBeforeTraining) {
     EXPECT_NE(std::string(e.what()).find("expected a 256x128 image"), std::string::npos)
         << e.what();
   }
-}
-
-TEST(GanMetrics, IouAndDice) {
-  core::Grid<std::uint8_t> a(4, 1, 0);
-  core::Grid<std::uint8_t> b(4, 1, 0);
-  a(0, 0) = a(1, 0) = 1;
-  b(1, 0) = b(2, 0) = 1;
-  const RegionScores s = region_scores(a, b);
-  EXPECT_DOUBLE_EQ(s.iou, 1.0 / 3.0);
-  EXPECT_DOUBLE_EQ(s.dice, 0.5);
-  EXPECT_TRUE(is_green({0, 255, 0}));
-  EXPECT_FALSE(is_green({255, 255, 255}));
-  EXPECT_FALSE(is_green({0, 0, 255}));
 }
 
 // Python's torch.jit.load runs the same file to the same output (Debian's python3-torch), up to

@@ -14,8 +14,17 @@ inline bool is_green(core::Rgb c) { return c.g >= 128 && c.g >= c.r + 64 && c.g 
 core::Grid<std::uint8_t> green_mask(const core::RgbImage& image);
 
 // Sampling weights from a generator output: 1 on green pixels that are free in `map`, 0 elsewhere
-// (never on a real obstacle).
-core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map);
+// (never on a real obstacle). `grow_px` > 0 then adds every free pixel within that many pixels of
+// the green region through free space (see grow_region).
+core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map,
+                                 int grow_px = 0);
+
+// Grows a region (cells > 0) by `px` pixels through the free cells of `map`, never across an
+// obstacle: `px` rounds of a 3x3 dilation (OpenCV), alternately 8- and 4-connected, so in open
+// space the grown border is an octagon between the diamond and the square of radius `px`. Grown
+// cells get `value`.
+void grow_region(core::Grid<float>& region, const core::OccupancyGrid& map, int px,
+                 float value = 1.0f);
 
 struct RegionScores {
   double iou = 0.0;   // |A n B| / |A u B|; 1 when both are empty
