@@ -121,6 +121,8 @@ cganrrt_cli_test(stop_within_text 2 "--stop-within: .*'five'"
   plan ${WALL} --stop-within five)
 cganrrt_cli_test(guidance_share_absurd 2 "--guidance-share: expected a number from 0 to 1"
   plan ${WALL} --planner cgan-rrtstar --guidance-share 1.5)
+cganrrt_cli_test(region_grow_negative 2 "--region-grow: expected a number from 0 to 64, got '-2'"
+  plan ${WALL} --planner cgan-rrtstar --region-grow -2)
 cganrrt_cli_test(inference_mode_typo 2 "--inference: expected one of before, overlap, got 'later'"
   plan ${WALL} --inference later)
 cganrrt_cli_test(goal_bias_one 2 "--goal-bias: expected a number from 0 to 0.99"
@@ -183,7 +185,7 @@ if(CGANRRT_WITH_TORCH)
   # Guided planning with the tiny model on a 64 px map (its prediction may be empty: then the
   # planner falls back to uniform sampling and says so).
   add_test(NAME cli.plan_cgan
-    COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 3000 --json ${OUT}/cgan.json --heatmap ${OUT}/cgan_heat.png --image ${OUT}/cgan.png && grep -q inference_s ${OUT}/cgan.json && test -s ${OUT}/cgan_heat.png && echo cgan-ok")
+    COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 3000 --json ${OUT}/cgan.json --heatmap ${OUT}/cgan_heat.png --image ${OUT}/cgan.png && grep -q inference_s ${OUT}/cgan.json && grep -q '\"region_grow\": 2' ${OUT}/cgan.json && test -s ${OUT}/cgan_heat.png && echo cgan-ok")
   set_tests_properties(cli.plan_cgan PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "cgan-ok"
                        FIXTURES_REQUIRED tiny_model)
   # The prediction overlapped with planning: solves, and the JSON says how it was guided.
