@@ -31,6 +31,7 @@ struct TrainCommandOptions {
   bool resume = false;
   std::string init;
   std::string device = "cpu";
+  double checkpoint_minutes = 10.0;
 };
 
 // C++ training throughput and inference latency next to the Python reference (same libtorch,
@@ -91,6 +92,7 @@ int run_train(const TrainCommandOptions& o) {
   if (!o.init.empty()) spdlog::info("starting from the weights of {}", o.init);
   options.device = o.device;
   options.source = o.config;
+  options.checkpoint_every_s = 60.0 * o.checkpoint_minutes;
   std::signal(SIGINT, on_train_signal);
   std::signal(SIGTERM, on_train_signal);
   options.should_stop = [] { return g_stop.load(); };
@@ -107,14 +109,16 @@ int run_train(const TrainCommandOptions& o) {
   // One progress bar per epoch, so its rate and ETA are the epoch's.
   std::unique_ptr<Progress> bar;
   int current_epoch = 0;
+  int first_step = 0;  // of this process in the current epoch (a resumed run starts mid-way)
   options.on_step = [&](int epoch, int step, int steps, double) {
     if (epoch != current_epoch || !bar) {
       if (bar) bar->finish();
       bar = std::make_unique<Progress>("train epoch " + std::to_string(epoch), "steps");
       current_epoch = epoch;
+      first_step = step;
     }
     bar->update(static_cast<std::size_t>(step), static_cast<std::size_t>(steps),
-                static_cast<std::size_t>(step));
+                static_cast<std::size_t>(step - first_step + 1));
   };
   const gan::TrainReport r = gan::train(config, options);
   if (bar) bar->finish();
@@ -154,6 +158,12 @@ void setup_train_command(CLI::App& app) {
       ->check(cli::positive());
   cmd->add_option("--device", o->device, "cpu or cuda (needs a CUDA LibTorch)")
       ->capture_default_str();
+  cmd->add_option("--checkpoint-minutes", o->checkpoint_minutes,
+                  "Also write the checkpoint every this many minutes within an epoch, so a run "
+                  "killed outright loses at most that much (0 = at epoch ends and on "
+                  "SIGINT/SIGTERM only)")
+      ->capture_default_str()
+      ->check(cli::non_negative());
   cmd->callback([o] {
     const int rc = run_train(*o);
     if (rc != 0) throw CLI::RuntimeError(rc);

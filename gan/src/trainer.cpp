@@ -399,6 +399,7 @@ class Run {
     const int steps = loader.steps();
     const int total_epochs = t.epochs + t.epochs_decay;
     TrainReport report;
+    auto last_save = Clock::now();
     for (; pos.epoch < total_epochs; ++pos.epoch, pos.step = 0) {
       const double lr = t.lr * lr_factor(pos.epoch, t.epochs, t.epochs_decay);
       for (auto* opt : {&opt_g_, &opt_d_}) {
@@ -419,6 +420,13 @@ class Run {
           report.epochs = history_;
           report.best_score = best_score_;
           return report;
+        }
+        if (options_.checkpoint_every_s > 0 && pos.step > 0 &&
+            std::chrono::duration<double>(Clock::now() - last_save).count() >=
+                options_.checkpoint_every_s) {
+          next.wait();  // the batch being loaded must not race the saved RNG state
+          save_checkpoint(checkpoint, pos);
+          last_save = Clock::now();
         }
         const auto t0 = Clock::now();
         Batch batch = next.get();
@@ -455,6 +463,7 @@ class Run {
         export_generator(g_, (out_ / "gen.pt").string());
       }
       save_checkpoint(checkpoint, next_pos);
+      last_save = Clock::now();
       pos.sum_d = pos.sum_gan = pos.sum_l1 = pos.seconds = 0;
     }
     report.epochs = history_;

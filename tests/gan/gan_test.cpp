@@ -304,13 +304,33 @@ TEST_F(Gan, OneEpochChangesParametersWithFiniteLosses) {
   EXPECT_THROW(train(c, o), core::InputError);
 }
 
+// Two runs logged the same losses and exported the same generator.
+void expect_same_runs(const TrainReport& a, const TrainReport& b, const std::string& gen_a,
+                      const std::string& gen_b) {
+  ASSERT_TRUE(a.complete);
+  ASSERT_TRUE(b.complete);
+  ASSERT_EQ(b.epochs.size(), a.epochs.size());
+  for (std::size_t i = 0; i < a.epochs.size(); ++i) {
+    EXPECT_DOUBLE_EQ(a.epochs[i].loss_d, b.epochs[i].loss_d) << i;
+    EXPECT_DOUBLE_EQ(a.epochs[i].loss_g_l1, b.epochs[i].loss_g_l1) << i;
+  }
+  torch::jit::Module ma = torch::jit::load(gen_a);
+  torch::jit::Module mb = torch::jit::load(gen_b);
+  auto pa = ma.named_parameters();
+  auto pb = mb.named_parameters();
+  auto ib = pb.begin();
+  for (const auto& p : pa) {
+    EXPECT_TRUE(torch::equal(p.value, (*ib).value)) << p.name;
+    ++ib;
+  }
+}
+
 TEST_F(Gan, ResumeEqualsAnUninterruptedRun) {
   const std::string data = make_dataset(6, 2);
   const GanConfig c = tiny_config(data);
   TrainOptions straight;
   straight.out = path("straight");
   const TrainReport a = train(c, straight);
-  ASSERT_TRUE(a.complete);
 
   TrainOptions stopped;
   stopped.out = path("resumed");
@@ -322,21 +342,39 @@ TEST_F(Gan, ResumeEqualsAnUninterruptedRun) {
   resume.out = path("resumed");
   resume.resume = true;
   const TrainReport b = train(c, resume);
-  ASSERT_TRUE(b.complete);
-  ASSERT_EQ(b.epochs.size(), a.epochs.size());
-  for (std::size_t i = 0; i < a.epochs.size(); ++i) {
-    EXPECT_DOUBLE_EQ(a.epochs[i].loss_d, b.epochs[i].loss_d) << i;
-    EXPECT_DOUBLE_EQ(a.epochs[i].loss_g_l1, b.epochs[i].loss_g_l1) << i;
+  expect_same_runs(a, b, path("straight/gen.pt"), path("resumed/gen.pt"));
+}
+
+// A run killed outright, with no chance to save, resumes from its last periodic checkpoint and
+// still ends as an uninterrupted run does.
+TEST_F(Gan, PeriodicCheckpointSurvivesAKill) {
+  const std::string data = make_dataset(6, 2);
+  const GanConfig c = tiny_config(data);
+  TrainOptions straight;
+  straight.out = path("straight");
+  const TrainReport a = train(c, straight);
+
+  TrainOptions killed;
+  killed.out = path("killed");
+  killed.checkpoint_every_s = 1e-9;  // before every step but an epoch's first
+  int steps = 0;
+  killed.on_step = [&](int, int, int, double) {
+    if (++steps == 5) throw std::runtime_error("killed");  // in the second epoch
+  };
+  EXPECT_THROW(train(c, killed), std::runtime_error);
+  {  // the checkpoint on disk is from before the fatal step, not from the last epoch end
+    torch::serialize::InputArchive archive;
+    archive.load_from(path("killed/checkpoint.pt"));
+    torch::Tensor position;
+    archive.read("position", position);
+    EXPECT_EQ(position[0].item<double>(), 1.0);  // 0-based epoch
+    EXPECT_EQ(position[1].item<double>(), 1.0);  // steps done in it
   }
-  torch::jit::Module ma = torch::jit::load(path("straight/gen.pt"));
-  torch::jit::Module mb = torch::jit::load(path("resumed/gen.pt"));
-  auto pa = ma.named_parameters();
-  auto pb = mb.named_parameters();
-  auto ib = pb.begin();
-  for (const auto& p : pa) {
-    EXPECT_TRUE(torch::equal(p.value, (*ib).value)) << p.name;
-    ++ib;
-  }
+  TrainOptions resume;
+  resume.out = path("killed");
+  resume.resume = true;
+  const TrainReport b = train(c, resume);
+  expect_same_runs(a, b, path("straight/gen.pt"), path("killed/gen.pt"));
 }
 
 // The generator weights stored in a run's checkpoint.

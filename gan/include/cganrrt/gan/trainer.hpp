@@ -21,6 +21,10 @@ struct TrainOptions {
   std::string source = "config";  // names the config in messages
   // Polled between steps; true stops after writing a checkpoint (SIGINT/SIGTERM).
   std::function<bool()> should_stop;
+  // Also writes the checkpoint between steps every this many seconds of training (0: only at
+  // epoch ends and when stopped), so a run killed outright (SIGKILL, power loss) loses at most
+  // that much. Not part of the config: it does not change what is trained.
+  double checkpoint_every_s = 0.0;
   // After every step: (epoch, step in epoch, steps per epoch, samples/s of this epoch).
   std::function<void(int, int, int, double)> on_step;
   // Optional check of each validation prediction (input, target, output), e.g. the connectivity
@@ -51,8 +55,9 @@ struct TrainReport {
 
 // Trains the conditional GAN on a datagen directory (train split; val split for metrics).
 // Checkpoints (G, D, both optimizers, epoch and step, RNG state, resolved config, loss history)
-// are written atomically at every epoch end and when stopped; resume continues exactly where the
-// run stopped. gen.pt is exported from the epoch with the best validation score (select_by).
+// are written atomically at every epoch end, when stopped and every checkpoint_every_s; resume
+// continues exactly where the checkpoint was written. gen.pt is exported from the epoch with the
+// best validation score (select_by).
 TrainReport train(const GanConfig& config, const TrainOptions& options);
 
 // Throughput of the training step (forward G, D update, G update) on random data of the config's
