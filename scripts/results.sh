@@ -3,7 +3,8 @@
 #   scripts/results.sh [MODEL] [DATA]
 # DATA defaults to data/paper and is generated (paper preset, ~6 min on 2 cores) when missing.
 # Writes results/eval (connectivity test on the 500 + 500 test maps; results/eval_samples4 the
-# same with 4 dropout samples merged per prediction), results/bench (Table I,
+# same with 4 dropout samples merged per prediction, results/eval_grow0 with the paper's region,
+# not grown), results/bench (Table I,
 # BENCH_PROBLEMS problems per family (100) x BENCH_SEEDS seeds (2)) and, when the OMPL benchmark
 # is built, results/ompl (OMPL's planners on the first OMPL_PROBLEMS (20) of those problems);
 # copies the pictures to docs/images and writes docs/RESULTS.md (scripts/results_doc.py).
@@ -30,6 +31,7 @@ if [[ -z $only ]]; then
   stamp "$root/results"
   "$bin" eval --data "$data" --model "$model" --out "$root/results/eval"
   "$bin" eval --data "$data" --model "$model" --samples 4 --grid 0 --out "$root/results/eval_samples4"
+  "$bin" eval --data "$data" --model "$model" --region-grow 0 --grid 0 --out "$root/results/eval_grow0"
   "$bin" bench --data "$data" --model "$model" --out "$root/results/bench" \
     --problems "${BENCH_PROBLEMS:-100}" --seeds "${BENCH_SEEDS:-2}" --time-limit 3
 fi

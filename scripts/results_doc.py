@@ -55,16 +55,24 @@ def met(ok):
 
 
 seen, unseen = ev["splits"]["test_seen"], ev["splits"]["test_unseen"]
-# The same model with 4 dropout samples merged per prediction (cganrrt eval --samples 4).
-merged_file = results / "eval_samples4/eval.json"
-merged_row = ""
-if merged_file.exists():
-    m = json.loads(merged_file.read_text())["splits"]
-    merged_row = (f"| cganrrt, bundled model, 4 dropout samples merged (`eval --samples 4`; "
-                  f"optimal path inside {pct(m['test_seen']['optimal_path_share'])} / "
-                  f"{pct(m['test_unseen']['optimal_path_share'])}, "
-                  f"{m['test_seen']['inference_ms']:.0f} ms) | {pct(m['test_seen']['connectivity'])} | "
-                  f"{pct(m['test_unseen']['connectivity'])} |\n")
+
+
+def variant_row(directory, label):
+    """A connectivity-table row for another `cganrrt eval` run of the same model, if it ran."""
+    f = results / directory / "eval.json"
+    if not f.exists():
+        return ""
+    m = json.loads(f.read_text())["splits"]
+    s, u = m["test_seen"], m["test_unseen"]
+    return (f"| cganrrt, bundled model, {label} (optimal path inside "
+            f"{pct(s['optimal_path_share'])} / {pct(u['optimal_path_share'])}, region "
+            f"{pct(s['region_area'])} / {pct(u['region_area'])} of free space, "
+            f"{s['inference_ms']:.0f} ms) | {pct(s['connectivity'])} | {pct(u['connectivity'])} |\n")
+
+
+grow = ev.get("region_grow", 0)
+variant_rows = (variant_row("eval_grow0", "the paper's region, not grown (`eval --region-grow 0`)") +
+                variant_row("eval_samples4", "4 dropout samples merged (`eval --samples 4`)"))
 families = bench["families"]
 runs_per_family = {f: d["rrtstar"]["runs"] for f, d in families.items()}
 seeds = bench["seeds"]
@@ -109,7 +117,7 @@ summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (pape
   {met(seen['connectivity'] >= 0.95)}; weakest family {worst_fam} at {pct(fam_conn[worst_fam])}),
   {pct(unseen['connectivity'])} on unseen families (paper 77.8%, target 85%:
   {met(unseen['connectivity'] >= 0.85)}). Share of the exact optimal path inside the predicted
-  region: {pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen
+  region (grown {grow} px, the default): {pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen
   (target 90%: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= 0.9)}).
 - The model had {epochs_done} of its {total_epochs} epochs; validation IoU per epoch:
   {', '.join(f'{v:.3f}' for v in val_iou)} (`models/default/losses.csv`); `gen.pt` is epoch
@@ -204,8 +212,10 @@ bug traps and blobs, never trained on).
 
 ## Connectivity test (the paper's Fig. 5 test)
 
-The predicted region (green pixels of the generator's output, on real free space, plus the start
-and goal discs) is taken as the only free space, and our RRT (step 6) runs in it with a budget of
+The predicted region (green pixels of the generator's output, on real free space, grown by
+{grow} px through free space (`--region-grow`, chosen on the validation maps; 0 is the paper's
+region, shown as its own row), plus the start and goal discs) is taken as the only free space, and
+our RRT (step 6) runs in it with a budget of
 {ev['rrt_iterations']:,} iterations; success when it connects start and goal. Stricter than the
 paper in one way: predicted pixels on real obstacles do not count as free. Dropout and batch
 statistics stay active as in the paper (seeded, so a rerun gives the same table).
@@ -215,11 +225,12 @@ statistics stay active as in the paper (seeded, so a rerun gives the same table)
 | paper (CGAN, 500 + 500 maps) | 91.8% | 77.8% |
 | pathgan, SAGAN model (64 px maps) | 65.8% | 54.5% |
 | pathgan, pix2pix model (64 px maps) | 65.4% | 67.4% |
-| **cganrrt, bundled model** | **{pct(seen['connectivity'])}** | **{pct(unseen['connectivity'])}** |
-{merged_row}| target | >= 95% | >= 85% |
+| **cganrrt, bundled model, region grown {grow} px (the default)** | **{pct(seen['connectivity'])}** | **{pct(unseen['connectivity'])}** |
+{variant_rows}| target | >= 95% | >= 85% |
 
-Region scores against the ground truth (the union of 50 RRT paths) and the share of the exact
-optimal path inside the predicted region:
+Region scores against the ground truth (the union of 50 RRT paths; IoU and Dice score the
+generator's output itself, before growth), the share of the exact optimal path inside the predicted
+region, and the region's and the ground truth's share of the free space:
 
 {eval_md}
 
@@ -229,8 +240,9 @@ Input | ground truth | prediction, three maps per family (`results/eval/grid.png
 
 ## Table I, done properly
 
-CGAN-RRT* (RRT* drawing each sample from the predicted region with probability 0.5, uniformly
-otherwise; time includes the generator's inference) against RRT* (the same code, same seeds);
+CGAN-RRT* (RRT* drawing each sample from the predicted region, grown
+{bench.get('region_grow', 0)} px, with probability 0.5, uniformly otherwise; time includes the
+generator's inference) against RRT* (the same code, same seeds);
 `cgan-rrtstar-overlap` is the same planner with the prediction running on the second core while
 planning starts with uniform samples (`cganrrt plan --inference overlap`). On
 {problems} problems per family x {seeds} seeds, each run stopping within 1% of the exact optimum or
