@@ -57,22 +57,37 @@ def met(ok):
 seen, unseen = ev["splits"]["test_seen"], ev["splits"]["test_unseen"]
 
 
-def variant_row(directory, label):
-    """A connectivity-table row for another `cganrrt eval` run of the same model, if it ran."""
+def variant_eval(directory):
+    """The splits of another `cganrrt eval` run of the same model, and its growth (None if absent)."""
     f = results / directory / "eval.json"
     if not f.exists():
+        return None, 0
+    j = json.loads(f.read_text())
+    return j["splits"], j.get("region_grow", 0)
+
+
+def variant_row(directory, label):
+    """A connectivity-table row for another `cganrrt eval` run of the same model, if it ran."""
+    m, g = variant_eval(directory)
+    if m is None:
         return ""
-    m = json.loads(f.read_text())["splits"]
     s, u = m["test_seen"], m["test_unseen"]
-    return (f"| cganrrt, bundled model, {label} (optimal path inside "
+    grown = f"grown {g} px" if g else "not grown"
+    return (f"| cganrrt, bundled model, {label}, {grown}: optimal path inside "
             f"{pct(s['optimal_path_share'])} / {pct(u['optimal_path_share'])}, region "
             f"{pct(s['region_area'])} / {pct(u['region_area'])} of free space, "
-            f"{s['inference_ms']:.0f} ms) | {pct(s['connectivity'])} | {pct(u['connectivity'])} |\n")
+            f"{s['inference_ms']:.0f} ms | {pct(s['connectivity'])} | {pct(u['connectivity'])} |\n")
 
 
 grow = ev.get("region_grow", 0)
-variant_rows = (variant_row("eval_grow0", "the paper's region, not grown (`eval --region-grow 0`)") +
+variant_rows = (variant_row("eval_grow0", "the paper's region (`eval --region-grow 0`)") +
                 variant_row("eval_samples4", "4 dropout samples merged (`eval --samples 4`)"))
+paper_region, _ = variant_eval("eval_grow0")
+paper_region_note = (
+    f" With the paper's region, not grown: {pct(paper_region['test_seen']['connectivity'])} /"
+    f" {pct(paper_region['test_unseen']['connectivity'])}, optimal path inside"
+    f" {pct(paper_region['test_seen']['optimal_path_share'])} /"
+    f" {pct(paper_region['test_unseen']['optimal_path_share'])}." if paper_region else "")
 families = bench["families"]
 runs_per_family = {f: d["rrtstar"]["runs"] for f, d in families.items()}
 seeds = bench["seeds"]
@@ -118,7 +133,7 @@ summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (pape
   {pct(unseen['connectivity'])} on unseen families (paper 77.8%, target 85%:
   {met(unseen['connectivity'] >= 0.85)}). Share of the exact optimal path inside the predicted
   region (grown {grow} px, the default): {pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen
-  (target 90%: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= 0.9)}).
+  (target 90%: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= 0.9)}).{paper_region_note}
 - The model had {epochs_done} of its {total_epochs} epochs; validation IoU per epoch:
   {', '.join(f'{v:.3f}' for v in val_iou)} (`models/default/losses.csv`); `gen.pt` is epoch
   {best_epoch}, the best on validation.

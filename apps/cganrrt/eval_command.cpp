@@ -81,21 +81,31 @@ double free_share(const core::OccupancyGrid& region, const core::OccupancyGrid& 
   return free == 0 ? 0.0 : static_cast<double>(in) / static_cast<double>(free);
 }
 
+// One map's scores.
+struct MapScores {
+  bool connected = false;
+  gan::RegionScores region;
+  double optimum_inside = 0;  // share of the exact optimal path inside the region
+  double inference_s = 0;
+  double area = 0;        // the region's share of the free space
+  double truth_area = 0;  // the ground truth's
+};
+
 struct Tally {
   int n = 0;
   int connected = 0;
   double iou = 0, dice = 0, share = 0, inference = 0, area = 0, truth_area = 0;
   int share90 = 0;
-  void add(bool ok, double i, double d, double s, double t, double a, double ta) {
+  void add(const MapScores& m) {
     ++n;
-    connected += ok;
-    iou += i;
-    dice += d;
-    share += s;
-    share90 += s >= 0.9;
-    inference += t;
-    area += a;
-    truth_area += ta;
+    connected += m.connected;
+    iou += m.region.iou;
+    dice += m.region.dice;
+    share += m.optimum_inside;
+    share90 += m.optimum_inside >= 0.9;
+    inference += m.inference_s;
+    area += m.area;
+    truth_area += m.truth_area;
   }
   nlohmann::json json() const {
     const double m = std::max(1, n);
@@ -129,18 +139,19 @@ int run_eval(const EvalOptions& o) {
     predictor.seed(o.seed * 1000003 + e.index);  // dropout noise, so a rerun gives the same table
     const Prediction p = predictor.predict_image(s.input, s.map);
     const core::OccupancyGrid region = region_map(s.map, p.weight, e.problem, 5.0);
-    const bool connected =
+    MapScores m;
+    m.connected =
         connects_in_region(region, e.problem, o.rrt_iterations, o.seed ^ (e.index * 7919));
-    const auto scores = gan::region_scores(gan::green_mask(p.output), gan::green_mask(s.target));
+    m.region = gan::region_scores(gan::green_mask(p.output), gan::green_mask(s.target));
     const planner::OptimalPath optimum =
         planner::shortest_path(s.map, e.problem.start, e.problem.goal);
-    const double share = optimum.exists ? share_inside(optimum.path, region) : 0.0;
-    const double area = free_share(region, s.map);
-    const double truth_area =
+    m.optimum_inside = optimum.exists ? share_inside(optimum.path, region) : 0.0;
+    m.inference_s = p.inference_s;
+    m.area = free_share(region, s.map);
+    m.truth_area =
         free_share(region_map(s.map, gan::region_weights(s.target, s.map), e.problem, 5.0), s.map);
-    for (Tally* t : {&by_split[e.split], &by_family[e.family]}) {
-      t->add(connected, scores.iou, scores.dice, share, p.inference_s, area, truth_area);
-    }
+    by_split[e.split].add(m);
+    by_family[e.family].add(m);
     auto& rows = grid_rows[e.family];
     if (static_cast<int>(rows.size()) < o.grid_per_family) {
       rows.push_back(core::hconcat(core::hconcat(s.input, s.target), p.output));
