@@ -205,6 +205,7 @@ int run_bench(const BenchOptions& o) {
   j["data"] = o.data;
   j["model"] = predictor.path();
   j["samples"] = o.model.samples;
+  j["mirrored_samples"] = o.model.mirrored;
   j["region_grow"] = o.model.region_grow;
   j["seeds"] = o.seeds;
   j["time_limit_s"] = o.time_limit;

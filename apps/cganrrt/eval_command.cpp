@@ -167,6 +167,7 @@ int run_eval(const EvalOptions& o) {
   j["rrt_iterations"] = o.rrt_iterations;
   j["deterministic"] = o.deterministic;
   j["samples"] = o.model.samples;
+  j["mirrored_samples"] = o.model.mirrored;
   j["region_grow"] = o.model.region_grow;
   for (const auto& [k, t] : by_split) j["splits"][k] = t.json();
   for (const auto& [k, t] : by_family) j["families"][k] = t.json();

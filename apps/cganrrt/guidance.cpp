@@ -215,6 +215,7 @@ void RegionPredictor::set_samples(int k) {
   CGANRRT_CHECK(k >= 1, "samples must be at least 1, got " << k);
   samples_ = k;
 }
+void RegionPredictor::set_mirrored_samples(bool on) { mirrored_ = on; }
 void RegionPredictor::set_region_grow(int px) {
   CGANRRT_CHECK(px >= 0, "region growth must be non-negative, got " << px);
   grow_px_ = px;
@@ -237,6 +238,19 @@ Prediction RegionPredictor::predict(const core::OccupancyGrid& map,
   return p;
 }
 
+core::RgbImage RegionPredictor::predict_mirrored(const core::RgbImage& input, int symmetry) {
+  // Bit 0: left-right, bit 1: upside down, bit 2: about the diagonal. The input goes through the
+  // mirrors, then the transpose; the output back through them in the reverse order.
+  const bool x = (symmetry & 1) != 0;
+  const bool y = (symmetry & 2) != 0;
+  const bool t = (symmetry & 4) != 0;
+  core::RgbImage in = core::mirrored(input, x, y);
+  if (t) in = core::transposed(in);
+  core::RgbImage out = impl_->predictor.predict(in);
+  if (t) out = core::transposed(out);
+  return core::mirrored(out, x, y);
+}
+
 Prediction RegionPredictor::predict_image(const core::RgbImage& input,
                                           const core::OccupancyGrid& map) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -244,7 +258,8 @@ Prediction RegionPredictor::predict_image(const core::RgbImage& input,
   p.output = impl_->predictor.predict(input);
   p.weight = gan::region_weights(p.output, map, grow_px_);
   for (int k = 1; k < samples_; ++k) {
-    const core::RgbImage more = impl_->predictor.predict(input);
+    const core::RgbImage more =
+        mirrored_ ? predict_mirrored(input, k % 8) : impl_->predictor.predict(input);
     const core::Grid<float> w = gan::region_weights(more, map, grow_px_);
     for (int y = 0; y < map.height(); ++y) {
       for (int x = 0; x < map.width(); ++x) {
@@ -274,6 +289,7 @@ RegionPredictor::RegionPredictor(const std::string&, const std::string&, bool, b
 RegionPredictor::~RegionPredictor() = default;
 void RegionPredictor::seed(std::uint64_t) {}
 void RegionPredictor::set_samples(int) {}
+void RegionPredictor::set_mirrored_samples(bool) {}
 void RegionPredictor::set_region_grow(int) {}
 void RegionPredictor::warm_up() {}
 Prediction RegionPredictor::predict(const core::OccupancyGrid&, const planner::Problem&) {

@@ -70,6 +70,11 @@ class RegionPredictor {
   // weight is the share of samples that drew a pixel green, and the output image shows the union
   // of their green regions. k = 1 is the paper's single prediction.
   void set_samples(int k);
+  // With k > 1: sample i runs on the input taken through the (i mod 8)-th symmetry of the square
+  // (none, left-right, upside down, both, then the same four followed by a transpose), and its
+  // output is taken back before merging (test-time augmentation: the maps have no preferred
+  // orientation, so the mirrored predictions err in different places).
+  void set_mirrored_samples(bool on);
   // Grows each predicted region by `px` pixels through free space (gan::grow_region) before it
   // becomes the sampling weight; 0 (the default) is the paper's region. The output image is not
   // changed, so IoU and Dice still score the generator itself.
@@ -79,8 +84,11 @@ class RegionPredictor {
 
  private:
   struct Impl;
+  // The generator's output for `input` under symmetry `symmetry` (0-7), taken back.
+  core::RgbImage predict_mirrored(const core::RgbImage& input, int symmetry);
   int samples_ = 1;
   int grow_px_ = 0;
+  bool mirrored_ = false;
   std::string path_;
   Impl* impl_ = nullptr;
 };

@@ -244,6 +244,7 @@ int run_plan(const PlanOptions& o) {
       j["guided_from_iteration"] = run.guided_from_iteration;
       j["model"] = model_path;
       j["samples"] = o.model.samples;
+      j["mirrored_samples"] = o.model.mirrored;
       j["region_grow"] = o.model.region_grow;
       j["guidance_share"] = o.guidance_share;
     }

@@ -97,6 +97,24 @@ RgbImage hconcat(const RgbImage& left, const RgbImage& right) {
   return out;
 }
 
+RgbImage mirrored(const RgbImage& image, bool x, bool y) {
+  RgbImage out(image.width, image.height);
+  for (int r = 0; r < image.height; ++r) {
+    for (int c = 0; c < image.width; ++c) {
+      out.set(x ? image.width - 1 - c : c, y ? image.height - 1 - r : r, image.at(c, r));
+    }
+  }
+  return out;
+}
+
+RgbImage transposed(const RgbImage& image) {
+  RgbImage out(image.height, image.width);
+  for (int r = 0; r < image.height; ++r) {
+    for (int c = 0; c < image.width; ++c) out.set(r, c, image.at(c, r));
+  }
+  return out;
+}
+
 RgbImage vstack(const std::vector<RgbImage>& rows) {
   CGANRRT_CHECK(!rows.empty(), "nothing to stack");
   int height = 0;

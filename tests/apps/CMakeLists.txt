@@ -201,6 +201,11 @@ if(CGANRRT_WITH_TORCH)
   cganrrt_cli_test(plan_cgan_samples 0 "solved"
     plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 2000 --samples 3)
   set_tests_properties(cli.plan_cgan_samples PROPERTIES FIXTURES_REQUIRED tiny_model)
+  # Eight samples through the eight symmetries of the square, merged; the JSON says so.
+  add_test(NAME cli.plan_cgan_mirrored
+    COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 2000 --samples 8 --mirrored-samples --json ${OUT}/mirrored.json && grep -q '\"mirrored_samples\": true' ${OUT}/mirrored.json && echo mirrored-ok")
+  set_tests_properties(cli.plan_cgan_mirrored PROPERTIES LABELS integration
+                       PASS_REGULAR_EXPRESSION "mirrored-ok" FIXTURES_REQUIRED tiny_model)
   cganrrt_cli_test(plan_cgan_wrong_size 1 "the model takes 64x64 maps"
     plan --map ${PROJECT_SOURCE_DIR}/maps/example.png --start 12,12 --goal 244,244 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt)
   set_tests_properties(cli.plan_cgan_wrong_size PROPERTIES FIXTURES_REQUIRED tiny_model)

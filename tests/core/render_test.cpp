@@ -33,5 +33,26 @@ TEST(Render, HconcatPlacesSideBySide) {
   EXPECT_EQ(c.at(3, 1), (Rgb{4, 5, 6}));
 }
 
+TEST(Render, MirrorsAndTransposeMovePixelsAndUndoThemselves) {
+  RgbImage a(3, 2, {255, 255, 255});
+  a.set(0, 0, {1, 0, 0});
+  a.set(2, 1, {0, 2, 0});
+  a.set(1, 1, {0, 0, 3});
+  EXPECT_EQ(mirrored(a, true, false).at(2, 0), (Rgb{1, 0, 0}));
+  EXPECT_EQ(mirrored(a, false, true).at(0, 1), (Rgb{1, 0, 0}));
+  EXPECT_EQ(mirrored(a, true, true).at(0, 0), (Rgb{0, 2, 0}));
+  const RgbImage t = transposed(a);
+  EXPECT_EQ(t.width, 2);
+  EXPECT_EQ(t.height, 3);
+  EXPECT_EQ(t.at(1, 2), (Rgb{0, 2, 0}));
+  EXPECT_EQ(t.at(1, 1), (Rgb{0, 0, 3}));
+  for (const bool x : {false, true}) {
+    for (const bool y : {false, true}) {
+      EXPECT_EQ(mirrored(mirrored(a, x, y), x, y).pixels, a.pixels) << x << y;
+    }
+  }
+  EXPECT_EQ(transposed(t).pixels, a.pixels);
+}
+
 }  // namespace
 }  // namespace cganrrt::core

@@ -48,5 +48,9 @@ void draw_text(RgbImage& image, const std::string& text, Point2 origin, double s
 RgbImage hconcat(const RgbImage& left, const RgbImage& right);
 // Images stacked top to bottom (same widths), e.g. rows of a picture grid.
 RgbImage vstack(const std::vector<RgbImage>& rows);
+// The image mirrored left-right (`x`) and/or upside down (`y`); its own inverse.
+RgbImage mirrored(const RgbImage& image, bool x, bool y);
+// The image mirrored about its main diagonal (pixel (x, y) moves to (y, x)); its own inverse.
+RgbImage transposed(const RgbImage& image);
 
 }  // namespace cganrrt::core
