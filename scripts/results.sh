@@ -2,12 +2,16 @@
 # Regenerates docs/RESULTS.md with the bundled model (or $1):
 #   scripts/results.sh [MODEL] [DATA]
 # DATA defaults to data/paper and is generated (paper preset, ~6 min on 2 cores) when missing.
-# Writes results/eval (connectivity test on the 500 + 500 test maps; results/eval_samples4 the
-# same with 4 dropout samples merged per prediction, results/eval_grow0 with the paper's region,
-# not grown), results/bench (Table I,
-# BENCH_PROBLEMS problems per family (100) x BENCH_SEEDS seeds (2)) and, when the OMPL benchmark
-# is built, results/ompl (OMPL's planners on the first OMPL_PROBLEMS (20) of those problems);
-# copies the pictures to docs/images and writes docs/RESULTS.md (scripts/results_doc.py).
+# Writes, under results/:
+#   eval             the connectivity test on the 500 + 500 test maps (the defaults)
+#   eval_grow0       the same with the paper's region, not grown
+#   eval_samples4    4 dropout samples merged per prediction
+#   eval_mirrored8   8 samples through the 8 symmetries of the square, merged
+#   bench            Table I, BENCH_PROBLEMS problems per family (100) x BENCH_SEEDS seeds (2)
+#   bench_mirrored4  the same with 4 mirrored samples merged per prediction
+#   ompl             when the OMPL benchmark is built: OMPL's planners on the first OMPL_PROBLEMS
+#                    (20) of those problems
+# then copies the pictures to docs/images and writes docs/RESULTS.md (scripts/results_doc.py).
 # Timings need an otherwise idle machine.
 # RESULTS_ONLY=ompl reruns only the OMPL benchmark and rewrites the page from the other sections'
 # existing outputs; each section keeps the commit it was measured at (results/*/commit.txt).
@@ -32,8 +36,13 @@ if [[ -z $only ]]; then
   "$bin" eval --data "$data" --model "$model" --out "$root/results/eval"
   "$bin" eval --data "$data" --model "$model" --samples 4 --grid 0 --out "$root/results/eval_samples4"
   "$bin" eval --data "$data" --model "$model" --region-grow 0 --grid 0 --out "$root/results/eval_grow0"
+  "$bin" eval --data "$data" --model "$model" --samples 8 --mirrored-samples --grid 0 \
+    --out "$root/results/eval_mirrored8"
   "$bin" bench --data "$data" --model "$model" --out "$root/results/bench" \
     --problems "${BENCH_PROBLEMS:-100}" --seeds "${BENCH_SEEDS:-2}" --time-limit 3
+  "$bin" bench --data "$data" --model "$model" --out "$root/results/bench_mirrored4" \
+    --problems "${BENCH_PROBLEMS:-100}" --seeds "${BENCH_SEEDS:-2}" --time-limit 3 \
+    --samples 4 --mirrored-samples --no-overlap
 fi
 if [[ -x $ompl ]]; then
   mkdir -p "$root/results/ompl"

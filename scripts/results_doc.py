@@ -81,7 +81,21 @@ def variant_row(directory, label):
 
 grow = ev.get("region_grow", 0)
 variant_rows = (variant_row("eval_grow0", "the paper's region (`eval --region-grow 0`)") +
-                variant_row("eval_samples4", "4 dropout samples merged (`eval --samples 4`)"))
+                variant_row("eval_samples4", "4 dropout samples merged (`eval --samples 4`)") +
+                variant_row("eval_mirrored8", "8 mirrored samples merged "
+                            "(`eval --samples 8 --mirrored-samples`)"))
+mirrored, _ = variant_eval("eval_mirrored8")
+mirrored_note = ""
+if mirrored:
+    ms_, mu_ = mirrored["test_seen"], mirrored["test_unseen"]
+    mirrored_note = f"""
+- With 8 samples through the 8 symmetries of the square merged (`--samples 8 --mirrored-samples`,
+  {ms_['inference_ms']:.0f} ms per prediction): connectivity {pct(ms_['connectivity'])} seen
+  (target: {met(ms_['connectivity'] >= 0.95)}), {pct(mu_['connectivity'])} unseen (target:
+  {met(mu_['connectivity'] >= 0.85)}); optimal path inside {pct(ms_['optimal_path_share'])} /
+  {pct(mu_['optimal_path_share'])} (target: {met(min(ms_['optimal_path_share'], mu_['optimal_path_share']) >= 0.9)});
+  the region is then {pct(ms_['region_area'])} / {pct(mu_['region_area'])} of the free space
+  (the ground truth's {pct(ms_['truth_area'])} / {pct(mu_['truth_area'])})."""
 paper_region, _ = variant_eval("eval_grow0")
 paper_region_note = (
     f" With the paper's region, not grown: {pct(paper_region['test_seen']['connectivity'])} /"
@@ -93,30 +107,39 @@ runs_per_family = {f: d["rrtstar"]["runs"] for f, d in families.items()}
 seeds = bench["seeds"]
 problems = max(runs_per_family.values()) // seeds
 
-rows, nodes_met, time_met, init_met, never_worse, overlap_met = [], [], [], [], [], []
-for fam, d in families.items():
-    r, c = d["rrtstar"], d["cgan-rrtstar"]
-    t_o = d.get("cgan-rrtstar-overlap", {}).get("time_1pct_s", [math.inf] * 3)[1]
-    overlap_ok = finite(t_o) and (not finite(r["time_1pct_s"][1]) or t_o < r["time_1pct_s"][1])
-    if overlap_ok:
-        overlap_met.append(fam)
-    n_r, n_c = r["nodes_1pct"][1], c["nodes_1pct"][1]
-    t_r, t_c = r["time_1pct_s"][1], c["time_1pct_s"][1]
-    i_r, i_c = r["initial_over_optimum"][1], c["initial_over_optimum"][1]
-    nodes_ok = finite(n_r) and finite(n_c) and n_c <= 0.5 * n_r
-    init_ok = i_c < i_r
-    time_ok = finite(t_c) and (not finite(t_r) or t_c < t_r)
-    worse = not (finite(t_c) and finite(n_c)) or t_c > t_r or n_c > n_r or i_c > i_r
-    for ok, names in ((nodes_ok, nodes_met), (init_ok, init_met), (time_ok, time_met),
-                      (not worse, never_worse)):
-        if ok:
-            names.append(fam)
-    ratio = f" ({n_c / n_r:.2f}x)" if finite(n_r) and finite(n_c) else ""
-    rows.append(
-        f"| {fam} | {fmt(n_r, '%.0f')} / {fmt(n_c, '%.0f')}{ratio} ({met(nodes_ok)}) | "
-        f"{fmt(i_r, '%.3f')} / {fmt(i_c, '%.3f')} ({met(init_ok)}) | "
-        f"{fmt(t_r, '%.3f')} / {fmt(t_c, '%.3f')} ({met(time_ok)}) | {'yes' if worse else 'no'} | "
-        f"{fmt(t_o, '%.3f')} ({met(overlap_ok)}) |")
+
+
+def assess(fams):
+    """Table I's targets per family: the table rows and the families meeting each target."""
+    rows, nodes_met, time_met, init_met, never_worse, overlap_met = [], [], [], [], [], []
+    for fam, d in fams.items():
+        r, c = d["rrtstar"], d["cgan-rrtstar"]
+        t_o = d.get("cgan-rrtstar-overlap", {}).get("time_1pct_s", [math.inf] * 3)[1]
+        overlap_ok = finite(t_o) and (not finite(r["time_1pct_s"][1]) or t_o < r["time_1pct_s"][1])
+        if overlap_ok:
+            overlap_met.append(fam)
+        n_r, n_c = r["nodes_1pct"][1], c["nodes_1pct"][1]
+        t_r, t_c = r["time_1pct_s"][1], c["time_1pct_s"][1]
+        i_r, i_c = r["initial_over_optimum"][1], c["initial_over_optimum"][1]
+        nodes_ok = finite(n_r) and finite(n_c) and n_c <= 0.5 * n_r
+        init_ok = i_c < i_r
+        time_ok = finite(t_c) and (not finite(t_r) or t_c < t_r)
+        worse = not (finite(t_c) and finite(n_c)) or t_c > t_r or n_c > n_r or i_c > i_r
+        for ok, names in ((nodes_ok, nodes_met), (init_ok, init_met), (time_ok, time_met),
+                          (not worse, never_worse)):
+            if ok:
+                names.append(fam)
+        ratio = f" ({n_c / n_r:.2f}x)" if finite(n_r) and finite(n_c) else ""
+        overlap = f" | {fmt(t_o, '%.3f')} ({met(overlap_ok)})" if "cgan-rrtstar-overlap" in d else ""
+        rows.append(
+            f"| {fam} | {fmt(n_r, '%.0f')} / {fmt(n_c, '%.0f')}{ratio} ({met(nodes_ok)}) | "
+            f"{fmt(i_r, '%.3f')} / {fmt(i_c, '%.3f')} ({met(init_ok)}) | "
+            f"{fmt(t_r, '%.3f')} / {fmt(t_c, '%.3f')} ({met(time_ok)}) | "
+            f"{'yes' if worse else 'no'}{overlap} |")
+    return rows, nodes_met, time_met, init_met, never_worse, overlap_met
+
+
+rows, nodes_met, time_met, init_met, never_worse, overlap_met = assess(families)
 n_fam = len(families)
 t5_ratios = sorted(d["cgan-rrtstar-overlap"]["time_5pct_s"][1] / d["rrtstar"]["time_5pct_s"][1]
                    for d in families.values() if "cgan-rrtstar-overlap" in d)
@@ -133,7 +156,7 @@ summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (pape
   {pct(unseen['connectivity'])} on unseen families (paper 77.8%, target 85%:
   {met(unseen['connectivity'] >= 0.85)}). Share of the exact optimal path inside the predicted
   region (grown {grow} px, the default): {pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen
-  (target 90%: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= 0.9)}).{paper_region_note}
+  (target 90%: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= 0.9)}).{paper_region_note}{mirrored_note}
 - The model had {epochs_done} of its {total_epochs} epochs; validation IoU per epoch:
   {', '.join(f'{v:.3f}' for v in val_iou)} (`models/default/losses.csv`); `gen.pt` is epoch
   {best_epoch}, the best on validation.
@@ -155,6 +178,28 @@ summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (pape
   these maps) is {t5_overlap} that of RRT*."""
 
 targets = "\n".join(rows)
+
+mirrored_bench_section = ""
+mirrored_bench_file = results / "bench_mirrored4/bench.json"
+if mirrored_bench_file.exists():
+    mb = json.loads(mirrored_bench_file.read_text())
+    m_rows, m_nodes, m_time, m_init, m_never, _ = assess(mb["families"])
+    m_inf = 1e3 * sorted(d["cgan-rrtstar"].get("inference_s", 0.0)
+                         for d in mb["families"].values())[len(mb["families"]) // 2]
+    summary += f"""
+- CGAN-RRT* with 4 mirrored samples merged per prediction (`bench --samples 4
+  --mirrored-samples`, ~{m_inf:.0f} ms of inference): at most half the nodes on {len(m_nodes)} of
+  {len(mb['families'])} families ({', '.join(m_nodes) or 'none'}); a shorter initial path on
+  {len(m_init)}; less wall time on {len(m_time)} (the inference costs more than RRT* needs)."""
+    mirrored_bench_section = f"""
+The same with 4 mirrored samples merged per prediction (`cganrrt bench --samples 4
+--mirrored-samples --no-overlap`, `results/bench_mirrored4`; RRT* rerun with the same seeds):
+better regions, ~{m_inf:.0f} ms of inference.
+
+| family | nodes to 1% | initial length / optimum | time to 1% (s) | a median worse with guidance |
+|---|---|---|---|---|
+{chr(10).join(m_rows)}
+"""
 
 
 def ms(text):
@@ -277,7 +322,7 @@ path, less wall time including inference, and never a worse median:**
 | family | nodes to 1% | initial length / optimum | time to 1% (s) | a median worse with guidance | time to 1%, inference overlapped (s) |
 |---|---|---|---|---|---|
 {targets}
-
+{mirrored_bench_section}
 Convergence (path length / exact optimum against time, median and quartiles over all runs):
 
 ![](images/convergence.png)
