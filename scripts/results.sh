@@ -24,13 +24,11 @@ data=${2:-$root/data/paper}
 only=${RESULTS_ONLY:-}
 [[ -z $only || $only == ompl ]] || { echo "RESULTS_ONLY must be empty or 'ompl', got '$only'" >&2; exit 2; }
 mkdir -p "$root/results"
-# The code a section's figures come from (a "+changes" suffix when the tree had uncommitted edits).
-stamp() {
-  git -C "$root" describe --always --dirty=+changes >"$1/commit.txt" 2>/dev/null ||
-    echo unknown >"$1/commit.txt"
-}
+# The code the figures come from (a "+changes" suffix when the tree had uncommitted edits), read
+# once before any run, so that edits made while the runs go on do not count.
+code=$(git -C "$root" describe --always --dirty=+changes 2>/dev/null || echo unknown)
+stamp() { echo "$code" >"$1/commit.txt"; }
 [[ -f $data/manifest.jsonl ]] || "$bin" datagen --config "$root/configs/datagen.yaml" --out "$data"
-# Stamped before the runs, so that edits made while they run do not count.
 if [[ -z $only ]]; then
   stamp "$root/results"
   "$bin" eval --data "$data" --model "$model" --out "$root/results/eval"

@@ -24,13 +24,15 @@ struct ModelOptions {
 inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
   cmd.add_option("--model", o.model, "gen.pt (default: the bundled model, or $CGANRRT_MODEL)");
   cmd.add_option("--device", o.device, "cpu or cuda, for the generator")->capture_default_str();
-  cmd.add_option("--samples", o.samples, "Generator samples (dropout noise) merged per prediction")
-      ->capture_default_str()
-      ->check(cli::range(1, 64));
+  CLI::Option* samples = cmd.add_option("--samples", o.samples,
+                                        "Generator samples (dropout noise) merged per prediction")
+                             ->capture_default_str()
+                             ->check(cli::range(1, 64));
   cmd.add_flag("--mirrored-samples", o.mirrored,
                "With --samples K > 1: run sample i on the input mirrored (none, left-right, "
                "upside down, both, then the same four transposed, in turn) and take its output "
-               "back before merging");
+               "back before merging")
+      ->needs(samples);
   cmd.add_option("--region-grow", o.region_grow,
                  "Grow the predicted region by this many pixels through free space before "
                  "sampling from it (0 = the paper's region; 2 was chosen on validation maps)")

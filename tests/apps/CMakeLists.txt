@@ -123,6 +123,8 @@ cganrrt_cli_test(guidance_share_absurd 2 "--guidance-share: expected a number fr
   plan ${WALL} --planner cgan-rrtstar --guidance-share 1.5)
 cganrrt_cli_test(region_grow_negative 2 "--region-grow: expected a number from 0 to 64, got '-2'"
   plan ${WALL} --planner cgan-rrtstar --region-grow -2)
+cganrrt_cli_test(mirrored_without_samples 2 "--mirrored-samples requires --samples"
+  plan ${WALL} --planner cgan-rrtstar --mirrored-samples)
 cganrrt_cli_test(inference_mode_typo 2 "--inference: expected one of before, overlap, got 'later'"
   plan ${WALL} --inference later)
 cganrrt_cli_test(goal_bias_one 2 "--goal-bias: expected a number from 0 to 0.99"
