@@ -75,6 +75,13 @@ class Gan : public ::testing::Test {
     c.train.sample_images = 1;
     return c;
   }
+  // A run in the scratch directory `dir`, with default options (or resuming the run there).
+  TrainReport train_in(const GanConfig& c, const std::string& dir, bool resume = false) const {
+    TrainOptions o;
+    o.out = path(dir);
+    o.resume = resume;
+    return train(c, o);
+  }
   testing::ScratchDir scratch_{"cganrrt_gan"};
 };
 
@@ -326,11 +333,8 @@ void expect_same_runs(const TrainReport& a, const TrainReport& b, const std::str
 }
 
 TEST_F(Gan, ResumeEqualsAnUninterruptedRun) {
-  const std::string data = make_dataset(6, 2);
-  const GanConfig c = tiny_config(data);
-  TrainOptions straight;
-  straight.out = path("straight");
-  const TrainReport a = train(c, straight);
+  const GanConfig c = tiny_config(make_dataset(6, 2));
+  const TrainReport a = train_in(c, "straight");
 
   TrainOptions stopped;
   stopped.out = path("resumed");
@@ -338,21 +342,15 @@ TEST_F(Gan, ResumeEqualsAnUninterruptedRun) {
   stopped.should_stop = [&] { return ++polls == 5; };  // mid-way through the second epoch
   const TrainReport partial = train(c, stopped);
   ASSERT_FALSE(partial.complete);
-  TrainOptions resume;
-  resume.out = path("resumed");
-  resume.resume = true;
-  const TrainReport b = train(c, resume);
+  const TrainReport b = train_in(c, "resumed", true);
   expect_same_runs(a, b, path("straight/gen.pt"), path("resumed/gen.pt"));
 }
 
 // A run killed outright, with no chance to save, resumes from its last periodic checkpoint and
 // still ends as an uninterrupted run does.
 TEST_F(Gan, PeriodicCheckpointSurvivesAKill) {
-  const std::string data = make_dataset(6, 2);
-  const GanConfig c = tiny_config(data);
-  TrainOptions straight;
-  straight.out = path("straight");
-  const TrainReport a = train(c, straight);
+  const GanConfig c = tiny_config(make_dataset(6, 2));
+  const TrainReport a = train_in(c, "straight");
 
   TrainOptions killed;
   killed.out = path("killed");
@@ -370,10 +368,7 @@ TEST_F(Gan, PeriodicCheckpointSurvivesAKill) {
     EXPECT_EQ(position[0].item<double>(), 1.0);  // 0-based epoch
     EXPECT_EQ(position[1].item<double>(), 1.0);  // steps done in it
   }
-  TrainOptions resume;
-  resume.out = path("killed");
-  resume.resume = true;
-  const TrainReport b = train(c, resume);
+  const TrainReport b = train_in(c, "killed", true);
   expect_same_runs(a, b, path("straight/gen.pt"), path("killed/gen.pt"));
 }
 
