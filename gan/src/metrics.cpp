@@ -32,7 +32,7 @@ core::Grid<float> region_weights(const core::RgbImage& output, const core::Occup
   return w;
 }
 
-void grow_region(core::Grid<float>& region, const core::OccupancyGrid& map, int px, float value) {
+void grow_region(core::Grid<float>& region, const core::OccupancyGrid& map, int px) {
   CGANRRT_CHECK(px >= 0, "region growth must be non-negative, got " << px);
   CGANRRT_CHECK(region.width() == map.width() && region.height() == map.height(),
                 "region " << region.width() << "x" << region.height() << " does not match the map "
@@ -55,7 +55,7 @@ void grow_region(core::Grid<float>& region, const core::OccupancyGrid& map, int 
   }
   for (int y = 0; y < map.height(); ++y) {
     for (int x = 0; x < map.width(); ++x) {
-      if (in.at<std::uint8_t>(y, x) != 0 && !(region(x, y) > 0)) region(x, y) = value;
+      if (in.at<std::uint8_t>(y, x) != 0 && !(region(x, y) > 0)) region(x, y) = 1.0f;
     }
   }
 }

@@ -58,8 +58,8 @@ TEST(GanMetrics, GrowRegionAlternatesSquareAndDiamondSteps) {
       ".........",
   });
   core::Grid<float> r(9, 7, 0.0f);
-  r(4, 3) = 1.0f;
-  grow_region(r, m.map, 2, 0.5f);
+  r(4, 3) = 0.5f;
+  grow_region(r, m.map, 2);
   EXPECT_EQ(draw(r, m.map), (std::vector<std::string>{
                                 ".........",
                                 "...ooo...",
@@ -69,8 +69,8 @@ TEST(GanMetrics, GrowRegionAlternatesSquareAndDiamondSteps) {
                                 "...ooo...",
                                 ".........",
                             }));
-  EXPECT_FLOAT_EQ(r(4, 3), 1.0f);  // the region keeps its weights
-  EXPECT_FLOAT_EQ(r(4, 1), 0.5f);  // grown cells get the value given
+  EXPECT_FLOAT_EQ(r(4, 3), 0.5f);  // the region keeps its weights
+  EXPECT_FLOAT_EQ(r(4, 1), 1.0f);  // grown cells get weight 1
 }
 
 TEST(GanMetrics, GrowRegionGoesAroundObstaclesNotThroughThem) {

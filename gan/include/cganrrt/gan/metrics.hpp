@@ -22,9 +22,8 @@ core::Grid<float> region_weights(const core::RgbImage& output, const core::Occup
 // Grows a region (cells > 0) by `px` pixels through the free cells of `map`, never across an
 // obstacle: `px` rounds of a 3x3 dilation (OpenCV), alternately 8- and 4-connected, so in open
 // space the grown border is an octagon between the diamond and the square of radius `px`. Grown
-// cells get `value`.
-void grow_region(core::Grid<float>& region, const core::OccupancyGrid& map, int px,
-                 float value = 1.0f);
+// cells get weight 1; the region's own cells keep theirs.
+void grow_region(core::Grid<float>& region, const core::OccupancyGrid& map, int px);
 
 struct RegionScores {
   double iou = 0.0;   // |A n B| / |A u B|; 1 when both are empty
