@@ -61,6 +61,7 @@ add_subdirectory(core)
 add_subdirectory(planner)
 add_subdirectory(datagen)
 add_subdirectory(gan)  # the torch-free metrics always; the networks with CGANRRT_WITH_TORCH
+add_subdirectory(guided)
 add_subdirectory(apps)
 
 if(CGANRRT_BUILD_TESTS)

@@ -28,6 +28,10 @@ cganrrt_add_gtest(datagen_tests LABEL unit
 
 cganrrt_add_gtest(gan_metrics_tests LABEL unit SOURCES gan/metrics_test.cpp LIBS cganrrt::gan_metrics)
 
+cganrrt_add_gtest(guided_tests LABEL unit
+  SOURCES guided/model_view_test.cpp guided/region_test.cpp guided/guided_planner_test.cpp
+  LIBS cganrrt::guided)
+
 if(CGANRRT_WITH_TORCH)
   cganrrt_add_gtest(gan_tests LABEL unit SOURCES gan/gan_test.cpp LIBS cganrrt::gan)
   target_compile_options(gan_tests PRIVATE -Wno-unused-parameter -Wno-conversion)

@@ -2,7 +2,6 @@ add_executable(cganrrt
   bench_command.cpp
   datagen_command.cpp
   eval_command.cpp
-  guidance.cpp
   main.cpp
   makemap_command.cpp
   plan_command.cpp
@@ -10,12 +9,10 @@ add_executable(cganrrt
   progress.cpp
   report.cpp
 )
-target_link_libraries(cganrrt PRIVATE cganrrt::datagen cganrrt::gan_metrics CLI11::CLI11 spdlog::spdlog
+target_link_libraries(cganrrt PRIVATE cganrrt::datagen cganrrt::guided CLI11::CLI11 spdlog::spdlog
                                       nlohmann_json::nlohmann_json)
 cganrrt_set_warnings(cganrrt)
-target_compile_definitions(cganrrt PRIVATE
-  CGANRRT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt"
-  CGANRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(cganrrt PRIVATE CGANRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CGANRRT_WITH_TORCH)
   target_sources(cganrrt PRIVATE train_command.cpp)
   target_link_libraries(cganrrt PRIVATE cganrrt::gan)

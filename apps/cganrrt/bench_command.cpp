@@ -16,9 +16,9 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
+#include "cganrrt/guided/sources.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 #include "cli_checks.hpp"
-#include "guidance.hpp"
 #include "model_options.hpp"
 #include "progress.hpp"
 #include "report.hpp"
@@ -37,14 +37,15 @@ struct BenchOptions {
   double time_limit = 3.0;
   double guidance_share = 0.5;
   std::string out = "results/bench";
-  bool overlap = true;  // also run CGAN-RRT* with inference overlapped
+  bool overlap = true;   // also run CGAN-RRT* with inference overlapped
+  bool corridor = true;  // also run the classical corridor baseline
 };
 
 struct RunRecord {
   std::string family;
   std::size_t problem = 0;
   double optimum = 0;
-  double inference_s = 0;
+  double guidance_s = 0;  // the region's time (the generator's inference, the corridor's searches)
   planner::PlanResult result;
   // Time, nodes at the first milestone within `ratio` of the optimum (kInf when never).
   std::pair<double, double> reach(double ratio) const {
@@ -150,49 +151,56 @@ int run_bench(const BenchOptions& o) {
     if (per_family[e.family]++ < o.problems) entries.push_back(std::move(e));
   }
   datagen::check_images(entries);
-  RegionPredictor predictor(o.model.model, o.model.device, true, true);
-  apply_model_options(predictor, o.model);
+  const std::unique_ptr<guided::RegionSource> cgan =
+      guided::make_region_source(source_options(guided::GuidanceKind::kCgan, o.model, false));
+  const std::unique_ptr<guided::RegionSource> corridor =
+      guided::make_region_source(source_options(guided::GuidanceKind::kCorridor, o.model, false));
   const fs::path out = prepare_output_dir(o.out, "bench.json");
-  // RRT*, CGAN-RRT* predicting first (the paper) and CGAN-RRT* predicting while it plans.
+  // RRT*, CGAN-RRT* predicting first (the paper) and while it plans, and the corridor baseline.
   struct Variant {
     std::string name;
-    bool guided;
-    InferenceMode mode;
+    guided::GuidanceKind kind;
+    guided::InferenceMode mode;
+    bool wanted;
   };
-  const std::vector<Variant> variants{{"rrtstar", false, InferenceMode::kBefore},
-                                      {"cgan-rrtstar", true, InferenceMode::kBefore},
-                                      {"cgan-rrtstar-overlap", true, InferenceMode::kOverlap}};
-  std::unique_ptr<InferenceThread> background;
-  if (o.overlap) background = std::make_unique<InferenceThread>(predictor);
+  const std::vector<Variant> variants{
+      {"rrtstar", guided::GuidanceKind::kNone, guided::InferenceMode::kBefore, true},
+      {"cgan-rrtstar", guided::GuidanceKind::kCgan, guided::InferenceMode::kBefore, true},
+      {"cgan-rrtstar-overlap", guided::GuidanceKind::kCgan, guided::InferenceMode::kOverlap,
+       o.overlap},
+      {"corridor-rrtstar", guided::GuidanceKind::kCorridor, guided::InferenceMode::kBefore,
+       o.corridor}};
+  std::vector<std::unique_ptr<guided::GuidedPlanner>> planners;
+  for (const Variant& v : variants) {
+    guided::GuidedConfig c;
+    c.planner.connection = planner::Connection::kRrtStar;
+    c.sampling.heatmap_share = o.guidance_share;
+    c.shaping = region_shaping(v.kind, o.model);
+    c.inference = v.mode;
+    guided::RegionSource* source = v.kind == guided::GuidanceKind::kCgan       ? cgan.get()
+                                   : v.kind == guided::GuidanceKind::kCorridor ? corridor.get()
+                                                                               : nullptr;
+    planners.push_back(v.wanted ? std::make_unique<guided::GuidedPlanner>(c, source) : nullptr);
+  }
   std::map<std::string, std::vector<RunRecord>> runs;  // by planner name
   Progress bar("bench", "problems");
   std::size_t done = 0;
   for (const auto& e : entries) {
     const datagen::DatasetSample s = datagen::load_sample(e);
-    for (const Variant& v : variants) {
-      if (v.mode == InferenceMode::kOverlap && !o.overlap) continue;
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      if (!planners[k]) continue;
       for (int seed = 1; seed <= o.seeds; ++seed) {
         RunRecord rec;
         rec.family = e.family;
         rec.problem = e.index;
         rec.optimum = e.optimal_length;
-        std::function<Prediction()> predict;
-        if (v.guided) {
-          predictor.seed(static_cast<std::uint64_t>(seed) * 7919 + e.index);
-          predict = [&] { return predictor.predict_image(s.input, s.map); };
-        }
-        planner::Guidance g;
-        g.heatmap_share = o.guidance_share;
-        planner::PlannerConfig config;
-        config.connection = planner::Connection::kRrtStar;
-        planner::TreePlanner tp(s.map, config);
+        cgan->seed(static_cast<std::uint64_t>(seed) * 7919 + e.index);
         core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), e.index);
-        GuidedRun run =
-            plan_guided(tp, e.problem, s.map, g, predict, v.mode, background.get(),
-                        planner::cost_below(e.optimal_length * 1.01), o.time_limit, rng);
+        guided::GuidedRun run = planners[k]->plan(
+            s.map, e.problem, planner::cost_below(e.optimal_length * 1.01), o.time_limit, rng);
         rec.result = std::move(run.result);
-        rec.inference_s = run.prediction ? run.prediction->inference_s : 0.0;
-        runs[v.name].push_back(std::move(rec));
+        rec.guidance_s = run.region ? run.region->guidance_s : 0.0;
+        runs[variants[k].name].push_back(std::move(rec));
       }
     }
     ++done;
@@ -203,7 +211,8 @@ int run_bench(const BenchOptions& o) {
   // Per family and planner: medians and quartiles.
   nlohmann::json j;
   j["data"] = o.data;
-  j["model"] = predictor.path();
+  j["model"] = cgan->describe();
+  j["corridor_slack"] = o.model.corridor_slack;
   j["samples"] = o.model.samples;
   j["mirrored_samples"] = o.model.mirrored;
   j["region_grow"] = o.model.region_grow;
@@ -211,17 +220,17 @@ int run_bench(const BenchOptions& o) {
   j["time_limit_s"] = o.time_limit;
   std::ostringstream md;
   md << "| family | planner | runs | reached 1% | time to 1% (s) median [q1, q3] | nodes at 1% "
-        "median [q1, q3] | time to 5% (s) | nodes at 5% | initial length / opt |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+        "median [q1, q3] | time to 5% (s) | nodes at 5% | initial length / opt | guidance ms |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> families;
   for (const auto& [f, n] : per_family) families.push_back(f);
   for (const auto& family : families) {
     for (const auto& [name, rs] : runs) {
-      std::vector<double> t1, n1, t5, n5, init, inference;
+      std::vector<double> t1, n1, t5, n5, init, guidance;
       int reached = 0;
       for (const auto& r : rs) {
         if (r.family != family) continue;
-        inference.push_back(r.inference_s);
+        guidance.push_back(r.guidance_s);
         const auto a = r.reach(1.01);
         const auto b = r.reach(1.05);
         t1.push_back(a.first);
@@ -240,7 +249,7 @@ int run_bench(const BenchOptions& o) {
           {"nodes_5pct", {quantile(n5, 0.25), quantile(n5, 0.5), quantile(n5, 0.75)}},
           {"initial_over_optimum",
            {quantile(init, 0.25), quantile(init, 0.5), quantile(init, 0.75)}},
-          {"inference_s", quantile(inference, 0.5)}};
+          {"guidance_s", quantile(guidance, 0.5)}};
       md << "| " << family << " | " << name << " | " << t1.size() << " | "
          << fmt(100.0 * reached / static_cast<double>(std::max<std::size_t>(1, t1.size())),
                 "%.0f%%")
@@ -248,7 +257,8 @@ int run_bench(const BenchOptions& o) {
          << ", " << fmt(quantile(t1, 0.75), "%.3f") << "] | " << fmt(quantile(n1, 0.5), "%.0f")
          << " [" << fmt(quantile(n1, 0.25), "%.0f") << ", " << fmt(quantile(n1, 0.75), "%.0f")
          << "] | " << fmt(quantile(t5, 0.5), "%.3f") << " | " << fmt(quantile(n5, 0.5), "%.0f")
-         << " | " << fmt(quantile(init, 0.5), "%.3f") << " |\n";
+         << " | " << fmt(quantile(init, 0.5), "%.3f") << " | "
+         << fmt(1e3 * quantile(guidance, 0.5), "%.1f") << " |\n";
     }
   }
   // The paper's four-map format: the first problem of up to four families.
@@ -318,6 +328,10 @@ void setup_bench_command(CLI::App& app) {
   cmd->add_flag("--overlap,!--no-overlap", o->overlap,
                 "Also run cgan-rrtstar-overlap: the prediction on a second core while planning "
                 "starts (plan --inference overlap)")
+      ->capture_default_str();
+  cmd->add_flag("--corridor,!--no-corridor", o->corridor,
+                "Also run corridor-rrtstar: the classical corridor from exact grid distances "
+                "(--corridor-slack)")
       ->capture_default_str();
   cmd->callback([o] {
     const int rc = run_bench(*o);

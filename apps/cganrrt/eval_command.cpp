@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,10 +19,10 @@
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/gan/metrics.hpp"
+#include "cganrrt/guided/sources.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 #include "cli_checks.hpp"
-#include "guidance.hpp"
 #include "model_options.hpp"
 #include "progress.hpp"
 #include "report.hpp"
@@ -31,6 +33,7 @@ namespace fs = std::filesystem;
 
 struct EvalOptions {
   ModelOptions model;
+  std::string guidance = "cgan";
   std::string data;
   std::vector<std::string> splits{"test_seen", "test_unseen"};
   int limit = 0;
@@ -81,43 +84,56 @@ double free_share(const core::OccupancyGrid& region, const core::OccupancyGrid& 
   return free == 0 ? 0.0 : static_cast<double>(in) / static_cast<double>(free);
 }
 
+// Where a region comes from in eval.
+enum class EvalGuidance { kCgan, kCorridor };
+constexpr std::array<std::pair<EvalGuidance, std::string_view>, 2> enum_names(EvalGuidance) {
+  return {{{EvalGuidance::kCgan, "cgan"}, {EvalGuidance::kCorridor, "corridor"}}};
+}
+
 // One map's scores.
 struct MapScores {
-  bool connected = false;
+  bool connected = false;          // the source's own region (grown, not bridged): its score
+  bool connected_bridged = false;  // after the bridge (a planner feature, not the source's score)
   gan::RegionScores region;
   double optimum_inside = 0;  // share of the exact optimal path inside the region
-  double inference_s = 0;
+  double guidance_s = 0;
   double area = 0;        // the region's share of the free space
   double truth_area = 0;  // the ground truth's
+  std::size_t bridge_px = 0;
 };
 
 struct Tally {
   int n = 0;
   int connected = 0;
-  double iou = 0, dice = 0, share = 0, inference = 0, area = 0, truth_area = 0;
+  int connected_bridged = 0;
+  double iou = 0, dice = 0, share = 0, guidance = 0, area = 0, truth_area = 0, bridge = 0;
   int share90 = 0;
   void add(const MapScores& m) {
     ++n;
     connected += m.connected;
+    connected_bridged += m.connected_bridged;
     iou += m.region.iou;
     dice += m.region.dice;
     share += m.optimum_inside;
     share90 += m.optimum_inside >= 0.9;
-    inference += m.inference_s;
+    guidance += m.guidance_s;
     area += m.area;
     truth_area += m.truth_area;
+    bridge += static_cast<double>(m.bridge_px);
   }
   nlohmann::json json() const {
     const double m = std::max(1, n);
     return {{"maps", n},
             {"connectivity", connected / m},
+            {"connectivity_bridged", connected_bridged / m},
+            {"bridge_px", bridge / m},
             {"iou", iou / m},
             {"dice", dice / m},
             {"optimal_path_share", share / m},
             {"maps_with_90pct_of_optimum_inside", share90 / m},
             {"region_area", area / m},
             {"truth_area", truth_area / m},
-            {"inference_ms", 1e3 * inference / m}};
+            {"guidance_ms", 1e3 * guidance / m}};
   }
 };
 
@@ -125,8 +141,13 @@ int run_eval(const EvalOptions& o) {
   const std::vector<datagen::DatasetEntry> entries =
       datagen::read_dataset(o.data, o.splits, o.limit);
   datagen::check_images(entries);
-  RegionPredictor predictor(o.model.model, o.model.device, !o.deterministic, !o.deterministic);
-  apply_model_options(predictor, o.model);
+  const auto kind = *core::parse_enum<EvalGuidance>(o.guidance) == EvalGuidance::kCgan
+                        ? guided::GuidanceKind::kCgan
+                        : guided::GuidanceKind::kCorridor;
+  const std::unique_ptr<guided::RegionSource> source =
+      guided::make_region_source(source_options(kind, o.model, o.deterministic));
+  guided::RegionShaping grow_only = region_shaping(kind, o.model);
+  grow_only.connect = false;
   const fs::path out = prepare_output_dir(o.out, "eval.json");
 
   std::map<std::string, Tally> by_split;
@@ -136,25 +157,42 @@ int run_eval(const EvalOptions& o) {
   std::size_t done = 0;
   for (const datagen::DatasetEntry& e : entries) {
     const datagen::DatasetSample s = datagen::load_sample(e);
-    predictor.seed(o.seed * 1000003 + e.index);  // dropout noise, so a rerun gives the same table
-    const Prediction p = predictor.predict_image(s.input, s.map);
-    const core::OccupancyGrid region = region_map(s.map, p.weight, e.problem, 5.0);
+    source->seed(o.seed * 1000003 + e.index);  // dropout noise, so a rerun gives the same table
+    guided::Region r = source->region(s.map, e.problem);
     MapScores m;
-    m.connected =
-        connects_in_region(region, e.problem, o.rrt_iterations, o.seed ^ (e.index * 7919));
-    m.region = gan::region_scores(gan::green_mask(p.output), gan::green_mask(s.target));
+    m.region = gan::region_scores(gan::positive_mask(r.weight), gan::green_mask(s.target));
+    guided::shape_region(r, s.map, e.problem, grow_only);
+    const core::OccupancyGrid region =
+        guided::region_map(s.map, r.weight, e.problem, r.disc_radius);
+    const std::uint64_t rrt_seed = o.seed ^ (e.index * 7919);
+    m.connected = guided::connects_in_region(region, e.problem, o.rrt_iterations, rrt_seed);
+    m.connected_bridged = m.connected;
+    if (!m.connected) {
+      const auto t0 = std::chrono::steady_clock::now();
+      m.bridge_px = guided::connect_region(r.weight, s.map, e.problem, r.disc_radius);
+      r.guidance_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      m.connected_bridged =
+          guided::connects_in_region(guided::region_map(s.map, r.weight, e.problem, r.disc_radius),
+                                     e.problem, o.rrt_iterations, rrt_seed);
+    }
     const planner::OptimalPath optimum =
         planner::shortest_path(s.map, e.problem.start, e.problem.goal);
     m.optimum_inside = optimum.exists ? share_inside(optimum.path, region) : 0.0;
-    m.inference_s = p.inference_s;
+    m.guidance_s = r.guidance_s;
     m.area = free_share(region, s.map);
-    m.truth_area =
-        free_share(region_map(s.map, gan::region_weights(s.target, s.map), e.problem, 5.0), s.map);
+    m.truth_area = free_share(
+        guided::region_map(s.map, gan::region_weights(s.target, s.map), e.problem, r.disc_radius),
+        s.map);
     by_split[e.split].add(m);
     by_family[e.family].add(m);
     auto& rows = grid_rows[e.family];
     if (static_cast<int>(rows.size()) < o.grid_per_family) {
-      rows.push_back(core::hconcat(core::hconcat(s.input, s.target), p.output));
+      core::RgbImage shown = r.output;
+      if (shown.width == 0) {  // a source without an image of its own: its region on the map
+        shown = core::render_map(s.map);
+        core::overlay_mask(shown, r.weight, core::colors::kPath);
+      }
+      rows.push_back(core::hconcat(core::hconcat(s.input, s.target), shown));
     }
     ++done;
     bar.update(done, entries.size(), done);
@@ -163,7 +201,8 @@ int run_eval(const EvalOptions& o) {
 
   nlohmann::json j;
   j["data"] = o.data;
-  j["model"] = predictor.path();
+  j["guidance"] = o.guidance;
+  j["source"] = source->describe();
   j["rrt_iterations"] = o.rrt_iterations;
   j["deterministic"] = o.deterministic;
   j["samples"] = o.model.samples;
@@ -174,19 +213,22 @@ int run_eval(const EvalOptions& o) {
   write_json((out / "eval.json").string(), j);
 
   std::ostringstream md;
-  md << "| set | maps | connectivity | IoU | Dice | optimal path inside (mean) | maps with >= 90% "
-        "inside | region / free space | ground truth / free space | inference ms "
-        "|\n|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| set | maps | connectivity | bridged | IoU | Dice | optimal path inside (mean) | maps "
+        "with "
+        ">= 90% inside | region / free space | ground truth / free space | guidance ms "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto row = [&](const std::string& name, const Tally& t) {
     const nlohmann::json v = t.json();
     char buf[256];
     std::snprintf(buf, sizeof buf,
-                  "| %s | %d | %.1f%% | %.3f | %.3f | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.1f |\n",
-                  name.c_str(), t.n, 100 * v["connectivity"].get<double>(), v["iou"].get<double>(),
+                  "| %s | %d | %.1f%% | %.1f%% | %.3f | %.3f | %.1f%% | %.1f%% | %.1f%% | %.1f%% | "
+                  "%.1f |\n",
+                  name.c_str(), t.n, 100 * v["connectivity"].get<double>(),
+                  100 * v["connectivity_bridged"].get<double>(), v["iou"].get<double>(),
                   v["dice"].get<double>(), 100 * v["optimal_path_share"].get<double>(),
                   100 * v["maps_with_90pct_of_optimum_inside"].get<double>(),
                   100 * v["region_area"].get<double>(), 100 * v["truth_area"].get<double>(),
-                  v["inference_ms"].get<double>());
+                  v["guidance_ms"].get<double>());
     md << buf;
   };
   for (const auto& [k, t] : by_split) row(k, t);
@@ -209,6 +251,10 @@ void setup_eval_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "Connectivity test and region scores of a model");
   cmd->add_option("--data", o->data, "Dataset directory (from cganrrt datagen)")->required();
   add_model_options(*cmd, o->model);
+  cmd->add_option("--guidance", o->guidance,
+                  "The region scored: the generator's (cgan) or the classical corridor")
+      ->capture_default_str()
+      ->check(cli::one_of<EvalGuidance>());
   cmd->add_option("--splits", o->splits, "Splits to evaluate")
       ->delimiter(',')
       ->capture_default_str();

@@ -1,13 +1,14 @@
 #pragma once
 
-// The generator options that plan, eval and bench share: which model, where it runs, and how its
-// output becomes a sampling region.
+// The guidance options that plan, eval and bench share: which model, where it runs, how a map
+// becomes its input, and how a region becomes the sampled one.
 #include <CLI/CLI.hpp>
 
 #include <string>
 
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/guided/sources.hpp"
 #include "cli_checks.hpp"
-#include "guidance.hpp"
 
 namespace cganrrt::apps {
 
@@ -16,9 +17,12 @@ struct ModelOptions {
   std::string device = "cpu";
   int samples = 1;        // generator samples (dropout noise) merged per prediction
   bool mirrored = false;  // the samples run on mirrored inputs
-  // Pixels the predicted region grows through free space: 2 was chosen on the validation split
-  // (docs/gan.md); 0 is the paper's region.
+  std::string reduction = "any";
+  // Model pixels the predicted region grows through free space: 2 was chosen on the validation
+  // split (docs/gan.md); 0 is the paper's region (see guided::RegionShaping for larger maps).
   int region_grow = 2;
+  std::string region_connect = "off";
+  double corridor_slack = guided::CorridorOptions{}.slack;
 };
 
 inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
@@ -33,18 +37,53 @@ inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
                "upside down, both, then the same four transposed, in turn) and take its output "
                "back before merging")
       ->needs(samples);
+  cmd.add_option("--reduction", o.reduction,
+                 "How a map larger than the model is reduced to its input: any (a view pixel is "
+                 "an obstacle when any map pixel under it is), majority, or free (only when all "
+                 "are)")
+      ->capture_default_str()
+      ->check(cli::one_of<guided::Reduction>());
   cmd.add_option("--region-grow", o.region_grow,
-                 "Grow the predicted region by this many pixels through free space before "
+                 "Grow the predicted region by this many model pixels through free space before "
                  "sampling from it (0 = the paper's region; 2 was chosen on validation maps)")
       ->capture_default_str()
       ->check(cli::range(0, 64));
+  cmd.add_option("--region-connect", o.region_connect,
+                 "on: when the region does not join start and goal, add the cheapest bridge "
+                 "through free space")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd.add_option("--corridor-slack", o.corridor_slack,
+                 "corridor planners: the region holds the pixels with d_start + d_goal <= (1 + "
+                 "slack) x the shortest")
+      ->capture_default_str()
+      ->check(cli::range(0.0, 10.0));
 }
 
-// Applies the options that act on predictions (the model and device are given at construction).
-inline void apply_model_options(RegionPredictor& predictor, const ModelOptions& o) {
-  predictor.set_samples(o.samples);
-  predictor.set_mirrored_samples(o.mirrored);
-  predictor.set_region_grow(o.region_grow);
+// The source for `kind` with these options (`deterministic`: dropout and batch statistics off).
+inline guided::SourceOptions source_options(guided::GuidanceKind kind, const ModelOptions& o,
+                                            bool deterministic, const std::string& file = {}) {
+  guided::SourceOptions s;
+  s.kind = kind;
+  s.cgan.model = o.model;
+  s.cgan.device = o.device;
+  s.cgan.dropout = !deterministic;
+  s.cgan.batch_stats = !deterministic;
+  s.cgan.samples = o.samples;
+  s.cgan.mirrored = o.mirrored;
+  s.cgan.reduction = *core::parse_enum<guided::Reduction>(o.reduction);
+  s.corridor.slack = o.corridor_slack;
+  s.file = file;
+  return s;
+}
+
+// Growth (the generator's regions only: it corrects their habit of missing obstacle corners) and
+// bridging.
+inline guided::RegionShaping region_shaping(guided::GuidanceKind kind, const ModelOptions& o) {
+  guided::RegionShaping s;
+  s.grow_px = kind == guided::GuidanceKind::kCgan ? o.region_grow : 0;
+  s.connect = o.region_connect == "on";
+  return s;
 }
 
 }  // namespace cganrrt::apps

@@ -16,10 +16,10 @@
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/core/memory.hpp"
 #include "cganrrt/core/render.hpp"
+#include "cganrrt/guided/guided_planner.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 #include "cli_checks.hpp"
-#include "guidance.hpp"
 #include "json_archive.hpp"
 #include "model_options.hpp"
 #include "point_arg.hpp"
@@ -46,6 +46,7 @@ struct PlanOptions {
   double guidance_share = 0.5;
   double goal_bias = 0.0;
   std::string heatmap;
+  std::string guidance_file;
   bool deterministic = false;
   std::string inference = "before";
   std::string uniform = "free";
@@ -102,8 +103,8 @@ int run_plan(const PlanOptions& o) {
   PlanFileConfig file_config;
   if (!o.config.empty()) file_config = core::ConfigReader::read_file<PlanFileConfig>(o.config);
   planner::PlannerConfig config = file_config.planner;
-  const PlannerKind kind = parse_planner_kind(o.planner);
-  config.connection = connection_of(kind);
+  const guided::PlannerKind kind = guided::parse_planner_kind(o.planner);
+  config.connection = guided::connection_of(kind);
   if (!o.json.empty()) core::check_writable(o.json);
   if (!o.image.empty()) core::check_writable(o.image);
   if (!o.heatmap.empty()) core::check_writable(o.heatmap);
@@ -121,7 +122,9 @@ int run_plan(const PlanOptions& o) {
   const std::uint64_t pixels = static_cast<std::uint64_t>(map.width()) * map.height();
   const std::uint64_t nodes = static_cast<std::uint64_t>(o.iterations) + 2;
   std::uint64_t need = pixels * core::bytes_per::kMapPixel + nodes * core::bytes_per::kTreeNode;
-  if (is_guided(kind)) need += pixels * core::bytes_per::kHeatmapPixel;
+  if (guided::guidance_of(kind) != guided::GuidanceKind::kNone || !o.guidance_file.empty()) {
+    need += pixels * core::bytes_per::kHeatmapPixel;
+  }
   if (!o.image.empty()) {
     need += pixels * 3 * static_cast<std::uint64_t>(o.image_scale * o.image_scale);
   }
@@ -163,46 +166,42 @@ int run_plan(const PlanOptions& o) {
                  map.height(), optimum.length, optimum.corners, optimum_time * 1e3);
   }
 
-  // Guidance: the generator's predicted region as a sampling weight.
-  const InferenceMode mode = *core::parse_enum<InferenceMode>(o.inference);
-  std::optional<RegionPredictor> predictor;
-  std::unique_ptr<InferenceThread> background;
-  std::function<Prediction()> predict;
-  std::string model_path;
-  double model_load_s = 0.0;
-  if (is_guided(kind)) {
-    const auto load_start = std::chrono::steady_clock::now();
-    predictor.emplace(o.model.model, o.model.device, !o.deterministic, !o.deterministic);
-    if (mode == InferenceMode::kOverlap) background = std::make_unique<InferenceThread>(*predictor);
-    model_load_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
-    apply_model_options(*predictor, o.model);
-    predictor->seed(o.seed);  // the dropout noise follows --seed too
-    model_path = predictor->path();
-    predict = [&] { return predictor->predict(map, problem); };
-  }
+  // Guidance: a region source (the generator, the corridor, a file) and the guided planner.
+  const guided::GuidanceKind guidance_kind = guided::guidance_of(kind);
+  const auto load_start = Clock::now();
+  const std::unique_ptr<guided::RegionSource> source = guided::make_region_source(
+      source_options(guidance_kind, o.model, o.deterministic, o.guidance_file));
+  if (source) source->seed(o.seed);  // the dropout noise follows --seed too
+  guided::GuidedConfig guided_config;
+  guided_config.planner = config;
+  guided_config.sampling.heatmap_share = o.guidance_share;
+  guided_config.sampling.informed = guided::is_informed(kind);
+  guided_config.sampling.goal_bias = o.goal_bias;
+  guided_config.sampling.whole_box =
+      *core::parse_enum<guided::UniformKind>(o.uniform) == guided::UniformKind::kBox;
+  guided_config.shaping = region_shaping(guidance_kind, o.model);
+  guided_config.inference = *core::parse_enum<guided::InferenceMode>(o.inference);
+  guided::GuidedPlanner guided_planner(guided_config, source.get());
+  const double model_load_s = std::chrono::duration<double>(Clock::now() - load_start).count();
+
   planner::Termination stop = planner::iterations(o.iterations);
   if (o.stop_within >= 0) {
     stop = stop | planner::cost_below(optimum.length * (1 + o.stop_within / 100));
   }
-  planner::Guidance guidance;
-  guidance.heatmap_share = o.guidance_share;
-  guidance.informed = is_informed(kind);
-  guidance.goal_bias = o.goal_bias;
-  guidance.whole_box = *core::parse_enum<UniformKind>(o.uniform) == UniformKind::kBox;
-  planner::TreePlanner tree_planner(map, config);
   core::Rng rng(o.seed);
-  GuidedRun run = plan_guided(tree_planner, problem, map, guidance, predict, mode, background.get(),
-                              stop, o.time_limit, rng);
+  const guided::GuidedRun run = guided_planner.plan(map, problem, stop, o.time_limit, rng);
   const planner::PlanResult& result = run.result;
-  const std::optional<Prediction>& prediction = run.prediction;
-  const double inference_s = prediction ? prediction->inference_s : 0.0;
-  if (prediction) {
+  const std::optional<guided::Region>& region = run.region;
+  if (region) {
+    if (run.region_empty)
+      spdlog::warn("{}: the region is empty; sampled uniformly", source->describe());
     spdlog::info(
-        "{}: predicted region of {:.0f} px in {:.1f} ms{}", model_path,
-        std::accumulate(prediction->weight.cells().begin(), prediction->weight.cells().end(), 0.0),
-        inference_s * 1e3,
-        mode == InferenceMode::kOverlap
+        "{}: region of {:.0f} px in {:.1f} ms{}{}", source->describe(),
+        std::accumulate(region->weight.cells().begin(), region->weight.cells().end(), 0.0),
+        region->guidance_s * 1e3,
+        region->bridge_px > 0 ? fmt::format(", bridged by {} px", region->bridge_px)
+                              : std::string(),
+        guided_config.inference == guided::InferenceMode::kOverlap
             ? fmt::format(", while planning (guided from iteration {})", run.guided_from_iteration)
             : std::string());
   }
@@ -237,24 +236,37 @@ int run_plan(const PlanOptions& o) {
     j["config"] = JsonArchive::to_json(config);
     j["goal_bias"] = o.goal_bias;
     j["uniform"] = o.uniform;
-    if (prediction) {
-      j["inference_s"] = inference_s;
-      j["model_load_s"] = model_load_s;  // loading gen.pt and a warm-up prediction; not in time_s
+    if (region) {
+      j["guidance"] = source->describe();
+      j["guidance_s"] = region->guidance_s;
       j["inference"] = o.inference;
       j["guided_from_iteration"] = run.guided_from_iteration;
-      j["model"] = model_path;
+      j["guidance_share"] = o.guidance_share;
+      j["region_connect"] = o.model.region_connect;
+      j["region_bridge_px"] = region->bridge_px;
+      j["region_px"] = std::count_if(region->weight.cells().begin(), region->weight.cells().end(),
+                                     [](float v) { return v > 0; });
+    }
+    if (guidance_kind == guided::GuidanceKind::kCgan && region) {
+      j["inference_s"] = region->guidance_s;  // the generator's share of guidance_s
+      j["model_load_s"] = model_load_s;  // loading gen.pt and a warm-up prediction; not in time_s
+      j["model"] = source->describe();
       j["samples"] = o.model.samples;
       j["mirrored_samples"] = o.model.mirrored;
       j["region_grow"] = o.model.region_grow;
-      j["guidance_share"] = o.guidance_share;
+      j["reduction"] = o.model.reduction;
+      const guided::ModelView& v = *region->view;
+      j["model_view"] = {{"size", v.size}, {"scale", v.scale}, {"padding", {v.pad_x, v.pad_y}}};
     }
+    if (guidance_kind == guided::GuidanceKind::kCorridor)
+      j["corridor_slack"] = o.model.corridor_slack;
     write_json(o.json, j);
   }
   if (!o.heatmap.empty()) {
     std::vector<std::uint8_t> gray(static_cast<std::size_t>(map.width()) * map.height(), 0);
-    if (prediction) {
+    if (region) {
       for (std::size_t i = 0; i < gray.size(); ++i) {
-        gray[i] = static_cast<std::uint8_t>(255.0f * std::min(1.0f, prediction->weight.cells()[i]));
+        gray[i] = static_cast<std::uint8_t>(255.0f * std::min(1.0f, region->weight.cells()[i]));
       }
     } else {
       spdlog::warn("--heatmap: {} samples uniformly; the heatmap is all zero", o.planner);
@@ -262,8 +274,8 @@ int run_plan(const PlanOptions& o) {
     core::save_gray_png(o.heatmap, map.width(), map.height(), gray);
   }
   if (!o.image.empty()) {
-    write_picture(o.image, map, tree_planner, result, optimum, problem,
-                  prediction ? &prediction->weight : nullptr, o.image_scale);
+    write_picture(o.image, map, guided_planner.last_planner(), result, optimum, problem,
+                  region ? &region->weight : nullptr, o.image_scale);
   }
   return result.status == planner::PlanStatus::kSolved ? 0 : 3;
 }
@@ -277,11 +289,14 @@ void setup_plan_command(CLI::App& app) {
       ->required();
   cmd->add_option("--start", options->start, "Start point X,Y in pixels (x = column)")->required();
   cmd->add_option("--goal", options->goal, "Goal point X,Y in pixels")->required();
-  cmd->add_option("--planner", options->planner, core::enum_choices<PlannerKind>())
+  cmd->add_option("--planner", options->planner, core::enum_choices<guided::PlannerKind>())
       ->capture_default_str();
   add_model_options(*cmd, options->model);
+  cmd->add_option("--guidance", options->guidance_file,
+                  "Bring your own region: an 8-bit grayscale PNG of the map's size (0 = never "
+                  "sampled, otherwise the weight) guides rrt, rrtstar or informed-rrtstar");
   cmd->add_option("--guidance-share", options->guidance_share,
-                  "Share of samples drawn from the predicted region")
+                  "Share of samples drawn from the region (cgan, corridor or --guidance)")
       ->capture_default_str()
       ->check(cli::range(0.0, 1.0));
   cmd->add_option(
@@ -299,12 +314,12 @@ void setup_plan_command(CLI::App& app) {
                   "samples while the generator runs on a second core, guided once it is ready "
                   "(faster; not repeatable)")
       ->capture_default_str()
-      ->check(cli::one_of<InferenceMode>());
+      ->check(cli::one_of<guided::InferenceMode>());
   cmd->add_option("--uniform", options->uniform,
                   "The uniform samples: over the free space, or over the whole map box with "
                   "obstacles (as OMPL samples)")
       ->capture_default_str()
-      ->check(cli::one_of<UniformKind>());
+      ->check(cli::one_of<guided::UniformKind>());
   cmd->add_option("--config", options->config, "YAML file with a planner: section");
   cmd->add_option("--seed", options->seed, "Random seed")->capture_default_str();
   cmd->add_option("--iterations", options->iterations, "Iteration budget")

@@ -13,8 +13,8 @@
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/trainer.hpp"
+#include "cganrrt/guided/region.hpp"
 #include "cli_checks.hpp"
-#include "guidance.hpp"
 #include "progress.hpp"
 
 namespace cganrrt::apps {
@@ -97,14 +97,15 @@ int run_train(const TrainCommandOptions& o) {
   std::signal(SIGTERM, on_train_signal);
   options.should_stop = [] { return g_stop.load(); };
   // The paper's connectivity test on each validation prediction (RRT in the predicted region).
-  options.validation_check = [](const core::RgbImage& input, const core::RgbImage&,
-                                const core::RgbImage& output) {
-    const auto problem = problem_from_image(input);
+  const double disc_radius = config.model.disc_radius;
+  options.validation_check = [disc_radius](const core::RgbImage& input, const core::RgbImage&,
+                                           const core::RgbImage& output) {
+    const auto problem = guided::problem_from_image(input);
     if (!problem) return false;
     const core::OccupancyGrid map = core::occupancy_from_image(input);
     const core::OccupancyGrid region =
-        region_map(map, gan::region_weights(output, map), *problem, 5.0);
-    return connects_in_region(region, *problem, 20000, 1);
+        guided::region_map(map, gan::region_weights(output, map), *problem, disc_radius);
+    return guided::connects_in_region(region, *problem, 20000, 1);
   };
   // One progress bar per epoch, so its rate and ETA are the epoch's.
   std::unique_ptr<Progress> bar;

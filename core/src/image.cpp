@@ -132,7 +132,10 @@ bool png_size(std::string_view b, std::int64_t& width, std::int64_t& height) {
 
 RgbImage load_rgb_image(const std::string& path) { return decode_rgb_image(read_file(path), path); }
 
-RgbImage decode_rgb_image(std::string_view bytes, const std::string& path) {
+namespace {
+// The checks every image reader makes before decoding (empty, oversized, unknown format, a
+// header that promises more pixels than the limit), then OpenCV's decoder with `flags`.
+cv::Mat checked_decode(std::string_view bytes, const std::string& path, int flags) {
   if (bytes.empty()) throw InputError(path + ": the file is empty, expected an image");
   if (bytes.size() > std::size_t{1} << 30) {
     throw InputError(path + ": " + std::to_string(bytes.size()) +
@@ -155,7 +158,7 @@ RgbImage decode_rgb_image(std::string_view bytes, const std::string& path) {
   cv::Mat decoded;
   try {
     const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
-    decoded = cv::imdecode(raw, cv::IMREAD_COLOR);
+    decoded = cv::imdecode(raw, flags);
   } catch (const cv::Exception& e) {
     throw InputError(path + ": cannot decode the image: " + e.what());
   }
@@ -166,9 +169,33 @@ RgbImage decode_rgb_image(std::string_view bytes, const std::string& path) {
     throw InputError(path + ": image is larger than the limit of " +
                      std::to_string(kMaxImagePixels) + " pixels");
   }
+  return decoded;
+}
+}  // namespace
+
+RgbImage decode_rgb_image(std::string_view bytes, const std::string& path) {
+  const cv::Mat decoded = checked_decode(bytes, path, cv::IMREAD_COLOR);
   RgbImage out(decoded.cols, decoded.rows);
   cv::Mat rgb(decoded.rows, decoded.cols, CV_8UC3, out.pixels.data());
   cv::cvtColor(decoded, rgb, cv::COLOR_BGR2RGB);
+  return out;
+}
+
+Grid<std::uint8_t> load_gray8_image(const std::string& path) {
+  const cv::Mat decoded = checked_decode(read_file(path), path, cv::IMREAD_UNCHANGED);
+  if (decoded.depth() != CV_8U) {
+    throw InputError(path + ": a " + std::to_string(8 * decoded.elemSize1()) +
+                     "-bit image; expected 8-bit grayscale");
+  }
+  if (decoded.channels() != 1) {
+    throw InputError(path + ": a colour image (" + std::to_string(decoded.channels()) +
+                     " channels); expected 8-bit grayscale (one channel)");
+  }
+  Grid<std::uint8_t> out(decoded.cols, decoded.rows);
+  for (int y = 0; y < decoded.rows; ++y) {
+    std::memcpy(out.data() + out.index(0, y), decoded.ptr<std::uint8_t>(y),
+                static_cast<std::size_t>(decoded.cols));
+  }
   return out;
 }
 

@@ -16,6 +16,12 @@ core::Grid<std::uint8_t> green_mask(const core::RgbImage& image) {
   return mask;
 }
 
+core::Grid<std::uint8_t> positive_mask(const core::Grid<float>& weight) {
+  core::Grid<std::uint8_t> mask(weight.width(), weight.height(), 0);
+  for (std::size_t i = 0; i < weight.size(); ++i) mask.cells()[i] = weight.cells()[i] > 0;
+  return mask;
+}
+
 core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map,
                                  int grow_px) {
   CGANRRT_CHECK(output.width == map.width() && output.height == map.height(),

@@ -3,6 +3,8 @@ set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/../data)
 set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(MAKE_DIRECTORY ${OUT})
+set(BAD ${DATA}/bad)
+set(WALL --map ${DATA}/wall.png --start 8,32 --goal 56,32)
 
 # cganrrt_cli_test(<name> <exit code> <regex> [ABSENT <path>] <args...>): the run must exit with
 # <exit code>, print a line matching <regex>, and (with ABSENT) leave <path> nonexistent.
@@ -75,6 +77,34 @@ cganrrt_cli_test(datagen_unwritable 1 "cannot create the output directory"
 cganrrt_cli_test(datagen_merge_not_a_dataset 1 "no datagen.yaml"
   datagen --merge --out ${OUT}/not_a_dataset)
 
+# Guided planning whose guidance really happens (check_guided_json.py: a non-empty region, guided
+# samples from the first iteration): the classical corridor, a region brought as a PNG, and that
+# region bridged when it does not join start and goal.
+function(cganrrt_guided_test name json)
+  string(JOIN " " args ${ARGN})
+  string(JOIN " " checks ${GUIDED_CHECKS})
+  add_test(NAME cli.${name} COMMAND sh -c "$<TARGET_FILE:cganrrt> ${args} --json ${OUT}/${json} && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_guided_json.py ${OUT}/${json} ${checks}")
+  set_tests_properties(cli.${name} PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "guided-ok")
+endfunction()
+set(GUIDED_CHECKS guidance=corridor)
+cganrrt_guided_test(plan_corridor corridor.json plan ${WALL} --planner corridor-informed-rrtstar --iterations 3000)
+set(GUIDED_CHECKS bridged=1)
+cganrrt_guided_test(plan_guidance_file_bridged byo.json
+  plan ${WALL} --planner rrt --guidance ${DATA}/guidance_start_only.png --region-connect on --iterations 5000)
+set(GUIDED_CHECKS bridged=0)
+cganrrt_guided_test(plan_guidance_file byo_plain.json
+  plan ${WALL} --guidance ${DATA}/guidance_start_only.png --iterations 3000)
+cganrrt_cli_test(guidance_wrong_size 1 "guidance_32px.png: the guidance is 32x32 pixels, the map 64x64"
+  ABSENT ${OUT}/byo_bad.json plan ${WALL} --guidance ${BAD}/guidance_32px.png --json ${OUT}/byo_bad.json)
+cganrrt_cli_test(guidance_16bit 1 "guidance_16bit.png: a 16-bit image. expected 8-bit grayscale"
+  plan ${WALL} --guidance ${BAD}/guidance_16bit.png)
+cganrrt_cli_test(guidance_colour 1 "guidance_colour.png: a colour image .3 channels.. expected 8-bit"
+  plan ${WALL} --guidance ${BAD}/guidance_colour.png)
+cganrrt_cli_test(guidance_with_cgan 1 "two guidance sources cannot be mixed"
+  plan ${WALL} --planner cgan-rrtstar --guidance ${DATA}/guidance_start_only.png)
+cganrrt_cli_test(region_connect_typo 2 "--region-connect: .*maybe"
+  plan ${WALL} --region-connect maybe)
+
 # SIGKILL at random moments, restart, and compare with an uninterrupted run.
 add_test(NAME cli.datagen_kill_resume
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh datagen $<TARGET_FILE:cganrrt> ${OUT}/kill_datagen ${DATA} 6)
@@ -83,8 +113,6 @@ set_tests_properties(cli.datagen_kill_resume PROPERTIES LABELS integration
 
 # The bad-input suite: broken, huge and wrong-format maps, bad points and numbers, bad configs,
 # unwritable outputs. Each must fail with one clear line and no output left behind.
-set(BAD ${DATA}/bad)
-set(WALL --map ${DATA}/wall.png --start 8,32 --goal 56,32)
 cganrrt_cli_test(map_empty 1 "the file is empty, expected an image"
   plan --map ${BAD}/empty.png --start 1,1 --goal 5,5)
 cganrrt_cli_test(map_truncated 1 "truncated.png: not a readable image"
@@ -190,14 +218,14 @@ if(CGANRRT_WITH_TORCH)
     COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 3000 --json ${OUT}/cgan.json --heatmap ${OUT}/cgan_heat.png --image ${OUT}/cgan.png && grep -q inference_s ${OUT}/cgan.json && grep -q '\"region_grow\": 2' ${OUT}/cgan.json && test -s ${OUT}/cgan_heat.png && echo cgan-ok")
   set_tests_properties(cli.plan_cgan PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "cgan-ok"
                        FIXTURES_REQUIRED tiny_model)
-  # The prediction overlapped with planning: solves, and the JSON says how it was guided.
-  add_test(NAME cli.plan_cgan_overlap
-    COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 3000 --inference overlap --json ${OUT}/overlap.json && grep -q '\"inference\": \"overlap\"' ${OUT}/overlap.json && grep -q guided_from_iteration ${OUT}/overlap.json && echo overlap-ok")
-  set_tests_properties(cli.plan_cgan_overlap PROPERTIES LABELS integration
-                       PASS_REGULAR_EXPRESSION "overlap-ok" FIXTURES_REQUIRED tiny_model)
+  # The prediction overlapped with planning (the bundled model, so the region is not empty): the
+  # planner switches to guided samples once it is ready.
+  set(GUIDED_CHECKS scale=1)
+  cganrrt_guided_test(plan_cgan_overlap overlap.json
+    plan --map ${PROJECT_SOURCE_DIR}/maps/example.png --start 12,12 --goal 244,244 --planner cgan-rrtstar --iterations 100000 --inference overlap)
   # Table I end to end on the 64 px dataset: RRT*, CGAN-RRT* and its overlapped variant.
   add_test(NAME cli.bench_tiny
-    COMMAND sh -c "rm -rf ${OUT}/bench64 && $<TARGET_FILE:cganrrt> bench --data ${OUT}/ds64 --model ${OUT}/run64/gen.pt --problems 2 --seeds 1 --time-limit 0.2 --out ${OUT}/bench64 && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); names = set(); [names.update(v) for v in j['families'].values()]; assert names == {'rrtstar', 'cgan-rrtstar', 'cgan-rrtstar-overlap'}, names; print('bench-ok')\" ${OUT}/bench64/bench.json")
+    COMMAND sh -c "rm -rf ${OUT}/bench64 && $<TARGET_FILE:cganrrt> bench --data ${OUT}/ds64 --model ${OUT}/run64/gen.pt --problems 2 --seeds 1 --time-limit 0.2 --out ${OUT}/bench64 && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); names = set(); [names.update(v) for v in j['families'].values()]; assert names == {'rrtstar', 'cgan-rrtstar', 'cgan-rrtstar-overlap', 'corridor-rrtstar'}, names; print('bench-ok')\" ${OUT}/bench64/bench.json")
   set_tests_properties(cli.bench_tiny PROPERTIES LABELS integration
                        PASS_REGULAR_EXPRESSION "bench-ok" FIXTURES_REQUIRED tiny_model)
   cganrrt_cli_test(plan_cgan_samples 0 "solved"
@@ -208,9 +236,19 @@ if(CGANRRT_WITH_TORCH)
     COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 2000 --samples 8 --mirrored-samples --json ${OUT}/mirrored.json && grep -q '\"mirrored_samples\": true' ${OUT}/mirrored.json && echo mirrored-ok")
   set_tests_properties(cli.plan_cgan_mirrored PROPERTIES LABELS integration
                        PASS_REGULAR_EXPRESSION "mirrored-ok" FIXTURES_REQUIRED tiny_model)
-  cganrrt_cli_test(plan_cgan_wrong_size 1 "the model takes 64x64 maps"
-    plan --map ${PROJECT_SOURCE_DIR}/maps/example.png --start 12,12 --goal 244,244 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt)
-  set_tests_properties(cli.plan_cgan_wrong_size PROPERTIES FIXTURES_REQUIRED tiny_model)
+  # The bundled model on the example map (its own size) and on the 64 px wall map (scaled up to the
+  # model's 256 px), and the tiny 64 px model on the 256 px example map (reduced to 64 px): every
+  # run must be guided by a non-empty region in the map's own pixels.
+  set(GUIDED_CHECKS scale=1 size=256)
+  cganrrt_guided_test(plan_cgan_bundled bundled.json
+    plan --map ${PROJECT_SOURCE_DIR}/maps/example.png --start 12,12 --goal 244,244 --planner cgan-rrtstar --iterations 5000)
+  set(GUIDED_CHECKS scale=0.25 size=256)
+  cganrrt_guided_test(plan_cgan_scaled_up scaled_up.json
+    plan ${WALL} --planner cgan-rrtstar --iterations 3000)
+  set(GUIDED_CHECKS scale=4 size=64)
+  cganrrt_guided_test(plan_cgan_reduced reduced.json
+    plan --map ${PROJECT_SOURCE_DIR}/maps/example.png --start 12,12 --goal 244,244 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --region-connect on --iterations 5000)
+  set_tests_properties(cli.plan_cgan_reduced PROPERTIES FIXTURES_REQUIRED tiny_model)
   cganrrt_cli_test(plan_cgan_foreign_model 1 "not a readable TorchScript model"
     plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${DATA}/wall.png)
   add_test(NAME cli.train_kill_resume

@@ -5,6 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include "cganrrt/core/grid.hpp"
+
 namespace cganrrt::core {
 
 struct Rgb {
@@ -47,6 +49,9 @@ bool png_size(std::string_view bytes, std::int64_t& width, std::int64_t& height)
 RgbImage load_rgb_image(const std::string& path);
 // Decodes image bytes held in memory; `source` names them in errors.
 RgbImage decode_rgb_image(std::string_view bytes, const std::string& source);
+// Reads an 8-bit one-channel image (a grayscale PNG or PGM) as is, value per pixel. Throws
+// InputError naming the file for a 16-bit or colour image, or any failure of load_rgb_image.
+Grid<std::uint8_t> load_gray8_image(const std::string& path);
 // Encodes to PNG in memory (deterministic bytes for the same image).
 std::vector<std::uint8_t> encode_png(const RgbImage& image, int compression = 3);
 // Writes a PNG atomically (temporary file + rename). Throws InputError if it cannot be written.

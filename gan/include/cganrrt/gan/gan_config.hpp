@@ -30,6 +30,10 @@ struct ModelConfig {
   // deterministic prediction.
   bool dropout_at_inference = true;
   bool batch_stats_at_inference = true;
+  // The input convention the model is trained with: start (red) and goal (blue) discs of this
+  // radius in model pixels (datagen's render.disc_radius). It travels in gen.pt's metadata, so a
+  // planner draws the discs as the model saw them.
+  double disc_radius = 5.0;
   template <class A>
   void serialize(A& a) {
     a.visit("image_size", image_size, core::between(16, 4096));
@@ -41,6 +45,7 @@ struct ModelConfig {
     a.visit("dropout", dropout, core::between(0, 0.95));
     a.visit("dropout_at_inference", dropout_at_inference);
     a.visit("batch_stats_at_inference", batch_stats_at_inference);
+    a.visit("disc_radius", disc_radius, core::positive());
   }
   // Throws core::ConfigError naming `source` for sizes the networks cannot take.
   void validate(const std::string& source) const;

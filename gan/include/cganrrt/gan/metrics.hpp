@@ -12,6 +12,8 @@ namespace cganrrt::gan {
 inline bool is_green(core::Rgb c) { return c.g >= 128 && c.g >= c.r + 64 && c.g >= c.b + 64; }
 
 core::Grid<std::uint8_t> green_mask(const core::RgbImage& image);
+// 1 where a weight is positive: a sampling region as a mask, to score against green_mask.
+core::Grid<std::uint8_t> positive_mask(const core::Grid<float>& weight);
 
 // Sampling weights from a generator output: 1 on green pixels that are free in `map`, 0 elsewhere
 // (never on a real obstacle). `grow_px` > 0 then adds every free pixel within that many pixels of

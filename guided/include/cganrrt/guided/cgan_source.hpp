@@ -1,0 +1,57 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "cganrrt/guided/model_view.hpp"
+#include "cganrrt/guided/region.hpp"
+
+namespace cganrrt::guided {
+
+struct CganOptions {
+  std::string model;  // gen.pt; empty: default_model_path()
+  std::string device = "cpu";
+  bool dropout = true;      // the paper keeps dropout and batch statistics on when predicting
+  bool batch_stats = true;  // off for both: a deterministic prediction
+  // Generator samples merged per prediction: a pixel's weight is the share of samples that drew
+  // it green. 1 is the paper's single prediction.
+  int samples = 1;
+  // With samples > 1: sample i runs on the input under the (i mod 8)-th symmetry of the square
+  // (none, left-right, upside down, both, then the same four followed by a transpose) and its
+  // output is taken back before merging, so the samples err in different places.
+  bool mirrored = false;
+  Reduction reduction = Reduction::kAny;  // how a map larger than the model is reduced
+};
+
+// A generator's predicted region (the paper's green pixels), for maps of any size: the map is
+// fitted to the model's input (fit_view, reduce_map), the start and goal discs are drawn at the
+// model's scale with the radius the model was trained with, and the green pixels come back to map
+// pixels on real free space (weight_to_map). The source owns the loaded model.
+class CganSource : public RegionSource {
+ public:
+  // Throws core::InputError naming the file for a missing or foreign model, and when this
+  // cganrrt was built without LibTorch.
+  explicit CganSource(const CganOptions& options);
+  ~CganSource() override;
+  CganSource(const CganSource&) = delete;
+  CganSource& operator=(const CganSource&) = delete;
+
+  Region region(const core::OccupancyGrid& map, const planner::Problem& problem) override;
+  void seed(std::uint64_t seed) override;
+  void prepare_thread() override;
+  std::string describe() const override { return path_; }
+
+  const std::string& path() const { return path_; }
+  int image_size() const;
+  double disc_radius() const;  // in model pixels, from the model's metadata
+
+ private:
+  struct Impl;
+  std::string path_;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The model used when none is named: $CGANRRT_MODEL, else the bundled default model.
+std::string default_model_path();
+
+}  // namespace cganrrt::guided

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cganrrt/guided/region.hpp"
+
+namespace cganrrt::guided {
+
+// Exact-as-cheap grid distances from one pixel over the free space: Dijkstra over 8-connected
+// free pixels, diagonal steps sqrt(2) and only where both pixels beside them are free (the
+// collision rule of core::OccupancyGrid). +inf where unreachable. Pixel centres are the nodes.
+std::vector<float> grid_distances(const core::OccupancyGrid& map, int x, int y);
+
+struct CorridorOptions {
+  // Region = pixels with d_s + d_g <= (1 + slack) min(d_s + d_g). Grid distances overrate
+  // Euclidean ones by up to 8% (8-connected moves), so the slack covers that and the detours of
+  // the optimal path's neighbourhood. Chosen on validation maps (docs/gan.md).
+  double slack = 0.1;
+};
+
+// The classical baseline for learned guidance: the near-optimal corridor between start and goal
+// from exact grid distances (two Dijkstra searches), in the spirit of TransPath's focal map
+// d* / (d_s + d_g). It always joins start and goal when they are connected at all.
+class CorridorSource final : public RegionSource {
+ public:
+  explicit CorridorSource(CorridorOptions options = {});
+  Region region(const core::OccupancyGrid& map, const planner::Problem& problem) override;
+  std::string describe() const override;
+
+ private:
+  CorridorOptions options_;
+};
+
+}  // namespace cganrrt::guided

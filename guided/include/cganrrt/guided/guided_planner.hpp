@@ -1,0 +1,144 @@
+#pragma once
+
+#include <array>
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <functional>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <utility>
+
+#include "cganrrt/guided/region.hpp"
+#include "cganrrt/planner/sampler.hpp"
+#include "cganrrt/planner/termination.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+
+namespace cganrrt::guided {
+
+// The planners on offer: a connection strategy, informed or not, and where guidance comes from.
+enum class PlannerKind {
+  kRrt,
+  kRrtStar,
+  kInformedRrtStar,
+  kCganRrt,
+  kCganRrtStar,
+  kCganInformedRrtStar,
+  kCorridorRrt,
+  kCorridorRrtStar,
+  kCorridorInformedRrtStar
+};
+constexpr std::array<std::pair<PlannerKind, std::string_view>, 9> enum_names(PlannerKind) {
+  return {{{PlannerKind::kRrt, "rrt"},
+           {PlannerKind::kRrtStar, "rrtstar"},
+           {PlannerKind::kInformedRrtStar, "informed-rrtstar"},
+           {PlannerKind::kCganRrt, "cgan-rrt"},
+           {PlannerKind::kCganRrtStar, "cgan-rrtstar"},
+           {PlannerKind::kCganInformedRrtStar, "cgan-informed-rrtstar"},
+           {PlannerKind::kCorridorRrt, "corridor-rrt"},
+           {PlannerKind::kCorridorRrtStar, "corridor-rrtstar"},
+           {PlannerKind::kCorridorInformedRrtStar, "corridor-informed-rrtstar"}}};
+}
+// Where a planner's guidance comes from (kNone: uniform, or a region the caller brings).
+enum class GuidanceKind { kNone, kCgan, kCorridor };
+GuidanceKind guidance_of(PlannerKind kind);
+bool is_informed(PlannerKind kind);
+planner::Connection connection_of(PlannerKind kind);
+// Throws core::InputError listing the choices.
+PlannerKind parse_planner_kind(const std::string& text);
+
+// The uniform part of every sampler: over the free space (the default), or over the map's whole
+// box, obstacles included, as OMPL samples (a draw in an obstacle still steers the tree toward it).
+enum class UniformKind { kFree, kBox };
+constexpr std::array<std::pair<UniformKind, std::string_view>, 2> enum_names(UniformKind) {
+  return {{{UniformKind::kFree, "free"}, {UniformKind::kBox, "box"}}};
+}
+
+// How a guided run spends the time its region takes.
+enum class InferenceMode {
+  kBefore,   // make the region, then plan (the paper): the run's times include the region's time
+  kOverlap,  // make the region on a worker thread while the planner starts with unguided
+             // samples; guided samples from the moment it is ready. Less wall time on two or
+             // more cores; not repeatable run to run (the switch moment depends on timing).
+};
+constexpr std::array<std::pair<InferenceMode, std::string_view>, 2> enum_names(InferenceMode) {
+  return {{{InferenceMode::kBefore, "before"}, {InferenceMode::kOverlap, "overlap"}}};
+}
+
+// One long-lived thread that makes regions while planning goes on. The thread is made and
+// prepared (RegionSource::prepare_thread) once, in the constructor: LibTorch sets itself up per
+// thread, and a fresh thread's first prediction costs ~100 ms.
+class InferenceThread {
+ public:
+  explicit InferenceThread(RegionSource& source);
+  ~InferenceThread();  // runs the queued jobs, then joins
+  InferenceThread(const InferenceThread&) = delete;
+  InferenceThread& operator=(const InferenceThread&) = delete;
+  // The future rethrows what the job threw.
+  std::future<void> submit(std::function<void()> job);
+
+ private:
+  void loop();
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<std::packaged_task<void()>> jobs_;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+// Everything a guided planning run is configured by.
+struct GuidedConfig {
+  planner::PlannerConfig planner;
+  // The sampler stack: share of guided draws, informed, goal bias, the uniform part. Its
+  // `heatmap` is ignored: the region is the heatmap.
+  planner::Guidance sampling;
+  RegionShaping shaping;
+  InferenceMode inference = InferenceMode::kBefore;
+};
+
+struct GuidedRun {
+  planner::PlanResult result;  // times include the region's time (or the head start it cost)
+  std::optional<Region> region;
+  bool region_empty = false;              // the region had no mass: the run sampled uniformly
+  std::size_t guided_from_iteration = 0;  // first iteration with guided samples; 0 = none
+};
+
+// Guided planning, the method itself: a region source, the region shaped into a sampler, and the
+// tree planner, predicting first or overlapped. Reusable across maps and problems (the worker
+// thread of overlapped runs is made once).
+class GuidedPlanner {
+ public:
+  // `source` null: plain (unguided) planning. The source is not owned and must outlive this.
+  GuidedPlanner(GuidedConfig config, RegionSource* source);
+  ~GuidedPlanner();
+  GuidedPlanner(const GuidedPlanner&) = delete;
+  GuidedPlanner& operator=(const GuidedPlanner&) = delete;
+
+  // One run. `stop` is the termination without a time budget; `time_limit` (seconds) bounds the
+  // whole run, the region's time included. A region without mass falls back to uniform sampling
+  // (GuidedRun::region_empty). Throws what the source throws (core::InputError for a map it
+  // cannot take); "no path" is a status, as in planner::TreePlanner.
+  GuidedRun plan(const core::OccupancyGrid& map, const planner::Problem& problem,
+                 const planner::Termination& stop, double time_limit, core::Rng& rng);
+
+  // The tree planner of the last run (its map must still be alive), e.g. for drawing.
+  const planner::TreePlanner& last_planner() const;
+  const GuidedConfig& config() const { return config_; }
+
+ private:
+  GuidedConfig config_;
+  RegionSource* source_;
+  std::unique_ptr<InferenceThread> worker_;
+  std::unique_ptr<planner::TreePlanner> tree_planner_;
+};
+
+// Adds a region's time to a run's times (total, first solution, improvements): a user of a
+// guided planner waits for both.
+void add_guidance_time(planner::PlanResult& result, double seconds);
+
+}  // namespace cganrrt::guided

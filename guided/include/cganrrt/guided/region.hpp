@@ -1,0 +1,76 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "cganrrt/core/grid.hpp"
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/guided/model_view.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+
+namespace cganrrt::guided {
+
+// A sampling region for one problem, in the map's own pixels. The seam between whatever makes
+// guidance (a generator, a classical corridor, a file, a test fixture) and the planner.
+struct Region {
+  core::Grid<float> weight;  // per map pixel, >= 0; 0 = never sampled; 0 on every obstacle
+  // Start and goal discs of this radius (map pixels) count as inside the region: a generator
+  // sees them drawn on its input and never paints them green.
+  double disc_radius = 0.0;
+  core::RgbImage output;          // a generator's image at the model's size; empty otherwise
+  std::optional<ModelView> view;  // how the map was fitted to a model's input
+  std::size_t bridge_px = 0;      // pixels added by connect_region
+  double guidance_s = 0.0;        // making it: input, inference, mapping back, shaping
+};
+
+// Where guidance comes from. region() may run on a worker thread while a planner runs.
+class RegionSource {
+ public:
+  virtual ~RegionSource() = default;
+  // The raw region, before shaping. Throws core::InputError for a map it cannot take.
+  virtual Region region(const core::OccupancyGrid& map, const planner::Problem& problem) = 0;
+  // Seeds the source's randomness (a generator's dropout noise) so a region can be repeated.
+  virtual void seed(std::uint64_t /*seed*/) {}
+  // Called once on a fresh worker thread before it calls region() (overlapped planning).
+  virtual void prepare_thread() {}
+  // A short name for logs and records (a model's path, "corridor", a file).
+  virtual std::string describe() const = 0;
+};
+
+// How a raw region becomes the sampled one: grown through free space, then bridged.
+struct RegionShaping {
+  // Growth through free space (gan::grow_region), in model pixels: a region made on a model view
+  // of scale s grows round(grow_px * max(1, s)) map pixels, one without a view grow_px.
+  int grow_px = 0;
+  bool connect = false;  // connect_region when the region does not join start and goal
+};
+// Applies `shaping` in place; its time is added to region.guidance_s.
+void shape_region(Region& region, const core::OccupancyGrid& map, const planner::Problem& problem,
+                  const RegionShaping& shaping);
+
+// The region as a map: free where the weight is positive on real free space or inside the start
+// and goal discs; everything else is an obstacle.
+core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<float>& weight,
+                               const planner::Problem& problem, double disc_radius);
+
+// When the region (with the discs) does not join the start's pixel to the goal's, adds the
+// cheapest bridge through real free space: a 0-1 breadth-first search over 8-connected free
+// pixels (a diagonal step only where both pixels beside it are free, so the bridge never slips
+// between diagonal obstacles) in which region pixels cost 0 and other free pixels 1. The bridge's
+// pixels, with their free 4-neighbours so that it is wide enough to plan through, get weight 1.
+// Returns the number of pixels added (0 when already joined).
+std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid& map,
+                           const planner::Problem& problem, double disc_radius);
+
+// The paper's connectivity test: our RRT (step 6) restricted to `region` connects start and goal
+// within `iterations`.
+bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,
+                        std::size_t iterations, std::uint64_t seed);
+
+// Start and goal read back from an input image: the centroids of its red and blue discs.
+std::optional<planner::Problem> problem_from_image(const core::RgbImage& input);
+
+}  // namespace cganrrt::guided

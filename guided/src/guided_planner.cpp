@@ -1,0 +1,148 @@
+#include "cganrrt/guided/guided_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/error.hpp"
+
+namespace cganrrt::guided {
+
+GuidanceKind guidance_of(PlannerKind k) {
+  switch (k) {
+    case PlannerKind::kCganRrt:
+    case PlannerKind::kCganRrtStar:
+    case PlannerKind::kCganInformedRrtStar:
+      return GuidanceKind::kCgan;
+    case PlannerKind::kCorridorRrt:
+    case PlannerKind::kCorridorRrtStar:
+    case PlannerKind::kCorridorInformedRrtStar:
+      return GuidanceKind::kCorridor;
+    default:
+      return GuidanceKind::kNone;
+  }
+}
+bool is_informed(PlannerKind k) {
+  return k == PlannerKind::kInformedRrtStar || k == PlannerKind::kCganInformedRrtStar ||
+         k == PlannerKind::kCorridorInformedRrtStar;
+}
+planner::Connection connection_of(PlannerKind k) {
+  return k == PlannerKind::kRrt || k == PlannerKind::kCganRrt || k == PlannerKind::kCorridorRrt
+             ? planner::Connection::kRrt
+             : planner::Connection::kRrtStar;
+}
+PlannerKind parse_planner_kind(const std::string& text) {
+  if (const auto k = core::parse_enum<PlannerKind>(text)) return *k;
+  throw core::InputError("--planner: expected one of " + core::enum_choices<PlannerKind>() +
+                         ", got '" + text + "'");
+}
+
+void add_guidance_time(planner::PlanResult& result, double seconds) {
+  result.time_s += seconds;
+  if (result.first_solution) result.first_solution->time_s += seconds;
+  for (auto& m : result.improvements) m.time_s += seconds;
+}
+
+InferenceThread::InferenceThread(RegionSource& source) : thread_([this] { loop(); }) {
+  submit([&source] { source.prepare_thread(); }).get();
+}
+
+InferenceThread::~InferenceThread() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_one();
+  thread_.join();
+}
+
+std::future<void> InferenceThread::submit(std::function<void()> job) {
+  std::packaged_task<void()> task(std::move(job));
+  std::future<void> done = task.get_future();
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    jobs_.push_back(std::move(task));
+  }
+  wake_.notify_one();
+  return done;
+}
+
+void InferenceThread::loop() {
+  for (;;) {
+    std::packaged_task<void()> task;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
+      if (jobs_.empty()) return;
+      task = std::move(jobs_.front());
+      jobs_.pop_front();
+    }
+    task();
+  }
+}
+
+GuidedPlanner::GuidedPlanner(GuidedConfig config, RegionSource* source)
+    : config_(std::move(config)), source_(source) {
+  config_.sampling.heatmap = nullptr;
+  if (source_ != nullptr && config_.inference == InferenceMode::kOverlap) {
+    worker_ = std::make_unique<InferenceThread>(*source_);
+  }
+}
+GuidedPlanner::~GuidedPlanner() = default;
+
+const planner::TreePlanner& GuidedPlanner::last_planner() const {
+  CGANRRT_CHECK(tree_planner_ != nullptr, "GuidedPlanner: no run yet");
+  return *tree_planner_;
+}
+
+GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Problem& problem,
+                              const planner::Termination& stop, double time_limit, core::Rng& rng) {
+  tree_planner_ = std::make_unique<planner::TreePlanner>(map, config_.planner);
+  GuidedRun run;
+  // The region, shaped, as the sampler's heatmap; false when it has no mass.
+  const auto make_region = [&] {
+    Region r = source_->region(map, problem);
+    shape_region(r, map, problem, config_.shaping);
+    run.region = std::move(r);
+    run.region_empty = !planner::HeatmapSampler::has_mass(run.region->weight);
+    return !run.region_empty;
+  };
+  planner::Guidance guidance = config_.sampling;
+  if (source_ == nullptr || config_.inference == InferenceMode::kBefore) {
+    if (source_ != nullptr && make_region()) {
+      guidance.heatmap = &run.region->weight;
+      run.guided_from_iteration = 1;
+    }
+    const double region_s = run.region ? run.region->guidance_s : 0.0;
+    const auto sampler = planner::make_sampler(map, guidance);
+    run.result = tree_planner_->solve(
+        problem, *sampler, rng, stop | planner::seconds(std::max(1e-3, time_limit - region_s)));
+    add_guidance_time(run.result, region_s);
+    return run;
+  }
+  // The planner starts on the unguided sampler while the worker makes the region and hands the
+  // guided sampler over. The time from queuing the job to the planner's start is added to the run.
+  const auto t0 = std::chrono::steady_clock::now();
+  planner::HandoverSampler sampler(planner::make_sampler(map, guidance));
+  std::future<void> done = worker_->submit([&] {
+    if (!make_region()) return;
+    planner::Guidance g = guidance;
+    g.heatmap = &run.region->weight;
+    sampler.hand_over(planner::make_sampler(map, g));
+  });
+  const double head_start =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  try {
+    run.result = tree_planner_->solve(
+        problem, sampler, rng, stop | planner::seconds(std::max(1e-3, time_limit - head_start)));
+  } catch (...) {
+    done.wait();
+    throw;
+  }
+  done.get();  // the region (or what making it threw)
+  add_guidance_time(run.result, head_start);
+  run.guided_from_iteration = sampler.handover_iteration();
+  return run;
+}
+
+}  // namespace cganrrt::guided

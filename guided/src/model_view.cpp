@@ -1,0 +1,117 @@
+#include "cganrrt/guided/model_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cganrrt/core/error.hpp"
+
+namespace cganrrt::guided {
+
+ModelView fit_view(int map_width, int map_height, int size) {
+  CGANRRT_CHECK(map_width > 0 && map_height > 0 && size > 0,
+                "fit_view: sizes must be positive, got " << map_width << "x" << map_height
+                                                         << " into " << size);
+  ModelView v;
+  const int side = std::max(map_width, map_height);
+  v.size = size;
+  v.scale = static_cast<double>(side) / size;
+  v.pad_x = (side - map_width) / 2;
+  v.pad_y = (side - map_height) / 2;
+  v.map_width = map_width;
+  v.map_height = map_height;
+  return v;
+}
+
+namespace {
+// Map pixel range [lo, hi) covered by view pixels' boxes along one axis: the box [u s, (u+1) s)
+// of the square, shifted by the padding.
+struct Span {
+  int lo;
+  int hi;
+};
+Span touched(int u, double s, int pad) {
+  const double a = u * s - pad;
+  const double b = (u + 1) * s - pad;
+  return {static_cast<int>(std::floor(a)), static_cast<int>(std::ceil(b))};
+}
+Span centred(int u, double s, int pad) {
+  // Pixels whose centre x + 0.5 lies in [a, b).
+  const double a = u * s - pad;
+  const double b = (u + 1) * s - pad;
+  return {static_cast<int>(std::ceil(a - 0.5)), static_cast<int>(std::ceil(b - 0.5))};
+}
+}  // namespace
+
+core::OccupancyGrid reduce_map(const core::OccupancyGrid& map, const ModelView& view,
+                               Reduction reduction) {
+  CGANRRT_CHECK(map.width() == view.map_width && map.height() == view.map_height,
+                "reduce_map: the view was fitted to a " << view.map_width << "x" << view.map_height
+                                                        << " map");
+  core::OccupancyGrid out(view.size, view.size);
+  const double s = view.scale;
+  for (int v = 0; v < view.size; ++v) {
+    for (int u = 0; u < view.size; ++u) {
+      bool occupied = false;
+      if (s <= 1.0 || reduction != Reduction::kAny) {
+        // Count the map pixels whose centres the box holds (the one under the centre for s <= 1).
+        Span xs = centred(u, s, view.pad_x);
+        Span ys = centred(v, s, view.pad_y);
+        if (s <= 1.0) {
+          const core::Point2 c{(u + 0.5) * s - view.pad_x, (v + 0.5) * s - view.pad_y};
+          xs = {static_cast<int>(std::floor(c.x)), static_cast<int>(std::floor(c.x)) + 1};
+          ys = {static_cast<int>(std::floor(c.y)), static_cast<int>(std::floor(c.y)) + 1};
+        }
+        int n = 0;
+        int blocked = 0;
+        for (int y = ys.lo; y < ys.hi; ++y) {
+          for (int x = xs.lo; x < xs.hi; ++x) {
+            ++n;
+            blocked += map.occupied(x, y);  // the margin outside the map is obstacle
+          }
+        }
+        if (s <= 1.0 || reduction == Reduction::kMajority) {
+          occupied = n == 0 || 2 * blocked >= n;
+        } else {
+          occupied = blocked == n;
+        }
+      } else {
+        const Span xs = touched(u, s, view.pad_x);
+        const Span ys = touched(v, s, view.pad_y);
+        for (int y = ys.lo; y < ys.hi && !occupied; ++y) {
+          for (int x = xs.lo; x < xs.hi && !occupied; ++x) occupied = map.occupied(x, y);
+        }
+      }
+      out.set_occupied(u, v, occupied);
+    }
+  }
+  out.update_clearance();
+  return out;
+}
+
+core::Grid<float> weight_to_map(const core::Grid<float>& view_weight, const ModelView& view,
+                                const core::OccupancyGrid& map) {
+  CGANRRT_CHECK(view_weight.width() == view.size && view_weight.height() == view.size,
+                "weight_to_map: expected a " << view.size << "x" << view.size << " weight");
+  core::Grid<float> out(map.width(), map.height(), 0.0f);
+  // The view column of each map column (and row), computed once.
+  const auto lookup = [&](int n, int pad) {
+    std::vector<int> index(static_cast<std::size_t>(n));
+    for (int x = 0; x < n; ++x) {
+      const int u = static_cast<int>(std::floor((x + 0.5 + pad) / view.scale));
+      index[static_cast<std::size_t>(x)] = std::clamp(u, 0, view.size - 1);
+    }
+    return index;
+  };
+  const std::vector<int> us = lookup(map.width(), view.pad_x);
+  const std::vector<int> vs = lookup(map.height(), view.pad_y);
+  for (int y = 0; y < map.height(); ++y) {
+    const int v = vs[static_cast<std::size_t>(y)];
+    for (int x = 0; x < map.width(); ++x) {
+      if (map.occupied(x, y)) continue;
+      out(x, y) = view_weight(us[static_cast<std::size_t>(x)], v);
+    }
+  }
+  return out;
+}
+
+}  // namespace cganrrt::guided

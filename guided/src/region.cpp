@@ -1,0 +1,162 @@
+#include "cganrrt/guided/region.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <vector>
+
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/gan/metrics.hpp"
+
+namespace cganrrt::guided {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+bool in_disc(int x, int y, const planner::Problem& problem, double r) {
+  const core::Point2 c{x + 0.5, y + 0.5};
+  return core::distance(c, problem.start) <= r || core::distance(c, problem.goal) <= r;
+}
+}  // namespace
+
+void shape_region(Region& region, const core::OccupancyGrid& map, const planner::Problem& problem,
+                  const RegionShaping& shaping) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (shaping.grow_px > 0) {
+    const double scale = region.view ? std::max(1.0, region.view->scale) : 1.0;
+    gan::grow_region(region.weight, map, static_cast<int>(std::lround(shaping.grow_px * scale)));
+  }
+  if (shaping.connect) {
+    region.bridge_px = connect_region(region.weight, map, problem, region.disc_radius);
+  }
+  region.guidance_s += seconds_since(t0);
+}
+
+core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<float>& weight,
+                               const planner::Problem& problem, double disc_radius) {
+  core::OccupancyGrid region(map.width(), map.height());
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      const bool free =
+          !map.occupied(x, y) && (weight(x, y) > 0 || in_disc(x, y, problem, disc_radius));
+      region.set_occupied(x, y, !free);
+    }
+  }
+  region.update_clearance();
+  return region;
+}
+
+std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid& map,
+                           const planner::Problem& problem, double disc_radius) {
+  const int w = map.width();
+  const int h = map.height();
+  const auto cell = [&](core::Point2 p) {
+    return std::pair<int, int>{std::clamp(static_cast<int>(std::floor(p.x)), 0, w - 1),
+                               std::clamp(static_cast<int>(std::floor(p.y)), 0, h - 1)};
+  };
+  const auto [sx, sy] = cell(problem.start);
+  const auto [gx, gy] = cell(problem.goal);
+  if (map.occupied(sx, sy) || map.occupied(gx, gy)) return 0;
+  // Per pixel: 0 obstacle, 1 free, 2 free and inside the region (or a disc).
+  std::vector<std::uint8_t> kind(static_cast<std::size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      kind[static_cast<std::size_t>(y) * w + x] =
+          map.occupied(x, y)                                        ? 0
+          : weight(x, y) > 0 || in_disc(x, y, problem, disc_radius) ? 2
+                                                                    : 1;
+    }
+  }
+  const auto inside = [&](int x, int y) { return kind[static_cast<std::size_t>(y) * w + x] == 2; };
+  constexpr std::uint32_t kUnseen = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> cost(static_cast<std::size_t>(w) * h, kUnseen);
+  std::vector<std::uint32_t> parent(cost.size(), kUnseen);
+  std::deque<std::uint32_t> queue;
+  const auto index = [w](int x, int y) { return static_cast<std::uint32_t>(y) * w + x; };
+  const std::uint32_t source = index(sx, sy);
+  const std::uint32_t target = index(gx, gy);
+  cost[source] = 0;
+  queue.push_back(source);
+  constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  std::vector<std::uint32_t> done(cost.size(), 0);
+  while (!queue.empty()) {
+    const std::uint32_t i = queue.front();
+    queue.pop_front();
+    if (done[i]) continue;
+    done[i] = 1;
+    if (i == target) break;
+    const int x = static_cast<int>(i % w);
+    const int y = static_cast<int>(i / w);
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k];
+      const int ny = y + kDy[k];
+      if (map.occupied(nx, ny)) continue;  // also off the map
+      if (k >= 4 && (map.occupied(nx, y) || map.occupied(x, ny))) continue;
+      const std::uint32_t j = index(nx, ny);
+      const std::uint32_t step = inside(nx, ny) ? 0 : 1;
+      if (cost[i] + step >= cost[j]) continue;
+      cost[j] = cost[i] + step;
+      parent[j] = i;
+      if (step == 0) {
+        queue.push_front(j);
+      } else {
+        queue.push_back(j);
+      }
+    }
+  }
+  if (cost[target] == kUnseen || cost[target] == 0) return 0;
+  // Walk back from the goal, adding the bridge's pixels and their free 4-neighbours.
+  std::size_t added = 0;
+  const auto add = [&](int x, int y) {
+    if (map.occupied(x, y) || weight(x, y) > 0) return;
+    weight(x, y) = 1.0f;
+    ++added;
+  };
+  for (std::uint32_t i = target; i != source && i != kUnseen; i = parent[i]) {
+    const int x = static_cast<int>(i % w);
+    const int y = static_cast<int>(i / w);
+    if (inside(x, y)) continue;
+    add(x, y);
+    for (int k = 0; k < 4; ++k) add(x + kDx[k], y + kDy[k]);
+  }
+  return added;
+}
+
+bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,
+                        std::size_t iterations, std::uint64_t seed) {
+  planner::PlannerConfig config;
+  config.connection = planner::Connection::kRrt;
+  planner::TreePlanner rrt(region, config);
+  planner::UniformSampler uniform(region);
+  core::Rng rng(seed);
+  return rrt.solve(problem, uniform, rng,
+                   planner::first_solution() | planner::iterations(iterations))
+             .status == planner::PlanStatus::kSolved;
+}
+
+std::optional<planner::Problem> problem_from_image(const core::RgbImage& input) {
+  double sx = 0, sy = 0, gx = 0, gy = 0;
+  int ns = 0, ng = 0;
+  for (int y = 0; y < input.height; ++y) {
+    for (int x = 0; x < input.width; ++x) {
+      const core::Rgb c = input.at(x, y);
+      if (c == core::colors::kStart) {
+        sx += x + 0.5;
+        sy += y + 0.5;
+        ++ns;
+      } else if (c == core::colors::kGoal) {
+        gx += x + 0.5;
+        gy += y + 0.5;
+        ++ng;
+      }
+    }
+  }
+  if (ns == 0 || ng == 0) return std::nullopt;
+  return planner::Problem{{sx / ns, sy / ns}, {gx / ng, gy / ng}};
+}
+
+}  // namespace cganrrt::guided

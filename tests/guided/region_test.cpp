@@ -1,0 +1,184 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <deque>
+#include <limits>
+
+#include "cganrrt/guided/corridor.hpp"
+#include "cganrrt/guided/region.hpp"
+#include "cganrrt/planner/optimum.hpp"
+#include "support/ascii_map.hpp"
+
+namespace cganrrt::guided {
+namespace {
+
+// Whether the free pixels of `region` join the pixels of a and b, 4-connected (the oracle: a
+// 4-connected chain of free pixels is always plannable through).
+bool joined(const core::OccupancyGrid& region, core::Point2 a, core::Point2 b) {
+  const int w = region.width();
+  std::vector<char> seen(static_cast<std::size_t>(w) * region.height(), 0);
+  std::deque<std::pair<int, int>> open{{static_cast<int>(a.x), static_cast<int>(a.y)}};
+  const auto target = std::pair<int, int>{static_cast<int>(b.x), static_cast<int>(b.y)};
+  while (!open.empty()) {
+    const auto [x, y] = open.front();
+    open.pop_front();
+    if (region.occupied(x, y) || seen[static_cast<std::size_t>(y) * w + x]) continue;
+    seen[static_cast<std::size_t>(y) * w + x] = 1;
+    if (std::pair<int, int>{x, y} == target) return true;
+    open.push_back({x + 1, y});
+    open.push_back({x - 1, y});
+    open.push_back({x, y + 1});
+    open.push_back({x, y - 1});
+  }
+  return false;
+}
+
+std::size_t count_positive(const core::Grid<float>& w) {
+  std::size_t n = 0;
+  for (const float v : w.cells()) n += v > 0;
+  return n;
+}
+
+TEST(ConnectRegion, BridgesABrokenRegionThroughFreeSpaceOnly) {
+  for (const auto& fixture : {testing::fixture_single_wall(), testing::fixture_narrow_passage(),
+                              testing::fixture_bugtrap(), testing::fixture_empty()}) {
+    const planner::Problem problem{fixture.start, fixture.goal};
+    // A region that holds the start's column alone.
+    core::Grid<float> weight(fixture.map.width(), fixture.map.height(), 0.0f);
+    for (int y = 0; y < fixture.map.height(); ++y) {
+      const int x = static_cast<int>(fixture.start.x);
+      if (!fixture.map.occupied(x, y)) weight(x, y) = 1.0f;
+    }
+    ASSERT_FALSE(joined(region_map(fixture.map, weight, problem, 0), problem.start, problem.goal));
+    const std::size_t before = count_positive(weight);
+    const std::size_t added = connect_region(weight, fixture.map, problem, 0);
+    EXPECT_GT(added, 0u);
+    EXPECT_EQ(count_positive(weight), before + added);
+    const core::OccupancyGrid region = region_map(fixture.map, weight, problem, 0);
+    EXPECT_TRUE(joined(region, problem.start, problem.goal));
+    EXPECT_TRUE(connects_in_region(region, problem, 20000, 1));
+    for (int y = 0; y < fixture.map.height(); ++y) {
+      for (int x = 0; x < fixture.map.width(); ++x) {
+        if (fixture.map.occupied(x, y)) {
+          EXPECT_EQ(weight(x, y), 0.0f) << x << "," << y;
+        }
+      }
+    }
+    // Joined now: a second call adds nothing.
+    EXPECT_EQ(connect_region(weight, fixture.map, problem, 0), 0u);
+  }
+}
+
+TEST(ConnectRegion, NeverCrossesADiagonalGapAndLeavesUnreachableGoalsAlone) {
+  // The only way across is a diagonal slip between two obstacle pixels, which the collision rule
+  // forbids.
+  const auto m = testing::ascii_map({
+      "####S...",
+      "...#....",
+      "...#....",
+      "####....",
+      "....####",
+      "....#...",
+      "G...#...",
+  });
+  core::Grid<float> weight(m.map.width(), m.map.height(), 0.0f);
+  EXPECT_EQ(connect_region(weight, m.map, {m.start, m.goal}, 0), 0u);
+  EXPECT_EQ(count_positive(weight), 0u);
+  const auto enclosed = testing::fixture_enclosed_goal();
+  core::Grid<float> w2(enclosed.map.width(), enclosed.map.height(), 0.0f);
+  EXPECT_EQ(connect_region(w2, enclosed.map, {enclosed.start, enclosed.goal}, 0), 0u);
+}
+
+TEST(ConnectRegion, DiscsCountAsInside) {
+  const auto m = testing::fixture_empty();  // 16 x 8, start and goal in opposite corners
+  core::Grid<float> weight(m.map.width(), m.map.height(), 0.0f);
+  // Discs so large that they overlap: already joined.
+  EXPECT_EQ(connect_region(weight, m.map, {m.start, m.goal}, 9.0), 0u);
+  EXPECT_GT(connect_region(weight, m.map, {m.start, m.goal}, 1.0), 0u);
+}
+
+// Bellman-Ford over the same 8-connected moves: the oracle of grid_distances.
+std::vector<float> brute_distances(const core::OccupancyGrid& map, int x0, int y0) {
+  const int w = map.width();
+  const int h = map.height();
+  std::vector<float> d(static_cast<std::size_t>(w) * h, std::numeric_limits<float>::infinity());
+  if (map.occupied(x0, y0)) return d;
+  d[static_cast<std::size_t>(y0) * w + x0] = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (map.occupied(x, y)) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = x + dx;
+            const int ny = y + dy;
+            if ((dx == 0 && dy == 0) || map.occupied(nx, ny)) continue;
+            if (dx != 0 && dy != 0 && (map.occupied(nx, y) || map.occupied(x, ny))) continue;
+            const float step = dx != 0 && dy != 0 ? 1.41421356f : 1.0f;
+            float& here = d[static_cast<std::size_t>(y) * w + x];
+            const float there = d[static_cast<std::size_t>(ny) * w + nx] + step;
+            if (there < here - 1e-6f) {
+              here = there;
+              changed = true;
+            }
+          }
+        }
+      }
+    }
+  }
+  return d;
+}
+
+TEST(Corridor, GridDistancesMatchBruteForce) {
+  for (const auto& f : {testing::fixture_bugtrap(), testing::fixture_narrow_passage(),
+                        testing::fixture_enclosed_goal()}) {
+    const int x = static_cast<int>(f.start.x);
+    const int y = static_cast<int>(f.start.y);
+    const std::vector<float> fast = grid_distances(f.map, x, y);
+    const std::vector<float> slow = brute_distances(f.map, x, y);
+    ASSERT_EQ(fast.size(), slow.size());
+    for (std::size_t i = 0; i < fast.size(); ++i) {
+      if (std::isinf(slow[i])) {
+        EXPECT_TRUE(std::isinf(fast[i])) << i;
+      } else {
+        EXPECT_NEAR(fast[i], slow[i], 1e-4) << i;
+      }
+    }
+  }
+}
+
+TEST(Corridor, HoldsTheOptimalPathAndJoinsStartAndGoal) {
+  for (const auto& f : {testing::fixture_bugtrap(), testing::fixture_narrow_passage(),
+                        testing::fixture_single_wall()}) {
+    const planner::Problem problem{f.start, f.goal};
+    CorridorSource corridor(CorridorOptions{0.1});
+    const Region r = corridor.region(f.map, problem);
+    const core::OccupancyGrid region = region_map(f.map, r.weight, problem, 0);
+    EXPECT_TRUE(joined(region, problem.start, problem.goal));
+    // Narrower than the free space (it is a corridor, not everything).
+    EXPECT_LT(count_positive(r.weight), f.map.free_cell_count());
+    // The exact optimal path's vertices lie in the region or touch it.
+    const planner::OptimalPath optimum = planner::shortest_path(f.map, f.start, f.goal);
+    ASSERT_TRUE(optimum.exists);
+    for (const core::Point2 p : optimum.path) {
+      bool near = false;
+      for (const double dx : {-0.5, 0.0, 0.5}) {
+        for (const double dy : {-0.5, 0.0, 0.5}) {
+          near = near || !region.occupied(static_cast<int>(std::floor(p.x + dx)),
+                                          static_cast<int>(std::floor(p.y + dy)));
+        }
+      }
+      EXPECT_TRUE(near) << p.x << "," << p.y;
+    }
+  }
+}
+
+TEST(Corridor, AnUnreachableGoalGivesAnEmptyRegion) {
+  const auto f = testing::fixture_enclosed_goal();
+  CorridorSource corridor;
+  EXPECT_EQ(count_positive(corridor.region(f.map, {f.start, f.goal}).weight), 0u);
+}
+
+}  // namespace
+}  // namespace cganrrt::guided
