@@ -1,6 +1,7 @@
 add_subdirectory(cganrrt)
 if(CGANRRT_WITH_TORCH)
   add_subdirectory(bench_inference)
+  add_subdirectory(bench_guidance)
 endif()
 if(ompl_FOUND OR OMPL_FOUND)
   add_subdirectory(bench_ompl)

@@ -1,0 +1,88 @@
+// The generator as a region source on maps of any size, with the bundled model.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "cganrrt/guided/cgan_source.hpp"
+#include "cganrrt/guided/guided_planner.hpp"
+
+namespace cganrrt::guided {
+namespace {
+
+// A wall across the map with one door, in proportion to the map: thin walls and a narrow door
+// on large maps, as a finer scan of the same layout.
+core::OccupancyGrid wall_with_door(int w, int h) {
+  core::OccupancyGrid map(w, h);
+  const int x0 = w / 2;
+  const int thick = std::max(1, w / 64);
+  for (int y = 0; y < h; ++y) {
+    if (y >= h * 7 / 10 && y < h * 8 / 10) continue;
+    for (int x = x0; x < x0 + thick; ++x) map.set_occupied(x, y, true);
+  }
+  map.update_clearance();
+  return map;
+}
+
+class CganSourceSizes : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(CganSourceSizes, GuidesPlanningInTheMapsOwnPixels) {
+  const auto [w, h] = GetParam();
+  const core::OccupancyGrid map = wall_with_door(w, h);
+  const planner::Problem problem{{w * 0.15 + 0.5, h * 0.3 + 0.5}, {w * 0.85 + 0.5, h * 0.3 + 0.5}};
+  CganOptions options;
+  options.model = CGANRRT_TEST_MODEL;
+  CganSource cgan(options);
+  cgan.seed(1);
+
+  const Region raw = cgan.region(map, problem);
+  ASSERT_EQ(raw.weight.width(), w);
+  ASSERT_EQ(raw.weight.height(), h);
+  ASSERT_TRUE(raw.view);
+  EXPECT_EQ(raw.view->size, cgan.image_size());
+  EXPECT_DOUBLE_EQ(raw.view->scale, std::max(w, h) / static_cast<double>(cgan.image_size()));
+  EXPECT_DOUBLE_EQ(raw.disc_radius, cgan.disc_radius() * raw.view->scale);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (map.occupied(x, y)) {
+        ASSERT_EQ(raw.weight(x, y), 0.0f) << x << "," << y;
+      }
+    }
+  }
+
+  GuidedConfig config;
+  config.planner.connection = planner::Connection::kRrt;
+  config.shaping.grow_px = 2;
+  config.shaping.connect = true;
+  GuidedPlanner guided(config, &cgan);
+  core::Rng rng(1);
+  const GuidedRun run = guided.plan(
+      map, problem, planner::first_solution() | planner::iterations(2000000), 120.0, rng);
+  ASSERT_TRUE(run.region);
+  EXPECT_FALSE(run.region_empty);
+  EXPECT_EQ(run.guided_from_iteration, 1u);
+  ASSERT_EQ(run.result.status, planner::PlanStatus::kSolved);
+  EXPECT_TRUE(map.path_free(run.result.path));
+  EXPECT_EQ(run.result.path.front(), problem.start);
+  EXPECT_EQ(run.result.path.back(), problem.goal);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, CganSourceSizes,
+                         ::testing::Values(std::pair{65, 81}, std::pair{256, 256},
+                                           std::pair{530, 481}, std::pair{1024, 1024},
+                                           std::pair{4096, 4096}));
+
+TEST(CganSource, AMissingModelIsAClearError) {
+  CganOptions options;
+  options.model = "/nonexistent/gen.pt";
+  try {
+    CganSource cgan(options);
+    FAIL() << "loaded a missing model";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/gen.pt: no such model file"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cganrrt::guided
