@@ -39,6 +39,7 @@ struct BenchOptions {
   std::string out = "results/bench";
   bool overlap = true;   // also run CGAN-RRT* with inference overlapped
   bool corridor = true;  // also run the classical corridor baseline
+  double scale = 1.0;    // maps scaled by this factor (datagen::scale_problem)
 };
 
 struct RunRecord {
@@ -187,17 +188,19 @@ int run_bench(const BenchOptions& o) {
   std::size_t done = 0;
   for (const auto& e : entries) {
     const datagen::DatasetSample s = datagen::load_sample(e);
+    const datagen::ScaledProblem p =
+        datagen::scale_problem(s.map, e.problem, e.optimal_length, o.scale);
     for (std::size_t k = 0; k < variants.size(); ++k) {
       if (!planners[k]) continue;
       for (int seed = 1; seed <= o.seeds; ++seed) {
         RunRecord rec;
         rec.family = e.family;
         rec.problem = e.index;
-        rec.optimum = e.optimal_length;
+        rec.optimum = p.optimal_length;
         cgan->seed(static_cast<std::uint64_t>(seed) * 7919 + e.index);
         core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), e.index);
         guided::GuidedRun run = planners[k]->plan(
-            s.map, e.problem, planner::cost_below(e.optimal_length * 1.01), o.time_limit, rng);
+            p.map, p.problem, planner::cost_below(p.optimal_length * 1.01), o.time_limit, rng);
         rec.result = std::move(run.result);
         rec.guidance_s = run.region ? run.region->guidance_s : 0.0;
         runs[variants[k].name].push_back(std::move(rec));
@@ -217,6 +220,7 @@ int run_bench(const BenchOptions& o) {
   j["mirrored_samples"] = o.model.mirrored;
   j["region_grow"] = o.model.region_grow;
   j["seeds"] = o.seeds;
+  j["scale"] = o.scale;
   j["time_limit_s"] = o.time_limit;
   std::ostringstream md;
   md << "| family | planner | runs | reached 1% | time to 1% (s) median [q1, q3] | nodes at 1% "
@@ -324,6 +328,11 @@ void setup_bench_command(CLI::App& app) {
   cmd->add_option("--guidance-share", o->guidance_share, "Share of guided samples")
       ->capture_default_str()
       ->check(cli::range(0.0, 1.0));
+  cmd->add_option("--scale", o->scale,
+                  "Scale each map by this factor first (an integer replicates each pixel: the "
+                  "same layout scanned finer; start, goal and optimum follow)")
+      ->capture_default_str()
+      ->check(cli::range(0.25, 16.0));
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_flag("--overlap,!--no-overlap", o->overlap,
                 "Also run cgan-rrtstar-overlap: the prediction on a second core while planning "

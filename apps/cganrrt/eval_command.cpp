@@ -42,6 +42,7 @@ struct EvalOptions {
   std::string out = "results/eval";
   int grid_per_family = 3;
   bool deterministic = false;
+  double scale = 1.0;
 };
 
 // Share of the path's length (sampled every 0.25 px) whose pixel lies in the free region. Points
@@ -157,42 +158,46 @@ int run_eval(const EvalOptions& o) {
   std::size_t done = 0;
   for (const datagen::DatasetEntry& e : entries) {
     const datagen::DatasetSample s = datagen::load_sample(e);
+    const datagen::ScaledProblem p =
+        datagen::scale_problem(s.map, e.problem, e.optimal_length, o.scale);
+    const core::OccupancyGrid& map = p.map;
     source->seed(o.seed * 1000003 + e.index);  // dropout noise, so a rerun gives the same table
-    guided::Region r = source->region(s.map, e.problem);
+    guided::Region r = source->region(map, p.problem);
+    // The ground truth (the 50 RRT paths' green) at the same scale.
+    const core::Grid<float> truth = core::resampled(gan::region_weights(s.target, s.map), o.scale);
     MapScores m;
-    m.region = gan::region_scores(gan::positive_mask(r.weight), gan::green_mask(s.target));
-    guided::shape_region(r, s.map, e.problem, grow_only);
-    const core::OccupancyGrid region =
-        guided::region_map(s.map, r.weight, e.problem, r.disc_radius);
+    m.region = gan::region_scores(gan::positive_mask(r.weight), gan::positive_mask(truth));
+    guided::shape_region(r, map, p.problem, grow_only);
+    const core::OccupancyGrid region = guided::region_map(map, r.weight, p.problem, r.disc_radius);
     const std::uint64_t rrt_seed = o.seed ^ (e.index * 7919);
-    m.connected = guided::connects_in_region(region, e.problem, o.rrt_iterations, rrt_seed);
+    m.connected = guided::connects_in_region(region, p.problem, o.rrt_iterations, rrt_seed);
     m.connected_bridged = m.connected;
     if (!m.connected) {
       const auto t0 = std::chrono::steady_clock::now();
-      m.bridge_px = guided::connect_region(r.weight, s.map, e.problem, r.disc_radius);
+      m.bridge_px = guided::connect_region(r.weight, map, p.problem, r.disc_radius);
       r.guidance_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       m.connected_bridged =
-          guided::connects_in_region(guided::region_map(s.map, r.weight, e.problem, r.disc_radius),
-                                     e.problem, o.rrt_iterations, rrt_seed);
+          guided::connects_in_region(guided::region_map(map, r.weight, p.problem, r.disc_radius),
+                                     p.problem, o.rrt_iterations, rrt_seed);
     }
     const planner::OptimalPath optimum =
-        planner::shortest_path(s.map, e.problem.start, e.problem.goal);
+        planner::shortest_path(map, p.problem.start, p.problem.goal);
     m.optimum_inside = optimum.exists ? share_inside(optimum.path, region) : 0.0;
     m.guidance_s = r.guidance_s;
-    m.area = free_share(region, s.map);
-    m.truth_area = free_share(
-        guided::region_map(s.map, gan::region_weights(s.target, s.map), e.problem, r.disc_radius),
-        s.map);
+    m.area = free_share(region, map);
+    m.truth_area = free_share(guided::region_map(map, truth, p.problem, r.disc_radius), map);
     by_split[e.split].add(m);
     by_family[e.family].add(m);
     auto& rows = grid_rows[e.family];
     if (static_cast<int>(rows.size()) < o.grid_per_family) {
       core::RgbImage shown = r.output;
-      if (shown.width == 0) {  // a source without an image of its own: its region on the map
+      if (shown.width == 0 && o.scale == 1.0) {  // a source without an image: its region
         shown = core::render_map(s.map);
         core::overlay_mask(shown, r.weight, core::colors::kPath);
       }
-      rows.push_back(core::hconcat(core::hconcat(s.input, s.target), shown));
+      if (shown.height == s.input.height) {
+        rows.push_back(core::hconcat(core::hconcat(s.input, s.target), shown));
+      }
     }
     ++done;
     bar.update(done, entries.size(), done);
@@ -202,6 +207,7 @@ int run_eval(const EvalOptions& o) {
   nlohmann::json j;
   j["data"] = o.data;
   j["guidance"] = o.guidance;
+  j["scale"] = o.scale;
   j["source"] = source->describe();
   j["rrt_iterations"] = o.rrt_iterations;
   j["deterministic"] = o.deterministic;
@@ -259,6 +265,11 @@ void setup_eval_command(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--limit", o->limit, "Maps per split (0 = all)")->check(cli::non_negative());
+  cmd->add_option("--scale", o->scale,
+                  "Scale each map by this factor first (nearest neighbour: an integer replicates "
+                  "each pixel; start, goal, truth and optimum follow)")
+      ->capture_default_str()
+      ->check(cli::range(0.25, 16.0));
   cmd->add_option("--rrt-iterations", o->rrt_iterations, "RRT budget in the predicted region")
       ->capture_default_str()
       ->check(cli::positive());

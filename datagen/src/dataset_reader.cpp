@@ -12,6 +12,7 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/map_io.hpp"
+#include "cganrrt/planner/optimum.hpp"
 
 namespace cganrrt::datagen {
 namespace fs = std::filesystem;
@@ -118,6 +119,22 @@ DatasetSample load_sample(const DatasetEntry& entry) {
     }
   }
   out.map = core::occupancy_from_image(out.input);
+  return out;
+}
+
+ScaledProblem scale_problem(const core::OccupancyGrid& map, const planner::Problem& problem,
+                            double optimal_length, double k) {
+  if (k == 1.0) return {map, problem, optimal_length};
+  ScaledProblem out;
+  out.map = core::OccupancyGrid(core::resampled(map.to_grid(), k));
+  out.problem = {k * problem.start, k * problem.goal};
+  const planner::OptimalPath optimum =
+      planner::shortest_path(out.map, out.problem.start, out.problem.goal);
+  if (!optimum.exists || optimum.over_budget) {
+    throw core::InputError("--scale " + std::to_string(k) +
+                           ": the scaled problem has no path (or no exact optimum in budget)");
+  }
+  out.optimal_length = optimum.length;
   return out;
 }
 

@@ -16,6 +16,7 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+constexpr int kBridgeHalfWidth = 2;
 bool in_disc(int x, int y, const planner::Problem& problem, double r) {
   const core::Point2 c{x + 0.5, y + 0.5};
   return core::distance(c, problem.start) <= r || core::distance(c, problem.goal) <= r;
@@ -80,8 +81,8 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
   const std::uint32_t target = index(gx, gy);
   cost[source] = 0;
   queue.push_back(source);
-  constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  constexpr int kDx[4] = {1, -1, 0, 0};
+  constexpr int kDy[4] = {0, 0, 1, -1};
   std::vector<std::uint32_t> done(cost.size(), 0);
   while (!queue.empty()) {
     const std::uint32_t i = queue.front();
@@ -91,11 +92,10 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
     if (i == target) break;
     const int x = static_cast<int>(i % w);
     const int y = static_cast<int>(i / w);
-    for (int k = 0; k < 8; ++k) {
+    for (int k = 0; k < 4; ++k) {
       const int nx = x + kDx[k];
       const int ny = y + kDy[k];
       if (map.occupied(nx, ny)) continue;  // also off the map
-      if (k >= 4 && (map.occupied(nx, y) || map.occupied(x, ny))) continue;
       const std::uint32_t j = index(nx, ny);
       const std::uint32_t step = inside(nx, ny) ? 0 : 1;
       if (cost[i] + step >= cost[j]) continue;
@@ -109,19 +109,20 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
     }
   }
   if (cost[target] == kUnseen || cost[target] == 0) return 0;
-  // Walk back from the goal, adding the bridge's pixels and their free 4-neighbours.
+  // Walk back from the goal, adding the bridge's pixels and the free pixels within 2 of them
+  // (a 5 px wide channel: a 1 px one is hard for a tree planner to grow through).
   std::size_t added = 0;
-  const auto add = [&](int x, int y) {
-    if (map.occupied(x, y) || weight(x, y) > 0) return;
-    weight(x, y) = 1.0f;
-    ++added;
-  };
   for (std::uint32_t i = target; i != source && i != kUnseen; i = parent[i]) {
     const int x = static_cast<int>(i % w);
     const int y = static_cast<int>(i / w);
     if (inside(x, y)) continue;
-    add(x, y);
-    for (int k = 0; k < 4; ++k) add(x + kDx[k], y + kDy[k]);
+    for (int dy = -kBridgeHalfWidth; dy <= kBridgeHalfWidth; ++dy) {
+      for (int dx = -kBridgeHalfWidth; dx <= kBridgeHalfWidth; ++dx) {
+        if (map.occupied(x + dx, y + dy) || weight(x + dx, y + dy) > 0) continue;
+        weight(x + dx, y + dy) = 1.0f;
+        ++added;
+      }
+    }
   }
   return added;
 }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -41,5 +43,25 @@ class Grid {
   int height_ = 0;
   std::vector<T> cells_;
 };
+
+// The grid scaled by `k` > 0 by nearest neighbour: size round(k W) x round(k H), cell (x, y) takes
+// the cell under its centre, ((x + 0.5) / k, (y + 0.5) / k). An integer k replicates every cell
+// k x k times.
+template <class T>
+Grid<T> resampled(const Grid<T>& grid, double k) {
+  CGANRRT_CHECK(k > 0, "resampled: the factor must be positive, got " << k);
+  const int w = std::max(1, static_cast<int>(std::lround(k * grid.width())));
+  const int h = std::max(1, static_cast<int>(std::lround(k * grid.height())));
+  Grid<T> out(w, h);
+  std::vector<int> xs(static_cast<std::size_t>(w));
+  for (int x = 0; x < w; ++x) {
+    xs[static_cast<std::size_t>(x)] = std::min(grid.width() - 1, static_cast<int>((x + 0.5) / k));
+  }
+  for (int y = 0; y < h; ++y) {
+    const int sy = std::min(grid.height() - 1, static_cast<int>((y + 0.5) / k));
+    for (int x = 0; x < w; ++x) out(x, y) = grid(xs[static_cast<std::size_t>(x)], sy);
+  }
+  return out;
+}
 
 }  // namespace cganrrt::core

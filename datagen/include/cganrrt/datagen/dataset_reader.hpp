@@ -42,4 +42,16 @@ struct DatasetSample {
 // Loads the side-by-side image of an entry; InputError if it is missing or mis-sized.
 DatasetSample load_sample(const DatasetEntry& entry);
 
+// A problem on its map scaled by `k` (core::resampled; an integer k replicates each pixel k x k
+// times, the same layout scanned finer): start and goal scaled, the exact optimum recomputed.
+// k = 1 returns them as they are. Throws core::InputError when the scaled start or goal is not
+// free or the scaled map has no path.
+struct ScaledProblem {
+  core::OccupancyGrid map;
+  planner::Problem problem;
+  double optimal_length = 0.0;
+};
+ScaledProblem scale_problem(const core::OccupancyGrid& map, const planner::Problem& problem,
+                            double optimal_length, double k);
+
 }  // namespace cganrrt::datagen

@@ -57,10 +57,11 @@ core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<
                                const planner::Problem& problem, double disc_radius);
 
 // When the region (with the discs) does not join the start's pixel to the goal's, adds the
-// cheapest bridge through real free space: a 0-1 breadth-first search over 8-connected free
-// pixels (a diagonal step only where both pixels beside it are free, so the bridge never slips
-// between diagonal obstacles) in which region pixels cost 0 and other free pixels 1. The bridge's
-// pixels, with their free 4-neighbours so that it is wide enough to plan through, get weight 1.
+// cheapest bridge through real free space: a 0-1 breadth-first search over 4-connected free
+// pixels in which region pixels cost 0 and other free pixels 1. 4-connected, because a chain of
+// pixels that touch only at corners cannot be planned through (the collision rule of
+// core::OccupancyGrid), so a region joined only diagonally still gets its bridge. The free pixels
+// within 2 (Chebyshev) of the bridge's get weight 1: a 5 px channel a tree planner grows through.
 // Returns the number of pixels added (0 when already joined).
 std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid& map,
                            const planner::Problem& problem, double disc_radius);
