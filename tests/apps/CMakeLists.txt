@@ -93,7 +93,7 @@ cganrrt_guided_test(plan_guidance_file_bridged byo.json
   plan ${WALL} --planner rrt --guidance ${DATA}/guidance_start_only.png --region-connect on --iterations 5000)
 set(GUIDED_CHECKS bridged=0)
 cganrrt_guided_test(plan_guidance_file byo_plain.json
-  plan ${WALL} --guidance ${DATA}/guidance_start_only.png --iterations 3000)
+  plan ${WALL} --guidance ${DATA}/guidance_start_only.png --region-connect off --iterations 3000)
 cganrrt_cli_test(guidance_wrong_size 1 "guidance_32px.png: the guidance is 32x32 pixels, the map 64x64"
   ABSENT ${OUT}/byo_bad.json plan ${WALL} --guidance ${BAD}/guidance_32px.png --json ${OUT}/byo_bad.json)
 cganrrt_cli_test(guidance_16bit 1 "guidance_16bit.png: a 16-bit image. expected 8-bit grayscale"

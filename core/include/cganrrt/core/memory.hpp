@@ -9,7 +9,7 @@ namespace cganrrt::core {
 // gives the measured figures).
 namespace bytes_per {
 inline constexpr std::uint64_t kMapPixel = 16;      // occupancy + clearance + decode and flood fill
-inline constexpr std::uint64_t kHeatmapPixel = 16;  // weights, alias table and prediction image
+inline constexpr std::uint64_t kHeatmapPixel = 48;  // weights, alias table, bridge or corridor search
 inline constexpr std::uint64_t kTreeNode = 100;     // 64 in use, vectors grow by doubling
 }  // namespace bytes_per
 

@@ -13,10 +13,10 @@ namespace cganrrt::guided {
 std::vector<float> grid_distances(const core::OccupancyGrid& map, int x, int y);
 
 struct CorridorOptions {
-  // Region = pixels with d_s + d_g <= (1 + slack) min(d_s + d_g). Grid distances overrate
-  // Euclidean ones by up to 8% (8-connected moves), so the slack covers that and the detours of
-  // the optimal path's neighbourhood. Chosen on validation maps (docs/gan.md).
-  double slack = 0.1;
+  // Region = pixels with d_s + d_g <= (1 + slack) min(d_s + d_g). 0.02 was chosen on validation
+  // maps (docs/gan.md): the exact optimal path still lies inside on every one of them, since the
+  // grid's 8-connected distances hug it within a pixel or two, and larger slacks only add nodes.
+  double slack = 0.02;
 };
 
 // The classical baseline for learned guidance: the near-optimal corridor between start and goal
