@@ -76,7 +76,7 @@ def variant_row(directory, label):
     return (f"| cganrrt, bundled model, {label}, {grown}: optimal path inside "
             f"{pct(s['optimal_path_share'])} / {pct(u['optimal_path_share'])}, region "
             f"{pct(s['region_area'])} / {pct(u['region_area'])} of free space, "
-            f"{s['inference_ms']:.0f} ms | {pct(s['connectivity'])} | {pct(u['connectivity'])} |\n")
+            f"{s.get('guidance_ms', s.get('inference_ms', 0.0)):.0f} ms | {pct(s['connectivity'])} | {pct(u['connectivity'])} |\n")
 
 
 grow = ev.get("region_grow", 0)
@@ -90,7 +90,7 @@ if mirrored:
     ms_, mu_ = mirrored["test_seen"], mirrored["test_unseen"]
     mirrored_note = f"""
 - With 8 samples through the 8 symmetries of the square merged (`--samples 8 --mirrored-samples`,
-  {ms_['inference_ms']:.0f} ms per prediction): connectivity {pct(ms_['connectivity'])} seen
+  {ms_.get('guidance_ms', ms_.get('inference_ms', 0.0)):.0f} ms per prediction): connectivity {pct(ms_['connectivity'])} seen
   (target: {met(ms_['connectivity'] >= 0.95)}), {pct(mu_['connectivity'])} unseen (target:
   {met(mu_['connectivity'] >= 0.85)}); optimal path inside {pct(ms_['optimal_path_share'])} /
   {pct(mu_['optimal_path_share'])} (target: {met(min(ms_['optimal_path_share'], mu_['optimal_path_share']) >= 0.9)});
@@ -145,7 +145,7 @@ t5_ratios = sorted(d["cgan-rrtstar-overlap"]["time_5pct_s"][1] / d["rrtstar"]["t
                    for d in families.values() if "cgan-rrtstar-overlap" in d)
 t5_overlap = (f"{t5_ratios[0]:.2f}-{t5_ratios[-1]:.2f}x" if t5_ratios else "n/a")
 # The generator's time per prediction in the benchmark (median over its runs, per family).
-inference_ms = 1e3 * sorted(d["cgan-rrtstar"].get("inference_s", 0.0)
+inference_ms = 1e3 * sorted(d["cgan-rrtstar"].get("guidance_s", d["cgan-rrtstar"].get("inference_s", 0.0))
                             for d in families.values())[len(families) // 2]
 fam_conn = {f: v["connectivity"] for f, v in ev["families"].items()}
 worst_fam = min(fam_conn, key=fam_conn.get)
@@ -184,7 +184,7 @@ mirrored_bench_file = results / "bench_mirrored4/bench.json"
 if mirrored_bench_file.exists():
     mb = json.loads(mirrored_bench_file.read_text())
     m_rows, m_nodes, m_time, m_init, m_never, _ = assess(mb["families"])
-    m_inf = 1e3 * sorted(d["cgan-rrtstar"].get("inference_s", 0.0)
+    m_inf = 1e3 * sorted(d["cgan-rrtstar"].get("guidance_s", d["cgan-rrtstar"].get("inference_s", 0.0))
                          for d in mb["families"].values())[len(mb["families"]) // 2]
     summary += f"""
 - CGAN-RRT* with 4 mirrored samples merged per prediction (`bench --samples 4
