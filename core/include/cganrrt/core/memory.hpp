@@ -8,9 +8,10 @@ namespace cganrrt::core {
 // What the large structures cost, for the up-front memory check of a job (docs/reliability.md
 // gives the measured figures).
 namespace bytes_per {
-inline constexpr std::uint64_t kMapPixel = 16;      // occupancy + clearance + decode and flood fill
-inline constexpr std::uint64_t kHeatmapPixel = 48;  // weights, alias table, bridge or corridor search
-inline constexpr std::uint64_t kTreeNode = 100;     // 64 in use, vectors grow by doubling
+inline constexpr std::uint64_t kMapPixel = 16;  // occupancy + clearance + decode and flood fill
+inline constexpr std::uint64_t kHeatmapPixel =
+    48;                                          // weights, alias table, bridge or corridor search
+inline constexpr std::uint64_t kTreeNode = 100;  // 64 in use, vectors grow by doubling
 }  // namespace bytes_per
 
 // Memory the system can still give this process without swapping (MemAvailable of /proc/meminfo,
