@@ -26,12 +26,7 @@ namespace {
 using namespace cganrrt;
 
 core::OccupancyGrid replicated(const core::OccupancyGrid& map, int k) {
-  core::OccupancyGrid out(map.width() * k, map.height() * k);
-  for (int y = 0; y < out.height(); ++y) {
-    for (int x = 0; x < out.width(); ++x) out.set_occupied(x, y, map.occupied(x / k, y / k));
-  }
-  out.update_clearance();
-  return out;
+  return core::OccupancyGrid(core::resampled(map.to_grid(), k));
 }
 
 double median(std::vector<double> v) {

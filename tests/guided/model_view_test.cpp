@@ -26,12 +26,7 @@ TEST(ModelView, FitsAnyMapIntoTheSquareCentred) {
 
 // A map scaled up k times by pixel replication.
 core::OccupancyGrid replicated(const core::OccupancyGrid& map, int k) {
-  core::OccupancyGrid out(map.width() * k, map.height() * k);
-  for (int y = 0; y < out.height(); ++y) {
-    for (int x = 0; x < out.width(); ++x) out.set_occupied(x, y, map.occupied(x / k, y / k));
-  }
-  out.update_clearance();
-  return out;
+  return core::OccupancyGrid(core::resampled(map.to_grid(), k));
 }
 
 TEST(ModelView, EveryReductionUndoesAnIntegerReplication) {
