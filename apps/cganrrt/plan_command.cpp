@@ -171,7 +171,6 @@ int run_plan(const PlanOptions& o) {
   const auto load_start = Clock::now();
   const std::unique_ptr<guided::RegionSource> source = guided::make_region_source(
       source_options(guidance_kind, o.model, o.deterministic, o.guidance_file));
-  if (source) source->seed(o.seed);  // the dropout noise follows --seed too
   guided::GuidedConfig guided_config;
   guided_config.planner = config;
   guided_config.sampling.heatmap_share = o.guidance_share;
@@ -181,7 +180,8 @@ int run_plan(const PlanOptions& o) {
       *core::parse_enum<guided::UniformKind>(o.uniform) == guided::UniformKind::kBox;
   guided_config.shaping = region_shaping(guidance_kind, o.model);
   guided_config.inference = *core::parse_enum<guided::InferenceMode>(o.inference);
-  guided::GuidedPlanner guided_planner(guided_config, source.get());
+  guided::GuidedPlanner guided_planner(guided_config, source.get());  // warms up a worker
+  if (source) source->seed(o.seed);  // the dropout noise follows --seed too
   const double model_load_s = std::chrono::duration<double>(Clock::now() - load_start).count();
 
   planner::Termination stop = planner::iterations(o.iterations);
