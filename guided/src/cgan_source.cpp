@@ -7,6 +7,7 @@
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
+#include "support.hpp"
 
 namespace cganrrt::guided {
 
@@ -83,7 +84,7 @@ Region CganSource::region(const core::OccupancyGrid& map, const planner::Problem
   r.output = std::move(output);
   r.view = view;
   r.disc_radius = disc_radius() * view.scale;
-  r.guidance_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.guidance_s = detail::seconds_since(t0);
   return r;
 }
 

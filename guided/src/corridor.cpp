@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cganrrt/core/error.hpp"
+#include "support.hpp"
 
 namespace cganrrt::guided {
 
@@ -60,13 +61,10 @@ std::string CorridorSource::describe() const {
 
 Region CorridorSource::region(const core::OccupancyGrid& map, const planner::Problem& problem) {
   const auto t0 = std::chrono::steady_clock::now();
-  const auto cell = [&](double v, int n) {
-    return std::clamp(static_cast<int>(std::floor(v)), 0, n - 1);
-  };
-  const std::vector<float> ds =
-      grid_distances(map, cell(problem.start.x, map.width()), cell(problem.start.y, map.height()));
-  const std::vector<float> dg =
-      grid_distances(map, cell(problem.goal.x, map.width()), cell(problem.goal.y, map.height()));
+  const auto [sx, sy] = detail::pixel_of(map, problem.start);
+  const auto [gx, gy] = detail::pixel_of(map, problem.goal);
+  const std::vector<float> ds = grid_distances(map, sx, sy);
+  const std::vector<float> dg = grid_distances(map, gx, gy);
   float best = std::numeric_limits<float>::infinity();
   for (std::size_t i = 0; i < ds.size(); ++i) best = std::min(best, ds[i] + dg[i]);
   Region r;
@@ -76,7 +74,7 @@ Region CorridorSource::region(const core::OccupancyGrid& map, const planner::Pro
     std::vector<float>& w = r.weight.cells();
     for (std::size_t i = 0; i < ds.size(); ++i) w[i] = ds[i] + dg[i] <= limit ? 1.0f : 0.0f;
   }
-  r.guidance_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.guidance_s = detail::seconds_since(t0);
   return r;
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "cganrrt/core/error.hpp"
+#include "support.hpp"
 
 namespace cganrrt::guided {
 
@@ -24,7 +25,7 @@ Region FileSource::region(const core::OccupancyGrid& map, const planner::Problem
       if (!map.occupied(x, y)) r.weight(x, y) = static_cast<float>(gray_(x, y)) / 255.0f;
     }
   }
-  r.guidance_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.guidance_s = detail::seconds_since(t0);
   return r;
 }
 

@@ -5,6 +5,7 @@
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
+#include "support.hpp"
 
 namespace cganrrt::guided {
 
@@ -130,8 +131,7 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
     g.heatmap = &run.region->weight;
     sampler.hand_over(planner::make_sampler(map, g));
   });
-  const double head_start =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double head_start = detail::seconds_since(t0);
   try {
     run.result = tree_planner_->solve(
         problem, sampler, rng, stop | planner::seconds(std::max(1e-3, time_limit - head_start)));

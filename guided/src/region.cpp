@@ -9,13 +9,11 @@
 
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/gan/metrics.hpp"
+#include "support.hpp"
 
 namespace cganrrt::guided {
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 constexpr int kBridgeHalfWidth = 2;
 bool in_disc(int x, int y, const planner::Problem& problem, double r) {
   const core::Point2 c{x + 0.5, y + 0.5};
@@ -33,7 +31,7 @@ void shape_region(Region& region, const core::OccupancyGrid& map, const planner:
   if (shaping.connect) {
     region.bridge_px = connect_region(region.weight, map, problem, region.disc_radius);
   }
-  region.guidance_s += seconds_since(t0);
+  region.guidance_s += detail::seconds_since(t0);
 }
 
 core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<float>& weight,
@@ -54,12 +52,8 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
                            const planner::Problem& problem, double disc_radius) {
   const int w = map.width();
   const int h = map.height();
-  const auto cell = [&](core::Point2 p) {
-    return std::pair<int, int>{std::clamp(static_cast<int>(std::floor(p.x)), 0, w - 1),
-                               std::clamp(static_cast<int>(std::floor(p.y)), 0, h - 1)};
-  };
-  const auto [sx, sy] = cell(problem.start);
-  const auto [gx, gy] = cell(problem.goal);
+  const auto [sx, sy] = detail::pixel_of(map, problem.start);
+  const auto [gx, gy] = detail::pixel_of(map, problem.goal);
   if (map.occupied(sx, sy) || map.occupied(gx, gy)) return 0;
   // Per pixel: 0 obstacle, 1 free, 2 free and inside the region (or a disc).
   std::vector<std::uint8_t> kind(static_cast<std::size_t>(w) * h);
