@@ -77,7 +77,7 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
   queue.push_back(source);
   constexpr int kDx[4] = {1, -1, 0, 0};
   constexpr int kDy[4] = {0, 0, 1, -1};
-  std::vector<std::uint32_t> done(cost.size(), 0);
+  std::vector<std::uint8_t> done(cost.size(), 0);
   while (!queue.empty()) {
     const std::uint32_t i = queue.front();
     queue.pop_front();
