@@ -42,47 +42,48 @@ Span centred(int u, double s, int pad) {
 }
 }  // namespace
 
+namespace {
+// Whether view pixel (u, v) is an obstacle (see Reduction).
+bool view_occupied(const core::OccupancyGrid& map, const ModelView& view, Reduction reduction,
+                   int u, int v) {
+  const double s = view.scale;
+  if (s <= 1.0) {  // the one map pixel under the view pixel's centre
+    return map.occupied(static_cast<int>(std::floor((u + 0.5) * s - view.pad_x)),
+                        static_cast<int>(std::floor((v + 0.5) * s - view.pad_y)));
+  }
+  if (reduction == Reduction::kAny) {
+    const Span xs = touched(u, s, view.pad_x);
+    const Span ys = touched(v, s, view.pad_y);
+    for (int y = ys.lo; y < ys.hi; ++y) {
+      for (int x = xs.lo; x < xs.hi; ++x) {
+        if (map.occupied(x, y)) return true;
+      }
+    }
+    return false;
+  }
+  const Span xs = centred(u, s, view.pad_x);
+  const Span ys = centred(v, s, view.pad_y);
+  int n = 0;
+  int blocked = 0;
+  for (int y = ys.lo; y < ys.hi; ++y) {
+    for (int x = xs.lo; x < xs.hi; ++x) {
+      ++n;
+      blocked += map.occupied(x, y);  // the margin outside the map is obstacle
+    }
+  }
+  return reduction == Reduction::kMajority ? n == 0 || 2 * blocked >= n : blocked == n;
+}
+}  // namespace
+
 core::OccupancyGrid reduce_map(const core::OccupancyGrid& map, const ModelView& view,
                                Reduction reduction) {
   CGANRRT_CHECK(map.width() == view.map_width && map.height() == view.map_height,
                 "reduce_map: the view was fitted to a " << view.map_width << "x" << view.map_height
                                                         << " map");
   core::OccupancyGrid out(view.size, view.size);
-  const double s = view.scale;
   for (int v = 0; v < view.size; ++v) {
-    for (int u = 0; u < view.size; ++u) {
-      bool occupied = false;
-      if (s <= 1.0 || reduction != Reduction::kAny) {
-        // Count the map pixels whose centres the box holds (the one under the centre for s <= 1).
-        Span xs = centred(u, s, view.pad_x);
-        Span ys = centred(v, s, view.pad_y);
-        if (s <= 1.0) {
-          const core::Point2 c{(u + 0.5) * s - view.pad_x, (v + 0.5) * s - view.pad_y};
-          xs = {static_cast<int>(std::floor(c.x)), static_cast<int>(std::floor(c.x)) + 1};
-          ys = {static_cast<int>(std::floor(c.y)), static_cast<int>(std::floor(c.y)) + 1};
-        }
-        int n = 0;
-        int blocked = 0;
-        for (int y = ys.lo; y < ys.hi; ++y) {
-          for (int x = xs.lo; x < xs.hi; ++x) {
-            ++n;
-            blocked += map.occupied(x, y);  // the margin outside the map is obstacle
-          }
-        }
-        if (s <= 1.0 || reduction == Reduction::kMajority) {
-          occupied = n == 0 || 2 * blocked >= n;
-        } else {
-          occupied = blocked == n;
-        }
-      } else {
-        const Span xs = touched(u, s, view.pad_x);
-        const Span ys = touched(v, s, view.pad_y);
-        for (int y = ys.lo; y < ys.hi && !occupied; ++y) {
-          for (int x = xs.lo; x < xs.hi && !occupied; ++x) occupied = map.occupied(x, y);
-        }
-      }
-      out.set_occupied(u, v, occupied);
-    }
+    for (int u = 0; u < view.size; ++u)
+      out.set_occupied(u, v, view_occupied(map, view, reduction, u, v));
   }
   out.update_clearance();
   return out;
