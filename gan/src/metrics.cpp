@@ -22,8 +22,7 @@ core::Grid<std::uint8_t> positive_mask(const core::Grid<float>& weight) {
   return mask;
 }
 
-core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map,
-                                 int grow_px) {
+core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map) {
   CGANRRT_CHECK(output.width == map.width() && output.height == map.height(),
                 "generator output " << output.width << "x" << output.height
                                     << " does not match the map " << map.width() << "x"
@@ -34,7 +33,6 @@ core::Grid<float> region_weights(const core::RgbImage& output, const core::Occup
       if (!map.occupied(x, y) && is_green(output.at(x, y))) w(x, y) = 1.0f;
     }
   }
-  grow_region(w, map, grow_px);
   return w;
 }
 

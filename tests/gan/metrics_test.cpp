@@ -100,8 +100,9 @@ TEST(GanMetrics, RegionWeightsGrowOnlyOverFreeSpace) {
   const auto m = testing::ascii_map({".....", ".#...", "....."});
   core::RgbImage out(5, 3, {255, 255, 255});
   out.set(0, 1, {0, 255, 0});
-  EXPECT_EQ(draw(region_weights(out, m.map, 1), m.map),
-            (std::vector<std::string>{"oo...", "o#...", "oo..."}));
+  auto w = region_weights(out, m.map);
+  grow_region(w, m.map, 1);
+  EXPECT_EQ(draw(w, m.map), (std::vector<std::string>{"oo...", "o#...", "oo..."}));
 }
 
 }  // namespace

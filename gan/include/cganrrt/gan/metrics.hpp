@@ -16,10 +16,8 @@ core::Grid<std::uint8_t> green_mask(const core::RgbImage& image);
 core::Grid<std::uint8_t> positive_mask(const core::Grid<float>& weight);
 
 // Sampling weights from a generator output: 1 on green pixels that are free in `map`, 0 elsewhere
-// (never on a real obstacle). `grow_px` > 0 then adds every free pixel within that many pixels of
-// the green region through free space (see grow_region).
-core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map,
-                                 int grow_px = 0);
+// (never on a real obstacle).
+core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map);
 
 // Grows a region (cells > 0) by `px` pixels through the free cells of `map`, never across an
 // obstacle: `px` rounds of a 3x3 dilation (OpenCV), alternately 8- and 4-connected, so in open
