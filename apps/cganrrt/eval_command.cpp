@@ -181,7 +181,7 @@ int run_eval(const EvalOptions& o) {
                                      p.problem, o.rrt_iterations, rrt_seed);
     }
     const planner::OptimalPath optimum =
-        planner::shortest_path(map, p.problem.start, p.problem.goal);
+        p.optimum ? *p.optimum : planner::shortest_path(map, p.problem.start, p.problem.goal);
     m.optimum_inside = optimum.exists ? share_inside(optimum.path, region) : 0.0;
     m.guidance_s = r.guidance_s;
     m.area = free_share(region, map);

@@ -124,17 +124,18 @@ DatasetSample load_sample(const DatasetEntry& entry) {
 
 ScaledProblem scale_problem(const core::OccupancyGrid& map, const planner::Problem& problem,
                             double optimal_length, double k) {
-  if (k == 1.0) return {map, problem, optimal_length};
+  if (k == 1.0) return {map, problem, optimal_length, std::nullopt};
   ScaledProblem out;
   out.map = core::OccupancyGrid(core::resampled(map.to_grid(), k));
   out.problem = {k * problem.start, k * problem.goal};
-  const planner::OptimalPath optimum =
+  planner::OptimalPath optimum =
       planner::shortest_path(out.map, out.problem.start, out.problem.goal);
   if (!optimum.exists || optimum.over_budget) {
     throw core::InputError("--scale " + std::to_string(k) +
                            ": the scaled problem has no path (or no exact optimum in budget)");
   }
   out.optimal_length = optimum.length;
+  out.optimum = std::move(optimum);
   return out;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::datagen {
@@ -50,6 +52,9 @@ struct ScaledProblem {
   core::OccupancyGrid map;
   planner::Problem problem;
   double optimal_length = 0.0;
+  // The recomputed optimum with its path when k != 1; empty at k = 1 (the dataset stores only
+  // the length).
+  std::optional<planner::OptimalPath> optimum;
 };
 ScaledProblem scale_problem(const core::OccupancyGrid& map, const planner::Problem& problem,
                             double optimal_length, double k);
