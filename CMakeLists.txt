@@ -12,6 +12,10 @@ endif()
 option(CGANRRT_WITH_TORCH "Build the GAN module and everything that needs LibTorch" ON)
 option(CGANRRT_WITH_OMPL "Build the OMPL comparison benchmark when libompl-dev is present" ON)
 option(CGANRRT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CGANRRT_WITH_PYTHON "Build the Python module (pybind11) when pybind11 is present" ON)
+# Shared by default: the installed libraries find the bundled model next to themselves, and the
+# Python module and the binaries share one copy of the code.
+option(BUILD_SHARED_LIBS "Build cganrrt's libraries as shared objects" ON)
 option(CGANRRT_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
 set(CGANRRT_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
@@ -32,6 +36,17 @@ if(CGANRRT_SANITIZE)
   add_link_options(-fsanitize=${CGANRRT_SANITIZE})
 endif()
 
+include(GNUInstallDirs)
+# Installed binaries find the installed libraries (P/bin -> P/lib); libraries find each other.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN")
+# ... and a LibTorch outside the system paths (-DTorch_DIR=...).
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(BUILD_SHARED_LIBS)
+  # Calls inside one library may be inlined as in a static build (no symbol interposition).
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -39,6 +54,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CganrrtWarnings)
+include(CganrrtModule)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
@@ -62,7 +78,14 @@ add_subdirectory(planner)
 add_subdirectory(datagen)
 add_subdirectory(gan)  # the torch-free metrics always; the networks with CGANRRT_WITH_TORCH
 add_subdirectory(guided)
+if(ompl_FOUND OR OMPL_FOUND)
+  add_subdirectory(ompl_adaptor)  # beside apps: cganrrt inside OMPL
+endif()
 add_subdirectory(apps)
+if(CGANRRT_WITH_PYTHON)
+  add_subdirectory(python)  # beside apps, over the same library API
+endif()
+include(CganrrtInstall)
 
 if(CGANRRT_BUILD_TESTS)
   enable_testing()

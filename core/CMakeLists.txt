@@ -10,8 +10,5 @@ add_library(cganrrt_core
   src/render.cpp
   src/rng.cpp
 )
-add_library(cganrrt::core ALIAS cganrrt_core)
-target_include_directories(cganrrt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+cganrrt_module(cganrrt_core core)
 target_link_libraries(cganrrt_core PRIVATE opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp)
-target_compile_features(cganrrt_core PUBLIC cxx_std_17)
-cganrrt_set_warnings(cganrrt_core)

@@ -10,16 +10,12 @@ add_library(cganrrt_guided
   src/region.cpp
   src/sources.cpp
 )
-add_library(cganrrt::guided ALIAS cganrrt_guided)
-target_include_directories(cganrrt_guided PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+cganrrt_module(cganrrt_guided guided)
 target_link_libraries(cganrrt_guided PUBLIC cganrrt::planner cganrrt::gan_metrics
-                                      PRIVATE Threads::Threads)
-target_compile_definitions(cganrrt_guided PRIVATE
-  CGANRRT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt")
+                                      PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
 if(CGANRRT_WITH_TORCH)
   target_sources(cganrrt_guided PRIVATE src/cgan_source.cpp)
   target_link_libraries(cganrrt_guided PRIVATE cganrrt::gan)
 else()
   target_sources(cganrrt_guided PRIVATE src/cgan_source_unavailable.cpp)
 endif()
-cganrrt_set_warnings(cganrrt_guided)

@@ -6,7 +6,5 @@ add_library(cganrrt_planner
   src/tree.cpp
   src/tree_planner.cpp
 )
-add_library(cganrrt::planner ALIAS cganrrt_planner)
-target_include_directories(cganrrt_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+cganrrt_module(cganrrt_planner planner)
 target_link_libraries(cganrrt_planner PUBLIC cganrrt::core)
-cganrrt_set_warnings(cganrrt_planner)

@@ -11,7 +11,8 @@ packages=(
   libopencv-dev libeigen3-dev libcli11-dev libspdlog-dev libyaml-cpp-dev
   nlohmann-json3-dev libnanoflann-dev libgtest-dev
   libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libtorch-dev libopenblas0-pthread python3-torch
+  libtorch-dev libopenblas0-pthread python3-torch libgloo-dev
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy python3-matplotlib
 )
 [[ ${1:-} == --fuzz ]] && packages+=(clang libclang-rt-dev)
 

@@ -32,6 +32,11 @@ cganrrt_add_gtest(guided_tests LABEL unit
   SOURCES guided/model_view_test.cpp guided/region_test.cpp guided/guided_planner_test.cpp
   LIBS cganrrt::guided)
 
+if(TARGET cganrrt_ompl_adaptor)
+  cganrrt_add_gtest(ompl_adaptor_tests LABEL unit SOURCES ompl_adaptor/ompl_adaptor_test.cpp
+    LIBS cganrrt::ompl_adaptor)
+endif()
+
 if(CGANRRT_WITH_TORCH)
   cganrrt_add_gtest(gan_tests LABEL unit SOURCES gan/gan_test.cpp LIBS cganrrt::gan)
   target_compile_options(gan_tests PRIVATE -Wno-unused-parameter -Wno-conversion)
@@ -47,3 +52,19 @@ add_subdirectory(fuzz)
 add_test(NAME format_check
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format_check PROPERTIES LABELS unit)
+
+# The installed package: install to a temporary prefix, build examples/consumer against it, run it.
+if(CGANRRT_WITH_TORCH)
+  add_test(NAME install.consumer
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install.consumer PROPERTIES LABELS integration TIMEOUT 600)
+endif()
+
+# The Python module's pytest suite (tests/python), against the module in <build>/python.
+if(CGANRRT_PYTHON_MODULE_BUILT)
+  add_test(NAME python.pytest
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh ${CGANRRT_PYTHON_EXECUTABLE}
+            ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES LABELS integration TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CGANRRT_CLI=$<TARGET_FILE:cganrrt>;CGANRRT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -2,8 +2,9 @@
 // RRT* and BIT*, on the same maps, start, goal, range and collision semantics (OMPL's motion
 // validator calls our exact segment check), over several seeds. Prints medians and the ratios
 // ours / OMPL r-disc. With --data, the maps are a dataset's test problems, pooled by family (the
-// same problems `cganrrt bench` takes, for Table I).
-#include <ompl/base/MotionValidator.h>
+// same problems `cganrrt bench` takes, for Table I), optionally scaled up (--scale K). With the
+// region rows, OMPL's Informed RRT* and BIT* also draw from the generator's region through
+// cganrrt::ompl_adaptor (the region is predicted before each run and its time is counted).
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -32,6 +33,9 @@
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/datagen/problem.hpp"
+#include "cganrrt/guided/cgan_source.hpp"
+#include "cganrrt/guided/guided_planner.hpp"
+#include "cganrrt/ompl_adaptor/ompl_adaptor.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 
@@ -85,29 +89,7 @@ struct Run {
   }
 };
 
-Point2 to_point(const ob::State* s) {
-  const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
-  return {v->values[0], v->values[1]};
-}
-
-class ExactMotionValidator : public ob::MotionValidator {
- public:
-  ExactMotionValidator(const ob::SpaceInformationPtr& si, const OccupancyGrid& map)
-      : ob::MotionValidator(si), map_(map) {}
-  bool checkMotion(const ob::State* a, const ob::State* b) const override {
-    return map_.segment_free(to_point(a), to_point(b));
-  }
-  bool checkMotion(const ob::State* a, const ob::State* b,
-                   std::pair<ob::State*, double>& last_valid) const override {
-    if (checkMotion(a, b)) return true;
-    if (last_valid.first != nullptr) si_->copyState(last_valid.first, a);
-    last_valid.second = 0.0;
-    return false;
-  }
-
- private:
-  const OccupancyGrid& map_;
-};
+using cganrrt::ompl_adaptor::to_point;
 
 // OMPL's goal state with its goal radius, remembering every tree state it accepted: OMPL's RRT*
 // reports an improved solution without its last node (see the callback in run_ompl), which is then
@@ -150,8 +132,14 @@ enum class OmplPlanner {
   kRrtStarRDisc,
   kRrtStarRDiscDiscrete,  // r-disc with OMPL's own discrete motion checks at 1 px
   kInformedRrtStar,
-  kBitStar
+  kBitStar,
+  kInformedRrtStarRegion,  // drawing from the CGAN region with the guidance share
+  kBitStarRegion
 };
+
+bool uses_region(OmplPlanner p) {
+  return p == OmplPlanner::kInformedRrtStarRegion || p == OmplPlanner::kBitStarRegion;
+}
 
 std::string name_of(OmplPlanner p) {
   switch (p) {
@@ -165,27 +153,21 @@ std::string name_of(OmplPlanner p) {
       return "OMPL Informed RRT*";
     case OmplPlanner::kBitStar:
       return "OMPL BIT*";
+    case OmplPlanner::kInformedRrtStarRegion:
+      return "OMPL Informed RRT* + CGAN region";
+    case OmplPlanner::kBitStarRegion:
+      return "OMPL BIT* + CGAN region";
   }
   return "?";
 }
 
-Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds) {
+// `region`: the shaped region of a region row (its time is added to every traced time), else null.
+Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds,
+             const cganrrt::guided::Region* region, double guidance_share) {
   ompl::RNG::setSeed(seed);
-  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, 0.0);
-  bounds.setHigh(0, m.map.width());
-  bounds.setLow(1, 0.0);
-  bounds.setHigh(1, m.map.height());
-  space->setBounds(bounds);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([&m](const ob::State* s) { return m.map.point_free(to_point(s)); });
-  if (which == OmplPlanner::kRrtStarRDiscDiscrete) {
-    si->setStateValidityCheckingResolution(1.0 / space->getMaximumExtent());
-  } else {
-    si->setMotionValidator(std::make_shared<ExactMotionValidator>(si, m.map));
-  }
-  si->setup();
+  const ob::SpaceInformationPtr si = cganrrt::ompl_adaptor::make_space_information(
+      m.map, which == OmplPlanner::kRrtStarRDiscDiscrete ? 1.0 : 0.0);
+  const ob::StateSpacePtr& space = si->getStateSpace();
 
   ob::ScopedState<> start(space);
   ob::ScopedState<> goal(space);
@@ -199,7 +181,14 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
   recording_goal->setState(goal);
   recording_goal->setThreshold(kGoalRadius);
   pdef->setGoal(recording_goal);
-  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  std::shared_ptr<ob::PathLengthOptimizationObjective> objective;
+  if (region != nullptr) {
+    objective = std::make_shared<cganrrt::ompl_adaptor::RegionObjective>(si, region->weight,
+                                                                         guidance_share);
+  } else {
+    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  }
+  const double region_s = region != nullptr ? region->guidance_s : 0.0;
   // Stop once within 1% measured to the exact goal: OMPL stops on the cost of its goal-region
   // node, at most the goal radius short of that.
   objective->setCostThreshold(ob::Cost(m.optimum * 1.01 - kGoalRadius));
@@ -209,6 +198,7 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
   using Clock = std::chrono::steady_clock;
   Clock::time_point t0;
   og::RRTstar* rrt_star = nullptr;
+  og::BITstar* bit_star = nullptr;
   pdef->setIntermediateSolutionCallback([&](const ob::Planner*,
                                             const std::vector<const ob::State*>& states,
                                             const ob::Cost& reported) {
@@ -235,10 +225,15 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
     }
     // Every reported solution is traced, even a dearer one: OMPL ranks its goal-region nodes by
     // their own cost, so a new best can be longer to the exact goal than the one before.
-    const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double t = std::chrono::duration<double>(Clock::now() - t0).count() + region_s;
     run.trace.emplace_back(t, cost);
-    if (rrt_star != nullptr)
+    if (rrt_star != nullptr) {
       run.trace_iterations.push_back(static_cast<double>(rrt_star->numIterations()));
+    } else if (bit_star != nullptr) {
+      // BIT*'s samples: a batch of samples per batch, drawn in the informed set.
+      run.trace_iterations.push_back(static_cast<double>(bit_star->numBatches()) *
+                                     bit_star->getSamplesPerBatch());
+    }
   });
 
   std::shared_ptr<ob::Planner> planner;
@@ -254,7 +249,8 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
       planner = p;
       break;
     }
-    case OmplPlanner::kInformedRrtStar: {
+    case OmplPlanner::kInformedRrtStar:
+    case OmplPlanner::kInformedRrtStarRegion: {
       auto p = std::make_shared<og::InformedRRTstar>(si);
       p->setRange(kRange);
       p->setGoalBias(kGoalBias);
@@ -263,15 +259,19 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
       break;
     }
     case OmplPlanner::kBitStar:
-      planner = std::make_shared<og::BITstar>(si);
+    case OmplPlanner::kBitStarRegion: {
+      auto p = std::make_shared<og::BITstar>(si);
+      bit_star = p.get();
+      planner = p;
       break;
+    }
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
   t0 = Clock::now();
   planner->solve(ob::timedPlannerTerminationCondition(seconds));
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (rrt_star != nullptr) run.iterations_per_s = rrt_star->numIterations() / elapsed;
+  if (rrt_star != nullptr) run.iterations_per_s = rrt_star->numIterations() / (elapsed + region_s);
   // Self-check of the callback's measurement: the final solution path is complete (start to goal
   // or goal-region node), and its cost to the exact goal is the last traced cost.
   if (pdef->hasExactSolution() && !run.trace.empty()) {
@@ -377,19 +377,24 @@ std::vector<Group> make_maps() {
 
 // The first `problems` problems of each family in the given splits, in index order.
 std::vector<Group> dataset_groups(const std::string& dir, const std::vector<std::string>& splits,
-                                  int problems) {
+                                  int problems, double scale) {
   using namespace cganrrt;
   std::map<std::string, Group> by_family;
   for (const auto& e : datagen::read_dataset(dir, splits, 0)) {
     Group& g = by_family[e.family];
     if (static_cast<int>(g.maps.size()) >= problems) continue;
-    datagen::DatasetSample s = datagen::load_sample(e);
+    const datagen::DatasetSample s = datagen::load_sample(e);
+    datagen::ScaledProblem p = datagen::scale_problem(s.map, e.problem, e.optimal_length, scale);
     g.maps.push_back(
-        {e.family, std::move(s.map), e.problem.start, e.problem.goal, e.optimal_length});
+        {e.family, std::move(p.map), p.problem.start, p.problem.goal, p.optimal_length});
   }
   std::vector<Group> groups;
   for (auto& [family, g] : by_family) {
     g.title = family + ": " + std::to_string(g.maps.size()) + " problems of " + dir;
+    if (scale != 1.0) {
+      g.title += " scaled x" + std::to_string(static_cast<int>(scale)) + " (" +
+                 std::to_string(g.maps.front().map.width()) + " px)";
+    }
     groups.push_back(std::move(g));
   }
   return groups;
@@ -420,6 +425,17 @@ int main(int argc, char** argv) {
   app.add_option("--splits", splits, "Splits to take problems from (with --data)")->delimiter(',');
   app.add_option("--problems", problems, "Problems per family (with --data)")
       ->check(CLI::PositiveNumber);
+  double scale = 1.0;
+  app.add_option("--scale", scale,
+                 "With --data: replicate each map's pixels K times (start, goal and optimum "
+                 "scaled and recomputed), e.g. 4 for 1024x1024 maps")
+      ->check(CLI::Range(1, 32));
+  std::string model;
+  double guidance_share = 0.5;
+  app.add_option("--model", model, "gen.pt of the region rows (default: the bundled model)");
+  app.add_option("--guidance-share", guidance_share,
+                 "Share of the region rows' samples drawn from the region")
+      ->check(CLI::Range(0.0, 1.0));
   std::vector<std::string> only_maps;
   std::vector<std::string> only_planners;
   app.add_option("--maps", only_maps, "Only maps whose title contains one of these texts")
@@ -437,7 +453,28 @@ int main(int argc, char** argv) {
 
   try {
     const std::vector<Group> groups =
-        data.empty() ? make_maps() : dataset_groups(data, splits, problems);
+        data.empty() ? make_maps() : dataset_groups(data, splits, problems, scale);
+    // The region rows' source: the generator, its region shaped as CGAN-RRT* shapes it.
+    std::unique_ptr<cganrrt::guided::CganSource> cgan;
+    std::unique_ptr<cganrrt::guided::GuidedPlanner> shaper;
+    const bool region_rows =
+        !ours_only && (selected(name_of(OmplPlanner::kBitStarRegion), only_planners) ||
+                       selected(name_of(OmplPlanner::kInformedRrtStarRegion), only_planners));
+    if (region_rows) {
+      cganrrt::guided::CganOptions options;
+      options.model = model;
+      cgan = std::make_unique<cganrrt::guided::CganSource>(options);
+      shaper = std::make_unique<cganrrt::guided::GuidedPlanner>(
+          cganrrt::guided::guided_config(cganrrt::guided::PlannerKind::kCganRrtStar), cgan.get());
+    }
+    const auto region_for = [&](const BenchMap& m, int seed) {
+      cgan->seed(static_cast<std::uint64_t>(seed));
+      return shaper->region(m.map, {m.start, m.goal});
+    };
+    // LibTorch sets itself up on the first prediction (~100 ms): not in a timed run.
+    if (region_rows && !groups.empty() && !groups.front().maps.empty()) {
+      region_for(groups.front().maps.front(), 0);
+    }
     std::printf(
         "# cganrrt RRT* vs OMPL 1.5, range %.0f, goal radius %.0f, goal bias %.2f (both "
         "sides; BIT* has none), %d seeds, %.1f s limit\n",
@@ -458,9 +495,12 @@ int main(int argc, char** argv) {
           "| planner | iterations/s to 5%% | first solution | first cost / opt | to 5%% | to 1%% | "
           "iterations to 5%% |\n");
       std::printf("|---|---|---|---|---|---|---|\n");
-      std::map<std::string, std::pair<double, double>> summary;  // it/s, t5
+      struct Summary {
+        double ips, t5, t1, i1;  // medians: iterations/s, times to 5% and 1%, samples to 1%
+      };
+      std::map<std::string, Summary> summary;
       const auto report = [&](const std::string& name, const std::vector<Run>& runs) {
-        std::vector<double> ips, first_t, first_c, t5, t1, i5;
+        std::vector<double> ips, first_t, first_c, t5, t1, i5, i1;
         for (const auto& r : runs) {
           // The rate over the same work for every planner: up to within 5% (the whole run when
           // never), since an iteration gets dearer as the tree grows.
@@ -474,6 +514,7 @@ int main(int argc, char** argv) {
           t5.push_back(r.time_within(r.optimum * 1.05));
           t1.push_back(r.time_within(r.optimum * 1.01));
           i5.push_back(r.iterations_within(r.optimum * 1.05));
+          i1.push_back(r.iterations_within(r.optimum * 1.01));
         }
         const double med_ips = median(ips);
         char ips_text[32] = "n/a";
@@ -485,7 +526,7 @@ int main(int argc, char** argv) {
         std::printf("| %s | %s | %s | %.3f | %s | %s | %s |\n", name.c_str(), ips_text,
                     fmt_ms(median(first_t)).c_str(), median(first_c), fmt_ms(median(t5)).c_str(),
                     fmt_ms(median(t1)).c_str(), i5_text);
-        summary[name] = {med_ips, median(t5)};
+        summary[name] = {med_ips, median(t5), median(t1), median(i1)};
         int unmatched = 0;
         for (const auto& r : runs) unmatched += r.unmatched;
         if (unmatched > 0) {
@@ -506,9 +547,14 @@ int main(int argc, char** argv) {
       if (!ours_only) {
         for (OmplPlanner p : {OmplPlanner::kRrtStarKNearest, OmplPlanner::kRrtStarRDisc,
                               OmplPlanner::kRrtStarRDiscDiscrete, OmplPlanner::kInformedRrtStar,
-                              OmplPlanner::kBitStar}) {
+                              OmplPlanner::kInformedRrtStarRegion, OmplPlanner::kBitStar,
+                              OmplPlanner::kBitStarRegion}) {
           planners.emplace_back(name_of(p), [&, p](const BenchMap& m, int s) {
-            return run_ompl(m, p, static_cast<unsigned>(s), seconds);
+            if (!uses_region(p)) {
+              return run_ompl(m, p, static_cast<unsigned>(s), seconds, nullptr, 0.0);
+            }
+            const cganrrt::guided::Region region = region_for(m, s);
+            return run_ompl(m, p, static_cast<unsigned>(s), seconds, &region, guidance_share);
           });
         }
       }
@@ -533,12 +579,22 @@ int main(int argc, char** argv) {
         if (summary.count(ours) == 0 || summary.count(theirs) == 0) return;
         const auto& us = summary[ours];
         const auto& them = summary[theirs];
-        const double speed = them.second / us.second;
+        const double speed = them.t5 / us.t5;
         char t5_text[48] = "n/a (not reached by both)";
         if (std::isfinite(speed)) std::snprintf(t5_text, sizeof t5_text, "%.1fx faster", speed);
         std::printf("\n%s / %s: iterations/s %.1fx, time to 5%% %s", ours.c_str(), theirs.c_str(),
-                    us.first / them.first, t5_text);
+                    us.ips / them.ips, t5_text);
       };
+      // A region row against its plain row: samples and time (inference included) to 1%.
+      const auto region_ratio = [&](OmplPlanner guided, OmplPlanner plain) {
+        if (summary.count(name_of(guided)) == 0 || summary.count(name_of(plain)) == 0) return;
+        const Summary& g = summary[name_of(guided)];
+        const Summary& p = summary[name_of(plain)];
+        std::printf("\n%s / %s: samples to 1%% %.2fx, time to 1%% %.2fx (inference included)",
+                    name_of(guided).c_str(), name_of(plain).c_str(), g.i1 / p.i1, g.t1 / p.t1);
+      };
+      region_ratio(OmplPlanner::kBitStarRegion, OmplPlanner::kBitStar);
+      region_ratio(OmplPlanner::kInformedRrtStarRegion, OmplPlanner::kInformedRrtStar);
       for (OmplPlanner p : {OmplPlanner::kRrtStarRDisc, OmplPlanner::kRrtStarRDiscDiscrete,
                             OmplPlanner::kRrtStarKNearest}) {
         ratio(kOursBox, name_of(p));

@@ -20,7 +20,7 @@ struct ModelOptions {
   std::string reduction = "any";
   // Model pixels the predicted region grows through free space: 2 was chosen on the validation
   // split (docs/gan.md); 0 is the paper's region (see guided::RegionShaping for larger maps).
-  int region_grow = 2;
+  int region_grow = guided::kValidatedGrowPx;
   // Bridge a region that does not join start and goal: "on" was chosen on validation maps
   // (docs/gan.md: maze nodes to 1% 0.92 -> 0.52 of RRT*'s).
   std::string region_connect = "on";

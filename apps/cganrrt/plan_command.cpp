@@ -111,8 +111,8 @@ int run_plan(const PlanOptions& o) {
 
   const core::OccupancyGrid map = core::load_map(o.map);
   const planner::Problem problem{parse_point(o.start, "--start"), parse_point(o.goal, "--goal")};
-  check_point_on_map(map, problem.start, "--start", o.map);
-  check_point_on_map(map, problem.goal, "--goal", o.map);
+  core::check_point_on_map(map, problem.start, "--start", o.map);
+  core::check_point_on_map(map, problem.goal, "--goal", o.map);
   if (core::distance(problem.start, problem.goal) < 1e-9) {
     throw core::InputError("--start and --goal are the same point (" + o.start +
                            "); there is nothing to plan");
@@ -171,10 +171,8 @@ int run_plan(const PlanOptions& o) {
   const auto load_start = Clock::now();
   const std::unique_ptr<guided::RegionSource> source = guided::make_region_source(
       source_options(guidance_kind, o.model, o.deterministic, o.guidance_file));
-  guided::GuidedConfig guided_config;
+  guided::GuidedConfig guided_config = guided::guided_config(kind, o.guidance_share);
   guided_config.planner = config;
-  guided_config.sampling.heatmap_share = o.guidance_share;
-  guided_config.sampling.informed = guided::is_informed(kind);
   guided_config.sampling.goal_bias = o.goal_bias;
   guided_config.sampling.whole_box =
       *core::parse_enum<guided::UniformKind>(o.uniform) == guided::UniformKind::kBox;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 
 #include "cganrrt/core/error.hpp"
 
@@ -23,21 +22,6 @@ core::Point2 parse_point(const std::string& text, const std::string& what) {
                            text + "'");
   }
   return p;
-}
-
-void check_point_on_map(const core::OccupancyGrid& map, core::Point2 p, const std::string& what,
-                        const std::string& map_name) {
-  std::ostringstream where;
-  where << what << " " << p.x << "," << p.y;
-  if (!(p.x >= 0 && p.y >= 0 && p.x < map.width() && p.y < map.height())) {
-    throw core::InputError(where.str() + " is outside the " + std::to_string(map.width()) + "x" +
-                           std::to_string(map.height()) + " map " + map_name +
-                           " (x is the column, y the row, both from 0)");
-  }
-  if (!map.point_free(p)) {
-    throw core::InputError(where.str() + " lies inside an obstacle of " + map_name +
-                           "; pick a point in free (light) space");
-  }
 }
 
 }  // namespace cganrrt::apps

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+
+#include "cganrrt/core/error.hpp"
 
 namespace cganrrt::core {
 
@@ -192,6 +195,21 @@ Grid<std::uint8_t> OccupancyGrid::to_grid() const {
     for (int x = 0; x < width_; ++x) g(x, y) = occupied(x, y) ? 1 : 0;
   }
   return g;
+}
+
+void check_point_on_map(const OccupancyGrid& map, Point2 p, const std::string& what,
+                        const std::string& map_name) {
+  std::ostringstream where;
+  where << what << " " << p.x << "," << p.y;
+  if (!(p.x >= 0 && p.y >= 0 && p.x < map.width() && p.y < map.height())) {
+    throw InputError(where.str() + " is outside the " + std::to_string(map.width()) + "x" +
+                     std::to_string(map.height()) + " map " + map_name +
+                     " (x is the column, y the row, both from 0)");
+  }
+  if (!map.point_free(p)) {
+    throw InputError(where.str() + " lies inside an obstacle of " + map_name +
+                     "; pick a point in free (light) space");
+  }
 }
 
 }  // namespace cganrrt::core

@@ -1,12 +1,53 @@
-#include <cstdlib>
+#include <dlfcn.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "cganrrt/core/error.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 
 namespace cganrrt::guided {
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// Where the bundled model sits below a prefix, in the build tree (CMake copies it there) and in an
+// installed tree alike.
+constexpr const char* kBundledModel = "share/cganrrt/models/default/gen.pt";
+// How many directories above the binary's own the prefix may be: <prefix>/lib, <prefix>/bin,
+// <build>/guided, <prefix>/lib/python3/dist-packages.
+constexpr int kLevelsUp = 3;
+
+// Any object of this library: its address names the file that holds this code (this library when
+// it is a shared object, else the executable or Python module it was linked into).
+const int kAnchor = 0;
+
+fs::path binary_directory() {
+  Dl_info info{};
+  if (dladdr(&kAnchor, &info) == 0 || info.dli_fname == nullptr) return {};
+  std::error_code ec;
+  const fs::path file = fs::canonical(info.dli_fname, ec);
+  return ec ? fs::path{} : file.parent_path();
+}
+
+}  // namespace
+
 std::string default_model_path() {
   if (const char* env = std::getenv("CGANRRT_MODEL"); env != nullptr && *env != 0) return env;
-  return CGANRRT_DEFAULT_MODEL;
+  const fs::path start = binary_directory();
+  fs::path dir = start;
+  for (int level = 0; level <= kLevelsUp && !dir.empty(); ++level, dir = dir.parent_path()) {
+    const fs::path candidate = dir / kBundledModel;
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    if (dir == dir.root_path()) break;
+  }
+  throw core::InputError("no model named and the bundled model (" + std::string(kBundledModel) +
+                         ") is not in " + (start.empty() ? "?" : start.string()) + " or the " +
+                         std::to_string(kLevelsUp) +
+                         " directories above it; pass --model FILE or set CGANRRT_MODEL");
 }
 
 }  // namespace cganrrt::guided

@@ -38,6 +38,22 @@ PlannerKind parse_planner_kind(const std::string& text) {
                          ", got '" + text + "'");
 }
 
+RegionShaping validated_shaping(GuidanceKind kind) {
+  RegionShaping s;
+  s.grow_px = kind == GuidanceKind::kCgan ? kValidatedGrowPx : 0;
+  s.connect = true;
+  return s;
+}
+
+GuidedConfig guided_config(PlannerKind kind, double guidance_share) {
+  GuidedConfig c;
+  c.planner.connection = connection_of(kind);
+  c.sampling.heatmap_share = guidance_share;
+  c.sampling.informed = is_informed(kind);
+  c.shaping = validated_shaping(guidance_of(kind));
+  return c;
+}
+
 void add_guidance_time(planner::PlanResult& result, double seconds) {
   result.time_s += seconds;
   if (result.first_solution) result.first_solution->time_s += seconds;
@@ -91,6 +107,13 @@ GuidedPlanner::GuidedPlanner(GuidedConfig config, RegionSource* source)
 }
 GuidedPlanner::~GuidedPlanner() = default;
 
+Region GuidedPlanner::region(const core::OccupancyGrid& map, const planner::Problem& problem) {
+  CGANRRT_CHECK(source_ != nullptr, "GuidedPlanner::region: no region source");
+  Region r = source_->region(map, problem);
+  shape_region(r, map, problem, config_.shaping);
+  return r;
+}
+
 const planner::TreePlanner& GuidedPlanner::last_planner() const {
   CGANRRT_CHECK(tree_planner_ != nullptr, "GuidedPlanner: no run yet");
   return *tree_planner_;
@@ -102,9 +125,7 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   GuidedRun run;
   // The region, shaped, as the sampler's heatmap; false when it has no mass.
   const auto make_region = [&] {
-    Region r = source_->region(map, problem);
-    shape_region(r, map, problem, config_.shaping);
-    run.region = std::move(r);
+    run.region = region(map, problem);
     run.region_empty = !planner::HeatmapSampler::has_mass(run.region->weight);
     return !run.region_empty;
   };

@@ -5,12 +5,18 @@
 
 namespace cganrrt::guided {
 
-std::unique_ptr<RegionSource> make_region_source(const SourceOptions& o) {
-  if (!o.file.empty() && o.kind != GuidanceKind::kNone) {
-    throw core::InputError("--guidance " + o.file +
+void check_one_source(const SourceOptions& o) {
+  const bool brought = !o.file.empty() || o.weight.has_value();
+  if (brought && (o.kind != GuidanceKind::kNone || (!o.file.empty() && o.weight))) {
+    const std::string name = !o.file.empty() ? "--guidance " + o.file : o.weight_name;
+    throw core::InputError(name +
                            ": this planner brings its own guidance; use it with rrt, rrtstar or "
                            "informed-rrtstar (two guidance sources cannot be mixed)");
   }
+}
+
+std::unique_ptr<RegionSource> make_region_source(const SourceOptions& o) {
+  check_one_source(o);
   switch (o.kind) {
     case GuidanceKind::kCgan:
       return std::make_unique<CganSource>(o.cgan);
@@ -20,6 +26,7 @@ std::unique_ptr<RegionSource> make_region_source(const SourceOptions& o) {
       break;
   }
   if (!o.file.empty()) return std::make_unique<FileSource>(o.file);
+  if (o.weight) return std::make_unique<WeightSource>(*o.weight, o.weight_name);
   return nullptr;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "cganrrt/core/geometry.hpp"
@@ -79,5 +80,10 @@ class OccupancyGrid {
   // Same layout; empty while the map is being edited.
   std::vector<std::uint8_t> clearance_;
 };
+
+// InputError unless p lies on the map and in free space; `what` names the point ("--start") and
+// `map_name` the map in the message.
+void check_point_on_map(const OccupancyGrid& map, Point2 p, const std::string& what,
+                        const std::string& map_name);
 
 }  // namespace cganrrt::core

@@ -51,7 +51,10 @@ class CganSource : public RegionSource {
   std::unique_ptr<Impl> impl_;
 };
 
-// The model used when none is named: $CGANRRT_MODEL, else the bundled default model.
+// The model used when none is named: $CGANRRT_MODEL, else the bundled default model, found at
+// share/cganrrt/models/default/gen.pt under the prefix of the binary that holds this library (the
+// build tree or an installed tree; never a source path). Throws core::InputError when neither is
+// set.
 std::string default_model_path();
 
 }  // namespace cganrrt::guided

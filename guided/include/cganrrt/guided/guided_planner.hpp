@@ -101,6 +101,14 @@ struct GuidedConfig {
   InferenceMode inference = InferenceMode::kBefore;
 };
 
+// The shaping chosen on validation maps (docs/gan.md) for a kind of guidance: the generator's
+// regions grow kValidatedGrowPx model pixels, other regions do not grow; every region is bridged
+// when it does not join start and goal (maze nodes to 1%: 0.92 -> 0.52 of RRT*'s).
+RegionShaping validated_shaping(GuidanceKind kind);
+// The configuration a planner kind names: its connection, informed or not, `guidance_share` of
+// the samples drawn from the region, and validated_shaping for its guidance.
+GuidedConfig guided_config(PlannerKind kind, double guidance_share = 0.5);
+
 struct GuidedRun {
   planner::PlanResult result;  // times include the region's time (or the head start it cost)
   std::optional<Region> region;
@@ -126,6 +134,9 @@ class GuidedPlanner {
   GuidedRun plan(const core::OccupancyGrid& map, const planner::Problem& problem,
                  const planner::Termination& stop, double time_limit, core::Rng& rng);
 
+  // The shaped region a run samples from (what plan() makes first), without planning. Needs a
+  // source.
+  Region region(const core::OccupancyGrid& map, const planner::Problem& problem);
   // The tree planner of the last run (its map must still be alive), e.g. for drawing.
   const planner::TreePlanner& last_planner() const;
   const GuidedConfig& config() const { return config_; }

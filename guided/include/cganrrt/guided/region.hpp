@@ -40,6 +40,10 @@ class RegionSource {
   virtual std::string describe() const = 0;
 };
 
+// The growth chosen on the validation split for the generator's regions, in model pixels
+// (docs/gan.md): it corrects their habit of missing obstacle corners.
+constexpr int kValidatedGrowPx = 2;
+
 // How a raw region becomes the sampled one: grown through free space, then bridged.
 struct RegionShaping {
   // Growth through free space (gan::grow_region), in model pixels: a region made on a model view

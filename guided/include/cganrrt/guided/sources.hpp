@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cganrrt/guided/cgan_source.hpp"
@@ -14,10 +15,17 @@ struct SourceOptions {
   GuidanceKind kind = GuidanceKind::kNone;
   CganOptions cgan;
   CorridorOptions corridor;
-  std::string file;  // a region brought along (FileSource): only with kind kNone
+  // A region brought along, only with kind kNone: a file (FileSource) or a weight per map pixel
+  // (WeightSource, named `weight_name`).
+  std::string file;
+  std::optional<core::Grid<float>> weight;
+  std::string weight_name = "guidance";
 };
-// The source the options name; null for an unguided run. Throws core::InputError for a file with
-// a cgan or corridor planner (two guidance sources) and whatever the source's loading throws.
+// The source the options name; null for an unguided run. Throws core::InputError for a region
+// brought along with a cgan or corridor planner or two regions brought along (two guidance
+// sources), and whatever the source's loading throws.
 std::unique_ptr<RegionSource> make_region_source(const SourceOptions& options);
+// make_region_source's check alone: core::InputError when the options name two guidance sources.
+void check_one_source(const SourceOptions& options);
 
 }  // namespace cganrrt::guided

@@ -1,0 +1,404 @@
+// The Python module `cganrrt`: maps as numpy arrays, and planning, prediction and the exact
+// optimum through the same library calls as the command line (guided::GuidedPlanner,
+// planner::shortest_path). The GIL is released while planning and predicting; bad input raises
+// cganrrt.InputError, a ValueError, with the command line's message.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/map_io.hpp"
+#include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/core/rng.hpp"
+#include "cganrrt/guided/guided_planner.hpp"
+#include "cganrrt/guided/sources.hpp"
+#include "cganrrt/planner/optimum.hpp"
+
+namespace py = pybind11;
+
+namespace cganrrt::python {
+namespace {
+
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+using BoolArray = py::array_t<bool, py::array::c_style | py::array::forcecast>;
+
+// A map argument: a file name (str or os.PathLike) or a 2-D array, True (non-zero) = obstacle.
+struct MapArg {
+  core::OccupancyGrid grid;
+  std::string name;  // the file, or "the array map" in messages
+};
+
+MapArg to_map(const py::object& map) {
+  if (py::isinstance<py::str>(map) || py::hasattr(map, "__fspath__")) {
+    const std::string path = py::str(py::module_::import("os").attr("fspath")(map));
+    return {core::load_map(path), path};
+  }
+  const BoolArray a = BoolArray::ensure(map);
+  if (!a || a.ndim() != 2 || a.shape(0) < 1 || a.shape(1) < 1) {
+    throw core::InputError(
+        "map: expected a file name or a 2-D array of shape (H, W) with True = obstacle, got " +
+        std::string(py::str(py::repr(map.get_type()))) +
+        (a ? " with " + std::to_string(a.ndim()) + " dimension(s)" : std::string()));
+  }
+  const int height = static_cast<int>(a.shape(0));
+  const int width = static_cast<int>(a.shape(1));
+  core::Grid<std::uint8_t> cells(width, height);
+  const auto view = a.unchecked<2>();
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) cells(x, y) = view(y, x) ? 1 : 0;
+  }
+  return {core::OccupancyGrid(cells), "the array map"};
+}
+
+py::array_t<bool> to_array(const core::OccupancyGrid& map) {
+  py::array_t<bool> out({map.height(), map.width()});
+  auto view = out.mutable_unchecked<2>();
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) view(y, x) = map.occupied(x, y);
+  }
+  return out;
+}
+
+core::Point2 to_point(const py::object& value, const char* what) {
+  std::vector<double> xy;
+  try {
+    xy = value.cast<std::vector<double>>();
+  } catch (const py::cast_error&) {
+  }
+  if (xy.size() != 2 || !std::isfinite(xy[0]) || !std::isfinite(xy[1])) {
+    throw core::InputError(std::string(what) +
+                           ": expected (x, y), two finite numbers in pixels (x = column), got " +
+                           std::string(py::str(py::repr(value))));
+  }
+  return {xy[0], xy[1]};
+}
+
+planner::Problem to_problem(const MapArg& map, const py::object& start, const py::object& goal) {
+  const planner::Problem problem{to_point(start, "start"), to_point(goal, "goal")};
+  core::check_point_on_map(map.grid, problem.start, "start", map.name);
+  core::check_point_on_map(map.grid, problem.goal, "goal", map.name);
+  return problem;
+}
+
+py::array_t<double> to_array(const core::Path& path) {
+  py::array_t<double> out({static_cast<py::ssize_t>(path.size()), py::ssize_t{2}});
+  auto view = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    view(i, 0) = path[i].x;
+    view(i, 1) = path[i].y;
+  }
+  return out;
+}
+
+py::array_t<float> to_array(const core::Grid<float>& grid) {
+  py::array_t<float> out({grid.height(), grid.width()});
+  std::copy(grid.cells().begin(), grid.cells().end(), out.mutable_data());
+  return out;
+}
+
+// Loaded generators, one per model file, so that a notebook's repeated calls load gen.pt once.
+// A generator runs one prediction at a time (its lock); other sources are made per call.
+struct CachedSource {
+  std::unique_ptr<guided::RegionSource> source;
+  std::mutex busy;
+};
+
+CachedSource& cached_generator(const guided::SourceOptions& options) {
+  static std::mutex cache_mutex;
+  static std::map<std::string, std::unique_ptr<CachedSource>> cache;
+  const std::string path =
+      options.cgan.model.empty() ? guided::default_model_path() : options.cgan.model;
+  const std::lock_guard<std::mutex> lock(cache_mutex);
+  std::unique_ptr<CachedSource>& entry = cache[path];
+  if (!entry) {
+    guided::SourceOptions o = options;
+    o.cgan.model = path;
+    auto made = std::make_unique<CachedSource>();
+    made->source = guided::make_region_source(o);
+    entry = std::move(made);
+  }
+  return *entry;
+}
+
+// The source for a run and, for a generator, the lock that makes it ours for the call.
+struct SourceLease {
+  std::unique_ptr<guided::RegionSource> owned;
+  std::unique_lock<std::mutex> lock;
+  guided::RegionSource* source = nullptr;
+};
+
+SourceLease lease_source(const guided::SourceOptions& options) {
+  guided::check_one_source(options);
+  SourceLease lease;
+  if (options.kind == guided::GuidanceKind::kCgan) {
+    CachedSource& cached = cached_generator(options);
+    lease.lock = std::unique_lock<std::mutex>(cached.busy);
+    lease.source = cached.source.get();
+  } else {
+    lease.owned = guided::make_region_source(options);
+    lease.source = lease.owned.get();
+  }
+  return lease;
+}
+
+struct PlanOutput {
+  std::string status;
+  py::array_t<double> path;
+  double length = 0.0;
+  std::size_t iterations = 0;
+  std::size_t nodes = 0;
+  double time_s = 0.0;
+  std::optional<planner::Milestone> first_solution;
+  std::vector<planner::Milestone> improvements;
+  std::optional<double> optimal_length;
+  std::optional<py::array_t<float>> region;  // the sampled weight of a guided run
+  double guidance_s = 0.0;
+};
+
+PlanOutput plan(const py::object& map_arg, const py::object& start, const py::object& goal,
+                const std::string& planner_name, std::uint64_t seed, std::size_t iterations,
+                double time_limit, std::optional<double> stop_within,
+                std::optional<std::string> model, std::optional<FloatArray> guidance,
+                double guidance_share) {
+  const guided::PlannerKind kind = guided::parse_planner_kind(planner_name);
+  if (iterations < 1) throw core::InputError("iterations: must be at least 1, got 0");
+  if (!(time_limit > 0)) {
+    throw core::InputError("time_limit: expected a positive number of seconds, got " +
+                           std::to_string(time_limit));
+  }
+  if (!(guidance_share >= 0 && guidance_share <= 1)) {
+    throw core::InputError("guidance_share: expected a number in [0, 1], got " +
+                           std::to_string(guidance_share));
+  }
+  if (stop_within && !(*stop_within >= 0)) {
+    throw core::InputError("stop_within: expected a percentage >= 0, got " +
+                           std::to_string(*stop_within));
+  }
+  const MapArg map = to_map(map_arg);
+  const planner::Problem problem = to_problem(map, start, goal);
+
+  guided::SourceOptions source_options;
+  source_options.kind = guided::guidance_of(kind);
+  if (model) source_options.cgan.model = *model;
+  if (guidance) {
+    if (guidance->ndim() != 2 || guidance->shape(0) != map.grid.height() ||
+        guidance->shape(1) != map.grid.width()) {
+      throw core::InputError(
+          "guidance: expected a float array of the map's shape (" +
+          std::to_string(map.grid.height()) + ", " + std::to_string(map.grid.width()) + "), got " +
+          std::string(py::str(py::repr(py::tuple(py::cast(std::vector<py::ssize_t>(
+              guidance->shape(), guidance->shape() + guidance->ndim())))))));
+    }
+    core::Grid<float> weight(map.grid.width(), map.grid.height());
+    std::copy(guidance->data(), guidance->data() + weight.size(), weight.data());
+    source_options.weight = std::move(weight);
+  }
+
+  guided::GuidedRun run;
+  planner::OptimalPath optimum;
+  {
+    const py::gil_scoped_release release;
+    planner::OptimumBudget budget;
+    budget.seconds = 10.0;  // the command line's --optimum-time-limit default
+    optimum = planner::shortest_path(map.grid, problem.start, problem.goal, budget);
+    if (!optimum.exists) {
+      throw core::InputError(map.name + ": the goal cannot be reached from the start (no " +
+                             "collision-free path exists)");
+    }
+    if (optimum.over_budget && stop_within) {
+      throw core::InputError("stop_within needs the exact optimum, which was not found within " +
+                             std::to_string(budget.seconds) + " s on this map");
+    }
+    SourceLease lease = lease_source(source_options);
+    guided::GuidedPlanner guided_planner(guided::guided_config(kind, guidance_share), lease.source);
+    if (lease.source != nullptr) lease.source->seed(seed);
+    planner::Termination stop = planner::iterations(iterations);
+    if (stop_within) stop = stop | planner::cost_below(optimum.length * (1 + *stop_within / 100));
+    core::Rng rng(seed);
+    run = guided_planner.plan(map.grid, problem, stop, time_limit, rng);
+  }
+
+  PlanOutput out;
+  const planner::PlanResult& r = run.result;
+  out.status = std::string(core::enum_name(r.status));
+  out.path = to_array(r.path);
+  out.length = r.length;
+  out.iterations = r.iterations;
+  out.nodes = r.nodes;
+  out.time_s = r.time_s;
+  out.first_solution = r.first_solution;
+  out.improvements = r.improvements;
+  if (!optimum.over_budget) out.optimal_length = optimum.length;
+  if (run.region) {
+    out.region = to_array(run.region->weight);
+    out.guidance_s = run.region->guidance_s;
+  }
+  return out;
+}
+
+py::array_t<float> predict(const py::object& map_arg, const py::object& start,
+                           const py::object& goal, std::optional<std::string> model, int samples,
+                           std::uint64_t seed, bool deterministic, const std::string& reduction,
+                           int region_grow, bool region_connect) {
+  if (samples < 1 || samples > 64) {
+    throw core::InputError("samples: expected 1 to 64, got " + std::to_string(samples));
+  }
+  if (region_grow < 0 || region_grow > 64) {
+    throw core::InputError("region_grow: expected 0 to 64 model pixels, got " +
+                           std::to_string(region_grow));
+  }
+  const auto reduction_kind = core::parse_enum<guided::Reduction>(reduction);
+  if (!reduction_kind) {
+    throw core::InputError("reduction: expected one of " + core::enum_choices<guided::Reduction>() +
+                           ", got '" + reduction + "'");
+  }
+  const MapArg map = to_map(map_arg);
+  const planner::Problem problem = to_problem(map, start, goal);
+  guided::SourceOptions source_options;
+  source_options.kind = guided::GuidanceKind::kCgan;
+  if (model) source_options.cgan.model = *model;
+  source_options.cgan.samples = samples;
+  source_options.cgan.dropout = !deterministic;
+  source_options.cgan.batch_stats = !deterministic;
+  source_options.cgan.reduction = *reduction_kind;
+
+  guided::Region region;
+  {
+    const py::gil_scoped_release release;
+    // The generator's settings are part of the source, so a non-default one is made per call.
+    const bool defaults =
+        samples == 1 && !deterministic && *reduction_kind == guided::Reduction::kAny;
+    SourceLease lease;
+    if (defaults) {
+      lease = lease_source(source_options);
+    } else {
+      lease.owned = guided::make_region_source(source_options);
+      lease.source = lease.owned.get();
+    }
+    guided::GuidedConfig config = guided::guided_config(guided::PlannerKind::kCganRrtStar);
+    config.shaping.grow_px = region_grow;
+    config.shaping.connect = region_connect;
+    guided::GuidedPlanner guided_planner(config, lease.source);
+    lease.source->seed(seed);
+    region = guided_planner.region(map.grid, problem);
+  }
+  return to_array(region.weight);
+}
+
+py::tuple optimum(const py::object& map_arg, const py::object& start, const py::object& goal,
+                  double time_limit) {
+  if (!(time_limit > 0)) {
+    throw core::InputError("time_limit: expected a positive number of seconds, got " +
+                           std::to_string(time_limit));
+  }
+  const MapArg map = to_map(map_arg);
+  const planner::Problem problem = to_problem(map, start, goal);
+  planner::OptimalPath best;
+  {
+    const py::gil_scoped_release release;
+    planner::OptimumBudget budget;
+    budget.seconds = time_limit;
+    best = planner::shortest_path(map.grid, problem.start, problem.goal, budget);
+  }
+  if (best.over_budget) {
+    throw core::InputError("the exact optimum was not found within time_limit " +
+                           std::to_string(time_limit) + " s on this map (" +
+                           std::to_string(best.corners) + " obstacle corners); raise it");
+  }
+  return py::make_tuple(best.length, to_array(best.path));
+}
+
+}  // namespace
+}  // namespace cganrrt::python
+
+PYBIND11_MODULE(cganrrt, m) {
+  using namespace cganrrt;
+  using namespace cganrrt::python;
+  namespace pa = pybind11::literals;
+  using pa::operator""_a;
+  m.doc() =
+      "cganrrt: learned sampling-based path planning (CGAN-RRT*). Maps are (H, W) bool arrays, "
+      "True = obstacle; points are (x, y) in pixels, x = column, origin at the top-left corner.";
+
+  static py::exception<core::InputError> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const core::InputError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    } catch (const core::ConfigError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    }
+  });
+
+  std::vector<std::string> planners;
+  for (const auto& [kind, name] : enum_names(guided::PlannerKind{})) planners.emplace_back(name);
+  m.attr("PLANNERS") = py::tuple(py::cast(planners));
+
+  py::class_<planner::Milestone>(m, "Milestone", "The first solution or a later improvement")
+      .def_readonly("time_s", &planner::Milestone::time_s)
+      .def_readonly("iteration", &planner::Milestone::iteration)
+      .def_readonly("nodes", &planner::Milestone::nodes)
+      .def_readonly("length", &planner::Milestone::length)
+      .def("__repr__", [](const planner::Milestone& s) {
+        return "Milestone(length=" + std::to_string(s.length) +
+               ", time_s=" + std::to_string(s.time_s) +
+               ", iteration=" + std::to_string(s.iteration) + ")";
+      });
+
+  py::class_<PlanOutput>(m, "PlanResult", "One planning run")
+      .def_readonly("status", &PlanOutput::status, "solved, timeout, invalid_start or invalid_goal")
+      .def_readonly("path", &PlanOutput::path, "float64 (N, 2), start first, goal last")
+      .def_readonly("length", &PlanOutput::length)
+      .def_readonly("iterations", &PlanOutput::iterations)
+      .def_readonly("nodes", &PlanOutput::nodes)
+      .def_readonly("time_s", &PlanOutput::time_s,
+                    "planning time, the region's time included for guided runs")
+      .def_readonly("first_solution", &PlanOutput::first_solution)
+      .def_readonly("improvements", &PlanOutput::improvements)
+      .def_readonly("optimal_length", &PlanOutput::optimal_length,
+                    "the exact optimum, None when it was not found within 10 s")
+      .def_readonly("region", &PlanOutput::region,
+                    "float32 (H, W) sampling weight of a guided run, else None")
+      .def_readonly("guidance_s", &PlanOutput::guidance_s)
+      .def("__repr__", [](const PlanOutput& r) {
+        return "PlanResult(status='" + r.status + "', length=" + std::to_string(r.length) +
+               ", iterations=" + std::to_string(r.iterations) +
+               ", nodes=" + std::to_string(r.nodes) + ", time_s=" + std::to_string(r.time_s) + ")";
+      });
+
+  m.def(
+      "load_map",
+      [](const py::object& path) {
+        const MapArg map = to_map(py::str(py::module_::import("os").attr("fspath")(path)));
+        return to_array(map.grid);
+      },
+      "path"_a,
+      "A map file (PNG/JPEG image, ROS map_server YAML, MovingAI .map) as a bool (H, W) array, "
+      "True = obstacle");
+  m.def("plan", &plan, "map"_a, "start"_a, "goal"_a, py::kw_only(), "planner"_a = "rrtstar",
+        "seed"_a = 1, "iterations"_a = 200000, "time_limit"_a = 30.0, "stop_within"_a = py::none(),
+        "model"_a = py::none(), "guidance"_a = py::none(), "guidance_share"_a = 0.5,
+        "Plan on a map (an array or a file). planner: one of PLANNERS; stop_within: stop within "
+        "this many percent of the exact optimum; model: gen.pt for the cgan planners (default: "
+        "the bundled model or $CGANRRT_MODEL); guidance: a float (H, W) sampling weight of your "
+        "own for rrt, rrtstar or informed-rrtstar, drawn from with probability guidance_share.");
+  m.def("predict", &predict, "map"_a, "start"_a, "goal"_a, py::kw_only(), "model"_a = py::none(),
+        "samples"_a = 1, "seed"_a = 1, "deterministic"_a = false, "reduction"_a = "any",
+        "region_grow"_a = guided::kValidatedGrowPx, "region_connect"_a = true,
+        "The generator's region as the planner samples it: float32 (H, W) weight, 0 = never "
+        "sampled (the same as `cganrrt plan --heatmap` for the same seed and options).");
+  m.def("optimum", &optimum, "map"_a, "start"_a, "goal"_a, py::kw_only(), "time_limit"_a = 10.0,
+        "The exact shortest collision-free path: (length, float64 (N, 2) path); (inf, empty) "
+        "when the goal cannot be reached.");
+}

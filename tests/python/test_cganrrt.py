@@ -1,0 +1,151 @@
+"""The Python module against the command line: same seed, same result; same heatmap; bad input
+raises ValueError with the command line's message. Needs CGANRRT_CLI (the cganrrt binary) and
+CGANRRT_SOURCE_DIR, which CTest sets."""
+import json
+import os
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import cganrrt
+
+SOURCE = os.environ["CGANRRT_SOURCE_DIR"]
+CLI = os.environ["CGANRRT_CLI"]
+EXAMPLE = os.path.join(SOURCE, "maps", "example.png")
+START, GOAL = (12, 12), (244, 244)
+
+
+def run_cli(tmp_path, *args):
+    out = tmp_path / "run.json"
+    done = subprocess.run([CLI, "plan", "--map", EXAMPLE, "--start", "12,12", "--goal",
+                           "244,244", "--json", str(out), *args], capture_output=True, text=True)
+    assert done.returncode in (0, 3), done.stderr  # 3: not solved within the budget
+    return json.loads(out.read_text())
+
+
+def wall_map():
+    """64 x 64, a wall across the middle with one door: the region must pass the door."""
+    m = np.zeros((64, 64), dtype=bool)
+    m[30:34, :] = True
+    m[30:34, 40:46] = False
+    return m
+
+
+def test_load_map_is_bool_obstacles():
+    m = cganrrt.load_map(EXAMPLE)
+    assert m.shape == (256, 256) and m.dtype == np.bool_
+    assert 0 < m.sum() < m.size
+    assert not m[12, 12] and not m[244, 244]
+
+
+def test_plan_matches_the_cli(tmp_path):
+    cli = run_cli(tmp_path, "--planner", "rrtstar", "--seed", "7", "--iterations", "3000")
+    py = cganrrt.plan(EXAMPLE, START, GOAL, planner="rrtstar", seed=7, iterations=3000)
+    assert py.status == cli["status"] == "solved"
+    assert py.iterations == cli["iterations"] and py.nodes == cli["nodes"]
+    assert py.length == pytest.approx(cli["length"], rel=1e-12)
+    np.testing.assert_allclose(py.path, np.array(cli["path"]), rtol=0, atol=1e-9)
+    assert py.optimal_length == pytest.approx(cli["optimal_length"], rel=1e-12)
+    assert py.region is None
+
+
+def test_plan_result_shape_and_path_on_the_map():
+    m = cganrrt.load_map(EXAMPLE)
+    r = cganrrt.plan(m, START, GOAL, planner="informed-rrtstar", seed=2, stop_within=5)
+    assert r.status == "solved"
+    assert r.path.dtype == np.float64 and r.path.shape[1] == 2
+    np.testing.assert_allclose(r.path[0], START)
+    np.testing.assert_allclose(r.path[-1], GOAL)
+    assert r.optimal_length <= r.length <= 1.05 * r.optimal_length + 1e-9
+    assert r.first_solution is not None and r.first_solution.length >= r.length
+    length, path = cganrrt.optimum(m, START, GOAL)
+    assert length == pytest.approx(r.optimal_length, rel=1e-12)
+    assert np.allclose(np.linalg.norm(np.diff(path, axis=0), axis=1).sum(), length)
+
+
+def test_cgan_plan_has_a_region():
+    r = cganrrt.plan(EXAMPLE, START, GOAL, planner="cgan-rrtstar", seed=3, iterations=2000)
+    assert r.status == "solved"
+    assert r.region is not None and r.region.shape == (256, 256) and r.region.dtype == np.float32
+    assert (r.region > 0).sum() > 100
+    assert r.guidance_s > 0
+
+
+def test_predict_matches_the_cli_heatmap(tmp_path):
+    heat = tmp_path / "heat.png"
+    run_cli(tmp_path, "--planner", "cgan-rrtstar", "--seed", "5", "--iterations", "10",
+            "--heatmap", str(heat))
+    cli = np.array(Image.open(heat))
+    w = cganrrt.predict(EXAMPLE, START, GOAL, seed=5)
+    assert w.shape == (256, 256) and w.dtype == np.float32
+    assert (w > 0).sum() > 100
+    mine = (np.float32(255) * np.minimum(w, np.float32(1))).astype(np.uint8)
+    np.testing.assert_array_equal(mine, cli)
+
+
+def test_bring_your_own_guidance_is_sampled():
+    m = wall_map()
+    weight = np.zeros(m.shape, dtype=np.float32)
+    weight[28:36, 38:48] = 1.0  # around the door
+    r = cganrrt.plan(m, (5, 5), (58, 58), planner="rrtstar", seed=1, iterations=500,
+                     guidance=weight, guidance_share=0.9)
+    assert r.status == "solved"
+    inside = (weight > 0) & ~m
+    np.testing.assert_array_equal(r.region[inside], weight[inside])
+    assert not r.region[m].any()
+    # Outside the given weight only the bridge to start and goal (a few 5 px wide strips).
+    assert 0 < ((r.region > 0) & ~inside).sum() < 0.25 * m.size
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(planner="rrt-star"), "expected one of"),
+    (dict(start=(300, 5)), "outside the 64x64 map"),
+    (dict(start=(20, 31)), "inside an obstacle"),
+    (dict(start="5,5"), "expected (x, y)"),
+    (dict(guidance=np.ones((10, 10), dtype=np.float32)), "the map's shape"),
+    (dict(guidance=-np.ones((64, 64), dtype=np.float32)), "finite and >= 0"),
+    (dict(planner="cgan-rrtstar", guidance=np.ones((64, 64), dtype=np.float32)),
+     "two guidance sources"),
+    (dict(guidance_share=1.5), "guidance_share"),
+    (dict(map=np.zeros((3, 4, 5), dtype=bool)), "2-D array"),
+    (dict(map="/nonexistent/map.png"), "/nonexistent/map.png"),
+])
+def test_bad_input_raises_value_error(kwargs, message):
+    args = dict(map=wall_map(), start=(5, 5), goal=(58, 58), iterations=100)
+    args.update(kwargs)
+    with pytest.raises(ValueError) as e:
+        cganrrt.plan(args.pop("map"), args.pop("start"), args.pop("goal"), **args)
+    assert message in str(e.value)
+    assert isinstance(e.value, cganrrt.InputError)
+
+
+def test_unreachable_goal():
+    m = np.zeros((32, 32), dtype=bool)
+    m[:, 15:17] = True
+    assert cganrrt.optimum(m, (3, 3), (28, 28))[0] == float("inf")
+    with pytest.raises(ValueError, match="cannot be reached"):
+        cganrrt.plan(m, (3, 3), (28, 28))
+
+
+def test_the_gil_is_released_while_planning():
+    # A 2 s plan runs in a thread while this one keeps stamping the clock. With the GIL held the
+    # stamps would stop for the whole plan (a gap of ~2 s); released, they go on.
+    done = threading.Event()
+
+    def work():
+        cganrrt.plan(EXAMPLE, START, GOAL, planner="rrtstar", iterations=10**7, time_limit=2.0)
+        done.set()
+
+    t = threading.Thread(target=work)
+    stamps = [time.monotonic()]
+    t.start()
+    while not done.is_set():
+        stamps.append(time.monotonic())
+        time.sleep(0.001)
+    t.join()
+    assert stamps[-1] - stamps[0] >= 1.5
+    assert max(np.diff(stamps)) < 1.0
