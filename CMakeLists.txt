@@ -82,8 +82,10 @@ if(ompl_FOUND OR OMPL_FOUND)
   add_subdirectory(ompl_adaptor)  # beside apps: cganrrt inside OMPL
 endif()
 add_subdirectory(apps)
-if(CGANRRT_WITH_PYTHON)
-  add_subdirectory(python)  # beside apps, over the same library API
+if(CGANRRT_WITH_PYTHON AND NOT CGANRRT_SANITIZE)
+  # Beside apps, over the same library API. Not with sanitizers: a Python interpreter cannot load
+  # an instrumented module without preloading the sanitizer runtime.
+  add_subdirectory(python)
 endif()
 include(CganrrtInstall)
 

@@ -4,6 +4,7 @@
 # DATA defaults to data/paper and is generated (paper preset, ~6 min on 2 cores) when missing.
 # Writes, under results/:
 #   eval             the connectivity test on the 500 + 500 test maps (the defaults)
+#   eval_corridor    the same for the classical corridor (guided::CorridorSource)
 #   eval_grow0       the same with the paper's region, not grown
 #   eval_samples4    4 dropout samples merged per prediction
 #   eval_mirrored8   8 samples through the 8 symmetries of the square, merged
@@ -11,7 +12,8 @@
 #   bench_mirrored4  the same with 4 mirrored samples merged per prediction
 #   ompl             when the OMPL benchmark is built: OMPL's planners on the first OMPL_PROBLEMS
 #                    (20) of those problems
-# then copies the pictures to docs/images and writes docs/RESULTS.md (scripts/results_doc.py).
+# then copies the eval grid to docs/images and writes docs/RESULTS.md and its matplotlib charts
+(scripts/results_doc.py).
 # Timings need an otherwise idle machine.
 # RESULTS_ONLY=ompl reruns only the OMPL benchmark and rewrites the page from the other sections'
 # existing outputs; each section keeps the commit it was measured at (results/*/commit.txt).
@@ -32,6 +34,7 @@ stamp() { echo "$code" >"$1/commit.txt"; }
 if [[ -z $only ]]; then
   stamp "$root/results"
   "$bin" eval --data "$data" --model "$model" --out "$root/results/eval"
+  "$bin" eval --data "$data" --guidance corridor --grid 0 --out "$root/results/eval_corridor"
   "$bin" eval --data "$data" --model "$model" --samples 4 --grid 0 --out "$root/results/eval_samples4"
   "$bin" eval --data "$data" --model "$model" --region-grow 0 --grid 0 --out "$root/results/eval_grow0"
   "$bin" eval --data "$data" --model "$model" --samples 8 --mirrored-samples --grid 0 \
@@ -51,6 +54,8 @@ if [[ -x $ompl ]]; then
 fi
 if [[ -z $only ]]; then
   cp "$root/results/eval/grid.png" "$root/docs/images/eval_grid.png"
-  cp "$root/results/bench/convergence.png" "$root/docs/images/convergence.png"
 fi
-python3 "$root/scripts/results_doc.py"
+# Debian's python3 has matplotlib (python3-matplotlib); a python3 of its own may not.
+python=/usr/bin/python3
+[[ -x $python ]] || python=python3
+"$python" "$root/scripts/results_doc.py"

@@ -4,11 +4,15 @@
 Reads results/eval/eval.{json,md}, results/bench/bench.{json,md}, results/ompl/ompl.md (when the
 OMPL benchmark was built) and the bundled model's loss history. Every figure in the document comes
 from those files; nothing is typed in by hand except the paper's and pathgan's published numbers.
+The charts (docs/images/convergence.png, connectivity.png) are drawn with matplotlib
+(scripts/results_charts.py) from the same JSON records.
 """
 import json
 import math
 import sys
 from pathlib import Path
+
+import results_charts
 
 root = Path(__file__).resolve().parent.parent
 results = root / "results"
@@ -294,6 +298,10 @@ region, and the region's and the ground truth's share of the free space:
 
 {eval_md}
 
+Connectivity per family (the region alone, no bridge):
+
+![](images/connectivity.png)
+
 Input | ground truth | prediction, three maps per family (`results/eval/grid.png`):
 
 ![](images/eval_grid.png)
@@ -327,6 +335,14 @@ Convergence (path length / exact optimum against time, median and quartiles over
 
 ![](images/convergence.png)
 {ompl_section}"""
+# The charts, from the runs' records.
+images = root / "docs/images"
+results_charts.convergence_chart(bench, images / "convergence.png")
+connectivity_evals = {"bundled model": ev}
+corridor_eval = results / "eval_corridor/eval.json"
+if corridor_eval.exists():
+    connectivity_evals["corridor (classical)"] = json.loads(corridor_eval.read_text())
+results_charts.connectivity_chart(connectivity_evals, images / "connectivity.png")
 (root / "docs/RESULTS.md").write_text(doc)
 print(f"results_doc: wrote docs/RESULTS.md ({epochs_done} epochs, {problems} problems x {seeds} seeds)")
 sys.exit(0)

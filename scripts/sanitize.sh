@@ -7,9 +7,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
 cd "$root"
-if [[ ! -f build-asan/CMakeCache.txt ]]; then
-  cmake --preset asan >build-asan.configure.log 2>&1 || { cat build-asan.configure.log >&2; exit 1; }
-  rm -f build-asan.configure.log
-fi
+# Configured every time, so that an older build-asan/ takes the preset's current settings.
+cmake --preset asan >build-asan.configure.log 2>&1 || { cat build-asan.configure.log >&2; exit 1; }
+rm -f build-asan.configure.log
 cmake --build --preset asan -j "$(nproc)"
 ctest --preset asan -j "$(nproc)" "$@"

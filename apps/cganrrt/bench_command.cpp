@@ -14,7 +14,6 @@
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
-#include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/guided/sources.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
@@ -60,17 +59,6 @@ struct RunRecord {
     return {kInf, kInf};
   }
   double initial() const { return result.first_solution ? result.first_solution->length : kInf; }
-  // Best length / optimum at time t (kInf before the first solution).
-  double ratio_at(double t) const {
-    double best = kInf;
-    if (result.first_solution && result.first_solution->time_s <= t) {
-      best = result.first_solution->length;
-    }
-    for (const auto& m : result.improvements) {
-      if (m.time_s <= t) best = m.length;
-    }
-    return best / optimum;
-  }
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -88,60 +76,6 @@ std::string fmt(double v, const char* f) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
-}
-
-// Median length / optimum over time for each planner, with the inter-quartile band.
-void convergence_plot(const std::map<std::string, std::vector<RunRecord>>& runs, double t_max,
-                      const std::string& file) {
-  const int w = 900, h = 520, left = 70, right = 200, top = 30, bottom = 50;
-  core::RgbImage img(w, h);
-  const double t_min = 1e-3;
-  const double y_lo = 1.0, y_hi = 1.6;
-  const auto px = [&](double t, double r) {
-    const double fx = (std::log10(t) - std::log10(t_min)) / (std::log10(t_max) - std::log10(t_min));
-    const double fy = (std::min(r, y_hi) - y_lo) / (y_hi - y_lo);
-    return core::Point2{left + fx * (w - left - right), h - bottom - fy * (h - top - bottom)};
-  };
-  const core::Rgb axis{60, 60, 60};
-  core::draw_polyline(img, {px(t_min, y_hi), px(t_min, y_lo), px(t_max, y_lo)}, axis, 1);
-  for (double r = 1.0; r <= y_hi + 1e-9; r += 0.1) {
-    core::draw_polyline(img, {px(t_min, r), px(t_max, r)}, {225, 225, 225}, 1);
-    core::draw_text(img, fmt(r, "%.1f"), px(t_min, r) + core::Point2{-40, 4}, 1.0, axis);
-  }
-  for (double t = t_min; t <= t_max * 1.0001; t *= 10) {
-    core::draw_text(img, fmt(t, "%g s"), px(t, y_lo) + core::Point2{-12, 20}, 1.0, axis);
-  }
-  core::draw_text(img, "path length / exact optimum (median, quartiles) vs time incl. inference",
-                  {static_cast<double>(left), 18}, 1.0, axis);
-  const core::Rgb colours[] = {{200, 40, 40}, {30, 110, 220}, {40, 160, 60}, {150, 60, 180}};
-  int k = 0;
-  for (const auto& [name, rs] : runs) {
-    const core::Rgb c = colours[k % 4];
-    core::Path med, q1, q3;
-    for (int i = 0; i <= 120; ++i) {
-      const double t = t_min * std::pow(t_max / t_min, i / 120.0);
-      std::vector<double> v;
-      for (const auto& r : rs) v.push_back(r.ratio_at(t));
-      const double m = quantile(v, 0.5);
-      if (std::isfinite(m)) med.push_back(px(t, m));
-      const double a = quantile(v, 0.25);
-      const double b = quantile(v, 0.75);
-      if (std::isfinite(a)) q1.push_back(px(t, a));
-      if (std::isfinite(b)) q3.push_back(px(t, b));
-    }
-    const core::Rgb light{static_cast<std::uint8_t>((c.r + 255 * 2) / 3),
-                          static_cast<std::uint8_t>((c.g + 255 * 2) / 3),
-                          static_cast<std::uint8_t>((c.b + 255 * 2) / 3)};
-    core::draw_polyline(img, q1, light, 1, true);
-    core::draw_polyline(img, q3, light, 1, true);
-    core::draw_polyline(img, med, c, 2, true);
-    core::draw_polyline(
-        img, {{w - right + 15.0, top + 20.0 + 20 * k}, {w - right + 45.0, top + 20.0 + 20 * k}}, c,
-        2);
-    core::draw_text(img, name, {w - right + 52.0, top + 24.0 + 20 * k}, 1.0, axis);
-    ++k;
-  }
-  core::save_png(file, img);
 }
 
 int run_bench(const BenchOptions& o) {
@@ -297,11 +231,28 @@ int run_bench(const BenchOptions& o) {
          << fmt(quantile(init, 0.5), "%.1f") << " | " << fmt(opt, "%.1f") << " |\n";
     }
   }
+  // Every run's record, for charts (scripts/results_doc.py draws the convergence per family):
+  // trace = (time s, length) at the first solution and at each later improvement.
+  for (const auto& [name, rs] : runs) {
+    nlohmann::json records = nlohmann::json::array();
+    for (const auto& r : rs) {
+      nlohmann::json trace = nlohmann::json::array();
+      if (r.result.first_solution) {
+        trace.push_back({r.result.first_solution->time_s, r.result.first_solution->length});
+      }
+      for (const auto& m : r.result.improvements) trace.push_back({m.time_s, m.length});
+      records.push_back({{"family", r.family},
+                         {"problem", r.problem},
+                         {"optimum", r.optimum},
+                         {"guidance_s", r.guidance_s},
+                         {"trace", std::move(trace)}});
+    }
+    j["runs"][name] = std::move(records);
+  }
   write_json((out / "bench.json").string(), j);
   core::write_file_atomic((out / "bench.md").string(), md.str());
-  convergence_plot(runs, o.time_limit, (out / "convergence.png").string());
   std::fputs(md.str().c_str(), stdout);
-  spdlog::info("wrote {}/bench.json, bench.md and convergence.png", o.out);
+  spdlog::info("wrote {}/bench.json and bench.md", o.out);
   return 0;
 }
 
