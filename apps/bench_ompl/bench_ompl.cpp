@@ -590,8 +590,16 @@ int main(int argc, char** argv) {
         if (summary.count(name_of(guided)) == 0 || summary.count(name_of(plain)) == 0) return;
         const Summary& g = summary[name_of(guided)];
         const Summary& p = summary[name_of(plain)];
-        std::printf("\n%s / %s: samples to 1%% %.2fx, time to 1%% %.2fx (inference included)",
-                    name_of(guided).c_str(), name_of(plain).c_str(), g.i1 / p.i1, g.t1 / p.t1);
+        const auto times = [](double a, double b) {
+          if (!std::isfinite(a) || !std::isfinite(b))
+            return std::string("n/a (not reached by both)");
+          char text[32];
+          std::snprintf(text, sizeof text, "%.2fx", a / b);
+          return std::string(text);
+        };
+        std::printf("\n%s / %s: samples to 1%% %s, time to 1%% %s (inference included)",
+                    name_of(guided).c_str(), name_of(plain).c_str(), times(g.i1, p.i1).c_str(),
+                    times(g.t1, p.t1).c_str());
       };
       region_ratio(OmplPlanner::kBitStarRegion, OmplPlanner::kBitStar);
       region_ratio(OmplPlanner::kInformedRrtStarRegion, OmplPlanner::kInformedRrtStar);
