@@ -9,6 +9,8 @@ if(NOT CGANRRT_WITH_TORCH)
 endif()
 
 add_library(cganrrt_gan
+  src/communicator.cpp
+  src/distributed_env.cpp
   src/networks.cpp
   src/predictor.cpp
   src/tensor_image.cpp
@@ -19,3 +21,5 @@ add_library(cganrrt_gan
 cganrrt_module(cganrrt_gan gan)
 target_link_libraries(cganrrt_gan PUBLIC cganrrt::gan_metrics ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(cganrrt_gan PRIVATE -Wno-unused-parameter)
+# c10d's Gloo process group (compiled into Debian's LibTorch; headers from libgloo-dev).
+target_compile_definitions(cganrrt_gan PRIVATE USE_C10D_GLOO USE_DISTRIBUTED)

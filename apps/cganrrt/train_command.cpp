@@ -11,6 +11,7 @@
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/map_io.hpp"
+#include "cganrrt/gan/distributed.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/trainer.hpp"
 #include "cganrrt/guided/region.hpp"
@@ -93,6 +94,13 @@ int run_train(const TrainCommandOptions& o) {
   options.device = o.device;
   options.source = o.config;
   options.checkpoint_every_s = 60.0 * o.checkpoint_minutes;
+  options.distributed = gan::distributed_env_from_environment();
+  const gan::DistributedEnv& dist = options.distributed;
+  if (dist.active()) {
+    spdlog::set_pattern(fmt::format("[%l] rank {}/{}: %v", dist.rank, dist.world_size));
+    spdlog::info("data-parallel training: rendezvous at {}:{}, collective timeout {:.0f} s",
+                 dist.master_addr, dist.master_port, dist.timeout_s);
+  }
   std::signal(SIGINT, on_train_signal);
   std::signal(SIGTERM, on_train_signal);
   options.should_stop = [] { return g_stop.load(); };
@@ -112,6 +120,7 @@ int run_train(const TrainCommandOptions& o) {
   int current_epoch = 0;
   int first_step = 0;  // of this process in the current epoch (a resumed run starts mid-way)
   options.on_step = [&](int epoch, int step, int steps, double) {
+    if (dist.rank != 0) return;  // one progress bar, rank 0's
     if (epoch != current_epoch || !bar) {
       if (bar) bar->finish();
       bar = std::make_unique<Progress>("train epoch " + std::to_string(epoch), "steps");
@@ -128,6 +137,14 @@ int run_train(const TrainCommandOptions& o) {
         "epoch {}: loss D {:.4f}, G gan {:.4f}, G L1 {:.4f}, val IoU {:.4f}, Dice "
         "{:.4f}, lr {:.2e}, {:.1f} samples/s",
         e.epoch, e.loss_d, e.loss_g_gan, e.loss_g_l1, e.val_iou, e.val_dice, e.lr, e.samples_per_s);
+  }
+  spdlog::info("weights fnv1a {:016x}", r.weights_hash);
+  if (dist.active()) {
+    spdlog::info(
+        "all-reduced {:.2f} MB of gradients per step; {:.1f} s of {:.1f} s in training steps "
+        "were collectives ({:.1f}%, waiting for the other ranks included)",
+        static_cast<double>(r.gradient_bytes_per_step) / 1e6, r.communication_s, r.training_s,
+        r.training_s > 0 ? 100.0 * r.communication_s / r.training_s : 0.0);
   }
   if (!r.complete) {
     spdlog::warn("stopped; checkpoint written to {}/checkpoint.pt; continue with --resume", o.out);

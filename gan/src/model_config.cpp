@@ -26,6 +26,7 @@ struct Meta {
   ModelConfig model;
   std::string dropout_rule;
   std::string colors;
+  TrainingRecord training;
   template <class A>
   void serialize(A& a) {
     a.visit("format", format);
@@ -33,6 +34,7 @@ struct Meta {
     a.visit("model", model);
     a.visit("dropout_rule", dropout_rule);
     a.visit("colors", colors);
+    a.visit("training", training);
   }
 };
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <sstream>
 
 #include "cganrrt/core/error.hpp"
@@ -60,7 +61,13 @@ std::string forward_source(const ModelConfig& c, const std::vector<bool>& phase_
     }
     s << "    y = self.norm(y, " << norm_args("up_norm" + std::to_string(i)) << ")\n";
     if (decoder_has_dropout(c, i)) {
-      s << "    y = torch.dropout(y, " << c.dropout << ", self.dropout_active or self.training)\n";
+      // A float literal even for a whole number (TorchScript takes "0" as an int).
+      char p[32];
+      std::snprintf(p, sizeof p, "%.17g", c.dropout);
+      const std::string literal = std::string(p).find_first_of(".e") == std::string::npos
+                                      ? std::string(p) + ".0"
+                                      : std::string(p);
+      s << "    y = torch.dropout(y, " << literal << ", self.dropout_active or self.training)\n";
     }
   }
   return s.str();
@@ -74,7 +81,7 @@ void register_inference_attributes(torch::jit::Module& module, bool dropout, boo
 
 }  // namespace
 
-std::string generator_metadata(const ModelConfig& config) {
+std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training) {
   const nlohmann::json model = {
       {"image_size", config.image_size},
       {"ngf", config.ngf},
@@ -84,11 +91,16 @@ std::string generator_metadata(const ModelConfig& config) {
       {"discriminator", std::string(core::enum_name(config.discriminator))},
       {"dropout", config.dropout},
       {"dropout_at_inference", config.dropout_at_inference},
-      {"batch_stats_at_inference", config.batch_stats_at_inference}};
+      {"batch_stats_at_inference", config.batch_stats_at_inference},
+      {"disc_radius", config.disc_radius}};
   nlohmann::json meta = {
       {"format", "cganrrt-generator"},
       {"version", 1},
       {"model", model},
+      {"training",
+       {{"world_size", training.world_size},
+        {"batch_size", training.batch_size},
+        {"accumulate", training.accumulate}}},
       {"dropout_rule", "dropout in the three decoder blocks after the innermost one"},
       {"colors",
        "RGB, N x 3 x H x W in [-1, 1]; input: free white, obstacles black, start red disc, goal "
@@ -96,7 +108,8 @@ std::string generator_metadata(const ModelConfig& config) {
   return meta.dump(2);
 }
 
-void export_generator(UNetGenerator& generator, const std::string& path) {
+void export_generator(UNetGenerator& generator, const std::string& path,
+                      const TrainingRecord& training) {
   core::check_writable(path);
   torch::jit::Module module("cganrrt_generator");
   torch::NoGradGuard no_grad;
@@ -110,7 +123,7 @@ void export_generator(UNetGenerator& generator, const std::string& path) {
   register_inference_attributes(module, c.dropout_at_inference, c.batch_stats_at_inference);
   module.define(forward_source(c, std::vector<bool>(static_cast<std::size_t>(c.levels), false)));
   std::ostringstream bytes;
-  torch::jit::ExtraFilesMap extra{{"cganrrt.json", generator_metadata(c)}};
+  torch::jit::ExtraFilesMap extra{{"cganrrt.json", generator_metadata(c, training)}};
   module.save(bytes, extra);
   core::write_file_atomic(path, bytes.str());
 }

@@ -19,6 +19,7 @@
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/networks.hpp"
 #include "cganrrt/gan/torchscript.hpp"
+#include "communicator.hpp"
 #include "tensor_image.hpp"
 #include "threads.hpp"
 
@@ -75,9 +76,27 @@ class Loader {
   Loader(std::vector<std::string> files, const ModelConfig& model, const TrainConfig& train)
       : files_(std::move(files)), size_(model.image_size), train_(train) {}
   std::size_t size() const { return files_.size(); }
-  int steps() const {
-    return static_cast<int>((files_.size() + static_cast<std::size_t>(train_.batch_size) - 1) /
-                            static_cast<std::size_t>(train_.batch_size));
+  // Samples per step and rank: accumulate micro-batches of batch_size.
+  std::size_t per_step() const {
+    return static_cast<std::size_t>(train_.batch_size) *
+           static_cast<std::size_t>(train_.accumulate);
+  }
+  int steps(std::size_t shard_size) const {
+    return static_cast<int>((shard_size + per_step() - 1) / per_step());
+  }
+  // Rank `rank`'s share of an epoch's order: every world-th index from `rank`, the order padded
+  // by wrapping to a multiple of `world` first (PyTorch's DistributedSampler), so that every rank
+  // takes as many steps.
+  static std::vector<std::size_t> shard(const std::vector<std::size_t>& order, int rank,
+                                        int world) {
+    if (world == 1) return order;
+    const std::size_t w = static_cast<std::size_t>(world);
+    const std::size_t total = (order.size() + w - 1) / w * w;
+    std::vector<std::size_t> out;
+    for (std::size_t i = static_cast<std::size_t>(rank); i < total; i += w) {
+      out.push_back(order[i % order.size()]);
+    }
+    return out;
   }
   // The shuffled order of an epoch; a function of the seed and the epoch only.
   std::vector<std::size_t> order(int epoch) const {
@@ -88,8 +107,8 @@ class Loader {
     return idx;
   }
   Batch batch(const std::vector<std::size_t>& order, int epoch, int step) const {
-    const std::size_t begin = static_cast<std::size_t>(step) * train_.batch_size;
-    const std::size_t end = std::min(order.size(), begin + train_.batch_size);
+    const std::size_t begin = static_cast<std::size_t>(step) * per_step();
+    const std::size_t end = std::min(order.size(), begin + per_step());
     std::vector<Pair> pairs(end - begin);
     std::vector<std::future<void>> jobs;
     const auto load = [&](std::size_t k) {
@@ -148,30 +167,72 @@ struct StepLosses {
 
 // One pix2pix step: forward G; update D on the detached fake and the real pair
 // (D = 0.5 [BCE(D(x, G(x)), 0) + BCE(D(x, y), 1)]); update G with D frozen
-// (G = BCE(D(x, G(x)), 1) + lambda L1(G(x), y)).
+// (G = BCE(D(x, G(x)), 1) + lambda L1(G(x), y)). The batch is cut into micro-batches of
+// `micro_batch` whose losses are averaged into one gradient (train.accumulate); with `comm`, each
+// gradient is then averaged over the ranks before the optimizer step.
 StepLosses gan_step(UNetGenerator& g, Discriminator& d, torch::optim::Adam& opt_g,
                     torch::optim::Adam& opt_d, const torch::Tensor& input,
-                    const torch::Tensor& target, double lambda_l1) {
-  const torch::Tensor fake = g->forward(input);
+                    const torch::Tensor& target, double lambda_l1, std::int64_t micro_batch,
+                    Communicator* comm) {
+  const std::vector<torch::Tensor> inputs = input.split(micro_batch);
+  const std::vector<torch::Tensor> targets = target.split(micro_batch);
+  const std::size_t k = inputs.size();
+  const double share = 1.0 / static_cast<double>(k);
+  const auto scaled = [&](const torch::Tensor& loss) { return k == 1 ? loss : loss * share; };
+  std::vector<torch::Tensor> fakes;
+  for (const auto& x : inputs) fakes.push_back(g->forward(x));
+  StepLosses out;
+
   opt_d.zero_grad();
-  const torch::Tensor pred_fake = d->forward(torch::cat({input, fake.detach()}, 1));
-  const torch::Tensor pred_real = d->forward(torch::cat({input, target}, 1));
-  const torch::Tensor loss_d =
-      0.5 * (torch::binary_cross_entropy_with_logits(pred_fake, torch::zeros_like(pred_fake)) +
-             torch::binary_cross_entropy_with_logits(pred_real, torch::ones_like(pred_real)));
-  loss_d.backward();
+  for (std::size_t i = 0; i < k; ++i) {
+    const torch::Tensor pred_fake = d->forward(torch::cat({inputs[i], fakes[i].detach()}, 1));
+    const torch::Tensor pred_real = d->forward(torch::cat({inputs[i], targets[i]}, 1));
+    const torch::Tensor loss_d =
+        0.5 * (torch::binary_cross_entropy_with_logits(pred_fake, torch::zeros_like(pred_fake)) +
+               torch::binary_cross_entropy_with_logits(pred_real, torch::ones_like(pred_real)));
+    scaled(loss_d).backward();
+    out.d += share * loss_d.item<double>();
+  }
+  if (comm != nullptr) comm->average_gradients(d->parameters());
   opt_d.step();
 
   for (auto& p : d->parameters()) p.set_requires_grad(false);
   opt_g.zero_grad();
-  const torch::Tensor pred = d->forward(torch::cat({input, fake}, 1));
-  const torch::Tensor loss_gan =
-      torch::binary_cross_entropy_with_logits(pred, torch::ones_like(pred));
-  const torch::Tensor loss_l1 = torch::l1_loss(fake, target);
-  (loss_gan + lambda_l1 * loss_l1).backward();
+  for (std::size_t i = 0; i < k; ++i) {
+    const torch::Tensor pred = d->forward(torch::cat({inputs[i], fakes[i]}, 1));
+    const torch::Tensor loss_gan =
+        torch::binary_cross_entropy_with_logits(pred, torch::ones_like(pred));
+    const torch::Tensor loss_l1 = torch::l1_loss(fakes[i], targets[i]);
+    scaled(loss_gan + lambda_l1 * loss_l1).backward();
+    out.g_gan += share * loss_gan.item<double>();
+    out.g_l1 += share * loss_l1.item<double>();
+  }
+  if (comm != nullptr) comm->average_gradients(g->parameters());
   opt_g.step();
   for (auto& p : d->parameters()) p.set_requires_grad(true);
-  return {loss_d.item<double>(), loss_gan.item<double>(), loss_l1.item<double>()};
+  return out;
+}
+
+std::vector<torch::Tensor> parameters_and_buffers(torch::nn::Module& m) {
+  std::vector<torch::Tensor> all = m.parameters();
+  for (const auto& b : m.buffers()) all.push_back(b);
+  return all;
+}
+
+std::vector<torch::Tensor> buffers_of(torch::nn::Module& m) { return m.buffers(); }
+
+// FNV-1a over the bytes of every tensor, in order.
+std::uint64_t fnv1a(const std::vector<torch::Tensor>& tensors) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const torch::Tensor& t : tensors) {
+    const torch::Tensor c = t.detach().to(torch::kCPU).contiguous();
+    const auto* bytes = static_cast<const unsigned char*>(c.data_ptr());
+    for (std::size_t i = 0; i < c.nbytes(); ++i) {
+      h ^= bytes[i];
+      h *= 1099511628211ULL;
+    }
+  }
+  return h;
 }
 
 // Progress within an epoch, so that a stopped run resumes at the same step.
@@ -217,6 +278,14 @@ class Run {
     d_->to(device_);
   }
 
+  // Joins the other ranks (rendezvous); a no-op for one process.
+  void set_distributed(const DistributedEnv& env) {
+    if (env.active()) comm_ = std::make_unique<Communicator>(env);
+  }
+  int world_size() const { return comm_ ? comm_->world_size() : 1; }
+  int rank() const { return comm_ ? comm_->rank() : 0; }
+  bool lead() const { return rank() == 0; }  // the one rank that writes the run directory
+
   void save_checkpoint(const fs::path& file, const Position& pos) {
     torch::serialize::OutputArchive archive;
     torch::serialize::OutputArchive g, d, og, od;
@@ -233,6 +302,7 @@ class Run {
                                  pos.sum_d, pos.sum_gan, pos.sum_l1, pos.seconds},
                                 torch::kFloat64));
     archive.write("best_score", torch::tensor(best_score_, torch::kFloat64));
+    archive.write("world_size", torch::tensor(static_cast<std::int64_t>(world_size())));
     archive.write("rng", at::detail::getDefaultCPUGenerator().get_state());
     archive.write("config", c10::IValue(config_yaml()));
     archive.write("history", c10::IValue(history_csv()));
@@ -328,6 +398,16 @@ class Run {
     torch::Tensor pos_t, best_t, rng;
     archive.read("position", pos_t);
     if (!archive.try_read("best_score", best_t)) archive.read("best_iou", best_t);  // older runs
+    torch::Tensor world_t;
+    const std::int64_t written_by =
+        archive.try_read("world_size", world_t) ? world_t.item<std::int64_t>() : 1;
+    if (written_by != world_size()) {
+      throw core::InputError(
+          file.string() + ": was written by a run of " + std::to_string(written_by) +
+          " rank(s); resume it with WORLD_SIZE=" + std::to_string(written_by) +
+          " (its position counts steps of that many shares), or start a new run from its "
+          "weights with --init");
+    }
     archive.read("rng", rng);
     at::Generator generator = at::detail::getDefaultCPUGenerator();
     generator.set_state(rng);
@@ -383,22 +463,34 @@ class Run {
     // Fail on a mis-sized dataset before any training.
     load_pair(train_files.front(), config_.model.image_size, false, false);
 
-    std::error_code ec;
-    fs::create_directories(out_ / "samples", ec);
-    if (ec) {
-      throw core::InputError(out_.string() + ": cannot create the run directory: " + ec.message());
-    }
-    // Temporary files of a killed run are never read; remove them.
-    core::remove_stale_temporaries(out_.string());
-    core::remove_stale_temporaries((out_ / "samples").string());
     Position pos;
     if (options_.resume) pos = load_checkpoint(checkpoint);
-    core::write_file_atomic((out_ / "config.yaml").string(), config_yaml());
+    if (comm_) {
+      // Every rank starts from rank 0's weights (fresh, --init or resumed alike).
+      comm_->broadcast(parameters_and_buffers(*g_));
+      comm_->broadcast(parameters_and_buffers(*d_));
+    }
+    if (lead()) {
+      std::error_code ec;
+      fs::create_directories(out_ / "samples", ec);
+      if (ec) {
+        throw core::InputError(out_.string() +
+                               ": cannot create the run directory: " + ec.message());
+      }
+      // Temporary files of a killed run are never read; remove them.
+      core::remove_stale_temporaries(out_.string());
+      core::remove_stale_temporaries((out_ / "samples").string());
+      core::write_file_atomic((out_ / "config.yaml").string(), config_yaml());
+    }
 
     Loader loader(train_files, config_.model, t);
-    const int steps = loader.steps();
+    const int steps = loader.steps(Loader::shard(loader.order(0), rank(), world_size()).size());
+    if (comm_) {
+      report_.gradient_bytes_per_step =
+          comm_->gradient_bytes(g_->parameters()) + comm_->gradient_bytes(d_->parameters());
+    }
+    TrainReport& report = report_;
     const int total_epochs = t.epochs + t.epochs_decay;
-    TrainReport report;
     auto last_save = Clock::now();
     for (; pos.epoch < total_epochs; ++pos.epoch, pos.step = 0) {
       const double lr = t.lr * lr_factor(pos.epoch, t.epochs, t.epochs_decay);
@@ -407,25 +499,37 @@ class Run {
           static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
         }
       }
-      const std::vector<std::size_t> order = loader.order(pos.epoch);
+      const std::vector<std::size_t> order =
+          Loader::shard(loader.order(pos.epoch), rank(), world_size());
       g_->train();
       d_->train();
       auto next = std::async(std::launch::async, [&, s = pos.step] {
         return s < steps ? loader.batch(order, pos.epoch, s) : Batch{};
       });
       for (; pos.step < steps; ++pos.step) {
-        if (options_.should_stop && options_.should_stop()) {
+        bool stop = options_.should_stop && options_.should_stop();
+        bool save = options_.checkpoint_every_s > 0 && pos.step > 0 &&
+                    std::chrono::duration<double>(Clock::now() - last_save).count() >=
+                        options_.checkpoint_every_s;
+        if (comm_) {
+          // Every rank stops (a signal may reach one only) and saves when rank 0's clock says so.
+          torch::Tensor flags =
+              torch::tensor({stop ? 1.0 : 0.0, save && lead() ? 1.0 : 0.0}, torch::kFloat64);
+          comm_->sum(flags);
+          stop = flags[0].item<double>() > 0;
+          save = flags[1].item<double>() > 0;
+        }
+        if (stop) {
           next.wait();
-          save_checkpoint(checkpoint, pos);
+          save_position(checkpoint, pos);
           report.epochs = history_;
           report.best_score = best_score_;
+          report.weights_hash = weights_hash();
           return report;
         }
-        if (options_.checkpoint_every_s > 0 && pos.step > 0 &&
-            std::chrono::duration<double>(Clock::now() - last_save).count() >=
-                options_.checkpoint_every_s) {
+        if (save) {
           next.wait();  // the batch being loaded must not race the saved RNG state
-          save_checkpoint(checkpoint, pos);
+          save_position(checkpoint, pos);
           last_save = Clock::now();
         }
         const auto t0 = Clock::now();
@@ -434,12 +538,26 @@ class Run {
           next = std::async(std::launch::async,
                             [&, s = pos.step + 1] { return loader.batch(order, pos.epoch, s); });
         }
+        const double comm_before = comm_ ? comm_->seconds() : 0.0;
         step(batch, pos);
-        pos.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        if (comm_) report.communication_s += comm_->seconds() - comm_before;
+        const double step_s = std::chrono::duration<double>(Clock::now() - t0).count();
+        pos.seconds += step_s;
+        report.training_s += step_s;
         if (options_.on_step) {
           options_.on_step(pos.epoch + 1, pos.step + 1, steps,
                            (pos.step + 1) * static_cast<double>(t.batch_size) / pos.seconds);
         }
+      }
+      if (comm_) {
+        // The epoch's losses over all ranks' steps.
+        torch::Tensor sums = torch::tensor({pos.sum_d, pos.sum_gan, pos.sum_l1}, torch::kFloat64);
+        comm_->sum(sums);
+        const double w = world_size();
+        pos.sum_d = sums[0].item<double>() / w;
+        pos.sum_gan = sums[1].item<double>() / w;
+        pos.sum_l1 = sums[2].item<double>() / w;
+        check_replicas();
       }
       EpochStats e;
       e.epoch = pos.epoch + 1;
@@ -450,32 +568,77 @@ class Run {
       e.seconds = pos.seconds;
       e.samples_per_s = static_cast<double>(loader.size()) / pos.seconds;
       validate(val_files, e);
+      if (comm_) {
+        // Predicting with batch statistics updates BatchNorm's running statistics, each rank
+        // on its own validation share: rank 0's count, as after every step.
+        comm_->broadcast(buffers_of(*g_));
+        comm_->broadcast(buffers_of(*d_));
+      }
       history_.push_back(e);
-      core::write_file_atomic((out_ / "losses.csv").string(), history_csv());
+      if (lead()) core::write_file_atomic((out_ / "losses.csv").string(), history_csv());
       const double score = selection_score(e);
       const bool best = score > best_score_;
       if (best) best_score_ = score;
       // The checkpoint goes last: a run killed before it repeats this epoch (with the same
       // result) and rewrites best.pt and gen.pt, so they never lag behind the checkpoint.
       Position next_pos{pos.epoch + 1, 0, 0, 0, 0, 0};
-      if (best) {
+      if (best && lead()) {
         save_checkpoint(out_ / "best.pt", next_pos);
-        export_generator(g_, (out_ / "gen.pt").string());
+        export_generator(g_, (out_ / "gen.pt").string(),
+                         TrainingRecord{world_size(), t.batch_size, t.accumulate});
       }
-      save_checkpoint(checkpoint, next_pos);
+      save_position(checkpoint, next_pos);
       last_save = Clock::now();
       pos.sum_d = pos.sum_gan = pos.sum_l1 = pos.seconds = 0;
     }
     report.epochs = history_;
     report.complete = true;
     report.best_score = best_score_;
+    report.weights_hash = weights_hash();
     return report;
   }
 
  private:
+  // The checkpoint of a position within an epoch: written by rank 0, with the loss sums of the
+  // epoch so far as every rank's mean, so that each resumed rank carries its share.
+  void save_position(const fs::path& file, Position pos) {
+    if (comm_) {
+      torch::Tensor sums = torch::tensor({pos.sum_d, pos.sum_gan, pos.sum_l1}, torch::kFloat64);
+      comm_->sum(sums);
+      const double w = world_size();
+      pos.sum_d = sums[0].item<double>() / w;
+      pos.sum_gan = sums[1].item<double>() / w;
+      pos.sum_l1 = sums[2].item<double>() / w;
+    }
+    if (lead()) save_checkpoint(file, pos);
+  }
+
+  std::uint64_t weights_hash() {
+    std::vector<torch::Tensor> all = parameters_and_buffers(*g_);
+    for (const auto& t : parameters_and_buffers(*d_)) all.push_back(t);
+    return fnv1a(all);
+  }
+
+  // Replicas must be bit-identical; a difference is a bug (or a rank on other hardware).
+  void check_replicas() {
+    const std::uint64_t mine = weights_hash();
+    torch::Tensor theirs = torch::tensor({static_cast<std::int64_t>(mine)}, torch::kInt64);
+    comm_->broadcast({theirs});
+    if (static_cast<std::uint64_t>(theirs.item<std::int64_t>()) != mine) {
+      throw core::Error("rank " + std::to_string(rank()) +
+                        ": the replicas diverged (weights differ from rank 0's)");
+    }
+  }
+
   void step(Batch& batch, Position& pos) {
-    const StepLosses l = gan_step(g_, d_, opt_g_, opt_d_, batch.input.to(device_),
-                                  batch.target.to(device_), config_.train.lambda_l1);
+    const StepLosses l =
+        gan_step(g_, d_, opt_g_, opt_d_, batch.input.to(device_), batch.target.to(device_),
+                 config_.train.lambda_l1, config_.train.batch_size, comm_.get());
+    // BatchNorm's running statistics are rank 0's (they are not part of any gradient).
+    if (comm_) {
+      comm_->broadcast(buffers_of(*g_));
+      comm_->broadcast(buffers_of(*d_));
+    }
     pos.sum_d += l.d;
     pos.sum_gan += l.g_gan;
     pos.sum_l1 += l.g_l1;
@@ -488,9 +651,11 @@ class Run {
     const int size = config_.model.image_size;
     double iou = 0.0;
     double dice = 0.0;
-    int connected = 0;
+    double connected = 0;
     std::vector<core::RgbImage> rows;
-    for (std::size_t i = 0; i < files.size(); ++i) {
+    // Each rank scores every world-th file; the sums are added up over the ranks.
+    for (std::size_t i = static_cast<std::size_t>(rank()); i < files.size();
+         i += static_cast<std::size_t>(world_size())) {
       const Pair p = load_pair(files[i], size, false, false);
       const core::RgbImage output = to_image(g_->forward(p.input.unsqueeze(0).to(device_)));
       const core::RgbImage target = to_image(p.target);
@@ -504,12 +669,19 @@ class Run {
         rows.push_back(core::hconcat(core::hconcat(to_image(p.input), target), output));
       }
     }
+    if (comm_) {
+      torch::Tensor sums = torch::tensor({iou, dice, connected}, torch::kFloat64);
+      comm_->sum(sums);
+      iou = sums[0].item<double>();
+      dice = sums[1].item<double>();
+      connected = sums[2].item<double>();
+    }
     e.val_iou = iou / static_cast<double>(files.size());
     e.val_dice = dice / static_cast<double>(files.size());
     if (options_.validation_check) {
       e.val_connectivity = connected / static_cast<double>(files.size());
     }
-    if (!rows.empty()) {
+    if (!rows.empty() && lead()) {
       const core::RgbImage sheet = core::vstack(rows);
       char name[32];
       std::snprintf(name, sizeof name, "epoch_%03d.png", e.epoch);
@@ -560,6 +732,8 @@ class Run {
   torch::optim::Adam opt_d_;
   std::vector<EpochStats> history_;
   double best_score_ = -1.0;
+  std::unique_ptr<Communicator> comm_;
+  TrainReport report_;
 };
 
 }  // namespace
@@ -590,7 +764,9 @@ SpeedReport measure_speed(const ModelConfig& model, const TrainConfig& train, in
   const int s = model.image_size;
   const torch::Tensor input = torch::rand({train.batch_size, 3, s, s}) * 2 - 1;
   const torch::Tensor target = torch::rand({train.batch_size, 3, s, s}) * 2 - 1;
-  const auto one_step = [&] { gan_step(g, d, opt_g, opt_d, input, target, train.lambda_l1); };
+  const auto one_step = [&] {
+    gan_step(g, d, opt_g, opt_d, input, target, train.lambda_l1, train.batch_size, nullptr);
+  };
   one_step();  // warm-up
   const auto t0 = Clock::now();
   for (int i = 0; i < steps; ++i) one_step();
@@ -618,6 +794,7 @@ TrainReport train(const GanConfig& config, const TrainOptions& options) {
   torch::set_num_threads(resolve_threads(config.train));
   Run run(config, options);
   run.set_device(options.device);
+  run.set_distributed(options.distributed);
   try {
     return run.run();
   } catch (const c10::Error& e) {

@@ -255,6 +255,16 @@ if(CGANRRT_WITH_TORCH)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh train $<TARGET_FILE:cganrrt> ${OUT}/kill_train ${DATA} 6)
   set_tests_properties(cli.train_kill_resume PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "kill-resume-ok")
+  # Data-parallel training, 2 ranks on 127.0.0.1 (tests/apps/distributed_test.sh).
+  set(port 29701)
+  foreach(mode replicas equivalence kill)
+    add_test(NAME cli.distributed_${mode}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/distributed_test.sh ${mode} $<TARGET_FILE:cganrrt>
+              ${OUT}/distributed_${mode} ${DATA} ${port})
+    set_tests_properties(cli.distributed_${mode} PROPERTIES LABELS integration TIMEOUT 400
+      PASS_REGULAR_EXPRESSION "distributed-ok")
+    math(EXPR port "${port} + 1")
+  endforeach()
   # Broken copies of the 64 px dataset (one image missing, one of the wrong size, one truncated, a
   # torn manifest) and a truncated model: eval must refuse each before writing anything.
   add_test(NAME cli.bad_datasets_setup

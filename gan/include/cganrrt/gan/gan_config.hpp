@@ -75,6 +75,10 @@ struct TrainConfig {
   int val_samples = 64;       // validation images per epoch (IoU, Dice)
   SelectBy select_by = SelectBy::kIou;
   int sample_images = 4;  // input | target | output rows written per epoch
+  // Micro-batches of batch_size whose gradients are summed before each optimizer step (their
+  // losses divided by it): an effective batch of batch_size x accumulate with per-micro-batch
+  // BatchNorm statistics, as one rank of data-parallel training sees it.
+  int accumulate = 1;
   template <class A>
   void serialize(A& a) {
     a.visit("data", data);
@@ -93,6 +97,20 @@ struct TrainConfig {
     a.visit("val_samples", val_samples, core::non_negative());
     a.visit("select_by", select_by);
     a.visit("sample_images", sample_images, core::between(0, 64));
+    a.visit("accumulate", accumulate, core::between(1, 1024));
+  }
+};
+
+// How a generator was trained, kept in gen.pt's metadata ("training").
+struct TrainingRecord {
+  int world_size = 1;  // data-parallel ranks
+  int batch_size = 1;  // per rank and micro-batch
+  int accumulate = 1;
+  template <class A>
+  void serialize(A& a) {
+    a.visit("world_size", world_size, core::between(1, 1 << 20));
+    a.visit("batch_size", batch_size, core::between(1, 1 << 20));
+    a.visit("accumulate", accumulate, core::between(1, 1 << 20));
   }
 };
 

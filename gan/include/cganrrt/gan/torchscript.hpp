@@ -12,9 +12,10 @@ namespace cganrrt::gan {
 // Writes `generator` as a TorchScript module that torch::jit::load (C++) and torch.jit.load
 // (Python) run without cganrrt: parameters and buffers flattened into one module, a generated
 // TorchScript forward, the attributes `dropout_active` and `batch_stats` (the inference modes),
-// and the metadata file "cganrrt.json" (format, version, model config, colour convention).
-// Written atomically.
-void export_generator(UNetGenerator& generator, const std::string& path);
+// and the metadata file "cganrrt.json" (format, version, model config, colour convention, how it
+// was trained). Written atomically.
+void export_generator(UNetGenerator& generator, const std::string& path,
+                      const TrainingRecord& training = {});
 
 // The module Predictor runs on the CPU: the exported one's parameters (shared, not copied) and
 // attributes, with the decoder's transposed convolutions (kernel 4, stride 2, padding 1) of the
@@ -34,6 +35,6 @@ std::vector<bool> multi_threaded_blocks(const ModelConfig& config);
 torch::Tensor phase_weights(const torch::Tensor& transposed);
 
 // The metadata text export_generator stores.
-std::string generator_metadata(const ModelConfig& config);
+std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training = {});
 
 }  // namespace cganrrt::gan

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cganrrt/core/image.hpp"
+#include "cganrrt/gan/distributed.hpp"
 #include "cganrrt/gan/gan_config.hpp"
 
 namespace cganrrt::gan {
@@ -32,6 +33,15 @@ struct TrainOptions {
   // logged as val_connectivity.
   std::function<bool(const core::RgbImage&, const core::RgbImage&, const core::RgbImage&)>
       validation_check;
+  // Data-parallel training (distributed_env_from_environment). Every rank trains on a disjoint
+  // share of each epoch's shuffled order (the same seeded order on all ranks, padded to a multiple
+  // of the world size, as PyTorch's DistributedSampler does); rank 0's weights are broadcast at the
+  // start; gradients of D and of G are averaged by all-reduce before each optimizer step;
+  // BatchNorm normalises with each rank's own batch statistics and its running statistics are
+  // rank 0's (broadcast after every step, as DDP's broadcast_buffers). Validation is shared out
+  // and summed. Rank 0 alone writes the run directory. --resume needs the same world size and
+  // the run directory readable by every rank.
+  DistributedEnv distributed;
 };
 
 struct EpochStats {
@@ -51,6 +61,12 @@ struct TrainReport {
   std::vector<EpochStats> epochs;  // every finished epoch, resumed runs included
   bool complete = false;           // all epochs done (false when stopped)
   double best_score = -1.0;        // of the exported epoch, by train.select_by
+  // FNV-1a of every parameter and buffer of G and D at the end: equal on every rank of a
+  // data-parallel run (checked at each epoch end).
+  std::uint64_t weights_hash = 0;
+  std::int64_t gradient_bytes_per_step = 0;  // all-reduced per rank and step (0: one process)
+  double communication_s = 0.0;  // in the steps' collectives (waiting for others included)
+  double training_s = 0.0;       // in training steps, this process (communication included)
 };
 
 // Trains the conditional GAN on a datagen directory (train split; val split for metrics).
