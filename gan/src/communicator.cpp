@@ -1,5 +1,6 @@
 #include "communicator.hpp"
 
+#include <torch/csrc/distributed/c10d/PrefixStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
 
@@ -12,7 +13,7 @@
 namespace cganrrt::gan {
 
 struct Communicator::Impl {
-  c10::intrusive_ptr<c10d::TCPStore> store;
+  c10::intrusive_ptr<c10d::Store> store;
   c10::intrusive_ptr<c10d::ProcessGroupGloo> group;
 };
 
@@ -32,11 +33,17 @@ Communicator::Communicator(const DistributedEnv& env) : env_(env), impl_(std::ma
   try {
     c10d::TCPStoreOptions options;
     options.port = static_cast<std::uint16_t>(env.master_port);
-    options.isServer = env.rank == 0;
+    // Newer torchrun agents host the store themselves on MASTER_PORT and say so; then every rank
+    // is a client, as in PyTorch's env:// rendezvous.
+    const char* agent_store = std::getenv("TORCHELASTIC_USE_AGENT_STORE");
+    options.isServer =
+        env.rank == 0 && !(agent_store != nullptr && std::string(agent_store) == "True");
     options.numWorkers = static_cast<std::size_t>(env.world_size);
     options.waitWorkers = true;
     options.timeout = timeout;
-    impl_->store = c10::make_intrusive<c10d::TCPStore>(env.master_addr, options);
+    // Our keys under a prefix of their own, apart from whatever else uses the store.
+    impl_->store = c10::make_intrusive<c10d::PrefixStore>(
+        "cganrrt", c10::make_intrusive<c10d::TCPStore>(env.master_addr, options));
     auto gloo = c10d::ProcessGroupGloo::Options::create(timeout);
     // On one machine, loopback; across machines, $GLOO_SOCKET_IFNAME or the host's own address.
     const char* interface = std::getenv("GLOO_SOCKET_IFNAME");
@@ -80,10 +87,27 @@ void collective(const DistributedEnv& env, double& seconds, const char* what, F&
 
 void Communicator::broadcast(const std::vector<torch::Tensor>& tensors) {
   torch::NoGradGuard no_grad;
-  for (const torch::Tensor& t : tensors) {
-    std::vector<at::Tensor> one{t.is_contiguous() ? t : t.contiguous()};
-    collective(env_, seconds_, "broadcast", [&] { return impl_->group->broadcast(one); });
-    if (!t.is_contiguous()) t.copy_(one[0]);
+  // One flat message per dtype (running statistics are float, their counters int64).
+  std::vector<bool> done(tensors.size(), false);
+  for (std::size_t first = 0; first < tensors.size(); ++first) {
+    if (done[first]) continue;
+    std::vector<std::size_t> group;
+    for (std::size_t i = first; i < tensors.size(); ++i) {
+      if (!done[i] && tensors[i].scalar_type() == tensors[first].scalar_type()) {
+        group.push_back(i);
+        done[i] = true;
+      }
+    }
+    std::vector<torch::Tensor> flat;
+    for (std::size_t i : group) flat.push_back(tensors[i].reshape({-1}));
+    std::vector<at::Tensor> message{torch::cat(flat)};
+    collective(env_, seconds_, "broadcast", [&] { return impl_->group->broadcast(message); });
+    std::int64_t offset = 0;
+    for (std::size_t i : group) {
+      const std::int64_t n = tensors[i].numel();
+      tensors[i].copy_(message[0].narrow(0, offset, n).view_as(tensors[i]));
+      offset += n;
+    }
   }
 }
 

@@ -557,6 +557,7 @@ class Run {
         pos.sum_d = sums[0].item<double>() / w;
         pos.sum_gan = sums[1].item<double>() / w;
         pos.sum_l1 = sums[2].item<double>() / w;
+        sync_buffers();
         check_replicas();
       }
       EpochStats e;
@@ -568,12 +569,9 @@ class Run {
       e.seconds = pos.seconds;
       e.samples_per_s = static_cast<double>(loader.size()) / pos.seconds;
       validate(val_files, e);
-      if (comm_) {
-        // Predicting with batch statistics updates BatchNorm's running statistics, each rank
-        // on its own validation share: rank 0's count, as after every step.
-        comm_->broadcast(buffers_of(*g_));
-        comm_->broadcast(buffers_of(*d_));
-      }
+      // Predicting with batch statistics updates the running statistics, each rank on its own
+      // validation share: rank 0's count.
+      sync_buffers();
       history_.push_back(e);
       if (lead()) core::write_file_atomic((out_ / "losses.csv").string(), history_csv());
       const double score = selection_score(e);
@@ -602,6 +600,7 @@ class Run {
   // The checkpoint of a position within an epoch: written by rank 0, with the loss sums of the
   // epoch so far as every rank's mean, so that each resumed rank carries its share.
   void save_position(const fs::path& file, Position pos) {
+    sync_buffers();
     if (comm_) {
       torch::Tensor sums = torch::tensor({pos.sum_d, pos.sum_gan, pos.sum_l1}, torch::kFloat64);
       comm_->sum(sums);
@@ -611,6 +610,17 @@ class Run {
       pos.sum_l1 = sums[2].item<double>() / w;
     }
     if (lead()) save_checkpoint(file, pos);
+  }
+
+  // BatchNorm's running statistics are no part of any gradient: each rank keeps its own while
+  // training and they become rank 0's wherever they count (validation, checkpoints, the replica
+  // check). Rank 0's are never overwritten, so the result is that of broadcasting them after
+  // every step (DDP's broadcast_buffers), without a message per step.
+  void sync_buffers() {
+    if (!comm_) return;
+    std::vector<torch::Tensor> all = buffers_of(*g_);
+    for (const auto& b : buffers_of(*d_)) all.push_back(b);
+    comm_->broadcast(all);
   }
 
   std::uint64_t weights_hash() {
@@ -634,11 +644,7 @@ class Run {
     const StepLosses l =
         gan_step(g_, d_, opt_g_, opt_d_, batch.input.to(device_), batch.target.to(device_),
                  config_.train.lambda_l1, config_.train.batch_size, comm_.get());
-    // BatchNorm's running statistics are rank 0's (they are not part of any gradient).
-    if (comm_) {
-      comm_->broadcast(buffers_of(*g_));
-      comm_->broadcast(buffers_of(*d_));
-    }
+
     pos.sum_d += l.d;
     pos.sum_gan += l.g_gan;
     pos.sum_l1 += l.g_l1;

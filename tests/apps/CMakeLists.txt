@@ -255,6 +255,22 @@ if(CGANRRT_WITH_TORCH)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh train $<TARGET_FILE:cganrrt> ${OUT}/kill_train ${DATA} 6)
   set_tests_properties(cli.train_kill_resume PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "kill-resume-ok")
+  # A malformed rendezvous: one error line, exit 1, nothing written.
+  foreach(case "rank_missing|WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=29790|RANK is not set"
+                "rank_range|WORLD_SIZE=2 RANK=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=29790|RANK: expected an integer in .0, 1., got '2'"
+                "port_bad|WORLD_SIZE=2 RANK=0 MASTER_ADDR=127.0.0.1 MASTER_PORT=http|MASTER_PORT: expected an integer"
+                "addr_missing|WORLD_SIZE=2 RANK=1 MASTER_PORT=29790|MASTER_ADDR is not set")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 env)
+    list(GET parts 2 regex)
+    separate_arguments(env_list UNIX_COMMAND "${env}")
+    add_test(NAME cli.distributed_env_${name}
+      COMMAND ${CMAKE_COMMAND} -E env ${env_list} ${EXPECT} --absent ${OUT}/dist_env_${name} 1
+              ${regex} $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml
+              --data ${OUT}/ds64 --out ${OUT}/dist_env_${name})
+    set_tests_properties(cli.distributed_env_${name} PROPERTIES LABELS integration)
+  endforeach()
   # Data-parallel training, 2 ranks on 127.0.0.1 (tests/apps/distributed_test.sh).
   set(port 29701)
   foreach(mode replicas equivalence kill)
