@@ -26,6 +26,7 @@ extern "C" void on_signal(int) { g_stop = true; }
 struct DatagenOptions {
   std::string config;
   int maps = -1;
+  int size = 0;
   std::string out;
   std::int64_t seed = -1;
   int threads = 0;
@@ -73,6 +74,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
 int run(const DatagenOptions& o) {
   datagen::DatagenConfig config;
   if (!o.config.empty()) config = core::ConfigReader::read_file<datagen::DatagenConfig>(o.config);
+  if (o.size > 0) config.resize_to(o.size);
   if (o.print_config) {
     std::fputs(core::ConfigWriter::to_yaml(config).c_str(), stdout);
     return 0;
@@ -141,6 +143,10 @@ void setup_datagen_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("datagen", "Build the dataset: maps, start/goal, 50-RRT truth");
   cmd->add_option("--config", o->config, "YAML dataset config (defaults: the paper preset)");
+  cmd->add_option("--size", o->size,
+                  "Map side in pixels, every length of the config scaled with it (e.g. 1024: the "
+                  "same layouts at 4x the resolution)")
+      ->check(CLI::Range(16, 4096));
   cmd->add_option("--maps", o->maps, "Training maps; the other splits keep their ratio")
       ->check(cli::positive());
   cmd->add_option("--out", o->out, "Dataset directory (pix2pix aligned layout)");

@@ -50,6 +50,7 @@ struct PlanOptions {
   bool deterministic = false;
   std::string inference = "before";
   std::string uniform = "free";
+  std::string frame = "pixel";
 };
 
 // A file with an optional `planner:` section (see PlannerConfig).
@@ -109,10 +110,24 @@ int run_plan(const PlanOptions& o) {
   if (!o.image.empty()) core::check_writable(o.image);
   if (!o.heatmap.empty()) core::check_writable(o.heatmap);
 
+  const bool world = o.frame == "world";
+  // World coordinates (metres in a ROS map's frame) or pixels.
+  std::optional<core::WorldFrame> frame;
+  if (world) frame = core::load_world_frame(o.map, 0);  // before the image: a clear error first
   const core::OccupancyGrid map = core::load_map(o.map);
-  const planner::Problem problem{parse_point(o.start, "--start"), parse_point(o.goal, "--goal")};
-  core::check_point_on_map(map, problem.start, "--start", o.map);
-  core::check_point_on_map(map, problem.goal, "--goal", o.map);
+  if (frame) frame->height_px = map.height();
+  const auto point = [&](const std::string& text, const char* what) {
+    const core::Point2 p = parse_point(text, what);
+    if (!frame) {
+      core::check_point_on_map(map, p, what, o.map);
+      return p;
+    }
+    const core::Point2 px = frame->to_pixel(p);
+    core::check_point_on_map(map, px, fmt::format("{} {} m in the map frame, pixel", what, text),
+                             o.map);
+    return px;
+  };
+  const planner::Problem problem{point(o.start, "--start"), point(o.goal, "--goal")};
   if (core::distance(problem.start, problem.goal) < 1e-9) {
     throw core::InputError("--start and --goal are the same point (" + o.start +
                            "); there is nothing to plan");
@@ -231,6 +246,20 @@ int run_plan(const PlanOptions& o) {
     j["start"] = {problem.start.x, problem.start.y};
     j["goal"] = {problem.goal.x, problem.goal.y};
     j["termination"] = stop.describe();
+    j["frame"] = o.frame;
+    if (frame) {
+      core::Path in_metres;
+      for (const core::Point2& q : result.path) in_metres.push_back(frame->to_world(q));
+      j["path_world"] = to_json(in_metres);
+      j["length_world"] = result.status == planner::PlanStatus::kSolved
+                              ? nlohmann::json(result.length * frame->resolution)
+                              : nlohmann::json();
+      j["optimal_length_world"] = optimum.over_budget
+                                      ? nlohmann::json()
+                                      : nlohmann::json(optimum.length * frame->resolution);
+      j["resolution"] = frame->resolution;
+      j["origin"] = {frame->origin_x, frame->origin_y, frame->yaw};
+    }
     j["config"] = JsonArchive::to_json(config);
     j["goal_bias"] = o.goal_bias;
     j["uniform"] = o.uniform;
@@ -285,8 +314,15 @@ void setup_plan_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("plan", "Plan a path on one map and report the run");
   cmd->add_option("--map", options->map, "Map: PNG/JPEG image, ROS map YAML, or MovingAI .map")
       ->required();
-  cmd->add_option("--start", options->start, "Start point X,Y in pixels (x = column)")->required();
-  cmd->add_option("--goal", options->goal, "Goal point X,Y in pixels")->required();
+  cmd->add_option("--start", options->start,
+                  "Start point X,Y: pixels (x = column) or, with --frame world, metres")
+      ->required();
+  cmd->add_option("--goal", options->goal, "Goal point X,Y (as --start)")->required();
+  cmd->add_option("--frame", options->frame,
+                  "pixel: --start/--goal in pixels; world: in metres in a ROS map's frame (its "
+                  "YAML's origin and resolution); the JSON then adds path_world and length_world")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"pixel", "world"}));
   cmd->add_option("--planner", options->planner, core::enum_choices<guided::PlannerKind>())
       ->capture_default_str();
   add_model_options(*cmd, options->model);

@@ -47,6 +47,23 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+std::string unknown_key_message(const std::string& key, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_distance = 3;
+  for (const auto& k : known) {
+    const std::size_t d = edit_distance(key, k);
+    if (d < best_distance) {
+      best_distance = d;
+      best = k;
+    }
+  }
+  std::string message = "unknown key";
+  if (!best.empty()) message += " (did you mean '" + best + "'?)";
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  return message + "; known keys here: " + list;
+}
+
 struct ConfigReader::Impl {
   struct Frame {
     YAML::Node node;
@@ -238,20 +255,7 @@ void ConfigReader::pop() {
     if (!item.first.IsScalar()) fail("?", "a key must be a plain name, not a list or mapping");
     const std::string name = item.first.Scalar();
     if (std::find(frame.known.begin(), frame.known.end(), name) != frame.known.end()) continue;
-    std::string best;
-    std::size_t best_distance = 3;
-    for (const auto& k : frame.known) {
-      const std::size_t d = edit_distance(name, k);
-      if (d < best_distance) {
-        best_distance = d;
-        best = k;
-      }
-    }
-    std::string message = "unknown key";
-    if (!best.empty()) message += " (did you mean '" + best + "'?)";
-    std::string known;
-    for (const auto& k : frame.known) known += (known.empty() ? "" : ", ") + k;
-    message += "; known keys here: " + known;
+    const std::string message = unknown_key_message(name, frame.known);
     fail(name.c_str(), message);
   }
   impl_->stack.pop_back();

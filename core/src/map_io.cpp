@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
+#include "cganrrt/core/config.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/image.hpp"
@@ -68,6 +71,14 @@ RosMapInfo parse_ros_map_yaml(const std::string& text, const std::string& yaml_p
                      ": not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw InputError(yaml_path + ": expected a ROS map_server YAML mapping");
+  const std::vector<std::string> known{"image",           "resolution",  "origin", "negate",
+                                       "occupied_thresh", "free_thresh", "mode"};
+  for (const auto& item : root) {
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : std::string("?");
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      throw InputError(yaml_path + ": " + key + ": " + unknown_key_message(key, known));
+    }
+  }
   const auto scalar = [&](const char* key, double fallback) {
     const YAML::Node n = root[key];
     if (!n.IsDefined()) return fallback;
@@ -86,7 +97,34 @@ RosMapInfo parse_ros_map_yaml(const std::string& text, const std::string& yaml_p
   const double negate = scalar("negate", 0.0);
   info.occupied_thresh = scalar("occupied_thresh", 0.65);
   info.free_thresh = scalar("free_thresh", 0.196);
-  scalar("resolution", 1.0);
+  if (root["resolution"].IsDefined()) {
+    const double r = scalar("resolution", 0.0);
+    if (!(std::isfinite(r) && r > 0)) {
+      throw InputError(yaml_path +
+                       ": resolution: expected a finite number > 0 (metres per pixel), got " +
+                       root["resolution"].Scalar());
+    }
+    info.resolution = r;
+  }
+  if (const YAML::Node origin = root["origin"]; origin.IsDefined()) {
+    std::array<double, 3> o{};
+    bool ok = origin.IsSequence() && origin.size() == 3;
+    for (std::size_t i = 0; ok && i < 3; ++i) {
+      try {
+        o[i] = origin[i].as<double>();
+        ok = std::isfinite(o[i]);
+      } catch (const YAML::Exception&) {
+        ok = false;
+      }
+    }
+    if (!ok) {
+      throw InputError(yaml_path +
+                       ": origin: expected [x, y, yaw], exactly three finite numbers (the pose of "
+                       "the image's lower-left corner), got " +
+                       YAML::Dump(origin));
+    }
+    info.origin = o;
+  }
   if (!(info.occupied_thresh >= 0 && info.occupied_thresh <= 1) ||
       !(info.free_thresh >= 0 && info.free_thresh <= 1) ||
       info.free_thresh > info.occupied_thresh) {
@@ -100,9 +138,15 @@ RosMapInfo parse_ros_map_yaml(const std::string& text, const std::string& yaml_p
   info.negate = negate != 0;
   if (const YAML::Node mode = root["mode"]; mode.IsDefined()) {
     const std::string m = mode.IsScalar() ? mode.Scalar() : std::string("a list or mapping");
+    if (m == "raw") {
+      throw InputError(yaml_path +
+                       ": mode: 'raw' is not supported (raw takes pixel values as occupancy "
+                       "without thresholds); use trinary or scale (unknown cells are obstacles)");
+    }
     if (m != "trinary" && m != "scale") {
       throw InputError(yaml_path + ": mode: '" + m +
-                       "' is not supported; use trinary or scale (unknown cells are obstacles)");
+                       "' is not a map_server mode; use trinary or scale (unknown cells are "
+                       "obstacles)");
     }
   }
   return info;
@@ -120,6 +164,45 @@ OccupancyGrid ros_occupancy(const RgbImage& image, const RosMapInfo& info) {
   }
   map.update_clearance();
   return map;
+}
+
+Point2 WorldFrame::to_world(Point2 pixel) const {
+  const double lx = pixel.x * resolution;
+  const double ly = (height_px - pixel.y) * resolution;
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  return {origin_x + c * lx - s * ly, origin_y + s * lx + c * ly};
+}
+
+Point2 WorldFrame::to_pixel(Point2 world) const {
+  const double dx = world.x - origin_x;
+  const double dy = world.y - origin_y;
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  const double lx = c * dx + s * dy;
+  const double ly = -s * dx + c * dy;
+  return {lx / resolution, height_px - ly / resolution};
+}
+
+WorldFrame load_world_frame(const std::string& map_path, int height_px) {
+  if (detect_map_format(map_path) != MapFormat::kRos) {
+    throw InputError("--frame world: " + map_path +
+                     " is not a ROS map_server YAML (.yaml); world coordinates need its "
+                     "resolution and origin (use --frame pixel)");
+  }
+  const RosMapInfo info = parse_ros_map_yaml(read_file(map_path), map_path);
+  if (!info.resolution || !info.origin) {
+    throw InputError("--frame world: " + map_path + " has no " +
+                     std::string(!info.resolution ? "resolution" : "origin") +
+                     "; world coordinates need both");
+  }
+  WorldFrame f;
+  f.resolution = *info.resolution;
+  f.origin_x = (*info.origin)[0];
+  f.origin_y = (*info.origin)[1];
+  f.yaw = (*info.origin)[2];
+  f.height_px = height_px;
+  return f;
 }
 
 OccupancyGrid load_ros_map(const std::string& yaml_path) {

@@ -106,6 +106,29 @@ void DatagenConfig::scale_to(int train_maps) {
   splits.train.maps = train_maps;
 }
 
+void DatagenConfig::resize_to(int new_size) {
+  const double k = static_cast<double>(new_size) / size;
+  const auto px = [k](int& v) { v = std::max(1, static_cast<int>(std::lround(v * k))); };
+  px(families.rectangles.side_min);
+  px(families.rectangles.side_max);
+  px(families.walls.thickness);
+  px(families.walls.gap_min);
+  px(families.walls.gap_max);
+  px(families.maze.wall);
+  px(families.bugtraps.side_min);
+  px(families.bugtraps.side_max);
+  px(families.bugtraps.thickness);
+  px(families.blobs.radius_min);
+  px(families.blobs.radius_max);
+  problem.min_distance *= k;
+  px(problem.clearance);
+  ground_truth.step_size *= k;
+  ground_truth.goal_radius *= k;
+  px(ground_truth.stroke);
+  render.disc_radius *= k;
+  size = new_size;
+}
+
 std::size_t total_samples(const DatagenConfig& config) {
   std::size_t n = 0;
   for (int s = 0; s < 4; ++s) n += static_cast<std::size_t>(split_config(config.splits, s).maps);

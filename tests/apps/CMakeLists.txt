@@ -133,6 +133,26 @@ cganrrt_cli_test(ros_missing_pgm 1 "nothere.pgm: no such file"
   plan --map ${BAD}/ros_missing_pgm.yaml --start 1,1 --goal 5,5)
 cganrrt_cli_test(ros_bad_negate 1 "negate: expected 0 or 1"
   plan --map ${BAD}/ros_bad_negate.yaml --start 1,1 --goal 5,5)
+cganrrt_cli_test(ros_resolution_zero 1 "resolution: expected a finite number > 0 .metres per pixel., got 0"
+  plan --map ${BAD}/ros_resolution_zero.yaml --start 1,1 --goal 5,5)
+cganrrt_cli_test(ros_origin_short 1 "origin: expected .x, y, yaw., exactly three finite numbers"
+  plan --map ${BAD}/ros_origin_short.yaml --start 1,1 --goal 5,5)
+cganrrt_cli_test(ros_unknown_key 1 "resolutoin: unknown key .did you mean 'resolution'.."
+  plan --map ${BAD}/ros_typo.yaml --start 1,1 --goal 5,5)
+cganrrt_cli_test(ros_mode_raw 1 "mode: 'raw' is not supported"
+  plan --map ${BAD}/ros_mode_raw.yaml --start 1,1 --goal 5,5)
+# World coordinates (--frame world): metres in a ROS map's frame.
+cganrrt_cli_test(frame_world_png 1 "--frame world: .*wall.png is not a ROS map_server YAML" ABSENT ${OUT}/frame_png.json
+  plan ${WALL} --frame world --json ${OUT}/frame_png.json)
+cganrrt_cli_test(frame_world_no_origin 1 "has no origin. world coordinates need both"
+  plan --map ${BAD}/ros_no_origin.yaml --frame world --start 0.4,1.6 --goal 2.8,1.6)
+cganrrt_cli_test(frame_world_outside 1 "--start 9,1 m in the map frame, pixel 180,44 is outside the 64x64 map" ABSENT ${OUT}/frame_out.json
+  plan --map ${DATA}/ros/map.yaml --frame world --start 9,1 --goal 2.8,1.6 --json ${OUT}/frame_out.json)
+cganrrt_cli_test(frame_typo 2 "--frame: world2 not in"
+  plan --map ${DATA}/ros/map.yaml --frame world2 --start 0.4,1.6 --goal 2.8,1.6)
+add_test(NAME cli.frame_world_round_trip
+  COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/ros/map.yaml --frame world --start 0.425,1.575 --goal 2.825,1.575 --stop-within 5 --json ${OUT}/frame_world.json && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_world_json.py ${OUT}/frame_world.json")
+set_tests_properties(cli.frame_world_round_trip PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "world-ok")
 cganrrt_cli_test(start_equals_goal 1 "--start and --goal are the same point"
   plan --map ${DATA}/wall.png --start 8,32 --goal 8,32)
 cganrrt_cli_test(goal_inf 1 "--goal: expected X,Y with two finite numbers"

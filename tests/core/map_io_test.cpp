@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -79,6 +80,73 @@ TEST_F(MapIo, RosMapErrors) {
   EXPECT_NE(error_of("thresh.yaml").find("free_thresh <= occupied_thresh"), std::string::npos);
   write("mode.yaml", "image: x.png\nmode: raw\n");
   EXPECT_NE(error_of("mode.yaml").find("mode: 'raw' is not supported"), std::string::npos);
+  // Checked as map_server checks them.
+  const std::pair<const char*, const char*> cases[] = {
+      {"image: x.png\nresolution: 0\n", "resolution: expected a finite number > 0"},
+      {"image: x.png\nresolution: -0.05\n", "resolution: expected a finite number > 0"},
+      {"image: x.png\nresolution: .nan\n", "resolution: expected a finite number > 0"},
+      {"image: x.png\norigin: [1, 2]\n", "origin: expected [x, y, yaw], exactly three"},
+      {"image: x.png\norigin: [1, 2, 3, 4]\n", "origin: expected [x, y, yaw], exactly three"},
+      {"image: x.png\norigin: [1, a, 0]\n", "origin: expected [x, y, yaw], exactly three"},
+      {"image: x.png\nresolutoin: 0.05\n", "resolutoin: unknown key (did you mean 'resolution'?)"},
+      {"image: x.png\noccupied_thresh: 1.5\n", "free_thresh <= occupied_thresh <= 1"},
+      {"image: x.png\nmode: binary\n", "mode: 'binary' is not a map_server mode"},
+  };
+  for (const auto& [text, message] : cases) {
+    write("bad.yaml", text);
+    EXPECT_NE(error_of("bad.yaml").find(message), std::string::npos)
+        << text << " -> " << error_of("bad.yaml");
+  }
+}
+
+TEST_F(MapIo, WorldFrameFollowsMapServer) {
+  // Yaw 0: the lower-left corner is the origin, y points up.
+  WorldFrame f;
+  f.resolution = 0.05;
+  f.origin_x = -2.0;
+  f.origin_y = 1.0;
+  f.height_px = 100;
+  const Point2 corner = f.to_world({0, 100});
+  EXPECT_DOUBLE_EQ(corner.x, -2.0);
+  EXPECT_DOUBLE_EQ(corner.y, 1.0);
+  const Point2 p = f.to_world({10, 80});  // 10 px right, 20 px up
+  EXPECT_NEAR(p.x, -2.0 + 0.5, 1e-12);
+  EXPECT_NEAR(p.y, 1.0 + 1.0, 1e-12);
+  // Yaw 90 degrees: the image's x axis points along the map's y axis.
+  f.yaw = std::acos(-1.0) / 2;
+  const Point2 q = f.to_world({10, 100});
+  EXPECT_NEAR(q.x, -2.0, 1e-12);
+  EXPECT_NEAR(q.y, 1.0 + 0.5, 1e-12);
+  // Round trips, any yaw.
+  for (const double yaw : {0.0, 0.3, -2.5}) {
+    f.yaw = yaw;
+    for (const Point2 px : {Point2{0, 0}, Point2{12.5, 77.25}, Point2{99.9, 0.1}}) {
+      const Point2 back = f.to_pixel(f.to_world(px));
+      EXPECT_NEAR(back.x, px.x, 1e-9);
+      EXPECT_NEAR(back.y, px.y, 1e-9);
+    }
+  }
+  // From the YAML; refused for other formats.
+  write("frame.yaml", "image: x.png\nresolution: 0.1\norigin: [3, 4, 0.5]\n");
+  const WorldFrame g = load_world_frame(path("frame.yaml"), 64);
+  EXPECT_DOUBLE_EQ(g.resolution, 0.1);
+  EXPECT_DOUBLE_EQ(g.origin_x, 3);
+  EXPECT_DOUBLE_EQ(g.origin_y, 4);
+  EXPECT_DOUBLE_EQ(g.yaw, 0.5);
+  EXPECT_EQ(g.height_px, 64);
+  try {
+    load_world_frame(path("x.png"), 64);
+    FAIL() << "a PNG has no world frame";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a ROS map_server YAML"), std::string::npos);
+  }
+  write("noorigin.yaml", "image: x.png\nresolution: 0.1\n");
+  try {
+    load_world_frame(path("noorigin.yaml"), 64);
+    FAIL() << "no origin";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no origin"), std::string::npos);
+  }
 }
 
 TEST_F(MapIo, MovingAiLfAndCrlf) {

@@ -8,6 +8,8 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/datagen/dataset.hpp"
+#include "cganrrt/datagen/families.hpp"
+#include "cganrrt/datagen/problem.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace cganrrt::datagen {
@@ -166,6 +168,39 @@ TEST_F(Dataset, RefusesADirectoryMadeWithAnotherConfig) {
   RunOptions o;
   o.out = dir("a");
   EXPECT_THROW(run_datagen(other, o), core::InputError);
+}
+
+}  // namespace
+}  // namespace cganrrt::datagen
+
+namespace cganrrt::datagen {
+namespace {
+
+TEST(DatagenResize, ScalesEveryLengthAndKeepsCounts) {
+  DatagenConfig c;  // the paper preset at 256 px
+  DatagenConfig big = c;
+  big.resize_to(1024);
+  EXPECT_EQ(big.size, 1024);
+  EXPECT_EQ(big.families.rectangles.side_max, 4 * c.families.rectangles.side_max);
+  EXPECT_EQ(big.families.rectangles.count_max, c.families.rectangles.count_max);
+  EXPECT_EQ(big.families.walls.thickness, 4 * c.families.walls.thickness);
+  EXPECT_EQ(big.families.maze.wall, 4 * c.families.maze.wall);
+  EXPECT_EQ(big.families.maze.cells, c.families.maze.cells);
+  EXPECT_EQ(big.families.bugtraps.side_min, 4 * c.families.bugtraps.side_min);
+  EXPECT_EQ(big.families.blobs.radius_max, 4 * c.families.blobs.radius_max);
+  EXPECT_DOUBLE_EQ(big.problem.min_distance, 4 * c.problem.min_distance);
+  EXPECT_EQ(big.problem.clearance, 4 * c.problem.clearance);
+  EXPECT_DOUBLE_EQ(big.ground_truth.step_size, 4 * c.ground_truth.step_size);
+  EXPECT_DOUBLE_EQ(big.render.disc_radius, 4 * c.render.disc_radius);
+  big.validate("resized");
+  // Every family makes a 1024 px map with a solvable problem.
+  for (const auto& [family, name] : enum_names(Family{})) {
+    core::Rng rng(3);
+    const core::OccupancyGrid map = generate_map(family, big.families, big.size, rng);
+    EXPECT_EQ(map.width(), 1024) << name;
+    const auto problem = sample_problem(map, big.problem, rng);
+    EXPECT_TRUE(problem.has_value()) << name;
+  }
 }
 
 }  // namespace

@@ -13,6 +13,9 @@
 
 namespace cganrrt::core {
 
+// "unknown key (did you mean 'x'?); known keys here: a, b" for a key that is not among `known`.
+std::string unknown_key_message(const std::string& key, const std::vector<std::string>& known);
+
 // Typed configuration. A config struct lists its fields once:
 //   template <class A> void serialize(A& a) {
 //     a.visit("step_size", step_size, positive());

@@ -87,6 +87,11 @@ struct DatagenConfig {
   void validate(const std::string& source) const;
   // --maps N: N training maps; the other splits keep their ratio to train (at least 1 each).
   void scale_to(int train_maps);
+  // --size S: maps of S px a side with every length scaled by S / size (the families' sides,
+  // thicknesses, gaps and radii, the problem's distance and clearance, the ground truth's RRT step,
+  // goal radius and stroke, the discs); counts stay, so an S px map is the same layout at a finer
+  // resolution.
+  void resize_to(int new_size);
 };
 
 inline constexpr const char* kSplitNames[] = {"train", "val", "test_seen", "test_unseen"};
