@@ -12,8 +12,12 @@
 #   bench_mirrored4  the same with 4 mirrored samples merged per prediction
 #   ompl             when the OMPL benchmark is built: OMPL's planners on the first OMPL_PROBLEMS
 #                    (20) of those problems
+#   bench1024        Table I on the same test maps scaled x4 to 1024x1024 (`bench --scale 4`),
+#                    SCALE_PROBLEMS (10) problems per family, 10 s limit
+#   ompl1024         OMPL's RRT* (r-disc), BIT* and BIT* + CGAN region on the first
+#                    SCALE_OMPL_PROBLEMS (3) of those, 5 s limit
 # then copies the eval grid to docs/images and writes docs/RESULTS.md and its matplotlib charts
-(scripts/results_doc.py).
+# (scripts/results_doc.py).
 # Timings need an otherwise idle machine.
 # RESULTS_ONLY=ompl reruns only the OMPL benchmark and rewrites the page from the other sections'
 # existing outputs; each section keeps the commit it was measured at (results/*/commit.txt).
@@ -44,6 +48,8 @@ if [[ -z $only ]]; then
   "$bin" bench --data "$data" --model "$model" --out "$root/results/bench_mirrored4" \
     --problems "${BENCH_PROBLEMS:-100}" --seeds "${BENCH_SEEDS:-2}" --time-limit 3 \
     --samples 4 --mirrored-samples --no-overlap
+  "$bin" bench --data "$data" --model "$model" --out "$root/results/bench1024" --scale 4 \
+    --problems "${SCALE_PROBLEMS:-10}" --seeds "${BENCH_SEEDS:-2}" --time-limit 10
 fi
 if [[ -x $ompl ]]; then
   mkdir -p "$root/results/ompl"
@@ -51,6 +57,12 @@ if [[ -x $ompl ]]; then
   "$ompl" --data "$data" --problems "${OMPL_PROBLEMS:-20}" --seeds "${BENCH_SEEDS:-2}" \
     --seconds 1 >"$root/results/ompl/ompl.md.tmp"
   mv "$root/results/ompl/ompl.md.tmp" "$root/results/ompl/ompl.md"
+  if [[ -z $only ]]; then
+    mkdir -p "$root/results/ompl1024"
+    "$ompl" --data "$data" --scale 4 --problems "${SCALE_OMPL_PROBLEMS:-3}" --seeds "${BENCH_SEEDS:-2}" \
+      --seconds 5 --planners "cganrrt RRT*,r-disc),BIT*" --model "$model" >"$root/results/ompl1024/ompl.md.tmp"
+    mv "$root/results/ompl1024/ompl.md.tmp" "$root/results/ompl1024/ompl.md"
+  fi
 fi
 if [[ -z $only ]]; then
   cp "$root/results/eval/grid.png" "$root/docs/images/eval_grid.png"

@@ -253,6 +253,62 @@ with CGAN-RRT*'s in Table I above (that table's time includes inference).{ompl_w
 {ompl_md}
 """
 
+# Table I at 1024x1024 (bench --scale 4) and OMPL on the same maps, when they ran.
+scale_section = ""
+scale_file = results / "bench1024/bench.json"
+if scale_file.exists():
+    sb = json.loads(scale_file.read_text())
+    sb_md = (results / "bench1024/bench.md").read_text().strip()
+    s_rows = []
+    s_both = []
+    for fam, d in sb["families"].items():
+        r, c = d["rrtstar"], d["cgan-rrtstar"]
+        t_r, t_c = r["time_1pct_s"][1], c["time_1pct_s"][1]
+        n_r, n_c = r["nodes_1pct"][1], c["nodes_1pct"][1]
+        t_ok = finite(t_c) and (not finite(t_r) or t_c <= 0.5 * t_r)
+        n_ok = finite(n_c) and (not finite(n_r) or n_c <= 0.5 * n_r)
+        if t_ok and n_ok:
+            s_both.append(fam)
+        tr = f"{t_c / t_r:.2f}x" if finite(t_r) and finite(t_c) else "n/a"
+        nr = f"{n_c / n_r:.2f}x" if finite(n_r) and finite(n_c) else "n/a"
+        s_rows.append(f"| {fam} | {fmt(t_r, '%.3f')} / {fmt(t_c, '%.3f')} ({tr}, {met(t_ok)}) | "
+                      f"{fmt(n_r, '%.0f')} / {fmt(n_c, '%.0f')} ({nr}, {met(n_ok)}) |")
+    s_runs = max(v["rrtstar"]["runs"] for v in sb["families"].values())
+    ompl1024 = results / "ompl1024/ompl.md"
+    ompl1024_md = ""
+    if ompl1024.exists():
+        lines = []
+        for line in ompl1024.read_text().strip().splitlines():
+            if line.startswith("# "):
+                line = line[2:]
+            elif line.startswith("## "):
+                line = "#### " + line[3:]
+            elif " / OMPL" in line:
+                line = "- " + line
+            lines.append(line)
+        ompl1024_md = "\n### OMPL on the same 1024 px maps (`cganrrt-bench-ompl --scale 4`)\n\n" + "\n".join(lines)
+    summary += f"""
+- At 1024x1024 (the test maps scaled x4, {s_runs // sb['seeds']} problems per family x {sb['seeds']} seeds): CGAN-RRT*
+  (predict first, inference included) reaches 1% of the optimum in at most half RRT*'s median time
+  with at most half its nodes on {len(s_both)} of {len(sb['families'])} families ({', '.join(s_both) or 'none'})."""
+    scale_section = f"""
+## Table I at 1024x1024
+
+`cganrrt bench --scale 4` replicates each test map's pixels 4 times (1024x1024, start and goal
+scaled, the exact optimum recomputed), the regime where planning is expensive and one forward
+pass of the generator is not. Same planners and columns as above, {sb['time_limit_s']:g} s limit.
+
+{sb_md}
+
+**Targets per family (RRT* / CGAN-RRT*, median to within 1%): at most 0.5x the time (inference
+included) and at most 0.5x the nodes:**
+
+| family | time to 1% (s) | nodes to 1% |
+|---|---|---|
+{chr(10).join(s_rows)}
+{ompl1024_md}
+"""
+
 doc = f"""# Results
 
 Measured on the project's 2-core Debian 12 machine (no GPU), code at commit `{commit}`, with the bundled model
@@ -334,7 +390,7 @@ path, less wall time including inference, and never a worse median:**
 Convergence (path length / exact optimum against time, median and quartiles over all runs):
 
 ![](images/convergence.png)
-{ompl_section}"""
+{ompl_section}{scale_section}"""
 # The charts, from the runs' records.
 images = root / "docs/images"
 results_charts.convergence_chart(bench, images / "convergence.png")
