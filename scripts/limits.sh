@@ -61,3 +61,29 @@ open(sys.argv[1], "wb").write(b"P5\n%d %d\n255\n" % (w, w) + bytes(px))
 PY
 read -r kib secs < <(measure "$bin" plan --map "$work/noise.pgm" --start 10,10 --goal 1010,1010 --time-limit 2 --optimum-time-limit 3 --json "$work/noise.json")
 python3 -c "import json; j=json.load(open('$work/noise.json')); print('  optimal_length', j['optimal_length'], '| over budget', j['optimum_over_budget'], '| optimum', round(j['optimum_time_s'], 2), 's | wall $secs s | peak $kib KiB')"
+
+echo "guided planning per map pixel (10 iterations; the region's whole pipeline runs): peak RSS"
+python3 - "$work/r8192.pgm" <<'PY'
+import random, sys
+random.seed(3)
+w = 8192
+img = bytearray(b"\xff" * (w * w))
+for _ in range(60):  # rectangles away from the corners, like the makemap maps
+    x0, y0 = random.randrange(64, w - 1024), random.randrange(64, w - 1024)
+    x1, y1 = x0 + random.randrange(64, 900), y0 + random.randrange(64, 900)
+    for y in range(y0, y1):
+        img[y * w + x0:y * w + x1] = b"\x00" * (x1 - x0)
+open(sys.argv[1], "wb").write(b"P5\n%d %d\n255\n" % (w, w) + bytes(img))
+PY
+declare -A guided_rss
+for planner in cgan-rrtstar corridor-rrtstar; do
+  for s in 2048 4096 8192; do
+    map=$work/r$s.png
+    [[ $s == 8192 ]] && map=$work/r8192.pgm
+    read -r kib secs < <(measure "$bin" plan --map "$map" --start 1,1 --goal $((s - 2)),$((s - 2)) --planner $planner --iterations 10 --optimum-time-limit 1)
+    guided_rss[$planner$s]=$kib
+    printf '  %-16s %5dx%-5d %8d KiB, wall %6.2f s\n' $planner $s $s "$kib" "$secs"
+  done
+  awk -v a="${guided_rss[${planner}2048]}" -v b="${guided_rss[${planner}8192]}" -v p=$planner 'BEGIN {
+    printf "  => %s: %.1f bytes per map pixel (2048^2 -> 8192^2); the plan estimate allows 64\n", p, (b - a) * 1024 / (8192 * 8192 - 2048 * 2048) }'
+done

@@ -37,6 +37,12 @@ stamp() { echo "$code" >"$1/commit.txt"; }
 [[ -f $data/manifest.jsonl ]] || "$bin" datagen --config "$root/configs/datagen.yaml" --out "$data"
 if [[ -z $only ]]; then
   stamp "$root/results"
+  # The sizes this run used, quoted on the page with the command.
+  settings=""
+  for v in BENCH_PROBLEMS BENCH_SEEDS OMPL_PROBLEMS SCALE_PROBLEMS SCALE_OMPL_PROBLEMS; do
+    [[ -n ${!v:-} ]] && settings+="$v=${!v} "
+  done
+  printf '%s\n' "$settings" >"$root/results/settings.txt"
   "$bin" eval --data "$data" --model "$model" --out "$root/results/eval"
   "$bin" eval --data "$data" --guidance corridor --grid 0 --out "$root/results/eval_corridor"
   "$bin" eval --data "$data" --model "$model" --samples 4 --grid 0 --out "$root/results/eval_samples4"
