@@ -50,7 +50,8 @@ struct Pair {
 };
 
 // One pix2pix "aligned" image: input and target side by side.
-Pair load_pair(const std::string& file, int size, bool flip_h, bool flip_v) {
+Pair load_pair(const std::string& file, int size, bool flip_h, bool flip_v,
+               bool transpose = false) {
   const core::RgbImage image = core::load_rgb_image(file);
   if (image.width != 2 * size || image.height != size) {
     throw core::InputError(file + ": expected a " + std::to_string(2 * size) + "x" +
@@ -63,6 +64,7 @@ Pair load_pair(const std::string& file, int size, bool flip_h, bool flip_v) {
   // Flips move input and target together and keep the discs where they belong.
   if (flip_h) p = {p.input.flip({2}), p.target.flip({2})};
   if (flip_v) p = {p.input.flip({1}), p.target.flip({1})};
+  if (transpose) p = {p.input.transpose(1, 2), p.target.transpose(1, 2)};
   return {p.input.contiguous(), p.target.contiguous()};
 }
 
@@ -117,7 +119,9 @@ class Loader {
                                               static_cast<std::uint64_t>(epoch) * 1000003u + i);
       const bool h = train_.flip && flips.below(2) == 1;
       const bool v = train_.flip && flips.below(2) == 1;
-      pairs[k] = load_pair(files_[i], size_, h, v);
+      // Drawn after the flips, so that configs without it keep their exact draws.
+      const bool tr = train_.transpose && flips.below(2) == 1;
+      pairs[k] = load_pair(files_[i], size_, h, v, tr);
     };
     const std::size_t workers = std::min<std::size_t>(train_.loader_threads, pairs.size());
     for (std::size_t w = 1; w < workers; ++w) {
@@ -381,7 +385,16 @@ class Run {
     torch::serialize::InputArchive archive = open_archive(file, device_);
     c10::IValue config_text;
     archive.read("config", config_text);
-    if (config_text.toStringRef() != config_yaml()) {
+    // Compared as read back, so that a key added since (with its default) is no difference.
+    std::string theirs;
+    try {
+      GanConfig read = core::ConfigReader::read_string<GanConfig>(config_text.toStringRef(),
+                                                                  file.string() + " (its config)");
+      theirs = core::ConfigWriter::to_yaml(read);
+    } catch (const core::ConfigError& e) {
+      throw core::InputError(std::string(e.what()) + " (written by another cganrrt version?)");
+    }
+    if (theirs != config_yaml()) {
       throw core::InputError(file.string() +
                              ": was written with a different config (see config.yaml in the run "
                              "directory); resume with the same config or use a new --out");

@@ -68,7 +68,9 @@ struct TrainConfig {
   double beta2 = 0.999;
   double lambda_l1 = 100.0;
   bool flip = true;  // random horizontal/vertical flips of input and target together
-  int threads = 0;   // intra-op threads; 0 = all cores
+  // Also a random transpose: with flip, all 8 symmetries of the square (issue #16's pilot f).
+  bool transpose = false;
+  int threads = 0;  // intra-op threads; 0 = all cores
   int loader_threads = 2;
   std::uint64_t seed = 1;
   int max_train_samples = 0;  // 0 = the whole train split
@@ -90,6 +92,7 @@ struct TrainConfig {
     a.visit("beta2", beta2, core::between(0, 0.999999));
     a.visit("lambda_l1", lambda_l1, core::non_negative());
     a.visit("flip", flip);
+    a.visit("transpose", transpose);
     a.visit("threads", threads, core::between(0, 1024));
     a.visit("loader_threads", loader_threads, core::between(1, 64));
     a.visit("seed", seed);
