@@ -563,13 +563,7 @@ class Run {
         }
       }
       if (comm_) {
-        // The epoch's losses over all ranks' steps.
-        torch::Tensor sums = torch::tensor({pos.sum_d, pos.sum_gan, pos.sum_l1}, torch::kFloat64);
-        comm_->sum(sums);
-        const double w = world_size();
-        pos.sum_d = sums[0].item<double>() / w;
-        pos.sum_gan = sums[1].item<double>() / w;
-        pos.sum_l1 = sums[2].item<double>() / w;
+        mean_loss_sums(pos);  // the epoch's losses over all ranks' steps
         sync_buffers();
         check_replicas();
       }
@@ -614,15 +608,18 @@ class Run {
   // epoch so far as every rank's mean, so that each resumed rank carries its share.
   void save_position(const fs::path& file, Position pos) {
     sync_buffers();
-    if (comm_) {
-      torch::Tensor sums = torch::tensor({pos.sum_d, pos.sum_gan, pos.sum_l1}, torch::kFloat64);
-      comm_->sum(sums);
-      const double w = world_size();
-      pos.sum_d = sums[0].item<double>() / w;
-      pos.sum_gan = sums[1].item<double>() / w;
-      pos.sum_l1 = sums[2].item<double>() / w;
-    }
+    if (comm_) mean_loss_sums(pos);
     if (lead()) save_checkpoint(file, pos);
+  }
+
+  // Every rank's loss sums become their mean over the ranks (a collective).
+  void mean_loss_sums(Position& pos) {
+    torch::Tensor sums = torch::tensor({pos.sum_d, pos.sum_gan, pos.sum_l1}, torch::kFloat64);
+    comm_->sum(sums);
+    const double w = world_size();
+    pos.sum_d = sums[0].item<double>() / w;
+    pos.sum_gan = sums[1].item<double>() / w;
+    pos.sum_l1 = sums[2].item<double>() / w;
   }
 
   // BatchNorm's running statistics are no part of any gradient: each rank keeps its own while
