@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Issue #16's model pilots, one after another, resumable: each config of configs/experiments/pilot_*
+# trains as 2 ranks x 1 thread at nice 19 into runs/<name> (continuing a run that was stopped),
+# then is scored on the validation split with the bundled model's settings
+# (results/pilots/<name>/eval.md), and a table of all pilots is printed at the end.
+#   nohup scripts/pilots.sh [DATA] > runs/pilots.log 2>&1 &     (DATA: data/paper)
+# Pause it for timing runs with: pkill -STOP -f 'pilot_.*yaml'  (and -CONT to go on).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+bin=$root/build/apps/cganrrt/cganrrt
+data=${1:-$root/data/paper}
+mkdir -p "$root/runs" "$root/results/pilots"
+port=29600
+for config in "$root"/configs/experiments/pilot_*.yaml; do
+  name=$(basename "$config" .yaml)
+  run=$root/runs/$name
+  if [[ ! -f $run/gen.pt || ! -f $run/done ]]; then
+    resume=()
+    [[ -f $run/checkpoint.pt ]] && resume=(--resume)
+    pids=()
+    for r in 0 1; do
+      RANK=$r WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=$port nice -n 19 \
+        "$bin" train --config "$config" --data "$data" --out "$run" --checkpoint-minutes 5 \
+        "${resume[@]}" >>"$run.rank$r.log" 2>&1 &
+      pids+=($!)
+    done
+    wait "${pids[0]}" && wait "${pids[1]}" || { echo "pilots: $name failed (see $run.rank0.log)" >&2; exit 1; }
+    touch "$run/done"
+  fi
+  out=$root/results/pilots/$name
+  [[ -f $out/eval.json ]] ||
+    nice -n 19 "$bin" eval --data "$data" --splits val --model "$run/gen.pt" --grid 0 --out "$out" >"$out.log" 2>&1
+  echo "== $name: $(tail -1 "$run/losses.csv" | cut -d, -f1,9 | sed 's/,/ epochs, /') samples/s"
+  cat "$out/eval.md"
+  port=$((port + 1))
+done
