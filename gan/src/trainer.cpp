@@ -89,11 +89,15 @@ class Loader {
   // Rank `rank`'s share of an epoch's order: every world-th index from `rank`, the order padded
   // by wrapping to a multiple of `world` first (PyTorch's DistributedSampler), so that every rank
   // takes as many steps.
+  static std::size_t shard_size(std::size_t n, int world) {
+    const std::size_t w = static_cast<std::size_t>(world);
+    return (n + w - 1) / w;
+  }
   static std::vector<std::size_t> shard(const std::vector<std::size_t>& order, int rank,
                                         int world) {
     if (world == 1) return order;
     const std::size_t w = static_cast<std::size_t>(world);
-    const std::size_t total = (order.size() + w - 1) / w * w;
+    const std::size_t total = shard_size(order.size(), world) * w;
     std::vector<std::size_t> out;
     for (std::size_t i = static_cast<std::size_t>(rank); i < total; i += w) {
       out.push_back(order[i % order.size()]);
@@ -222,8 +226,6 @@ std::vector<torch::Tensor> parameters_and_buffers(torch::nn::Module& m) {
   for (const auto& b : m.buffers()) all.push_back(b);
   return all;
 }
-
-std::vector<torch::Tensor> buffers_of(torch::nn::Module& m) { return m.buffers(); }
 
 // FNV-1a over the bytes of every tensor, in order.
 std::uint64_t fnv1a(const std::vector<torch::Tensor>& tensors) {
@@ -497,12 +499,12 @@ class Run {
     }
 
     Loader loader(train_files, config_.model, t);
-    const int steps = loader.steps(Loader::shard(loader.order(0), rank(), world_size()).size());
+    const int steps = loader.steps(Loader::shard_size(loader.size(), world_size()));
+    TrainReport report;
     if (comm_) {
-      report_.gradient_bytes_per_step =
+      report.gradient_bytes_per_step =
           comm_->gradient_bytes(g_->parameters()) + comm_->gradient_bytes(d_->parameters());
     }
-    TrainReport& report = report_;
     const int total_epochs = t.epochs + t.epochs_decay;
     auto last_save = Clock::now();
     for (; pos.epoch < total_epochs; ++pos.epoch, pos.step = 0) {
@@ -628,8 +630,8 @@ class Run {
   // every step (DDP's broadcast_buffers), without a message per step.
   void sync_buffers() {
     if (!comm_) return;
-    std::vector<torch::Tensor> all = buffers_of(*g_);
-    for (const auto& b : buffers_of(*d_)) all.push_back(b);
+    std::vector<torch::Tensor> all = g_->buffers();
+    for (const auto& b : d_->buffers()) all.push_back(b);
     comm_->broadcast(all);
   }
 
@@ -749,7 +751,6 @@ class Run {
   std::vector<EpochStats> history_;
   double best_score_ = -1.0;
   std::unique_ptr<Communicator> comm_;
-  TrainReport report_;
 };
 
 }  // namespace
