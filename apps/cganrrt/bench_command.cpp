@@ -94,27 +94,26 @@ int run_bench(const BenchOptions& o) {
   // RRT*, CGAN-RRT* predicting first (the paper) and while it plans, and the corridor baseline.
   struct Variant {
     std::string name;
-    guided::GuidanceKind kind;
+    guided::PlannerKind kind;
     guided::InferenceMode mode;
     bool wanted;
   };
   const std::vector<Variant> variants{
-      {"rrtstar", guided::GuidanceKind::kNone, guided::InferenceMode::kBefore, true},
-      {"cgan-rrtstar", guided::GuidanceKind::kCgan, guided::InferenceMode::kBefore, true},
-      {"cgan-rrtstar-overlap", guided::GuidanceKind::kCgan, guided::InferenceMode::kOverlap,
+      {"rrtstar", guided::PlannerKind::kRrtStar, guided::InferenceMode::kBefore, true},
+      {"cgan-rrtstar", guided::PlannerKind::kCganRrtStar, guided::InferenceMode::kBefore, true},
+      {"cgan-rrtstar-overlap", guided::PlannerKind::kCganRrtStar, guided::InferenceMode::kOverlap,
        o.overlap},
-      {"corridor-rrtstar", guided::GuidanceKind::kCorridor, guided::InferenceMode::kBefore,
+      {"corridor-rrtstar", guided::PlannerKind::kCorridorRrtStar, guided::InferenceMode::kBefore,
        o.corridor}};
   std::vector<std::unique_ptr<guided::GuidedPlanner>> planners;
   for (const Variant& v : variants) {
-    guided::GuidedConfig c;
-    c.planner.connection = planner::Connection::kRrtStar;
-    c.sampling.heatmap_share = o.guidance_share;
-    c.shaping = region_shaping(v.kind, o.model);
+    const guided::GuidanceKind guidance = guided::guidance_of(v.kind);
+    guided::GuidedConfig c = guided::guided_config(v.kind, o.guidance_share);
+    c.shaping = region_shaping(guidance, o.model);
     c.inference = v.mode;
-    guided::RegionSource* source = v.kind == guided::GuidanceKind::kCgan       ? cgan.get()
-                                   : v.kind == guided::GuidanceKind::kCorridor ? corridor.get()
-                                                                               : nullptr;
+    guided::RegionSource* source = guidance == guided::GuidanceKind::kCgan       ? cgan.get()
+                                   : guidance == guided::GuidanceKind::kCorridor ? corridor.get()
+                                                                                 : nullptr;
     planners.push_back(v.wanted ? std::make_unique<guided::GuidedPlanner>(c, source) : nullptr);
   }
   std::map<std::string, std::vector<RunRecord>> runs;  // by planner name
