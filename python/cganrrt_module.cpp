@@ -209,7 +209,7 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   {
     const py::gil_scoped_release release;
     planner::OptimumBudget budget;
-    budget.seconds = 10.0;  // the command line's --optimum-time-limit default
+    budget.seconds = planner::kPlanOptimumSeconds;  // as the command line's default
     optimum = planner::shortest_path(map.grid, problem.start, problem.goal, budget);
     if (!optimum.exists) {
       throw core::InputError(map.name + ": the goal cannot be reached from the start (no " +
@@ -398,7 +398,8 @@ PYBIND11_MODULE(cganrrt, m) {
         "region_grow"_a = guided::kValidatedGrowPx, "region_connect"_a = true,
         "The generator's region as the planner samples it: float32 (H, W) weight, 0 = never "
         "sampled (the same as `cganrrt plan --heatmap` for the same seed and options).");
-  m.def("optimum", &optimum, "map"_a, "start"_a, "goal"_a, py::kw_only(), "time_limit"_a = 10.0,
+  m.def("optimum", &optimum, "map"_a, "start"_a, "goal"_a, py::kw_only(),
+        "time_limit"_a = planner::kPlanOptimumSeconds,
         "The exact shortest collision-free path: (length, float64 (N, 2) path); (inf, empty) "
         "when the goal cannot be reached.");
 }

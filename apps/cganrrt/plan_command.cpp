@@ -39,7 +39,7 @@ struct PlanOptions {
   std::size_t iterations = 200000;
   double time_limit = 30.0;
   double stop_within = -1.0;
-  double optimum_time_limit = 10.0;
+  double optimum_time_limit = planner::kPlanOptimumSeconds;
   std::string json;
   std::string image;
   int image_scale = 3;

@@ -20,6 +20,10 @@ struct OptimalPath {
 // The visibility graph grows with the number of obstacle corners (a 1024 x 1024 map of random
 // pixel noise has ~180k); the search stops and reports over_budget when it runs longer or its
 // open list grows larger than this.
+// The time a planning call (cganrrt plan, cganrrt.plan in Python) gives the exact optimum by
+// default before it goes on without it.
+constexpr double kPlanOptimumSeconds = 10.0;
+
 struct OptimumBudget {
   double seconds = std::numeric_limits<double>::infinity();
   std::size_t max_open = 40'000'000;  // 24 bytes each: about 1 GiB
