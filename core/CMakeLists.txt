@@ -1,5 +1,6 @@
 add_library(cganrrt_core
   src/config.cpp
+  src/distances.cpp
   src/error.cpp
   src/files.cpp
   src/geometry.cpp

@@ -1,6 +1,7 @@
 # The conditional GAN (LibTorch). Only this module and the apps that train or predict see torch.
 # The colour filter, region scores and model-config checks need no torch: a library of their own.
-add_library(cganrrt_gan_metrics src/metrics.cpp src/model_config.cpp)
+add_library(cganrrt_gan_metrics src/metrics.cpp src/model_config.cpp src/targets.cpp
+                                src/input_channels.cpp)
 cganrrt_module(cganrrt_gan_metrics gan_metrics)
 target_link_libraries(cganrrt_gan_metrics PUBLIC cganrrt::core PRIVATE opencv_core opencv_imgproc)
 

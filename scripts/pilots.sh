@@ -3,15 +3,27 @@
 # trains as 2 ranks x 1 thread at nice 19 into runs/<name> (continuing a run that was stopped),
 # then is scored on the validation split with the bundled model's settings
 # (results/pilots/<name>/eval.md), and a table of all pilots is printed at the end.
-#   nohup scripts/pilots.sh [DATA] > runs/pilots.log 2>&1 &     (DATA: data/paper)
+#   nohup scripts/pilots.sh [DATA] > runs/pilots.log 2>&1 &
+# Each pilot trains on its config's train.data unless DATA is given; all are scored on the
+# validation split of DATA (data/paper).
+# PILOTS="c_focal f_transpose" runs (and tables) only those pilots, in that order.
 # Pause it for timing runs with: pkill -STOP -f 'pilot_.*yaml'  (and -CONT to go on).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/apps/cganrrt/cganrrt
+cd "$root"  # the configs' train.data are relative to it
+data_arg=()
+[[ -n ${1:-} ]] && data_arg=(--data "$1")
 data=${1:-$root/data/paper}
 mkdir -p "$root/runs" "$root/results/pilots"
 port=29600
-for config in "$root"/configs/experiments/pilot_*.yaml; do
+configs=("$root"/configs/experiments/pilot_*.yaml)
+if [[ -n ${PILOTS:-} ]]; then
+  configs=()
+  for p in $PILOTS; do configs+=("$root/configs/experiments/pilot_$p.yaml"); done
+fi
+for config in "${configs[@]}"; do
+  [[ -f $config ]] || { echo "pilots: no such config $config" >&2; exit 1; }
   name=$(basename "$config" .yaml)
   run=$root/runs/$name
   if [[ ! -f $run/gen.pt || ! -f $run/done ]]; then
@@ -20,7 +32,7 @@ for config in "$root"/configs/experiments/pilot_*.yaml; do
     pids=()
     for r in 0 1; do
       RANK=$r WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=$port nice -n 19 \
-        "$bin" train --config "$config" --data "$data" --out "$run" --checkpoint-minutes 5 \
+        "$bin" train --config "$config" "${data_arg[@]}" --out "$run" --checkpoint-minutes 5 \
         "${resume[@]}" >>"$run.rank$r.log" 2>&1 &
       pids+=($!)
     done

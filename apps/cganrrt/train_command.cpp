@@ -137,6 +137,7 @@ int run_train(const TrainCommandOptions& o) {
         "epoch {}: loss D {:.4f}, G gan {:.4f}, G L1 {:.4f}, val IoU {:.4f}, Dice "
         "{:.4f}, lr {:.2e}, {:.1f} samples/s",
         e.epoch, e.loss_d, e.loss_g_gan, e.loss_g_l1, e.val_iou, e.val_dice, e.lr, e.samples_per_s);
+    if (e.threshold >= 0) spdlog::info("epoch {}: region threshold {:.1f}", e.epoch, e.threshold);
   }
   spdlog::info("weights fnv1a {:016x}", r.weights_hash);
   if (dist.active()) {

@@ -25,7 +25,7 @@ UNetGeneratorImpl::UNetGeneratorImpl(const ModelConfig& config)
   TORCH_CHECK(config.levels >= 5, "U-Net needs at least 5 levels, got ", config.levels);
   const int n = config.levels;
   for (int i = 0; i < n; ++i) {
-    const int in = i == 0 ? 3 : width(i - 1);
+    const int in = i == 0 ? config.in_channels() : width(i - 1);
     down.push_back(register_module("down" + std::to_string(i), conv(in, width(i), 2, false)));
     if (i > 0 && i < n - 1) {
       down_norm.push_back(
@@ -35,7 +35,7 @@ UNetGeneratorImpl::UNetGeneratorImpl(const ModelConfig& config)
   // up[i] maps level i back to the resolution of level i - 1 (up[0]: to the image).
   for (int i = 0; i < n; ++i) {
     const int in = i == n - 1 ? width(i) : 2 * width(i);
-    const int out = i == 0 ? 3 : width(i - 1);
+    const int out = i == 0 ? config.out_channels() : width(i - 1);
     up.push_back(register_module("up" + std::to_string(i), deconv(in, out, i == 0)));
     if (i > 0) {
       up_norm.push_back(register_module("up_norm" + std::to_string(i), nn::BatchNorm2d(out)));
@@ -63,8 +63,8 @@ torch::Tensor UNetGeneratorImpl::norm(nn::BatchNorm2d& bn, const torch::Tensor& 
 
 torch::Tensor UNetGeneratorImpl::forward(torch::Tensor x) {
   const int n = config_.levels;
-  TORCH_CHECK(x.dim() == 4 && x.size(1) == 3, "generator input must be N x 3 x H x W, got ",
-              x.sizes());
+  TORCH_CHECK(x.dim() == 4 && x.size(1) == config_.in_channels(), "generator input must be N x ",
+              config_.in_channels(), " x H x W, got ", x.sizes());
   TORCH_CHECK(x.size(2) % (1 << n) == 0 && x.size(3) % (1 << n) == 0,
               "generator input height and width must be divisible by ", 1 << n, ", got ",
               x.sizes());
@@ -80,16 +80,17 @@ torch::Tensor UNetGeneratorImpl::forward(torch::Tensor x) {
   for (int i = n - 1; i >= 0; --i) {
     if (i < n - 1) y = torch::cat({skip[i], y}, 1);
     y = up[i]->forward(torch::relu(y));
-    if (i == 0) return torch::tanh(y);
+    if (i == 0) return config_.head == HeadKind::kRgb ? torch::tanh(y) : torch::sigmoid(y);
     y = norm(up_norm[i - 1], y);
     if (has_dropout(i)) y = torch::dropout(y, config_.dropout, dropout_on);
   }
   return y;
 }
 
-DiscriminatorImpl::DiscriminatorImpl(const ModelConfig& config) : kind_(config.discriminator) {
+DiscriminatorImpl::DiscriminatorImpl(const ModelConfig& config)
+    : kind_(config.discriminator), channels_(config.in_channels() + config.out_channels()) {
   int width = config.ndf;
-  body_->push_back(conv(6, width, 2, true));
+  body_->push_back(conv(channels_, width, 2, true));
   body_->push_back(nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.2)));
   for (int i = 1; i <= config.d_layers; ++i) {
     const int next = config.ndf * (1 << std::min(i, 3));
@@ -103,8 +104,8 @@ DiscriminatorImpl::DiscriminatorImpl(const ModelConfig& config) : kind_(config.d
 }
 
 torch::Tensor DiscriminatorImpl::forward(torch::Tensor input_and_output) {
-  TORCH_CHECK(input_and_output.dim() == 4 && input_and_output.size(1) == 6,
-              "discriminator input must be N x 6 x H x W (input and output), got ",
+  TORCH_CHECK(input_and_output.dim() == 4 && input_and_output.size(1) == channels_,
+              "discriminator input must be N x ", channels_, " x H x W (input and output), got ",
               input_and_output.sizes());
   torch::Tensor logits = body_->forward(input_and_output);
   if (kind_ == DiscriminatorKind::kImage) logits = logits.mean({2, 3}, true);

@@ -82,8 +82,8 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
   }
   impl->config = parse_generator_metadata(extra["cganrrt.json"], path);
   const ModelConfig& c = impl->config;
-  check_shape(impl->module, "down0_weight", {c.ngf, 3, 4, 4}, path);
-  check_shape(impl->module, "up0_weight", {2 * c.ngf, 3, 4, 4}, path);
+  check_shape(impl->module, "down0_weight", {c.ngf, c.in_channels(), 4, 4}, path);
+  check_shape(impl->module, "up0_weight", {2 * c.ngf, c.out_channels(), 4, 4}, path);
   const std::int64_t inner = c.ngf * (1 << std::min(c.levels - 1, 3));
   check_shape(impl->module, "down" + std::to_string(c.levels - 1) + "_weight",
               {inner, c.ngf * (1 << std::min(c.levels - 2, 3)), 4, 4}, path);
@@ -128,7 +128,8 @@ void Predictor::warm_up() {
   const int s = impl_->config.image_size;
   try {
     torch::NoGradGuard no_grad;
-    impl_->for_this_thread().forward({torch::zeros({1, 3, s, s}, impl_->device)});
+    impl_->for_this_thread().forward(
+        {torch::zeros({1, impl_->config.in_channels(), s, s}, impl_->device)});
   } catch (const c10::Error& e) {
     const std::string what = e.what_without_backtrace();
     throw core::InputError("the generator failed to run: " + what.substr(0, what.find('\n')));
@@ -150,8 +151,10 @@ core::RgbImage Predictor::predict(const core::RgbImage& input) {
   torch::NoGradGuard no_grad;
   try {
     const torch::Tensor out =
-        impl_->for_this_thread().forward({to_tensor(input).to(impl_->device)}).toTensor();
-    return to_image(out);
+        impl_->for_this_thread()
+            .forward({model_input(input, impl_->config, "the model input").to(impl_->device)})
+            .toTensor();
+    return output_image(input, out, impl_->config);
   } catch (const c10::Error& e) {
     const std::string what = e.what_without_backtrace();
     throw core::InputError("the generator failed to run: " + what.substr(0, what.find('\n')));

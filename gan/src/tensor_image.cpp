@@ -1,6 +1,10 @@
 #include "tensor_image.hpp"
 
 #include <cstring>
+#include <vector>
+
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/gan/input_channels.hpp"
 
 namespace cganrrt::gan {
 
@@ -11,11 +15,41 @@ torch::Tensor to_tensor(const core::RgbImage& image) {
 }
 
 core::RgbImage to_image(const torch::Tensor& t) {
-  torch::Tensor chw = t.dim() == 4 ? t[0] : t;
+  torch::Tensor chw = (t.dim() == 4 ? t[0] : t).slice(0, 0, 3);
   chw = chw.detach().to(torch::kCPU).add(1.0).mul(127.5).round().clamp(0, 255).to(torch::kUInt8);
   const torch::Tensor hwc = chw.permute({1, 2, 0}).contiguous();
   core::RgbImage image(static_cast<int>(hwc.size(1)), static_cast<int>(hwc.size(0)));
   std::memcpy(image.pixels.data(), hwc.data_ptr<std::uint8_t>(), image.pixels.size());
+  return image;
+}
+
+torch::Tensor model_input(const core::RgbImage& image, const ModelConfig& config,
+                          const std::string& source) {
+  torch::Tensor rgb = to_tensor(image);
+  if (config.in_channels() == 3) return rgb;
+  std::vector<torch::Tensor> channels{rgb};
+  for (core::Grid<float>& c : extra_input_channels(image, config, source)) {
+    channels.push_back(
+        torch::from_blob(c.cells().data(), {1, 1, image.height, image.width}, torch::kFloat32)
+            .clone());
+  }
+  return torch::cat(channels, 1);
+}
+
+core::RgbImage output_image(const core::RgbImage& input, const torch::Tensor& output,
+                            const ModelConfig& config, double threshold) {
+  if (config.head == HeadKind::kRgb) return to_image(output);
+  const torch::Tensor p = (output.dim() == 4 ? output[0][0] : output[0]).detach().to(torch::kCPU);
+  const torch::Tensor on = (p >= threshold).to(torch::kUInt8).contiguous();
+  const std::uint8_t* mask = on.data_ptr<std::uint8_t>();
+  core::RgbImage image = input;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (mask[static_cast<std::size_t>(y) * image.width + x] != 0) {
+        image.set(x, y, core::colors::kPath);
+      }
+    }
+  }
   return image;
 }
 

@@ -2,12 +2,30 @@
 
 #include <torch/torch.h>
 
+#include <string>
+
 #include "cganrrt/core/image.hpp"
+#include "cganrrt/gan/gan_config.hpp"
 
 namespace cganrrt::gan {
 
-// RGB 8-bit <-> 1 x 3 x H x W float in [-1, 1].
+// RGB 8-bit <-> 1 x 3 x H x W float in [-1, 1]. to_image reads the first three channels.
 torch::Tensor to_tensor(const core::RgbImage& image);
 core::RgbImage to_image(const torch::Tensor& chw_or_nchw);
+
+// The generator's input for an RGB input image: 1 x config.in_channels() x H x W, the RGB
+// channels then gan::extra_input_channels. `source` names the image in errors.
+torch::Tensor model_input(const core::RgbImage& image, const ModelConfig& config,
+                          const std::string& source);
+
+// A generator output in the paper's convention, an RGB image with the region green: the output
+// itself for the RGB head; for the probability head, `input` with path green wherever the
+// probability is at least `threshold`.
+core::RgbImage output_image(const core::RgbImage& input, const torch::Tensor& output,
+                            const ModelConfig& config, double threshold);
+inline core::RgbImage output_image(const core::RgbImage& input, const torch::Tensor& output,
+                                   const ModelConfig& config) {
+  return output_image(input, output, config, config.threshold);
+}
 
 }  // namespace cganrrt::gan

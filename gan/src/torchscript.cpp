@@ -56,7 +56,7 @@ std::string forward_source(const ModelConfig& c, const std::vector<bool>& phase_
         << (i == 0 ? up + "_bias" : "None") << ", [2, 2], [1, 1])\n";
     }
     if (i == 0) {
-      s << "    return torch.tanh(y)\n";
+      s << "    return torch." << (c.head == HeadKind::kRgb ? "tanh" : "sigmoid") << "(y)\n";
       break;
     }
     s << "    y = self.norm(y, " << norm_args("up_norm" + std::to_string(i)) << ")\n";
@@ -92,7 +92,12 @@ std::string generator_metadata(const ModelConfig& config, const TrainingRecord& 
       {"dropout", config.dropout},
       {"dropout_at_inference", config.dropout_at_inference},
       {"batch_stats_at_inference", config.batch_stats_at_inference},
-      {"disc_radius", config.disc_radius}};
+      {"disc_radius", config.disc_radius},
+      {"input_start_goal", config.input_start_goal},
+      {"input_clearance", config.input_clearance},
+      {"input_coords", config.input_coords},
+      {"head", std::string(core::enum_name(config.head))},
+      {"threshold", config.threshold}};
   nlohmann::json meta = {
       {"format", "cganrrt-generator"},
       {"version", 1},
@@ -100,11 +105,15 @@ std::string generator_metadata(const ModelConfig& config, const TrainingRecord& 
       {"training",
        {{"world_size", training.world_size},
         {"batch_size", training.batch_size},
-        {"accumulate", training.accumulate}}},
+        {"accumulate", training.accumulate},
+        {"target", std::string(core::enum_name(training.target))}}},
       {"dropout_rule", "dropout in the three decoder blocks after the innermost one"},
       {"colors",
        "RGB, N x 3 x H x W in [-1, 1]; input: free white, obstacles black, start red disc, goal "
-       "blue disc; output: the same with the predicted path region green"}};
+       "blue disc, then the channels model.input_* switch on (start and goal distances, "
+       "clearance, x and y; see gan::extra_input_channels); output: with model.head rgb, the "
+       "input's RGB with the predicted path region green; with probability, N x 1 x H x W, the "
+       "path probability, the region where it is at least model.threshold"}};
   return meta.dump(2);
 }
 

@@ -18,6 +18,7 @@
 #include "cganrrt/core/rng.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/networks.hpp"
+#include "cganrrt/gan/targets.hpp"
 #include "cganrrt/gan/torchscript.hpp"
 #include "communicator.hpp"
 #include "tensor_image.hpp"
@@ -49,9 +50,27 @@ struct Pair {
   torch::Tensor target;  // 3 x S x S
 };
 
-// One pix2pix "aligned" image: input and target side by side.
-Pair load_pair(const std::string& file, int size, bool flip_h, bool flip_v,
-               bool transpose = false) {
+// The probability head's target: 1 x H x W, 1 on the target's green pixels (gan::is_green), else 0.
+torch::Tensor green_probability(const torch::Tensor& target) {
+  const core::Grid<std::uint8_t> green = green_mask(to_image(target));
+  return torch::from_blob(const_cast<std::uint8_t*>(green.cells().data()),
+                          {1, green.height(), green.width()}, torch::kUInt8)
+      .to(torch::kFloat32);
+}
+
+// The symmetry of the square a pair is seen under.
+struct Symmetry {
+  bool flip_h = false;
+  bool flip_v = false;
+  bool transpose = false;
+};
+
+// One pix2pix "aligned" image: input and target side by side; with train.target focal, the
+// target is the input's focal corridor instead (gan::focal_target). The input's extra channels
+// (model.input_*) are computed after the symmetry, so that the coordinates stay coordinates.
+Pair load_pair(const std::string& file, const ModelConfig& model, const TrainConfig& train,
+               Symmetry sym = {}) {
+  const int size = model.image_size;
   const core::RgbImage image = core::load_rgb_image(file);
   if (image.width != 2 * size || image.height != size) {
     throw core::InputError(file + ": expected a " + std::to_string(2 * size) + "x" +
@@ -61,10 +80,15 @@ Pair load_pair(const std::string& file, int size, bool flip_h, bool flip_v,
   }
   torch::Tensor t = to_tensor(image)[0];
   Pair p{t.slice(2, 0, size), t.slice(2, size, 2 * size)};
+  if (train.target == TargetKind::kFocal) {
+    p.target = to_tensor(focal_target(to_image(p.input), train.focal_slack, file))[0];
+  }
   // Flips move input and target together and keep the discs where they belong.
-  if (flip_h) p = {p.input.flip({2}), p.target.flip({2})};
-  if (flip_v) p = {p.input.flip({1}), p.target.flip({1})};
-  if (transpose) p = {p.input.transpose(1, 2), p.target.transpose(1, 2)};
+  if (sym.flip_h) p = {p.input.flip({2}), p.target.flip({2})};
+  if (sym.flip_v) p = {p.input.flip({1}), p.target.flip({1})};
+  if (sym.transpose) p = {p.input.transpose(1, 2), p.target.transpose(1, 2)};
+  if (model.in_channels() > 3) p.input = model_input(to_image(p.input), model, file)[0];
+  if (model.head == HeadKind::kProbability) p.target = green_probability(p.target);
   return {p.input.contiguous(), p.target.contiguous()};
 }
 
@@ -76,7 +100,7 @@ struct Batch {
 class Loader {
  public:
   Loader(std::vector<std::string> files, const ModelConfig& model, const TrainConfig& train)
-      : files_(std::move(files)), size_(model.image_size), train_(train) {}
+      : files_(std::move(files)), model_(model), train_(train) {}
   std::size_t size() const { return files_.size(); }
   // Samples per step and rank: accumulate micro-batches of batch_size.
   std::size_t per_step() const {
@@ -121,11 +145,12 @@ class Loader {
       const std::size_t i = order[begin + k];
       core::Rng flips = core::Rng::for_stream(train_.seed ^ 0xf11bULL,
                                               static_cast<std::uint64_t>(epoch) * 1000003u + i);
-      const bool h = train_.flip && flips.below(2) == 1;
-      const bool v = train_.flip && flips.below(2) == 1;
+      Symmetry sym;
+      sym.flip_h = train_.flip && flips.below(2) == 1;
+      sym.flip_v = train_.flip && flips.below(2) == 1;
       // Drawn after the flips, so that configs without it keep their exact draws.
-      const bool tr = train_.transpose && flips.below(2) == 1;
-      pairs[k] = load_pair(files_[i], size_, h, v, tr);
+      sym.transpose = train_.transpose && flips.below(2) == 1;
+      pairs[k] = load_pair(files_[i], model_, train_, sym);
     };
     const std::size_t workers = std::min<std::size_t>(train_.loader_threads, pairs.size());
     for (std::size_t w = 1; w < workers; ++w) {
@@ -146,7 +171,7 @@ class Loader {
 
  private:
   std::vector<std::string> files_;
-  int size_;
+  ModelConfig model_;
   TrainConfig train_;
 };
 
@@ -170,50 +195,86 @@ std::string csv_row(const EpochStats& e) {
 struct StepLosses {
   double d = 0.0;
   double g_gan = 0.0;
-  double g_l1 = 0.0;
+  double g_l1 = 0.0;  // reconstruction_loss: L1, or BCE + Dice for the probability head
 };
+
+// G's loss against the target besides the GAN term, before its weight (reconstruction_weight):
+// L1 for the RGB head; for the probability head (the target being the green mask, 0 or 1), BCE
+// with positives weighted bce_pos_weight plus lambda_dice (1 - soft Dice), Dice per image.
+torch::Tensor reconstruction_loss(const torch::Tensor& fake, const torch::Tensor& target,
+                                  const ModelConfig& model, const TrainConfig& train) {
+  if (model.head == HeadKind::kRgb) return torch::l1_loss(fake, target);
+  const torch::Tensor p = fake.clamp(1e-6, 1 - 1e-6);
+  const torch::Tensor weight = 1 + (train.bce_pos_weight - 1) * target;
+  const torch::Tensor bce = torch::binary_cross_entropy(p, target, weight);
+  const torch::Tensor overlap = (p * target).sum({1, 2, 3});
+  const torch::Tensor total = p.sum({1, 2, 3}) + target.sum({1, 2, 3});
+  const torch::Tensor dice = 1 - ((2 * overlap + 1) / (total + 1)).mean();
+  return bce + train.lambda_dice * dice;
+}
+
+double reconstruction_weight(const ModelConfig& model, const TrainConfig& train) {
+  return model.head == HeadKind::kRgb ? train.lambda_l1 : 1.0;
+}
+
+// What D sees of an output or target: the image itself, or a probability p as 2 p - 1 (the
+// images' range).
+torch::Tensor for_discriminator(const torch::Tensor& y, const ModelConfig& model) {
+  return model.head == HeadKind::kRgb ? y : y * 2 - 1;
+}
 
 // One pix2pix step: forward G; update D on the detached fake and the real pair
 // (D = 0.5 [BCE(D(x, G(x)), 0) + BCE(D(x, y), 1)]); update G with D frozen
-// (G = BCE(D(x, G(x)), 1) + lambda L1(G(x), y)). The batch is cut into micro-batches of
-// `micro_batch` whose losses are averaged into one gradient (train.accumulate); with `comm`, each
-// gradient is then averaged over the ranks before the optimizer step.
+// (G = lambda_gan BCE(D(x, G(x)), 1) + reconstruction_loss). With lambda_gan 0 there is no D
+// step. The batch is cut into micro-batches of `micro_batch` whose losses are averaged into one
+// gradient (train.accumulate); with `comm`, each gradient is then averaged over the ranks before
+// the optimizer step.
 StepLosses gan_step(UNetGenerator& g, Discriminator& d, torch::optim::Adam& opt_g,
                     torch::optim::Adam& opt_d, const torch::Tensor& input,
-                    const torch::Tensor& target, double lambda_l1, std::int64_t micro_batch,
-                    Communicator* comm) {
-  const std::vector<torch::Tensor> inputs = input.split(micro_batch);
-  const std::vector<torch::Tensor> targets = target.split(micro_batch);
+                    const torch::Tensor& target, const TrainConfig& train, Communicator* comm) {
+  const ModelConfig& model = g->config();
+  const std::vector<torch::Tensor> inputs = input.split(train.batch_size);
+  const std::vector<torch::Tensor> targets = target.split(train.batch_size);
   const std::size_t k = inputs.size();
   const double share = 1.0 / static_cast<double>(k);
   const auto scaled = [&](const torch::Tensor& loss) { return k == 1 ? loss : loss * share; };
+  const bool adversarial = train.lambda_gan > 0;
   std::vector<torch::Tensor> fakes;
   for (const auto& x : inputs) fakes.push_back(g->forward(x));
   StepLosses out;
 
-  opt_d.zero_grad();
-  for (std::size_t i = 0; i < k; ++i) {
-    const torch::Tensor pred_fake = d->forward(torch::cat({inputs[i], fakes[i].detach()}, 1));
-    const torch::Tensor pred_real = d->forward(torch::cat({inputs[i], targets[i]}, 1));
-    const torch::Tensor loss_d =
-        0.5 * (torch::binary_cross_entropy_with_logits(pred_fake, torch::zeros_like(pred_fake)) +
-               torch::binary_cross_entropy_with_logits(pred_real, torch::ones_like(pred_real)));
-    scaled(loss_d).backward();
-    out.d += share * loss_d.item<double>();
+  if (adversarial) {
+    opt_d.zero_grad();
+    for (std::size_t i = 0; i < k; ++i) {
+      const torch::Tensor pred_fake =
+          d->forward(torch::cat({inputs[i], for_discriminator(fakes[i].detach(), model)}, 1));
+      const torch::Tensor pred_real =
+          d->forward(torch::cat({inputs[i], for_discriminator(targets[i], model)}, 1));
+      const torch::Tensor loss_d =
+          0.5 * (torch::binary_cross_entropy_with_logits(pred_fake, torch::zeros_like(pred_fake)) +
+                 torch::binary_cross_entropy_with_logits(pred_real, torch::ones_like(pred_real)));
+      scaled(loss_d).backward();
+      out.d += share * loss_d.item<double>();
+    }
+    if (comm != nullptr) comm->average_gradients(d->parameters());
+    opt_d.step();
   }
-  if (comm != nullptr) comm->average_gradients(d->parameters());
-  opt_d.step();
 
   for (auto& p : d->parameters()) p.set_requires_grad(false);
   opt_g.zero_grad();
   for (std::size_t i = 0; i < k; ++i) {
-    const torch::Tensor pred = d->forward(torch::cat({inputs[i], fakes[i]}, 1));
-    const torch::Tensor loss_gan =
-        torch::binary_cross_entropy_with_logits(pred, torch::ones_like(pred));
-    const torch::Tensor loss_l1 = torch::l1_loss(fakes[i], targets[i]);
-    scaled(loss_gan + lambda_l1 * loss_l1).backward();
-    out.g_gan += share * loss_gan.item<double>();
-    out.g_l1 += share * loss_l1.item<double>();
+    const torch::Tensor recon = reconstruction_loss(fakes[i], targets[i], model, train);
+    out.g_l1 += share * recon.item<double>();
+    torch::Tensor loss = reconstruction_weight(model, train) * recon;
+    if (adversarial) {
+      const torch::Tensor pred =
+          d->forward(torch::cat({inputs[i], for_discriminator(fakes[i], model)}, 1));
+      const torch::Tensor loss_gan =
+          torch::binary_cross_entropy_with_logits(pred, torch::ones_like(pred));
+      out.g_gan += share * loss_gan.item<double>();
+      loss = loss + train.lambda_gan * loss_gan;
+    }
+    scaled(loss).backward();
   }
   if (comm != nullptr) comm->average_gradients(g->parameters());
   opt_g.step();
@@ -476,7 +537,7 @@ class Run {
                              "connectivity check (cganrrt train provides it)");
     }
     // Fail on a mis-sized dataset before any training.
-    load_pair(train_files.front(), config_.model.image_size, false, false);
+    load_pair(train_files.front(), config_.model, config_.train);
 
     Position pos;
     if (options_.resume) pos = load_checkpoint(checkpoint);
@@ -592,7 +653,7 @@ class Run {
       if (best && lead()) {
         save_checkpoint(out_ / "best.pt", next_pos);
         export_generator(g_, (out_ / "gen.pt").string(),
-                         TrainingRecord{world_size(), t.batch_size, t.accumulate});
+                         TrainingRecord{world_size(), t.batch_size, t.accumulate, t.target});
       }
       save_position(checkpoint, next_pos);
       last_save = Clock::now();
@@ -653,9 +714,8 @@ class Run {
   }
 
   void step(Batch& batch, Position& pos) {
-    const StepLosses l =
-        gan_step(g_, d_, opt_g_, opt_d_, batch.input.to(device_), batch.target.to(device_),
-                 config_.train.lambda_l1, config_.train.batch_size, comm_.get());
+    const StepLosses l = gan_step(g_, d_, opt_g_, opt_d_, batch.input.to(device_),
+                                  batch.target.to(device_), config_.train, comm_.get());
 
     pos.sum_d += l.d;
     pos.sum_gan += l.g_gan;
@@ -666,25 +726,33 @@ class Run {
     if (files.empty()) return;
     torch::NoGradGuard no_grad;
     g_->eval();  // dropout and batch statistics as configured for inference
-    const int size = config_.model.image_size;
+    // Each rank scores every world-th file; the sums are added up over the ranks.
+    std::vector<core::RgbImage> inputs;
+    std::vector<core::RgbImage> targets;
+    std::vector<torch::Tensor> outputs;
+    for (std::size_t i = static_cast<std::size_t>(rank()); i < files.size();
+         i += static_cast<std::size_t>(world_size())) {
+      const Pair p = load_pair(files[i], config_.model, config_.train);
+      inputs.push_back(to_image(p.input));
+      targets.push_back(output_image(inputs.back(), p.target, config_.model, 0.5));
+      outputs.push_back(g_->forward(p.input.unsqueeze(0).to(device_)).to(torch::kCPU));
+    }
+    if (config_.model.head == HeadKind::kProbability) choose_threshold(inputs, targets, outputs);
+    e.threshold = config_.model.head == HeadKind::kProbability ? g_->config().threshold : -1.0;
     double iou = 0.0;
     double dice = 0.0;
     double connected = 0;
     std::vector<core::RgbImage> rows;
-    // Each rank scores every world-th file; the sums are added up over the ranks.
-    for (std::size_t i = static_cast<std::size_t>(rank()); i < files.size();
-         i += static_cast<std::size_t>(world_size())) {
-      const Pair p = load_pair(files[i], size, false, false);
-      const core::RgbImage output = to_image(g_->forward(p.input.unsqueeze(0).to(device_)));
-      const core::RgbImage target = to_image(p.target);
-      const RegionScores s = region_scores(green_mask(output), green_mask(target));
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      const core::RgbImage output = output_image(inputs[k], outputs[k], g_->config());
+      const RegionScores s = region_scores(green_mask(output), green_mask(targets[k]));
       iou += s.iou;
       dice += s.dice;
       if (options_.validation_check) {
-        connected += options_.validation_check(to_image(p.input), target, output) ? 1 : 0;
+        connected += options_.validation_check(inputs[k], targets[k], output) ? 1 : 0;
       }
       if (static_cast<int>(rows.size()) < config_.train.sample_images) {
-        rows.push_back(core::hconcat(core::hconcat(to_image(p.input), target), output));
+        rows.push_back(core::hconcat(core::hconcat(inputs[k], targets[k]), output));
       }
     }
     if (comm_) {
@@ -706,6 +774,26 @@ class Run {
       core::save_png((out_ / "samples" / name).string(), sheet);
     }
     g_->train();
+  }
+
+  // The probability head's threshold, chosen on the validation samples of every epoch: the one
+  // of 0.1, 0.2, ..., 0.9 with the best mean IoU over all ranks' samples. The generator carries
+  // it, so the gen.pt exported after this validation has it in its metadata.
+  void choose_threshold(const std::vector<core::RgbImage>& inputs,
+                        const std::vector<core::RgbImage>& targets,
+                        const std::vector<torch::Tensor>& outputs) {
+    constexpr int kCandidates = 9;
+    torch::Tensor sums = torch::zeros({kCandidates}, torch::kFloat64);
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      const core::Grid<std::uint8_t> truth = green_mask(targets[k]);
+      for (int c = 0; c < kCandidates; ++c) {
+        const core::RgbImage out =
+            output_image(inputs[k], outputs[k], config_.model, 0.1 * (c + 1));
+        sums[c] += region_scores(green_mask(out), truth).iou;
+      }
+    }
+    if (comm_) comm_->sum(sums);
+    g_->set_threshold(0.1 * static_cast<double>(sums.argmax().item<std::int64_t>() + 1));
   }
 
   double selection_score(const EpochStats& e) const {
@@ -779,11 +867,12 @@ SpeedReport measure_speed(const ModelConfig& model, const TrainConfig& train, in
   torch::optim::Adam opt_d(d->parameters(),
                            torch::optim::AdamOptions(train.lr).betas({train.beta1, train.beta2}));
   const int s = model.image_size;
-  const torch::Tensor input = torch::rand({train.batch_size, 3, s, s}) * 2 - 1;
-  const torch::Tensor target = torch::rand({train.batch_size, 3, s, s}) * 2 - 1;
-  const auto one_step = [&] {
-    gan_step(g, d, opt_g, opt_d, input, target, train.lambda_l1, train.batch_size, nullptr);
-  };
+  const torch::Tensor input = torch::rand({train.batch_size, model.in_channels(), s, s}) * 2 - 1;
+  const torch::Tensor target =
+      model.head == HeadKind::kRgb
+          ? torch::rand({train.batch_size, 3, s, s}) * 2 - 1
+          : (torch::rand({train.batch_size, 1, s, s}) < 0.2).to(torch::kFloat32);
+  const auto one_step = [&] { gan_step(g, d, opt_g, opt_d, input, target, train, nullptr); };
   one_step();  // warm-up
   const auto t0 = Clock::now();
   for (int i = 0; i < steps; ++i) one_step();

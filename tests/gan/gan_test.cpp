@@ -311,6 +311,99 @@ TEST_F(Gan, OneEpochChangesParametersWithFiniteLosses) {
   EXPECT_THROW(train(c, o), core::InputError);
 }
 
+// Issue #16's experiments (c) and (d) end to end: a generator with every extra input channel,
+// trained on focal targets, exports a module of that many input channels that the Predictor runs
+// on a plain RGB input.
+TEST_F(Gan, ExtraInputChannelsAndFocalTargetsTrainExportAndPredict) {
+  const std::string data = make_dataset(4, 2);
+  GanConfig c = tiny_config(data);
+  c.train.epochs_decay = 0;
+  c.train.target = TargetKind::kFocal;
+  c.model.input_start_goal = c.model.input_clearance = c.model.input_coords = true;
+  ASSERT_EQ(c.model.in_channels(), 8);
+  const TrainReport r = train_in(c, "run");
+  ASSERT_TRUE(r.complete);
+  EXPECT_TRUE(std::isfinite(r.epochs[0].loss_g_l1));
+  torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
+  torch::jit::Module m = torch::jit::load(path("run/gen.pt"), torch::kCPU, extra);
+  for (const auto& p : m.named_parameters()) {
+    if (p.name == "down0_weight") {
+      EXPECT_EQ(p.value.size(1), 8);
+    }
+  }
+  EXPECT_NE(extra["cganrrt.json"].find("\"target\": \"focal\""), std::string::npos);
+  Predictor p = Predictor::load(path("run/gen.pt"));
+  EXPECT_EQ(p.config().in_channels(), 8);
+  core::RgbImage input = core::render_map(core::OccupancyGrid(64, 64));
+  core::draw_problem(input, {10, 10}, {50, 50}, 3);
+  EXPECT_EQ(p.predict(input).width, 64);
+  // The start and goal channels need the discs.
+  EXPECT_THROW(p.predict(core::RgbImage(64, 64)), core::InputError);
+}
+
+// Issue #16's experiment (b): the one-channel probability head trains with and without the GAN
+// loss, exports a one-channel module equal to the frontend, and predicts the paper's picture: the
+// input with the pixels at or above the model's threshold green.
+TEST_F(Gan, ProbabilityHeadTrainsExportsAndPredictsItsThresholdedRegion) {
+  const std::string data = make_dataset(4, 2);
+  for (const double lambda_gan : {0.0, 1.0}) {
+    GanConfig c = tiny_config(data);
+    c.train.epochs_decay = 0;
+    c.model.head = HeadKind::kProbability;
+    c.train.lambda_gan = lambda_gan;
+    const std::string run = lambda_gan > 0 ? "gan" : "alone";
+    const TrainReport r = train_in(c, run);
+    ASSERT_TRUE(r.complete);
+    EXPECT_TRUE(std::isfinite(r.epochs[0].loss_g_l1));
+    EXPECT_GT(r.epochs[0].loss_g_l1, 0.0);
+    if (lambda_gan > 0) {
+      EXPECT_GT(r.epochs[0].loss_d, 0.0);
+    } else {
+      EXPECT_EQ(r.epochs[0].loss_d, 0.0);  // no discriminator steps
+    }
+    // The threshold chosen on validation is one of the candidates and travels in gen.pt.
+    const double t = r.epochs[0].threshold;
+    EXPECT_NEAR(t * 10, std::round(t * 10), 1e-9);
+    EXPECT_GE(t, 0.1 - 1e-9);
+    EXPECT_LE(t, 0.9 + 1e-9);
+    const Predictor p = Predictor::load(path(run + "/gen.pt"));
+    EXPECT_EQ(p.config().out_channels(), 1);
+    EXPECT_DOUBLE_EQ(p.config().threshold, t);
+  }
+  ModelConfig m = tiny_model();
+  m.head = HeadKind::kProbability;
+  UNetGenerator g(m);
+  init_weights(*g, 2);
+  g->eval();
+  g->set_inference_modes(false, false);
+  const torch::Tensor x = torch::randn({1, 3, 64, 64});
+  torch::NoGradGuard no_grad;
+  const torch::Tensor y = g->forward(x);
+  ASSERT_EQ(y.size(1), 1);
+  EXPECT_GE(y.min().item<float>(), 0.0f);
+  EXPECT_LE(y.max().item<float>(), 1.0f);
+  export_generator(g, path("prob.pt"));
+  torch::jit::Module module = torch::jit::load(path("prob.pt"));
+  module.setattr("dropout_active", false);
+  module.setattr("batch_stats", false);
+  EXPECT_EQ((module.forward({x}).toTensor() - y).abs().max().item<float>(), 0.0f);
+  core::RgbImage input = core::render_map(core::OccupancyGrid(64, 64));
+  core::draw_problem(input, {10, 10}, {50, 50}, 3);
+  for (const double threshold : {0.0, 1.0}) {
+    m.threshold = threshold;
+    UNetGenerator h(m);
+    init_weights(*h, 2);
+    export_generator(h, path("prob.pt"));
+    const core::RgbImage out = Predictor::load(path("prob.pt")).predict(input);
+    std::size_t green = 0;
+    for (int py = 0; py < 64; ++py) {
+      for (int px = 0; px < 64; ++px) green += out.at(px, py) == core::colors::kPath ? 1 : 0;
+    }
+    // Threshold 0 takes every pixel; a fresh generator's sigmoid stays below 1.
+    EXPECT_EQ(green, threshold == 0.0 ? 64u * 64u : 0u) << threshold;
+  }
+}
+
 // Two runs logged the same losses and exported the same generator.
 void expect_same_runs(const TrainReport& a, const TrainReport& b, const std::string& gen_a,
                       const std::string& gen_b) {

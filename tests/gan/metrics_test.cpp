@@ -1,11 +1,18 @@
 // The colour filter, region weights and scores: no LibTorch needed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <deque>
 #include <string>
 #include <vector>
 
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/gan/input_channels.hpp"
 #include "cganrrt/gan/metrics.hpp"
+#include "cganrrt/gan/targets.hpp"
 #include "support/ascii_map.hpp"
 
 namespace cganrrt::gan {
@@ -103,6 +110,137 @@ TEST(GanMetrics, RegionWeightsGrowOnlyOverFreeSpace) {
   auto w = region_weights(out, m.map);
   grow_region(w, m.map, 1);
   EXPECT_EQ(draw(w, m.map), (std::vector<std::string>{"oo...", "o#...", "oo..."}));
+}
+
+// Discs of radius 1 (OpenCV draws the pixel and its 4 neighbours), which keeps them off the
+// fixtures' walls as a dataset's clearance keeps its discs off obstacles.
+core::RgbImage input_of(const testing::AsciiMap& m) {
+  core::RgbImage image = core::render_map(m.map);
+  core::draw_problem(image, m.start, m.goal, 1.0);
+  return image;
+}
+
+std::size_t count_green(const core::RgbImage& image) {
+  std::size_t n = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) n += image.at(x, y) == core::colors::kPath ? 1 : 0;
+  }
+  return n;
+}
+
+// Whether the green, red and blue pixels join pixel a to pixel b (8-connected).
+bool joined(const core::RgbImage& image, core::Pixel a, core::Pixel b) {
+  const auto marked = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= image.width || y >= image.height) return false;
+    const core::Rgb c = image.at(x, y);
+    return c == core::colors::kPath || c == core::colors::kStart || c == core::colors::kGoal;
+  };
+  std::vector<bool> seen(static_cast<std::size_t>(image.width) * image.height, false);
+  std::deque<core::Pixel> open{a};
+  seen[static_cast<std::size_t>(a.second) * image.width + a.first] = true;
+  while (!open.empty()) {
+    const auto [x, y] = open.front();
+    open.pop_front();
+    if (core::Pixel{x, y} == b) return true;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const std::size_t i = static_cast<std::size_t>(y + dy) * image.width + (x + dx);
+        if (!marked(x + dx, y + dy) || seen[i]) continue;
+        seen[i] = true;
+        open.push_back({x + dx, y + dy});
+      }
+    }
+  }
+  return false;
+}
+
+TEST(FocalTarget, FindsTheDiscsAndJoinsThemThroughFreeSpace) {
+  for (const auto& m : {testing::fixture_bugtrap(), testing::fixture_narrow_passage(),
+                        testing::fixture_single_wall()}) {
+    const core::RgbImage input = input_of(m);
+    const auto [s, g] = disc_centres(input, "test");
+    EXPECT_EQ(s, (core::Pixel{static_cast<int>(m.start.x), static_cast<int>(m.start.y)}));
+    EXPECT_EQ(g, (core::Pixel{static_cast<int>(m.goal.x), static_cast<int>(m.goal.y)}));
+    const core::RgbImage narrow = focal_target(input, 0.02, "test");
+    const core::RgbImage wide = focal_target(input, 0.5, "test");
+    EXPECT_TRUE(joined(narrow, s, g));
+    EXPECT_GT(count_green(narrow), 0u);
+    EXPECT_LE(count_green(narrow), count_green(wide));
+    EXPECT_LT(count_green(narrow), m.map.free_cell_count());
+    for (int y = 0; y < input.height; ++y) {
+      for (int x = 0; x < input.width; ++x) {
+        // Green only on free pixels; the discs and the map stay as they were.
+        if (narrow.at(x, y) == core::colors::kPath) {
+          EXPECT_FALSE(m.map.occupied(x, y));
+        } else {
+          EXPECT_TRUE(narrow.at(x, y) == input.at(x, y));
+        }
+      }
+    }
+  }
+}
+
+TEST(FocalTarget, FindsTheCentresOfDatasetSizedDiscs) {
+  for (const core::Point2 c :
+       {core::Point2{10.5, 20.5}, core::Point2{33.2, 47.9}, core::Point2{57.5, 6.5}}) {
+    core::RgbImage image(64, 64);
+    core::draw_problem(image, c, {64 - c.x, 64 - c.y}, 5.0);
+    const auto [s, g] = disc_centres(image, "test");
+    EXPECT_LE(std::abs(s.first - static_cast<int>(c.x)), 1);
+    EXPECT_LE(std::abs(s.second - static_cast<int>(c.y)), 1);
+    EXPECT_LE(std::abs(g.first - static_cast<int>(64 - c.x)), 1);
+    EXPECT_LE(std::abs(g.second - static_cast<int>(64 - c.y)), 1);
+  }
+}
+
+TEST(FocalTarget, LeavesAnInputWhoseGoalIsUnreachableUnchanged) {
+  const core::RgbImage input = input_of(testing::fixture_enclosed_goal());
+  EXPECT_EQ(focal_target(input, 0.1, "test").pixels, input.pixels);
+}
+
+TEST(FocalTarget, RefusesAnInputWithoutItsDiscs) {
+  const testing::AsciiMap m = testing::fixture_single_wall();
+  core::RgbImage only_start = core::render_map(m.map);
+  core::draw_disc(only_start, m.start, 1.0, core::colors::kStart);
+  EXPECT_THROW(focal_target(only_start, 0.1, "x.png"), core::InputError);
+  EXPECT_THROW(disc_centres(core::render_map(m.map), "x.png"), core::InputError);
+}
+
+TEST(ExtraInputChannels, AreTheStatedFieldsInTheStatedOrder) {
+  const testing::AsciiMap m = testing::fixture_single_wall();
+  const core::RgbImage input = input_of(m);
+  ModelConfig config;
+  EXPECT_TRUE(extra_input_channels(input, config, "test").empty());
+  config.input_start_goal = config.input_clearance = config.input_coords = true;
+  const std::vector<core::Grid<float>> c = extra_input_channels(input, config, "test");
+  ASSERT_EQ(c.size(), 5u);
+  const int w = input.width;
+  const int h = input.height;
+  const double diagonal = std::hypot(w, h);
+  const int sx = static_cast<int>(m.start.x);
+  const int sy = static_cast<int>(m.start.y);
+  const int gx = static_cast<int>(m.goal.x);
+  const int gy = static_cast<int>(m.goal.y);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      EXPECT_NEAR(c[0](x, y), 2 * std::hypot(x - sx, y - sy) / diagonal - 1, 1e-5);
+      EXPECT_NEAR(c[1](x, y), 2 * std::hypot(x - gx, y - gy) / diagonal - 1, 1e-5);
+      // Clearance by brute force: the nearest wall pixel (the wall is column 8, rows 1-6).
+      double nearest = 1e9;
+      for (int oy = 0; oy < h; ++oy) {
+        for (int ox = 0; ox < w; ++ox) {
+          if (m.map.occupied(ox, oy)) nearest = std::min(nearest, std::hypot(x - ox, y - oy));
+        }
+      }
+      EXPECT_NEAR(c[2](x, y), 2 * std::min(nearest, double{kClearanceCapPx}) / kClearanceCapPx - 1,
+                  1e-4);
+      EXPECT_NEAR(c[3](x, y), 2 * (x + 0.5) / w - 1, 1e-6);
+      EXPECT_NEAR(c[4](x, y), 2 * (y + 0.5) / h - 1, 1e-6);
+    }
+  }
+  EXPECT_FLOAT_EQ(c[0](sx, sy), -1.0f);
+  EXPECT_FLOAT_EQ(c[2](8, 3), -1.0f);  // on the wall
+  EXPECT_THROW(extra_input_channels(core::render_map(m.map), config, "x.png"), core::InputError);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <deque>
 #include <limits>
 
+#include "cganrrt/core/distances.hpp"
 #include "cganrrt/guided/corridor.hpp"
 #include "cganrrt/guided/region.hpp"
 #include "cganrrt/planner/optimum.hpp"
@@ -135,7 +136,7 @@ TEST(Corridor, GridDistancesMatchBruteForce) {
                         testing::fixture_enclosed_goal()}) {
     const int x = static_cast<int>(f.start.x);
     const int y = static_cast<int>(f.start.y);
-    const std::vector<float> fast = grid_distances(f.map, x, y);
+    const std::vector<float> fast = core::grid_distances(f.map, x, y);
     const std::vector<float> slow = brute_distances(f.map, x, y);
     ASSERT_EQ(fast.size(), slow.size());
     for (std::size_t i = 0; i < fast.size(); ++i) {

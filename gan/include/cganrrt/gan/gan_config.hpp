@@ -18,6 +18,14 @@ constexpr std::array<std::pair<DiscriminatorKind, std::string_view>, 2> enum_nam
   return {{{DiscriminatorKind::kPatch, "patch"}, {DiscriminatorKind::kImage, "image"}}};
 }
 
+// The generator's output: an RGB image with the region drawn green (pix2pix, the paper's), or one
+// channel of per-pixel path probability (issue #16's experiment b), the region being where it is
+// at least ModelConfig::threshold.
+enum class HeadKind { kRgb, kProbability };
+constexpr std::array<std::pair<HeadKind, std::string_view>, 2> enum_names(HeadKind) {
+  return {{{HeadKind::kRgb, "rgb"}, {HeadKind::kProbability, "probability"}}};
+}
+
 struct ModelConfig {
   int image_size = 256;  // H = W; must be divisible by 2^levels
   int ngf = 64;          // generator width
@@ -34,6 +42,20 @@ struct ModelConfig {
   // radius in model pixels (datagen's render.disc_radius). It travels in gen.pt's metadata, so a
   // planner draws the discs as the model saw them.
   double disc_radius = 5.0;
+  // Channels the generator sees beside its RGB input (issue #16's experiment d), each computed
+  // from the RGB input alone (gan::extra_input_channels), so the planner's input is unchanged:
+  // the distances to the start and to the goal (2 channels), the obstacle clearance (1), and the
+  // x and y coordinates (2).
+  bool input_start_goal = false;
+  bool input_clearance = false;
+  bool input_coords = false;
+  HeadKind head = HeadKind::kRgb;
+  double threshold = 0.5;  // probability head: the region is p >= threshold
+  int out_channels() const { return head == HeadKind::kRgb ? 3 : 1; }
+  // 3 (RGB) plus the channels above.
+  int in_channels() const {
+    return 3 + (input_start_goal ? 2 : 0) + (input_clearance ? 1 : 0) + (input_coords ? 2 : 0);
+  }
   template <class A>
   void serialize(A& a) {
     a.visit("image_size", image_size, core::between(16, 4096));
@@ -46,6 +68,11 @@ struct ModelConfig {
     a.visit("dropout_at_inference", dropout_at_inference);
     a.visit("batch_stats_at_inference", batch_stats_at_inference);
     a.visit("disc_radius", disc_radius, core::positive());
+    a.visit("input_start_goal", input_start_goal);
+    a.visit("input_clearance", input_clearance);
+    a.visit("input_coords", input_coords);
+    a.visit("head", head);
+    a.visit("threshold", threshold, core::between(0, 1));
   }
   // Throws core::ConfigError naming `source` for sizes the networks cannot take.
   void validate(const std::string& source) const;
@@ -58,6 +85,13 @@ constexpr std::array<std::pair<SelectBy, std::string_view>, 2> enum_names(Select
   return {{{SelectBy::kIou, "iou"}, {SelectBy::kConnectivity, "connectivity"}}};
 }
 
+// What the generator learns to draw: the dataset's target (the union of its RRT paths, the paper's)
+// or the focal corridor of the input (gan::focal_target, issue #16's experiment c).
+enum class TargetKind { kPaths, kFocal };
+constexpr std::array<std::pair<TargetKind, std::string_view>, 2> enum_names(TargetKind) {
+  return {{{TargetKind::kPaths, "paths"}, {TargetKind::kFocal, "focal"}}};
+}
+
 struct TrainConfig {
   std::string data = "data/paper";  // a datagen directory
   int batch_size = 1;
@@ -66,7 +100,13 @@ struct TrainConfig {
   double lr = 2e-4;
   double beta1 = 0.5;
   double beta2 = 0.999;
-  double lambda_l1 = 100.0;
+  double lambda_l1 = 100.0;  // RGB head: G = lambda_gan GAN + lambda_l1 L1
+  // The conditional GAN loss's weight in G's loss; 0 trains G alone (no discriminator steps).
+  double lambda_gan = 1.0;
+  // Probability head: G = lambda_gan GAN + BCE with positives weighted bce_pos_weight
+  // + lambda_dice (1 - soft Dice), against the target's green pixels.
+  double bce_pos_weight = 4.0;
+  double lambda_dice = 1.0;
   bool flip = true;  // random horizontal/vertical flips of input and target together
   // Also a random transpose: with flip, all 8 symmetries of the square (issue #16's pilot f).
   bool transpose = false;
@@ -81,6 +121,9 @@ struct TrainConfig {
   // losses divided by it): an effective batch of batch_size x accumulate with per-micro-batch
   // BatchNorm statistics, as one rank of data-parallel training sees it.
   int accumulate = 1;
+  TargetKind target = TargetKind::kPaths;
+  // The focal target's corridor: cells with d_s + d_g <= (1 + focal_slack) d*.
+  double focal_slack = 0.1;
   template <class A>
   void serialize(A& a) {
     a.visit("data", data);
@@ -91,6 +134,9 @@ struct TrainConfig {
     a.visit("beta1", beta1, core::between(0, 0.999999));
     a.visit("beta2", beta2, core::between(0, 0.999999));
     a.visit("lambda_l1", lambda_l1, core::non_negative());
+    a.visit("lambda_gan", lambda_gan, core::non_negative());
+    a.visit("bce_pos_weight", bce_pos_weight, core::between(0.01, 1000));
+    a.visit("lambda_dice", lambda_dice, core::non_negative());
     a.visit("flip", flip);
     a.visit("transpose", transpose);
     a.visit("threads", threads, core::between(0, 1024));
@@ -101,6 +147,8 @@ struct TrainConfig {
     a.visit("select_by", select_by);
     a.visit("sample_images", sample_images, core::between(0, 64));
     a.visit("accumulate", accumulate, core::between(1, 1024));
+    a.visit("target", target);
+    a.visit("focal_slack", focal_slack, core::between(0, 10));
   }
 };
 
@@ -109,11 +157,13 @@ struct TrainingRecord {
   int world_size = 1;  // data-parallel ranks
   int batch_size = 1;  // per rank and micro-batch
   int accumulate = 1;
+  TargetKind target = TargetKind::kPaths;
   template <class A>
   void serialize(A& a) {
     a.visit("world_size", world_size, core::between(1, 1 << 20));
     a.visit("batch_size", batch_size, core::between(1, 1 << 20));
     a.visit("accumulate", accumulate, core::between(1, 1 << 20));
+    a.visit("target", target);
   }
 };
 

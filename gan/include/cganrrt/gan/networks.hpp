@@ -17,8 +17,10 @@ inline bool decoder_has_dropout(const ModelConfig& config, int up_level) {
 // The pix2pix U-Net. Encoder: C(ngf) without norm, then LeakyReLU(0.2) -> Conv -> BatchNorm with
 // widths doubling up to 8 ngf; the innermost block has no norm. Decoder: ReLU -> ConvTranspose ->
 // BatchNorm (+ Dropout in the three blocks after the innermost), skip connections by
-// concatenation; the outermost ConvTranspose has a bias and ends in Tanh. Convs followed by
-// BatchNorm have no bias. Images are RGB in [-1, 1], NCHW.
+// concatenation; the outermost ConvTranspose has a bias and ends in Tanh (RGB head) or a
+// sigmoid (probability head, one channel). Convs followed by
+// BatchNorm have no bias. Images are RGB in [-1, 1], NCHW; the input has
+// ModelConfig::in_channels() channels (RGB first, then gan::extra_input_channels).
 class UNetGeneratorImpl : public torch::nn::Module {
  public:
   explicit UNetGeneratorImpl(const ModelConfig& config);
@@ -27,6 +29,8 @@ class UNetGeneratorImpl : public torch::nn::Module {
   // Dropout and batch statistics outside training follow the config; these override it.
   void set_inference_modes(bool dropout, bool batch_stats);
   const ModelConfig& config() const { return config_; }
+  // The probability head's region threshold, as the trainer chooses it on validation.
+  void set_threshold(double threshold) { config_.threshold = threshold; }
   int width(int level) const;  // channels of encoder level i
   bool has_dropout(int up_level) const;
 
@@ -54,6 +58,7 @@ class DiscriminatorImpl : public torch::nn::Module {
  private:
   torch::nn::Sequential body_;
   DiscriminatorKind kind_;
+  int channels_;  // the generator's input and output channels
 };
 TORCH_MODULE(Discriminator);
 

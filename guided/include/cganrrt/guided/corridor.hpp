@@ -7,11 +7,6 @@
 
 namespace cganrrt::guided {
 
-// Exact-as-cheap grid distances from one pixel over the free space: Dijkstra over 8-connected
-// free pixels, diagonal steps sqrt(2) and only where both pixels beside them are free (the
-// collision rule of core::OccupancyGrid). +inf where unreachable. Pixel centres are the nodes.
-std::vector<float> grid_distances(const core::OccupancyGrid& map, int x, int y);
-
 struct CorridorOptions {
   // Region = pixels with d_s + d_g <= (1 + slack) min(d_s + d_g). 0.02 was chosen on validation
   // maps (docs/gan.md): the exact optimal path still lies inside on every one of them, since the

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cganrrt/core/grid.hpp"
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/gan/gan_config.hpp"
+
+namespace cganrrt::gan {
+
+// Clearance channel: distances are capped at this many model pixels.
+inline constexpr float kClearanceCapPx = 32.0f;
+
+// The channels a generator sees beside its RGB input, in this order, for the switches of `config`
+// that are on (issue #16's experiment d), each W x H in [-1, 1] and a function of the RGB input
+// alone, so that planners keep handing the model an RGB image:
+// - input_start_goal: the Euclidean distance of each pixel centre to the start, then to the goal
+//   (the disc centres, gan::disc_centres), over the image diagonal, as 2 d / diagonal - 1;
+// - input_clearance: the Euclidean distance to the nearest obstacle pixel (-1 on obstacles),
+//   capped at kClearanceCapPx, as 2 min(d, cap) / cap - 1;
+// - input_coords: x and y of each pixel centre, as 2 (x + 0.5) / W - 1 and 2 (y + 0.5) / H - 1.
+// Throws core::InputError naming `source` when start and goal channels are on and a disc is
+// missing.
+std::vector<core::Grid<float>> extra_input_channels(const core::RgbImage& input,
+                                                    const ModelConfig& config,
+                                                    const std::string& source);
+
+}  // namespace cganrrt::gan

@@ -1,0 +1,67 @@
+#include "cganrrt/gan/input_channels.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "cganrrt/core/map_io.hpp"
+#include "cganrrt/gan/targets.hpp"
+
+namespace cganrrt::gan {
+
+std::vector<core::Grid<float>> extra_input_channels(const core::RgbImage& input,
+                                                    const ModelConfig& config,
+                                                    const std::string& source) {
+  const int w = input.width;
+  const int h = input.height;
+  std::vector<core::Grid<float>> out;
+  if (config.input_start_goal) {
+    const auto [start, goal] = disc_centres(input, source);
+    const double diagonal = std::hypot(w, h);
+    for (const core::Pixel& p : {start, goal}) {
+      core::Grid<float> c(w, h, 0.0f);
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const double d = std::hypot(x - p.first, y - p.second);
+          c(x, y) = static_cast<float>(2.0 * d / diagonal - 1.0);
+        }
+      }
+      out.push_back(std::move(c));
+    }
+  }
+  if (config.input_clearance) {
+    const core::OccupancyGrid map = core::occupancy_from_image(input);
+    // Distance to the nearest zero pixel: obstacles are 0, free space 1.
+    cv::Mat free(h, w, CV_8U);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) free.at<std::uint8_t>(y, x) = map.occupied(x, y) ? 0 : 1;
+    }
+    cv::Mat distance;
+    cv::distanceTransform(free, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    core::Grid<float> c(w, h, 0.0f);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        // Without any obstacle OpenCV returns a huge distance; the cap takes care of it.
+        const float d = std::min(distance.at<float>(y, x), kClearanceCapPx);
+        c(x, y) = 2.0f * d / kClearanceCapPx - 1.0f;
+      }
+    }
+    out.push_back(std::move(c));
+  }
+  if (config.input_coords) {
+    core::Grid<float> cx(w, h, 0.0f);
+    core::Grid<float> cy(w, h, 0.0f);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        cx(x, y) = static_cast<float>(2.0 * (x + 0.5) / w - 1.0);
+        cy(x, y) = static_cast<float>(2.0 * (y + 0.5) / h - 1.0);
+      }
+    }
+    out.push_back(std::move(cx));
+    out.push_back(std::move(cy));
+  }
+  return out;
+}
+
+}  // namespace cganrrt::gan
