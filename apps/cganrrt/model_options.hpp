@@ -18,6 +18,7 @@ struct ModelOptions {
   int samples = 1;        // generator samples (dropout noise) merged per prediction
   bool mirrored = false;  // the samples run on mirrored inputs
   std::string reduction = "any";
+  std::string view = "reduced";
   // Model pixels the predicted region grows through free space: 2 was chosen on the validation
   // split (docs/gan.md); 0 is the paper's region (see guided::RegionShaping for larger maps).
   int region_grow = guided::kValidatedGrowPx;
@@ -45,6 +46,12 @@ inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
                  "are)")
       ->capture_default_str()
       ->check(cli::one_of<guided::Reduction>());
+  cmd.add_option("--model-view", o.view,
+                 "What the generator sees of a map larger than its input: reduced (one pass on "
+                 "the map reduced to the model's size), native (one pass at the map's own "
+                 "resolution) or tiled (one pass per model-sized tile)")
+      ->capture_default_str()
+      ->check(cli::one_of<guided::ViewMode>());
   cmd.add_option("--region-grow", o.region_grow,
                  "Grow the predicted region by this many model pixels through free space before "
                  "sampling from it (0 = the paper's region; 2 was chosen on validation maps)")
@@ -74,6 +81,7 @@ inline guided::SourceOptions source_options(guided::GuidanceKind kind, const Mod
   s.cgan.samples = o.samples;
   s.cgan.mirrored = o.mirrored;
   s.cgan.reduction = *core::parse_enum<guided::Reduction>(o.reduction);
+  s.cgan.view = *core::parse_enum<guided::ViewMode>(o.view);
   s.corridor.slack = o.corridor_slack;
   s.file = file;
   return s;

@@ -282,6 +282,7 @@ int run_plan(const PlanOptions& o) {
       j["mirrored_samples"] = o.model.mirrored;
       j["region_grow"] = o.model.region_grow;
       j["reduction"] = o.model.reduction;
+      j["model_view_mode"] = o.model.view;
       const guided::ModelView& v = *region->view;
       j["model_view"] = {{"size", v.size}, {"scale", v.scale}, {"padding", {v.pad_x, v.pad_y}}};
     }

@@ -143,10 +143,12 @@ void Predictor::set_threads(int n) {
 
 core::RgbImage Predictor::predict(const core::RgbImage& input) {
   const int size = impl_->config.image_size;
-  if (input.width != size || input.height != size) {
+  if (input.width < size || input.height < size || input.width % size != 0 ||
+      input.height % size != 0) {
     throw core::InputError("the model takes " + std::to_string(size) + "x" + std::to_string(size) +
-                           " images, got " + std::to_string(input.width) + "x" +
-                           std::to_string(input.height));
+                           " images (or sides that are multiples of " + std::to_string(size) +
+                           ", for a fully convolutional pass), got " + std::to_string(input.width) +
+                           "x" + std::to_string(input.height));
   }
   torch::NoGradGuard no_grad;
   try {

@@ -15,17 +15,38 @@ struct CganSource::Impl {
   gan::Predictor predictor;
   CganOptions options;
 
+  // One generator output for a view: a single pass, or with ViewMode::kTiled one pass per tile
+  // of the model's size.
+  core::RgbImage run(const core::RgbImage& input) {
+    const int size = predictor.config().image_size;
+    if (options.view != ViewMode::kTiled || input.width == size) return predictor.predict(input);
+    core::RgbImage output(input.width, input.height);
+    core::RgbImage tile(size, size);
+    for (int ty = 0; ty < input.height; ty += size) {
+      for (int tx = 0; tx < input.width; tx += size) {
+        for (int y = 0; y < size; ++y) {
+          for (int x = 0; x < size; ++x) tile.set(x, y, input.at(tx + x, ty + y));
+        }
+        const core::RgbImage out = predictor.predict(tile);
+        for (int y = 0; y < size; ++y) {
+          for (int x = 0; x < size; ++x) output.set(tx + x, ty + y, out.at(x, y));
+        }
+      }
+    }
+    return output;
+  }
+
   // The generator's output for `input` under symmetry `symmetry` (0-7), taken back. Bit 0:
   // left-right, bit 1: upside down, bit 2: about the diagonal; the input goes through the
   // mirrors, then the transpose, and the output back in the reverse order.
   core::RgbImage predict(const core::RgbImage& input, int symmetry) {
-    if (symmetry == 0) return predictor.predict(input);
+    if (symmetry == 0) return run(input);
     const bool x = (symmetry & 1) != 0;
     const bool y = (symmetry & 2) != 0;
     const bool t = (symmetry & 4) != 0;
     core::RgbImage in = core::mirrored(input, x, y);
     if (t) in = core::transposed(in);
-    core::RgbImage out = predictor.predict(in);
+    core::RgbImage out = run(in);
     if (t) out = core::transposed(out);
     return core::mirrored(out, x, y);
   }
@@ -34,7 +55,7 @@ struct CganSource::Impl {
   // union of their green regions drawn on the first output.
   std::pair<core::Grid<float>, core::RgbImage> merged(const core::RgbImage& input) {
     const int k = options.samples;
-    core::RgbImage output = predictor.predict(input);
+    core::RgbImage output = run(input);
     core::Grid<float> share(input.width, input.height, 0.0f);
     const auto add = [&](const core::RgbImage& out, bool paint) {
       for (int y = 0; y < out.height; ++y) {
@@ -59,6 +80,11 @@ CganSource::CganSource(const CganOptions& options)
   CGANRRT_CHECK(options.samples >= 1, "samples must be at least 1, got " << options.samples);
   impl_ = std::make_unique<Impl>(Impl{gan::Predictor::load(path_, options.device), options});
   impl_->predictor.set_inference_modes(options.dropout, options.batch_stats);
+  if (options.view == ViewMode::kTiled && impl_->predictor.config().input_start_goal) {
+    throw core::InputError(path_ +
+                           ": this model takes start and goal channels, which a tile without "
+                           "the discs cannot give it; use the reduced or native view");
+  }
 }
 CganSource::~CganSource() = default;
 
@@ -74,7 +100,7 @@ void CganSource::prepare_thread() {
 
 Region CganSource::region(const core::OccupancyGrid& map, const planner::Problem& problem) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ModelView view = fit_view(map.width(), map.height(), image_size());
+  const ModelView view = fit_view(map.width(), map.height(), image_size(), impl_->options.view);
   core::RgbImage input =
       core::render_map(view.identity() ? map : reduce_map(map, view, impl_->options.reduction));
   core::draw_problem(input, view.to_view(problem.start), view.to_view(problem.goal), disc_radius());

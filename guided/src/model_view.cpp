@@ -22,6 +22,23 @@ ModelView fit_view(int map_width, int map_height, int size) {
   return v;
 }
 
+ModelView fit_view(int map_width, int map_height, int model_size, ViewMode mode) {
+  const int side = std::max(map_width, map_height);
+  if (mode == ViewMode::kReduced || side <= model_size) {
+    return fit_view(map_width, map_height, model_size);
+  }
+  // The map at its own resolution (scale 1), centred in a square of whole tiles.
+  const int tiles = (side + model_size - 1) / model_size;
+  ModelView v;
+  v.size = tiles * model_size;
+  v.scale = 1.0;
+  v.pad_x = (v.size - map_width) / 2;
+  v.pad_y = (v.size - map_height) / 2;
+  v.map_width = map_width;
+  v.map_height = map_height;
+  return v;
+}
+
 namespace {
 // Map pixel range [lo, hi) covered by view pixels' boxes along one axis: the box [u s, (u+1) s)
 // of the square, shifted by the padding.

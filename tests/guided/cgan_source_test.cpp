@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
 
@@ -70,6 +72,40 @@ INSTANTIATE_TEST_SUITE_P(Sizes, CganSourceSizes,
                          ::testing::Values(std::pair{65, 81}, std::pair{256, 256},
                                            std::pair{530, 481}, std::pair{1024, 1024},
                                            std::pair{4096, 4096}));
+
+// The native and tiled views (issue #14's comparison): the map at scale 1 in a square of whole
+// model tiles, and every free map pixel's weight is the green of the view pixel it sits on.
+TEST(CganSource, NativeAndTiledViewsPredictAtTheMapsOwnScale) {
+  const int w = 530;
+  const int h = 481;
+  const core::OccupancyGrid map = wall_with_door(w, h);
+  const planner::Problem problem{{w * 0.15 + 0.5, h * 0.3 + 0.5}, {w * 0.85 + 0.5, h * 0.3 + 0.5}};
+  for (const ViewMode mode : {ViewMode::kNative, ViewMode::kTiled}) {
+    CganOptions options;
+    options.model = CGANRRT_TEST_MODEL;
+    options.view = mode;
+    options.dropout = options.batch_stats = false;
+    CganSource cgan(options);
+    const Region r = cgan.region(map, problem);
+    ASSERT_TRUE(r.view);
+    EXPECT_EQ(r.view->size, 3 * cgan.image_size());
+    EXPECT_EQ(r.view->scale, 1.0);
+    EXPECT_EQ(r.view->pad_x, (768 - w) / 2);
+    EXPECT_EQ(r.view->pad_y, (768 - h) / 2);
+    ASSERT_EQ(r.output.width, 768);
+    ASSERT_EQ(r.weight.width(), w);
+    std::size_t green = 0;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const bool on = gan::is_green(r.output.at(x + r.view->pad_x, y + r.view->pad_y));
+        const float expected = !map.occupied(x, y) && on ? 1.0f : 0.0f;
+        ASSERT_EQ(r.weight(x, y), expected) << core::enum_name(mode) << " " << x << "," << y;
+        green += expected > 0 ? 1 : 0;
+      }
+    }
+    EXPECT_GT(green, 0u) << core::enum_name(mode);
+  }
+}
 
 TEST(CganSource, AMissingModelIsAClearError) {
   CganOptions options;

@@ -29,6 +29,27 @@ core::OccupancyGrid replicated(const core::OccupancyGrid& map, int k) {
   return core::OccupancyGrid(core::resampled(map.to_grid(), k));
 }
 
+TEST(ModelView, NativeAndTiledViewsKeepTheMapsScaleInWholeTiles) {
+  for (const ViewMode mode : {ViewMode::kNative, ViewMode::kTiled}) {
+    const ModelView v = fit_view(530, 481, 256, mode);
+    EXPECT_EQ(v.size, 768);
+    EXPECT_EQ(v.scale, 1.0);
+    EXPECT_EQ(v.pad_x, 119);
+    EXPECT_EQ(v.pad_y, 143);
+    EXPECT_EQ(v.to_view({10.5, 20.5}).x, 129.5);
+    const ModelView exact = fit_view(1024, 1024, 256, mode);
+    EXPECT_EQ(exact.size, 1024);
+    EXPECT_TRUE(exact.identity());
+    // No larger than the model: fitted to it, as the reduced view does.
+    const ModelView small = fit_view(200, 100, 256, mode);
+    const ModelView reduced = fit_view(200, 100, 256);
+    EXPECT_EQ(small.size, reduced.size);
+    EXPECT_EQ(small.scale, reduced.scale);
+    EXPECT_EQ(small.pad_y, reduced.pad_y);
+  }
+  EXPECT_EQ(fit_view(1024, 1024, 256, ViewMode::kReduced).size, 256);
+}
+
 TEST(ModelView, EveryReductionUndoesAnIntegerReplication) {
   const auto base = testing::fixture_bugtrap().map;
   for (const Reduction r : {Reduction::kAny, Reduction::kMajority, Reduction::kFree}) {

@@ -20,7 +20,8 @@ class Predictor {
   ~Predictor();
 
   const ModelConfig& config() const;
-  // Runs the generator on an input image (map + start and goal discs) of the model's size.
+  // Runs the generator on an input image (map + start and goal discs) of the model's size, or
+  // of sides that are multiples of it (one fully convolutional pass).
   core::RgbImage predict(const core::RgbImage& input);
   void set_inference_modes(bool dropout, bool batch_stats);
   // Seeds the dropout noise, so a prediction can be repeated.

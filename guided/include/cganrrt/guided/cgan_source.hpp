@@ -21,12 +21,14 @@ struct CganOptions {
   // output is taken back before merging, so the samples err in different places.
   bool mirrored = false;
   Reduction reduction = Reduction::kAny;  // how a map larger than the model is reduced
+  ViewMode view = ViewMode::kReduced;     // or a native or tiled pass on large maps
 };
 
 // A generator's predicted region (the paper's green pixels), for maps of any size: the map is
-// fitted to the model's input (fit_view, reduce_map), the start and goal discs are drawn at the
-// model's scale with the radius the model was trained with, and the green pixels come back to map
-// pixels on real free space (weight_to_map). The source owns the loaded model.
+// fitted to the model's input (fit_view for CganOptions::view, reduce_map), the start and goal
+// discs are drawn at the model's scale with the radius the model was trained with, and the green
+// pixels come back to map pixels on real free space (weight_to_map). The source owns the loaded
+// model.
 class CganSource : public RegionSource {
  public:
   // Throws core::InputError naming the file for a missing or foreign model, and when this

@@ -32,6 +32,24 @@ struct ModelView {
 };
 ModelView fit_view(int map_width, int map_height, int size);
 
+// What the generator sees of a map larger than its input (issue #14's comparison, docs/gan.md):
+//   kReduced: one pass on the map reduced to the model's size (fit_view with the model's size);
+//   kNative:  one fully convolutional pass at the map's own resolution, the square padded up to a
+//             multiple of the model's size (the cost grows with the map's area);
+//   kTiled:   that padded square cut into tiles of the model's size, one pass per tile, each tile
+//             seeing only the part of the discs that falls in it.
+// Maps no larger than the model are fitted to it in every mode.
+enum class ViewMode { kReduced, kNative, kTiled };
+constexpr std::array<std::pair<ViewMode, std::string_view>, 3> enum_names(ViewMode) {
+  return {{{ViewMode::kReduced, "reduced"},
+           {ViewMode::kNative, "native"},
+           {ViewMode::kTiled, "tiled"}}};
+}
+// The view of a map for `mode` and a model of side `model_size`: fit_view(.., model_size) when
+// reduced or when the map is no larger than the model; else the map at scale 1, centred in the
+// smallest square of whole model-sized tiles that holds it.
+ModelView fit_view(int map_width, int map_height, int model_size, ViewMode mode);
+
 // How the map pixels under one view pixel decide whether it is an obstacle (s > 1; for s <= 1
 // each view pixel takes the one map pixel under its centre).
 //   kAny:      any map pixel the view pixel's box touches is an obstacle (walls never vanish;
