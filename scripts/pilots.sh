@@ -46,3 +46,46 @@ for config in "${configs[@]}"; do
   cat "$out/eval.md"
   port=$((port + 1))
 done
+# Training cost side by side: 20 steps of each config on random data, one thread, nothing else
+# training (cganrrt train --benchmark).
+for config in "${configs[@]}"; do
+  name=$(basename "$config" .yaml)
+  b=$root/results/pilots/$name/benchmark.txt
+  [[ -f $b ]] || "$bin" train --config "$config" --benchmark 20 >"$b" 2>&1
+done
+# The table of docs/gan.md: every pilot scored so far.
+python3 - "$root" <<'PY'
+import csv, json, re, sys
+from pathlib import Path
+root = Path(sys.argv[1])
+def pct(v):
+    return f"{100 * v:.1f}%"
+rows = []
+for e in sorted((root / "results" / "pilots").glob("pilot_*/eval.json")):
+    name = e.parent.name
+    ev = json.loads(e.read_text())
+    v = ev["splits"]["val"]
+    fams = ev["families"]
+    with open(root / "runs" / name / "losses.csv") as f:
+        epochs = list(csv.DictReader(f))
+    # Wall seconds per training sample on the machine (both ranks), over the whole run.
+    seconds = sum(float(r["seconds"]) for r in epochs)
+    rate = sum(float(r["samples_per_s"]) * float(r["seconds"]) for r in epochs) / seconds
+    bench = e.parent / "benchmark.txt"
+    one_thread = "-"
+    if bench.exists():
+        m = re.search(r"C\+\+ +training ([0-9.]+) s/sample", bench.read_text())
+        one_thread = m.group(1) if m else "-"
+    rows.append(f"| {name[len('pilot_'):]} | {pct(v['connectivity'])} | " +
+                " | ".join(pct(fams[f]["connectivity"]) for f in sorted(fams)) +
+                f" | {pct(v['connectivity_bridged'])} | {pct(v['optimal_path_share'])} | "
+                f"{pct(v['region_area'])} ({v['region_area'] / v['truth_area']:.2f}x truth) | "
+                f"{v['iou']:.3f} | {v['guidance_ms']:.1f} | {1 / rate:.3f} | {one_thread} |")
+if rows:
+    fams = sorted(json.loads(next((root / "results" / "pilots").glob("pilot_*/eval.json")).read_text())["families"])
+    print("| pilot | connectivity | " + " | ".join(fams) +
+          " | bridged | optimal path inside | region / free | IoU | inference ms | "
+          "training s/sample (run, 2 ranks) | training s/sample (benchmark, 1 thread) |")
+    print("|---|---|" + "---|" * len(fams) + "---|---|---|---|---|---|---|")
+    print("\n".join(rows))
+PY
