@@ -59,3 +59,13 @@ families:
     radius_min: 6
     radius_max: 22
     roughness: 0.35
+  rooms:
+    room_min: 32
+    room_max: 96
+    wall: 4
+    door_min: 10
+    door_max: 16
+  caves:
+    cell: 4
+    fill: 0.47
+    steps: 5

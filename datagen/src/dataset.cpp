@@ -120,6 +120,12 @@ void DatagenConfig::resize_to(int new_size) {
   px(families.bugtraps.thickness);
   px(families.blobs.radius_min);
   px(families.blobs.radius_max);
+  px(families.rooms.room_min);
+  px(families.rooms.room_max);
+  px(families.rooms.wall);
+  px(families.rooms.door_min);
+  px(families.rooms.door_max);
+  px(families.caves.cell);
   problem.min_distance *= k;
   px(problem.clearance);
   ground_truth.step_size *= k;

@@ -165,6 +165,73 @@ core::OccupancyGrid blobs(const BlobsConfig& c, int size, core::Rng& rng) {
   return map;
 }
 
+core::OccupancyGrid rooms(const RoomsConfig& c, int size, core::Rng& rng) {
+  core::OccupancyGrid map(size, size);
+  struct Box {
+    int x0, y0, x1, y1;
+  };
+  std::vector<Box> open{{0, 0, size, size}};
+  while (!open.empty()) {
+    const Box b = open.back();
+    open.pop_back();
+    const bool across_x = b.x1 - b.x0 >= b.y1 - b.y0;  // the wall cuts the longer side
+    const int lo = across_x ? b.x0 : b.y0;
+    const int hi = across_x ? b.x1 : b.y1;
+    if (hi - lo <= c.room_max) continue;  // a room
+    const int at = uniform_int(rng, lo + c.room_min, hi - c.room_min - c.wall);
+    const int span_lo = across_x ? b.y0 : b.x0;
+    const int span_hi = across_x ? b.y1 : b.x1;
+    const int door = std::min(uniform_int(rng, c.door_min, c.door_max), span_hi - span_lo);
+    const int d = uniform_int(rng, span_lo, span_hi - door);
+    if (across_x) {
+      map.fill_rect(at, b.y0, at + c.wall, b.y1, true);
+      map.fill_rect(at, d, at + c.wall, d + door, false);
+      open.push_back({b.x0, b.y0, at, b.y1});
+      open.push_back({at + c.wall, b.y0, b.x1, b.y1});
+    } else {
+      map.fill_rect(b.x0, at, b.x1, at + c.wall, true);
+      map.fill_rect(d, at, d + door, at + c.wall, false);
+      open.push_back({b.x0, b.y0, b.x1, at});
+      open.push_back({b.x0, at + c.wall, b.x1, b.y1});
+    }
+  }
+  return map;
+}
+
+core::OccupancyGrid caves(const CavesConfig& c, int size, core::Rng& rng) {
+  const int n = (size + c.cell - 1) / c.cell;
+  std::vector<std::uint8_t> rock(static_cast<std::size_t>(n) * n);
+  for (auto& r : rock) r = rng.uniform() < c.fill ? 1 : 0;
+  std::vector<std::uint8_t> next(rock.size());
+  for (int step = 0; step < c.steps; ++step) {
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        int count = 0;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int u = x + dx;
+            const int v = y + dy;
+            if (u >= 0 && v >= 0 && u < n && v < n) {
+              count += rock[static_cast<std::size_t>(v) * n + u];
+            }
+          }
+        }
+        next[static_cast<std::size_t>(y) * n + x] = count >= 5 ? 1 : 0;
+      }
+    }
+    rock.swap(next);
+  }
+  core::OccupancyGrid map(size, size);
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      if (rock[static_cast<std::size_t>(y / c.cell) * n + x / c.cell]) {
+        map.set_occupied(x, y, true);
+      }
+    }
+  }
+  return map;
+}
+
 void require(bool ok, const std::string& source, const std::string& key,
              const std::string& message) {
   if (!ok) throw core::ConfigError(source + ": families." + key + ": " + message);
@@ -194,6 +261,11 @@ void FamiliesConfig::validate(int size, const std::string& source) const {
           "must not exceed count_max");
   require(blobs.radius_min <= blobs.radius_max && blobs.radius_max * 2 <= size, source,
           "blobs.radius_max", "expected radius_min <= radius_max <= map size / 2");
+  require(2 * rooms.room_min + rooms.wall <= rooms.room_max, source, "rooms.room_max",
+          "expected 2 * room_min + wall <= room_max (a room too large must be cut in two)");
+  require(rooms.door_min <= rooms.door_max && rooms.door_max <= rooms.room_min, source,
+          "rooms.door_max", "expected door_min <= door_max <= room_min");
+  require(caves.cell <= size / 8, source, "caves.cell", "expected cell <= map size / 8");
 }
 
 namespace {
@@ -210,6 +282,10 @@ core::OccupancyGrid draw_family(Family family, const FamiliesConfig& config, int
       return bugtraps(config.bugtraps, size, rng);
     case Family::kBlobs:
       return blobs(config.blobs, size, rng);
+    case Family::kRooms:
+      return rooms(config.rooms, size, rng);
+    case Family::kCaves:
+      return caves(config.caves, size, rng);
   }
   throw core::Error("unknown map family");
 }

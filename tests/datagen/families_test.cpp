@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/datagen/families.hpp"
@@ -45,12 +48,46 @@ TEST_P(Families, MapsAreDeterministicVariedAndSolvable) {
 
 INSTANTIATE_TEST_SUITE_P(All, Families,
                          ::testing::Values(Family::kRectangles, Family::kWalls, Family::kMaze,
-                                           Family::kBugtraps, Family::kBlobs),
+                                           Family::kBugtraps, Family::kBlobs, Family::kRooms,
+                                           Family::kCaves),
                          family_name);
+
+// Every room of a floor plan is reachable: the free cells form one 4-connected component.
+TEST(Families, RoomsAreOneConnectedFloor) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    core::Rng rng(seed);
+    const core::OccupancyGrid m = generate_map(Family::kRooms, FamiliesConfig{}, 256, rng);
+    std::vector<std::uint8_t> seen(256 * 256, 0);
+    std::vector<int> stack;
+    for (int i = 0; i < 256 * 256 && stack.empty(); ++i) {
+      if (!m.occupied(i % 256, i / 256)) stack.push_back(i);
+    }
+    ASSERT_FALSE(stack.empty());
+    seen[static_cast<std::size_t>(stack[0])] = 1;
+    std::size_t reached = 1;
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      const int x = i % 256;
+      const int y = i / 256;
+      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const int j = (y + dy) * 256 + (x + dx);
+        if (m.occupied(x + dx, y + dy) || seen[static_cast<std::size_t>(j)]) continue;
+        seen[static_cast<std::size_t>(j)] = 1;
+        ++reached;
+        stack.push_back(j);
+      }
+    }
+    EXPECT_EQ(reached, m.free_cell_count()) << "seed " << seed;
+  }
+}
 
 TEST(FamiliesConfig, ImpossibleSettingsAreConfigErrors) {
   FamiliesConfig c;
   c.maze.wall = 20;
+  EXPECT_THROW(c.validate(256, "x.yaml"), core::ConfigError);
+  c = FamiliesConfig{};
+  c.rooms.room_max = 60;  // 2 * 32 + 4 > 60: a 61 px room could not be cut
   EXPECT_THROW(c.validate(256, "x.yaml"), core::ConfigError);
   c = FamiliesConfig{};
   c.rectangles.side_max = 300;

@@ -11,13 +11,15 @@
 namespace cganrrt::datagen {
 
 // Map families. Each has its own parameters; sizes are in pixels.
-enum class Family { kRectangles, kWalls, kMaze, kBugtraps, kBlobs };
-constexpr std::array<std::pair<Family, std::string_view>, 5> enum_names(Family) {
+enum class Family { kRectangles, kWalls, kMaze, kBugtraps, kBlobs, kRooms, kCaves };
+constexpr std::array<std::pair<Family, std::string_view>, 7> enum_names(Family) {
   return {{{Family::kRectangles, "rectangles"},
            {Family::kWalls, "walls"},
            {Family::kMaze, "maze"},
            {Family::kBugtraps, "bugtraps"},
-           {Family::kBlobs, "blobs"}}};
+           {Family::kBlobs, "blobs"},
+           {Family::kRooms, "rooms"},
+           {Family::kCaves, "caves"}}};
 }
 
 // Axis-aligned rectangles of mixed sizes, placed uniformly (they may overlap).
@@ -104,12 +106,48 @@ struct BlobsConfig {
   }
 };
 
+// Indoor floor plans: the map cut recursively across its longer side by walls (binary space
+// partition) until every room is at most room_max a side, each wall with one door, so every room
+// is reachable. Walls stay at least room_min from the room's ends.
+struct RoomsConfig {
+  int room_min = 32;
+  int room_max = 96;
+  int wall = 4;
+  int door_min = 10;
+  int door_max = 16;
+  template <class A>
+  void serialize(A& a) {
+    a.visit("room_min", room_min, core::positive());
+    a.visit("room_max", room_max, core::positive());
+    a.visit("wall", wall, core::positive());
+    a.visit("door_min", door_min, core::positive());
+    a.visit("door_max", door_max, core::positive());
+  }
+};
+
+// Natural caves (the look of game and outdoor terrain maps): cells of `cell` pixels filled at
+// random with probability `fill`, then `steps` rounds of the cellular-automaton rule "a cell is
+// rock when at least 5 of its 3x3 neighbourhood are" (cells beyond the map count as open).
+struct CavesConfig {
+  int cell = 4;
+  double fill = 0.47;
+  int steps = 5;
+  template <class A>
+  void serialize(A& a) {
+    a.visit("cell", cell, core::positive());
+    a.visit("fill", fill, core::between(0, 0.9));
+    a.visit("steps", steps, core::between(0, 32));
+  }
+};
+
 struct FamiliesConfig {
   RectanglesConfig rectangles;
   WallsConfig walls;
   MazeConfig maze;
   BugtrapsConfig bugtraps;
   BlobsConfig blobs;
+  RoomsConfig rooms;
+  CavesConfig caves;
   template <class A>
   void serialize(A& a) {
     a.visit("rectangles", rectangles);
@@ -117,6 +155,8 @@ struct FamiliesConfig {
     a.visit("maze", maze);
     a.visit("bugtraps", bugtraps);
     a.visit("blobs", blobs);
+    a.visit("rooms", rooms);
+    a.visit("caves", caves);
   }
   // Throws core::ConfigError for settings no map can satisfy (min above max, a feature larger
   // than the map), naming the key.
