@@ -46,8 +46,8 @@ std::vector<std::string> list_images(const fs::path& dir) {
 }
 
 struct Pair {
-  torch::Tensor input;   // 3 x S x S
-  torch::Tensor target;  // 3 x S x S
+  torch::Tensor input;   // ModelConfig::in_channels() x S x S
+  torch::Tensor target;  // 3 x S x S, or 1 x S x S (0 or 1) for the probability head
 };
 
 // The probability head's target: 1 x H x W, 1 on the target's green pixels (gan::is_green), else 0.
@@ -226,9 +226,9 @@ torch::Tensor for_discriminator(const torch::Tensor& y, const ModelConfig& model
 // One pix2pix step: forward G; update D on the detached fake and the real pair
 // (D = 0.5 [BCE(D(x, G(x)), 0) + BCE(D(x, y), 1)]); update G with D frozen
 // (G = lambda_gan BCE(D(x, G(x)), 1) + reconstruction_loss). With lambda_gan 0 there is no D
-// step. The batch is cut into micro-batches of `micro_batch` whose losses are averaged into one
-// gradient (train.accumulate); with `comm`, each gradient is then averaged over the ranks before
-// the optimizer step.
+// step. The batch is cut into micro-batches of train.batch_size whose losses are averaged into
+// one gradient (train.accumulate); with `comm`, each gradient is then averaged over the ranks
+// before the optimizer step.
 StepLosses gan_step(UNetGenerator& g, Discriminator& d, torch::optim::Adam& opt_g,
                     torch::optim::Adam& opt_d, const torch::Tensor& input,
                     const torch::Tensor& target, const TrainConfig& train, Communicator* comm) {
