@@ -101,6 +101,11 @@ void CganSource::prepare_thread() {
 Region CganSource::region(const core::OccupancyGrid& map, const planner::Problem& problem) {
   const auto t0 = std::chrono::steady_clock::now();
   const ModelView view = fit_view(map.width(), map.height(), image_size(), impl_->options.view);
+  if (impl_->options.view == ViewMode::kNative && view.size > kMaxNativeViewPx) {
+    throw core::InputError("--model-view native: one pass over a " + std::to_string(view.size) +
+                           " px square needs gigabytes of activations; it is allowed up to " +
+                           std::to_string(kMaxNativeViewPx) + " px (use reduced or tiled)");
+  }
   core::RgbImage input =
       core::render_map(view.identity() ? map : reduce_map(map, view, impl_->options.reduction));
   core::draw_problem(input, view.to_view(problem.start), view.to_view(problem.goal), disc_radius());

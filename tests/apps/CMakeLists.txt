@@ -331,4 +331,9 @@ if(CGANRRT_WITH_TORCH)
     --init ${PROJECT_SOURCE_DIR}/models/default/gen.pt)
   cganrrt_cli_test(train_resume_nothing 1 "nothing to resume"
     train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${DATA} --out ${OUT}/run_none --resume)
+
+  # A native pass above kMaxNativeViewPx is refused with one line, before any output is written.
+  add_test(NAME cli.model_view_native_too_large
+    COMMAND sh -c "$<TARGET_FILE:cganrrt> makemap --family rooms --size 2304 --out ${OUT}/rooms2304.png >/dev/null && ${EXPECT} --absent ${OUT}/native_large.json 1 'model-view native: .* allowed up to 2048 px' $<TARGET_FILE:cganrrt> plan --map ${OUT}/rooms2304.png --start 10,10 --goal 2290,2290 --planner cgan-rrtstar --model-view native --json ${OUT}/native_large.json")
+  set_tests_properties(cli.model_view_native_too_large PROPERTIES LABELS integration)
 endif()

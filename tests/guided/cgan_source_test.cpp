@@ -105,6 +105,13 @@ TEST(CganSource, NativeAndTiledViewsPredictAtTheMapsOwnScale) {
     }
     EXPECT_GT(green, 0u) << core::enum_name(mode);
   }
+  // A native pass beyond kMaxNativeViewPx is a clear error, not gigabytes of activations.
+  CganOptions options;
+  options.model = CGANRRT_TEST_MODEL;
+  options.view = ViewMode::kNative;
+  CganSource native(options);
+  const core::OccupancyGrid large(kMaxNativeViewPx + 1, 64);
+  EXPECT_THROW(native.region(large, {{10.5, 10.5}, {2000.5, 50.5}}), core::InputError);
 }
 
 TEST(CganSource, AMissingModelIsAClearError) {

@@ -8,6 +8,11 @@
 
 namespace cganrrt::guided {
 
+// The largest square a native pass runs on (ViewMode::kNative): its activations grow with the
+// area (cganrrt plan on a 2048 px map with the bundled model peaks at 1.0 GB, against 0.32 GB
+// with the reduced view; so about 11 GB at 8192 px).
+inline constexpr int kMaxNativeViewPx = 2048;
+
 struct CganOptions {
   std::string model;  // gen.pt; empty: default_model_path()
   std::string device = "cpu";
