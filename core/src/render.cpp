@@ -77,6 +77,29 @@ void draw_problem(RgbImage& image, Point2 start, Point2 goal, double disc_radius
   draw_disc(image, goal, disc_radius, colors::kGoal);
 }
 
+ProblemDiscs problem_discs(const RgbImage& image) {
+  double sx = 0, sy = 0, gx = 0, gy = 0;
+  int ns = 0, ng = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const Rgb c = image.at(x, y);
+      if (c == colors::kStart) {
+        sx += x + 0.5;
+        sy += y + 0.5;
+        ++ns;
+      } else if (c == colors::kGoal) {
+        gx += x + 0.5;
+        gy += y + 0.5;
+        ++ng;
+      }
+    }
+  }
+  ProblemDiscs discs;
+  if (ns > 0) discs.start = Point2{sx / ns, sy / ns};
+  if (ng > 0) discs.goal = Point2{gx / ng, gy / ng};
+  return discs;
+}
+
 void draw_text(RgbImage& image, const std::string& text, Point2 origin, double scale, Rgb color) {
   cv::Mat m = view(image);
   cv::putText(m, text, {static_cast<int>(origin.x), static_cast<int>(origin.y)},

@@ -10,32 +10,15 @@ namespace cganrrt::gan {
 
 std::pair<core::Pixel, core::Pixel> disc_centres(const core::RgbImage& input,
                                                  const std::string& source) {
-  struct Sum {
-    double x = 0.0;
-    double y = 0.0;
-    double n = 0.0;
-  };
-  Sum start;
-  Sum goal;
-  for (int y = 0; y < input.height; ++y) {
-    for (int x = 0; x < input.width; ++x) {
-      const core::Rgb c = input.at(x, y);
-      Sum* s = c == core::colors::kStart ? &start : c == core::colors::kGoal ? &goal : nullptr;
-      if (s == nullptr) continue;
-      s->x += x + 0.5;
-      s->y += y + 0.5;
-      s->n += 1.0;
-    }
-  }
-  if (start.n == 0 || goal.n == 0) {
+  const core::ProblemDiscs discs = core::problem_discs(input);
+  if (!discs.start || !discs.goal) {
     throw core::InputError(source + ": the input has no " +
-                           (start.n == 0 ? "red start" : "blue goal") + " disc");
+                           (!discs.start ? "red start" : "blue goal") + " disc");
   }
-  const auto pixel = [](const Sum& s) {
-    return core::Pixel{static_cast<int>(std::floor(s.x / s.n)),
-                       static_cast<int>(std::floor(s.y / s.n))};
+  const auto pixel = [](core::Point2 p) {
+    return core::Pixel{static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
   };
-  return {pixel(start), pixel(goal)};
+  return {pixel(*discs.start), pixel(*discs.goal)};
 }
 
 core::RgbImage focal_target(const core::RgbImage& input, double slack, const std::string& source) {

@@ -134,24 +134,9 @@ bool connects_in_region(const core::OccupancyGrid& region, const planner::Proble
 }
 
 std::optional<planner::Problem> problem_from_image(const core::RgbImage& input) {
-  double sx = 0, sy = 0, gx = 0, gy = 0;
-  int ns = 0, ng = 0;
-  for (int y = 0; y < input.height; ++y) {
-    for (int x = 0; x < input.width; ++x) {
-      const core::Rgb c = input.at(x, y);
-      if (c == core::colors::kStart) {
-        sx += x + 0.5;
-        sy += y + 0.5;
-        ++ns;
-      } else if (c == core::colors::kGoal) {
-        gx += x + 0.5;
-        gy += y + 0.5;
-        ++ng;
-      }
-    }
-  }
-  if (ns == 0 || ng == 0) return std::nullopt;
-  return planner::Problem{{sx / ns, sy / ns}, {gx / ng, gy / ng}};
+  const core::ProblemDiscs discs = core::problem_discs(input);
+  if (!discs.start || !discs.goal) return std::nullopt;
+  return planner::Problem{*discs.start, *discs.goal};
 }
 
 }  // namespace cganrrt::guided

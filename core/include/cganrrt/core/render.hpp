@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +41,13 @@ void overlay_mask(RgbImage& image, const Grid<float>& weight, Rgb color, float t
 
 // The start (red) and goal (blue) discs a dataset input and the generator's input carry.
 void draw_problem(RgbImage& image, Point2 start, Point2 goal, double disc_radius);
+// Start and goal read back from such an image: the centroids of its pure colors::kStart and
+// colors::kGoal pixels (each pixel counted at its centre); empty where a colour is absent.
+struct ProblemDiscs {
+  std::optional<Point2> start;
+  std::optional<Point2> goal;
+};
+ProblemDiscs problem_discs(const RgbImage& image);
 
 // Text with its baseline starting at `origin` (Hershey simplex font, ~10 px tall per unit scale).
 void draw_text(RgbImage& image, const std::string& text, Point2 origin, double scale, Rgb color);
