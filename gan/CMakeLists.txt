@@ -3,7 +3,8 @@
 add_library(cganrrt_gan_metrics src/metrics.cpp src/model_config.cpp src/targets.cpp
                                 src/input_channels.cpp)
 cganrrt_module(cganrrt_gan_metrics gan_metrics)
-target_link_libraries(cganrrt_gan_metrics PUBLIC cganrrt::core PRIVATE opencv_core opencv_imgproc)
+target_link_libraries(cganrrt_gan_metrics PUBLIC cganrrt::core
+                      PRIVATE opencv_core opencv_imgproc nlohmann_json::nlohmann_json)
 
 if(NOT CGANRRT_WITH_TORCH)
   return()

@@ -1,6 +1,11 @@
 // The torch-free half of the model description: checks of ModelConfig and of gen.pt metadata,
 // so that tools and fuzzers can use them without LibTorch.
+#include <nlohmann/json.hpp>
+
+#include <type_traits>
+
 #include "cganrrt/core/config.hpp"
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/gan/gan_config.hpp"
 
@@ -20,6 +25,34 @@ void ModelConfig::validate(const std::string& source) const {
 }
 
 namespace {
+
+template <class T, class W, class = void>
+struct HasSerialize : std::false_type {};
+template <class T, class W>
+struct HasSerialize<T, W, std::void_t<decltype(std::declval<T&>().serialize(std::declval<W&>()))>>
+    : std::true_type {};
+
+// Writes a config struct into JSON through its serialize(): numbers, booleans and strings as
+// themselves, enums by name, nested structs as objects, in the order the fields are listed.
+class JsonWriter {
+ public:
+  explicit JsonWriter(nlohmann::ordered_json& out) : out_(out) {}
+  template <class T, class... Limits>
+  void visit(const char* key, T& value, Limits...) {
+    if constexpr (std::is_enum_v<T>) {
+      out_[key] = std::string(core::enum_name(value));
+    } else if constexpr (HasSerialize<T, JsonWriter>::value) {
+      JsonWriter nested(out_[key] = nlohmann::ordered_json::object());
+      value.serialize(nested);
+    } else {
+      out_[key] = value;
+    }
+  }
+
+ private:
+  nlohmann::ordered_json& out_;
+};
+
 struct Meta {
   std::string format;
   int version = 0;
@@ -38,6 +71,23 @@ struct Meta {
   }
 };
 }  // namespace
+
+std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training) {
+  Meta meta{"cganrrt-generator",
+            1,
+            config,
+            "dropout in the three decoder blocks after the innermost one",
+            "RGB, N x 3 x H x W in [-1, 1]; input: free white, obstacles black, start red disc, "
+            "goal blue disc, then the channels model.input_* switch on (start and goal distances, "
+            "clearance, x and y; see gan::extra_input_channels); output: with model.head rgb, the "
+            "input's RGB with the predicted path region green; with probability, N x 1 x H x W, "
+            "the path probability, the region where it is at least model.threshold",
+            training};
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  JsonWriter writer(out);
+  meta.serialize(writer);
+  return out.dump(2);
+}
 
 ModelConfig parse_generator_metadata(const std::string& json, const std::string& source) {
   // JSON is YAML, so the strict config reader checks every key and value.

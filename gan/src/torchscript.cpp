@@ -2,8 +2,6 @@
 
 #include <torch/script.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <sstream>
 
@@ -80,42 +78,6 @@ void register_inference_attributes(torch::jit::Module& module, bool dropout, boo
 }
 
 }  // namespace
-
-std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training) {
-  const nlohmann::json model = {
-      {"image_size", config.image_size},
-      {"ngf", config.ngf},
-      {"ndf", config.ndf},
-      {"levels", config.levels},
-      {"d_layers", config.d_layers},
-      {"discriminator", std::string(core::enum_name(config.discriminator))},
-      {"dropout", config.dropout},
-      {"dropout_at_inference", config.dropout_at_inference},
-      {"batch_stats_at_inference", config.batch_stats_at_inference},
-      {"disc_radius", config.disc_radius},
-      {"input_start_goal", config.input_start_goal},
-      {"input_clearance", config.input_clearance},
-      {"input_coords", config.input_coords},
-      {"head", std::string(core::enum_name(config.head))},
-      {"threshold", config.threshold}};
-  nlohmann::json meta = {
-      {"format", "cganrrt-generator"},
-      {"version", 1},
-      {"model", model},
-      {"training",
-       {{"world_size", training.world_size},
-        {"batch_size", training.batch_size},
-        {"accumulate", training.accumulate},
-        {"target", std::string(core::enum_name(training.target))}}},
-      {"dropout_rule", "dropout in the three decoder blocks after the innermost one"},
-      {"colors",
-       "RGB, N x 3 x H x W in [-1, 1]; input: free white, obstacles black, start red disc, goal "
-       "blue disc, then the channels model.input_* switch on (start and goal distances, "
-       "clearance, x and y; see gan::extra_input_channels); output: with model.head rgb, the "
-       "input's RGB with the predicted path region green; with probability, N x 1 x H x W, the "
-       "path probability, the region where it is at least model.threshold"}};
-  return meta.dump(2);
-}
 
 void export_generator(UNetGenerator& generator, const std::string& path,
                       const TrainingRecord& training) {

@@ -652,8 +652,9 @@ class Run {
       Position next_pos{pos.epoch + 1, 0, 0, 0, 0, 0};
       if (best && lead()) {
         save_checkpoint(out_ / "best.pt", next_pos);
-        export_generator(g_, (out_ / "gen.pt").string(),
-                         TrainingRecord{world_size(), t.batch_size, t.accumulate, t.target});
+        export_generator(
+            g_, (out_ / "gen.pt").string(),
+            TrainingRecord{world_size(), t.batch_size, t.accumulate, t.target, t.focal_slack});
       }
       save_position(checkpoint, next_pos);
       last_save = Clock::now();

@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "cganrrt/core/config.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/render.hpp"
+#include "cganrrt/gan/gan_config.hpp"
 #include "cganrrt/gan/input_channels.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/targets.hpp"
@@ -241,6 +243,37 @@ TEST(ExtraInputChannels, AreTheStatedFieldsInTheStatedOrder) {
   EXPECT_FLOAT_EQ(c[0](sx, sy), -1.0f);
   EXPECT_FLOAT_EQ(c[2](8, 3), -1.0f);  // on the wall
   EXPECT_THROW(extra_input_channels(core::render_map(m.map), config, "x.png"), core::InputError);
+}
+
+TEST(GeneratorMetadata, WritesEveryFieldTypedAndReadsBackTheSameModel) {
+  ModelConfig m;  // every field moved off its default
+  m.image_size = 128;
+  m.ngf = 24;
+  m.ndf = 40;
+  m.levels = 7;
+  m.d_layers = 2;
+  m.discriminator = DiscriminatorKind::kImage;
+  m.dropout = 0.25;
+  m.dropout_at_inference = !m.dropout_at_inference;
+  m.batch_stats_at_inference = !m.batch_stats_at_inference;
+  m.disc_radius = 2.5;
+  m.input_start_goal = m.input_clearance = m.input_coords = true;
+  m.head = HeadKind::kProbability;
+  m.threshold = 0.35;
+  const TrainingRecord t{4, 8, 2, TargetKind::kFocal, 0.2};
+  const std::string json = generator_metadata(m, t);
+  ModelConfig back = parse_generator_metadata(json, "gen.pt");
+  EXPECT_EQ(core::ConfigWriter::to_yaml(back), core::ConfigWriter::to_yaml(m));
+  // Typed as the fields are (a number, a boolean, an enum by name), not as strings.
+  EXPECT_NE(json.find("\"image_size\": 128,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"input_coords\": true,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"head\": \"probability\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"target\": \"focal\",\n    \"focal_slack\": 0.2"), std::string::npos)
+      << json;
+  // The default model is unchanged by a round trip too.
+  ModelConfig fallback;
+  ModelConfig fallback_back = parse_generator_metadata(generator_metadata(fallback), "gen.pt");
+  EXPECT_EQ(core::ConfigWriter::to_yaml(fallback_back), core::ConfigWriter::to_yaml(fallback));
 }
 
 }  // namespace

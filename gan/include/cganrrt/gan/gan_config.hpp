@@ -158,12 +158,14 @@ struct TrainingRecord {
   int batch_size = 1;  // per rank and micro-batch
   int accumulate = 1;
   TargetKind target = TargetKind::kPaths;
+  double focal_slack = 0.1;  // the focal target's slack (TrainConfig::focal_slack); used by kFocal
   template <class A>
   void serialize(A& a) {
     a.visit("world_size", world_size, core::between(1, 1 << 20));
     a.visit("batch_size", batch_size, core::between(1, 1 << 20));
     a.visit("accumulate", accumulate, core::between(1, 1 << 20));
     a.visit("target", target);
+    a.visit("focal_slack", focal_slack, core::between(0, 10));
   }
 };
 
@@ -176,6 +178,10 @@ struct GanConfig {
     a.visit("train", train);
   }
 };
+
+// The metadata text gen.pt stores as "cganrrt.json": format, version, the model config, the
+// colour convention and how it was trained, every field written from the structs' serialize().
+std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training = {});
 
 // Parses and checks gen.pt metadata (JSON); `source` names the file in errors. Throws
 // core::InputError for anything that is not the metadata of a cganrrt generator.

@@ -34,7 +34,4 @@ std::vector<bool> multi_threaded_blocks(const ModelConfig& config);
 // [4 out, in, 3, 3], output channel 4 c + 2 a + b being pixel (2 y + a, 2 x + b) of channel c.
 torch::Tensor phase_weights(const torch::Tensor& transposed);
 
-// The metadata text export_generator stores.
-std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training = {});
-
 }  // namespace cganrrt::gan
