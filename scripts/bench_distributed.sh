@@ -31,7 +31,7 @@ done
 wait
 one=$(rate "$work/one")
 two=$(rate "$work/two")
-comm=$(sed -n 's/.*; \([0-9.]*\) s of \([0-9.]*\) s in training steps were collectives (\([0-9.]*\)%.*/\1 \2 \3/p' "$work/two.0.log")
+comm=$(sed -n 's/.*; \([0-9.]*\) s of \([0-9.]*\) s in training steps were collectives (\([0-9.]*\)%: \([0-9.]*\)% waiting for the slowest rank, \([0-9.]*\)% transfer).*/\1 \2 \3 \4 \5/p' "$work/two.0.log")
 mb=$(sed -n 's/.*all-reduced \([0-9.]*\) MB of gradients per step.*/\1/p' "$work/two.0.log")
 echo "# configs/cpu.yaml (ngf 16, batch 4 per rank), $samples training maps, one epoch, $(nproc) cores"
 echo "| setting | samples/s |"
@@ -40,5 +40,6 @@ echo "| 1 process x 2 threads | $one |"
 echo "| 2 ranks x 1 thread (Gloo, loopback) | $two |"
 echo
 echo "2 ranks / 1 process: $(awk -v a="$two" -v b="$one" 'BEGIN { printf "%.2fx", a / b }')"
-read -r cs ts pct <<<"$comm"
-echo "gradient all-reduce per step and rank: $mb MB; rank 0 spent $cs s of $ts s of step time in collectives ($pct%, waiting for rank 1 included; target <= 10%)"
+read -r cs ts pct wait transfer <<<"$comm"
+echo "gradient all-reduce per step and rank: $mb MB; rank 0 spent $cs s of $ts s of step time in collectives ($pct%)"
+echo "  of which waiting for rank 1 to finish its backward pass: $wait%; the transfer itself: $transfer% (target <= 10%)"

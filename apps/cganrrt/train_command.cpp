@@ -141,11 +141,12 @@ int run_train(const TrainCommandOptions& o) {
   }
   spdlog::info("weights fnv1a {:016x}", r.weights_hash);
   if (dist.active()) {
+    const auto share = [&](double s) { return r.training_s > 0 ? 100.0 * s / r.training_s : 0.0; };
     spdlog::info(
         "all-reduced {:.2f} MB of gradients per step; {:.1f} s of {:.1f} s in training steps "
-        "were collectives ({:.1f}%, waiting for the other ranks included)",
+        "were collectives ({:.1f}%: {:.1f}% waiting for the slowest rank, {:.1f}% transfer)",
         static_cast<double>(r.gradient_bytes_per_step) / 1e6, r.communication_s, r.training_s,
-        r.training_s > 0 ? 100.0 * r.communication_s / r.training_s : 0.0);
+        share(r.communication_s), share(r.waiting_s), share(r.communication_s - r.waiting_s));
   }
   if (!r.complete) {
     spdlog::warn("stopped; checkpoint written to {}/checkpoint.pt; continue with --resume", o.out);

@@ -117,6 +117,14 @@ void Communicator::average_gradients(const std::vector<torch::Tensor>& parameter
   for (const torch::Tensor& p : parameters) {
     if (p.grad().defined()) grads.push_back(p.grad());
   }
+  if (grads.empty()) return;
+  {
+    std::vector<at::Tensor> arrival{torch::zeros({1}, grads[0].options())};
+    const double before = seconds_;
+    collective(env_, seconds_, "gradient all-reduce",
+               [&] { return impl_->group->allreduce(arrival); });
+    wait_seconds_ += seconds_ - before;
+  }
   const double scale = 1.0 / env_.world_size;
   std::size_t begin = 0;
   while (begin < grads.size()) {

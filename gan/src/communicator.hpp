@@ -27,7 +27,9 @@ class Communicator {
   // Rank 0's values into every rank's tensors, in place.
   void broadcast(const std::vector<torch::Tensor>& tensors);
   // Each parameter's gradient becomes its mean over the ranks, in place, through flattened
-  // buckets of at most kBucketBytes (fewer, larger messages than one per tensor).
+  // buckets of at most kBucketBytes (fewer, larger messages than one per tensor). A one-element
+  // all-reduce goes first, so that the time waiting for the slowest rank to arrive is measured
+  // apart from the buckets' transfer (wait_seconds).
   void average_gradients(const std::vector<torch::Tensor>& parameters);
   // Sums a (small) tensor over the ranks, in place.
   void sum(torch::Tensor& tensor);
@@ -38,12 +40,16 @@ class Communicator {
 
   // Wall time spent in collectives so far (waiting for slower ranks included).
   double seconds() const { return seconds_; }
+  // The part of it spent in average_gradients' first, one-element all-reduce: waiting for the
+  // slowest rank to finish its backward pass (and one round trip).
+  double wait_seconds() const { return wait_seconds_; }
 
  private:
   struct Impl;
   DistributedEnv env_;
   std::unique_ptr<Impl> impl_;
   double seconds_ = 0.0;
+  double wait_seconds_ = 0.0;
 };
 
 }  // namespace cganrrt::gan

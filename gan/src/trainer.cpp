@@ -615,8 +615,12 @@ class Run {
                             [&, s = pos.step + 1] { return loader.batch(order, pos.epoch, s); });
         }
         const double comm_before = comm_ ? comm_->seconds() : 0.0;
+        const double wait_before = comm_ ? comm_->wait_seconds() : 0.0;
         step(batch, pos);
-        if (comm_) report.communication_s += comm_->seconds() - comm_before;
+        if (comm_) {
+          report.communication_s += comm_->seconds() - comm_before;
+          report.waiting_s += comm_->wait_seconds() - wait_before;
+        }
         const double step_s = std::chrono::duration<double>(Clock::now() - t0).count();
         pos.seconds += step_s;
         report.training_s += step_s;

@@ -67,6 +67,7 @@ struct TrainReport {
   std::uint64_t weights_hash = 0;
   std::int64_t gradient_bytes_per_step = 0;  // all-reduced per rank and step (0: one process)
   double communication_s = 0.0;  // in the steps' collectives (waiting for others included)
+  double waiting_s = 0.0;        // the part of it spent waiting for the slowest rank to arrive
   double training_s = 0.0;       // in training steps, this process (communication included)
 };
 
