@@ -34,16 +34,8 @@ for config in "${configs[@]}"; do
   name=$(basename "$config" .yaml)
   run=$root/runs/$name
   if [[ ! -f $run/gen.pt || ! -f $run/done ]]; then
-    resume=()
-    [[ -f $run/checkpoint.pt ]] && resume=(--resume)
-    pids=()
-    for r in 0 1; do
-      RANK=$r WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=$port nice -n 19 \
-        "$bin" train --config "$config" "${data_arg[@]}" --out "$run" --checkpoint-minutes 5 \
-        "${resume[@]}" >>"$run.rank$r.log" 2>&1 &
-      pids+=($!)
-    done
-    wait "${pids[0]}" && wait "${pids[1]}" || { echo "pilots: $name failed (see $run.rank0.log)" >&2; exit 1; }
+    CGANRRT=$bin PORT=$port "$root/scripts/train_local.sh" "$config" "$run" "${data_arg[@]}" ||
+      { echo "pilots: $name failed (see $run.rank0.log)" >&2; exit 1; }
     touch "$run/done"
   fi
   out=$root/results/pilots/$name

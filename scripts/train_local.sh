@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Trains CONFIG into OUT as RANKS data-parallel processes on this machine (127.0.0.1, Gloo, one
+# thread each unless the config says otherwise) at nice 19, continuing OUT's checkpoint when it
+# has one, with a checkpoint every 5 minutes; further arguments go to every rank's
+# `cganrrt train`. Rank R logs to OUT.rankR.log. Exits non-zero when a rank fails.
+#   [RANKS=2] [PORT=29500] scripts/train_local.sh CONFIG OUT [ARGS...]
+# It runs a copy of build/'s cganrrt and its libraries (or CGANRRT, with LD_LIBRARY_PATH set by
+# the caller), so that rebuilding build/ never swaps a library under a run that is starting or
+# resuming. Pause it for timing runs with: pkill -STOP -f 'train --config CONFIG' (-CONT goes on).
+set -euo pipefail
+[[ $# -ge 2 ]] || { echo "usage: scripts/train_local.sh CONFIG OUT [ARGS...]" >&2; exit 2; }
+config=$1 out=$2
+shift 2
+root=$(cd "$(dirname "$0")/.." && pwd)
+[[ -f $config ]] || { echo "train_local: no such config $config" >&2; exit 2; }
+bin=${CGANRRT:-}
+if [[ -z $bin ]]; then
+  frozen=$(mktemp -d "${TMPDIR:-/tmp}/cganrrt-bin.XXXXXX")
+  trap 'rm -rf "$frozen"' EXIT
+  cp "$root/build/apps/cganrrt/cganrrt" "$root"/build/*/libcganrrt_*.so "$frozen/"
+  export LD_LIBRARY_PATH=$frozen${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+  bin=$frozen/cganrrt
+fi
+ranks=${RANKS:-2}
+resume=()
+[[ -f $out/checkpoint.pt ]] && resume=(--resume)
+mkdir -p "$(dirname "$out")"
+pids=()
+for ((r = 0; r < ranks; r++)); do
+  RANK=$r WORLD_SIZE=$ranks MASTER_ADDR=127.0.0.1 MASTER_PORT=${PORT:-29500} nice -n 19 \
+    "$bin" train --config "$config" --out "$out" --checkpoint-minutes 5 "${resume[@]}" "$@" \
+    >>"$out.rank$r.log" 2>&1 &
+  pids+=($!)
+done
+status=0
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+exit "$status"
