@@ -1,13 +1,14 @@
 # Issue #16's full run: the pilots that won on the validation split, together, on all 12,000
-# training maps: (e) the 128 px generator at twice the width (ngf and ndf 32, 7 levels; +5.2
-# points of connectivity, maze +12.7, over the baseline pilot) with (d) the extra input channels
-# (start and goal distances, clearance, coordinates; +1.6 points). The schedule is
+# training maps: (b) the one-channel probability head trained without the GAN loss (BCE with
+# positives weighted 4 + Dice; +9.6 points of connectivity, maze +16.9, over the baseline pilot),
+# (e) the 128 px generator at twice the width (ngf 32, 7 levels; +5.2, maze +12.7) and (d) the
+# extra input channels (start and goal distances, clearance, coordinates; +1.6). The schedule is
 # configs/cpu.yaml's (6 epochs + 4 of decay), as 2 ranks x 1 thread; the epoch kept is the one with
 # the best validation connectivity (256 validation maps per epoch). Trains on data/paper128_full:
 #   cganrrt datagen --config configs/datagen.yaml --size 128 --out data/paper128_full
-#   scripts/train_local.sh configs/experiments/full_128_inputs.yaml runs/full_128_inputs
+#   scripts/train_local.sh configs/experiments/full_winners.yaml runs/full_winners
 # It is compared with the bundled model on the 256 px validation split
-# (cganrrt eval --data data/paper --splits val --model runs/full_128_inputs/gen.pt --grid 0).
+# (cganrrt eval --data data/paper --splits val --model runs/full_winners/gen.pt --grid 0).
 model:
   image_size: 128
   ngf: 32
@@ -18,6 +19,7 @@ model:
   input_start_goal: true
   input_clearance: true
   input_coords: true
+  head: probability
 train:
   data: data/paper128_full
   batch_size: 4
@@ -25,7 +27,9 @@ train:
   epochs_decay: 4
   lr: 0.0002
   beta1: 0.5
-  lambda_l1: 100
+  lambda_gan: 0
+  bce_pos_weight: 4
+  lambda_dice: 1
   threads: 1
   loader_threads: 1
   val_samples: 256
