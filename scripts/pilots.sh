@@ -8,21 +8,15 @@
 # validation split of DATA (data/paper).
 # PILOTS="c_focal f_transpose" runs (and tables) only those pilots, in that order.
 # Pause it for timing runs with: pkill -STOP -f 'pilot_.*yaml'  (and -CONT to go on).
-# The pilots run a copy of build/'s cganrrt and its libraries, so that rebuilding build/ while
-# they train never swaps a library under a running pilot.
+# The pilots run a copy of build/'s cganrrt and its libraries (scripts/freeze_cganrrt.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-mkdir -p "$root/runs"
-frozen=$(mktemp -d "$root/runs/bin.XXXXXX")
-trap 'rm -rf "$frozen"' EXIT
-cp "$root/build/apps/cganrrt/cganrrt" "$root"/build/*/libcganrrt_*.so "$frozen/"
-export LD_LIBRARY_PATH=$frozen${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
-bin=$frozen/cganrrt
+source "$root/scripts/freeze_cganrrt.sh"  # sets bin
 cd "$root"  # the configs' train.data are relative to it
 data_arg=()
 [[ -n ${1:-} ]] && data_arg=(--data "$1")
 data=${1:-$root/data/paper}
-mkdir -p "$root/results/pilots"
+mkdir -p "$root/runs" "$root/results/pilots"
 port=29600
 configs=("$root"/configs/experiments/pilot_*.yaml)
 if [[ -n ${PILOTS:-} ]]; then

@@ -4,22 +4,19 @@
 # has one, with a checkpoint every 5 minutes; further arguments go to every rank's
 # `cganrrt train`. Rank R logs to OUT.rankR.log. Exits non-zero when a rank fails.
 #   [RANKS=2] [PORT=29500] scripts/train_local.sh CONFIG OUT [ARGS...]
-# It runs a copy of build/'s cganrrt and its libraries (or CGANRRT, with LD_LIBRARY_PATH set by
-# the caller), so that rebuilding build/ never swaps a library under a run that is starting or
-# resuming. Pause it for timing runs with: pkill -STOP -f 'train --config CONFIG' (-CONT goes on).
+# It runs a copy of build/'s cganrrt and its libraries (scripts/freeze_cganrrt.sh), or CGANRRT
+# with LD_LIBRARY_PATH set by the caller. Pause it for timing runs with:
+#   pkill -STOP -f 'train --config CONFIG'  (-CONT goes on).
 set -euo pipefail
 [[ $# -ge 2 ]] || { echo "usage: scripts/train_local.sh CONFIG OUT [ARGS...]" >&2; exit 2; }
 config=$1 out=$2
 shift 2
 root=$(cd "$(dirname "$0")/.." && pwd)
 [[ -f $config ]] || { echo "train_local: no such config $config" >&2; exit 2; }
-bin=${CGANRRT:-}
-if [[ -z $bin ]]; then
-  frozen=$(mktemp -d "${TMPDIR:-/tmp}/cganrrt-bin.XXXXXX")
-  trap 'rm -rf "$frozen"' EXIT
-  cp "$root/build/apps/cganrrt/cganrrt" "$root"/build/*/libcganrrt_*.so "$frozen/"
-  export LD_LIBRARY_PATH=$frozen${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
-  bin=$frozen/cganrrt
+if [[ -n ${CGANRRT:-} ]]; then
+  bin=$CGANRRT
+else
+  source "$root/scripts/freeze_cganrrt.sh"  # sets bin
 fi
 ranks=${RANKS:-2}
 resume=()
