@@ -158,7 +158,7 @@ struct TrainingRecord {
   int batch_size = 1;  // per rank and micro-batch
   int accumulate = 1;
   TargetKind target = TargetKind::kPaths;
-  double focal_slack = 0.1;  // the focal target's slack (TrainConfig::focal_slack); used by kFocal
+  double focal_slack = TrainConfig{}.focal_slack;  // the focal target's slack; used by kFocal
   template <class A>
   void serialize(A& a) {
     a.visit("world_size", world_size, core::between(1, 1 << 20));
