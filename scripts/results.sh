@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Regenerates docs/RESULTS.md with the bundled model (or $1):
+# Regenerates docs/RESULTS.md with the bundled default model (or $1):
 #   scripts/results.sh [MODEL] [DATA]
 # DATA defaults to data/paper and is generated (paper preset, ~6 min on 2 cores) when missing.
 # Writes, under results/:
 #   eval             the connectivity test on the 500 + 500 test maps (the defaults)
 #   eval_corridor    the same for the classical corridor (guided::CorridorSource)
+#   eval_paper       the same for the paper-faithful model (models/paper_cpu), and eval_paper_grow0
+#                    with its region not grown
 #   eval_grow0       the same with the paper's region, not grown
 #   eval_samples4    4 dropout samples merged per prediction
 #   eval_mirrored8   8 samples through the 8 symmetries of the square, merged
@@ -26,6 +28,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/apps/cganrrt/cganrrt
 ompl=$root/build/apps/bench_ompl/cganrrt-bench-ompl
 model=${1:-$root/models/default/gen.pt}
+paper_model=$root/models/paper_cpu/gen.pt
 data=${2:-$root/data/paper}
 only=${RESULTS_ONLY:-}
 [[ -z $only || $only == ompl ]] || { echo "RESULTS_ONLY must be empty or 'ompl', got '$only'" >&2; exit 2; }
@@ -45,6 +48,10 @@ if [[ -z $only ]]; then
   printf '%s\n' "$settings" >"$root/results/settings.txt"
   "$bin" eval --data "$data" --model "$model" --out "$root/results/eval"
   "$bin" eval --data "$data" --guidance corridor --grid 0 --out "$root/results/eval_corridor"
+  # The paper-faithful model (configs/cpu.yaml) keeps its connectivity rows beside the default.
+  "$bin" eval --data "$data" --model "$paper_model" --grid 0 --out "$root/results/eval_paper"
+  "$bin" eval --data "$data" --model "$paper_model" --region-grow 0 --grid 0 \
+    --out "$root/results/eval_paper_grow0"
   "$bin" eval --data "$data" --model "$model" --samples 4 --grid 0 --out "$root/results/eval_samples4"
   "$bin" eval --data "$data" --model "$model" --region-grow 0 --grid 0 --out "$root/results/eval_grow0"
   "$bin" eval --data "$data" --model "$model" --samples 8 --mirrored-samples --grid 0 \

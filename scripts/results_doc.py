@@ -2,11 +2,12 @@
 """Writes docs/RESULTS.md from the outputs of scripts/results.sh.
 
 Reads results/eval/eval.{json,md}, results/bench/bench.{json,md}, results/ompl/ompl.md (when the
-OMPL benchmark was built) and the bundled model's loss history. Every figure in the document comes
+OMPL benchmark was built) and the shipped models' loss histories. Every figure in the document comes
 from those files; nothing is typed in by hand except the paper's and pathgan's published numbers.
 The charts (docs/images/convergence.png, connectivity.png) are drawn with matplotlib
 (scripts/results_charts.py) from the same JSON records.
 """
+import csv
 import json
 import math
 import sys
@@ -25,14 +26,55 @@ commit_file = results / "commit.txt"
 commit = commit_file.read_text().strip() if commit_file.exists() else "unknown"
 ompl_commit_file = results / "ompl/commit.txt"
 ompl_commit = ompl_commit_file.read_text().strip() if ompl_commit_file.exists() else commit
-losses = (root / "models/default/losses.csv").read_text().strip().splitlines()
-epochs_done = len(losses) - 1
-header = losses[0].split(",")
-val_iou = [float(line.split(",")[header.index("val_iou")]) for line in losses[1:]]
-best_epoch = 1 + max(range(len(val_iou)), key=lambda i: val_iou[i])  # first of equal bests
-config = (root / "models/default/config.yaml").read_text()
-total_epochs = sum(int(line.split(":")[1]) for line in config.splitlines()
-                   if line.strip().startswith(("epochs:", "epochs_decay:")))
+
+
+def read_config(path):
+    """A resolved config.yaml of cganrrt train (two levels of `key: value`) as {section: {key: str}}."""
+    sections, current = {}, None
+    for line in path.read_text().splitlines():
+        if not line.strip() or line.lstrip().startswith("#"):
+            continue
+        key, _, value = line.strip().partition(":")
+        if not line.startswith(" "):
+            current = sections.setdefault(key, {})
+        else:
+            current[key] = value.strip().strip('"')
+    return sections
+
+
+def model_history(directory):
+    """A shipped model's config and loss history: what it is, how long it trained, which epoch."""
+    config = read_config(directory / "config.yaml")
+    m, t = config["model"], config["train"]
+    with open(directory / "losses.csv") as f:
+        epochs = list(csv.DictReader(f))
+    select_by = t.get("select_by", "iou")
+    score = [float(e["val_connectivity"] if select_by == "connectivity" else e["val_iou"])
+             for e in epochs]
+    head = m.get("head", "image")
+    if head == "probability":
+        loss = ("a one-channel path probability trained with weighted BCE + Dice" +
+                (", without the GAN loss (no discriminator)" if float(t.get("lambda_gan", 1)) == 0
+                 else f" + {t.get('lambda_gan')} x the GAN loss"))
+    else:
+        loss = "the paper's pix2pix CGAN (PatchGAN, BCE + 100 x L1)"
+    maps = int(t.get("max_train_samples", 0))
+    return {
+        "describe": (f"{m['image_size']} px U-Net ngf {m['ngf']}, {m['levels']} levels, {loss}, "
+                     f"trained on {f'the first {maps:,} of the' if maps else 'all'} paper preset's "
+                     "12,000 training maps"),
+        "epochs_done": len(epochs),
+        "total_epochs": int(t["epochs"]) + int(t.get("epochs_decay", 0)),
+        "select_by": "validation connectivity" if select_by == "connectivity" else "validation IoU",
+        "scores": score,
+        "best_epoch": 1 + max(range(len(score)), key=lambda i: score[i]),  # first of equal bests
+        "train_hours": sum(float(e["seconds"]) for e in epochs) / 3600,
+    }
+
+
+model = model_history(root / "models/default")
+paper_model = model_history(root / "models/paper_cpu")
+epochs_done, total_epochs, best_epoch = model["epochs_done"], model["total_epochs"], model["best_epoch"]
 
 
 def pct(x):
@@ -70,7 +112,7 @@ def variant_eval(directory):
     return j["splits"], j.get("region_grow", 0)
 
 
-def variant_row(directory, label, source="cganrrt, bundled model, "):
+def variant_row(directory, label, source="cganrrt, default model, "):
     """A connectivity-table row for another `cganrrt eval` run, if it ran."""
     m, g = variant_eval(directory)
     if m is None:
@@ -92,6 +134,20 @@ variant_rows = (variant_row("eval_grow0", "the paper's region (`eval --region-gr
                             "(`eval --samples 8 --mirrored-samples`)") +
                 variant_row("eval_corridor", "the classical corridor (`eval --guidance corridor`, "
                             "two Dijkstra searches, slack 0.02)", source=""))
+# The paper-faithful model (configs/cpu.yaml, the CGAN of the paper), kept beside the default.
+paper_source = "cganrrt, paper-faithful model (`models/paper_cpu`), "
+paper_rows = (variant_row("eval_paper", "the default settings", source=paper_source) +
+              variant_row("eval_paper_grow0", "the paper's region", source=paper_source))
+paper_eval_file = results / "eval_paper/eval.json"
+paper_ev = json.loads(paper_eval_file.read_text()) if paper_eval_file.exists() else None
+paper_model_note = ""
+if paper_ev:
+    ps, pu = paper_ev["splits"]["test_seen"], paper_ev["splits"]["test_unseen"]
+    paper_model_note = f"""
+- The paper-faithful model (`models/paper_cpu`: {paper_model['describe']}), with the same
+  settings: connectivity {pct(ps['connectivity'])} seen / {pct(pu['connectivity'])} unseen
+  (maze {pct(paper_ev['families']['maze']['connectivity'])}), optimal path inside
+  {pct(ps['optimal_path_share'])} / {pct(pu['optimal_path_share'])}."""
 mirrored, _ = variant_eval("eval_mirrored8")
 mirrored_note = ""
 if mirrored:
@@ -100,7 +156,7 @@ if mirrored:
 - With 8 samples through the 8 symmetries of the square merged (`--samples 8 --mirrored-samples`,
   {ms_.get('guidance_ms', ms_.get('inference_ms', 0.0)):.0f} ms per prediction): connectivity {pct(ms_['connectivity'])} seen
   (target: {met(ms_['connectivity'] >= 0.95)}), {pct(mu_['connectivity'])} unseen (target:
-  {met(mu_['connectivity'] >= 0.85)}); optimal path inside {pct(ms_['optimal_path_share'])} /
+  {met(mu_['connectivity'] >= 0.92)}); optimal path inside {pct(ms_['optimal_path_share'])} /
   {pct(mu_['optimal_path_share'])} (target: {met(min(ms_['optimal_path_share'], mu_['optimal_path_share']) >= 0.9)});
   the region is then {pct(ms_['region_area'])} / {pct(mu_['region_area'])} of the free space
   (the ground truth's {pct(ms_['truth_area'])} / {pct(mu_['truth_area'])})."""
@@ -161,12 +217,12 @@ rrt_t1 = sorted(d["rrtstar"]["time_1pct_s"][1] for d in families.values())
 
 summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (paper 91.8%, target 95%:
   {met(seen['connectivity'] >= 0.95)}; weakest family {worst_fam} at {pct(fam_conn[worst_fam])}),
-  {pct(unseen['connectivity'])} on unseen families (paper 77.8%, target 85%:
-  {met(unseen['connectivity'] >= 0.85)}). Share of the exact optimal path inside the predicted
+  {pct(unseen['connectivity'])} on unseen families (paper 77.8%, target 92%:
+  {met(unseen['connectivity'] >= 0.92)}). Share of the exact optimal path inside the predicted
   region (grown {grow} px, the default): {pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen
-  (target 90%: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= 0.9)}).{paper_region_note}{mirrored_note}
-- The model had {epochs_done} of its {total_epochs} epochs; validation IoU per epoch:
-  {', '.join(f'{v:.3f}' for v in val_iou)} (`models/default/losses.csv`); `gen.pt` is epoch
+  (target 90%: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= 0.9)}).{paper_region_note}{mirrored_note}{paper_model_note}
+- The model had {epochs_done} of its {total_epochs} epochs ({model['train_hours']:.2f} h of training); {model['select_by']} per epoch:
+  {', '.join(f'{v:.3f}' for v in model['scores'])} (`models/default/losses.csv`); `gen.pt` is epoch
   {best_epoch}, the best on validation.
 - Table I ({problems} problems per family x {seeds} seeds): at most half the nodes of RRT* to
   within 1% on {len(nodes_met)} of {n_fam} families ({', '.join(nodes_met) or 'none'}); a shorter
@@ -313,23 +369,84 @@ included) and at most 0.5x the nodes:**
 {ompl1024_md}
 """
 
-# The classical corridor against the learned region, where both ran.
+# The classical corridor against the learned region, where both ran: the summary line and the
+# side-by-side table of guidance cost, time to 1% (guidance included) and nodes, per map size.
 corridor_m, _ = variant_eval("eval_corridor")
+corridor_section = ""
+
+
+def corridor_rows(fams, size):
+    """Rows of CGAN-RRT* against corridor-RRT* for one bench run; the families the corridor wins."""
+    rows, wins = [], []
+    for fam, d in fams.items():
+        c, k = d["cgan-rrtstar"], d["corridor-rrtstar"]
+        t_c, t_k = c["time_1pct_s"][1], k["time_1pct_s"][1]
+        if finite(t_k) and (not finite(t_c) or t_k < t_c):
+            wins.append(fam)
+        rows.append(f"| {size} | {fam} | {1e3 * c.get('guidance_s', 0.0):.1f} / "
+                    f"{1e3 * k.get('guidance_s', 0.0):.1f} | {fmt(t_c, '%.3f')} / {fmt(t_k, '%.3f')} | "
+                    f"{fmt(c['nodes_1pct'][1], '%.0f')} / {fmt(k['nodes_1pct'][1], '%.0f')} |")
+    return rows, wins
+
+
 if corridor_m and all("corridor-rrtstar" in d for d in families.values()):
-    faster = [f for f, d in families.items()
-              if d["corridor-rrtstar"]["time_1pct_s"][1] < d["cgan-rrtstar"]["time_1pct_s"][1]]
+    c_rows, c_wins = corridor_rows(families, "256 px")
+    sizes = [f"{len(c_wins)} of {n_fam} families at 256 px"]
+    if scale_file.exists():
+        sfam = json.loads(scale_file.read_text())["families"]
+        s_rows, s_wins = corridor_rows(sfam, "1024 px")
+        c_rows += s_rows
+        k_ms = sorted(1e3 * d["corridor-rrtstar"].get("guidance_s", 0.0) for d in sfam.values())
+        sizes.append(f"{len(s_wins)} of {len(sfam)} at 1024 px, where its searches take "
+                     f"{k_ms[0]:.0f}-{k_ms[-1]:.0f} ms")
+    verdict = ("The classical corridor beats the learned region." if len(c_wins) > n_fam / 2 else
+               "The learned region against the classical corridor.")
     summary += f"""
-- **The classical corridor beats the learned region.** Its region (two exact Dijkstra searches,
-  no learning, ~{corridor_m['test_seen'].get('guidance_ms', 0):.0f} ms) connects start and goal on
+- **{verdict}** The corridor's region (two exact Dijkstra searches,
+  no learning, ~{corridor_m['test_seen'].get('guidance_ms', 0):.0f} ms at 256 px) connects start and goal on
   {pct(corridor_m['test_seen']['connectivity'])} / {pct(corridor_m['test_unseen']['connectivity'])} of the
   seen / unseen maps and holds the optimal path {pct(corridor_m['test_seen']['optimal_path_share'])} /
   {pct(corridor_m['test_unseen']['optimal_path_share'])}; corridor-RRT* reaches 1% of the optimum before
-  CGAN-RRT* on {len(faster)} of {n_fam} families at 256 px."""
-    if scale_file.exists():
-        sfam = json.loads(scale_file.read_text())["families"]
-        sfaster = [f for f, d in sfam.items()
-                   if d["corridor-rrtstar"]["time_1pct_s"][1] < d["cgan-rrtstar"]["time_1pct_s"][1]]
-        summary += f" At 1024 px it does on {len(sfaster)} of {len(sfam)}, although its searches take ~0.2 s there."
+  CGAN-RRT* on {'; on '.join(sizes)}."""
+    corridor_section = f"""
+## The learned region against the classical corridor
+
+CGAN-RRT* and corridor-RRT* from the same Table I runs (`results/bench`, and `results/bench1024`
+for 1024 px), medians per family: guidance cost (the generator's inference, or the corridor's two
+Dijkstra searches), time to within 1% of the optimum including that cost, and nodes to 1%.
+
+| size | family | guidance ms (learned / corridor) | time to 1% s (learned / corridor) | nodes to 1% (learned / corridor) |
+|---|---|---|---|---|
+{chr(10).join(c_rows)}
+"""
+
+# Issue #16's targets, each with its figure.
+area_ratio = [seen["region_area"] / seen["truth_area"], unseen["region_area"] / unseen["truth_area"]]
+guidance_ms = [seen.get("guidance_ms", 0.0), unseen.get("guidance_ms", 0.0)]
+target_rows = [
+    ("connectivity, seen families", ">= 95%", pct(seen["connectivity"]), seen["connectivity"] >= 0.95),
+    ("connectivity, maze", ">= 85%", pct(fam_conn["maze"]), fam_conn["maze"] >= 0.85),
+    ("connectivity, unseen families", ">= 92%", pct(unseen["connectivity"]),
+     unseen["connectivity"] >= 0.92),
+    ("optimal path inside the region", ">= 90% on both",
+     f"{pct(seen['optimal_path_share'])} / {pct(unseen['optimal_path_share'])}",
+     min(seen["optimal_path_share"], unseen["optimal_path_share"]) >= 0.9),
+    ("region area / ground truth's", "<= 1.5x", f"{area_ratio[0]:.2f}x / {area_ratio[1]:.2f}x",
+     max(area_ratio) <= 1.5),
+    ("inference on 2 cores", "<= 30 ms", f"{guidance_ms[0]:.1f} / {guidance_ms[1]:.1f} ms",
+     max(guidance_ms) <= 30),
+    ("the shipped model's training run on 2 cores", "<= 3 h", f"{model['train_hours']:.2f} h",
+     model["train_hours"] <= 3),
+]
+targets_section = """
+## Issue #16's targets
+
+The default model's own region (grown as by default, no bridging) on the test splits (seen / unseen
+where two figures are given); the comparison with the corridor is the section above.
+
+| target | aim | measured | |
+|---|---|---|---|
+""" + "\n".join(f"| {name} | {aim} | {value} | {met(ok)} |" for name, aim, value, ok in target_rows) + "\n"
 
 settings_file = results / "settings.txt"
 settings = settings_file.read_text().strip() + " " if settings_file.exists() else ""
@@ -337,10 +454,14 @@ settings = settings_file.read_text().strip() + " " if settings_file.exists() els
 doc = f"""# Results
 
 Measured on the project's 2-core Debian 12 machine (no GPU), code at commit `{commit}`, with the bundled model
-`models/default/gen.pt`: `configs/cpu.yaml` (U-Net ngf 16, 8 levels, PatchGAN ndf 16) trained on
-the paper-preset dataset (`configs/datagen.yaml`, seed 1: 12,000 training maps of rectangles, walls
-and mazes) for **{epochs_done} of its {total_epochs} epochs**, keeping epoch {best_epoch}, the one
-with the best validation IoU (its loss history is `models/default/losses.csv`). This whole page is generated by
+`models/default/gen.pt`: {model['describe']} (`models/default/config.yaml`; the
+paper-preset dataset, `configs/datagen.yaml`, seed 1: rectangles, walls and mazes), for
+**{epochs_done} of its {total_epochs} epochs**, keeping epoch {best_epoch}, the one with the best
+{model['select_by']} (its loss history is `models/default/losses.csv`, how it was made
+`models/default/README.md`). The paper-faithful model, `models/paper_cpu/gen.pt` ({paper_model['describe']},
+{paper_model['epochs_done']} epochs), keeps its rows in the connectivity test below; Table I runs
+the default model only (`scripts/results.sh models/paper_cpu/gen.pt` gives the paper-faithful
+model's). This whole page is generated by
 
 ```sh
 {settings}scripts/results.sh   # cganrrt eval, cganrrt bench, cganrrt-bench-ompl --data, then this page
@@ -370,8 +491,8 @@ statistics stay active as in the paper (seeded, so a rerun gives the same table)
 | paper (CGAN, 500 + 500 maps) | 91.8% | 77.8% |
 | pathgan, SAGAN model (64 px maps) | 65.8% | 54.5% |
 | pathgan, pix2pix model (64 px maps) | 65.4% | 67.4% |
-| **cganrrt, bundled model, region grown {grow} px (the default)** | **{pct(seen['connectivity'])}** | **{pct(unseen['connectivity'])}** |
-{variant_rows}| target | >= 95% | >= 85% |
+| **cganrrt, default model, region grown {grow} px (the default)** | **{pct(seen['connectivity'])}** | **{pct(unseen['connectivity'])}** |
+{variant_rows}{paper_rows}| target (issue #16) | >= 95% | >= 92% |
 
 Region scores against the ground truth (the union of 50 RRT paths; IoU and Dice score the
 generator's output itself, before growth), the share of the exact optimal path inside the predicted
@@ -415,11 +536,13 @@ path, less wall time including inference, and never a worse median:**
 Convergence (path length / exact optimum against time, median and quartiles over all runs):
 
 ![](images/convergence.png)
-{ompl_section}{scale_section}"""
+{ompl_section}{scale_section}{corridor_section}{targets_section}"""
 # The charts, from the runs' records.
 images = root / "docs/images"
 results_charts.convergence_chart(bench, images / "convergence.png")
-connectivity_evals = {"bundled model": ev}
+connectivity_evals = {"default model": ev}
+if paper_ev:
+    connectivity_evals["paper-faithful model"] = paper_ev
 corridor_eval = results / "eval_corridor/eval.json"
 if corridor_eval.exists():
     connectivity_evals["corridor (classical)"] = json.loads(corridor_eval.read_text())

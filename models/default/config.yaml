@@ -8,19 +8,33 @@ model:
   dropout: 0.5
   dropout_at_inference: true
   batch_stats_at_inference: true
+  disc_radius: 5
+  input_start_goal: false
+  input_clearance: false
+  input_coords: false
+  head: "probability"
+  threshold: 0.5
 train:
-  data: "/var/tmp/cganrrt/data/paper"
+  data: "data/paper"
   batch_size: 4
-  epochs: 6
-  epochs_decay: 4
+  epochs: 8
+  epochs_decay: 3
   lr: 2e-04
   beta1: 0.5
   beta2: 0.999
   lambda_l1: 100
+  lambda_gan: 0
+  bce_pos_weight: 4
+  lambda_dice: 1
   flip: true
-  threads: 2
-  loader_threads: 2
+  transpose: false
+  threads: 1
+  loader_threads: 1
   seed: 1
-  max_train_samples: 0
-  val_samples: 64
+  max_train_samples: 3000
+  val_samples: 128
+  select_by: "iou"
   sample_images: 4
+  accumulate: 1
+  target: "paths"
+  focal_slack: 0.1
