@@ -57,11 +57,11 @@ def model_history(directory):
                 (", without the GAN loss (no discriminator)" if float(t.get("lambda_gan", 1)) == 0
                  else f" + {t.get('lambda_gan')} x the GAN loss"))
     else:
-        loss = "the paper's pix2pix CGAN (PatchGAN, BCE + 100 x L1)"
+        loss = "the paper's pix2pix CGAN with a PatchGAN discriminator, BCE + 100 x L1"
     maps = int(t.get("max_train_samples", 0))
     return {
         "describe": (f"{m['image_size']} px U-Net ngf {m['ngf']}, {m['levels']} levels, {loss}, "
-                     f"trained on {f'the first {maps:,} of the' if maps else 'all'} paper preset's "
+                     f"trained on {f'the first {maps:,} of the' if maps else 'all the'} paper preset's "
                      "12,000 training maps"),
         "epochs_done": len(epochs),
         "total_epochs": int(t["epochs"]) + int(t.get("epochs_decay", 0)),
@@ -69,6 +69,7 @@ def model_history(directory):
         "scores": score,
         "best_epoch": 1 + max(range(len(score)), key=lambda i: score[i]),  # first of equal bests
         "train_hours": sum(float(e["seconds"]) for e in epochs) / 3600,
+        "maps": f"{maps:,}" if maps else "12,000",
     }
 
 
@@ -377,28 +378,40 @@ corridor_section = ""
 
 def corridor_rows(fams, size):
     """Rows of CGAN-RRT* against corridor-RRT* for one bench run; the families the corridor wins."""
-    rows, wins = [], []
+    rows, wins, cost, time = [], [], [], []
     for fam, d in fams.items():
         c, k = d["cgan-rrtstar"], d["corridor-rrtstar"]
         t_c, t_k = c["time_1pct_s"][1], k["time_1pct_s"][1]
         if finite(t_k) and (not finite(t_c) or t_k < t_c):
             wins.append(fam)
+        if c.get("guidance_s", 0.0) > 0:
+            cost.append(k.get("guidance_s", 0.0) / c["guidance_s"])
+        if finite(t_c) and finite(t_k):
+            time.append(t_c / t_k)
         rows.append(f"| {size} | {fam} | {1e3 * c.get('guidance_s', 0.0):.1f} / "
                     f"{1e3 * k.get('guidance_s', 0.0):.1f} | {fmt(t_c, '%.3f')} / {fmt(t_k, '%.3f')} | "
                     f"{fmt(c['nodes_1pct'][1], '%.0f')} / {fmt(k['nodes_1pct'][1], '%.0f')} |")
-    return rows, wins
+    return rows, wins, sorted(cost), sorted(time)
 
 
+def span(ratios):
+    """'a-bx' over a sorted list of ratios."""
+    return f"{ratios[0]:.1f}-{ratios[-1]:.1f}x" if ratios else "n/a"
+
+
+large_guidance = None  # (corridor / learned guidance cost, learned / corridor time to 1%) at 1024 px
 if corridor_m and all("corridor-rrtstar" in d for d in families.values()):
-    c_rows, c_wins = corridor_rows(families, "256 px")
+    c_rows, c_wins, _, _ = corridor_rows(families, "256 px")
     sizes = [f"{len(c_wins)} of {n_fam} families at 256 px"]
     if scale_file.exists():
         sfam = json.loads(scale_file.read_text())["families"]
-        s_rows, s_wins = corridor_rows(sfam, "1024 px")
+        s_rows, s_wins, s_cost, s_time = corridor_rows(sfam, "1024 px")
         c_rows += s_rows
+        large_guidance = (s_cost, s_time)
         k_ms = sorted(1e3 * d["corridor-rrtstar"].get("guidance_s", 0.0) for d in sfam.values())
         sizes.append(f"{len(s_wins)} of {len(sfam)} at 1024 px, where its searches take "
-                     f"{k_ms[0]:.0f}-{k_ms[-1]:.0f} ms")
+                     f"{k_ms[0]:.0f}-{k_ms[-1]:.0f} ms, {span(s_cost)} the generator's inference, "
+                     f"and CGAN-RRT* needs {span(s_time)} corridor-RRT*'s time")
     verdict = ("The classical corridor beats the learned region." if len(c_wins) > n_fam / 2 else
                "The learned region against the classical corridor.")
     summary += f"""
@@ -435,9 +448,16 @@ target_rows = [
      max(area_ratio) <= 1.5),
     ("inference on 2 cores", "<= 30 ms", f"{guidance_ms[0]:.1f} / {guidance_ms[1]:.1f} ms",
      max(guidance_ms) <= 30),
-    ("the shipped model's training run on 2 cores", "<= 3 h", f"{model['train_hours']:.2f} h",
+    ("the shipped model's training run on 2 cores", "<= 3 h",
+     f"{model['train_hours']:.2f} h ({model['maps']} maps x {epochs_done} epochs)",
      model["train_hours"] <= 3),
 ]
+if large_guidance:
+    cost, time = large_guidance
+    target_rows.append(
+        ("at 1024 px, the learned region as good as the corridor for planning at a fraction of its "
+         "cost", "time to 1% <= the corridor's", f"guidance {span(cost)} cheaper; time to 1% "
+         f"{span(time)} the corridor's", bool(time) and time[-1] <= 1.0))
 targets_section = """
 ## Issue #16's targets
 
@@ -460,8 +480,8 @@ paper-preset dataset, `configs/datagen.yaml`, seed 1: rectangles, walls and maze
 {model['select_by']} (its loss history is `models/default/losses.csv`, how it was made
 `models/default/README.md`). The paper-faithful model, `models/paper_cpu/gen.pt` ({paper_model['describe']},
 {paper_model['epochs_done']} epochs), keeps its rows in the connectivity test below; Table I runs
-the default model only (`scripts/results.sh models/paper_cpu/gen.pt` gives the paper-faithful
-model's). This whole page is generated by
+the default model only (`cganrrt bench --data data/paper --model models/paper_cpu/gen.pt
+--problems {problems} --seeds {seeds} --time-limit {bench['time_limit_s']:g}` gives the paper-faithful model's). This whole page is generated by
 
 ```sh
 {settings}scripts/results.sh   # cganrrt eval, cganrrt bench, cganrrt-bench-ompl --data, then this page
