@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Issue #16's full run, end to end and resumable (rerun it after any interruption):
+#   nohup scripts/full_run.sh > runs/full_run.log 2>&1 &
+# 1. the 128 px paper-preset dataset it trains on (data/paper128_full; datagen keeps what an
+#    earlier run wrote) and the 256 px one it is scored on (data/paper), when missing;
+# 2. configs/experiments/full_winners.yaml as 2 ranks x 1 thread at nice 19 into runs/full_winners
+#    (scripts/train_local.sh continues its checkpoint);
+# 3. the validation split's connectivity test, beside the default model's
+#    (results/full_winners/val/eval.md; compare with results/pilots/pilot_b_prob_alone/eval.md).
+# It replaces models/default only if it scores higher there; that step is by hand.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+source scripts/freeze_cganrrt.sh  # sets bin
+[[ -f data/paper128_full/done ]] || {
+  nice -n 19 "$bin" datagen --config configs/datagen.yaml --size 128 --out data/paper128_full
+  touch data/paper128_full/done
+}
+[[ -f data/paper/manifest.jsonl ]] ||
+  nice -n 19 "$bin" datagen --config configs/datagen.yaml --out data/paper
+[[ -f runs/full_winners/done ]] || {
+  CGANRRT=$bin PORT=29610 scripts/train_local.sh configs/experiments/full_winners.yaml runs/full_winners
+  touch runs/full_winners/done
+}
+mkdir -p results/full_winners
+nice -n 19 "$bin" eval --data data/paper --splits val --model runs/full_winners/gen.pt --grid 0 \
+  --out results/full_winners/val
+cat results/full_winners/val/eval.md
