@@ -17,8 +17,8 @@ model:
 train:
   data: "data/paper"
   batch_size: 4
-  epochs: 8
-  epochs_decay: 3
+  epochs: 6
+  epochs_decay: 4
   lr: 2e-04
   beta1: 0.5
   beta2: 0.999
@@ -31,7 +31,7 @@ train:
   threads: 1
   loader_threads: 1
   seed: 1
-  max_train_samples: 3000
+  max_train_samples: 0
   val_samples: 128
   select_by: "iou"
   sample_images: 4
