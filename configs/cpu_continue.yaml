@@ -1,4 +1,4 @@
-# Trains the bundled CPU model longer: start from the 10-epoch configs/cpu.yaml run with
+# Trains the paper-faithful CPU model (models/paper_cpu) longer: start from the 10-epoch configs/cpu.yaml run with
 #   cganrrt train --config configs/cpu_continue.yaml --init RUN/checkpoint.pt --out RUN2
 # and go on for 12 more epochs (6 at the initial rate, 6 decaying), validating on 300 maps and
 # exporting the epoch with the best connectivity test (the paper's headline metric), not IoU.

@@ -6,7 +6,8 @@
 # 2. configs/experiments/full_winners.yaml as 2 ranks x 1 thread at nice 19 into runs/full_winners
 #    (scripts/train_local.sh continues its checkpoint);
 # 3. the validation split's connectivity test, beside the default model's
-#    (results/full_winners/val/eval.md; compare with results/pilots/pilot_b_prob_alone/eval.md).
+#    (results/full_winners/val/eval.md; compare with the default model's, results/full_b/val/eval.md:
+#    cganrrt eval --data data/paper --splits val --model models/default/gen.pt --grid 0).
 # It replaces models/default only if it scores higher there; that step is by hand.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

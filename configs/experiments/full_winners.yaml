@@ -7,7 +7,7 @@
 # the best validation connectivity (256 validation maps per epoch). Trains on data/paper128_full:
 #   cganrrt datagen --config configs/datagen.yaml --size 128 --out data/paper128_full
 #   scripts/train_local.sh configs/experiments/full_winners.yaml runs/full_winners
-# It is compared with the bundled model on the 256 px validation split
+# It is compared with the default model (configs/experiments/full_b.yaml) on the 256 px validation split
 # (cganrrt eval --data data/paper --splits val --model runs/full_winners/gen.pt --grid 0).
 model:
   image_size: 128
