@@ -28,6 +28,14 @@ ompl_commit_file = results / "ompl/commit.txt"
 ompl_commit = ompl_commit_file.read_text().strip() if ompl_commit_file.exists() else commit
 
 
+# Issue #16's targets on the test splits, stated once: connectivity of the model's own region
+# (seen families, the maze family, unseen families), the share of the optimal path inside it,
+# the region's area over the ground truth's, inference ms and training hours on 2 cores.
+TARGET = {"seen": 0.95, "maze": 0.85, "unseen": 0.92, "optimal_inside": 0.9, "area_ratio": 1.5,
+          "inference_ms": 30, "train_hours": 3}
+PAPER_TRAIN_MAPS = 12_000  # the paper preset's training split (configs/datagen.yaml)
+
+
 def read_config(path):
     """A resolved config.yaml of cganrrt train (two levels of `key: value`) as {section: {key: str}}."""
     sections, current = {}, None
@@ -58,18 +66,18 @@ def model_history(directory):
                  else f" + {t.get('lambda_gan')} x the GAN loss"))
     else:
         loss = "the paper's pix2pix CGAN with a PatchGAN discriminator, BCE + 100 x L1"
-    maps = int(t.get("max_train_samples", 0))
+    maps = int(t.get("max_train_samples", 0)) or PAPER_TRAIN_MAPS
+    subset = f"the first {maps:,} of the" if maps < PAPER_TRAIN_MAPS else "all the"
     return {
         "describe": (f"{m['image_size']} px U-Net ngf {m['ngf']}, {m['levels']} levels, {loss}, "
-                     f"trained on {f'the first {maps:,} of the' if maps else 'all the'} paper preset's "
-                     "12,000 training maps"),
+                     f"trained on {subset} paper preset's {PAPER_TRAIN_MAPS:,} training maps"),
         "epochs_done": len(epochs),
         "total_epochs": int(t["epochs"]) + int(t.get("epochs_decay", 0)),
         "select_by": "validation connectivity" if select_by == "connectivity" else "validation IoU",
         "scores": score,
         "best_epoch": 1 + max(range(len(score)), key=lambda i: score[i]),  # first of equal bests
         "train_hours": sum(float(e["seconds"]) for e in epochs) / 3600,
-        "maps": f"{maps:,}" if maps else "12,000",
+        "maps": f"{maps:,}",
     }
 
 
@@ -80,6 +88,11 @@ epochs_done, total_epochs, best_epoch = model["epochs_done"], model["total_epoch
 
 def pct(x):
     return f"{100 * x:.1f}%"
+
+
+def aim(x):
+    """A target share as a whole percentage: 0.95 -> '95%'."""
+    return f"{100 * x:.0f}%"
 
 
 def finite(v):
@@ -104,13 +117,16 @@ def met(ok):
 seen, unseen = ev["splits"]["test_seen"], ev["splits"]["test_unseen"]
 
 
-def variant_eval(directory):
-    """The splits of another `cganrrt eval` run of the same model, and its growth (None if absent)."""
+def eval_record(directory):
+    """The eval.json of a `cganrrt eval` run under results/, or None if it did not run."""
     f = results / directory / "eval.json"
-    if not f.exists():
-        return None, 0
-    j = json.loads(f.read_text())
-    return j["splits"], j.get("region_grow", 0)
+    return json.loads(f.read_text()) if f.exists() else None
+
+
+def variant_eval(directory):
+    """The splits of another `cganrrt eval` run, and its growth (None if absent)."""
+    j = eval_record(directory)
+    return (j["splits"], j.get("region_grow", 0)) if j else (None, 0)
 
 
 def variant_row(directory, label, source="cganrrt, default model, "):
@@ -139,8 +155,7 @@ variant_rows = (variant_row("eval_grow0", "the paper's region (`eval --region-gr
 paper_source = "cganrrt, paper-faithful model (`models/paper_cpu`), "
 paper_rows = (variant_row("eval_paper", "the default settings", source=paper_source) +
               variant_row("eval_paper_grow0", "the paper's region", source=paper_source))
-paper_eval_file = results / "eval_paper/eval.json"
-paper_ev = json.loads(paper_eval_file.read_text()) if paper_eval_file.exists() else None
+paper_ev = eval_record("eval_paper")
 paper_model_note = ""
 if paper_ev:
     ps, pu = paper_ev["splits"]["test_seen"], paper_ev["splits"]["test_unseen"]
@@ -156,9 +171,9 @@ if mirrored:
     mirrored_note = f"""
 - With 8 samples through the 8 symmetries of the square merged (`--samples 8 --mirrored-samples`,
   {ms_.get('guidance_ms', ms_.get('inference_ms', 0.0)):.0f} ms per prediction): connectivity {pct(ms_['connectivity'])} seen
-  (target: {met(ms_['connectivity'] >= 0.95)}), {pct(mu_['connectivity'])} unseen (target:
-  {met(mu_['connectivity'] >= 0.92)}); optimal path inside {pct(ms_['optimal_path_share'])} /
-  {pct(mu_['optimal_path_share'])} (target: {met(min(ms_['optimal_path_share'], mu_['optimal_path_share']) >= 0.9)});
+  (target: {met(ms_['connectivity'] >= TARGET['seen'])}), {pct(mu_['connectivity'])} unseen (target:
+  {met(mu_['connectivity'] >= TARGET['unseen'])}); optimal path inside {pct(ms_['optimal_path_share'])} /
+  {pct(mu_['optimal_path_share'])} (target: {met(min(ms_['optimal_path_share'], mu_['optimal_path_share']) >= TARGET['optimal_inside'])});
   the region is then {pct(ms_['region_area'])} / {pct(mu_['region_area'])} of the free space
   (the ground truth's {pct(ms_['truth_area'])} / {pct(mu_['truth_area'])})."""
 paper_region, _ = variant_eval("eval_grow0")
@@ -216,12 +231,12 @@ fam_conn = {f: v["connectivity"] for f, v in ev["families"].items()}
 worst_fam = min(fam_conn, key=fam_conn.get)
 rrt_t1 = sorted(d["rrtstar"]["time_1pct_s"][1] for d in families.values())
 
-summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (paper 91.8%, target 95%:
-  {met(seen['connectivity'] >= 0.95)}; weakest family {worst_fam} at {pct(fam_conn[worst_fam])}),
-  {pct(unseen['connectivity'])} on unseen families (paper 77.8%, target 92%:
-  {met(unseen['connectivity'] >= 0.92)}). Share of the exact optimal path inside the predicted
+summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (paper 91.8%, target {aim(TARGET['seen'])}:
+  {met(seen['connectivity'] >= TARGET['seen'])}; weakest family {worst_fam} at {pct(fam_conn[worst_fam])}),
+  {pct(unseen['connectivity'])} on unseen families (paper 77.8%, target {aim(TARGET['unseen'])}:
+  {met(unseen['connectivity'] >= TARGET['unseen'])}). Share of the exact optimal path inside the predicted
   region (grown {grow} px, the default): {pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen
-  (target 90%: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= 0.9)}).{paper_region_note}{mirrored_note}{paper_model_note}
+  (target {aim(TARGET['optimal_inside'])}: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= TARGET['optimal_inside'])}).{paper_region_note}{mirrored_note}{paper_model_note}
 - The model had {epochs_done} of its {total_epochs} epochs ({model['train_hours']:.2f} h of training); {model['select_by']} per epoch:
   {', '.join(f'{v:.3f}' for v in model['scores'])} (`models/default/losses.csv`); `gen.pt` is epoch
   {best_epoch}, the best on validation.
@@ -437,20 +452,22 @@ Dijkstra searches), time to within 1% of the optimum including that cost, and no
 area_ratio = [seen["region_area"] / seen["truth_area"], unseen["region_area"] / unseen["truth_area"]]
 guidance_ms = [seen.get("guidance_ms", 0.0), unseen.get("guidance_ms", 0.0)]
 target_rows = [
-    ("connectivity, seen families", ">= 95%", pct(seen["connectivity"]), seen["connectivity"] >= 0.95),
-    ("connectivity, maze", ">= 85%", pct(fam_conn["maze"]), fam_conn["maze"] >= 0.85),
-    ("connectivity, unseen families", ">= 92%", pct(unseen["connectivity"]),
-     unseen["connectivity"] >= 0.92),
-    ("optimal path inside the region", ">= 90% on both",
+    ("connectivity, seen families", f">= {aim(TARGET['seen'])}", pct(seen["connectivity"]),
+     seen["connectivity"] >= TARGET["seen"]),
+    ("connectivity, maze", f">= {aim(TARGET['maze'])}", pct(fam_conn["maze"]),
+     fam_conn["maze"] >= TARGET["maze"]),
+    ("connectivity, unseen families", f">= {aim(TARGET['unseen'])}",
+     pct(unseen["connectivity"]), unseen["connectivity"] >= TARGET["unseen"]),
+    ("optimal path inside the region", f">= {aim(TARGET['optimal_inside'])} on both",
      f"{pct(seen['optimal_path_share'])} / {pct(unseen['optimal_path_share'])}",
-     min(seen["optimal_path_share"], unseen["optimal_path_share"]) >= 0.9),
-    ("region area / ground truth's", "<= 1.5x", f"{area_ratio[0]:.2f}x / {area_ratio[1]:.2f}x",
-     max(area_ratio) <= 1.5),
-    ("inference on 2 cores", "<= 30 ms", f"{guidance_ms[0]:.1f} / {guidance_ms[1]:.1f} ms",
-     max(guidance_ms) <= 30),
-    ("the shipped model's training run on 2 cores", "<= 3 h",
+     min(seen["optimal_path_share"], unseen["optimal_path_share"]) >= TARGET["optimal_inside"]),
+    ("region area / ground truth's", f"<= {TARGET['area_ratio']}x",
+     f"{area_ratio[0]:.2f}x / {area_ratio[1]:.2f}x", max(area_ratio) <= TARGET["area_ratio"]),
+    ("inference on 2 cores", f"<= {TARGET['inference_ms']} ms",
+     f"{guidance_ms[0]:.1f} / {guidance_ms[1]:.1f} ms", max(guidance_ms) <= TARGET["inference_ms"]),
+    ("the shipped model's training run on 2 cores", f"<= {TARGET['train_hours']} h",
      f"{model['train_hours']:.2f} h ({model['maps']} maps x {epochs_done} epochs)",
-     model["train_hours"] <= 3),
+     model["train_hours"] <= TARGET["train_hours"]),
 ]
 if large_guidance:
     cost, time = large_guidance
@@ -512,7 +529,7 @@ statistics stay active as in the paper (seeded, so a rerun gives the same table)
 | pathgan, SAGAN model (64 px maps) | 65.8% | 54.5% |
 | pathgan, pix2pix model (64 px maps) | 65.4% | 67.4% |
 | **cganrrt, default model, region grown {grow} px (the default)** | **{pct(seen['connectivity'])}** | **{pct(unseen['connectivity'])}** |
-{variant_rows}{paper_rows}| target (issue #16) | >= 95% | >= 92% |
+{variant_rows}{paper_rows}| target (issue #16) | >= {aim(TARGET['seen'])} | >= {aim(TARGET['unseen'])} |
 
 Region scores against the ground truth (the union of 50 RRT paths; IoU and Dice score the
 generator's output itself, before growth), the share of the exact optimal path inside the predicted
@@ -563,9 +580,9 @@ results_charts.convergence_chart(bench, images / "convergence.png")
 connectivity_evals = {"default model": ev}
 if paper_ev:
     connectivity_evals["paper-faithful model"] = paper_ev
-corridor_eval = results / "eval_corridor/eval.json"
-if corridor_eval.exists():
-    connectivity_evals["corridor (classical)"] = json.loads(corridor_eval.read_text())
+corridor_ev = eval_record("eval_corridor")
+if corridor_ev:
+    connectivity_evals["corridor (classical)"] = corridor_ev
 results_charts.connectivity_chart(connectivity_evals, images / "connectivity.png")
 (root / "docs/RESULTS.md").write_text(doc)
 print(f"results_doc: wrote docs/RESULTS.md ({epochs_done} epochs, {problems} problems x {seeds} seeds)")
