@@ -249,9 +249,13 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
 py::array_t<float> predict(const py::object& map_arg, const py::object& start,
                            const py::object& goal, std::optional<std::string> model, int samples,
                            std::uint64_t seed, bool deterministic, const std::string& reduction,
-                           int region_grow, bool region_connect) {
+                           std::optional<double> threshold, int region_grow, bool region_connect) {
   if (samples < 1 || samples > 64) {
     throw core::InputError("samples: expected 1 to 64, got " + std::to_string(samples));
+  }
+  if (threshold && !(*threshold >= 0.01 && *threshold <= 0.99)) {
+    throw core::InputError("threshold: expected a number from 0.01 to 0.99, got " +
+                           std::to_string(*threshold));
   }
   if (region_grow < 0 || region_grow > 64) {
     throw core::InputError("region_grow: expected 0 to 64 model pixels, got " +
@@ -271,13 +275,14 @@ py::array_t<float> predict(const py::object& map_arg, const py::object& start,
   source_options.cgan.dropout = !deterministic;
   source_options.cgan.batch_stats = !deterministic;
   source_options.cgan.reduction = *reduction_kind;
+  source_options.cgan.threshold = threshold;
 
   guided::Region region;
   {
     const py::gil_scoped_release release;
     // The generator's settings are part of the source, so a non-default one is made per call.
     const bool defaults =
-        samples == 1 && !deterministic && *reduction_kind == guided::Reduction::kAny;
+        samples == 1 && !deterministic && *reduction_kind == guided::Reduction::kAny && !threshold;
     SourceLease lease;
     if (defaults) {
       lease = lease_source(source_options);
@@ -395,9 +400,11 @@ PYBIND11_MODULE(cganrrt, m) {
         "own for rrt, rrtstar or informed-rrtstar, drawn from with probability guidance_share.");
   m.def("predict", &predict, "map"_a, "start"_a, "goal"_a, py::kw_only(), "model"_a = py::none(),
         "samples"_a = 1, "seed"_a = 1, "deterministic"_a = false, "reduction"_a = "any",
-        "region_grow"_a = guided::kValidatedGrowPx, "region_connect"_a = true,
+        "threshold"_a = py::none(), "region_grow"_a = guided::kValidatedGrowPx,
+        "region_connect"_a = true,
         "The generator's region as the planner samples it: float32 (H, W) weight, 0 = never "
-        "sampled (the same as `cganrrt plan --heatmap` for the same seed and options).");
+        "sampled (the same as `cganrrt plan --heatmap` for the same seed and options). "
+        "threshold: the probability head's region threshold (default: the one in gen.pt).");
   m.def("optimum", &optimum, "map"_a, "start"_a, "goal"_a, py::kw_only(),
         "time_limit"_a = planner::kPlanOptimumSeconds,
         "The exact shortest collision-free path: (length, float64 (N, 2) path); (inf, empty) "

@@ -7,6 +7,7 @@ add_executable(cganrrt
   plan_command.cpp
   point_arg.cpp
   progress.cpp
+  region_scoring.cpp
   report.cpp
 )
 target_link_libraries(cganrrt PRIVATE cganrrt::datagen cganrrt::guided CLI11::CLI11 spdlog::spdlog
@@ -14,7 +15,7 @@ target_link_libraries(cganrrt PRIVATE cganrrt::datagen cganrrt::guided CLI11::CL
 cganrrt_set_warnings(cganrrt)
 target_compile_definitions(cganrrt PRIVATE CGANRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CGANRRT_WITH_TORCH)
-  target_sources(cganrrt PRIVATE train_command.cpp)
+  target_sources(cganrrt PRIVATE calibrate_command.cpp train_command.cpp)
   target_link_libraries(cganrrt PRIVATE cganrrt::gan)
   target_compile_definitions(cganrrt PRIVATE CGANRRT_WITH_TORCH)
 endif()

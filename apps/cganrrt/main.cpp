@@ -12,6 +12,7 @@
 #include "makemap_command.hpp"
 #include "plan_command.hpp"
 #ifdef CGANRRT_WITH_TORCH
+#include "calibrate_command.hpp"
 #include "train_command.hpp"
 #endif
 
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   cganrrt::apps::setup_bench_command(app);
 #ifdef CGANRRT_WITH_TORCH
   cganrrt::apps::setup_train_command(app);
+  cganrrt::apps::setup_calibrate_command(app);
 #endif
   try {
     app.parse(argc, argv);

@@ -4,6 +4,7 @@
 // becomes its input, and how a region becomes the sampled one.
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 
 #include "cganrrt/core/enum.hpp"
@@ -26,6 +27,7 @@ struct ModelOptions {
   // (docs/gan.md: maze nodes to 1% 0.92 -> 0.52 of RRT*'s).
   std::string region_connect = "on";
   double corridor_slack = guided::CorridorOptions{}.slack;
+  std::optional<double> threshold;  // unset: the model's own (gen.pt metadata)
 };
 
 inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
@@ -52,6 +54,12 @@ inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
                  "resolution) or tiled (one pass per model-sized tile)")
       ->capture_default_str()
       ->check(cli::one_of<guided::ViewMode>());
+  cmd.add_option_function<double>(
+         "--region-threshold", [&o](double t) { o.threshold = t; },
+         "Probability-head models: the region is where the path probability is at least "
+         "this (default: the threshold in gen.pt, chosen on validation maps by cganrrt "
+         "calibrate or the trainer)")
+      ->check(cli::range(0.01, 0.99));
   cmd.add_option("--region-grow", o.region_grow,
                  "Grow the predicted region by this many model pixels through free space before "
                  "sampling from it (0 = the paper's region; 2 was chosen on validation maps)")
@@ -82,6 +90,7 @@ inline guided::SourceOptions source_options(guided::GuidanceKind kind, const Mod
   s.cgan.mirrored = o.mirrored;
   s.cgan.reduction = *core::parse_enum<guided::Reduction>(o.reduction);
   s.cgan.view = *core::parse_enum<guided::ViewMode>(o.view);
+  s.cgan.threshold = o.threshold;
   s.corridor.slack = o.corridor_slack;
   s.file = file;
   return s;

@@ -60,6 +60,7 @@ struct Meta {
   std::string dropout_rule;
   std::string colors;
   TrainingRecord training;
+  CalibrationRecord calibration;
   template <class A>
   void serialize(A& a) {
     a.visit("format", format);
@@ -68,28 +69,19 @@ struct Meta {
     a.visit("dropout_rule", dropout_rule);
     a.visit("colors", colors);
     a.visit("training", training);
+    a.visit("calibration", calibration);
   }
 };
-}  // namespace
 
-std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training) {
-  Meta meta{"cganrrt-generator",
-            1,
-            config,
-            "dropout in the three decoder blocks after the innermost one",
-            "RGB, N x 3 x H x W in [-1, 1]; input: free white, obstacles black, start red disc, "
-            "goal blue disc, then the channels model.input_* switch on (start and goal distances, "
-            "clearance, x and y; see gan::extra_input_channels); output: with model.head rgb, the "
-            "input's RGB with the predicted path region green; with probability, N x 1 x H x W, "
-            "the path probability, the region where it is at least model.threshold",
-            training};
+std::string to_json(Meta& meta) {
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
   JsonWriter writer(out);
   meta.serialize(writer);
   return out.dump(2);
 }
 
-ModelConfig parse_generator_metadata(const std::string& json, const std::string& source) {
+// The metadata read and checked; `source` names the file in errors.
+Meta parse_meta(const std::string& json, const std::string& source) {
   // JSON is YAML, so the strict config reader checks every key and value.
   Meta meta;
   try {
@@ -110,7 +102,47 @@ ModelConfig parse_generator_metadata(const std::string& json, const std::string&
   } catch (const core::ConfigError& e) {
     throw core::InputError(e.what());
   }
-  return meta.model;
+  return meta;
+}
+}  // namespace
+
+std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training) {
+  Meta meta{"cganrrt-generator",
+            1,
+            config,
+            "dropout in the three decoder blocks after the innermost one",
+            "RGB, N x 3 x H x W in [-1, 1]; input: free white, obstacles black, start red disc, "
+            "goal blue disc, then the channels model.input_* switch on (start and goal distances, "
+            "clearance, x and y; see gan::extra_input_channels); output: with model.head rgb, the "
+            "input's RGB with the predicted path region green; with probability, N x 1 x H x W, "
+            "the path probability, the region where it is at least model.threshold",
+            training,
+            {}};
+  if (config.head == HeadKind::kRgb) {
+    meta.calibration.rule = "none: the rgb head's region is its green pixels";
+  }
+  return to_json(meta);
+}
+
+ModelConfig parse_generator_metadata(const std::string& json, const std::string& source) {
+  return parse_meta(json, source).model;
+}
+
+std::string calibrated_metadata(const std::string& json, const std::string& source,
+                                double threshold, const CalibrationRecord& record) {
+  Meta meta = parse_meta(json, source);
+  if (meta.model.head != HeadKind::kProbability) {
+    throw core::InputError(source +
+                           ": the model has the rgb head, whose region has no threshold "
+                           "to calibrate (only model.head probability has one)");
+  }
+  if (!(threshold > 0 && threshold < 1)) {
+    throw core::InputError(source + ": a region threshold must lie in (0, 1), got " +
+                           std::to_string(threshold));
+  }
+  meta.model.threshold = threshold;
+  meta.calibration = record;
+  return to_json(meta);
 }
 
 }  // namespace cganrrt::gan

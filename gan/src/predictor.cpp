@@ -50,7 +50,42 @@ void check_shape(const torch::jit::Module& m, const std::string& name,
   }
   throw core::InputError(source + ": tensor " + name + " is missing; not a cganrrt generator");
 }
+
+// The TorchScript module in `path` and its cganrrt metadata text.
+torch::jit::Module load_module(const std::string& path, torch::Device device,
+                               std::string& metadata) {
+  torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
+  torch::jit::Module module;
+  try {
+    module = torch::jit::load(path, device, extra);
+  } catch (const c10::Error& e) {
+    const std::string what = e.what_without_backtrace();
+    throw core::InputError(path + ": not a readable TorchScript model (truncated or foreign?): " +
+                           what.substr(0, what.find('\n')));
+  } catch (const std::exception& e) {
+    throw core::InputError(path + ": not a readable TorchScript model: " + e.what());
+  }
+  metadata = extra["cganrrt.json"];
+  if (metadata.empty()) {
+    throw core::InputError(path +
+                           ": TorchScript without cganrrt metadata; not a cganrrt generator");
+  }
+  return module;
+}
 }  // namespace
+
+void write_calibrated(const std::string& in, const std::string& out, double threshold,
+                      const CalibrationRecord& record) {
+  Predictor::load(in);  // refuses what a planner would refuse, shapes included
+  core::check_writable(out);
+  std::string metadata;
+  torch::jit::Module module = load_module(in, torch::kCPU, metadata);
+  torch::jit::ExtraFilesMap extra{
+      {"cganrrt.json", calibrated_metadata(metadata, in, threshold, record)}};
+  std::ostringstream bytes;
+  module.save(bytes, extra);
+  core::write_file_atomic(out, bytes.str());
+}
 
 Predictor Predictor::load(const std::string& path, const std::string& device) {
   if (!std::filesystem::is_regular_file(path)) {
@@ -66,21 +101,9 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
   } catch (const c10::Error&) {
     throw core::InputError("--device: '" + device + "' is not a device (cpu or cuda)");
   }
-  torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
-  try {
-    impl->module = torch::jit::load(path, impl->device, extra);
-  } catch (const c10::Error& e) {
-    const std::string what = e.what_without_backtrace();
-    throw core::InputError(path + ": not a readable TorchScript model (truncated or foreign?): " +
-                           what.substr(0, what.find('\n')));
-  } catch (const std::exception& e) {
-    throw core::InputError(path + ": not a readable TorchScript model: " + e.what());
-  }
-  if (extra["cganrrt.json"].empty()) {
-    throw core::InputError(path +
-                           ": TorchScript without cganrrt metadata; not a cganrrt generator");
-  }
-  impl->config = parse_generator_metadata(extra["cganrrt.json"], path);
+  std::string metadata;
+  impl->module = load_module(path, impl->device, metadata);
+  impl->config = parse_generator_metadata(metadata, path);
   const ModelConfig& c = impl->config;
   check_shape(impl->module, "down0_weight", {c.ngf, c.in_channels(), 4, 4}, path);
   check_shape(impl->module, "up0_weight", {2 * c.ngf, c.out_channels(), 4, 4}, path);
@@ -120,6 +143,19 @@ void Predictor::set_inference_modes(bool dropout, bool batch_stats) {
   };
   set(impl_->module);
   if (impl_->multi_threaded) set(*impl_->multi_threaded);
+}
+
+void Predictor::set_threshold(double threshold) {
+  if (impl_->config.head != HeadKind::kProbability) {
+    throw core::InputError(
+        "a region threshold needs a model with the probability head; this "
+        "one has the rgb head (its region is its green pixels)");
+  }
+  if (!(threshold > 0 && threshold < 1)) {
+    throw core::InputError("a region threshold must lie in (0, 1), got " +
+                           std::to_string(threshold));
+  }
+  impl_->config.threshold = threshold;
 }
 
 void Predictor::seed(std::uint64_t seed) { torch::manual_seed(seed); }

@@ -80,6 +80,13 @@ CganSource::CganSource(const CganOptions& options)
   CGANRRT_CHECK(options.samples >= 1, "samples must be at least 1, got " << options.samples);
   impl_ = std::make_unique<Impl>(Impl{gan::Predictor::load(path_, options.device), options});
   impl_->predictor.set_inference_modes(options.dropout, options.batch_stats);
+  if (options.threshold) {
+    try {
+      impl_->predictor.set_threshold(*options.threshold);
+    } catch (const core::InputError& e) {
+      throw core::InputError(path_ + ": " + e.what());
+    }
+  }
   if (options.view == ViewMode::kTiled && impl_->predictor.config().input_start_goal) {
     throw core::InputError(path_ +
                            ": this model takes start and goal channels, which a tile without "

@@ -238,6 +238,27 @@ if(CGANRRT_WITH_TORCH)
     COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --iterations 3000 --json ${OUT}/cgan.json --heatmap ${OUT}/cgan_heat.png --image ${OUT}/cgan.png && grep -q inference_s ${OUT}/cgan.json && grep -q '\"region_grow\": 2' ${OUT}/cgan.json && test -s ${OUT}/cgan_heat.png && echo cgan-ok")
   set_tests_properties(cli.plan_cgan PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "cgan-ok"
                        FIXTURES_REQUIRED tiny_model)
+  # Calibrating the bundled (probability-head) model's threshold on the tiny dataset's validation
+  # maps: the choice follows the sweep, the written gen.pt carries it, and eval of that gen.pt
+  # reproduces the chosen row.
+  set(BUNDLED ${PROJECT_SOURCE_DIR}/models/default/gen.pt)
+  add_test(NAME cli.calibrate
+    COMMAND sh -c "rm -rf ${OUT}/cal && mkdir -p ${OUT}/cal && $<TARGET_FILE:cganrrt> calibrate --model ${BUNDLED} --data ${OUT}/ds64 --thresholds 0.3,0.5,0.7,0.9 --max-area-ratio 3 --out ${OUT}/cal/gen.pt --report ${OUT}/cal && $<TARGET_FILE:cganrrt> eval --data ${OUT}/ds64 --splits val --model ${OUT}/cal/gen.pt --grid 0 --out ${OUT}/cal/eval && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate.py ${OUT}/cal/calibrate.json ${OUT}/cal/gen.pt ${OUT}/cal/eval/eval.json")
+  set_tests_properties(cli.calibrate PROPERTIES LABELS integration
+                       PASS_REGULAR_EXPRESSION "calibrate-ok" FIXTURES_REQUIRED tiny_model)
+  # A cap no threshold meets writes no model; the rgb head has no threshold to calibrate or set.
+  cganrrt_cli_test(calibrate_cap_unmet 1 "no threshold keeps the region within 0.01"
+    ABSENT ${OUT}/cal_unmet.pt
+    calibrate --model ${BUNDLED} --data ${OUT}/ds64 --thresholds 0.5,0.9 --max-area-ratio 0.01 --out ${OUT}/cal_unmet.pt --report ${OUT}/cal_unmet)
+  cganrrt_cli_test(calibrate_rgb_head 1 "run64/gen.pt: a region threshold needs a model with the probability head"
+    ABSENT ${OUT}/cal_rgb.pt
+    calibrate --model ${OUT}/run64/gen.pt --data ${OUT}/ds64 --out ${OUT}/cal_rgb.pt --report ${OUT}/cal_rgb)
+  cganrrt_cli_test(plan_threshold_rgb_head 1 "a region threshold needs a model with the probability head"
+    plan ${WALL} --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --region-threshold 0.5)
+  set_tests_properties(cli.calibrate_cap_unmet cli.calibrate_rgb_head cli.plan_threshold_rgb_head
+                       PROPERTIES FIXTURES_REQUIRED tiny_model)
+  cganrrt_cli_test(plan_threshold_range 2 "--region-threshold: expected a number from 0.01 to 0.99, got '1.5'"
+    plan ${WALL} --planner cgan-rrtstar --region-threshold 1.5)
   # The prediction overlapped with planning (the bundled model, so the region is not empty): the
   # planner switches to guided samples once it is ready.
   set(GUIDED_CHECKS scale=1)

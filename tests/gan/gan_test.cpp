@@ -2,6 +2,7 @@
 #include <torch/script.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -402,6 +403,79 @@ TEST_F(Gan, ProbabilityHeadTrainsExportsAndPredictsItsThresholdedRegion) {
     // Threshold 0 takes every pixel; a fresh generator's sigmoid stays below 1.
     EXPECT_EQ(green, threshold == 0.0 ? 64u * 64u : 0u) << threshold;
   }
+}
+
+// cganrrt calibrate's writer: the copy carries the new threshold and its record, keeps the other
+// metadata and the weights, and predicts what the original predicts with that threshold set.
+TEST_F(Gan, CalibratedCopyCarriesItsThresholdAndPredictsLikeTheOverride) {
+  ModelConfig m = tiny_model();
+  m.head = HeadKind::kProbability;
+  UNetGenerator g(m);
+  init_weights(*g, 2);
+  export_generator(g, path("cal_in.pt"), TrainingRecord{2, 4, 1, TargetKind::kPaths, 0.1});
+  core::RgbImage input = core::render_map(core::OccupancyGrid(64, 64));
+  core::draw_problem(input, {10, 10}, {50, 50}, 3);
+  // The median probability as the threshold, so that the region is neither empty nor everything.
+  Predictor in = Predictor::load(path("cal_in.pt"));
+  in.set_inference_modes(false, false);
+  std::vector<float> p;
+  {
+    g->eval();
+    g->set_inference_modes(false, false);
+    torch::NoGradGuard no_grad;
+    torch::Tensor x = torch::zeros({1, 3, 64, 64});
+    for (int y = 0; y < 64; ++y) {
+      for (int px = 0; px < 64; ++px) {
+        const core::Rgb c = input.at(px, y);
+        x[0][0][y][px] = c.r / 127.5 - 1;
+        x[0][1][y][px] = c.g / 127.5 - 1;
+        x[0][2][y][px] = c.b / 127.5 - 1;
+      }
+    }
+    const torch::Tensor y = g->forward(x).flatten().contiguous();
+    p.assign(y.data_ptr<float>(), y.data_ptr<float>() + y.numel());
+  }
+  std::nth_element(p.begin(), p.begin() + p.size() / 2, p.end());
+  const double t = p[p.size() / 2];
+  CalibrationRecord record;
+  record.rule = "test rule";
+  record.split = "val";
+  record.maps = 7;
+  record.connectivity = 0.75;
+  record.region_ratio = 1.25;
+  write_calibrated(path("cal_in.pt"), path("cal_out.pt"), t, record);
+  torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
+  torch::jit::load(path("cal_out.pt"), torch::kCPU, extra);
+  const std::string& meta = extra["cganrrt.json"];
+  for (const char* kept :
+       {"\"world_size\": 2", "\"rule\": \"test rule\"", "\"maps\": 7", "\"split\": \"val\""}) {
+    EXPECT_NE(meta.find(kept), std::string::npos) << kept << "\n" << meta;
+  }
+  Predictor out = Predictor::load(path("cal_out.pt"));
+  EXPECT_DOUBLE_EQ(out.config().threshold, t);
+  out.set_inference_modes(false, false);
+  in.set_threshold(t);
+  const core::RgbImage a = in.predict(input);
+  const core::RgbImage b = out.predict(input);
+  EXPECT_EQ(a.pixels, b.pixels);
+  std::size_t green = 0;
+  for (int y = 0; y < 64; ++y) {
+    for (int px = 0; px < 64; ++px) green += b.at(px, y) == core::colors::kPath ? 1 : 0;
+  }
+  EXPECT_GT(green, 0u);
+  EXPECT_LT(green, 64u * 64u);
+  // In place, a second time: the file stays a loadable generator with the newer threshold.
+  write_calibrated(path("cal_out.pt"), path("cal_out.pt"), 0.25, record);
+  EXPECT_DOUBLE_EQ(Predictor::load(path("cal_out.pt")).config().threshold, 0.25);
+  // Refused: thresholds outside (0, 1), and the rgb head, whose region has no threshold.
+  EXPECT_THROW(in.set_threshold(1.0), core::InputError);
+  EXPECT_THROW(write_calibrated(path("cal_in.pt"), path("bad.pt"), 0.0, record), core::InputError);
+  UNetGenerator rgb(tiny_model());
+  init_weights(*rgb, 2);
+  export_generator(rgb, path("rgb.pt"));
+  EXPECT_THROW(write_calibrated(path("rgb.pt"), path("bad.pt"), 0.5, record), core::InputError);
+  EXPECT_THROW(Predictor::load(path("rgb.pt")).set_threshold(0.5), core::InputError);
+  EXPECT_FALSE(std::filesystem::exists(path("bad.pt")));
 }
 
 // Two runs logged the same losses and exported the same generator.

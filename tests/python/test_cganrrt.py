@@ -87,6 +87,24 @@ def test_predict_matches_the_cli_heatmap(tmp_path):
     np.testing.assert_array_equal(mine, cli)
 
 
+def test_region_threshold_nests_and_matches_the_cli(tmp_path):
+    # The bundled model has the probability head: a lower threshold's region holds a higher one's.
+    lo, hi = (cganrrt.predict(EXAMPLE, START, GOAL, seed=5, deterministic=True, threshold=t,
+                              region_grow=0, region_connect=False) for t in (0.3, 0.8))
+    assert (hi > 0).sum() > 100
+    assert not ((hi > 0) & ~(lo > 0)).any()
+    assert (lo > 0).sum() > (hi > 0).sum()
+    heat = tmp_path / "heat.png"
+    run_cli(tmp_path, "--planner", "cgan-rrtstar", "--seed", "5", "--iterations", "10",
+            "--region-threshold", "0.3", "--heatmap", str(heat))
+    cli = np.array(Image.open(heat))
+    w = cganrrt.predict(EXAMPLE, START, GOAL, seed=5, threshold=0.3)
+    mine = (np.float32(255) * np.minimum(w, np.float32(1))).astype(np.uint8)
+    np.testing.assert_array_equal(mine, cli)
+    with pytest.raises(ValueError, match="threshold: expected a number from 0.01 to 0.99"):
+        cganrrt.predict(EXAMPLE, START, GOAL, threshold=1.5)
+
+
 def test_bring_your_own_guidance_is_sampled():
     m = wall_map()
     weight = np.zeros(m.shape, dtype=np.float32)

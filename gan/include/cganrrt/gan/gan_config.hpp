@@ -169,6 +169,27 @@ struct TrainingRecord {
   }
 };
 
+// How a probability-head generator's region threshold was chosen, kept in gen.pt's metadata
+// ("calibration"). The trainer's own choice is the default; `cganrrt calibrate` rewrites it after
+// a sweep on a dataset split (gan::write_calibrated).
+struct CalibrationRecord {
+  std::string rule = "trainer: the best mean IoU of 0.1 ... 0.9 on its validation samples";
+  std::string data;   // the dataset directory of the sweep; empty for the trainer's choice
+  std::string split;  // its split
+  int maps = 0;
+  double connectivity = 0;  // the chosen threshold's scores there
+  double region_ratio = 0;  // mean region area / mean ground-truth area
+  template <class A>
+  void serialize(A& a) {
+    a.visit("rule", rule);
+    a.visit("data", data);
+    a.visit("split", split);
+    a.visit("maps", maps, core::non_negative());
+    a.visit("connectivity", connectivity, core::between(0, 1));
+    a.visit("region_ratio", region_ratio, core::non_negative());
+  }
+};
+
 struct GanConfig {
   ModelConfig model;
   TrainConfig train;
@@ -186,5 +207,11 @@ std::string generator_metadata(const ModelConfig& config, const TrainingRecord& 
 // Parses and checks gen.pt metadata (JSON); `source` names the file in errors. Throws
 // core::InputError for anything that is not the metadata of a cganrrt generator.
 ModelConfig parse_generator_metadata(const std::string& json, const std::string& source);
+
+// The same metadata with model.threshold = `threshold` and `record` as its calibration; every
+// other field as it was. Throws core::InputError as parse_generator_metadata does, and for a
+// generator without the probability head (its region has no threshold).
+std::string calibrated_metadata(const std::string& json, const std::string& source,
+                                double threshold, const CalibrationRecord& record);
 
 }  // namespace cganrrt::gan

@@ -24,6 +24,9 @@ class Predictor {
   // of sides that are multiples of it (one fully convolutional pass).
   core::RgbImage predict(const core::RgbImage& input);
   void set_inference_modes(bool dropout, bool batch_stats);
+  // The probability head's region threshold for the predictions that follow (gen.pt carries the
+  // one it was calibrated with). Throws core::InputError for the rgb head and outside (0, 1).
+  void set_threshold(double threshold);
   // Seeds the dropout noise, so a prediction can be repeated.
   static void seed(std::uint64_t seed);
   // One prediction on a blank image: the first forward pass on a thread sets up LibTorch's kernels
@@ -41,5 +44,12 @@ class Predictor {
   explicit Predictor(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// Writes a copy of the generator `in` as `out` (atomically; `out` may be `in`) whose metadata has
+// model.threshold = `threshold` and `record` as its calibration (cganrrt calibrate). Throws
+// core::InputError naming the file for anything Predictor::load refuses, for the rgb head and
+// for a threshold outside (0, 1).
+void write_calibrated(const std::string& in, const std::string& out, double threshold,
+                      const CalibrationRecord& record);
 
 }  // namespace cganrrt::gan

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cganrrt/guided/model_view.hpp"
@@ -25,6 +26,9 @@ struct CganOptions {
   // (none, left-right, upside down, both, then the same four followed by a transpose) and its
   // output is taken back before merging, so the samples err in different places.
   bool mirrored = false;
+  // The probability head's region threshold; unset: the one in gen.pt's metadata (chosen on
+  // validation maps, see cganrrt calibrate). The rgb head has none (core::InputError).
+  std::optional<double> threshold;
   Reduction reduction = Reduction::kAny;  // how a map larger than the model is reduced
   ViewMode view = ViewMode::kReduced;     // or a native or tiled pass on large maps
 };

@@ -1,0 +1,66 @@
+#pragma once
+
+// The paper's connectivity test and the region scores, map by map over a dataset: what
+// `cganrrt eval` reports and `cganrrt calibrate` sweeps.
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/datagen/dataset_reader.hpp"
+#include "cganrrt/gan/metrics.hpp"
+#include "cganrrt/guided/region.hpp"
+
+namespace cganrrt::apps {
+
+// One map's scores.
+struct MapScores {
+  bool connected = false;          // the source's own region (grown, not bridged): its score
+  bool connected_bridged = false;  // after the bridge (a planner feature, not the source's score)
+  gan::RegionScores region;
+  double optimum_inside = 0;  // share of the exact optimal path inside the region
+  double guidance_s = 0;
+  double area = 0;        // the region's share of the free space
+  double truth_area = 0;  // the ground truth's
+  std::size_t bridge_px = 0;
+};
+
+// The scores of a set of maps, summed.
+struct Tally {
+  int n = 0;
+  int connected = 0;
+  int connected_bridged = 0;
+  double iou = 0, dice = 0, share = 0, guidance = 0, area = 0, truth_area = 0, bridge = 0;
+  int share90 = 0;
+  void add(const MapScores& m);
+  double connectivity() const { return n == 0 ? 0.0 : static_cast<double>(connected) / n; }
+  // Mean region area over mean ground-truth area (issue #16's "region area" target).
+  double area_ratio() const { return truth_area > 0 ? area / truth_area : 0.0; }
+  nlohmann::json json() const;  // the means
+};
+
+struct ScoringOptions {
+  double scale = 1.0;  // each map scaled by this first (nearest neighbour)
+  std::size_t rrt_iterations = 20000;
+  std::uint64_t seed = 1;      // of the RRT runs and of the dropout noise (per map)
+  int grid_per_family = 0;     // rows of input | truth | prediction kept per family
+  std::string label = "eval";  // the progress bar's
+};
+
+struct Scores {
+  std::map<std::string, Tally> by_split;
+  std::map<std::string, Tally> by_family;
+  std::map<std::string, std::vector<core::RgbImage>> grid_rows;  // per family
+};
+
+// Scores `source`'s region on every entry: grown by `shaping` but never bridged for the
+// connectivity test (the bridge is scored on its own, as "bridged"). The same options give the
+// same scores (the dropout noise is seeded per map).
+Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
+                     guided::RegionSource& source, guided::RegionShaping shaping,
+                     const ScoringOptions& options);
+
+}  // namespace cganrrt::apps
