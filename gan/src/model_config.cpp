@@ -128,17 +128,25 @@ ModelConfig parse_generator_metadata(const std::string& json, const std::string&
   return parse_meta(json, source).model;
 }
 
+void check_region_threshold(const ModelConfig& config, double threshold) {
+  if (config.head != HeadKind::kProbability) {
+    throw core::InputError(
+        "a region threshold needs a model with the probability head; this "
+        "one has the rgb head (its region is its green pixels)");
+  }
+  if (!(threshold > 0 && threshold < 1)) {
+    throw core::InputError("a region threshold must lie in (0, 1), got " +
+                           std::to_string(threshold));
+  }
+}
+
 std::string calibrated_metadata(const std::string& json, const std::string& source,
                                 double threshold, const CalibrationRecord& record) {
   Meta meta = parse_meta(json, source);
-  if (meta.model.head != HeadKind::kProbability) {
-    throw core::InputError(source +
-                           ": the model has the rgb head, whose region has no threshold "
-                           "to calibrate (only model.head probability has one)");
-  }
-  if (!(threshold > 0 && threshold < 1)) {
-    throw core::InputError(source + ": a region threshold must lie in (0, 1), got " +
-                           std::to_string(threshold));
+  try {
+    check_region_threshold(meta.model, threshold);
+  } catch (const core::InputError& e) {
+    throw core::InputError(source + ": " + e.what());
   }
   meta.model.threshold = threshold;
   meta.calibration = record;

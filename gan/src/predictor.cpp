@@ -146,15 +146,7 @@ void Predictor::set_inference_modes(bool dropout, bool batch_stats) {
 }
 
 void Predictor::set_threshold(double threshold) {
-  if (impl_->config.head != HeadKind::kProbability) {
-    throw core::InputError(
-        "a region threshold needs a model with the probability head; this "
-        "one has the rgb head (its region is its green pixels)");
-  }
-  if (!(threshold > 0 && threshold < 1)) {
-    throw core::InputError("a region threshold must lie in (0, 1), got " +
-                           std::to_string(threshold));
-  }
+  check_region_threshold(impl_->config, threshold);
   impl_->config.threshold = threshold;
 }
 

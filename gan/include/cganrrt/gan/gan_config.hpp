@@ -208,9 +208,13 @@ std::string generator_metadata(const ModelConfig& config, const TrainingRecord& 
 // core::InputError for anything that is not the metadata of a cganrrt generator.
 ModelConfig parse_generator_metadata(const std::string& json, const std::string& source);
 
+// Throws core::InputError unless `config` has the probability head and 0 < threshold < 1: the
+// rgb head's region is its green pixels, with no threshold to set.
+void check_region_threshold(const ModelConfig& config, double threshold);
+
 // The same metadata with model.threshold = `threshold` and `record` as its calibration; every
-// other field as it was. Throws core::InputError as parse_generator_metadata does, and for a
-// generator without the probability head (its region has no threshold).
+// other field as it was. Throws core::InputError as parse_generator_metadata and
+// check_region_threshold do, naming `source`.
 std::string calibrated_metadata(const std::string& json, const std::string& source,
                                 double threshold, const CalibrationRecord& record);
 
