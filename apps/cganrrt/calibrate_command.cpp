@@ -61,7 +61,7 @@ std::string table(const std::vector<Candidate>& candidates, std::size_t chosen, 
   const auto& families = candidates.front().scores.by_family;
   for (const auto& [family, t] : families) md << " | " << family;
   md << " | optimal path inside | region / truth | IoU |\n|---|---";
-  for (std::size_t i = 0; i < families.size() + 4; ++i) md << "|---";
+  for (std::size_t i = 0; i < families.size() + 3; ++i) md << "|---";
   md << "|\n";
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const Candidate& c = candidates[i];
