@@ -56,9 +56,18 @@ def model_history(directory):
     m, t = config["model"], config["train"]
     with open(directory / "losses.csv") as f:
         epochs = list(csv.DictReader(f))
+    # A run started from another run's weights (cganrrt train --init) ships that run's history
+    # too, as init_losses.csv and init_config.yaml: its epochs come first and count as training.
+    earlier, earlier_total = [], 0
+    if (directory / "init_losses.csv").exists():
+        with open(directory / "init_losses.csv") as f:
+            earlier = list(csv.DictReader(f))
+        ti = read_config(directory / "init_config.yaml")["train"]
+        earlier_total = int(ti["epochs"]) + int(ti.get("epochs_decay", 0))
     select_by = t.get("select_by", "iou")
     score = [float(e["val_connectivity"] if select_by == "connectivity" else e["val_iou"])
-             for e in epochs]
+             for e in earlier + epochs]
+    own = range(len(earlier), len(score))  # the epochs this run could keep
     head = m.get("head", "image")
     if head == "probability":
         loss = ("a one-channel path probability trained with weighted BCE + Dice" +
@@ -79,12 +88,12 @@ def model_history(directory):
     return {
         "describe": (f"{m['image_size']} px U-Net ngf {m['ngf']}, {m['levels']} levels, {loss}, "
                      f"trained on {subset} paper preset's {PAPER_TRAIN_MAPS:,} training maps"),
-        "epochs_done": len(epochs),
-        "total_epochs": int(t["epochs"]) + int(t.get("epochs_decay", 0)),
+        "epochs_done": len(earlier) + len(epochs),
+        "total_epochs": earlier_total + int(t["epochs"]) + int(t.get("epochs_decay", 0)),
         "select_by": "validation connectivity" if select_by == "connectivity" else "validation IoU",
         "scores": score,
-        "best_epoch": 1 + max(range(len(score)), key=lambda i: score[i]),  # first of equal bests
-        "train_hours": sum(float(e["seconds"]) for e in epochs) / 3600,
+        "best_epoch": 1 + max(own, key=lambda i: score[i]),  # first of equal bests
+        "train_hours": sum(float(e["seconds"]) for e in earlier + epochs) / 3600,
         "maps": f"{maps:,}",
         "threshold_note": threshold_note,
         # A threshold calibrated for connectivity widens the region, which costs planner nodes.
