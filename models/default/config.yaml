@@ -17,9 +17,9 @@ model:
 train:
   data: "data/paper"
   batch_size: 4
-  epochs: 6
+  epochs: 2
   epochs_decay: 4
-  lr: 2e-04
+  lr: 1e-04
   beta1: 0.5
   beta2: 0.999
   lambda_l1: 100
@@ -30,7 +30,7 @@ train:
   transpose: false
   threads: 1
   loader_threads: 1
-  seed: 1
+  seed: 2
   max_train_samples: 0
   val_samples: 128
   select_by: "iou"
