@@ -96,6 +96,8 @@ def model_history(directory):
         "train_hours": sum(float(e["seconds"]) for e in earlier + epochs) / 3600,
         "maps": f"{maps:,}",
         "threshold_note": threshold_note,
+        "history_files": " then ".join(f"`{directory.relative_to(root)}/{name}`" for name in
+                                       (["init_losses.csv"] if earlier else []) + ["losses.csv"]),
         # A threshold calibrated for connectivity widens the region, which costs planner nodes.
         "threshold_cost_note": ("\n  The calibrated threshold's region is wider than the trainer's; docs/gan.md (\"Region "
                                 "threshold\") measures what that costs in nodes and time against the trainer's, on "
@@ -260,7 +262,7 @@ summary = f"""- Connectivity: {pct(seen['connectivity'])} on seen families (pape
   region (grown {grow} px, the default): {pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen
   (target {aim(TARGET['optimal_inside'])}: {met(min(seen['optimal_path_share'], unseen['optimal_path_share']) >= TARGET['optimal_inside'])}).{paper_region_note}{mirrored_note}{paper_model_note}
 - The model had {epochs_done} of its {total_epochs} epochs ({model['train_hours']:.2f} h of training); {model['select_by']} per epoch:
-  {', '.join(f'{v:.3f}' for v in model['scores'])} (`models/default/losses.csv`); `gen.pt` is epoch
+  {', '.join(f'{v:.3f}' for v in model['scores'])} ({model['history_files']}); `gen.pt` is epoch
   {best_epoch}, the best on validation.
 - Table I ({problems} problems per family x {seeds} seeds): at most half the nodes of RRT* to
   within 1% on {len(nodes_met)} of {n_fam} families ({', '.join(nodes_met) or 'none'}); a shorter
@@ -516,7 +518,7 @@ Measured on the project's 2-core Debian 12 machine (no GPU), code at commit `{co
 `models/default/gen.pt`: {model['describe']} (`models/default/config.yaml`; the
 paper-preset dataset, `configs/datagen.yaml`, seed 1: rectangles, walls and mazes), for
 **{epochs_done} of its {total_epochs} epochs**, keeping epoch {best_epoch}, the one with the best
-{model['select_by']} (its loss history is `models/default/losses.csv`, how it was made
+{model['select_by']} (its loss history is {model['history_files']}, how it was made
 `models/default/README.md`){model['threshold_note']}. The paper-faithful model, `models/paper_cpu/gen.pt` ({paper_model['describe']},
 {paper_model['epochs_done']} epochs), keeps its rows in the connectivity test below; Table I runs
 the default model only (`cganrrt bench --data data/paper --model models/paper_cpu/gen.pt
