@@ -5,10 +5,10 @@
 #    earlier run wrote) and the 256 px one it is scored on (data/paper), when missing;
 # 2. configs/experiments/full_winners.yaml as 2 ranks x 1 thread at nice 19 into runs/full_winners
 #    (scripts/train_local.sh continues its checkpoint);
-# 3. the validation split's connectivity test, beside the default model's
-#    (results/full_winners/val/eval.md; compare with the default model's, results/full_b/val/eval.md:
-#    cganrrt eval --data data/paper --splits val --model models/default/gen.pt --grid 0).
-# It replaces models/default only if it scores higher there; that step is by hand.
+# 3. its threshold calibrated on the validation split, as the default model's was
+#    (runs/full_winners/calibrated.pt and results/full_winners/calibrate.md; compare with
+#    models/default/calibrate.md).
+# It replaces models/default only if its calibrated connectivity is higher; that step is by hand.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -24,6 +24,5 @@ source scripts/freeze_cganrrt.sh  # sets bin
   touch runs/full_winners/done
 }
 mkdir -p results/full_winners
-nice -n 19 "$bin" eval --data data/paper --splits val --model runs/full_winners/gen.pt --grid 0 \
-  --out results/full_winners/val
-cat results/full_winners/val/eval.md
+nice -n 19 "$bin" calibrate --model runs/full_winners/gen.pt --data data/paper \
+  --out runs/full_winners/calibrated.pt --report results/full_winners

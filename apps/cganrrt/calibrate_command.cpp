@@ -49,7 +49,7 @@ struct Candidate {
   bool within(double cap) const { return all().area_ratio() <= cap; }
   double score(CalibrationRule rule) const {
     const Tally& t = all();
-    const double iou = t.iou / std::max(1, t.n);
+    const double iou = t.mean(t.iou);
     // Connectivity first; IoU breaks its ties (the tighter region).
     return rule == CalibrationRule::kIou ? iou : t.connectivity() + 1e-6 * iou;
   }
@@ -74,9 +74,8 @@ std::string table(const std::vector<Candidate>& candidates, std::size_t chosen, 
       std::snprintf(buf, sizeof buf, " | %.1f%%", 100 * f.connectivity());
       md << buf;
     }
-    std::snprintf(buf, sizeof buf, " | %.1f%% | %.2fx%s | %.3f |\n",
-                  100 * t.share / std::max(1, t.n), t.area_ratio(), c.within(cap) ? "" : " (over)",
-                  t.iou / std::max(1, t.n));
+    std::snprintf(buf, sizeof buf, " | %.1f%% | %.2fx%s | %.3f |\n", 100 * t.mean(t.share),
+                  t.area_ratio(), c.within(cap) ? "" : " (over)", t.mean(t.iou));
     md << buf;
   }
   return md.str();

@@ -67,18 +67,17 @@ void Tally::add(const MapScores& m) {
 }
 
 nlohmann::json Tally::json() const {
-  const double m = std::max(1, n);
   return {{"maps", n},
-          {"connectivity", connected / m},
-          {"connectivity_bridged", connected_bridged / m},
-          {"bridge_px", bridge / m},
-          {"iou", iou / m},
-          {"dice", dice / m},
-          {"optimal_path_share", share / m},
-          {"maps_with_90pct_of_optimum_inside", share90 / m},
-          {"region_area", area / m},
-          {"truth_area", truth_area / m},
-          {"guidance_ms", 1e3 * guidance / m}};
+          {"connectivity", connectivity()},
+          {"connectivity_bridged", mean(connected_bridged)},
+          {"bridge_px", mean(bridge)},
+          {"iou", mean(iou)},
+          {"dice", mean(dice)},
+          {"optimal_path_share", mean(share)},
+          {"maps_with_90pct_of_optimum_inside", mean(share90)},
+          {"region_area", mean(area)},
+          {"truth_area", mean(truth_area)},
+          {"guidance_ms", 1e3 * mean(guidance)}};
 }
 
 Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,

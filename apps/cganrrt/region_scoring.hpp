@@ -4,6 +4,7 @@
 // `cganrrt eval` reports and `cganrrt calibrate` sweeps.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -36,7 +37,8 @@ struct Tally {
   double iou = 0, dice = 0, share = 0, guidance = 0, area = 0, truth_area = 0, bridge = 0;
   int share90 = 0;
   void add(const MapScores& m);
-  double connectivity() const { return n == 0 ? 0.0 : static_cast<double>(connected) / n; }
+  double mean(double sum) const { return sum / std::max(1, n); }  // of a summed score
+  double connectivity() const { return mean(connected); }
   // Mean region area over mean ground-truth area (issue #16's "region area" target).
   double area_ratio() const { return truth_area > 0 ? area / truth_area : 0.0; }
   nlohmann::json json() const;  // the means
