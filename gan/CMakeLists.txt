@@ -13,6 +13,7 @@ endif()
 add_library(cganrrt_gan
   src/communicator.cpp
   src/distributed_env.cpp
+  src/losses.cpp
   src/networks.cpp
   src/predictor.cpp
   src/tensor_image.cpp

@@ -40,8 +40,10 @@ endif()
 if(CGANRRT_WITH_TORCH)
   cganrrt_add_gtest(gan_tests LABEL unit SOURCES gan/gan_test.cpp LIBS cganrrt::gan)
   target_compile_options(gan_tests PRIVATE -Wno-unused-parameter -Wno-conversion)
+  target_compile_definitions(gan_tests PRIVATE
+    CGANRRT_TEST_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt")
   cganrrt_add_gtest(guided_cgan_tests LABEL unit SOURCES guided/cgan_source_test.cpp
-    LIBS cganrrt::guided)
+    LIBS cganrrt::guided cganrrt::gan)
   target_compile_definitions(guided_cgan_tests PRIVATE
     CGANRRT_TEST_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt")
 endif()

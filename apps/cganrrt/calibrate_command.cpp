@@ -40,6 +40,8 @@ struct CalibrateOptions {
   std::string out;
   std::string report = "results/calibrate";
   std::uint64_t seed = 1;
+  int samples = 1;
+  bool mirrored = false;
 };
 
 struct Candidate {
@@ -101,6 +103,8 @@ int run_calibrate(const CalibrateOptions& o) {
     ModelOptions m;
     m.model = o.model;
     m.threshold = t;
+    m.samples = o.samples;
+    m.mirrored = o.mirrored;
     const std::unique_ptr<guided::RegionSource> source = guided::make_region_source(
         source_options(guided::GuidanceKind::kCgan, m, /*deterministic=*/false));
     ScoringOptions scoring;
@@ -120,13 +124,19 @@ int run_calibrate(const CalibrateOptions& o) {
     }
   }
 
-  const std::string md = table(candidates, chosen, o.max_area_ratio);
+  std::string md = table(candidates, chosen, o.max_area_ratio);
+  if (o.samples > 1) {
+    md = "The mean path probability of " + std::to_string(o.samples) + " generator samples" +
+         (o.mirrored ? " on the mirrored inputs" : "") + " per map, thresholded.\n\n" + md;
+  }
   nlohmann::json j;
   j["model"] = o.model;
   j["data"] = o.data;
   j["split"] = o.split;
   j["rule"] = o.rule;
   j["max_area_ratio"] = o.max_area_ratio;
+  j["samples"] = o.samples;
+  j["mirrored_samples"] = o.mirrored;
   for (const Candidate& c : candidates) {
     nlohmann::json row = c.all().json();
     row["threshold"] = c.threshold;
@@ -156,6 +166,8 @@ int run_calibrate(const CalibrateOptions& o) {
   record.maps = c.all().n;
   record.connectivity = c.all().connectivity();
   record.region_ratio = c.all().area_ratio();
+  record.samples = o.samples;
+  record.mirrored = o.mirrored;
   gan::write_calibrated(o.model, o.out, c.threshold, record);
   spdlog::info(
       "threshold {:.2f}: connectivity {:.1f}%, region {:.2f}x the truth's on {} {} maps; "
@@ -197,6 +209,7 @@ void setup_calibrate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the RRT runs and the dropout noise")
       ->capture_default_str();
+  add_sample_options(*cmd, o->samples, o->mirrored);
   cmd->callback([o] {
     const int rc = run_calibrate(*o);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -30,18 +30,25 @@ struct ModelOptions {
   std::optional<double> threshold;  // unset: the model's own (gen.pt metadata)
 };
 
-inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
-  cmd.add_option("--model", o.model, "gen.pt (default: the bundled model, or $CGANRRT_MODEL)");
-  cmd.add_option("--device", o.device, "cpu or cuda, for the generator")->capture_default_str();
-  CLI::Option* samples = cmd.add_option("--samples", o.samples,
-                                        "Generator samples (dropout noise) merged per prediction")
-                             ->capture_default_str()
-                             ->check(cli::range(1, 64));
-  cmd.add_flag("--mirrored-samples", o.mirrored,
+// --samples and --mirrored-samples (guided::CganOptions::samples and mirrored).
+inline void add_sample_options(CLI::App& cmd, int& samples, bool& mirrored) {
+  CLI::Option* k = cmd.add_option("--samples", samples,
+                                  "Generator samples (dropout noise) merged per prediction: the "
+                                  "union of their regions, or for a probability head the mean "
+                                  "of their probabilities, thresholded")
+                       ->capture_default_str()
+                       ->check(cli::range(1, 64));
+  cmd.add_flag("--mirrored-samples", mirrored,
                "With --samples K > 1: run sample i on the input mirrored (none, left-right, "
                "upside down, both, then the same four transposed, in turn) and take its output "
                "back before merging")
-      ->needs(samples);
+      ->needs(k);
+}
+
+inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
+  cmd.add_option("--model", o.model, "gen.pt (default: the bundled model, or $CGANRRT_MODEL)");
+  cmd.add_option("--device", o.device, "cpu or cuda, for the generator")->capture_default_str();
+  add_sample_options(cmd, o.samples, o.mirrored);
   cmd.add_option("--reduction", o.reduction,
                  "How a map larger than the model is reduced to its input: any (a view pixel is "
                  "an obstacle when any map pixel under it is), majority, or free (only when all "

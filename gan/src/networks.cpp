@@ -56,8 +56,11 @@ void UNetGeneratorImpl::set_inference_modes(bool dropout, bool batch_stats) {
 
 torch::Tensor UNetGeneratorImpl::norm(nn::BatchNorm2d& bn, const torch::Tensor& x) {
   const bool batch_stats = is_training() || batch_stats_at_inference_;
+  // Batch statistics outside training leave the running ones as trained.
+  const bool frozen = batch_stats && !is_training();
   const auto& o = bn->options;
-  return torch::batch_norm(x, bn->weight, bn->bias, bn->running_mean, bn->running_var, batch_stats,
+  return torch::batch_norm(x, bn->weight, bn->bias, frozen ? torch::Tensor() : bn->running_mean,
+                           frozen ? torch::Tensor() : bn->running_var, batch_stats,
                            o.momentum().value(), o.eps(), false);
 }
 

@@ -3,6 +3,7 @@
 #include <torch/csrc/jit/runtime/graph_executor.h>
 #include <torch/script.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <vector>
@@ -25,8 +26,34 @@ struct Predictor::Impl {
   ModelConfig config;
   torch::Device device{torch::kCPU};
 
+  // The running BatchNorm statistics as loaded, beside the live ones of both modules. A pass with
+  // batch statistics on moves the live ones (torch.batch_norm in training mode updates them, and
+  // gen.pt files exported before this was known do so), and a later pass without them would
+  // read the moved ones; every pass puts them back, so no prediction depends on those before it.
+  std::vector<std::pair<torch::Tensor, torch::Tensor>> buffers;  // (live, as loaded)
+
+  void keep_buffers() {
+    for (torch::jit::Module* m : {&module, multi_threaded ? &*multi_threaded : nullptr}) {
+      if (m == nullptr) continue;
+      for (const auto& b : m->named_buffers()) buffers.emplace_back(b.value, b.value.clone());
+    }
+  }
+
   torch::jit::Module& for_this_thread() {
     return multi_threaded && torch::get_num_threads() >= 2 ? *multi_threaded : module;
+  }
+
+  // The generator's raw output for a model input.
+  torch::Tensor forward(const torch::Tensor& x) {
+    torch::NoGradGuard no_grad;
+    try {
+      torch::Tensor out = for_this_thread().forward({x.to(device)}).toTensor();
+      for (auto& [live, loaded] : buffers) live.copy_(loaded);
+      return out;
+    } catch (const c10::Error& e) {
+      const std::string what = e.what_without_backtrace();
+      throw core::InputError("the generator failed to run: " + what.substr(0, what.find('\n')));
+    }
   }
 };
 
@@ -125,6 +152,7 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
           path + ": not a complete cganrrt generator: " + what.substr(0, what.find('\n')));
     }
   }
+  impl->keep_buffers();
   Predictor predictor(std::move(impl));
   try {
     predictor.warm_up();
@@ -154,14 +182,7 @@ void Predictor::seed(std::uint64_t seed) { torch::manual_seed(seed); }
 
 void Predictor::warm_up() {
   const int s = impl_->config.image_size;
-  try {
-    torch::NoGradGuard no_grad;
-    impl_->for_this_thread().forward(
-        {torch::zeros({1, impl_->config.in_channels(), s, s}, impl_->device)});
-  } catch (const c10::Error& e) {
-    const std::string what = e.what_without_backtrace();
-    throw core::InputError("the generator failed to run: " + what.substr(0, what.find('\n')));
-  }
+  impl_->forward(torch::zeros({1, impl_->config.in_channels(), s, s}));
 }
 
 void Predictor::set_threads(int n) {
@@ -169,8 +190,10 @@ void Predictor::set_threads(int n) {
   torch::set_num_threads(n);
 }
 
-core::RgbImage Predictor::predict(const core::RgbImage& input) {
-  const int size = impl_->config.image_size;
+namespace {
+// The generator's input for `input`, checked against the model's size.
+torch::Tensor checked_input(const core::RgbImage& input, const ModelConfig& config) {
+  const int size = config.image_size;
   if (input.width < size || input.height < size || input.width % size != 0 ||
       input.height % size != 0) {
     throw core::InputError("the model takes " + std::to_string(size) + "x" + std::to_string(size) +
@@ -178,17 +201,24 @@ core::RgbImage Predictor::predict(const core::RgbImage& input) {
                            ", for a fully convolutional pass), got " + std::to_string(input.width) +
                            "x" + std::to_string(input.height));
   }
-  torch::NoGradGuard no_grad;
-  try {
-    const torch::Tensor out =
-        impl_->for_this_thread()
-            .forward({model_input(input, impl_->config, "the model input").to(impl_->device)})
-            .toTensor();
-    return output_image(input, out, impl_->config);
-  } catch (const c10::Error& e) {
-    const std::string what = e.what_without_backtrace();
-    throw core::InputError("the generator failed to run: " + what.substr(0, what.find('\n')));
+  return model_input(input, config, "the model input");
+}
+}  // namespace
+
+core::RgbImage Predictor::predict(const core::RgbImage& input) {
+  return output_image(input, impl_->forward(checked_input(input, impl_->config)), impl_->config);
+}
+
+core::Grid<float> Predictor::probability(const core::RgbImage& input) {
+  if (impl_->config.head != HeadKind::kProbability) {
+    throw core::InputError("an rgb-head generator draws its region green; it has no probability");
   }
+  const torch::Tensor p = impl_->forward(checked_input(input, impl_->config))[0][0]
+                              .to(torch::kCPU, torch::kFloat)
+                              .contiguous();
+  core::Grid<float> out(input.width, input.height);
+  std::copy_n(p.data_ptr<float>(), out.size(), out.data());
+  return out;
 }
 
 }  // namespace cganrrt::gan

@@ -29,9 +29,11 @@ std::string norm_args(const std::string& prefix) {
 std::string forward_source(const ModelConfig& c, const std::vector<bool>& phase_blocks) {
   const int n = c.levels;
   std::ostringstream s;
+  // Batch statistics (the exported module never trains) leave the running ones as trained.
   s << "def norm(self, x: Tensor, w: Tensor, b: Tensor, m: Tensor, v: Tensor) -> Tensor:\n"
-    << "    return torch.batch_norm(x, w, b, m, v, self.batch_stats or self.training, 0.1, "
-       "1e-05, False)\n\n"
+    << "    if self.batch_stats or self.training:\n"
+    << "        return torch.batch_norm(x, w, b, None, None, True, 0.1, 1e-05, False)\n"
+    << "    return torch.batch_norm(x, w, b, m, v, False, 0.1, 1e-05, False)\n\n"
     << "def forward(self, x: Tensor) -> Tensor:\n"
     << "    s0 = torch.conv2d(x, self.down0_weight, None, [2, 2], [1, 1])\n";
   for (int i = 1; i < n; ++i) {

@@ -16,6 +16,7 @@
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/gan/losses.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/networks.hpp"
 #include "cganrrt/gan/targets.hpp"
@@ -195,23 +196,8 @@ std::string csv_row(const EpochStats& e) {
 struct StepLosses {
   double d = 0.0;
   double g_gan = 0.0;
-  double g_l1 = 0.0;  // reconstruction_loss: L1, or BCE + Dice for the probability head
+  double g_l1 = 0.0;  // reconstruction_loss: L1, or BCE + Dice (+ clDice) for the probability head
 };
-
-// G's loss against the target besides the GAN term, before its weight (reconstruction_weight):
-// L1 for the RGB head; for the probability head (the target being the green mask, 0 or 1), BCE
-// with positives weighted bce_pos_weight plus lambda_dice (1 - soft Dice), Dice per image.
-torch::Tensor reconstruction_loss(const torch::Tensor& fake, const torch::Tensor& target,
-                                  const ModelConfig& model, const TrainConfig& train) {
-  if (model.head == HeadKind::kRgb) return torch::l1_loss(fake, target);
-  const torch::Tensor p = fake.clamp(1e-6, 1 - 1e-6);
-  const torch::Tensor weight = 1 + (train.bce_pos_weight - 1) * target;
-  const torch::Tensor bce = torch::binary_cross_entropy(p, target, weight);
-  const torch::Tensor overlap = (p * target).sum({1, 2, 3});
-  const torch::Tensor total = p.sum({1, 2, 3}) + target.sum({1, 2, 3});
-  const torch::Tensor dice = 1 - ((2 * overlap + 1) / (total + 1)).mean();
-  return bce + train.lambda_dice * dice;
-}
 
 double reconstruction_weight(const ModelConfig& model, const TrainConfig& train) {
   return model.head == HeadKind::kRgb ? train.lambda_l1 : 1.0;

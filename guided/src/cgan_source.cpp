@@ -11,51 +11,92 @@
 
 namespace cganrrt::guided {
 
+namespace {
+void copy_pixel(core::RgbImage& to, int x, int y, const core::RgbImage& from, int fx, int fy) {
+  to.set(x, y, from.at(fx, fy));
+}
+void copy_pixel(core::Grid<float>& to, int x, int y, const core::Grid<float>& from, int fx,
+                int fy) {
+  to(x, y) = from(fx, fy);
+}
+}  // namespace
+
 struct CganSource::Impl {
   gan::Predictor predictor;
   CganOptions options;
 
-  // One generator output for a view: a single pass, or with ViewMode::kTiled one pass per tile
-  // of the model's size.
-  core::RgbImage run(const core::RgbImage& input) {
+  bool probability_head() const {
+    return predictor.config().head == gan::HeadKind::kProbability;
+  }
+
+  // `pass` (the generator on an image of the model's size, or of whole multiples of it) over a
+  // view: a single pass, or with ViewMode::kTiled one pass per tile of the model's size. Image is
+  // the pass's output: core::RgbImage or core::Grid<float>.
+  template <class Image, class Pass>
+  Image run(const core::RgbImage& input, Pass pass) {
     const int size = predictor.config().image_size;
-    if (options.view != ViewMode::kTiled || input.width == size) return predictor.predict(input);
-    core::RgbImage output(input.width, input.height);
+    if (options.view != ViewMode::kTiled || input.width == size) return pass(input);
+    Image output(input.width, input.height);
     core::RgbImage tile(size, size);
     for (int ty = 0; ty < input.height; ty += size) {
       for (int tx = 0; tx < input.width; tx += size) {
         for (int y = 0; y < size; ++y) {
           for (int x = 0; x < size; ++x) tile.set(x, y, input.at(tx + x, ty + y));
         }
-        const core::RgbImage out = predictor.predict(tile);
+        const Image out = pass(tile);
         for (int y = 0; y < size; ++y) {
-          for (int x = 0; x < size; ++x) output.set(tx + x, ty + y, out.at(x, y));
+          for (int x = 0; x < size; ++x) copy_pixel(output, tx + x, ty + y, out, x, y);
         }
       }
     }
     return output;
   }
 
-  // The generator's output for `input` under symmetry `symmetry` (0-7), taken back. Bit 0:
-  // left-right, bit 1: upside down, bit 2: about the diagonal; the input goes through the
-  // mirrors, then the transpose, and the output back in the reverse order.
-  core::RgbImage predict(const core::RgbImage& input, int symmetry) {
-    if (symmetry == 0) return run(input);
+  // run() on `input` under symmetry `symmetry` (0-7), taken back. Bit 0: left-right, bit 1:
+  // upside down, bit 2: about the diagonal; the input goes through the mirrors, then the
+  // transpose, and the output back in the reverse order.
+  template <class Image, class Pass>
+  Image sample(const core::RgbImage& input, int symmetry, Pass pass) {
+    if (symmetry == 0) return run<Image>(input, pass);
     const bool x = (symmetry & 1) != 0;
     const bool y = (symmetry & 2) != 0;
     const bool t = (symmetry & 4) != 0;
     core::RgbImage in = core::mirrored(input, x, y);
     if (t) in = core::transposed(in);
-    core::RgbImage out = run(in);
+    Image out = run<Image>(in, pass);
     if (t) out = core::transposed(out);
     return core::mirrored(out, x, y);
   }
 
-  // The merged samples over the view: the share of samples that drew each pixel green, and the
-  // union of their green regions drawn on the first output.
+  int symmetry(int i) const { return options.mirrored ? i % 8 : 0; }
+
+  // The merged samples over the view: each pixel's weight, and the generator's image with the
+  // region green. The probability head averages the samples' path probabilities and thresholds
+  // the mean (weight 1 inside); the rgb head takes the share of samples that drew each pixel green
+  // (the union of their regions, drawn on the first output).
   std::pair<core::Grid<float>, core::RgbImage> merged(const core::RgbImage& input) {
     const int k = options.samples;
-    core::RgbImage output = run(input);
+    if (probability_head()) {
+      const auto pass = [this](const core::RgbImage& in) { return predictor.probability(in); };
+      core::Grid<float> mean = sample<core::Grid<float>>(input, 0, pass);
+      for (int i = 1; i < k; ++i) {
+        const core::Grid<float> p = sample<core::Grid<float>>(input, symmetry(i), pass);
+        for (std::size_t c = 0; c < p.size(); ++c) mean.cells()[c] += p.cells()[c];
+      }
+      // Compared as the generator's own cut is: a float against the threshold as a float.
+      const auto cut = static_cast<float>(predictor.config().threshold);
+      core::RgbImage output = input;
+      for (int y = 0; y < mean.height(); ++y) {
+        for (int x = 0; x < mean.width(); ++x) {
+          const bool on = (k > 1 ? mean(x, y) / static_cast<float>(k) : mean(x, y)) >= cut;
+          mean(x, y) = on ? 1.0f : 0.0f;
+          if (on) output.set(x, y, core::colors::kPath);
+        }
+      }
+      return {std::move(mean), std::move(output)};
+    }
+    const auto pass = [this](const core::RgbImage& in) { return predictor.predict(in); };
+    core::RgbImage output = run<core::RgbImage>(input, pass);
     core::Grid<float> share(input.width, input.height, 0.0f);
     const auto add = [&](const core::RgbImage& out, bool paint) {
       for (int y = 0; y < out.height; ++y) {
@@ -67,7 +108,7 @@ struct CganSource::Impl {
       }
     };
     add(output, false);
-    for (int i = 1; i < k; ++i) add(predict(input, options.mirrored ? i % 8 : 0), true);
+    for (int i = 1; i < k; ++i) add(sample<core::RgbImage>(input, symmetry(i), pass), true);
     if (k > 1) {
       for (float& v : share.cells()) v /= static_cast<float>(k);
     }

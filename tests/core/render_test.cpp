@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/render.hpp"
 
 namespace cganrrt::core {
@@ -52,6 +53,30 @@ TEST(Render, MirrorsAndTransposeMovePixelsAndUndoThemselves) {
     }
   }
   EXPECT_EQ(transposed(t).pixels, a.pixels);
+}
+
+// The grid versions move cells as the image versions move pixels.
+TEST(Render, GridMirrorsAndTransposeMatchTheImageOnes) {
+  RgbImage a(3, 2, {255, 255, 255});
+  Grid<float> g(3, 2, 0.0f);
+  for (int y = 0; y < 2; ++y) {
+    for (int x = 0; x < 3; ++x) {
+      const auto v = static_cast<std::uint8_t>(1 + x + 3 * y);
+      a.set(x, y, {v, 0, 0});
+      g(x, y) = v;
+    }
+  }
+  const auto same = [](const RgbImage& image, const Grid<float>& grid) {
+    ASSERT_EQ(image.width, grid.width());
+    ASSERT_EQ(image.height, grid.height());
+    for (int y = 0; y < grid.height(); ++y) {
+      for (int x = 0; x < grid.width(); ++x) EXPECT_EQ(image.at(x, y).r, grid(x, y)) << x << y;
+    }
+  };
+  for (const bool x : {false, true}) {
+    for (const bool y : {false, true}) same(mirrored(a, x, y), mirrored(g, x, y));
+  }
+  same(transposed(a), transposed(g));
 }
 
 }  // namespace

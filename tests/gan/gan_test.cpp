@@ -13,6 +13,7 @@
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/gan/losses.hpp"
 #include "cganrrt/gan/networks.hpp"
 #include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/gan/torchscript.hpp"
@@ -123,6 +124,68 @@ TEST_F(Gan, DropoutStaysOnAtInferenceUnlessSwitchedOff) {
   EXPECT_TRUE(torch::equal(g->forward(x), g->forward(x)));
 }
 
+// Predictions with batch statistics leave the running statistics as trained, so a deterministic
+// prediction is the same whatever came before it: in the frontend, in a fresh export, and through
+// the Predictor even for an exported graph that does move them (gen.pt files made before).
+TEST_F(Gan, BatchStatisticsAtInferenceLeaveTheRunningOnesAlone) {
+  ModelConfig m = tiny_model();
+  UNetGenerator g(m);
+  init_weights(*g, 1);
+  {
+    torch::NoGradGuard no_grad;
+    for (auto& b : g->named_buffers()) {
+      if (b.key().find("running_") != std::string::npos) b.value().uniform_(0.5, 1.5);
+    }
+  }
+  g->eval();
+  const torch::Tensor x = torch::randn({1, 3, 64, 64});
+  std::vector<torch::Tensor> before;
+  for (const auto& b : g->buffers()) before.push_back(b.clone());
+  {
+    torch::NoGradGuard no_grad;
+    g->forward(x);  // batch statistics on (the default)
+  }
+  const std::vector<torch::Tensor> after = g->buffers();
+  for (std::size_t i = 0; i < before.size(); ++i) EXPECT_TRUE(torch::equal(before[i], after[i]));
+  export_generator(g, path("gen.pt"));
+  core::RgbImage input = core::render_map(core::OccupancyGrid(64, 64));
+  core::draw_problem(input, {10, 10}, {50, 50}, 3);
+  const auto deterministic = [&](Predictor& p) {
+    p.set_inference_modes(false, false);
+    return p.predict(input).pixels;
+  };
+  Predictor first = Predictor::load(path("gen.pt"));
+  const std::vector<std::uint8_t> reference = deterministic(first);
+  first.set_inference_modes(true, true);
+  for (int i = 0; i < 3; ++i) first.predict(input);
+  EXPECT_EQ(deterministic(first), reference);
+  Predictor second = Predictor::load(path("gen.pt"));
+  EXPECT_EQ(deterministic(second), reference);
+  // The same through a graph whose batch_norm does move them: the bundled gen.pt, exported
+  // before the fix (checked first, so that this part cannot pass by testing nothing).
+  torch::jit::Module raw = torch::jit::load(CGANRRT_TEST_MODEL);
+  const torch::Tensor mean = raw.attr("down_norm1_running_mean").toTensor().clone();
+  const int size = Predictor::load(CGANRRT_TEST_MODEL).config().image_size;
+  {
+    torch::NoGradGuard no_grad;
+    raw.forward({torch::randn({1, 3, size, size})});
+  }
+  ASSERT_FALSE(torch::equal(mean, raw.attr("down_norm1_running_mean").toTensor()))
+      << "the bundled model no longer moves its running statistics; test a model that does";
+  core::RgbImage big = core::render_map(core::OccupancyGrid(size, size));
+  core::draw_problem(big, {30, 30}, {200, 200}, 4);
+  Predictor legacy = Predictor::load(CGANRRT_TEST_MODEL);
+  legacy.set_inference_modes(false, false);
+  const std::vector<std::uint8_t> legacy_reference = legacy.predict(big).pixels;
+  legacy.set_inference_modes(true, true);
+  for (int i = 0; i < 3; ++i) legacy.predict(big);
+  legacy.set_inference_modes(false, false);
+  EXPECT_EQ(legacy.predict(big).pixels, legacy_reference);
+  Predictor again = Predictor::load(CGANRRT_TEST_MODEL);
+  again.set_inference_modes(false, false);
+  EXPECT_EQ(again.predict(big).pixels, legacy_reference);
+}
+
 TEST_F(Gan, InitFollowsPix2pix) {
   UNetGenerator g(ModelConfig{});
   init_weights(*g, 7);
@@ -216,6 +279,7 @@ TEST_F(Gan, PredictorLoadsMetadataAndRuns) {
   const core::RgbImage out = p.predict(core::RgbImage(64, 64));
   EXPECT_EQ(out.width, 64);
   EXPECT_THROW(p.predict(core::RgbImage(32, 32)), core::InputError);
+  EXPECT_THROW(p.probability(core::RgbImage(64, 64)), core::InputError);  // the rgb head has none
   // With 2 threads the Predictor runs the rewritten decoder, with 1 the module as exported: the
   // same image, up to a rounding step on a channel here and there.
   p.set_inference_modes(false, false);
@@ -403,6 +467,74 @@ TEST_F(Gan, ProbabilityHeadTrainsExportsAndPredictsItsThresholdedRegion) {
     // Threshold 0 takes every pixel; a fresh generator's sigmoid stays below 1.
     EXPECT_EQ(green, threshold == 0.0 ? 64u * 64u : 0u) << threshold;
   }
+  // predict() is probability() cut at the threshold: at the median, about half the pixels.
+  Predictor p = Predictor::load(path("prob.pt"));
+  p.set_inference_modes(false, false);
+  const core::Grid<float> prob = p.probability(input);
+  std::vector<float> sorted = prob.cells();
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const float median = sorted[sorted.size() / 2];
+  ASSERT_GT(median, 0.0f);
+  ASSERT_LT(median, 1.0f);
+  p.set_threshold(median);
+  const core::RgbImage cut = p.predict(input);
+  std::size_t on = 0;
+  for (int py = 0; py < 64; ++py) {
+    for (int px = 0; px < 64; ++px) {
+      const bool green = cut.at(px, py) == core::colors::kPath;
+      ASSERT_EQ(green, prob(px, py) >= median) << px << "," << py;
+      on += green ? 1 : 0;
+    }
+  }
+  EXPECT_GT(on, 64u * 64u / 4);
+  EXPECT_LT(on, 64u * 64u * 3 / 4);
+}
+
+// clDice (gan::cldice_loss): the soft skeleton of a bar is its centre line, and a corridor cut
+// off a room costs clDice far more than Dice, which weighs the cut by its area. Gradients reach the prediction, and a run trains with it.
+TEST_F(Gan, ClDiceSkeletonIsTheCentreLineAndPunishesABreak) {
+  torch::Tensor bar = torch::zeros({1, 1, 64, 64});
+  bar.index_put_({0, 0, torch::indexing::Slice(10, 15), torch::indexing::Slice(5, 59)}, 1.0);
+  const torch::Tensor skel = soft_skeleton(bar, 10);
+  const auto on = [&](int y, int x) { return skel[0][0][y][x].item<float>(); };
+  for (int x = 10; x < 54; ++x) EXPECT_GT(on(12, x), 0.5f) << x;  // the centre row
+  for (int x = 10; x < 54; ++x) {
+    for (const int y : {10, 14}) EXPECT_EQ(on(y, x), 0.0f) << y << "," << x;  // not the rims
+  }
+  EXPECT_EQ((skel * (1 - bar)).sum().item<float>(), 0.0f);  // nothing outside the bar
+  EXPECT_LT(cldice_loss(bar, bar, 10).item<float>(), 0.02f);
+
+  // A room (rows 10-39) with a 3 px corridor leaving it (rows 24-26): cutting the corridor
+  // costs Dice its 9 pixels' share of the whole area, clDice a stretch of a centre line on which
+  // the corridor and the room weigh alike.
+  torch::Tensor room = torch::zeros({1, 1, 64, 64});
+  room.index_put_({0, 0, torch::indexing::Slice(10, 40), torch::indexing::Slice(5, 31)}, 1.0);
+  room.index_put_({0, 0, torch::indexing::Slice(24, 27), torch::indexing::Slice(31, 60)}, 1.0);
+  torch::Tensor broken = room.clone();
+  broken.index_put_({0, 0, torch::indexing::Slice(), torch::indexing::Slice(44, 47)}, 0.0);
+  const auto dice = [](const torch::Tensor& p, const torch::Tensor& t) {
+    return 1 - ((2 * (p * t).sum() + 1) / (p.sum() + t.sum() + 1)).item<float>();
+  };
+  const float dice_cost = dice(broken, room) - dice(room, room);
+  const float cl_cost =
+      cldice_loss(broken, room, 10).item<float>() - cldice_loss(room, room, 10).item<float>();
+  EXPECT_GT(dice_cost, 0.0f);
+  EXPECT_GT(cl_cost, 3.0f * dice_cost) << cl_cost << " vs " << dice_cost;
+
+  torch::Tensor p = torch::full({1, 1, 64, 64}, 0.5, torch::requires_grad());
+  cldice_loss(p, bar, 10).backward();
+  EXPECT_GT(p.grad().abs().sum().item<float>(), 0.0f);
+
+  const std::string data = make_dataset(4, 2);
+  GanConfig c = tiny_config(data);
+  c.train.epochs_decay = 0;
+  c.model.head = HeadKind::kProbability;
+  c.train.lambda_gan = 0;
+  c.train.lambda_cldice = 1;
+  const TrainReport r = train_in(c, "cldice");
+  ASSERT_TRUE(r.complete);
+  EXPECT_TRUE(std::isfinite(r.epochs[0].loss_g_l1));
+  EXPECT_GT(r.epochs[0].loss_g_l1, 0.0);
 }
 
 // cganrrt calibrate's writer: the copy carries the new threshold and its record, keeps the other

@@ -4,7 +4,9 @@
 #include <algorithm>
 
 #include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/render.hpp"
 #include "cganrrt/gan/metrics.hpp"
+#include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
 
@@ -112,6 +114,53 @@ TEST(CganSource, NativeAndTiledViewsPredictAtTheMapsOwnScale) {
   CganSource native(options);
   const core::OccupancyGrid large(kMaxNativeViewPx + 1, 64);
   EXPECT_THROW(native.region(large, {{10.5, 10.5}, {2000.5, 50.5}}), core::InputError);
+}
+
+// The probability head's merged samples: the region is where the mean of the samples' path
+// probabilities (each taken back from its mirrored input) reaches the model's threshold,
+// recomputed here from the predictor itself. Deterministic passes, so the samples differ only by
+// the mirror; the merged region must differ from the first sample's alone.
+TEST(CganSource, MergedProbabilitySamplesThresholdTheirMean) {
+  const core::OccupancyGrid map = wall_with_door(256, 256);
+  const planner::Problem problem{{40.5, 70.5}, {215.5, 70.5}};
+  gan::Predictor predictor = gan::Predictor::load(CGANRRT_TEST_MODEL);
+  ASSERT_EQ(predictor.config().head, gan::HeadKind::kProbability);
+  predictor.set_inference_modes(false, false);
+  core::RgbImage input = core::render_map(map);
+  core::draw_problem(input, problem.start, problem.goal, predictor.config().disc_radius);
+  const core::Grid<float> p0 = predictor.probability(input);
+  const core::Grid<float> p1 =
+      core::mirrored(predictor.probability(core::mirrored(input, true, false)), true, false);
+  const auto cut = static_cast<float>(predictor.config().threshold);
+
+  CganOptions options;
+  options.model = CGANRRT_TEST_MODEL;
+  options.dropout = options.batch_stats = false;
+  CganSource single(options);
+  options.samples = 2;
+  options.mirrored = true;
+  CganSource merged(options);
+  const Region one = single.region(map, problem);
+  const Region two = merged.region(map, problem);
+  ASSERT_TRUE(one.view && one.view->identity());
+  std::size_t inside = 0;
+  std::size_t changed = 0;
+  std::size_t free = 0;
+  for (int y = 0; y < 256; ++y) {
+    for (int x = 0; x < 256; ++x) {
+      if (map.occupied(x, y)) continue;
+      ++free;
+      const float expected = (p0(x, y) + p1(x, y)) / 2.0f >= cut ? 1.0f : 0.0f;
+      ASSERT_EQ(two.weight(x, y), expected) << x << "," << y;
+      ASSERT_EQ(one.weight(x, y), p0(x, y) >= cut ? 1.0f : 0.0f) << x << "," << y;
+      ASSERT_EQ(gan::is_green(two.output.at(x, y)), expected > 0) << x << "," << y;
+      inside += expected > 0 ? 1 : 0;
+      changed += one.weight(x, y) != two.weight(x, y) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(inside, 0u);
+  EXPECT_LT(inside, free);
+  EXPECT_GT(changed, 0u);
 }
 
 TEST(CganSource, AMissingModelIsAClearError) {

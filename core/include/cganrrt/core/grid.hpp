@@ -64,4 +64,27 @@ Grid<T> resampled(const Grid<T>& grid, double k) {
   return out;
 }
 
+// The grid mirrored left-right (`x`) and/or upside down (`y`); its own inverse (as
+// core::mirrored for images).
+template <class T>
+Grid<T> mirrored(const Grid<T>& grid, bool x, bool y) {
+  Grid<T> out(grid.width(), grid.height());
+  for (int r = 0; r < grid.height(); ++r) {
+    for (int c = 0; c < grid.width(); ++c) {
+      out(x ? grid.width() - 1 - c : c, y ? grid.height() - 1 - r : r) = grid(c, r);
+    }
+  }
+  return out;
+}
+
+// The grid mirrored about its main diagonal (cell (x, y) moves to (y, x)); its own inverse.
+template <class T>
+Grid<T> transposed(const Grid<T>& grid) {
+  Grid<T> out(grid.height(), grid.width());
+  for (int r = 0; r < grid.height(); ++r) {
+    for (int c = 0; c < grid.width(); ++c) out(r, c) = grid(c, r);
+  }
+  return out;
+}
+
 }  // namespace cganrrt::core

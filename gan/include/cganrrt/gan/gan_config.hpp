@@ -104,9 +104,13 @@ struct TrainConfig {
   // The conditional GAN loss's weight in G's loss; 0 trains G alone (no discriminator steps).
   double lambda_gan = 1.0;
   // Probability head: G = lambda_gan GAN + BCE with positives weighted bce_pos_weight
-  // + lambda_dice (1 - soft Dice), against the target's green pixels.
+  // + lambda_dice (1 - soft Dice), against the target's green pixels (gan::reconstruction_loss)
   double bce_pos_weight = 4.0;
   double lambda_dice = 1.0;
+  // + lambda_cldice (1 - clDice, gan::cldice_loss), its soft skeleton peeled cldice_iterations
+  // times: a topology term against regions broken across a corridor (0 = off).
+  double lambda_cldice = 0.0;
+  int cldice_iterations = 10;
   bool flip = true;  // random horizontal/vertical flips of input and target together
   // Also a random transpose: with flip, all 8 symmetries of the square (issue #16's pilot f).
   bool transpose = false;
@@ -137,6 +141,8 @@ struct TrainConfig {
     a.visit("lambda_gan", lambda_gan, core::non_negative());
     a.visit("bce_pos_weight", bce_pos_weight, core::between(0.01, 1000));
     a.visit("lambda_dice", lambda_dice, core::non_negative());
+    a.visit("lambda_cldice", lambda_cldice, core::non_negative());
+    a.visit("cldice_iterations", cldice_iterations, core::between(1, 100));
     a.visit("flip", flip);
     a.visit("transpose", transpose);
     a.visit("threads", threads, core::between(0, 1024));
@@ -179,6 +185,10 @@ struct CalibrationRecord {
   int maps = 0;
   double connectivity = 0;  // the chosen threshold's scores there
   double region_ratio = 0;  // mean region area / mean ground-truth area
+  // The prediction swept: generator samples averaged per map, and whether they ran on mirrored
+  // inputs (guided::CganOptions).
+  int samples = 1;
+  bool mirrored = false;
   template <class A>
   void serialize(A& a) {
     a.visit("rule", rule);
@@ -187,6 +197,8 @@ struct CalibrationRecord {
     a.visit("maps", maps, core::non_negative());
     a.visit("connectivity", connectivity, core::between(0, 1));
     a.visit("region_ratio", region_ratio, core::non_negative());
+    a.visit("samples", samples, core::between(1, 64));
+    a.visit("mirrored", mirrored);
   }
 };
 

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/gan/gan_config.hpp"
 
@@ -23,6 +24,9 @@ class Predictor {
   // Runs the generator on an input image (map + start and goal discs) of the model's size, or
   // of sides that are multiples of it (one fully convolutional pass).
   core::RgbImage predict(const core::RgbImage& input);
+  // The probability head's path probability per pixel of `input` (what predict() thresholds).
+  // Throws core::InputError for the rgb head, which has none.
+  core::Grid<float> probability(const core::RgbImage& input);
   void set_inference_modes(bool dropout, bool batch_stats);
   // The probability head's region threshold for the predictions that follow (gen.pt carries the
   // one it was calibrated with). Throws core::InputError for the rgb head and outside (0, 1).

@@ -19,8 +19,10 @@ struct CganOptions {
   std::string device = "cpu";
   bool dropout = true;      // the paper keeps dropout and batch statistics on when predicting
   bool batch_stats = true;  // off for both: a deterministic prediction
-  // Generator samples merged per prediction: a pixel's weight is the share of samples that drew
-  // it green. 1 is the paper's single prediction.
+  // Generator samples merged per prediction; 1 is the paper's single prediction. The rgb head's
+  // region is their union (a pixel's weight is the share of samples that drew it green); the
+  // probability head's is where the samples' mean path probability reaches the threshold (weight
+  // 1), so its area stays about that of one sample while their errors average out.
   int samples = 1;
   // With samples > 1: sample i runs on the input under the (i mod 8)-th symmetry of the square
   // (none, left-right, upside down, both, then the same four followed by a transpose) and its
