@@ -96,6 +96,7 @@ def model_history(directory):
         "train_hours": sum(float(e["seconds"]) for e in earlier + epochs) / 3600,
         "maps": f"{maps:,}",
         "threshold_note": threshold_note,
+        "head": head,
         "history_files": " then ".join(f"`{directory.relative_to(root)}/{name}`" for name in
                                        (["init_losses.csv"] if earlier else []) + ["losses.csv"]),
         # A threshold calibrated for connectivity widens the region, which costs planner nodes.
@@ -189,12 +190,14 @@ if paper_ev:
   (maze {pct(paper_ev['families']['maze']['connectivity'])}), optimal path inside
   {pct(ps['optimal_path_share'])} / {pct(pu['optimal_path_share'])}."""
 mirrored, _ = variant_eval("eval_mirrored8")
+merge_rule = ("the mean of their path probabilities cut at the model's threshold"
+              if model["head"] == "probability" else "the union of their regions")
 mirrored_note = ""
 if mirrored:
     ms_, mu_ = mirrored["test_seen"], mirrored["test_unseen"]
     mirrored_note = f"""
 - With 8 samples through the 8 symmetries of the square merged (`--samples 8 --mirrored-samples`,
-  {ms_.get('guidance_ms', ms_.get('inference_ms', 0.0)):.0f} ms per prediction): connectivity {pct(ms_['connectivity'])} seen
+  {merge_rule}, {ms_.get('guidance_ms', ms_.get('inference_ms', 0.0)):.0f} ms per prediction): connectivity {pct(ms_['connectivity'])} seen
   (target: {met(ms_['connectivity'] >= TARGET['seen'])}), {pct(mu_['connectivity'])} unseen (target:
   {met(mu_['connectivity'] >= TARGET['unseen'])}); optimal path inside {pct(ms_['optimal_path_share'])} /
   {pct(mu_['optimal_path_share'])} (target: {met(min(ms_['optimal_path_share'], mu_['optimal_path_share']) >= TARGET['optimal_inside'])});

@@ -48,7 +48,11 @@ torch::Tensor reconstruction_loss(const torch::Tensor& fake, const torch::Tensor
   const torch::Tensor dice = 1 - ((2 * overlap + 1) / (total + 1)).mean();
   torch::Tensor loss = bce + train.lambda_dice * dice;
   if (train.lambda_cldice > 0) {
-    loss = loss + train.lambda_cldice * cldice_loss(p, target, train.cldice_iterations);
+    const auto pool = [&](const torch::Tensor& x) {
+      return train.cldice_pool > 1 ? F::avg_pool2d(x, F::AvgPool2dFuncOptions(train.cldice_pool))
+                                   : x;
+    };
+    loss = loss + train.lambda_cldice * cldice_loss(pool(p), pool(target), train.cldice_iterations);
   }
   return loss;
 }

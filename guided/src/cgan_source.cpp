@@ -71,30 +71,38 @@ struct CganSource::Impl {
   int symmetry(int i) const { return options.mirrored ? i % 8 : 0; }
 
   // The merged samples over the view: each pixel's weight, and the generator's image with the
-  // region green. The probability head averages the samples' path probabilities and thresholds
-  // the mean (weight 1 inside); the rgb head takes the share of samples that drew each pixel green
-  // (the union of their regions, drawn on the first output).
+  // region green.
   std::pair<core::Grid<float>, core::RgbImage> merged(const core::RgbImage& input) {
+    return probability_head() ? mean_region(input) : union_region(input);
+  }
+
+  // The probability head's: where the mean of the samples' path probabilities reaches the
+  // threshold (weight 1), drawn on the input.
+  std::pair<core::Grid<float>, core::RgbImage> mean_region(const core::RgbImage& input) {
     const int k = options.samples;
-    if (probability_head()) {
-      const auto pass = [this](const core::RgbImage& in) { return predictor.probability(in); };
-      core::Grid<float> mean = sample<core::Grid<float>>(input, 0, pass);
-      for (int i = 1; i < k; ++i) {
-        const core::Grid<float> p = sample<core::Grid<float>>(input, symmetry(i), pass);
-        for (std::size_t c = 0; c < p.size(); ++c) mean.cells()[c] += p.cells()[c];
-      }
-      // Compared as the generator's own cut is: a float against the threshold as a float.
-      const auto cut = static_cast<float>(predictor.config().threshold);
-      core::RgbImage output = input;
-      for (int y = 0; y < mean.height(); ++y) {
-        for (int x = 0; x < mean.width(); ++x) {
-          const bool on = (k > 1 ? mean(x, y) / static_cast<float>(k) : mean(x, y)) >= cut;
-          mean(x, y) = on ? 1.0f : 0.0f;
-          if (on) output.set(x, y, core::colors::kPath);
-        }
-      }
-      return {std::move(mean), std::move(output)};
+    const auto pass = [this](const core::RgbImage& in) { return predictor.probability(in); };
+    core::Grid<float> mean = sample<core::Grid<float>>(input, 0, pass);
+    for (int i = 1; i < k; ++i) {
+      const core::Grid<float> p = sample<core::Grid<float>>(input, symmetry(i), pass);
+      for (std::size_t c = 0; c < p.size(); ++c) mean.cells()[c] += p.cells()[c];
     }
+    // Compared as the generator's own cut is: a float against the threshold as a float.
+    const auto cut = static_cast<float>(predictor.config().threshold);
+    core::RgbImage output = input;
+    for (int y = 0; y < mean.height(); ++y) {
+      for (int x = 0; x < mean.width(); ++x) {
+        const bool on = (k > 1 ? mean(x, y) / static_cast<float>(k) : mean(x, y)) >= cut;
+        mean(x, y) = on ? 1.0f : 0.0f;
+        if (on) output.set(x, y, core::colors::kPath);
+      }
+    }
+    return {std::move(mean), std::move(output)};
+  }
+
+  // The rgb head's: the share of samples that drew each pixel green (the union of their regions,
+  // drawn on the first output).
+  std::pair<core::Grid<float>, core::RgbImage> union_region(const core::RgbImage& input) {
+    const int k = options.samples;
     const auto pass = [this](const core::RgbImage& in) { return predictor.predict(in); };
     core::RgbImage output = run<core::RgbImage>(input, pass);
     core::Grid<float> share(input.width, input.height, 0.0f);

@@ -107,10 +107,13 @@ struct TrainConfig {
   // + lambda_dice (1 - soft Dice), against the target's green pixels (gan::reconstruction_loss)
   double bce_pos_weight = 4.0;
   double lambda_dice = 1.0;
-  // + lambda_cldice (1 - clDice, gan::cldice_loss), its soft skeleton peeled cldice_iterations
-  // times: a topology term against regions broken across a corridor (0 = off).
+  // + lambda_cldice (1 - clDice, gan::cldice_loss) on the masks average-pooled cldice_pool x
+  // cldice_pool, its soft skeleton peeled cldice_iterations times: a topology term against
+  // regions broken across a corridor (0 = off). The paper preset's targets are up to ~32 px wide
+  // at 256 px, so 10 peels at half resolution reach their centre lines, at a quarter of the cost.
   double lambda_cldice = 0.0;
   int cldice_iterations = 10;
+  int cldice_pool = 2;
   bool flip = true;  // random horizontal/vertical flips of input and target together
   // Also a random transpose: with flip, all 8 symmetries of the square (issue #16's pilot f).
   bool transpose = false;
@@ -143,6 +146,7 @@ struct TrainConfig {
     a.visit("lambda_dice", lambda_dice, core::non_negative());
     a.visit("lambda_cldice", lambda_cldice, core::non_negative());
     a.visit("cldice_iterations", cldice_iterations, core::between(1, 100));
+    a.visit("cldice_pool", cldice_pool, core::between(1, 16));
     a.visit("flip", flip);
     a.visit("transpose", transpose);
     a.visit("threads", threads, core::between(0, 1024));

@@ -25,8 +25,8 @@ torch::Tensor cldice_loss(const torch::Tensor& p, const torch::Tensor& target, i
 
 // G's loss against the target besides the GAN term, before its weight: L1 for the RGB head; for
 // the probability head (the target being the green mask, 0 or 1), BCE with positives weighted
-// bce_pos_weight, plus lambda_dice (1 - soft Dice), plus lambda_cldice (1 - clDice), both per
-// image.
+// bce_pos_weight, plus lambda_dice (1 - soft Dice), plus lambda_cldice (1 - clDice on both masks
+// average-pooled cldice_pool x cldice_pool), both per image.
 torch::Tensor reconstruction_loss(const torch::Tensor& fake, const torch::Tensor& target,
                                   const ModelConfig& model, const TrainConfig& train);
 
