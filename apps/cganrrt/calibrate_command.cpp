@@ -13,6 +13,7 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/gan/predictor.hpp"
+#include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/sources.hpp"
 #include "cli_checks.hpp"
 #include "model_options.hpp"
@@ -98,23 +99,27 @@ int run_calibrate(const CalibrateOptions& o) {
   const std::filesystem::path report = prepare_output_dir(o.report, "calibrate.json");
   const CalibrationRule rule = *core::parse_enum<CalibrationRule>(o.rule);
 
+  // One prediction per map, cut at every threshold (the same dropout noise for all of them).
+  ModelOptions m;
+  m.model = o.model;
+  m.threshold = o.thresholds.front();  // refuses the rgb head before any map is read
+  m.samples = o.samples;
+  m.mirrored = o.mirrored;
+  guided::CganSource cgan(
+      source_options(guided::GuidanceKind::kCgan, m, /*deterministic=*/false).cgan);
+  const RegionsFor sweep = [&](const core::OccupancyGrid& map, const planner::Problem& problem,
+                               std::uint64_t seed) {
+    cgan.seed(seed);
+    return cgan.regions_at(map, problem, o.thresholds);
+  };
+  ScoringOptions scoring;
+  scoring.seed = o.seed;
+  scoring.label = "calibrate";
+  std::vector<Scores> scores = score_region_variants(
+      entries, sweep, o.thresholds.size(), region_shaping(guided::GuidanceKind::kCgan, m), scoring);
   std::vector<Candidate> candidates;
-  for (const double t : o.thresholds) {
-    ModelOptions m;
-    m.model = o.model;
-    m.threshold = t;
-    m.samples = o.samples;
-    m.mirrored = o.mirrored;
-    const std::unique_ptr<guided::RegionSource> source = guided::make_region_source(
-        source_options(guided::GuidanceKind::kCgan, m, /*deterministic=*/false));
-    ScoringOptions scoring;
-    scoring.seed = o.seed;
-    char label[32];
-    std::snprintf(label, sizeof label, "threshold %.2f", t);
-    scoring.label = label;
-    candidates.push_back(
-        {t,
-         score_regions(entries, *source, region_shaping(guided::GuidanceKind::kCgan, m), scoring)});
+  for (std::size_t i = 0; i < o.thresholds.size(); ++i) {
+    candidates.push_back({o.thresholds[i], std::move(scores[i])});
   }
   std::size_t chosen = candidates.size();
   for (std::size_t i = 0; i < candidates.size(); ++i) {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "cganrrt/core/error.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "progress.hpp"
@@ -83,8 +84,19 @@ nlohmann::json Tally::json() const {
 Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
                      guided::RegionSource& source, guided::RegionShaping shaping,
                      const ScoringOptions& o) {
+  const RegionsFor one = [&source](const core::OccupancyGrid& map, const planner::Problem& problem,
+                                   std::uint64_t seed) {
+    source.seed(seed);
+    return std::vector<guided::Region>{source.region(map, problem)};
+  };
+  return std::move(score_region_variants(entries, one, 1, shaping, o).front());
+}
+
+std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntry>& entries,
+                                          const RegionsFor& regions, std::size_t variants,
+                                          guided::RegionShaping shaping, const ScoringOptions& o) {
   shaping.connect = false;
-  Scores scores;
+  std::vector<Scores> scores(variants);
   Progress bar(o.label, "maps");
   std::size_t done = 0;
   for (const datagen::DatasetEntry& e : entries) {
@@ -92,42 +104,49 @@ Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
     const datagen::ScaledProblem p =
         datagen::scale_problem(s.map, e.problem, e.optimal_length, o.scale);
     const core::OccupancyGrid& map = p.map;
-    source.seed(o.seed * 1000003 + e.index);  // dropout noise, so a rerun gives the same table
-    guided::Region r = source.region(map, p.problem);
-    // The ground truth (the 50 RRT paths' green) at the same scale.
+    // The dropout noise seeded per map, so a rerun gives the same table.
+    std::vector<guided::Region> rs = regions(map, p.problem, o.seed * 1000003 + e.index);
+    CGANRRT_CHECK(rs.size() == variants,
+                  "expected " << variants << " regions per map, got " << rs.size());
+    // The ground truth (the 50 RRT paths' green) at the same scale, and the exact optimum.
     const core::Grid<float> truth = core::resampled(gan::region_weights(s.target, s.map), o.scale);
-    MapScores m;
-    m.region = gan::region_scores(gan::positive_mask(r.weight), gan::positive_mask(truth));
-    guided::shape_region(r, map, p.problem, shaping);
-    const core::OccupancyGrid region = guided::region_map(map, r.weight, p.problem, r.disc_radius);
-    const std::uint64_t rrt_seed = o.seed ^ (e.index * 7919);
-    m.connected = guided::connects_in_region(region, p.problem, o.rrt_iterations, rrt_seed);
-    m.connected_bridged = m.connected;
-    if (!m.connected) {
-      const auto t0 = std::chrono::steady_clock::now();
-      m.bridge_px = guided::connect_region(r.weight, map, p.problem, r.disc_radius);
-      r.guidance_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      m.connected_bridged =
-          guided::connects_in_region(guided::region_map(map, r.weight, p.problem, r.disc_radius),
-                                     p.problem, o.rrt_iterations, rrt_seed);
-    }
     const planner::OptimalPath optimum =
         p.optimum ? *p.optimum : planner::shortest_path(map, p.problem.start, p.problem.goal);
-    m.optimum_inside = optimum.exists ? share_inside(optimum.path, region) : 0.0;
-    m.guidance_s = r.guidance_s;
-    m.area = free_share(region, map);
-    m.truth_area = free_share(guided::region_map(map, truth, p.problem, r.disc_radius), map);
-    scores.by_split[e.split].add(m);
-    scores.by_family[e.family].add(m);
-    auto& rows = scores.grid_rows[e.family];
-    if (static_cast<int>(rows.size()) < o.grid_per_family) {
-      core::RgbImage shown = r.output;
-      if (shown.width == 0 && o.scale == 1.0) {  // a source without an image: its region
-        shown = core::render_map(s.map);
-        core::overlay_mask(shown, r.weight, core::colors::kPath);
+    for (std::size_t v = 0; v < variants; ++v) {
+      guided::Region& r = rs[v];
+      MapScores m;
+      m.region = gan::region_scores(gan::positive_mask(r.weight), gan::positive_mask(truth));
+      guided::shape_region(r, map, p.problem, shaping);
+      const core::OccupancyGrid region =
+          guided::region_map(map, r.weight, p.problem, r.disc_radius);
+      const std::uint64_t rrt_seed = o.seed ^ (e.index * 7919);
+      m.connected = guided::connects_in_region(region, p.problem, o.rrt_iterations, rrt_seed);
+      m.connected_bridged = m.connected;
+      if (!m.connected) {
+        const auto t0 = std::chrono::steady_clock::now();
+        m.bridge_px = guided::connect_region(r.weight, map, p.problem, r.disc_radius);
+        r.guidance_s +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        m.connected_bridged =
+            guided::connects_in_region(guided::region_map(map, r.weight, p.problem, r.disc_radius),
+                                       p.problem, o.rrt_iterations, rrt_seed);
       }
-      if (shown.height == s.input.height) {
-        rows.push_back(core::hconcat(core::hconcat(s.input, s.target), shown));
+      m.optimum_inside = optimum.exists ? share_inside(optimum.path, region) : 0.0;
+      m.guidance_s = r.guidance_s;
+      m.area = free_share(region, map);
+      m.truth_area = free_share(guided::region_map(map, truth, p.problem, r.disc_radius), map);
+      scores[v].by_split[e.split].add(m);
+      scores[v].by_family[e.family].add(m);
+      auto& rows = scores[v].grid_rows[e.family];
+      if (static_cast<int>(rows.size()) < o.grid_per_family) {
+        core::RgbImage shown = r.output;
+        if (shown.width == 0 && o.scale == 1.0) {  // a source without an image: its region
+          shown = core::render_map(s.map);
+          core::overlay_mask(shown, r.weight, core::colors::kPath);
+        }
+        if (shown.height == s.input.height) {
+          rows.push_back(core::hconcat(core::hconcat(s.input, s.target), shown));
+        }
       }
     }
     ++done;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -64,5 +65,16 @@ struct Scores {
 Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
                      guided::RegionSource& source, guided::RegionShaping shaping,
                      const ScoringOptions& options);
+
+// For one map (and the seed of its dropout noise), the raw regions of several variants of one
+// source: guided::CganSource::regions_at's thresholds.
+using RegionsFor = std::function<std::vector<guided::Region>(
+    const core::OccupancyGrid& map, const planner::Problem& problem, std::uint64_t seed)>;
+// score_regions for `variants` regions per map at once, each map loaded and its ground truth and
+// optimum found once: the i-th Scores are those of every map's i-th region.
+std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntry>& entries,
+                                          const RegionsFor& regions, std::size_t variants,
+                                          guided::RegionShaping shaping,
+                                          const ScoringOptions& options);
 
 }  // namespace cganrrt::apps

@@ -25,9 +25,7 @@ struct CganSource::Impl {
   gan::Predictor predictor;
   CganOptions options;
 
-  bool probability_head() const {
-    return predictor.config().head == gan::HeadKind::kProbability;
-  }
+  bool probability_head() const { return predictor.config().head == gan::HeadKind::kProbability; }
 
   // `pass` (the generator on an image of the model's size, or of whole multiples of it) over a
   // view: a single pass, or with ViewMode::kTiled one pass per tile of the model's size. Image is
@@ -79,6 +77,10 @@ struct CganSource::Impl {
   // The probability head's: where the mean of the samples' path probabilities reaches the
   // threshold (weight 1), drawn on the input.
   std::pair<core::Grid<float>, core::RgbImage> mean_region(const core::RgbImage& input) {
+    return cut(mean_probability(input), input, predictor.config().threshold);
+  }
+
+  core::Grid<float> mean_probability(const core::RgbImage& input) {
     const int k = options.samples;
     const auto pass = [this](const core::RgbImage& in) { return predictor.probability(in); };
     core::Grid<float> mean = sample<core::Grid<float>>(input, 0, pass);
@@ -86,17 +88,28 @@ struct CganSource::Impl {
       const core::Grid<float> p = sample<core::Grid<float>>(input, symmetry(i), pass);
       for (std::size_t c = 0; c < p.size(); ++c) mean.cells()[c] += p.cells()[c];
     }
-    // Compared as the generator's own cut is: a float against the threshold as a float.
-    const auto cut = static_cast<float>(predictor.config().threshold);
+    if (k > 1) {
+      for (float& v : mean.cells()) v /= static_cast<float>(k);
+    }
+    return mean;
+  }
+
+  // The region p >= threshold of a probability over the view (weight 1), and `input` with it
+  // green. Compared as the generator's own cut is: a float against the threshold as a float.
+  static std::pair<core::Grid<float>, core::RgbImage> cut(const core::Grid<float>& p,
+                                                          const core::RgbImage& input,
+                                                          double threshold) {
+    const auto t = static_cast<float>(threshold);
+    core::Grid<float> weight(p.width(), p.height(), 0.0f);
     core::RgbImage output = input;
-    for (int y = 0; y < mean.height(); ++y) {
-      for (int x = 0; x < mean.width(); ++x) {
-        const bool on = (k > 1 ? mean(x, y) / static_cast<float>(k) : mean(x, y)) >= cut;
-        mean(x, y) = on ? 1.0f : 0.0f;
-        if (on) output.set(x, y, core::colors::kPath);
+    for (int y = 0; y < p.height(); ++y) {
+      for (int x = 0; x < p.width(); ++x) {
+        if (p(x, y) < t) continue;
+        weight(x, y) = 1.0f;
+        output.set(x, y, core::colors::kPath);
       }
     }
-    return {std::move(mean), std::move(output)};
+    return {std::move(weight), std::move(output)};
   }
 
   // The rgb head's: the share of samples that drew each pixel green (the union of their regions,
@@ -154,9 +167,9 @@ void CganSource::prepare_thread() {
   impl_->predictor.warm_up();
 }
 
-Region CganSource::region(const core::OccupancyGrid& map, const planner::Problem& problem) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const ModelView view = fit_view(map.width(), map.height(), image_size(), impl_->options.view);
+core::RgbImage CganSource::view_input(const core::OccupancyGrid& map,
+                                      const planner::Problem& problem, ModelView& view) const {
+  view = fit_view(map.width(), map.height(), image_size(), impl_->options.view);
   if (impl_->options.view == ViewMode::kNative && view.size > kMaxNativeViewPx) {
     throw core::InputError("--model-view native: one pass over a " + std::to_string(view.size) +
                            " px square needs gigabytes of activations; it is allowed up to " +
@@ -165,14 +178,50 @@ Region CganSource::region(const core::OccupancyGrid& map, const planner::Problem
   core::RgbImage input =
       core::render_map(view.identity() ? map : reduce_map(map, view, impl_->options.reduction));
   core::draw_problem(input, view.to_view(problem.start), view.to_view(problem.goal), disc_radius());
-  auto [share, output] = impl_->merged(input);
+  return input;
+}
+
+Region CganSource::to_region(std::pair<core::Grid<float>, core::RgbImage> merged,
+                             const ModelView& view, const core::OccupancyGrid& map) const {
   Region r;
-  r.weight = weight_to_map(share, view, map);
-  r.output = std::move(output);
+  r.weight = weight_to_map(merged.first, view, map);
+  r.output = std::move(merged.second);
   r.view = view;
   r.disc_radius = disc_radius() * view.scale;
+  return r;
+}
+
+Region CganSource::region(const core::OccupancyGrid& map, const planner::Problem& problem) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ModelView view;
+  const core::RgbImage input = view_input(map, problem, view);
+  Region r = to_region(impl_->merged(input), view, map);
   r.guidance_s = detail::seconds_since(t0);
   return r;
+}
+
+std::vector<Region> CganSource::regions_at(const core::OccupancyGrid& map,
+                                           const planner::Problem& problem,
+                                           const std::vector<double>& thresholds) {
+  for (const double t : thresholds) {
+    try {
+      gan::check_region_threshold(impl_->predictor.config(), t);
+    } catch (const core::InputError& e) {
+      throw core::InputError(path_ + ": " + e.what());
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  ModelView view;
+  const core::RgbImage input = view_input(map, problem, view);
+  const core::Grid<float> p = impl_->mean_probability(input);
+  const double shared_s = detail::seconds_since(t0);
+  std::vector<Region> regions;
+  for (const double t : thresholds) {
+    const auto t1 = std::chrono::steady_clock::now();
+    regions.push_back(to_region(Impl::cut(p, input, t), view, map));
+    regions.back().guidance_s = shared_s + detail::seconds_since(t1);
+  }
+  return regions;
 }
 
 }  // namespace cganrrt::guided

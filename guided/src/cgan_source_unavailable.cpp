@@ -18,5 +18,9 @@ double CganSource::disc_radius() const { return 0; }
 void CganSource::seed(std::uint64_t) {}
 void CganSource::prepare_thread() {}
 Region CganSource::region(const core::OccupancyGrid&, const planner::Problem&) { return {}; }
+std::vector<Region> CganSource::regions_at(const core::OccupancyGrid&, const planner::Problem&,
+                                           const std::vector<double>&) {
+  return {};
+}
 
 }  // namespace cganrrt::guided

@@ -491,7 +491,8 @@ TEST_F(Gan, ProbabilityHeadTrainsExportsAndPredictsItsThresholdedRegion) {
 }
 
 // clDice (gan::cldice_loss): the soft skeleton of a bar is its centre line, and a corridor cut
-// off a room costs clDice far more than Dice, which weighs the cut by its area. Gradients reach the prediction, and a run trains with it.
+// off a room costs clDice far more than Dice, which weighs the cut by its area. Gradients reach the
+// prediction, and a run trains with it.
 TEST_F(Gan, ClDiceSkeletonIsTheCentreLineAndPunishesABreak) {
   torch::Tensor bar = torch::zeros({1, 1, 64, 64});
   bar.index_put_({0, 0, torch::indexing::Slice(10, 15), torch::indexing::Slice(5, 59)}, 1.0);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/render.hpp"
@@ -161,6 +162,42 @@ TEST(CganSource, MergedProbabilitySamplesThresholdTheirMean) {
   EXPECT_GT(inside, 0u);
   EXPECT_LT(inside, free);
   EXPECT_GT(changed, 0u);
+}
+
+// calibrate's sweep: one prediction cut at several thresholds gives what region() gives with each
+// threshold set, with the same dropout noise; lower thresholds hold higher ones' regions.
+TEST(CganSource, RegionsAtThresholdsAreTheRegionsWithEachThresholdSet) {
+  const core::OccupancyGrid map = wall_with_door(256, 256);
+  const planner::Problem problem{{40.5, 70.5}, {215.5, 70.5}};
+  const std::vector<double> thresholds{0.3, 0.5, 0.7};
+  CganOptions options;
+  options.model = CGANRRT_TEST_MODEL;
+  options.samples = 2;
+  options.mirrored = true;
+  CganSource sweep(options);
+  sweep.seed(7);
+  const std::vector<Region> regions = sweep.regions_at(map, problem, thresholds);
+  ASSERT_EQ(regions.size(), thresholds.size());
+  std::vector<std::size_t> area;
+  for (std::size_t i = 0; i < thresholds.size(); ++i) {
+    options.threshold = thresholds[i];
+    CganSource one(options);
+    one.seed(7);
+    const Region r = one.region(map, problem);
+    ASSERT_EQ(r.weight.cells(), regions[i].weight.cells()) << thresholds[i];
+    ASSERT_EQ(r.output.pixels, regions[i].output.pixels) << thresholds[i];
+    EXPECT_GT(regions[i].guidance_s, 0.0);
+    area.push_back(static_cast<std::size_t>(
+        std::count(r.weight.cells().begin(), r.weight.cells().end(), 1.0f)));
+    if (i > 0) {
+      for (std::size_t c = 0; c < r.weight.size(); ++c) {
+        if (regions[i].weight.cells()[c] > 0) ASSERT_GT(regions[i - 1].weight.cells()[c], 0);
+      }
+    }
+  }
+  EXPECT_GT(area.front(), area.back());  // the thresholds cut different regions
+  EXPECT_GT(area.back(), 0u);
+  EXPECT_THROW(sweep.regions_at(map, problem, {1.5}), core::InputError);
 }
 
 TEST(CganSource, AMissingModelIsAClearError) {

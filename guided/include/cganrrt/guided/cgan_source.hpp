@@ -3,6 +3,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cganrrt/guided/model_view.hpp"
 #include "cganrrt/guided/region.hpp"
@@ -50,6 +52,12 @@ class CganSource : public RegionSource {
   CganSource& operator=(const CganSource&) = delete;
 
   Region region(const core::OccupancyGrid& map, const planner::Problem& problem) override;
+  // A probability-head model's regions at each of `thresholds` from one prediction: region()
+  // with each threshold set, and the same dropout noise (cganrrt calibrate's sweep). Each one's
+  // guidance_s is the prediction's plus its own cut. Throws core::InputError for the rgb head
+  // and for a threshold outside (0, 1).
+  std::vector<Region> regions_at(const core::OccupancyGrid& map, const planner::Problem& problem,
+                                 const std::vector<double>& thresholds);
   void seed(std::uint64_t seed) override;
   void prepare_thread() override;
   std::string describe() const override { return path_; }
@@ -60,6 +68,12 @@ class CganSource : public RegionSource {
 
  private:
   struct Impl;
+  // The model's input for a problem on `map`, and the view it is on.
+  core::RgbImage view_input(const core::OccupancyGrid& map, const planner::Problem& problem,
+                            ModelView& view) const;
+  // A merged (weight, image) over the view as a region on `map`.
+  Region to_region(std::pair<core::Grid<float>, core::RgbImage> merged, const ModelView& view,
+                   const core::OccupancyGrid& map) const;
   std::string path_;
   std::unique_ptr<Impl> impl_;
 };
