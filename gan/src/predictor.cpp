@@ -27,9 +27,9 @@ struct Predictor::Impl {
   torch::Device device{torch::kCPU};
 
   // The running BatchNorm statistics as loaded, beside the live ones of both modules. A pass with
-  // batch statistics on moves the live ones (torch.batch_norm in training mode updates them, and
-  // gen.pt files exported before this was known do so), and a later pass without them would
-  // read the moved ones; every pass puts them back, so no prediction depends on those before it.
+  // batch statistics on moves the live ones in gen.pt files exported before commit 96881fa
+  // (torch.batch_norm in training mode updates them), and a later pass without them would read
+  // the moved ones; every pass puts them back, so no prediction depends on those before it.
   std::vector<std::pair<torch::Tensor, torch::Tensor>> buffers;  // (live, as loaded)
 
   void keep_buffers() {
