@@ -79,6 +79,15 @@ int run_benchmark(const gan::GanConfig& config, int steps) {
       "ratio  C++ / Python throughput: %.2fx (target >= 1); inference %.1f ms (target <= "
       "30 ms for the CPU model)\n",
       py / r.seconds_per_sample, r.inference_ms_median);
+  const gan::ModelConfig& m = config.model;
+  const gan::TrainConfig& t = config.train;
+  if (m.head != gan::HeadKind::kRgb || m.in_channels() != 3 || t.lambda_gan != 1.0 ||
+      t.lambda_cldice > 0) {
+    std::printf(
+        "note   the Python reference trains the paper's pix2pix (rgb head, 3 input channels, "
+        "GAN loss 1); this config trains something else, so the ratio compares different "
+        "work\n");
+  }
   return 0;
 }
 
