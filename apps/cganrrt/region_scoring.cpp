@@ -110,16 +110,23 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
                   "expected " << variants << " regions per map, got " << rs.size());
     // The ground truth (the 50 RRT paths' green) at the same scale, and the exact optimum.
     const core::Grid<float> truth = core::resampled(gan::region_weights(s.target, s.map), o.scale);
+    const core::Grid<std::uint8_t> truth_mask = gan::positive_mask(truth);
+    // The discs count as inside; variants of one source on one map share its view and radius.
+    const double disc_radius = rs.front().disc_radius;
+    const double truth_area =
+        free_share(guided::region_map(map, truth, p.problem, disc_radius), map);
     const planner::OptimalPath optimum =
         p.optimum ? *p.optimum : planner::shortest_path(map, p.problem.start, p.problem.goal);
+    const std::uint64_t rrt_seed = o.seed ^ (e.index * 7919);
     for (std::size_t v = 0; v < variants; ++v) {
       guided::Region& r = rs[v];
+      CGANRRT_CHECK(r.disc_radius == disc_radius, "the variants of one map differ in disc radius: "
+                                                      << r.disc_radius << " and " << disc_radius);
       MapScores m;
-      m.region = gan::region_scores(gan::positive_mask(r.weight), gan::positive_mask(truth));
+      m.region = gan::region_scores(gan::positive_mask(r.weight), truth_mask);
       guided::shape_region(r, map, p.problem, shaping);
       const core::OccupancyGrid region =
           guided::region_map(map, r.weight, p.problem, r.disc_radius);
-      const std::uint64_t rrt_seed = o.seed ^ (e.index * 7919);
       m.connected = guided::connects_in_region(region, p.problem, o.rrt_iterations, rrt_seed);
       m.connected_bridged = m.connected;
       if (!m.connected) {
@@ -134,7 +141,7 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
       m.optimum_inside = optimum.exists ? share_inside(optimum.path, region) : 0.0;
       m.guidance_s = r.guidance_s;
       m.area = free_share(region, map);
-      m.truth_area = free_share(guided::region_map(map, truth, p.problem, r.disc_radius), map);
+      m.truth_area = truth_area;
       scores[v].by_split[e.split].add(m);
       scores[v].by_family[e.family].add(m);
       auto& rows = scores[v].grid_rows[e.family];

@@ -22,6 +22,15 @@ core::Grid<std::uint8_t> positive_mask(const core::Grid<float>& weight) {
   return mask;
 }
 
+core::Grid<float> probability_region(const core::Grid<float>& probability, double threshold) {
+  const auto t = static_cast<float>(threshold);
+  core::Grid<float> region(probability.width(), probability.height(), 0.0f);
+  for (std::size_t i = 0; i < probability.size(); ++i) {
+    region.cells()[i] = probability.cells()[i] >= t ? 1.0f : 0.0f;
+  }
+  return region;
+}
+
 core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map) {
   CGANRRT_CHECK(output.width == map.width() && output.height == map.height(),
                 "generator output " << output.width << "x" << output.height

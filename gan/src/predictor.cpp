@@ -213,12 +213,7 @@ core::Grid<float> Predictor::probability(const core::RgbImage& input) {
   if (impl_->config.head != HeadKind::kProbability) {
     throw core::InputError("an rgb-head generator draws its region green; it has no probability");
   }
-  const torch::Tensor p = impl_->forward(checked_input(input, impl_->config))[0][0]
-                              .to(torch::kCPU, torch::kFloat)
-                              .contiguous();
-  core::Grid<float> out(input.width, input.height);
-  std::copy_n(p.data_ptr<float>(), out.size(), out.data());
-  return out;
+  return to_probability(impl_->forward(checked_input(input, impl_->config)));
 }
 
 }  // namespace cganrrt::gan

@@ -5,6 +5,7 @@
 
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/gan/input_channels.hpp"
+#include "cganrrt/gan/metrics.hpp"
 
 namespace cganrrt::gan {
 
@@ -36,20 +37,22 @@ torch::Tensor model_input(const core::RgbImage& image, const ModelConfig& config
   return torch::cat(channels, 1);
 }
 
+core::Grid<float> to_probability(const torch::Tensor& output) {
+  const torch::Tensor p = (output.dim() == 4 ? output[0][0] : output[0])
+                              .detach()
+                              .to(torch::kCPU, torch::kFloat)
+                              .contiguous();
+  core::Grid<float> probability(static_cast<int>(p.size(1)), static_cast<int>(p.size(0)));
+  std::memcpy(probability.data(), p.data_ptr<float>(), probability.size() * sizeof(float));
+  return probability;
+}
+
 core::RgbImage output_image(const core::RgbImage& input, const torch::Tensor& output,
                             const ModelConfig& config, double threshold) {
   if (config.head == HeadKind::kRgb) return to_image(output);
-  const torch::Tensor p = (output.dim() == 4 ? output[0][0] : output[0]).detach().to(torch::kCPU);
-  const torch::Tensor on = (p >= threshold).to(torch::kUInt8).contiguous();
-  const std::uint8_t* mask = on.data_ptr<std::uint8_t>();
   core::RgbImage image = input;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      if (mask[static_cast<std::size_t>(y) * image.width + x] != 0) {
-        image.set(x, y, core::colors::kPath);
-      }
-    }
-  }
+  core::overlay_mask(image, probability_region(to_probability(output), threshold),
+                     core::colors::kPath);
   return image;
 }
 

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/gan/gan_config.hpp"
 
@@ -17,6 +18,9 @@ core::RgbImage to_image(const torch::Tensor& chw_or_nchw);
 // channels then gan::extra_input_channels. `source` names the image in errors.
 torch::Tensor model_input(const core::RgbImage& image, const ModelConfig& config,
                           const std::string& source);
+
+// The first channel of a probability-head output (1 x 1 x H x W or 1 x H x W) as an H x W grid.
+core::Grid<float> to_probability(const torch::Tensor& output);
 
 // A generator output in the paper's convention, an RGB image with the region green: the output
 // itself for the RGB head; for the probability head, `input` with path green wherever the

@@ -94,21 +94,14 @@ struct CganSource::Impl {
     return mean;
   }
 
-  // The region p >= threshold of a probability over the view (weight 1), and `input` with it
-  // green. Compared as the generator's own cut is: a float against the threshold as a float.
+  // The region p >= threshold of a probability over the view (gan::probability_region), and
+  // `input` with it green.
   static std::pair<core::Grid<float>, core::RgbImage> cut(const core::Grid<float>& p,
                                                           const core::RgbImage& input,
                                                           double threshold) {
-    const auto t = static_cast<float>(threshold);
-    core::Grid<float> weight(p.width(), p.height(), 0.0f);
+    core::Grid<float> weight = gan::probability_region(p, threshold);
     core::RgbImage output = input;
-    for (int y = 0; y < p.height(); ++y) {
-      for (int x = 0; x < p.width(); ++x) {
-        if (p(x, y) < t) continue;
-        weight(x, y) = 1.0f;
-        output.set(x, y, core::colors::kPath);
-      }
-    }
+    core::overlay_mask(output, weight, core::colors::kPath);
     return {std::move(weight), std::move(output)};
   }
 

@@ -15,6 +15,12 @@ core::Grid<std::uint8_t> green_mask(const core::RgbImage& image);
 // 1 where a weight is positive: a sampling region as a mask, to score against green_mask.
 core::Grid<std::uint8_t> positive_mask(const core::Grid<float>& weight);
 
+// The probability head's region: weight 1 where the path probability reaches `threshold`, 0
+// elsewhere, compared in float (the threshold rounded to float, as LibTorch compares a float
+// tensor with a scalar). The Predictor's picture and the guided library's merged samples both
+// cut here.
+core::Grid<float> probability_region(const core::Grid<float>& probability, double threshold);
+
 // Sampling weights from a generator output: 1 on green pixels that are free in `map`, 0 elsewhere
 // (never on a real obstacle).
 core::Grid<float> region_weights(const core::RgbImage& output, const core::OccupancyGrid& map);
