@@ -508,6 +508,15 @@ class Run {
                              ": no training images; make a dataset with cganrrt datagen --out " +
                              t.data);
     }
+    for (const std::string& extra : t.extra_train) {
+      const std::vector<std::string> more = list_images(fs::path(extra) / "train");
+      if (more.empty()) {
+        throw core::InputError(options_.source + ": train.extra_train: " + extra +
+                               "/train holds no training images");
+      }
+      load_pair(more.front(), config_.model, config_.train);  // sized like data's
+      train_files.insert(train_files.end(), more.begin(), more.end());
+    }
     if (t.max_train_samples > 0 &&
         train_files.size() > static_cast<std::size_t>(t.max_train_samples)) {
       train_files.resize(static_cast<std::size_t>(t.max_train_samples));

@@ -39,9 +39,11 @@ class Gan : public ::testing::Test {
   std::string path(const std::string& name) const { return scratch_.path(name); }
 
   // A synthetic aligned dataset: a black bar, red and blue discs, and a green line between them.
-  std::string make_dataset(int train, int val) const {
-    const std::string dir = path("data");
-    core::Rng rng(3);
+  // Its images are numbered from `first` on.
+  std::string make_dataset(int train, int val, const std::string& name = "data",
+                           std::uint64_t seed = 3, int first = 0) const {
+    const std::string dir = path(name);
+    core::Rng rng(seed);
     for (const auto& [split, n] : {std::pair<std::string, int>{"train", train}, {"val", val}}) {
       fs::create_directories(dir + "/" + split);
       for (int i = 0; i < n; ++i) {
@@ -57,9 +59,9 @@ class Gan : public ::testing::Test {
           core::draw_disc(*im, s, 3, core::colors::kStart);
           core::draw_disc(*im, g, 3, core::colors::kGoal);
         }
-        char name[16];
-        std::snprintf(name, sizeof name, "%06d.png", i);
-        core::save_png(dir + "/" + split + "/" + name, core::hconcat(input, target));
+        char file[16];
+        std::snprintf(file, sizeof file, "%06d.png", first + i);
+        core::save_png(dir + "/" + split + "/" + file, core::hconcat(input, target));
       }
     }
     return dir;
@@ -767,6 +769,37 @@ TEST_F(Gan, SelectByConnectivityExportsTheEpochThatConnects) {
   torch::Tensor position;
   best.read("position", position);
   EXPECT_EQ(position[0].item<double>(), 1.0);  // written after epoch 1
+}
+
+// train.extra_train's maps join data's: training on both is training on one dataset that holds
+// them all, to the last bit of the weights; an extra directory without maps is refused.
+TEST_F(Gan, ExtraTrainingMapsTrainAsOneDatasetHoldingThemAll) {
+  const std::string data = make_dataset(2, 1, "data");
+  const std::string extra = make_dataset(4, 0, "extra", 5);
+  make_dataset(2, 1, "both");
+  make_dataset(4, 0, "both", 5, /*first=*/2);
+  GanConfig c = tiny_config(data);
+  c.train.extra_train = {extra};
+  c.train.epochs_decay = 0;
+  const TrainReport joined = train_in(c, "joined");
+  GanConfig one = tiny_config(path("both"));
+  one.train.epochs_decay = 0;
+  const TrainReport single = train_in(one, "single");
+  ASSERT_TRUE(joined.complete);
+  EXPECT_EQ(joined.weights_hash, single.weights_hash);
+  // The same run without the extra maps ends elsewhere: they were trained on.
+  c.train.extra_train.clear();
+  EXPECT_NE(train_in(c, "alone").weights_hash, joined.weights_hash);
+
+  fs::create_directories(path("empty/train"));
+  c.train.extra_train = {path("empty")};
+  try {
+    train_in(c, "refused");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("empty/train holds no training images"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(Gan, MisSizedDatasetIsRefusedBeforeTraining) {

@@ -94,6 +94,9 @@ constexpr std::array<std::pair<TargetKind, std::string_view>, 2> enum_names(Targ
 
 struct TrainConfig {
   std::string data = "data/paper";  // a datagen directory
+  // More datagen directories whose training maps join data's (their other splits are not read):
+  // a family weighted up with extra maps of it, for one.
+  std::vector<std::string> extra_train;
   int batch_size = 1;
   int epochs = 100;        // at the initial learning rate
   int epochs_decay = 100;  // then linearly down to 0
@@ -120,7 +123,7 @@ struct TrainConfig {
   int threads = 0;  // intra-op threads; 0 = all cores
   int loader_threads = 2;
   std::uint64_t seed = 1;
-  int max_train_samples = 0;  // 0 = the whole train split
+  int max_train_samples = 0;  // 0 = every training map (data's first, then extra_train's)
   int val_samples = 64;       // validation images per epoch (IoU, Dice)
   SelectBy select_by = SelectBy::kIou;
   int sample_images = 4;  // input | target | output rows written per epoch
@@ -134,6 +137,7 @@ struct TrainConfig {
   template <class A>
   void serialize(A& a) {
     a.visit("data", data);
+    a.visit("extra_train", extra_train);
     a.visit("batch_size", batch_size, core::between(1, 4096));
     a.visit("epochs", epochs, core::non_negative());
     a.visit("epochs_decay", epochs_decay, core::non_negative());
