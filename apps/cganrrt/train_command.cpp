@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cganrrt/core/config.hpp"
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/gan/distributed.hpp"
@@ -56,13 +57,17 @@ int run_benchmark(const gan::GanConfig& config, int steps) {
         "python3-torch)\n");
     return 0;
   }
+  const gan::ModelConfig& m = config.model;
+  const gan::TrainConfig& t = config.train;
   char cmd[1024];
   std::snprintf(cmd, sizeof cmd,
                 "OPENBLAS_NUM_THREADS=1 /usr/bin/python3 %s --image-size %d --ngf %d --ndf %d "
-                "--levels %d --d-layers %d --batch %d --threads %d --steps %d",
-                script.c_str(), config.model.image_size, config.model.ngf, config.model.ndf,
-                config.model.levels, config.model.d_layers, config.train.batch_size, r.threads,
-                steps);
+                "--levels %d --d-layers %d --batch %d --threads %d --steps %d --in-channels %d "
+                "--head %s --lambda-gan %.17g --lambda-l1 %.17g --pos-weight %.17g "
+                "--lambda-dice %.17g",
+                script.c_str(), m.image_size, m.ngf, m.ndf, m.levels, m.d_layers, t.batch_size,
+                r.threads, steps, m.in_channels(), std::string(core::enum_name(m.head)).c_str(),
+                t.lambda_gan, t.lambda_l1, t.bce_pos_weight, t.lambda_dice);
   FILE* pipe = popen(cmd, "r");
   if (pipe == nullptr) throw core::Error("cannot run the Python reference");
   char line[512] = {0};
@@ -79,14 +84,10 @@ int run_benchmark(const gan::GanConfig& config, int steps) {
       "ratio  C++ / Python throughput: %.2fx (target >= 1); inference %.1f ms (target <= "
       "30 ms for the CPU model)\n",
       py / r.seconds_per_sample, r.inference_ms_median);
-  const gan::ModelConfig& m = config.model;
-  const gan::TrainConfig& t = config.train;
-  if (m.head != gan::HeadKind::kRgb || m.in_channels() != 3 || t.lambda_gan != 1.0 ||
-      t.lambda_cldice > 0) {
+  if (m.discriminator != gan::DiscriminatorKind::kPatch || t.lambda_cldice > 0) {
     std::printf(
-        "note   the Python reference trains the paper's pix2pix (rgb head, 3 input channels, "
-        "GAN loss 1); this config trains something else, so the ratio compares different "
-        "work\n");
+        "note   the Python reference trains with a PatchGAN and without clDice; this config "
+        "trains something else, so the ratio compares different work\n");
   }
   return 0;
 }
