@@ -56,14 +56,17 @@ def model_history(directory):
     m, t = config["model"], config["train"]
     with open(directory / "losses.csv") as f:
         epochs = list(csv.DictReader(f))
-    # A run started from another run's weights (cganrrt train --init) ships that run's history
-    # too, as init_losses.csv and init_config.yaml: its epochs come first and count as training.
+    # A run started from other runs' weights (cganrrt train --init) ships their histories too, as
+    # stage1_losses.csv and stage1_config.yaml, stage2_..., in the order they ran: their epochs
+    # come first and count as training.
+    stages = sorted(directory.glob("stage*_losses.csv"),
+                    key=lambda p: int(p.name[len("stage"):-len("_losses.csv")]))
     earlier, earlier_total = [], 0
-    if (directory / "init_losses.csv").exists():
-        with open(directory / "init_losses.csv") as f:
-            earlier = list(csv.DictReader(f))
-        ti = read_config(directory / "init_config.yaml")["train"]
-        earlier_total = int(ti["epochs"]) + int(ti.get("epochs_decay", 0))
+    for losses in stages:
+        with open(losses) as f:
+            earlier += list(csv.DictReader(f))
+        ti = read_config(directory / losses.name.replace("_losses.csv", "_config.yaml"))["train"]
+        earlier_total += int(ti["epochs"]) + int(ti.get("epochs_decay", 0))
     select_by = t.get("select_by", "iou")
     score = [float(e["val_connectivity"] if select_by == "connectivity" else e["val_iou"])
              for e in earlier + epochs]
@@ -85,9 +88,12 @@ def model_history(directory):
                           f"{c['max_area_ratio']:g}x the truth's area (`{directory.relative_to(root)}/calibrate.md`)")
     maps = int(t.get("max_train_samples", 0)) or PAPER_TRAIN_MAPS
     subset = f"the first {maps:,} of the" if maps < PAPER_TRAIN_MAPS else "all the"
+    extra = t.get("extra_train", "[]").strip("[]")
+    extra_note = f" (its last stage also on the training maps of {extra})" if extra else ""
     return {
         "describe": (f"{m['image_size']} px U-Net ngf {m['ngf']}, {m['levels']} levels, {loss}, "
-                     f"trained on {subset} paper preset's {PAPER_TRAIN_MAPS:,} training maps"),
+                     f"trained on {subset} paper preset's {PAPER_TRAIN_MAPS:,} training maps"
+                     f"{extra_note}"),
         "epochs_done": len(earlier) + len(epochs),
         "total_epochs": earlier_total + int(t["epochs"]) + int(t.get("epochs_decay", 0)),
         "select_by": "validation connectivity" if select_by == "connectivity" else "validation IoU",
@@ -98,7 +104,7 @@ def model_history(directory):
         "threshold_note": threshold_note,
         "head": head,
         "history_files": " then ".join(f"`{directory.relative_to(root)}/{name}`" for name in
-                                       (["init_losses.csv"] if earlier else []) + ["losses.csv"]),
+                                       [s.name for s in stages] + ["losses.csv"]),
         # A threshold calibrated for connectivity widens the region, which costs planner nodes.
         "threshold_cost_note": ("\n  The calibrated threshold's region is wider than the trainer's; docs/gan.md (\"Region "
                                 "threshold\") measures what that costs in nodes and time against the trainer's, on "

@@ -16,24 +16,28 @@ model:
   threshold: 0.5
 train:
   data: "data/paper"
+  extra_train: [data/maze_extra]
   batch_size: 4
-  epochs: 2
-  epochs_decay: 4
-  lr: 1e-04
+  epochs: 1
+  epochs_decay: 2
+  lr: 5e-05
   beta1: 0.5
   beta2: 0.999
   lambda_l1: 100
   lambda_gan: 0
   bce_pos_weight: 4
   lambda_dice: 1
+  lambda_cldice: 0
+  cldice_iterations: 10
+  cldice_pool: 2
   flip: true
   transpose: false
   threads: 1
   loader_threads: 1
-  seed: 2
+  seed: 4
   max_train_samples: 0
   val_samples: 128
-  select_by: "iou"
+  select_by: "connectivity"
   sample_images: 4
   accumulate: 1
   target: "paths"
