@@ -62,11 +62,15 @@ def model_history(directory):
     stages = sorted(directory.glob("stage*_losses.csv"),
                     key=lambda p: int(p.name[len("stage"):-len("_losses.csv")]))
     earlier, earlier_total = [], 0
+    runs = []  # (epochs trained, extra training directories) of each run, in order
     for losses in stages:
         with open(losses) as f:
-            earlier += list(csv.DictReader(f))
+            rows = list(csv.DictReader(f))
+        earlier += rows
         ti = read_config(directory / losses.name.replace("_losses.csv", "_config.yaml"))["train"]
         earlier_total += int(ti["epochs"]) + int(ti.get("epochs_decay", 0))
+        runs.append((len(rows), ti.get("extra_train", "[]").strip("[]")))
+    runs.append((len(epochs), t.get("extra_train", "[]").strip("[]")))
     select_by = t.get("select_by", "iou")
     score = [float(e["val_connectivity"] if select_by == "connectivity" else e["val_iou"])
              for e in earlier + epochs]
@@ -88,8 +92,18 @@ def model_history(directory):
                           f"{c['max_area_ratio']:g}x the truth's area (`{directory.relative_to(root)}/calibrate.md`)")
     maps = int(t.get("max_train_samples", 0)) or PAPER_TRAIN_MAPS
     subset = f"the first {maps:,} of the" if maps < PAPER_TRAIN_MAPS else "all the"
-    extra = t.get("extra_train", "[]").strip("[]")
-    extra_note = f" (its last stage also on the training maps of {extra})" if extra else ""
+    extra = runs[-1][1]
+    extra_note = f" (its last run also on the training maps of {extra})" if extra else ""
+    # Epochs per training data: "19 epochs" or "16 epochs on them, then 3 with data/x's too".
+    spans = []
+    for n, more in runs:
+        if spans and spans[-1][1] == more:
+            spans[-1][0] += n
+        else:
+            spans.append([n, more])
+    schedule = ", then ".join(
+        f"{n} epochs" + (f" with {more}'s too" if more else (" on them" if len(spans) > 1 else ""))
+        for n, more in spans)
     return {
         "describe": (f"{m['image_size']} px U-Net ngf {m['ngf']}, {m['levels']} levels, {loss}, "
                      f"trained on {subset} paper preset's {PAPER_TRAIN_MAPS:,} training maps"
@@ -101,6 +115,7 @@ def model_history(directory):
         "best_epoch": 1 + max(own, key=lambda i: score[i]),  # first of equal bests
         "train_hours": sum(float(e["seconds"]) for e in earlier + epochs) / 3600,
         "maps": f"{maps:,}",
+        "schedule": schedule,
         "threshold_note": threshold_note,
         "head": head,
         "history_files": " then ".join(f"`{directory.relative_to(root)}/{name}`" for name in
@@ -499,7 +514,7 @@ target_rows = [
     ("inference on 2 cores", f"<= {TARGET['inference_ms']} ms",
      f"{guidance_ms[0]:.1f} / {guidance_ms[1]:.1f} ms", max(guidance_ms) <= TARGET["inference_ms"]),
     ("the shipped model's training run on 2 cores", f"<= {TARGET['train_hours']} h",
-     f"{model['train_hours']:.2f} h ({model['maps']} maps x {epochs_done} epochs)",
+     f"{model['train_hours']:.2f} h ({model['maps']} maps, {model['schedule']})",
      model["train_hours"] <= TARGET["train_hours"]),
 ]
 if large_guidance:
