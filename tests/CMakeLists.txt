@@ -40,8 +40,11 @@ endif()
 if(CGANRRT_WITH_TORCH)
   cganrrt_add_gtest(gan_tests LABEL unit SOURCES gan/gan_test.cpp LIBS cganrrt::gan)
   target_compile_options(gan_tests PRIVATE -Wno-unused-parameter -Wno-conversion)
+  # The paper-faithful model was exported before exports stopped moving BatchNorm's running
+  # statistics at inference; the default model after.
   target_compile_definitions(gan_tests PRIVATE
-    CGANRRT_TEST_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt")
+    CGANRRT_TEST_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt"
+    CGANRRT_LEGACY_MODEL="${PROJECT_SOURCE_DIR}/models/paper_cpu/gen.pt")
   cganrrt_add_gtest(guided_cgan_tests LABEL unit SOURCES guided/cgan_source_test.cpp
     LIBS cganrrt::guided cganrrt::gan)
   target_compile_definitions(guided_cgan_tests PRIVATE

@@ -3,7 +3,7 @@
 # (36% in the paper dataset, 60% in full_maze's). full_maze gained along the whole validation
 # sweep over full_b2, most on the maze (docs/gan.md, "Model experiments", session 14); this asks
 # whether more of the same gains more. Starts from runs/full_maze/best.pt (--init: a fresh
-# optimiser and schedule), 1 epoch at 5e-5 and 2 of linear decay (84,000 samples), keeping the
+# optimiser and schedule), 1 epoch at 5e-5 and 1 of linear decay (56,000 samples), keeping the
 # epoch whose region connects best on the validation maps; then calibrated like the default:
 #   cganrrt datagen --config configs/experiments/datagen_maze_extra.yaml --seed 17 \
 #     --out data/maze_extra2
@@ -22,7 +22,7 @@ train:
   extra_train: [data/maze_extra, data/maze_extra2]
   batch_size: 4
   epochs: 1
-  epochs_decay: 2
+  epochs_decay: 1
   lr: 0.00005
   beta1: 0.5
   lambda_gan: 0

@@ -637,10 +637,7 @@ class Run {
       e.lr = lr;
       e.seconds = pos.seconds;
       e.samples_per_s = static_cast<double>(loader.size()) / pos.seconds;
-      validate(val_files, e);
-      // Predicting with batch statistics updates the running statistics, each rank on its own
-      // validation share: rank 0's count.
-      sync_buffers();
+      validate(val_files, e);  // leaves the running statistics alone: still every rank's alike
       history_.push_back(e);
       if (lead()) core::write_file_atomic((out_ / "losses.csv").string(), history_csv());
       const double score = selection_score(e);

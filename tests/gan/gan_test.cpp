@@ -163,27 +163,33 @@ TEST_F(Gan, BatchStatisticsAtInferenceLeaveTheRunningOnesAlone) {
   EXPECT_EQ(deterministic(first), reference);
   Predictor second = Predictor::load(path("gen.pt"));
   EXPECT_EQ(deterministic(second), reference);
-  // The same through a graph whose batch_norm does move them: the bundled gen.pt, exported
-  // before the fix (checked first, so that this part cannot pass by testing nothing).
-  torch::jit::Module raw = torch::jit::load(CGANRRT_TEST_MODEL);
-  const torch::Tensor mean = raw.attr("down_norm1_running_mean").toTensor().clone();
-  const int size = Predictor::load(CGANRRT_TEST_MODEL).config().image_size;
-  {
+  // A graph's forward moves its running statistics or not (the bundled files, straight through
+  // TorchScript).
+  const auto moves_statistics = [](const char* file) {
+    torch::jit::Module raw = torch::jit::load(file);
+    const torch::Tensor mean = raw.attr("down_norm1_running_mean").toTensor().clone();
+    const int size = Predictor::load(file).config().image_size;
     torch::NoGradGuard no_grad;
     raw.forward({torch::randn({1, 3, size, size})});
-  }
-  ASSERT_FALSE(torch::equal(mean, raw.attr("down_norm1_running_mean").toTensor()))
-      << "the bundled model no longer moves its running statistics; test a model that does";
+    return !torch::equal(mean, raw.attr("down_norm1_running_mean").toTensor());
+  };
+  // The bundled default model was exported after the fix.
+  EXPECT_FALSE(moves_statistics(CGANRRT_TEST_MODEL));
+  // The same through a graph whose batch_norm does move them: the paper-faithful gen.pt, exported
+  // before the fix (checked first, so that this part cannot pass by testing nothing).
+  ASSERT_TRUE(moves_statistics(CGANRRT_LEGACY_MODEL))
+      << "the legacy model no longer moves its running statistics; test a model that does";
+  const int size = Predictor::load(CGANRRT_LEGACY_MODEL).config().image_size;
   core::RgbImage big = core::render_map(core::OccupancyGrid(size, size));
   core::draw_problem(big, {30, 30}, {200, 200}, 4);
-  Predictor legacy = Predictor::load(CGANRRT_TEST_MODEL);
+  Predictor legacy = Predictor::load(CGANRRT_LEGACY_MODEL);
   legacy.set_inference_modes(false, false);
   const std::vector<std::uint8_t> legacy_reference = legacy.predict(big).pixels;
   legacy.set_inference_modes(true, true);
   for (int i = 0; i < 3; ++i) legacy.predict(big);
   legacy.set_inference_modes(false, false);
   EXPECT_EQ(legacy.predict(big).pixels, legacy_reference);
-  Predictor again = Predictor::load(CGANRRT_TEST_MODEL);
+  Predictor again = Predictor::load(CGANRRT_LEGACY_MODEL);
   again.set_inference_modes(false, false);
   EXPECT_EQ(again.predict(big).pixels, legacy_reference);
 }
