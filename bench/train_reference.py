@@ -79,14 +79,13 @@ def patch_gan(ndf, layers, channels):
 def reconstruction(fake, target, args):
     """cganrrt::gan::reconstruction_loss, weighted as in G's loss: lambda_l1 L1 or weighted BCE +
     Dice."""
-    head, pos_weight, lambda_dice = args.head, args.pos_weight, args.lambda_dice
-    if head == "rgb":
+    if args.head == "rgb":
         return args.lambda_l1 * F.l1_loss(fake, target)
     p = fake.clamp(1e-6, 1 - 1e-6)
-    bce = F.binary_cross_entropy(p, target, 1 + (pos_weight - 1) * target)
+    bce = F.binary_cross_entropy(p, target, 1 + (args.pos_weight - 1) * target)
     overlap = (p * target).sum((1, 2, 3))
     total = p.sum((1, 2, 3)) + target.sum((1, 2, 3))
-    return bce + lambda_dice * (1 - ((2 * overlap + 1) / (total + 1)).mean())
+    return bce + args.lambda_dice * (1 - ((2 * overlap + 1) / (total + 1)).mean())
 
 
 def main():

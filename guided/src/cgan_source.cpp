@@ -19,6 +19,14 @@ void copy_pixel(core::Grid<float>& to, int x, int y, const core::Grid<float>& fr
                 int fy) {
   to(x, y) = from(fx, fy);
 }
+// gan::check_region_threshold, its error naming the model file.
+void check_threshold(const std::string& path, const gan::ModelConfig& config, double threshold) {
+  try {
+    gan::check_region_threshold(config, threshold);
+  } catch (const core::InputError& e) {
+    throw core::InputError(path + ": " + e.what());
+  }
+}
 }  // namespace
 
 struct CganSource::Impl {
@@ -136,11 +144,8 @@ CganSource::CganSource(const CganOptions& options)
   impl_ = std::make_unique<Impl>(Impl{gan::Predictor::load(path_, options.device), options});
   impl_->predictor.set_inference_modes(options.dropout, options.batch_stats);
   if (options.threshold) {
-    try {
-      impl_->predictor.set_threshold(*options.threshold);
-    } catch (const core::InputError& e) {
-      throw core::InputError(path_ + ": " + e.what());
-    }
+    check_threshold(path_, impl_->predictor.config(), *options.threshold);
+    impl_->predictor.set_threshold(*options.threshold);
   }
   if (options.view == ViewMode::kTiled && impl_->predictor.config().input_start_goal) {
     throw core::InputError(path_ +
@@ -196,13 +201,7 @@ Region CganSource::region(const core::OccupancyGrid& map, const planner::Problem
 std::vector<Region> CganSource::regions_at(const core::OccupancyGrid& map,
                                            const planner::Problem& problem,
                                            const std::vector<double>& thresholds) {
-  for (const double t : thresholds) {
-    try {
-      gan::check_region_threshold(impl_->predictor.config(), t);
-    } catch (const core::InputError& e) {
-      throw core::InputError(path_ + ": " + e.what());
-    }
-  }
+  for (const double t : thresholds) check_threshold(path_, impl_->predictor.config(), t);
   const auto t0 = std::chrono::steady_clock::now();
   ModelView view;
   const core::RgbImage input = view_input(map, problem, view);
