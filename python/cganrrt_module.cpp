@@ -21,6 +21,7 @@
 #include "cganrrt/core/occupancy.hpp"
 #include "cganrrt/core/rng.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
+#include "cganrrt/guided/plan_request.hpp"
 #include "cganrrt/guided/sources.hpp"
 #include "cganrrt/planner/optimum.hpp"
 
@@ -69,25 +70,14 @@ py::array_t<bool> to_array(const core::OccupancyGrid& map) {
   return out;
 }
 
-core::Point2 to_point(const py::object& value, const char* what) {
-  std::vector<double> xy;
+// A point argument as the request's numbers; the library checks them.
+std::vector<double> to_numbers(const py::object& value, const char* what) {
   try {
-    xy = value.cast<std::vector<double>>();
+    return value.cast<std::vector<double>>();
   } catch (const py::cast_error&) {
-  }
-  if (xy.size() != 2 || !std::isfinite(xy[0]) || !std::isfinite(xy[1])) {
-    throw core::InputError(std::string(what) +
-                           ": expected (x, y), two finite numbers in pixels (x = column), got " +
+    throw core::InputError(std::string(what) + ": expected x,y, a sequence of numbers, got " +
                            std::string(py::str(py::repr(value))));
   }
-  return {xy[0], xy[1]};
-}
-
-planner::Problem to_problem(const MapArg& map, const py::object& start, const py::object& goal) {
-  const planner::Problem problem{to_point(start, "start"), to_point(goal, "goal")};
-  core::check_point_on_map(map.grid, problem.start, "start", map.name);
-  core::check_point_on_map(map.grid, problem.goal, "goal", map.name);
-  return problem;
 }
 
 py::array_t<double> to_array(const core::Path& path) {
@@ -106,48 +96,48 @@ py::array_t<float> to_array(const core::Grid<float>& grid) {
   return out;
 }
 
-// Loaded generators, one per model file, so that a notebook's repeated calls load gen.pt once.
-// A generator runs one prediction at a time (its lock); other sources are made per call.
+// Loaded generators, one per model file and set of generator options, so that a notebook's
+// repeated calls load gen.pt once. A generator runs one prediction at a time (its lock); other
+// sources are made per call.
 struct CachedSource {
   std::unique_ptr<guided::RegionSource> source;
   std::mutex busy;
 };
 
-CachedSource& cached_generator(const guided::SourceOptions& options) {
+CachedSource& cached_generator(guided::SourceOptions options) {
   static std::mutex cache_mutex;
   static std::map<std::string, std::unique_ptr<CachedSource>> cache;
-  const std::string path =
-      options.cgan.model.empty() ? guided::default_model_path() : options.cgan.model;
+  if (options.cgan.model.empty()) options.cgan.model = guided::default_model_path();
+  const guided::CganOptions& c = options.cgan;
+  const std::string key =
+      c.model + "|" + c.device + "|" + std::to_string(c.samples) + "|" +
+      std::to_string(c.mirrored) + "|" + std::to_string(c.dropout) + std::to_string(c.batch_stats) +
+      "|" + std::string(core::enum_name(c.reduction)) + "|" + std::string(core::enum_name(c.view)) +
+      "|" + (c.threshold ? std::to_string(*c.threshold) : std::string("model"));
   const std::lock_guard<std::mutex> lock(cache_mutex);
-  std::unique_ptr<CachedSource>& entry = cache[path];
+  std::unique_ptr<CachedSource>& entry = cache[key];
   if (!entry) {
-    guided::SourceOptions o = options;
-    o.cgan.model = path;
     auto made = std::make_unique<CachedSource>();
-    made->source = guided::make_region_source(o);
+    made->source = guided::make_region_source(options);
     entry = std::move(made);
   }
   return *entry;
 }
 
-// The source for a run and, for a generator, the lock that makes it ours for the call.
+// A request's cached generator, locked for the call; no source (the library makes its own) for
+// any other guidance.
 struct SourceLease {
-  std::unique_ptr<guided::RegionSource> owned;
   std::unique_lock<std::mutex> lock;
   guided::RegionSource* source = nullptr;
 };
 
-SourceLease lease_source(const guided::SourceOptions& options) {
-  guided::check_one_source(options);
+SourceLease lease_source(const guided::PlanRequest& request) {
   SourceLease lease;
-  if (options.kind == guided::GuidanceKind::kCgan) {
-    CachedSource& cached = cached_generator(options);
-    lease.lock = std::unique_lock<std::mutex>(cached.busy);
-    lease.source = cached.source.get();
-  } else {
-    lease.owned = guided::make_region_source(options);
-    lease.source = lease.owned.get();
-  }
+  const guided::GuidanceKind kind = guided::guidance_of(request.planner);
+  if (kind != guided::GuidanceKind::kCgan) return lease;
+  CachedSource& cached = cached_generator(guided::source_options(kind, request.guidance));
+  lease.lock = std::unique_lock<std::mutex>(cached.busy);
+  lease.source = cached.source.get();
   return lease;
 }
 
@@ -163,34 +153,60 @@ struct PlanOutput {
   std::optional<double> optimal_length;
   std::optional<py::array_t<float>> region;  // the sampled weight of a guided run
   double guidance_s = 0.0;
+  std::vector<std::string> warnings;
+  std::string json;  // the report as `cganrrt plan --json` writes it
 };
 
+// The guidance keywords of plan and predict, onto the request.
+void set_guidance(guided::GuidanceOptions& g, std::optional<std::string> model, int samples,
+                  bool deterministic, const std::string& reduction, std::optional<double> threshold,
+                  int region_grow, bool region_connect) {
+  if (model) g.model = *model;
+  g.samples = samples;
+  g.deterministic = deterministic;
+  const auto reduction_kind = core::parse_enum<guided::Reduction>(reduction);
+  if (!reduction_kind) {
+    throw core::InputError("reduction: expected one of " + core::enum_choices<guided::Reduction>() +
+                           ", got '" + reduction + "'");
+  }
+  g.reduction = *reduction_kind;
+  g.region_threshold = threshold;
+  g.region_grow = region_grow;
+  g.region_connect = region_connect;
+}
+
 PlanOutput plan(const py::object& map_arg, const py::object& start, const py::object& goal,
-                const std::string& planner_name, std::uint64_t seed, std::size_t iterations,
+                const std::string& planner_name, std::uint64_t seed, std::int64_t iterations,
                 double time_limit, std::optional<double> stop_within,
                 std::optional<std::string> model, std::optional<FloatArray> guidance,
-                double guidance_share) {
-  const guided::PlannerKind kind = guided::parse_planner_kind(planner_name);
-  if (iterations < 1) throw core::InputError("iterations: must be at least 1, got 0");
-  if (!(time_limit > 0)) {
-    throw core::InputError("time_limit: expected a positive number of seconds, got " +
-                           std::to_string(time_limit));
-  }
-  if (!(guidance_share >= 0 && guidance_share <= 1)) {
-    throw core::InputError("guidance_share: expected a number in [0, 1], got " +
-                           std::to_string(guidance_share));
-  }
-  if (stop_within && !(*stop_within >= 0)) {
-    throw core::InputError("stop_within: expected a percentage >= 0, got " +
-                           std::to_string(*stop_within));
-  }
+                double guidance_share, double goal_bias, double optimum_time_limit, int samples,
+                bool deterministic, std::optional<double> threshold, int region_grow,
+                bool region_connect) {
+  guided::PlanRequest request;
+  request.planner = guided::parse_planner_kind(planner_name);
+  request.seed = seed;
+  request.iterations = iterations;
+  request.time_limit = time_limit;
+  request.stop_within = stop_within;
+  request.goal_bias = goal_bias;
+  request.optimum_time_limit = optimum_time_limit;
+  request.guidance.share = guidance_share;
+  set_guidance(request.guidance, std::move(model), samples, deterministic, "any", threshold,
+               region_grow, region_connect);
+  request.start = to_numbers(start, "start");
+  request.goal = to_numbers(goal, "goal");
+  guided::check_request(request);  // before the map is read, as on the command line
   const MapArg map = to_map(map_arg);
-  const planner::Problem problem = to_problem(map, start, goal);
+  request.map = map.name;
 
-  guided::SourceOptions source_options;
-  source_options.kind = guided::guidance_of(kind);
-  if (model) source_options.cgan.model = *model;
+  std::unique_ptr<guided::RegionSource> weight_source;
   if (guidance) {
+    if (guided::guidance_of(request.planner) != guided::GuidanceKind::kNone) {
+      guided::SourceOptions two;
+      two.kind = guided::guidance_of(request.planner);
+      two.weight = core::Grid<float>(1, 1);
+      guided::check_one_source(two);  // throws: two guidance sources
+    }
     if (guidance->ndim() != 2 || guidance->shape(0) != map.grid.height() ||
         guidance->shape(1) != map.grid.width()) {
       throw core::InputError(
@@ -199,37 +215,22 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
           std::string(py::str(py::repr(py::tuple(py::cast(std::vector<py::ssize_t>(
               guidance->shape(), guidance->shape() + guidance->ndim())))))));
     }
-    core::Grid<float> weight(map.grid.width(), map.grid.height());
-    std::copy(guidance->data(), guidance->data() + weight.size(), weight.data());
-    source_options.weight = std::move(weight);
+    guided::SourceOptions brought;
+    brought.weight = core::Grid<float>(map.grid.width(), map.grid.height());
+    std::copy(guidance->data(), guidance->data() + brought.weight->size(), brought.weight->data());
+    weight_source = guided::make_region_source(brought);
   }
 
-  guided::GuidedRun run;
-  planner::OptimalPath optimum;
+  guided::PlanReport report;
   {
     const py::gil_scoped_release release;
-    planner::OptimumBudget budget;
-    budget.seconds = planner::kPlanOptimumSeconds;  // as the command line's default
-    optimum = planner::shortest_path(map.grid, problem.start, problem.goal, budget);
-    if (!optimum.exists) {
-      throw core::InputError(map.name + ": the goal cannot be reached from the start (no " +
-                             "collision-free path exists)");
-    }
-    if (optimum.over_budget && stop_within) {
-      throw core::InputError("stop_within needs the exact optimum, which was not found within " +
-                             std::to_string(budget.seconds) + " s on this map");
-    }
-    SourceLease lease = lease_source(source_options);
-    guided::GuidedPlanner guided_planner(guided::guided_config(kind, guidance_share), lease.source);
-    if (lease.source != nullptr) lease.source->seed(seed);
-    planner::Termination stop = planner::iterations(iterations);
-    if (stop_within) stop = stop | planner::cost_below(optimum.length * (1 + *stop_within / 100));
-    core::Rng rng(seed);
-    run = guided_planner.plan(map.grid, problem, stop, time_limit, rng);
+    SourceLease lease = lease_source(request);
+    guided::RegionSource* source = weight_source ? weight_source.get() : lease.source;
+    report = guided::plan(request, map.grid, source);
   }
 
   PlanOutput out;
-  const planner::PlanResult& r = run.result;
+  const planner::PlanResult& r = report.result;
   out.status = std::string(core::enum_name(r.status));
   out.path = to_array(r.path);
   out.length = r.length;
@@ -238,11 +239,13 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   out.time_s = r.time_s;
   out.first_solution = r.first_solution;
   out.improvements = r.improvements;
-  if (!optimum.over_budget) out.optimal_length = optimum.length;
-  if (run.region) {
-    out.region = to_array(run.region->weight);
-    out.guidance_s = run.region->guidance_s;
+  if (!report.optimum.over_budget) out.optimal_length = report.optimum.length;
+  if (report.region) {
+    out.region = to_array(report.region->weight);
+    out.guidance_s = report.region->guidance_s;
   }
+  out.warnings = report.warnings;
+  out.json = report.to_json();
   return out;
 }
 
@@ -250,52 +253,21 @@ py::array_t<float> predict(const py::object& map_arg, const py::object& start,
                            const py::object& goal, std::optional<std::string> model, int samples,
                            std::uint64_t seed, bool deterministic, const std::string& reduction,
                            std::optional<double> threshold, int region_grow, bool region_connect) {
-  if (samples < 1 || samples > 64) {
-    throw core::InputError("samples: expected 1 to 64, got " + std::to_string(samples));
-  }
-  if (threshold && !(*threshold >= 0.01 && *threshold <= 0.99)) {
-    throw core::InputError("threshold: expected a number from 0.01 to 0.99, got " +
-                           std::to_string(*threshold));
-  }
-  if (region_grow < 0 || region_grow > 64) {
-    throw core::InputError("region_grow: expected 0 to 64 model pixels, got " +
-                           std::to_string(region_grow));
-  }
-  const auto reduction_kind = core::parse_enum<guided::Reduction>(reduction);
-  if (!reduction_kind) {
-    throw core::InputError("reduction: expected one of " + core::enum_choices<guided::Reduction>() +
-                           ", got '" + reduction + "'");
-  }
+  guided::PlanRequest request;
+  request.planner = guided::PlannerKind::kCganRrtStar;
+  request.seed = seed;
+  set_guidance(request.guidance, std::move(model), samples, deterministic, reduction, threshold,
+               region_grow, region_connect);
+  request.start = to_numbers(start, "start");
+  request.goal = to_numbers(goal, "goal");
+  guided::check_request(request);
   const MapArg map = to_map(map_arg);
-  const planner::Problem problem = to_problem(map, start, goal);
-  guided::SourceOptions source_options;
-  source_options.kind = guided::GuidanceKind::kCgan;
-  if (model) source_options.cgan.model = *model;
-  source_options.cgan.samples = samples;
-  source_options.cgan.dropout = !deterministic;
-  source_options.cgan.batch_stats = !deterministic;
-  source_options.cgan.reduction = *reduction_kind;
-  source_options.cgan.threshold = threshold;
-
+  request.map = map.name;
   guided::Region region;
   {
     const py::gil_scoped_release release;
-    // The generator's settings are part of the source, so a non-default one is made per call.
-    const bool defaults =
-        samples == 1 && !deterministic && *reduction_kind == guided::Reduction::kAny && !threshold;
-    SourceLease lease;
-    if (defaults) {
-      lease = lease_source(source_options);
-    } else {
-      lease.owned = guided::make_region_source(source_options);
-      lease.source = lease.owned.get();
-    }
-    guided::GuidedConfig config = guided::guided_config(guided::PlannerKind::kCganRrtStar);
-    config.shaping.grow_px = region_grow;
-    config.shaping.connect = region_connect;
-    guided::GuidedPlanner guided_planner(config, lease.source);
-    lease.source->seed(seed);
-    region = guided_planner.region(map.grid, problem);
+    SourceLease lease = lease_source(request);
+    region = guided::predict_region(request, map.grid, lease.source);
   }
   return to_array(region.weight);
 }
@@ -306,8 +278,16 @@ py::tuple optimum(const py::object& map_arg, const py::object& start, const py::
     throw core::InputError("time_limit: expected a positive number of seconds, got " +
                            std::to_string(time_limit));
   }
+  guided::PlanRequest request;
+  request.planner = guided::PlannerKind::kExact;
+  request.start = to_numbers(start, "start");
+  request.goal = to_numbers(goal, "goal");
+  guided::check_request(request);
   const MapArg map = to_map(map_arg);
-  const planner::Problem problem = to_problem(map, start, goal);
+  const planner::Problem problem{{request.start[0], request.start[1]},
+                                 {request.goal[0], request.goal[1]}};
+  core::check_point_on_map(map.grid, problem.start, "start", map.name);
+  core::check_point_on_map(map.grid, problem.goal, "goal", map.name);
   planner::OptimalPath best;
   {
     const py::gil_scoped_release release;
@@ -376,6 +356,9 @@ PYBIND11_MODULE(cganrrt, m) {
       .def_readonly("region", &PlanOutput::region,
                     "float32 (H, W) sampling weight of a guided run, else None")
       .def_readonly("guidance_s", &PlanOutput::guidance_s)
+      .def_readonly("warnings", &PlanOutput::warnings, "what a user should know, as lines")
+      .def_readonly("json", &PlanOutput::json,
+                    "the run's record, the JSON text `cganrrt plan --json` writes")
       .def("__repr__", [](const PlanOutput& r) {
         return "PlanResult(status='" + r.status + "', length=" + std::to_string(r.length) +
                ", iterations=" + std::to_string(r.iterations) +
@@ -394,7 +377,12 @@ PYBIND11_MODULE(cganrrt, m) {
   m.def("plan", &plan, "map"_a, "start"_a, "goal"_a, py::kw_only(), "planner"_a = "rrtstar",
         "seed"_a = 1, "iterations"_a = 200000, "time_limit"_a = 30.0, "stop_within"_a = py::none(),
         "model"_a = py::none(), "guidance"_a = py::none(), "guidance_share"_a = 0.5,
-        "Plan on a map (an array or a file). planner: one of PLANNERS; stop_within: stop within "
+        "goal_bias"_a = 0.0, "optimum_time_limit"_a = planner::kPlanOptimumSeconds, "samples"_a = 1,
+        "deterministic"_a = false, "threshold"_a = py::none(),
+        "region_grow"_a = guided::kValidatedGrowPx, "region_connect"_a = true,
+        "Plan on a map (an array or a file) through the library's plan request, with the command "
+        "line's ranges and messages. planner: one of PLANNERS ('exact' returns the exact "
+        "optimum); stop_within: stop within "
         "this many percent of the exact optimum; model: gen.pt for the cgan planners (default: "
         "the bundled model or $CGANRRT_MODEL); guidance: a float (H, W) sampling weight of your "
         "own for rrt, rrtstar or informed-rrtstar, drawn from with probability guidance_share.");

@@ -30,7 +30,8 @@ cganrrt_add_gtest(gan_metrics_tests LABEL unit SOURCES gan/metrics_test.cpp LIBS
 
 cganrrt_add_gtest(guided_tests LABEL unit
   SOURCES guided/model_view_test.cpp guided/region_test.cpp guided/guided_planner_test.cpp
-  LIBS cganrrt::guided)
+          guided/plan_request_test.cpp
+  LIBS cganrrt::guided nlohmann_json::nlohmann_json)
 
 if(TARGET cganrrt_ompl_adaptor)
   cganrrt_add_gtest(ompl_adaptor_tests LABEL unit SOURCES ompl_adaptor/ompl_adaptor_test.cpp

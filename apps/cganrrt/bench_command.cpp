@@ -79,6 +79,7 @@ std::string fmt(double v, const char* f) {
 }
 
 int run_bench(const BenchOptions& o) {
+  guided::check_guidance(o.model);
   std::vector<datagen::DatasetEntry> all = datagen::read_dataset(o.data, o.splits, 0);
   std::map<std::string, int> per_family;
   std::vector<datagen::DatasetEntry> entries;
@@ -150,7 +151,7 @@ int run_bench(const BenchOptions& o) {
   j["model"] = cgan->describe();
   j["corridor_slack"] = o.model.corridor_slack;
   j["samples"] = o.model.samples;
-  j["mirrored_samples"] = o.model.mirrored;
+  j["mirrored_samples"] = o.model.mirrored_samples;
   j["region_grow"] = o.model.region_grow;
   j["seeds"] = o.seeds;
   j["scale"] = o.scale;

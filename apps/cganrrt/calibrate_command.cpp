@@ -102,9 +102,9 @@ int run_calibrate(const CalibrateOptions& o) {
   // One prediction per map, cut at every threshold (the same dropout noise for all of them).
   ModelOptions m;
   m.model = o.model;
-  m.threshold = o.thresholds.front();  // refuses the rgb head before any map is read
+  m.region_threshold = o.thresholds.front();  // refuses the rgb head before any map is read
   m.samples = o.samples;
-  m.mirrored = o.mirrored;
+  m.mirrored_samples = o.mirrored;
   guided::CganSource cgan(
       source_options(guided::GuidanceKind::kCgan, m, /*deterministic=*/false).cgan);
   const RegionsFor sweep = [&](const core::OccupancyGrid& map, const planner::Problem& problem,

@@ -27,6 +27,19 @@ inline CLI::Validator number_check(double lo, double hi, bool lo_open, const std
       what);
 }
 
+// Format only: the library checks the range, in the same words for every front end.
+inline CLI::Validator number() { return number_check(-HUGE_VAL, HUGE_VAL, false, "a number"); }
+inline CLI::Validator integer() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        long long v = 0;
+        std::istringstream in(text);
+        if (!(in >> v) || !in.eof()) return "expected an integer, got '" + text + "'";
+        return {};
+      },
+      "an integer");
+}
+
 inline CLI::Validator positive() { return number_check(0, HUGE_VAL, true, "a number > 0"); }
 inline CLI::Validator non_negative() { return number_check(0, HUGE_VAL, false, "a number >= 0"); }
 inline CLI::Validator range(double lo, double hi) {
@@ -44,6 +57,17 @@ CLI::Validator one_of() {
         return "expected one of " + core::enum_choices<E>() + ", got '" + text + "'";
       },
       core::enum_choices<E>());
+}
+
+// An option that takes one of an enum's names and stores the enum.
+template <class E>
+CLI::Option* add_enum_option(CLI::App& cmd, const std::string& name, E& value,
+                             const std::string& description) {
+  return cmd
+      .add_option_function<std::string>(
+          name, [&value](const std::string& text) { value = *core::parse_enum<E>(text); },
+          description + " (default: " + std::string(core::enum_name(value)) + ")")
+      ->check(one_of<E>());
 }
 
 }  // namespace cganrrt::apps::cli

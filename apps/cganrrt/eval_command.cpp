@@ -45,6 +45,7 @@ constexpr std::array<std::pair<EvalGuidance, std::string_view>, 2> enum_names(Ev
 }
 
 int run_eval(const EvalOptions& o) {
+  guided::check_guidance(o.model);
   const std::vector<datagen::DatasetEntry> entries =
       datagen::read_dataset(o.data, o.splits, o.limit);
   datagen::check_images(entries);
@@ -71,9 +72,9 @@ int run_eval(const EvalOptions& o) {
   j["rrt_iterations"] = o.rrt_iterations;
   j["deterministic"] = o.deterministic;
   j["samples"] = o.model.samples;
-  j["mirrored_samples"] = o.model.mirrored;
+  j["mirrored_samples"] = o.model.mirrored_samples;
   j["region_grow"] = o.model.region_grow;
-  if (o.model.threshold) j["region_threshold"] = *o.model.threshold;
+  if (o.model.region_threshold) j["region_threshold"] = *o.model.region_threshold;
   for (const auto& [k, t] : by_split) j["splits"][k] = t.json();
   for (const auto& [k, t] : by_family) j["families"][k] = t.json();
   write_json((out / "eval.json").string(), j);

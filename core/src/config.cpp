@@ -320,4 +320,35 @@ std::string ConfigWriter::str() {
   return std::string(impl_->out.c_str()) + "\n";
 }
 
+namespace {
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+}  // namespace
+
+void LimitChecker::visit(const char* key, double& value, Limits limits) {
+  if (std::isnan(value) || !limits.accepts(value)) {
+    throw InputError(prefix_ + key + ": expected " + limits.describe() + ", got " +
+                     number_text(value));
+  }
+}
+
+void LimitChecker::check_integer(const char* key, double value, const Limits& limits) {
+  if (!limits.accepts(value)) {
+    throw InputError(prefix_ + key + ": expected " + limits.describe() + ", got " +
+                     number_text(value));
+  }
+}
+
+void LimitChecker::visit(const char* key, std::vector<double>& value, Limits limits) {
+  for (double v : value) {
+    if (std::isnan(v) || !limits.accepts(v)) {
+      throw InputError(prefix_ + key + ": expected every item to be " + limits.describe() +
+                       ", got " + number_text(v));
+    }
+  }
+}
+
 }  // namespace cganrrt::core

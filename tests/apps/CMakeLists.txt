@@ -37,10 +37,10 @@ cganrrt_cli_test(plan_movingai 0 "solved"
 add_test(NAME cli.json_keys
   COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --seed 4 --iterations 5000 --json ${OUT}/keys.json && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_plan_json.py ${OUT}/keys.json")
 set_tests_properties(cli.json_keys PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "\nok\n")
-cganrrt_cli_test(start_in_obstacle 1 "--start 32,32 lies inside an obstacle"
+cganrrt_cli_test(start_in_obstacle 1 "start 32,32 lies inside an obstacle"
   ABSENT ${OUT}/obstacle.json
   plan --map ${DATA}/wall.png --start 32,32 --goal 56,32 --json ${OUT}/obstacle.json)
-cganrrt_cli_test(goal_outside 1 "--goal 99,3 is outside the 64x64 map"
+cganrrt_cli_test(goal_outside 1 "goal 99,3 is outside the 64x64 map"
   plan --map ${DATA}/wall.png --start 8,32 --goal 99,3)
 cganrrt_cli_test(start_malformed 1 "--start: expected X,Y"
   plan --map ${DATA}/wall.png --start 8 --goal 56,32)
@@ -146,36 +146,36 @@ cganrrt_cli_test(frame_world_png 1 "--frame world: .*wall.png is not a ROS map_s
   plan ${WALL} --frame world --json ${OUT}/frame_png.json)
 cganrrt_cli_test(frame_world_no_origin 1 "has no origin. world coordinates need both"
   plan --map ${BAD}/ros_no_origin.yaml --frame world --start 0.4,1.6 --goal 2.8,1.6)
-cganrrt_cli_test(frame_world_outside 1 "--start 9,1 m in the map frame, pixel 180,44 is outside the 64x64 map" ABSENT ${OUT}/frame_out.json
+cganrrt_cli_test(frame_world_outside 1 "start 9,1 m in the map frame, pixel 180,44 is outside the 64x64 map" ABSENT ${OUT}/frame_out.json
   plan --map ${DATA}/ros/map.yaml --frame world --start 9,1 --goal 2.8,1.6 --json ${OUT}/frame_out.json)
-cganrrt_cli_test(frame_typo 2 "--frame: world2 not in"
+cganrrt_cli_test(frame_typo 2 "--frame: expected one of pixel, world, got .world2."
   plan --map ${DATA}/ros/map.yaml --frame world2 --start 0.4,1.6 --goal 2.8,1.6)
 add_test(NAME cli.frame_world_round_trip
   COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/ros/map.yaml --frame world --start 0.425,1.575 --goal 2.825,1.575 --stop-within 5 --json ${OUT}/frame_world.json && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_world_json.py ${OUT}/frame_world.json")
 set_tests_properties(cli.frame_world_round_trip PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "world-ok")
-cganrrt_cli_test(start_equals_goal 1 "--start and --goal are the same point"
+cganrrt_cli_test(start_equals_goal 1 "start and goal are the same point"
   plan --map ${DATA}/wall.png --start 8,32 --goal 8,32)
 cganrrt_cli_test(goal_inf 1 "--goal: expected X,Y with two finite numbers"
   plan --map ${DATA}/wall.png --start 8,32 --goal inf,3)
 cganrrt_cli_test(start_three_numbers 1 "--start: expected X,Y .* got '8,32,1'"
   plan --map ${DATA}/wall.png --start 8,32,1 --goal 56,32)
-cganrrt_cli_test(start_negative 1 "--start -1,32 is outside the 64x64 map"
+cganrrt_cli_test(start_negative 1 "start -1,32 is outside the 64x64 map"
   plan --map ${DATA}/wall.png --start -1,32 --goal 56,32)
-cganrrt_cli_test(iterations_negative 2 "--iterations: expected a number > 0, got '-5'"
+cganrrt_cli_test(iterations_negative 1 "iterations: expected a number >= 1, got -5"
   plan ${WALL} --iterations -5)
-cganrrt_cli_test(time_limit_zero 2 "--time-limit: expected a number > 0, got '0'"
+cganrrt_cli_test(time_limit_zero 1 "time_limit: expected a number > 0, got 0"
   plan ${WALL} --time-limit 0)
 cganrrt_cli_test(stop_within_text 2 "--stop-within: .*'five'"
   plan ${WALL} --stop-within five)
-cganrrt_cli_test(guidance_share_absurd 2 "--guidance-share: expected a number from 0 to 1"
+cganrrt_cli_test(guidance_share_absurd 1 "guidance_share: expected a number in .0, 1., got 1.5"
   plan ${WALL} --planner cgan-rrtstar --guidance-share 1.5)
-cganrrt_cli_test(region_grow_negative 2 "--region-grow: expected a number from 0 to 64, got '-2'"
+cganrrt_cli_test(region_grow_negative 1 "region_grow: expected a number in .0, 64., got -2"
   plan ${WALL} --planner cgan-rrtstar --region-grow -2)
 cganrrt_cli_test(mirrored_without_samples 2 "--mirrored-samples requires --samples"
   plan ${WALL} --planner cgan-rrtstar --mirrored-samples)
 cganrrt_cli_test(inference_mode_typo 2 "--inference: expected one of before, overlap, got 'later'"
   plan ${WALL} --inference later)
-cganrrt_cli_test(goal_bias_one 2 "--goal-bias: expected a number from 0 to 0.99"
+cganrrt_cli_test(goal_bias_one 1 "goal_bias: expected a number in .0, 0.99., got 1"
   plan ${WALL} --goal-bias 1)
 cganrrt_cli_test(missing_required 2 "--map is required"
   plan --start 1,1 --goal 5,5)
@@ -209,13 +209,13 @@ cganrrt_cli_test(unknown_subcommand 2 "subcommand is required|not expected"
 
 # Limits: a job that would not fit in memory is refused up front; an exact optimum over its time
 # budget is reported as unknown (null) while planning goes on, unless --stop-within needs it.
-cganrrt_cli_test(memory_refused 1 "this job needs about .* GiB .*lower --iterations"
+cganrrt_cli_test(memory_refused 1 "this job needs about .* GiB .*lower iterations"
   ABSENT ${OUT}/huge_job.json plan ${WALL} --iterations 100000000000 --json ${OUT}/huge_job.json)
 add_test(NAME cli.optimum_over_budget
   COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --optimum-time-limit 1e-9 --iterations 3000 --json ${OUT}/nobudget.json && grep -q 'optimal_length.: null' ${OUT}/nobudget.json && echo budget-ok")
 set_tests_properties(cli.optimum_over_budget PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "budget-ok")
-cganrrt_cli_test(stop_within_over_budget 1 "--stop-within needs the exact optimum"
+cganrrt_cli_test(stop_within_over_budget 1 "stop_within needs the exact optimum"
   plan ${WALL} --optimum-time-limit 1e-9 --stop-within 5)
 
 # Map files of the wrong format under a map extension.
@@ -257,7 +257,7 @@ if(CGANRRT_WITH_TORCH)
     plan ${WALL} --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --region-threshold 0.5)
   set_tests_properties(cli.calibrate_cap_unmet cli.calibrate_rgb_head cli.plan_threshold_rgb_head
                        PROPERTIES FIXTURES_REQUIRED tiny_model)
-  cganrrt_cli_test(plan_threshold_range 2 "--region-threshold: expected a number from 0.01 to 0.99, got '1.5'"
+  cganrrt_cli_test(plan_threshold_range 1 "region_threshold: expected a number in .0.01, 0.99., got 1.5"
     plan ${WALL} --planner cgan-rrtstar --region-threshold 1.5)
   # The prediction overlapped with planning (the bundled model, so the region is not empty): the
   # planner switches to guided samples once it is ready.

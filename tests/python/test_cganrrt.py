@@ -101,7 +101,7 @@ def test_region_threshold_nests_and_matches_the_cli(tmp_path):
     w = cganrrt.predict(EXAMPLE, START, GOAL, seed=5, threshold=0.3)
     mine = (np.float32(255) * np.minimum(w, np.float32(1))).astype(np.uint8)
     np.testing.assert_array_equal(mine, cli)
-    with pytest.raises(ValueError, match="threshold: expected a number from 0.01 to 0.99"):
+    with pytest.raises(ValueError, match=r"region_threshold: expected a number in \[0.01, 0.99\]"):
         cganrrt.predict(EXAMPLE, START, GOAL, threshold=1.5)
 
 
@@ -123,7 +123,9 @@ def test_bring_your_own_guidance_is_sampled():
     (dict(planner="rrt-star"), "expected one of"),
     (dict(start=(300, 5)), "outside the 64x64 map"),
     (dict(start=(20, 31)), "inside an obstacle"),
-    (dict(start="5,5"), "expected (x, y)"),
+    (dict(start="5,5"), "start: expected x,y"),
+    (dict(start=(5, float("nan"))), "start: expected x,y, two finite numbers"),
+    (dict(iterations=0), "iterations: expected a number >= 1, got 0"),
     (dict(guidance=np.ones((10, 10), dtype=np.float32)), "the map's shape"),
     (dict(guidance=-np.ones((64, 64), dtype=np.float32)), "finite and >= 0"),
     (dict(planner="cgan-rrtstar", guidance=np.ones((64, 64), dtype=np.float32)),
@@ -167,3 +169,34 @@ def test_the_gil_is_released_while_planning():
     t.join()
     assert stamps[-1] - stamps[0] >= 1.5
     assert max(np.diff(stamps)) < 1.0
+
+
+@pytest.mark.parametrize("args, kwargs", [
+    (["--iterations", "0"], dict(iterations=0)),
+    (["--time-limit", "-1"], dict(time_limit=-1)),
+    (["--goal-bias", "1"], dict(goal_bias=1.0)),
+    (["--guidance-share", "2"], dict(guidance_share=2.0)),
+    (["--stop-within", "-3"], dict(stop_within=-3.0)),
+    (["--region-grow", "-2", "--planner", "cgan-rrtstar"], dict(region_grow=-2,
+                                                                planner="cgan-rrtstar")),
+])
+def test_the_cli_and_python_say_the_same(tmp_path, args, kwargs):
+    done = subprocess.run([CLI, "plan", "--map", EXAMPLE, "--start", "12,12", "--goal", "244,244",
+                           *args], capture_output=True, text=True)
+    assert done.returncode == 1, done.stderr
+    cli_message = done.stderr.strip().splitlines()[-1].removeprefix("[error] ")
+    with pytest.raises(ValueError) as e:
+        cganrrt.plan(EXAMPLE, START, GOAL, **kwargs)
+    assert str(e.value) == cli_message
+
+
+def test_the_exact_planner_is_the_optimum(tmp_path):
+    m = cganrrt.load_map(EXAMPLE)
+    r = cganrrt.plan(m, START, GOAL, planner="exact")
+    length, path = cganrrt.optimum(m, START, GOAL)
+    assert r.status == "solved"
+    assert r.length == pytest.approx(length, rel=1e-12)
+    np.testing.assert_allclose(r.path, path)
+    cli = run_cli(tmp_path, "--planner", "exact")
+    assert cli["status"] == "solved" and cli["length"] == pytest.approx(length, rel=1e-12)
+    assert json.loads(r.json)["length"] == pytest.approx(length, rel=1e-12)

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -37,6 +38,7 @@ inline Limits any_number() { return {}; }
 inline Limits positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
 inline Limits non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false}; }
 inline Limits between(double lo, double hi) { return {lo, hi, false}; }
+inline Limits at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false}; }
 
 class ConfigReader {
  public:
@@ -157,6 +159,51 @@ class ConfigWriter {
   void begin_map(const char* key);
   void end_map();
   std::unique_ptr<Impl> impl_;
+};
+
+// Checks a config struct built in code (a front end's arguments, not a file) against the limits
+// its serialize() declares: throws InputError "key: expected a number > 0, got -5", with nested
+// structs' keys dotted ("vehicle.turning_radius"). The same words for the same bad value whatever
+// the front end: the command line, Python or a C++ caller.
+class LimitChecker {
+ public:
+  template <class T>
+  static void check(T& value) {
+    LimitChecker checker;
+    value.serialize(checker);
+  }
+
+  void visit(const char* key, double& value, Limits limits = {});
+  void visit(const char* key, int& value, Limits limits = {}) { check_integer(key, value, limits); }
+  void visit(const char* key, std::int64_t& value, Limits limits = {}) {
+    check_integer(key, static_cast<double>(value), limits);
+  }
+  void visit(const char* key, std::uint64_t& value, Limits limits = {}) {
+    check_integer(key, static_cast<double>(value), limits);
+  }
+  void visit(const char*, bool&) {}
+  void visit(const char*, std::string&) {}
+  void visit(const char* key, std::vector<double>& value, Limits limits = {});
+  void visit(const char*, std::vector<std::string>&) {}
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void visit(const char*, E&) {}
+  // An optional field is checked when it is set.
+  template <class T>
+  void visit(const char* key, std::optional<T>& value, Limits limits = {}) {
+    if (value) visit(key, *value, limits);
+  }
+  template <class T, class = decltype(std::declval<T&>().serialize(std::declval<LimitChecker&>()))>
+  void visit(const char* key, T& value) {
+    const std::size_t size = prefix_.size();
+    prefix_ += key;
+    prefix_ += '.';
+    value.serialize(*this);
+    prefix_.resize(size);
+  }
+
+ private:
+  void check_integer(const char* key, double value, const Limits& limits);
+  std::string prefix_;
 };
 
 }  // namespace cganrrt::core

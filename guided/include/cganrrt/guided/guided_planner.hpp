@@ -31,9 +31,10 @@ enum class PlannerKind {
   kCganInformedRrtStar,
   kCorridorRrt,
   kCorridorRrtStar,
-  kCorridorInformedRrtStar
+  kCorridorInformedRrtStar,
+  kExact,  // the exact any-angle optimum itself (planner::shortest_path), no tree
 };
-constexpr std::array<std::pair<PlannerKind, std::string_view>, 9> enum_names(PlannerKind) {
+constexpr std::array<std::pair<PlannerKind, std::string_view>, 10> enum_names(PlannerKind) {
   return {{{PlannerKind::kRrt, "rrt"},
            {PlannerKind::kRrtStar, "rrtstar"},
            {PlannerKind::kInformedRrtStar, "informed-rrtstar"},
@@ -42,7 +43,8 @@ constexpr std::array<std::pair<PlannerKind, std::string_view>, 9> enum_names(Pla
            {PlannerKind::kCganInformedRrtStar, "cgan-informed-rrtstar"},
            {PlannerKind::kCorridorRrt, "corridor-rrt"},
            {PlannerKind::kCorridorRrtStar, "corridor-rrtstar"},
-           {PlannerKind::kCorridorInformedRrtStar, "corridor-informed-rrtstar"}}};
+           {PlannerKind::kCorridorInformedRrtStar, "corridor-informed-rrtstar"},
+           {PlannerKind::kExact, "exact"}}};
 }
 // Where a planner's guidance comes from (kNone: uniform, or a region the caller brings).
 enum class GuidanceKind { kNone, kCgan, kCorridor };

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -9,10 +10,10 @@
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/enum.hpp"
 
-namespace cganrrt::apps {
+namespace cganrrt::guided::detail {
 
-// Writes a config struct (see core/config.hpp) as a JSON object, so reports carry the resolved
-// configuration of their run.
+// (Not installed.) Writes a config struct (see core/config.hpp) as a JSON object, so reports carry
+// the resolved configuration of their run.
 class JsonArchive {
  public:
   template <class T>
@@ -31,6 +32,14 @@ class JsonArchive {
   void visit(const char* key, std::vector<T>& value, core::Limits = {}) {
     json_[key] = value;
   }
+  template <class T>
+  void visit(const char* key, std::optional<T>& value, core::Limits limits = {}) {
+    if (!value) {
+      json_[key] = nullptr;
+      return;
+    }
+    visit(key, *value, limits);
+  }
   template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
   void visit(const char* key, E& value) {
     json_[key] = std::string(core::enum_name(value));
@@ -44,4 +53,4 @@ class JsonArchive {
   nlohmann::json json_ = nlohmann::json::object();
 };
 
-}  // namespace cganrrt::apps
+}  // namespace cganrrt::guided::detail

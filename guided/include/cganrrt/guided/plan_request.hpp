@@ -1,0 +1,170 @@
+#pragma once
+
+// One planning request and its report: what every front end (the command line, Python, a C++
+// program) fills in and gets back. The library owns the ranges, the messages and the order of the
+// checks, so the same bad input reads the same everywhere; a front end only maps its arguments.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "cganrrt/core/config.hpp"
+#include "cganrrt/core/map_io.hpp"
+#include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/guided/guided_planner.hpp"
+#include "cganrrt/guided/region.hpp"
+#include "cganrrt/guided/sources.hpp"
+#include "cganrrt/planner/optimum.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+
+namespace cganrrt::guided {
+
+// What start and goal are measured in: map pixels, or metres in a ROS map's frame.
+enum class Frame { kPixel, kWorld };
+constexpr std::array<std::pair<Frame, std::string_view>, 2> enum_names(Frame) {
+  return {{{Frame::kPixel, "pixel"}, {Frame::kWorld, "world"}}};
+}
+
+// How a region is made (the cgan and corridor planners, or a region brought along) and shaped.
+struct GuidanceOptions {
+  std::string model;  // gen.pt; empty: the bundled model (or $CGANRRT_MODEL)
+  std::string device = "cpu";
+  int samples = 1;                // generator samples (dropout noise) merged per prediction
+  bool mirrored_samples = false;  // sample i runs on the i-th mirror image of the input
+  Reduction reduction = Reduction::kAny;
+  ViewMode model_view = ViewMode::kReduced;
+  std::optional<double> region_threshold;  // unset: the model's own (gen.pt)
+  // Model pixels the generator's region grows through free space (chosen on validation maps).
+  int region_grow = kValidatedGrowPx;
+  bool region_connect = true;  // bridge a region that does not join start and goal
+  double corridor_slack = CorridorOptions{}.slack;
+  bool deterministic = false;  // dropout and batch statistics off when predicting
+  std::string file;            // a region of your own: an 8-bit grayscale PNG of the map's size
+  double share = 0.5;          // share of samples drawn from the region
+  InferenceMode inference = InferenceMode::kBefore;
+
+  template <class A>
+  void serialize(A& a) {
+    a.visit("model", model);
+    a.visit("device", device);
+    a.visit("samples", samples, core::between(1, 64));
+    a.visit("mirrored_samples", mirrored_samples);
+    a.visit("reduction", reduction);
+    a.visit("model_view_mode", model_view);
+    a.visit("region_threshold", region_threshold, core::between(0.01, 0.99));
+    a.visit("region_grow", region_grow, core::between(0, 64));
+    a.visit("region_connect", region_connect);
+    a.visit("corridor_slack", corridor_slack, core::between(0, 10));
+    a.visit("deterministic", deterministic);
+    a.visit("guidance", file);
+    a.visit("guidance_share", share, core::between(0, 1));
+    a.visit("inference", inference);
+  }
+};
+
+// The ranges of `options` (core::LimitChecker) and their combinations. Throws core::InputError.
+void check_guidance(const GuidanceOptions& options);
+// The region source `kind` names with these options.
+SourceOptions source_options(GuidanceKind kind, const GuidanceOptions& options);
+// Growth (the generator's regions only: it corrects their habit of missing obstacle corners) and
+// bridging.
+RegionShaping region_shaping(GuidanceKind kind, const GuidanceOptions& options);
+
+// Everything one planning run is configured by. Its fields are flat, so a message names the key
+// a user typed ("iterations: expected a number >= 1, got 0").
+struct PlanRequest {
+  std::string map;  // a map file; for a map already in memory, its name in messages
+  Frame frame = Frame::kPixel;
+  std::vector<double> start;  // x, y: pixels (x = column) or, in the world frame, metres
+  std::vector<double> goal;
+  PlannerKind planner = PlannerKind::kRrtStar;
+  planner::PlannerConfig tree;  // step size, goal radius, rewiring
+  GuidanceOptions guidance;
+  double goal_bias = 0.0;  // share of samples that are the goal itself, until the first solution
+  UniformKind uniform = UniformKind::kFree;
+  std::uint64_t seed = 1;  // the tree's samples and the generator's dropout noise
+  std::int64_t iterations = 200000;
+  double time_limit = 30.0;           // seconds for the whole run, the region's time included
+  std::optional<double> stop_within;  // stop once within this many percent of the exact optimum
+  double optimum_time_limit = planner::kPlanOptimumSeconds;
+
+  template <class A>
+  void serialize(A& a) {
+    a.visit("map", map);
+    a.visit("frame", frame);
+    a.visit("start", start);
+    a.visit("goal", goal);
+    a.visit("planner", planner);
+    a.visit("config", tree);
+    guidance.serialize(a);
+    a.visit("goal_bias", goal_bias, core::between(0, 0.99));
+    a.visit("uniform", uniform);
+    a.visit("seed", seed);
+    a.visit("iterations", iterations, core::at_least(1));
+    a.visit("time_limit", time_limit, core::positive());
+    a.visit("stop_within", stop_within, core::non_negative());
+    a.visit("optimum_time_limit", optimum_time_limit, core::positive());
+  }
+};
+
+// The checks of a request that need no map, in the order plan() makes them: every range (core::
+// LimitChecker), start and goal given as two finite numbers each, one guidance source. Throws
+// core::InputError.
+void check_request(const PlanRequest& request);
+
+// What a front end wants kept beyond the report's own fields.
+struct PlanOutputs {
+  bool tree_edges = false;  // PlanReport::tree_edges, for a picture
+  // Memory the front end's own outputs take per map pixel (a picture), added to the up-front
+  // memory check.
+  std::uint64_t extra_bytes_per_pixel = 0;
+};
+
+// One run: the request as resolved, the problem in pixels, the exact optimum, the region and the
+// planner's result, with every time. Results as data: to_json() is `cganrrt plan --json`'s file.
+struct PlanReport {
+  PlanRequest request;
+  // The map planned on, when plan() read it from request.map (null for a map passed in).
+  std::shared_ptr<const core::OccupancyGrid> map;
+  int map_width = 0;
+  int map_height = 0;
+  planner::Problem problem;  // in pixels
+  std::optional<core::WorldFrame> frame;
+  planner::OptimalPath optimum;
+  double optimum_time_s = 0.0;
+  planner::PlanResult result;
+  std::string termination;  // the stop rule, as words
+  std::optional<Region> region;
+  bool region_empty = false;  // the region had no mass: the run sampled uniformly
+  std::size_t guided_from_iteration = 0;
+  std::string guidance;       // the region source, as words
+  double model_load_s = 0.0;  // loading gen.pt with a warm-up prediction; not in the run's times
+  std::vector<core::Segment> tree_edges;  // with PlanOutputs::tree_edges
+  std::vector<std::string> warnings;      // what a user should know (printed by the front ends)
+
+  bool solved() const { return result.status == planner::PlanStatus::kSolved; }
+  // The region's pixel count with positive weight (0 without a region).
+  std::size_t region_px() const;
+  std::string to_json() const;
+};
+
+// The whole flow of one planning run: the request's checks, the map (request.map; a ROS YAML also
+// gives the world frame), start and goal on it, the memory check, the exact optimum and
+// reachability, the stop rule, the region and the planner. "No path within the budget" is a status
+// in the report; bad input is a core::InputError whose message names the value and the fix.
+PlanReport plan(const PlanRequest& request, const PlanOutputs& outputs = {});
+// The same on a map already in memory (the pixel frame only; request.map names it in messages).
+// `source`, when not null, replaces the region source the request names (a front end's cached
+// generator); it must match the planner's guidance kind.
+PlanReport plan(const PlanRequest& request, const core::OccupancyGrid& map,
+                RegionSource* source = nullptr, const PlanOutputs& outputs = {});
+
+// The shaped region a cgan planner of this request would sample from, without planning.
+Region predict_region(const PlanRequest& request, const core::OccupancyGrid& map,
+                      RegionSource* source = nullptr);
+
+}  // namespace cganrrt::guided

@@ -1,0 +1,349 @@
+#include "cganrrt/guided/plan_request.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/memory.hpp"
+#include "json_archive.hpp"
+#include "support.hpp"
+
+namespace cganrrt::guided {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// "8,32" for the numbers a user gave.
+std::string numbers_text(const std::vector<double>& v) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < v.size(); ++i) out << (i ? "," : "") << v[i];
+  return out.str();
+}
+
+void check_point_numbers(const std::vector<double>& v, const char* what) {
+  const bool finite = std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+  if (v.size() != 2 || !finite) {
+    throw core::InputError(std::string(what) +
+                           ": expected x,y, two finite numbers (pixels, x = column; metres in "
+                           "the world frame), got " +
+                           (v.empty() ? std::string("nothing") : "'" + numbers_text(v) + "'"));
+  }
+}
+
+// A request's point on the map, in pixels, checked to lie on it in free space.
+core::Point2 resolve_point(const std::vector<double>& v, const char* what,
+                           const core::OccupancyGrid& map, const std::string& map_name,
+                           const std::optional<core::WorldFrame>& frame) {
+  const core::Point2 p{v[0], v[1]};
+  if (!frame) {
+    core::check_point_on_map(map, p, what, map_name);
+    return p;
+  }
+  const core::Point2 px = frame->to_pixel(p);
+  core::check_point_on_map(
+      map, px, std::string(what) + " " + numbers_text(v) + " m in the map frame, pixel", map_name);
+  return px;
+}
+
+nlohmann::json to_json(const core::Path& path) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : path) out.push_back({p.x, p.y});
+  return out;
+}
+
+nlohmann::json to_json(const planner::Milestone& m) {
+  return {
+      {"time_s", m.time_s}, {"iteration", m.iteration}, {"nodes", m.nodes}, {"length", m.length}};
+}
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+
+// The exact optimum as a run's result: solved at the optimum's time, or a timeout over budget.
+planner::PlanResult exact_result(const planner::OptimalPath& optimum, double seconds) {
+  planner::PlanResult r;
+  r.iterations = optimum.expanded;
+  r.nodes = optimum.corners + 2;
+  r.time_s = seconds;
+  if (optimum.exists && !optimum.over_budget) {
+    r.status = planner::PlanStatus::kSolved;
+    r.path = optimum.path;
+    r.length = optimum.length;
+    r.first_solution = planner::Milestone{seconds, r.iterations, r.nodes, r.length};
+  }
+  return r;
+}
+
+PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
+               std::optional<core::WorldFrame> frame, RegionSource* given_source,
+               const PlanOutputs& outputs) {
+  PlanReport report;
+  report.request = request;
+  report.map_width = map.width();
+  report.map_height = map.height();
+  report.frame = frame;
+  const std::string& map_name = request.map;
+  const planner::Problem problem{resolve_point(request.start, "start", map, map_name, frame),
+                                 resolve_point(request.goal, "goal", map, map_name, frame)};
+  report.problem = problem;
+  if (core::distance(problem.start, problem.goal) < 1e-9) {
+    throw core::InputError("start and goal are the same point (" + numbers_text(request.start) +
+                           "); there is nothing to plan");
+  }
+  const PlannerKind kind = request.planner;
+  const GuidanceKind guidance_kind = guidance_of(kind);
+  const bool guided = guidance_kind != GuidanceKind::kNone || !request.guidance.file.empty() ||
+                      given_source != nullptr;
+
+  // Refuse what would not fit, before the planner grows its tree into the out-of-memory killer.
+  const std::uint64_t pixels = static_cast<std::uint64_t>(map.width()) * map.height();
+  const std::uint64_t nodes = static_cast<std::uint64_t>(request.iterations) + 2;
+  std::uint64_t need = pixels * (core::bytes_per::kMapPixel + outputs.extra_bytes_per_pixel);
+  if (kind != PlannerKind::kExact) need += nodes * core::bytes_per::kTreeNode;
+  if (guided) need += pixels * core::bytes_per::kHeatmapPixel;
+  core::check_memory(
+      need,
+      std::to_string(pixels) + " map pixels and up to " + std::to_string(nodes) + " tree nodes",
+      "lower iterations, the picture's scale or the map size");
+
+  const auto t0 = Clock::now();
+  planner::OptimumBudget budget;
+  budget.seconds = request.optimum_time_limit;
+  // The optimum's open list may take a quarter of what is available, at most its default cap.
+  if (const std::uint64_t available = core::available_memory_bytes(); available > 0) {
+    budget.max_open = std::min<std::size_t>(budget.max_open, available / 4 / 24);
+  }
+  report.optimum = planner::shortest_path(map, problem.start, problem.goal, budget);
+  report.optimum_time_s = detail::seconds_since(t0);
+  const planner::OptimalPath& optimum = report.optimum;
+  if (!optimum.exists) {
+    throw core::InputError(map_name + ": the goal " + numbers_text(request.goal) +
+                           " cannot be reached from the start " + numbers_text(request.start) +
+                           " (no collision-free path exists)");
+  }
+  if (optimum.over_budget) {
+    std::ostringstream budget_text;
+    budget_text << "the exact optimum was not found within optimum_time_limit "
+                << request.optimum_time_limit << " s on this map (" << optimum.corners
+                << " obstacle corners)";
+    if (request.stop_within) {
+      throw core::InputError("stop_within needs the exact optimum, but " + budget_text.str() +
+                             "; raise optimum_time_limit or use iterations/time_limit");
+    }
+    report.warnings.push_back(budget_text.str() + (kind == PlannerKind::kExact
+                                                       ? "; raise optimum_time_limit"
+                                                       : "; planning without it"));
+  }
+  if (kind == PlannerKind::kExact) {
+    report.result = exact_result(optimum, report.optimum_time_s);
+    report.termination = "the exact optimum";
+    return report;
+  }
+
+  // Guidance: a region source (the generator, the corridor, a file) and the guided planner.
+  const auto load_start = Clock::now();
+  std::unique_ptr<RegionSource> owned;
+  RegionSource* source = given_source;
+  if (source == nullptr) {
+    owned = make_region_source(source_options(guidance_kind, request.guidance));
+    source = owned.get();
+  }
+  GuidedConfig config = guided_config(kind, request.guidance.share);
+  config.planner = request.tree;
+  config.planner.connection = connection_of(kind);
+  config.sampling.goal_bias = request.goal_bias;
+  config.sampling.whole_box = request.uniform == UniformKind::kBox;
+  config.shaping = region_shaping(guidance_kind, request.guidance);
+  config.inference = request.guidance.inference;
+  GuidedPlanner guided_planner(config, source);       // warms up a worker for overlapped inference
+  if (source != nullptr) source->seed(request.seed);  // the dropout noise follows the seed too
+  report.model_load_s = detail::seconds_since(load_start);
+
+  planner::Termination stop = planner::iterations(static_cast<std::size_t>(request.iterations));
+  if (request.stop_within && !optimum.over_budget) {
+    stop = stop | planner::cost_below(optimum.length * (1 + *request.stop_within / 100));
+  }
+  report.termination = (stop | planner::seconds(request.time_limit)).describe();
+  core::Rng rng(request.seed);
+  GuidedRun guided_run = guided_planner.plan(map, problem, stop, request.time_limit, rng);
+  report.result = std::move(guided_run.result);
+  report.region = std::move(guided_run.region);
+  report.region_empty = guided_run.region_empty;
+  report.guided_from_iteration = guided_run.guided_from_iteration;
+  if (source != nullptr) report.guidance = source->describe();
+  if (report.region_empty) {
+    report.warnings.push_back(report.guidance + ": the region is empty; sampled uniformly");
+  }
+  if (outputs.tree_edges) report.tree_edges = guided_planner.last_planner().tree_edges();
+  return report;
+}
+
+}  // namespace
+
+SourceOptions source_options(GuidanceKind kind, const GuidanceOptions& o) {
+  SourceOptions s;
+  s.kind = kind;
+  s.cgan.model = o.model;
+  s.cgan.device = o.device;
+  s.cgan.dropout = !o.deterministic;
+  s.cgan.batch_stats = !o.deterministic;
+  s.cgan.samples = o.samples;
+  s.cgan.mirrored = o.mirrored_samples;
+  s.cgan.reduction = o.reduction;
+  s.cgan.view = o.model_view;
+  s.cgan.threshold = o.region_threshold;
+  s.corridor.slack = o.corridor_slack;
+  s.file = o.file;
+  return s;
+}
+
+RegionShaping region_shaping(GuidanceKind kind, const GuidanceOptions& o) {
+  RegionShaping s;
+  s.grow_px = kind == GuidanceKind::kCgan ? o.region_grow : 0;
+  s.connect = o.region_connect;
+  return s;
+}
+
+void check_guidance(const GuidanceOptions& options) {
+  GuidanceOptions copy = options;
+  core::LimitChecker::check(copy);
+  if (options.mirrored_samples && options.samples < 2) {
+    throw core::InputError("mirrored_samples: needs samples > 1 (one sample has nothing to merge)");
+  }
+}
+
+void check_request(const PlanRequest& request) {
+  check_point_numbers(request.start, "start");
+  check_point_numbers(request.goal, "goal");
+  PlanRequest copy = request;
+  core::LimitChecker::check(copy);
+  check_guidance(request.guidance);
+  if (request.planner == PlannerKind::kExact && !request.guidance.file.empty()) {
+    throw core::InputError("guidance " + request.guidance.file +
+                           ": the exact planner samples nothing; use the file with rrt, rrtstar "
+                           "or informed-rrtstar");
+  }
+  check_one_source(source_options(guidance_of(request.planner), request.guidance));
+}
+
+PlanReport plan(const PlanRequest& request, const PlanOutputs& outputs) {
+  check_request(request);
+  std::optional<core::WorldFrame> frame;
+  if (request.frame == Frame::kWorld) {
+    frame = core::load_world_frame(request.map, 0);  // before the image: a clear error first
+  }
+  auto map = std::make_shared<const core::OccupancyGrid>(core::load_map(request.map));
+  if (frame) frame->height_px = map->height();
+  PlanReport report = run(request, *map, frame, nullptr, outputs);
+  report.map = std::move(map);
+  return report;
+}
+
+PlanReport plan(const PlanRequest& request, const core::OccupancyGrid& map, RegionSource* source,
+                const PlanOutputs& outputs) {
+  check_request(request);
+  if (request.frame == Frame::kWorld) {
+    throw core::InputError(request.map +
+                           ": the world frame needs a ROS map_server YAML file (its origin and "
+                           "resolution); this map has none");
+  }
+  return run(request, map, std::nullopt, source, outputs);
+}
+
+Region predict_region(const PlanRequest& request, const core::OccupancyGrid& map,
+                      RegionSource* source) {
+  check_request(request);
+  const planner::Problem problem{resolve_point(request.start, "start", map, request.map, {}),
+                                 resolve_point(request.goal, "goal", map, request.map, {})};
+  std::unique_ptr<RegionSource> owned;
+  if (source == nullptr) {
+    owned = make_region_source(source_options(GuidanceKind::kCgan, request.guidance));
+    source = owned.get();
+  }
+  GuidedConfig config = guided_config(PlannerKind::kCganRrtStar, request.guidance.share);
+  config.shaping = region_shaping(GuidanceKind::kCgan, request.guidance);
+  GuidedPlanner guided_planner(config, source);
+  source->seed(request.seed);
+  return guided_planner.region(map, problem);
+}
+
+std::size_t PlanReport::region_px() const {
+  if (!region) return 0;
+  return static_cast<std::size_t>(std::count_if(
+      region->weight.cells().begin(), region->weight.cells().end(), [](float v) { return v > 0; }));
+}
+
+std::string PlanReport::to_json() const {
+  using nlohmann::json;
+  const planner::PlanResult& r = result;
+  json improvements = json::array();
+  for (const auto& m : r.improvements) improvements.push_back(guided::to_json(m));
+  json j = {{"status", std::string(core::enum_name(r.status))},
+            {"path", guided::to_json(r.path)},
+            {"length", finite_or_null(r.length)},
+            {"iterations", r.iterations},
+            {"nodes", r.nodes},
+            {"time_s", r.time_s},
+            {"first_solution", r.first_solution ? guided::to_json(*r.first_solution) : json()},
+            {"improvements", improvements}};
+  const bool known = optimum.exists && !optimum.over_budget;
+  j["optimal_length"] = known ? json(optimum.length) : json();
+  j["optimal_path"] = guided::to_json(optimum.path);
+  j["optimum_over_budget"] = optimum.over_budget;
+  j["optimum_time_s"] = optimum_time_s;
+  j["seed"] = request.seed;
+  j["planner"] = std::string(core::enum_name(request.planner));
+  j["map"] = request.map;
+  j["start"] = {problem.start.x, problem.start.y};
+  j["goal"] = {problem.goal.x, problem.goal.y};
+  j["termination"] = termination;
+  j["frame"] = std::string(core::enum_name(request.frame));
+  if (frame) {
+    core::Path in_metres;
+    for (const core::Point2& q : r.path) in_metres.push_back(frame->to_world(q));
+    j["path_world"] = guided::to_json(in_metres);
+    j["length_world"] = solved() ? json(r.length * frame->resolution) : json();
+    j["optimal_length_world"] = known ? json(optimum.length * frame->resolution) : json();
+    j["resolution"] = frame->resolution;
+    j["origin"] = {frame->origin_x, frame->origin_y, frame->yaw};
+  }
+  j["config"] = detail::JsonArchive::to_json(request.tree);
+  j["goal_bias"] = request.goal_bias;
+  j["uniform"] = std::string(core::enum_name(request.uniform));
+  const GuidanceOptions& g = request.guidance;
+  if (region) {
+    j["guidance"] = guidance;
+    j["guidance_s"] = region->guidance_s;
+    j["inference"] = std::string(core::enum_name(g.inference));
+    j["guided_from_iteration"] = guided_from_iteration;
+    j["guidance_share"] = g.share;
+    j["region_connect"] = g.region_connect ? "on" : "off";
+    j["region_bridge_px"] = region->bridge_px;
+    j["region_px"] = region_px();
+    if (guidance_of(request.planner) == GuidanceKind::kCgan) {
+      j["inference_s"] = region->guidance_s;  // the generator's share of guidance_s
+      j["model_load_s"] = model_load_s;       // loading gen.pt and a warm-up; not in time_s
+      j["model"] = guidance;
+      j["samples"] = g.samples;
+      j["mirrored_samples"] = g.mirrored_samples;
+      j["region_grow"] = g.region_grow;
+      j["reduction"] = std::string(core::enum_name(g.reduction));
+      j["model_view_mode"] = std::string(core::enum_name(g.model_view));
+      if (region->view) {
+        const ModelView& v = *region->view;
+        j["model_view"] = {{"size", v.size}, {"scale", v.scale}, {"padding", {v.pad_x, v.pad_y}}};
+      }
+    }
+  }
+  if (guidance_of(request.planner) == GuidanceKind::kCorridor)
+    j["corridor_slack"] = g.corridor_slack;
+  j["warnings"] = warnings;
+  j["request"] = detail::JsonArchive::to_json(request);
+  return j.dump(2) + "\n";
+}
+
+}  // namespace cganrrt::guided

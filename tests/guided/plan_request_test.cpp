@@ -1,0 +1,178 @@
+#include "cganrrt/guided/plan_request.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/rng.hpp"
+#include "support/ascii_map.hpp"
+#include "support/brute_force.hpp"
+
+namespace cganrrt::guided {
+namespace {
+
+PlanRequest request_for(const testing::AsciiMap& m, PlannerKind kind) {
+  PlanRequest r;
+  r.map = "fixture";
+  r.planner = kind;
+  r.start = {m.start.x, m.start.y};
+  r.goal = {m.goal.x, m.goal.y};
+  r.iterations = 3000;
+  return r;
+}
+
+// The message of the InputError that `f` throws, or "" when it throws none.
+template <class F>
+std::string input_error(F&& f) {
+  try {
+    f();
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlanRequest, ExactPlannerIsTheBruteForceOptimumOnEveryFixture) {
+  for (const auto& m : {testing::fixture_empty(), testing::fixture_single_wall(),
+                        testing::fixture_narrow_passage(), testing::fixture_bugtrap()}) {
+    const PlanReport report = plan(request_for(m, PlannerKind::kExact), m.map);
+    ASSERT_TRUE(report.solved());
+    EXPECT_NEAR(report.result.length, testing::brute_force_length(m.map, m.start, m.goal), 1e-9);
+    EXPECT_TRUE(m.map.path_free(report.result.path));
+    EXPECT_NEAR(core::path_length(report.result.path), report.result.length, 1e-9);
+    EXPECT_TRUE(report.tree_edges.empty());
+  }
+}
+
+TEST(PlanRequest, ExactPlannerIsTheBruteForceOptimumOnRandomMaps) {
+  core::Rng rng(11);
+  int tried = 0;
+  for (int trial = 0; trial < 300 && tried < 40; ++trial) {
+    core::OccupancyGrid map(10, 9);
+    for (int y = 0; y < map.height(); ++y) {
+      for (int x = 0; x < map.width(); ++x) map.set_occupied(x, y, rng.uniform() < 0.25);
+    }
+    map.update_clearance();
+    const core::Point2 s{0.5 + static_cast<double>(rng.below(10)), 0.5 + rng.below(9)};
+    const core::Point2 g{0.5 + static_cast<double>(rng.below(10)), 0.5 + rng.below(9)};
+    if (!map.point_free(s) || !map.point_free(g) || s == g) continue;
+    const double expected = testing::brute_force_length(map, s, g);
+    if (!std::isfinite(expected)) continue;
+    ++tried;
+    PlanRequest r;
+    r.map = "random";
+    r.planner = PlannerKind::kExact;
+    r.start = {s.x, s.y};
+    r.goal = {g.x, g.y};
+    const PlanReport report = plan(r, map);
+    ASSERT_TRUE(report.solved()) << "trial " << trial;
+    EXPECT_NEAR(report.result.length, expected, 1e-9) << "trial " << trial;
+  }
+  EXPECT_GE(tried, 40);
+}
+
+TEST(PlanRequest, SameSeedSameTreeAndTheReportHoldsTheRun) {
+  const auto m = testing::fixture_single_wall();
+  PlanRequest r = request_for(m, PlannerKind::kRrtStar);
+  r.seed = 5;
+  PlanOutputs outputs;
+  outputs.tree_edges = true;
+  const PlanReport a = plan(r, m.map, nullptr, outputs);
+  const PlanReport b = plan(r, m.map, nullptr, outputs);
+  ASSERT_TRUE(a.solved());
+  EXPECT_EQ(a.result.path.size(), b.result.path.size());
+  EXPECT_EQ(a.result.length, b.result.length);
+  EXPECT_EQ(a.result.nodes, a.tree_edges.size() + 1);
+  EXPECT_GE(a.result.length, a.optimum.length - 1e-9);
+  const nlohmann::json j = nlohmann::json::parse(a.to_json());
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_EQ(j["planner"], "rrtstar");
+  EXPECT_EQ(j["seed"], 5);
+  EXPECT_EQ(j["request"]["iterations"], 3000);
+  EXPECT_DOUBLE_EQ(j["optimal_length"].get<double>(), a.optimum.length);
+  EXPECT_FALSE(j.contains("guidance"));  // an unguided run has no region keys
+}
+
+TEST(PlanRequest, StopWithinStopsAtThePercentage) {
+  const auto m = testing::fixture_single_wall();
+  PlanRequest r = request_for(m, PlannerKind::kRrtStar);
+  r.iterations = 200000;
+  r.stop_within = 5.0;
+  const PlanReport report = plan(r, m.map);
+  ASSERT_TRUE(report.solved());
+  EXPECT_LE(report.result.length, 1.05 * report.optimum.length + 1e-9);
+  EXPECT_LT(report.result.iterations, 200000u);
+}
+
+TEST(PlanRequest, TheLibraryOwnsEveryRangeAndItsWords) {
+  const auto m = testing::fixture_single_wall();
+  const auto message = [&](auto&& edit) {
+    PlanRequest r = request_for(m, PlannerKind::kRrtStar);
+    edit(r);
+    return input_error([&] { plan(r, m.map); });
+  };
+  EXPECT_EQ(message([](PlanRequest& r) { r.iterations = 0; }),
+            "iterations: expected a number >= 1, got 0");
+  EXPECT_EQ(message([](PlanRequest& r) { r.time_limit = -1; }),
+            "time_limit: expected a number > 0, got -1");
+  EXPECT_EQ(message([](PlanRequest& r) { r.guidance.share = 1.5; }),
+            "guidance_share: expected a number in [0, 1], got 1.5");
+  EXPECT_EQ(message([](PlanRequest& r) { r.stop_within = -2; }),
+            "stop_within: expected a number >= 0, got -2");
+  EXPECT_EQ(message([](PlanRequest& r) { r.guidance.region_threshold = 1.0; }),
+            "region_threshold: expected a number in [0.01, 0.99], got 1");
+  EXPECT_EQ(message([](PlanRequest& r) { r.tree.step_size = 0; }),
+            "config.step_size: expected a number > 0, got 0");
+  EXPECT_NE(message([](PlanRequest& r) {
+              r.start = {1, NAN};
+            }).find("start: expected x,y"),
+            std::string::npos);
+  EXPECT_NE(message([](PlanRequest& r) {
+              r.goal = {1, 2, 3, 4};
+            }).find("goal: expected x,y"),
+            std::string::npos);
+  EXPECT_NE(message([](PlanRequest& r) {
+              r.start = {100, 1};
+            }).find("outside the 16x8 map"),
+            std::string::npos);
+  EXPECT_NE(message([](PlanRequest& r) { r.goal = r.start; }).find("the same point"),
+            std::string::npos);
+  EXPECT_NE(message([](PlanRequest& r) {
+              r.frame = Frame::kWorld;
+            }).find("the world frame needs a ROS map_server YAML"),
+            std::string::npos);
+  EXPECT_NE(message([](PlanRequest& r) {
+              r.planner = PlannerKind::kCganRrtStar;
+              r.guidance.file = "region.png";
+            }).find("two guidance sources"),
+            std::string::npos);
+  EXPECT_NE(message([](PlanRequest& r) {
+              r.guidance.samples = 1;
+              r.guidance.mirrored_samples = true;
+            }).find("mirrored_samples: needs samples > 1"),
+            std::string::npos);
+}
+
+TEST(PlanRequest, AWalledInGoalNamesBothPoints) {
+  const auto m = testing::fixture_enclosed_goal();
+  const std::string e = input_error([&] { plan(request_for(m, PlannerKind::kRrt), m.map); });
+  EXPECT_NE(e.find("cannot be reached from the start"), std::string::npos) << e;
+  EXPECT_NE(e.find("the goal " + std::to_string(static_cast<int>(m.goal.x))), std::string::npos)
+      << e;
+}
+
+TEST(PlanRequest, ExactPlannerOverItsBudgetIsATimeoutWithAWarning) {
+  const auto m = testing::fixture_bugtrap();
+  PlanRequest r = request_for(m, PlannerKind::kExact);
+  r.optimum_time_limit = 1e-12;
+  const PlanReport report = plan(r, m.map);
+  EXPECT_EQ(report.result.status, planner::PlanStatus::kTimeout);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("optimum_time_limit"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cganrrt::guided
