@@ -1,7 +1,10 @@
 add_library(cganrrt_planner
+  src/car_planner.cpp
+  src/footprint.cpp
   src/optimum.cpp
   src/point_index.cpp
   src/sampler.cpp
+  src/steering.cpp
   src/termination.cpp
   src/tree.cpp
   src/tree_planner.cpp

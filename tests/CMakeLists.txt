@@ -22,6 +22,17 @@ cganrrt_add_gtest(planner_tests LABEL unit
           planner/optimum_test.cpp planner/conformance_test.cpp
   LIBS cganrrt::planner)
 
+# Cars: steering curves (against OMPL's when present), the clearance field and footprint check
+# (against brute force and dense sampling), the car planners.
+cganrrt_add_gtest(car_tests LABEL unit
+  SOURCES car/steering_test.cpp car/footprint_test.cpp
+  LIBS cganrrt::planner cganrrt::datagen)
+if(ompl_FOUND OR OMPL_FOUND)
+  target_compile_definitions(car_tests PRIVATE CGANRRT_TEST_WITH_OMPL)
+  target_include_directories(car_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(car_tests PRIVATE ${OMPL_LIBRARIES})
+endif()
+
 cganrrt_add_gtest(datagen_tests LABEL unit
   SOURCES datagen/families_test.cpp datagen/dataset_test.cpp
   LIBS cganrrt::datagen)

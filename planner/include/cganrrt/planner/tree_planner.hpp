@@ -15,6 +15,7 @@
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/core/rng.hpp"
 #include "cganrrt/planner/sampler.hpp"
+#include "cganrrt/planner/steering.hpp"
 #include "cganrrt/planner/termination.hpp"
 #include "cganrrt/planner/tree.hpp"
 
@@ -69,6 +70,10 @@ struct PlanResult {
   double time_s = 0.0;
   std::optional<Milestone> first_solution;
   std::vector<Milestone> improvements;  // every later decrease of the best cost
+  // A car's path (CarPlanner): the heading at each point (radians) and the steering curve from
+  // each point to the next. Empty for the point robot, whose path is straight segments.
+  std::vector<double> headings;
+  std::vector<Curve> curves;
 };
 
 struct Problem {

@@ -1,0 +1,120 @@
+#pragma once
+
+// RRT and RRT* for a car-like robot (SE(2)): the paper's algorithms with steering curves for
+// edges, the curve length as the metric, and a disc footprint checked along every curve.
+#include <array>
+#include <memory>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "cganrrt/core/config.hpp"
+#include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/core/rng.hpp"
+#include "cganrrt/planner/footprint.hpp"
+#include "cganrrt/planner/sampler.hpp"
+#include "cganrrt/planner/steering.hpp"
+#include "cganrrt/planner/termination.hpp"
+#include "cganrrt/planner/tree.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+
+namespace cganrrt::planner {
+
+// The robot: a point (today's default, any-angle motion) or a car with a minimum turning radius,
+// forward only (Dubins) or forward and reverse (Reeds-Shepp), with a disc footprint.
+enum class VehicleKind { kHolonomic, kDubins, kReedsShepp };
+constexpr std::array<std::pair<VehicleKind, std::string_view>, 3> enum_names(VehicleKind) {
+  return {{{VehicleKind::kHolonomic, "holonomic"},
+           {VehicleKind::kDubins, "dubins"},
+           {VehicleKind::kReedsShepp, "reeds-shepp"}}};
+}
+
+struct Vehicle {
+  VehicleKind kind = VehicleKind::kHolonomic;
+  double turning_radius = 12.0;  // px; cars only
+  double robot_radius = 2.0;     // px: the disc footprint; cars only
+
+  bool is_car() const { return kind != VehicleKind::kHolonomic; }
+  Motion motion() const {
+    return kind == VehicleKind::kDubins ? Motion::kDubins : Motion::kReedsShepp;
+  }
+
+  template <class A>
+  void serialize(A& a) {
+    a.visit("motion", kind);
+    a.visit("turning_radius", turning_radius, core::positive());
+    a.visit("robot_radius", robot_radius, core::non_negative());
+  }
+};
+
+// Where a car's heading comes from when a sample is drawn at point `at`.
+class HeadingSampler {
+ public:
+  virtual ~HeadingSampler() = default;
+  virtual double sample(core::Point2 at, const SampleContext& ctx, core::Rng& rng) = 0;
+};
+
+// Any heading, uniformly.
+class UniformHeading final : public HeadingSampler {
+ public:
+  double sample(core::Point2 at, const SampleContext& ctx, core::Rng& rng) override;
+};
+
+// A pose of a densely sampled path, with the gear it is driven in (+1 forward, -1 reverse).
+struct DensePose {
+  Pose2 pose;
+  int gear = 1;
+};
+
+// The car's tree-planner loop: sample (x, y from a planner::Sampler, yaw from a HeadingSampler)
+// -> nearest under the curve metric -> steer at most step_size of arc along the shortest curve ->
+// check the footprint along it -> connect (RRT: the nearest is the parent; RRT*: the cheapest
+// free parent among the neighbours, then rewiring) -> try the exact curve to the goal pose.
+//
+// Neighbours and the nearest node are found with a Euclidean pre-filter, which is exact since a
+// curve is never shorter than the chord. The RRT* neighbourhood has the radius
+// min(gamma (log n / n)^(1/3), 2 step_size) in arc length, gamma from Karaman and Frazzoli for
+// d = 3 with the heading measured in arc length at the turning radius. Every new node within
+// max(goal_radius, 2 step_size) of the goal tries the shortest curve to the goal pose, so a
+// solved path ends exactly at the goal, heading included. A sample that is the goal point itself
+// (a goal bias) takes the goal's heading.
+class CarPlanner {
+ public:
+  // Throws core::Error for a non-car vehicle or a bad config.
+  CarPlanner(const core::OccupancyGrid& map, const Vehicle& vehicle, const PlannerConfig& config);
+  CarPlanner(const CarPlanner&) = delete;
+  CarPlanner& operator=(const CarPlanner&) = delete;
+
+  // Runs until `stop` says so; "no path" and a footprint in collision at start or goal are
+  // statuses. The result's path holds the waypoints (tree nodes), `headings` their yaw and
+  // `curves` the curve from each to the next; `length` is the arc length.
+  PlanResult solve(const Pose2& start, const Pose2& goal, Sampler& sampler,
+                   HeadingSampler& headings, core::Rng& rng, const Termination& stop);
+
+  const CarSteering& steering() const { return steering_; }
+  const FootprintChecker& checker() const { return checker_; }
+  // Every tree edge as a polyline of points at most `spacing` apart, for drawing.
+  std::vector<core::Path> tree_curves(double spacing) const;
+
+ private:
+  Pose2 pose(NodeId v) const { return {tree_.point(v).x, tree_.point(v).y, yaw_[v]}; }
+  NodeId add(const Pose2& p, NodeId parent, double cost, const Curve& curve);
+  // The node nearest to q under the curve metric, and the curve from it to q.
+  NodeId nearest(const Pose2& q, Curve& curve) const;
+
+  const core::OccupancyGrid& map_;
+  Vehicle vehicle_;
+  PlannerConfig config_;
+  CarSteering steering_;
+  FootprintChecker checker_;
+  double gamma_;
+  Tree tree_;
+  std::vector<double> yaw_;
+  std::vector<Curve> curve_;  // from the parent to each node
+};
+
+// The path of a solved car result at most `spacing` px of arc apart, start first.
+std::vector<DensePose> dense_path(const CarSteering& steering, const PlanResult& result,
+                                  double spacing);
+
+}  // namespace cganrrt::planner

@@ -1,0 +1,260 @@
+#include "cganrrt/planner/car_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "cganrrt/core/error.hpp"
+
+namespace cganrrt::planner {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+double UniformHeading::sample(core::Point2 /*at*/, const SampleContext& /*ctx*/, core::Rng& rng) {
+  return (2 * rng.uniform() - 1) * kPi;
+}
+
+CarPlanner::CarPlanner(const core::OccupancyGrid& map, const Vehicle& vehicle,
+                       const PlannerConfig& config)
+    : map_(map),
+      vehicle_(vehicle),
+      config_(config),
+      steering_(vehicle.motion(), vehicle.turning_radius),
+      checker_(map, vehicle.robot_radius),
+      tree_(map.width(), map.height()) {
+  CGANRRT_CHECK(vehicle.is_car(), "CarPlanner needs a car, got the holonomic robot");
+  CGANRRT_CHECK(config.step_size > 0, "step_size must be positive, got " << config.step_size);
+  // gamma* = 2 (1 + 1/d)^(1/d) (mu / zeta_d)^(1/d), d = 3, mu = free area x 2 pi R (the heading in
+  // arc length at the turning radius), zeta_3 = 4/3 pi.
+  const double mu = static_cast<double>(map.free_cell_count()) * 2 * kPi * vehicle.turning_radius;
+  gamma_ = config.rewire_factor * 2 * std::cbrt(4.0 / 3.0) * std::cbrt(mu / (4.0 / 3.0 * kPi));
+}
+
+NodeId CarPlanner::add(const Pose2& p, NodeId parent, double cost, const Curve& curve) {
+  const NodeId id = tree_.add(p.point(), parent, cost);
+  yaw_.push_back(p.yaw);
+  curve_.push_back(curve);
+  return id;
+}
+
+NodeId CarPlanner::nearest(const Pose2& q, Curve& curve) const {
+  NodeId best = kNoNode;
+  double best_length = kInf;
+  const auto consider = [&](NodeId v, double /*d2*/) {
+    const Curve c = steering_.shortest(pose(v), q);
+    if (c.length < best_length) {
+      best_length = c.length;
+      best = v;
+      curve = c;
+    }
+  };
+  // Every node whose curve to q is at most r lies within Euclidean distance r of q.
+  const double r = 2 * config_.step_size;
+  tree_.for_each_near(q.point(), r, consider);
+  if (best_length <= r) return best;
+  if (best == kNoNode) consider(tree_.nearest(q.point()), 0.0);
+  const double bound = best_length;
+  tree_.for_each_near(q.point(), bound, consider);
+  return best;
+}
+
+PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler& sampler,
+                             HeadingSampler& headings, core::Rng& rng, const Termination& stop) {
+  CGANRRT_CHECK(stop.bounded(),
+                "the termination " << stop.describe() << " has no iteration or time budget");
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+
+  PlanResult result;
+  tree_.reset(start.point());
+  yaw_.assign(1, start.yaw);
+  curve_.assign(1, Curve{});
+  if (!checker_.pose_free(start)) {
+    result.status = PlanStatus::kInvalidStart;
+    result.nodes = 1;
+    return result;
+  }
+  if (!checker_.pose_free(goal_pose)) {
+    result.status = PlanStatus::kInvalidGoal;
+    result.nodes = 1;
+    return result;
+  }
+
+  const double step = config_.step_size;
+  const double goal_reach = std::max(config_.goal_radius, 2 * step);
+  NodeId goal = kNoNode;
+  Progress progress;
+  SampleContext ctx{start.point(), goal_pose.point(), 0, progress.best_cost};
+
+  // A node near the goal joins the goal pose to the tree by the exact curve, or re-parents it.
+  const auto try_goal = [&](NodeId v) {
+    if (v == goal || core::distance(tree_.point(v), goal_pose.point()) > goal_reach) return;
+    const Curve c = steering_.shortest(pose(v), goal_pose);
+    const double cost = tree_.cost(v) + c.length;
+    if (goal != kNoNode && cost >= tree_.cost(goal)) return;
+    if (!checker_.curve_free(steering_, pose(v), c, c.length)) return;
+    if (goal == kNoNode) {
+      goal = add(goal_pose, v, cost, c);
+    } else {
+      tree_.reparent(goal, v, cost);
+      curve_[goal] = c;
+    }
+  };
+  const auto record = [&] {
+    if (goal == kNoNode || !(tree_.cost(goal) < progress.best_cost)) return;
+    progress.best_cost = tree_.cost(goal);
+    const Milestone m{elapsed(), progress.iterations, tree_.size(), progress.best_cost};
+    if (result.first_solution) {
+      result.improvements.push_back(m);
+    } else {
+      result.first_solution = m;
+    }
+  };
+
+  struct Candidate {
+    NodeId node;
+    double cost;  // cost-to-come of the new pose through this node
+    Curve curve;
+    bool checked;
+  };
+  std::vector<Candidate> candidates;
+  std::vector<NodeId> near;
+
+  try_goal(0);
+  record();
+  for (;;) {
+    if ((progress.iterations & 7) == 0) progress.seconds = elapsed();
+    if (stop.should_stop(progress)) break;
+    ++progress.iterations;
+    ctx.iteration = progress.iterations;
+    ctx.best_cost = progress.best_cost;
+    const core::Point2 x = sampler.sample(ctx, rng);
+    const double yaw = x == goal_pose.point() ? goal_pose.yaw : headings.sample(x, ctx, rng);
+    const Pose2 q{x.x, x.y, yaw};
+    Curve to_q;
+    const NodeId from = nearest(q, to_q);
+    const double length = std::min(step, to_q.length);
+    if (!(length > 0) || !checker_.curve_free(steering_, pose(from), to_q, length)) continue;
+    const Pose2 p = steering_.pose_at(pose(from), to_q, length);
+    // The steered piece as a curve of its own: the first `length` of to_q (a prefix of a
+    // shortest curve is a shortest curve).
+    Curve piece;
+    double left = length;
+    for (std::size_t i = 0; i < to_q.count && left > 0; ++i) {
+      const double part = std::min(std::fabs(to_q.segments[i].length), left);
+      piece.segments[piece.count++] = {to_q.segments[i].kind,
+                                       to_q.segments[i].length < 0 ? -part : part};
+      left -= part;
+    }
+    piece.length = length;
+
+    NodeId id = kNoNode;
+    if (config_.connection == Connection::kRrt) {
+      id = add(p, from, tree_.cost(from) + length, piece);
+    } else {
+      const double n = static_cast<double>(tree_.size() + 1);
+      const double radius = std::min(gamma_ * std::cbrt(std::log(n) / n), 2 * step);
+      candidates.clear();
+      candidates.push_back({from, tree_.cost(from) + length, piece, true});
+      near.clear();
+      tree_.for_each_near(p.point(), radius, [&](NodeId v, double) {
+        if (v != from) near.push_back(v);
+      });
+      for (NodeId v : near) {
+        const Curve c = steering_.shortest(pose(v), p);
+        if (c.length <= radius) candidates.push_back({v, tree_.cost(v) + c.length, c, false});
+      }
+      // The cheapest collision-free parent; the steered-from node is free already.
+      std::sort(candidates.begin(), candidates.end(),
+                [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+      const Candidate* parent = nullptr;
+      for (Candidate& c : candidates) {
+        if (c.checked || checker_.curve_free(steering_, pose(c.node), c.curve, c.curve.length)) {
+          parent = &c;
+          break;
+        }
+      }
+      id = add(p, parent->node, parent->cost, parent->curve);
+      // Rewire: a neighbour reached more cheaply through the new node moves under it.
+      for (NodeId v : near) {
+        if (v == parent->node) continue;
+        const Curve c = steering_.shortest(p, pose(v));
+        const double cost = tree_.cost(id) + c.length;
+        if (c.length > radius || cost >= tree_.cost(v)) continue;
+        if (!checker_.curve_free(steering_, p, c, c.length)) continue;
+        tree_.reparent(v, id, cost);
+        curve_[v] = c;
+      }
+    }
+    try_goal(id);
+    record();
+  }
+
+  result.iterations = progress.iterations;
+  result.nodes = tree_.size();
+  result.time_s = elapsed();
+  if (goal == kNoNode) {
+    result.status = PlanStatus::kTimeout;
+    return result;
+  }
+  result.status = PlanStatus::kSolved;
+  result.length = tree_.cost(goal);
+  std::vector<NodeId> chain;
+  for (NodeId v = goal; v != kNoNode; v = tree_.parent(v)) chain.push_back(v);
+  std::reverse(chain.begin(), chain.end());
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    result.path.push_back(tree_.point(chain[i]));
+    result.headings.push_back(yaw_[chain[i]]);
+    if (i > 0) result.curves.push_back(curve_[chain[i]]);
+  }
+  return result;
+}
+
+std::vector<core::Path> CarPlanner::tree_curves(double spacing) const {
+  std::vector<core::Path> out;
+  out.reserve(tree_.size());
+  for (NodeId v = 1; v < tree_.size(); ++v) {
+    const Pose2 from = pose(tree_.parent(v));
+    const Curve& c = curve_[v];
+    core::Path line{from.point()};
+    const int pieces = std::max(1, static_cast<int>(std::ceil(c.length / spacing)));
+    for (int k = 1; k <= pieces; ++k) {
+      line.push_back(steering_.pose_at(from, c, c.length * k / pieces).point());
+    }
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
+std::vector<DensePose> dense_path(const CarSteering& steering, const PlanResult& result,
+                                  double spacing) {
+  std::vector<DensePose> out;
+  if (result.path.empty()) return out;
+  CGANRRT_CHECK(result.headings.size() == result.path.size() &&
+                    result.curves.size() + 1 == result.path.size(),
+                "dense_path needs a car result (headings and curves for every point)");
+  const auto pose = [&](std::size_t i) {
+    return Pose2{result.path[i].x, result.path[i].y, result.headings[i]};
+  };
+  out.push_back({pose(0), 1});
+  for (std::size_t i = 0; i < result.curves.size(); ++i) {
+    const Curve& c = result.curves[i];
+    const int pieces = std::max(1, static_cast<int>(std::ceil(c.length / spacing)));
+    for (int k = 1; k <= pieces; ++k) {
+      DensePose d;
+      d.pose = steering.pose_at(pose(i), c, c.length * k / pieces, &d.gear);
+      out.push_back(d);
+    }
+    out.back().pose = pose(i + 1);  // the waypoint itself, free of rounding
+  }
+  if (!out.empty() && out.size() > 1) out.front().gear = out[1].gear;
+  return out;
+}
+
+}  // namespace cganrrt::planner
