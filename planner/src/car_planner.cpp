@@ -27,6 +27,8 @@ CarPlanner::CarPlanner(const core::OccupancyGrid& map, const Vehicle& vehicle,
       steering_(vehicle.motion(), vehicle.turning_radius),
       checker_(map, vehicle.robot_radius),
       tree_(map.width(), map.height()) {
+  for (int b = 0; b < kHeadingBins; ++b)
+    bins_.push_back({PointIndex(map.width(), map.height()), {}});
   CGANRRT_CHECK(vehicle.is_car(), "CarPlanner needs a car, got the holonomic robot");
   CGANRRT_CHECK(config.step_size > 0, "step_size must be positive, got " << config.step_size);
   // gamma* = 2 (1 + 1/d)^(1/d) (mu / zeta_d)^(1/d), d = 3, mu = free area x 2 pi R (the heading in
@@ -35,31 +37,81 @@ CarPlanner::CarPlanner(const core::OccupancyGrid& map, const Vehicle& vehicle,
   gamma_ = config.rewire_factor * 2 * std::cbrt(4.0 / 3.0) * std::cbrt(mu / (4.0 / 3.0 * kPi));
 }
 
+int CarPlanner::bin_of(double yaw) const {
+  const int b = static_cast<int>(std::floor((wrap_angle(yaw) + kPi) / (2 * kPi) * kHeadingBins));
+  return std::clamp(b, 0, kHeadingBins - 1);
+}
+
+double CarPlanner::heading_bound(double a, double b) const {
+  return vehicle_.turning_radius * std::fabs(wrap_angle(a - b));
+}
+
+double CarPlanner::curve_lower_bound(const Pose2& a, const Pose2& b) const {
+  return std::max(core::distance(a.point(), b.point()), heading_bound(a.yaw, b.yaw));
+}
+
 NodeId CarPlanner::add(const Pose2& p, NodeId parent, double cost, const Curve& curve) {
   const NodeId id = tree_.add(p.point(), parent, cost);
   yaw_.push_back(p.yaw);
   curve_.push_back(curve);
+  Bin& bin = bins_[bin_of(p.yaw)];
+  bin.index.insert(p.point());
+  bin.nodes.push_back(id);
   return id;
+}
+
+template <class Visit>
+void CarPlanner::for_each_candidate(const Pose2& q, const double* bound, Visit&& visit) const {
+  // The bins by their heading bound: the smallest turn from q's heading into the bin's range.
+  const double width = 2 * kPi / kHeadingBins;
+  std::array<std::pair<double, int>, kHeadingBins> order;
+  for (int b = 0; b < kHeadingBins; ++b) {
+    const double centre = -kPi + (b + 0.5) * width;
+    const double turn = std::max(0.0, std::fabs(wrap_angle(q.yaw - centre)) - width / 2);
+    order[b] = {vehicle_.turning_radius * turn, b};
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [bin_bound, b] : order) {
+    if (bin_bound >= *bound) break;
+    const Bin& bin = bins_[b];
+    if (bin.nodes.empty()) continue;
+    if (!std::isfinite(*bound)) visit(bin.nodes[bin.index.nearest(q.point())]);
+    bin.index.for_each_within(q.point(), *bound, [&](std::uint32_t local, double d2) {
+      const NodeId v = bin.nodes[local];
+      if (d2 >= *bound * *bound || heading_bound(yaw_[v], q.yaw) >= *bound) return;
+      visit(v);
+    });
+  }
 }
 
 NodeId CarPlanner::nearest(const Pose2& q, Curve& curve) const {
   NodeId best = kNoNode;
   double best_length = kInf;
-  const auto consider = [&](NodeId v, double /*d2*/) {
+  const auto consider = [&](NodeId v) {
     const Curve c = steering_.shortest(pose(v), q);
-    if (c.length < best_length) {
+    if (c.length < best_length || (c.length == best_length && v < best)) {
       best_length = c.length;
       best = v;
       curve = c;
     }
   };
-  // Every node whose curve to q is at most r lies within Euclidean distance r of q.
-  const double r = 2 * config_.step_size;
-  tree_.for_each_near(q.point(), r, consider);
-  if (best_length <= r) return best;
-  if (best == kNoNode) consider(tree_.nearest(q.point()), 0.0);
+  // A first bound from the Euclidean nearest node of q's own heading bin (or any bin), then the
+  // candidates under it in the order of their lower bounds, until a bound reaches the best.
+  const int own = bin_of(q.yaw);
+  for (int k = 0; k < kHeadingBins && best == kNoNode; ++k) {
+    const Bin& bin = bins_[(own + k) % kHeadingBins];
+    if (!bin.nodes.empty()) consider(bin.nodes[bin.index.nearest(q.point())]);
+  }
+  bounded_.clear();
   const double bound = best_length;
-  tree_.for_each_near(q.point(), bound, consider);
+  for_each_candidate(q, &bound, [&](NodeId v) {
+    bounded_.push_back({curve_lower_bound(pose(v), q), v});
+  });
+  std::sort(bounded_.begin(), bounded_.end());
+  for (const auto& [lower, v] : bounded_) {
+    if (lower >= best_length) break;
+    consider(v);
+  }
   return best;
 }
 
@@ -75,6 +127,12 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
   tree_.reset(start.point());
   yaw_.assign(1, start.yaw);
   curve_.assign(1, Curve{});
+  for (Bin& bin : bins_) {
+    bin.index.clear();
+    bin.nodes.clear();
+  }
+  bins_[bin_of(start.yaw)].index.insert(start.point());
+  bins_[bin_of(start.yaw)].nodes.push_back(0);
   if (!checker_.pose_free(start)) {
     result.status = PlanStatus::kInvalidStart;
     result.nodes = 1;
@@ -124,7 +182,12 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
     bool checked;
   };
   std::vector<Candidate> candidates;
-  std::vector<NodeId> near;
+  struct Near {
+    double key;    // cost-to-come through the node, by the lower bound
+    double lower;  // the lower bound of the curve length between the node and the new pose
+    NodeId node;
+  };
+  std::vector<Near> near;
 
   try_goal(0);
   record();
@@ -160,17 +223,27 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
     } else {
       const double n = static_cast<double>(tree_.size() + 1);
       const double radius = std::min(gamma_ * std::cbrt(std::log(n) / n), 2 * step);
-      candidates.clear();
-      candidates.push_back({from, tree_.cost(from) + length, piece, true});
+      // The neighbours with a lower bound of their curve to p, cheapest bound first. Exact curves
+      // are computed only where the bound could still win: a parent must beat the steered-from
+      // node (free already), a rewired neighbour its own cost.
       near.clear();
-      tree_.for_each_near(p.point(), radius, [&](NodeId v, double) {
-        if (v != from) near.push_back(v);
+      const double bound = radius * (1 + 1e-12);  // the neighbourhood is closed
+      for_each_candidate(p, &bound, [&](NodeId v) {
+        if (v == from) return;
+        const double lower = curve_lower_bound(pose(v), p);
+        near.push_back({tree_.cost(v) + lower, lower, v});
       });
-      for (NodeId v : near) {
-        const Curve c = steering_.shortest(pose(v), p);
-        if (c.length <= radius) candidates.push_back({v, tree_.cost(v) + c.length, c, false});
+      std::sort(near.begin(), near.end(),
+                [](const Near& a, const Near& b) { return a.key < b.key; });
+      const double ceiling = tree_.cost(from) + length;
+      candidates.clear();
+      candidates.push_back({from, ceiling, piece, true});
+      for (const Near& n : near) {
+        if (n.key >= ceiling) break;
+        const Curve c = steering_.shortest(pose(n.node), p);
+        const double cost = tree_.cost(n.node) + c.length;
+        if (c.length <= radius && cost < ceiling) candidates.push_back({n.node, cost, c, false});
       }
-      // The cheapest collision-free parent; the steered-from node is free already.
       std::sort(candidates.begin(), candidates.end(),
                 [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
       const Candidate* parent = nullptr;
@@ -182,14 +255,15 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
       }
       id = add(p, parent->node, parent->cost, parent->curve);
       // Rewire: a neighbour reached more cheaply through the new node moves under it.
-      for (NodeId v : near) {
-        if (v == parent->node) continue;
-        const Curve c = steering_.shortest(p, pose(v));
-        const double cost = tree_.cost(id) + c.length;
-        if (c.length > radius || cost >= tree_.cost(v)) continue;
+      const double cost_p = tree_.cost(id);
+      for (const Near& n : near) {
+        if (n.node == parent->node || cost_p + n.lower >= tree_.cost(n.node)) continue;
+        const Curve c = steering_.shortest(p, pose(n.node));
+        const double cost = cost_p + c.length;
+        if (c.length > radius || cost >= tree_.cost(n.node)) continue;
         if (!checker_.curve_free(steering_, p, c, c.length)) continue;
-        tree_.reparent(v, id, cost);
-        curve_[v] = c;
+        tree_.reparent(n.node, id, cost);
+        curve_[n.node] = c;
       }
     }
     try_goal(id);
@@ -245,11 +319,18 @@ std::vector<DensePose> dense_path(const CarSteering& steering, const PlanResult&
   out.push_back({pose(0), 1});
   for (std::size_t i = 0; i < result.curves.size(); ++i) {
     const Curve& c = result.curves[i];
-    const int pieces = std::max(1, static_cast<int>(std::ceil(c.length / spacing)));
-    for (int k = 1; k <= pieces; ++k) {
-      DensePose d;
-      d.pose = steering.pose_at(pose(i), c, c.length * k / pieces, &d.gear);
-      out.push_back(d);
+    // Each segment on its own, so that every cusp (a change of gear) is a pose of the path.
+    double s0 = 0.0;
+    for (std::size_t k = 0; k < c.count; ++k) {
+      const double len = std::fabs(c.segments[k].length);
+      const int pieces = std::max(1, static_cast<int>(std::ceil(len / spacing)));
+      for (int j = 1; j <= pieces; ++j) {
+        DensePose d;
+        d.pose = steering.pose_at(pose(i), c, s0 + len * j / pieces);
+        d.gear = c.segments[k].length < 0 ? -1 : 1;
+        out.push_back(d);
+      }
+      s0 += len;
     }
     out.back().pose = pose(i + 1);  // the waypoint itself, free of rounding
   }

@@ -41,9 +41,18 @@ double mod_two_pi(double a) {
 }
 
 void polar(double x, double y, double& r, double& theta) {
-  r = std::hypot(x, y);
+  r = std::sqrt(x * x + y * y);
   theta = std::atan2(y, x);
 }
+
+// The goal of a word in the start's frame, with the sine and cosine of its heading computed once
+// (the words are evaluated 48 times per pair, under four symmetries).
+struct Goal {
+  double x, y, phi, sin_phi, cos_phi;
+  Goal flipped() const { return {-x, y, -phi, -sin_phi, cos_phi}; }    // time-flip
+  Goal reflected() const { return {x, -y, -phi, -sin_phi, cos_phi}; }  // reflection
+  Goal both() const { return {-x, -y, phi, sin_phi, cos_phi}; }
+};
 
 // The end of a unit-radius curve driven from the origin with heading 0.
 Pose2 integrate(const Curve& c) {
@@ -113,16 +122,18 @@ void tau_omega(double u, double v, double xi, double eta, double phi, double& ta
   omega = mod_pi(tau - u + v - phi);
 }
 
-bool lp_sp_lp(double x, double y, double phi, double& t, double& u, double& v) {
-  polar(x - std::sin(phi), y - 1.0 + std::cos(phi), u, t);
+bool lp_sp_lp(const Goal& g, double& t, double& u, double& v) {
+  const double x = g.x, y = g.y, phi = g.phi;
+  polar(x - g.sin_phi, y - 1.0 + g.cos_phi, u, t);
   if (t < -kZero) return false;
   v = mod_pi(phi - t);
   return v >= -kZero;
 }
 
-bool lp_sp_rp(double x, double y, double phi, double& t, double& u, double& v) {
+bool lp_sp_rp(const Goal& g, double& t, double& u, double& v) {
+  const double x = g.x, y = g.y, phi = g.phi;
   double r = 0, t1 = 0;
-  polar(x + std::sin(phi), y - 1.0 - std::cos(phi), r, t1);
+  polar(x + g.sin_phi, y - 1.0 - g.cos_phi, r, t1);
   const double r2 = r * r;
   if (r2 < 4.0) return false;
   u = std::sqrt(r2 - 4.0);
@@ -131,9 +142,10 @@ bool lp_sp_rp(double x, double y, double phi, double& t, double& u, double& v) {
   return t >= -kZero && v >= -kZero;
 }
 
-bool lp_rm_l(double x, double y, double phi, double& t, double& u, double& v) {
-  const double xi = x - std::sin(phi);
-  const double eta = y - 1.0 + std::cos(phi);
+bool lp_rm_l(const Goal& g, double& t, double& u, double& v) {
+  const double x = g.x, y = g.y, phi = g.phi;
+  const double xi = x - g.sin_phi;
+  const double eta = y - 1.0 + g.cos_phi;
   double r = 0, theta = 0;
   polar(xi, eta, r, theta);
   if (r > 4.0) return false;
@@ -143,19 +155,21 @@ bool lp_rm_l(double x, double y, double phi, double& t, double& u, double& v) {
   return t >= -kZero && u <= kZero;
 }
 
-bool lp_rup_lum_rm(double x, double y, double phi, double& t, double& u, double& v) {
-  const double xi = x + std::sin(phi);
-  const double eta = y - 1.0 - std::cos(phi);
-  const double rho = 0.25 * (2.0 + std::hypot(xi, eta));
+bool lp_rup_lum_rm(const Goal& g, double& t, double& u, double& v) {
+  const double x = g.x, y = g.y, phi = g.phi;
+  const double xi = x + g.sin_phi;
+  const double eta = y - 1.0 - g.cos_phi;
+  const double rho = 0.25 * (2.0 + std::sqrt(xi * xi + eta * eta));
   if (rho > 1.0) return false;
   u = std::acos(rho);
   tau_omega(u, -u, xi, eta, phi, t, v);
   return t >= -kZero && v <= kZero;
 }
 
-bool lp_rum_lum_rp(double x, double y, double phi, double& t, double& u, double& v) {
-  const double xi = x + std::sin(phi);
-  const double eta = y - 1.0 - std::cos(phi);
+bool lp_rum_lum_rp(const Goal& g, double& t, double& u, double& v) {
+  const double x = g.x, y = g.y, phi = g.phi;
+  const double xi = x + g.sin_phi;
+  const double eta = y - 1.0 - g.cos_phi;
   const double rho = (20.0 - xi * xi - eta * eta) / 16.0;
   if (rho < 0 || rho > 1) return false;
   u = -std::acos(rho);
@@ -164,9 +178,10 @@ bool lp_rum_lum_rp(double x, double y, double phi, double& t, double& u, double&
   return t >= -kZero && v >= -kZero;
 }
 
-bool lp_rm_sm_lm(double x, double y, double phi, double& t, double& u, double& v) {
-  const double xi = x - std::sin(phi);
-  const double eta = y - 1.0 + std::cos(phi);
+bool lp_rm_sm_lm(const Goal& g, double& t, double& u, double& v) {
+  const double x = g.x, y = g.y, phi = g.phi;
+  const double xi = x - g.sin_phi;
+  const double eta = y - 1.0 + g.cos_phi;
   double rho = 0, theta = 0;
   polar(xi, eta, rho, theta);
   if (rho < 2.0) return false;
@@ -177,9 +192,10 @@ bool lp_rm_sm_lm(double x, double y, double phi, double& t, double& u, double& v
   return t >= -kZero && u <= kZero && v <= kZero;
 }
 
-bool lp_rm_sm_rm(double x, double y, double phi, double& t, double& u, double& v) {
-  const double xi = x + std::sin(phi);
-  const double eta = y - 1.0 - std::cos(phi);
+bool lp_rm_sm_rm(const Goal& g, double& t, double& u, double& v) {
+  const double x = g.x, y = g.y, phi = g.phi;
+  const double xi = x + g.sin_phi;
+  const double eta = y - 1.0 - g.cos_phi;
   double rho = 0, theta = 0;
   polar(-eta, xi, rho, theta);
   if (rho < 2.0) return false;
@@ -189,9 +205,10 @@ bool lp_rm_sm_rm(double x, double y, double phi, double& t, double& u, double& v
   return t >= -kZero && u <= kZero && v <= kZero;
 }
 
-bool lp_rm_s_lm_rp(double x, double y, double phi, double& t, double& u, double& v) {
-  const double xi = x + std::sin(phi);
-  const double eta = y - 1.0 - std::cos(phi);
+bool lp_rm_s_lm_rp(const Goal& g, double& t, double& u, double& v) {
+  const double x = g.x, y = g.y, phi = g.phi;
+  const double xi = x + g.sin_phi;
+  const double eta = y - 1.0 - g.cos_phi;
   double rho = 0, theta = 0;
   polar(xi, eta, rho, theta);
   if (rho < 2.0) return false;
@@ -202,71 +219,71 @@ bool lp_rm_s_lm_rp(double x, double y, double phi, double& t, double& u, double&
   return t >= -kZero && v >= -kZero;
 }
 
-using Word = bool (*)(double, double, double, double&, double&, double&);
+using Word = bool (*)(const Goal&, double&, double&, double&);
 
 // Offers a word under the four symmetries of the problem: as is, time-flipped (x -> -x,
 // phi -> -phi, lengths negated: `offer` gets f = -1), reflected (y -> -y, phi -> -phi, left and
 // right exchanged: `offer` gets l = R, r = L) and both.
 template <class Offer>
-void symmetries(Best& best, Word word, double x, double y, double phi, Offer offer) {
+void symmetries(Best& best, Word word, const Goal& g, Offer offer) {
   double t = 0, u = 0, v = 0;
-  if (word(x, y, phi, t, u, v)) offer(best, t, u, v, 1.0, kL, kR);
-  if (word(-x, y, -phi, t, u, v)) offer(best, t, u, v, -1.0, kL, kR);
-  if (word(x, -y, -phi, t, u, v)) offer(best, t, u, v, 1.0, kR, kL);
-  if (word(-x, -y, phi, t, u, v)) offer(best, t, u, v, -1.0, kR, kL);
+  if (word(g, t, u, v)) offer(best, t, u, v, 1.0, kL, kR);
+  if (word(g.flipped(), t, u, v)) offer(best, t, u, v, -1.0, kL, kR);
+  if (word(g.reflected(), t, u, v)) offer(best, t, u, v, 1.0, kR, kL);
+  if (word(g.both(), t, u, v)) offer(best, t, u, v, -1.0, kR, kL);
 }
 
 Curve reeds_shepp(double x, double y, double phi) {
   Best best(x, y, phi);
   // The backward forms: the same words solved for the reversed problem, segments reversed.
-  const double xb = x * std::cos(phi) + y * std::sin(phi);
-  const double yb = x * std::sin(phi) - y * std::cos(phi);
+  const double sp = std::sin(phi);
+  const double cp = std::cos(phi);
+  const Goal g{x, y, phi, sp, cp};
+  const Goal back{x * cp + y * sp, x * sp - y * cp, phi, sp, cp};
   // CSC
-  symmetries(best, lp_sp_lp, x, y, phi,
-             [](Best& b, double t, double u, double v, double f, Kind l, Kind) {
-               b.offer({{l, f * t}, {kS, f * u}, {l, f * v}});
-             });
-  symmetries(best, lp_sp_rp, x, y, phi,
+  symmetries(best, lp_sp_lp, g, [](Best& b, double t, double u, double v, double f, Kind l, Kind) {
+    b.offer({{l, f * t}, {kS, f * u}, {l, f * v}});
+  });
+  symmetries(best, lp_sp_rp, g,
              [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
                b.offer({{l, f * t}, {kS, f * u}, {r, f * v}});
              });
   // CCC
-  symmetries(best, lp_rm_l, x, y, phi,
-             [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
-               b.offer({{l, f * t}, {r, f * u}, {l, f * v}});
-             });
-  symmetries(best, lp_rm_l, xb, yb, phi,
+  symmetries(best, lp_rm_l, g, [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
+    b.offer({{l, f * t}, {r, f * u}, {l, f * v}});
+  });
+  symmetries(best, lp_rm_l, back,
              [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
                b.offer({{l, f * v}, {r, f * u}, {l, f * t}});
              });
   // CCCC
-  symmetries(best, lp_rup_lum_rm, x, y, phi,
+  symmetries(best, lp_rup_lum_rm, g,
              [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
                b.offer({{l, f * t}, {r, f * u}, {l, -f * u}, {r, f * v}});
              });
-  symmetries(best, lp_rum_lum_rp, x, y, phi,
+  symmetries(best, lp_rum_lum_rp, g,
              [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
                b.offer({{l, f * t}, {r, f * u}, {l, f * u}, {r, f * v}});
              });
   // CCSC
-  symmetries(best, lp_rm_sm_lm, x, y, phi,
+  symmetries(best, lp_rm_sm_lm, g,
              [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
                b.offer({{l, f * t}, {r, -f * kHalfPi}, {kS, f * u}, {l, f * v}});
              });
-  symmetries(best, lp_rm_sm_rm, x, y, phi,
+  symmetries(best, lp_rm_sm_rm, g,
              [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
                b.offer({{l, f * t}, {r, -f * kHalfPi}, {kS, f * u}, {r, f * v}});
              });
-  symmetries(best, lp_rm_sm_lm, xb, yb, phi,
+  symmetries(best, lp_rm_sm_lm, back,
              [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
                b.offer({{l, f * v}, {kS, f * u}, {r, -f * kHalfPi}, {l, f * t}});
              });
-  symmetries(best, lp_rm_sm_rm, xb, yb, phi,
+  symmetries(best, lp_rm_sm_rm, back,
              [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
                b.offer({{r, f * v}, {kS, f * u}, {r, -f * kHalfPi}, {l, f * t}});
              });
   // CCSCC
-  symmetries(best, lp_rm_s_lm_rp, x, y, phi,
+  symmetries(best, lp_rm_s_lm_rp, g,
              [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
                b.offer({{l, f * t}, {r, -f * kHalfPi}, {kS, f * u}, {l, -f * kHalfPi}, {r, f * v}});
              });

@@ -12,6 +12,7 @@
 #include "cganrrt/core/occupancy.hpp"
 #include "cganrrt/core/rng.hpp"
 #include "cganrrt/planner/footprint.hpp"
+#include "cganrrt/planner/point_index.hpp"
 #include "cganrrt/planner/sampler.hpp"
 #include "cganrrt/planner/steering.hpp"
 #include "cganrrt/planner/termination.hpp"
@@ -71,8 +72,11 @@ struct DensePose {
 // check the footprint along it -> connect (RRT: the nearest is the parent; RRT*: the cheapest
 // free parent among the neighbours, then rewiring) -> try the exact curve to the goal pose.
 //
-// Neighbours and the nearest node are found with a Euclidean pre-filter, which is exact since a
-// curve is never shorter than the chord. The RRT* neighbourhood has the radius
+// Neighbours and the nearest node are exact under the curve metric, found through lower bounds
+// that prune most curve computations: a curve is never shorter than its chord, nor than the
+// turning radius times the heading change it makes (headings change only on arcs). The nodes are
+// indexed by position within heading bins, so a query visits the bins whose heading bound can
+// still beat the best curve found. The RRT* neighbourhood has the radius
 // min(gamma (log n / n)^(1/3), 2 step_size) in arc length, gamma from Karaman and Frazzoli for
 // d = 3 with the heading measured in arc length at the turning radius. Every new node within
 // max(goal_radius, 2 step_size) of the goal tries the shortest curve to the goal pose, so a
@@ -102,6 +106,22 @@ class CarPlanner {
   // The node nearest to q under the curve metric, and the curve from it to q.
   NodeId nearest(const Pose2& q, Curve& curve) const;
 
+  // The nodes of one heading bin, by position.
+  struct Bin {
+    PointIndex index;
+    std::vector<NodeId> nodes;  // by the index's ids
+  };
+  static constexpr int kHeadingBins = 16;
+  int bin_of(double yaw) const;
+  // A lower bound of the curve length between headings a and b.
+  double heading_bound(double a, double b) const;
+  // max(chord, heading_bound): a lower bound of the curve length from a to b (and b to a).
+  double curve_lower_bound(const Pose2& a, const Pose2& b) const;
+  // Calls visit(node) for every node whose curve lower bounds to q are below `*bound` (re-read
+  // after every call, so a shrinking bound prunes the rest).
+  template <class Visit>
+  void for_each_candidate(const Pose2& q, const double* bound, Visit&& visit) const;
+
   const core::OccupancyGrid& map_;
   Vehicle vehicle_;
   PlannerConfig config_;
@@ -111,6 +131,8 @@ class CarPlanner {
   Tree tree_;
   std::vector<double> yaw_;
   std::vector<Curve> curve_;  // from the parent to each node
+  std::vector<Bin> bins_;
+  mutable std::vector<std::pair<double, NodeId>> bounded_;  // nearest()'s candidates
 };
 
 // The path of a solved car result at most `spacing` px of arc apart, start first.

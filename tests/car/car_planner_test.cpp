@@ -1,0 +1,176 @@
+// The car planners on small maps: every path passes the independent dense check, RRT* costs never
+// increase, the same seed gives the same result, an unreachable goal ends by its budget with a
+// status, a footprint in collision is a status, and a Reeds-Shepp car backs out of a dead end that
+// a Dubins car cannot leave.
+#include "cganrrt/planner/car_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <tuple>
+
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/rng.hpp"
+#include "support/car_path_check.hpp"
+
+namespace cganrrt::planner {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// 96 x 48: an open room on the left and, on the right, a dead-end corridor 8 px wide.
+core::OccupancyGrid dead_end_map() {
+  core::OccupancyGrid map(96, 48);
+  map.fill_rect(40, 0, 96, 20, true);
+  map.fill_rect(40, 28, 96, 48, true);
+  map.fill_rect(80, 20, 96, 28, true);
+  map.update_clearance();
+  return map;
+}
+
+// 80 x 60 with two walls to weave around.
+core::OccupancyGrid two_walls_map() {
+  core::OccupancyGrid map(80, 60);
+  map.fill_rect(25, 0, 29, 38, true);
+  map.fill_rect(52, 22, 56, 60, true);
+  map.update_clearance();
+  return map;
+}
+
+struct Case {
+  VehicleKind kind;
+  Connection connection;
+  bool informed;
+};
+
+std::string name_of(const Case& c) {
+  std::string n = std::string(core::enum_name(c.kind)) + "_" +
+                  std::string(core::enum_name(c.connection)) + (c.informed ? "_informed" : "");
+  for (char& ch : n) ch = ch == '-' ? '_' : ch;
+  return n;
+}
+
+Vehicle car(VehicleKind kind, double radius = 10, double robot = 2) {
+  Vehicle v;
+  v.kind = kind;
+  v.turning_radius = radius;
+  v.robot_radius = robot;
+  return v;
+}
+
+std::shared_ptr<Sampler> sampler_for(const core::OccupancyGrid& map, bool informed) {
+  Guidance g;
+  g.informed = informed;
+  return make_sampler(map, g);
+}
+
+class CarPlanners : public ::testing::TestWithParam<Case> {
+ protected:
+  PlanResult run(const core::OccupancyGrid& map, const Pose2& start, const Pose2& goal,
+                 std::uint64_t seed, std::size_t budget, CarPlanner** out = nullptr) {
+    PlannerConfig config;
+    config.connection = GetParam().connection;
+    planner_ = std::make_unique<CarPlanner>(map, car(GetParam().kind), config);
+    const auto sampler = sampler_for(map, GetParam().informed);
+    UniformHeading headings;
+    core::Rng rng(seed);
+    if (out != nullptr) *out = planner_.get();
+    return planner_->solve(start, goal, *sampler, headings, rng, iterations(budget));
+  }
+  std::unique_ptr<CarPlanner> planner_;
+};
+
+TEST_P(CarPlanners, PathsPassTheIndependentCheckAndCostsOnlyFall) {
+  const core::OccupancyGrid map = two_walls_map();
+  const Pose2 start{10, 50, -kPi / 2};
+  const Pose2 goal{70, 10, 0};
+  CarPlanner* planner = nullptr;
+  const PlanResult r = run(map, start, goal, 3, 6000, &planner);
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << name_of(GetParam());
+  double sum = 0;
+  for (const Curve& c : r.curves) sum += c.length;
+  EXPECT_NEAR(sum, r.length, 1e-9);
+  const auto dense = dense_path(planner->steering(), r, 0.05);
+  EXPECT_EQ(testing::check_car_path(dense, planner->checker().clearance(), car(GetParam().kind),
+                                    start, goal, 0.05 + 1e-9),
+            "");
+  ASSERT_TRUE(r.first_solution.has_value());
+  double last = r.first_solution->length;
+  for (const Milestone& m : r.improvements) {
+    EXPECT_LT(m.length, last);
+    last = m.length;
+  }
+  EXPECT_DOUBLE_EQ(last, r.length);
+}
+
+TEST_P(CarPlanners, SameSeedSameResult) {
+  const core::OccupancyGrid map = two_walls_map();
+  const Pose2 start{10, 50, 0};
+  const Pose2 goal{70, 10, kPi};
+  const PlanResult a = run(map, start, goal, 8, 3000);
+  const PlanResult b = run(map, start, goal, 8, 3000);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.length, b.length);
+  EXPECT_EQ(a.path.size(), b.path.size());
+}
+
+TEST_P(CarPlanners, AnUnreachableGoalEndsByItsBudget) {
+  core::OccupancyGrid map(60, 40);
+  map.fill_rect(30, 0, 34, 40, true);
+  map.update_clearance();
+  const PlanResult r = run(map, {10, 20, 0}, {50, 20, 0}, 1, 2000);
+  EXPECT_EQ(r.status, PlanStatus::kTimeout);
+  EXPECT_EQ(r.iterations, 2000u);
+  EXPECT_TRUE(r.path.empty());
+}
+
+TEST_P(CarPlanners, AFootprintInCollisionIsAStatus) {
+  const core::OccupancyGrid map = two_walls_map();
+  EXPECT_EQ(run(map, {24, 10, 0}, {70, 10, 0}, 1, 100).status, PlanStatus::kInvalidStart);
+  EXPECT_EQ(run(map, {10, 10, 0}, {79, 30, 0}, 1, 100).status, PlanStatus::kInvalidGoal);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Every, CarPlanners,
+    ::testing::Values(Case{VehicleKind::kDubins, Connection::kRrt, false},
+                      Case{VehicleKind::kDubins, Connection::kRrtStar, false},
+                      Case{VehicleKind::kDubins, Connection::kRrtStar, true},
+                      Case{VehicleKind::kReedsShepp, Connection::kRrt, false},
+                      Case{VehicleKind::kReedsShepp, Connection::kRrtStar, false},
+                      Case{VehicleKind::kReedsShepp, Connection::kRrtStar, true}),
+    [](const auto& info) { return name_of(info.param); });
+
+PlanResult dead_end(VehicleKind kind, std::size_t budget, std::unique_ptr<CarPlanner>& planner,
+                    const core::OccupancyGrid& map) {
+  PlannerConfig config;
+  planner = std::make_unique<CarPlanner>(map, car(kind), config);
+  const auto sampler = sampler_for(map, false);
+  UniformHeading headings;
+  core::Rng rng(2);
+  // Deep in the corridor, facing its closed end; the goal in the room, facing away from it.
+  return planner->solve({70, 24, 0}, {15, 24, kPi}, *sampler, headings, rng, iterations(budget));
+}
+
+TEST(CarDeadEnd, ReedsSheppBacksOutAndDubinsCannotLeave) {
+  const core::OccupancyGrid map = dead_end_map();
+  std::unique_ptr<CarPlanner> planner;
+  const PlanResult rs = dead_end(VehicleKind::kReedsShepp, 8000, planner, map);
+  ASSERT_EQ(rs.status, PlanStatus::kSolved);
+  const auto dense = dense_path(planner->steering(), rs, 0.05);
+  EXPECT_EQ(
+      testing::check_car_path(dense, planner->checker().clearance(), car(VehicleKind::kReedsShepp),
+                              {70, 24, 0}, {15, 24, kPi}, 0.05 + 1e-9),
+      "");
+  int reversing = 0;
+  for (const DensePose& d : dense) reversing += d.gear < 0;
+  EXPECT_GT(reversing * 0.05, 20.0);  // it backs out of the corridor: over 20 px in reverse
+  const PlanResult dubins = dead_end(VehicleKind::kDubins, 5000, planner, map);
+  EXPECT_EQ(dubins.status, PlanStatus::kTimeout);
+  EXPECT_EQ(dubins.iterations, 5000u);
+}
+
+}  // namespace
+}  // namespace cganrrt::planner

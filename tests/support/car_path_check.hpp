@@ -1,0 +1,69 @@
+#pragma once
+
+// An independent check of a car path, from its dense poses alone: what a user would verify before
+// driving it. Each step is short, turns no faster than the turning radius allows, moves along the
+// heading (forward, or backward in reverse gear; never reverse for a forward-only car), keeps the
+// footprint clear of every obstacle square, and the path starts and ends at the requested poses.
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cganrrt/planner/car_planner.hpp"
+
+namespace cganrrt::testing {
+
+// "" when the path passes, otherwise what failed first.
+inline std::string check_car_path(const std::vector<planner::DensePose>& path,
+                                  const planner::ClearanceField& clearance,
+                                  const planner::Vehicle& vehicle, const planner::Pose2& start,
+                                  const planner::Pose2& goal, double max_step) {
+  std::ostringstream why;
+  if (path.size() < 2) return "fewer than two poses";
+  const auto gap = [](const planner::Pose2& a, const planner::Pose2& b) {
+    return std::hypot(a.x - b.x, a.y - b.y) + std::fabs(planner::wrap_angle(a.yaw - b.yaw));
+  };
+  if (gap(path.front().pose, start) > 1e-6) return "does not start at the start pose";
+  if (gap(path.back().pose, goal) > 1e-6) return "does not end at the goal pose";
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const planner::Pose2& p = path[i].pose;
+    if (!(clearance.at(p.point()) > vehicle.robot_radius)) {
+      why << "pose " << i << " (" << p.x << "," << p.y << ") has clearance "
+          << clearance.at(p.point()) << " <= the robot radius " << vehicle.robot_radius;
+      return why.str();
+    }
+    if (i == 0) continue;
+    const planner::Pose2& q = path[i - 1].pose;
+    const double chord = std::hypot(p.x - q.x, p.y - q.y);
+    const double turn = std::fabs(planner::wrap_angle(p.yaw - q.yaw));
+    if (chord > max_step + 1e-9) {
+      why << "step " << i << " is " << chord << " px long";
+      return why.str();
+    }
+    if (chord < 1e-9) continue;
+    // The arc of a turn of `turn` radians with this chord has radius chord / (2 sin(turn / 2)).
+    if (turn > 1e-9 && chord / (2 * std::sin(turn / 2)) < vehicle.turning_radius * (1 - 1e-6)) {
+      why << "step " << i << " turns on a radius of " << chord / (2 * std::sin(turn / 2));
+      return why.str();
+    }
+    // A circular arc's chord points along the mean heading: forward or backward.
+    const double mean = q.yaw + planner::wrap_angle(p.yaw - q.yaw) / 2;
+    const double along = ((p.x - q.x) * std::cos(mean) + (p.y - q.y) * std::sin(mean)) / chord;
+    if (std::fabs(std::fabs(along) - 1) > 1e-6) {
+      why << "step " << i << " moves sideways (cosine to the heading " << along << ")";
+      return why.str();
+    }
+    const int gear = along > 0 ? 1 : -1;
+    if (gear != path[i].gear) {
+      why << "step " << i << " says gear " << path[i].gear << " but moves " << gear;
+      return why.str();
+    }
+    if (gear < 0 && vehicle.kind == planner::VehicleKind::kDubins) {
+      why << "step " << i << " reverses, but the car drives forward only";
+      return why.str();
+    }
+  }
+  return "";
+}
+
+}  // namespace cganrrt::testing
