@@ -154,7 +154,8 @@ struct PlanOutput {
   std::optional<py::array_t<float>> region;  // the sampled weight of a guided run
   double guidance_s = 0.0;
   std::vector<std::string> warnings;
-  std::string json;  // the report as `cganrrt plan --json` writes it
+  std::string json;                               // the report as `cganrrt plan --json` writes it
+  std::optional<py::array_t<double>> path_dense;  // a car's: (M, 4) x, y, yaw, gear
 };
 
 // The guidance keywords of plan and predict, onto the request.
@@ -181,9 +182,18 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
                 std::optional<std::string> model, std::optional<FloatArray> guidance,
                 double guidance_share, double goal_bias, double optimum_time_limit, int samples,
                 bool deterministic, std::optional<double> threshold, int region_grow,
-                bool region_connect) {
+                bool region_connect, const std::string& vehicle, double turning_radius,
+                double robot_radius) {
   guided::PlanRequest request;
   request.planner = guided::parse_planner_kind(planner_name);
+  const auto vehicle_kind = core::parse_enum<planner::VehicleKind>(vehicle);
+  if (!vehicle_kind) {
+    throw core::InputError("vehicle: expected one of " +
+                           core::enum_choices<planner::VehicleKind>() + ", got '" + vehicle + "'");
+  }
+  request.vehicle.kind = *vehicle_kind;
+  request.vehicle.turning_radius = turning_radius;
+  request.vehicle.robot_radius = robot_radius;
   request.seed = seed;
   request.iterations = iterations;
   request.time_limit = time_limit;
@@ -233,13 +243,36 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   const planner::PlanResult& r = report.result;
   out.status = std::string(core::enum_name(r.status));
   out.path = to_array(r.path);
+  if (request.vehicle.is_car()) {
+    // (N, 3): x, y, yaw in degrees; and the dense path (M, 4): x, y, yaw, gear.
+    py::array_t<double> path({static_cast<py::ssize_t>(r.path.size()), py::ssize_t{3}});
+    auto view = path.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < r.path.size(); ++i) {
+      view(i, 0) = r.path[i].x;
+      view(i, 1) = r.path[i].y;
+      view(i, 2) = r.headings[i] * 180 / 3.14159265358979323846;
+    }
+    out.path = path;
+    const std::vector<planner::DensePose> dense = report.dense_path(0.5);
+    py::array_t<double> d({static_cast<py::ssize_t>(dense.size()), py::ssize_t{4}});
+    auto dv = d.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < dense.size(); ++i) {
+      dv(i, 0) = dense[i].pose.x;
+      dv(i, 1) = dense[i].pose.y;
+      dv(i, 2) = dense[i].pose.yaw * 180 / 3.14159265358979323846;
+      dv(i, 3) = dense[i].gear;
+    }
+    out.path_dense = d;
+  }
   out.length = r.length;
   out.iterations = r.iterations;
   out.nodes = r.nodes;
   out.time_s = r.time_s;
   out.first_solution = r.first_solution;
   out.improvements = r.improvements;
-  if (!report.optimum.over_budget) out.optimal_length = report.optimum.length;
+  if (!report.optimum.over_budget && !request.vehicle.is_car()) {
+    out.optimal_length = report.optimum.length;
+  }
   if (report.region) {
     out.region = to_array(report.region->weight);
     out.guidance_s = report.region->guidance_s;
@@ -343,7 +376,12 @@ PYBIND11_MODULE(cganrrt, m) {
 
   py::class_<PlanOutput>(m, "PlanResult", "One planning run")
       .def_readonly("status", &PlanOutput::status, "solved, timeout, invalid_start or invalid_goal")
-      .def_readonly("path", &PlanOutput::path, "float64 (N, 2), start first, goal last")
+      .def_readonly("path", &PlanOutput::path,
+                    "float64 (N, 2), start first, goal last; a car's (N, 3): x, y, yaw in "
+                    "degrees")
+      .def_readonly("path_dense", &PlanOutput::path_dense,
+                    "a car's path every 0.5 px of arc or less, float64 (M, 4): x, y, yaw in "
+                    "degrees, gear (+1 forward, -1 reverse); None for the point robot")
       .def_readonly("length", &PlanOutput::length)
       .def_readonly("iterations", &PlanOutput::iterations)
       .def_readonly("nodes", &PlanOutput::nodes)
@@ -352,7 +390,7 @@ PYBIND11_MODULE(cganrrt, m) {
       .def_readonly("first_solution", &PlanOutput::first_solution)
       .def_readonly("improvements", &PlanOutput::improvements)
       .def_readonly("optimal_length", &PlanOutput::optimal_length,
-                    "the exact optimum, None when it was not found within 10 s")
+                    "the exact optimum, None when it was not found within 10 s or for a car")
       .def_readonly("region", &PlanOutput::region,
                     "float32 (H, W) sampling weight of a guided run, else None")
       .def_readonly("guidance_s", &PlanOutput::guidance_s)
@@ -380,6 +418,8 @@ PYBIND11_MODULE(cganrrt, m) {
         "goal_bias"_a = 0.0, "optimum_time_limit"_a = planner::kPlanOptimumSeconds, "samples"_a = 1,
         "deterministic"_a = false, "threshold"_a = py::none(),
         "region_grow"_a = guided::kValidatedGrowPx, "region_connect"_a = true,
+        "vehicle"_a = "holonomic", "turning_radius"_a = planner::Vehicle{}.turning_radius,
+        "robot_radius"_a = planner::Vehicle{}.robot_radius,
         "Plan on a map (an array or a file) through the library's plan request, with the command "
         "line's ranges and messages. planner: one of PLANNERS ('exact' returns the exact "
         "optimum); stop_within: stop within "

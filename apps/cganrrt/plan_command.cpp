@@ -54,6 +54,17 @@ core::Path scaled(const core::Path& path, double s) {
   return out;
 }
 
+// An arrow from p along heading yaw.
+void draw_arrow(core::RgbImage& image, core::Point2 p, double yaw, double length, core::Rgb color,
+                int thickness) {
+  const core::Point2 tip = p + length * core::Point2{std::cos(yaw), std::sin(yaw)};
+  const double head = 0.35 * length;
+  const core::Point2 left = tip + head * core::Point2{std::cos(yaw + 2.6), std::sin(yaw + 2.6)};
+  const core::Point2 right = tip + head * core::Point2{std::cos(yaw - 2.6), std::sin(yaw - 2.6)};
+  core::draw_polyline(image, {p, tip}, color, thickness, true);
+  core::draw_polyline(image, {left, tip, right}, color, thickness, true);
+}
+
 void write_picture(const std::string& file, const core::OccupancyGrid& map,
                    const guided::PlanReport& report, int scale) {
   const double s = scale;
@@ -72,25 +83,49 @@ void write_picture(const std::string& file, const core::OccupancyGrid& map,
     b = s * b;
   }
   core::draw_segments(image, edges, core::colors::kTree, 1, true);
-  if (!report.optimum.path.empty()) {
-    core::draw_polyline(image, scaled(report.optimum.path, s), {255, 140, 0},
-                        std::max(1, scale / 2), true);
+  const planner::Problem& problem = report.problem;
+  const planner::Vehicle& vehicle = report.request.vehicle;
+  if (!vehicle.is_car()) {
+    if (!report.optimum.path.empty()) {
+      core::draw_polyline(image, scaled(report.optimum.path, s), {255, 140, 0},
+                          std::max(1, scale / 2), true);
+    }
+    core::draw_polyline(image, scaled(report.result.path, s), core::colors::kOptimal,
+                        std::max(2, scale), true);
+    core::draw_disc(image, s * problem.start, 5 * s / 2, core::colors::kStart);
+    core::draw_disc(image, s * problem.goal, 5 * s / 2, core::colors::kGoal);
+    core::save_png(file, image);
+    return;
   }
-  core::draw_polyline(image, scaled(report.result.path, s), core::colors::kOptimal,
-                      std::max(2, scale), true);
-  core::draw_disc(image, s * report.problem.start, 5 * s / 2, core::colors::kStart);
-  core::draw_disc(image, s * report.problem.goal, 5 * s / 2, core::colors::kGoal);
+  // A car: its footprint every robot diameter along the path (reverse in a darker shade), the
+  // path itself, and arrows at start and goal.
+  const std::vector<planner::DensePose> dense = report.dense_path(0.5);
+  const double every = std::max(2.0, 2 * vehicle.robot_radius);
+  double since = every;
+  core::Path line;
+  for (std::size_t i = 0; i < dense.size(); ++i) {
+    const planner::DensePose& d = dense[i];
+    if (i > 0) since += core::distance(dense[i - 1].pose.point(), d.pose.point());
+    line.push_back(s * d.pose.point());
+    if (since >= every && vehicle.robot_radius > 0) {
+      const core::Rgb shade = d.gear > 0 ? core::Rgb{255, 200, 120} : core::Rgb{200, 120, 60};
+      core::draw_disc(image, s * d.pose.point(), s * vehicle.robot_radius, shade);
+      since = 0;
+    }
+  }
+  core::draw_polyline(image, line, core::colors::kOptimal, std::max(2, scale / 2), true);
+  const double arrow = s * std::max(6.0, 3 * vehicle.robot_radius);
+  draw_arrow(image, s * problem.start, problem.start_yaw, arrow, core::colors::kStart,
+             std::max(2, scale / 2));
+  draw_arrow(image, s * problem.goal, problem.goal_yaw, arrow, core::colors::kGoal,
+             std::max(2, scale / 2));
   core::save_png(file, image);
-}
-
-std::vector<double> point_numbers(const std::string& text, const char* what) {
-  const core::Point2 p = parse_point(text, what);
-  return {p.x, p.y};
 }
 
 void log_report(const guided::PlanReport& report, const std::string& planner_name) {
   for (const std::string& w : report.warnings) spdlog::warn("{}", w);
   const planner::OptimalPath& optimum = report.optimum;
+  const bool car = report.request.vehicle.is_car();
   if (!optimum.over_budget) {
     spdlog::info("map {}x{}, exact optimum {:.3f} px ({} corners, {:.1f} ms)", report.map_width,
                  report.map_height, optimum.length, optimum.corners, report.optimum_time_s * 1e3);
@@ -112,7 +147,8 @@ void log_report(const guided::PlanReport& report, const std::string& planner_nam
     const std::string above =
         optimum.over_budget || optimum.length <= 0
             ? std::string("optimum unknown")
-            : fmt::format("{:.2f}% above optimum", 100 * (result.length / optimum.length - 1));
+            : fmt::format("{:.2f}% above {}", 100 * (result.length / optimum.length - 1),
+                          car ? "the point robot's optimum" : "optimum");
     spdlog::info(
         "{}: solved, length {:.3f} ({}), {} iterations, {} nodes, "
         "{:.3f} s; first solution {:.3f} at {:.4f} s",
@@ -130,8 +166,8 @@ int run_plan(PlanOptions o) {
   if (!o.config.empty()) {
     request.tree = core::ConfigReader::read_file<PlanFileConfig>(o.config).planner;
   }
-  request.start = point_numbers(o.start, "--start");
-  request.goal = point_numbers(o.goal, "--goal");
+  request.start = parse_pose(o.start, "--start");
+  request.goal = parse_pose(o.goal, "--goal");
   if (!o.json.empty()) core::check_writable(o.json);
   if (!o.image.empty()) core::check_writable(o.image);
   if (!o.heatmap.empty()) core::check_writable(o.heatmap);
@@ -173,9 +209,22 @@ void setup_plan_command(CLI::App& app) {
   cmd->add_option("--map", r.map, "Map: PNG/JPEG image, ROS map YAML, or MovingAI .map")
       ->required();
   cmd->add_option("--start", options->start,
-                  "Start point X,Y: pixels (x = column) or, with --frame world, metres")
+                  "Start X,Y: pixels (x = column) or, with --frame world, metres; a car's start "
+                  "pose X,Y,YAW with the yaw in degrees (from +x toward +y in pixels, "
+                  "counterclockwise in the world frame)")
       ->required();
-  cmd->add_option("--goal", options->goal, "Goal point X,Y (as --start)")->required();
+  cmd->add_option("--goal", options->goal, "Goal X,Y or X,Y,YAW (as --start)")->required();
+  cli::add_enum_option(*cmd, "--vehicle", r.vehicle.kind,
+                       "The robot: holonomic (a point, any-angle motion), dubins (a car driving "
+                       "forward only) or reeds-shepp (a car with reverse)");
+  cmd->add_option("--turning-radius", r.vehicle.turning_radius,
+                  "A car's minimum turning radius in pixels")
+      ->capture_default_str()
+      ->check(cli::number());
+  cmd->add_option("--robot-radius", r.vehicle.robot_radius,
+                  "A car's footprint, a disc of this radius in pixels")
+      ->capture_default_str()
+      ->check(cli::number());
   cli::add_enum_option(*cmd, "--frame", r.frame,
                        "pixel: --start/--goal in pixels; world: in metres in a ROS map's frame "
                        "(its YAML's origin and resolution); the JSON then adds path_world and "

@@ -115,13 +115,33 @@ Region GuidedPlanner::region(const core::OccupancyGrid& map, const planner::Prob
 }
 
 const planner::TreePlanner& GuidedPlanner::last_planner() const {
-  CGANRRT_CHECK(tree_planner_ != nullptr, "GuidedPlanner: no run yet");
+  CGANRRT_CHECK(tree_planner_ != nullptr, "GuidedPlanner: no point-robot run yet");
   return *tree_planner_;
+}
+
+const planner::CarPlanner& GuidedPlanner::last_car_planner() const {
+  CGANRRT_CHECK(car_planner_ != nullptr, "GuidedPlanner: no car run yet");
+  return *car_planner_;
+}
+
+planner::PlanResult GuidedPlanner::solve(const planner::Problem& problem, planner::Sampler& sampler,
+                                         core::Rng& rng, const planner::Termination& stop) {
+  if (!config_.vehicle.is_car()) return tree_planner_->solve(problem, sampler, rng, stop);
+  planner::UniformHeading headings;
+  return car_planner_->solve({problem.start.x, problem.start.y, problem.start_yaw},
+                             {problem.goal.x, problem.goal.y, problem.goal_yaw}, sampler, headings,
+                             rng, stop);
 }
 
 GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Problem& problem,
                               const planner::Termination& stop, double time_limit, core::Rng& rng) {
-  tree_planner_ = std::make_unique<planner::TreePlanner>(map, config_.planner);
+  tree_planner_.reset();
+  car_planner_.reset();
+  if (config_.vehicle.is_car()) {
+    car_planner_ = std::make_unique<planner::CarPlanner>(map, config_.vehicle, config_.planner);
+  } else {
+    tree_planner_ = std::make_unique<planner::TreePlanner>(map, config_.planner);
+  }
   GuidedRun run;
   // The region, shaped, as the sampler's heatmap; false when it has no mass.
   const auto make_region = [&] {
@@ -137,8 +157,8 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
     }
     const double region_s = run.region ? run.region->guidance_s : 0.0;
     const auto sampler = planner::make_sampler(map, guidance);
-    run.result = tree_planner_->solve(
-        problem, *sampler, rng, stop | planner::seconds(std::max(1e-3, time_limit - region_s)));
+    run.result = solve(problem, *sampler, rng,
+                       stop | planner::seconds(std::max(1e-3, time_limit - region_s)));
     add_guidance_time(run.result, region_s);
     return run;
   }
@@ -154,8 +174,8 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   });
   const double head_start = detail::seconds_since(t0);
   try {
-    run.result = tree_planner_->solve(
-        problem, sampler, rng, stop | planner::seconds(std::max(1e-3, time_limit - head_start)));
+    run.result = solve(problem, sampler, rng,
+                       stop | planner::seconds(std::max(1e-3, time_limit - head_start)));
   } catch (...) {
     done.wait();
     throw;

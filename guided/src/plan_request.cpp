@@ -25,14 +25,46 @@ std::string numbers_text(const std::vector<double>& v) {
   return out.str();
 }
 
-void check_point_numbers(const std::vector<double>& v, const char* what) {
+constexpr double kDegree = 3.14159265358979323846 / 180;
+
+void check_point_numbers(const std::vector<double>& v, const char* what, bool car) {
   const bool finite = std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
-  if (v.size() != 2 || !finite) {
+  const std::string got = v.empty() ? std::string("nothing") : "'" + numbers_text(v) + "'";
+  if (car && (v.size() != 3 || !finite)) {
+    throw core::InputError(std::string(what) +
+                           ": a car needs x,y,yaw, three finite numbers (yaw in degrees from +x "
+                           "toward +y in pixels, counterclockwise in the world frame), got " +
+                           got);
+  }
+  if (!car && (v.size() != 2 || !finite)) {
     throw core::InputError(std::string(what) +
                            ": expected x,y, two finite numbers (pixels, x = column; metres in "
                            "the world frame), got " +
-                           (v.empty() ? std::string("nothing") : "'" + numbers_text(v) + "'"));
+                           got +
+                           (v.size() == 3 ? " (a yaw needs a car: vehicle dubins or "
+                                            "reeds-shepp)"
+                                          : ""));
   }
+}
+
+// A request's yaw (degrees, in its frame) as the pixel frame's radians.
+double resolve_yaw(const std::vector<double>& v, const std::optional<core::WorldFrame>& frame) {
+  if (v.size() < 3) return 0.0;
+  const double yaw = v[2] * kDegree;
+  return frame ? frame->to_pixel_yaw(yaw) : yaw;
+}
+
+// A car's start or goal pose must leave room for its footprint.
+void check_footprint(const planner::FootprintChecker& checker, const core::Point2& p,
+                     const std::vector<double>& given, const char* what,
+                     const std::string& map_name) {
+  if (checker.point_free(p)) return;
+  std::ostringstream out;
+  out << what << " " << numbers_text(given) << ": the car's footprint (a disc of radius "
+      << checker.robot_radius() << " px) touches an obstacle of " << map_name
+      << ": the clearance there is " << checker.clearance().at(p)
+      << " px; move it or lower vehicle.robot_radius";
+  throw core::InputError(out.str());
 }
 
 // A request's point on the map, in pixels, checked to lie on it in free space.
@@ -87,9 +119,25 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   report.map_height = map.height();
   report.frame = frame;
   const std::string& map_name = request.map;
-  const planner::Problem problem{resolve_point(request.start, "start", map, map_name, frame),
-                                 resolve_point(request.goal, "goal", map, map_name, frame)};
+  planner::Problem problem{resolve_point(request.start, "start", map, map_name, frame),
+                           resolve_point(request.goal, "goal", map, map_name, frame)};
+  problem.start_yaw = resolve_yaw(request.start, frame);
+  problem.goal_yaw = resolve_yaw(request.goal, frame);
   report.problem = problem;
+  const planner::Vehicle& vehicle = request.vehicle;
+  if (vehicle.is_car()) {
+    const int side = std::max(map.width(), map.height());
+    if (vehicle.turning_radius > side) {
+      std::ostringstream out;
+      out << "vehicle.turning_radius: " << vehicle.turning_radius << " px is too large for the "
+          << map.width() << "x" << map.height() << " map " << map_name
+          << " (a car that turns no tighter cannot turn on it); at most " << side << " px";
+      throw core::InputError(out.str());
+    }
+    const planner::FootprintChecker checker(map, vehicle.robot_radius);
+    check_footprint(checker, problem.start, request.start, "start", map_name);
+    check_footprint(checker, problem.goal, request.goal, "goal", map_name);
+  }
   if (core::distance(problem.start, problem.goal) < 1e-9) {
     throw core::InputError("start and goal are the same point (" + numbers_text(request.start) +
                            "); there is nothing to plan");
@@ -103,7 +151,10 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   const std::uint64_t pixels = static_cast<std::uint64_t>(map.width()) * map.height();
   const std::uint64_t nodes = static_cast<std::uint64_t>(request.iterations) + 2;
   std::uint64_t need = pixels * (core::bytes_per::kMapPixel + outputs.extra_bytes_per_pixel);
-  if (kind != PlannerKind::kExact) need += nodes * core::bytes_per::kTreeNode;
+  // A car's node also keeps its heading and the curve from its parent (about twice the bytes).
+  if (kind != PlannerKind::kExact) {
+    need += nodes * core::bytes_per::kTreeNode * (vehicle.is_car() ? 3 : 1);
+  }
   if (guided) need += pixels * core::bytes_per::kHeatmapPixel;
   core::check_memory(
       need,
@@ -159,6 +210,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   config.sampling.whole_box = request.uniform == UniformKind::kBox;
   config.shaping = region_shaping(guidance_kind, request.guidance);
   config.inference = request.guidance.inference;
+  config.vehicle = vehicle;
   GuidedPlanner guided_planner(config, source);       // warms up a worker for overlapped inference
   if (source != nullptr) source->seed(request.seed);  // the dropout noise follows the seed too
   report.model_load_s = detail::seconds_since(load_start);
@@ -178,7 +230,30 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   if (report.region_empty) {
     report.warnings.push_back(report.guidance + ": the region is empty; sampled uniformly");
   }
-  if (outputs.tree_edges) report.tree_edges = guided_planner.last_planner().tree_edges();
+  if (vehicle.is_car() && !report.solved()) {
+    std::ostringstream out;
+    out << "the car found no path within the budget, though a point robot can reach the goal"
+        << (optimum.over_budget
+                ? std::string()
+                : " (its shortest path is " + std::to_string(optimum.length) + " px)")
+        << ": the turning radius or the footprint may make the problem unsolvable"
+        << (vehicle.kind == planner::VehicleKind::kDubins
+                ? " for a car that cannot reverse (try vehicle reeds-shepp)"
+                : "")
+        << ", or a larger budget may solve it";
+    report.warnings.push_back(out.str());
+  }
+  if (outputs.tree_edges) {
+    if (vehicle.is_car()) {
+      for (const core::Path& line : guided_planner.last_car_planner().tree_curves(1.0)) {
+        for (std::size_t i = 1; i < line.size(); ++i) {
+          report.tree_edges.emplace_back(line[i - 1], line[i]);
+        }
+      }
+    } else {
+      report.tree_edges = guided_planner.last_planner().tree_edges();
+    }
+  }
   return report;
 }
 
@@ -217,8 +292,9 @@ void check_guidance(const GuidanceOptions& options) {
 }
 
 void check_request(const PlanRequest& request) {
-  check_point_numbers(request.start, "start");
-  check_point_numbers(request.goal, "goal");
+  const bool car = request.vehicle.is_car();
+  check_point_numbers(request.start, "start", car);
+  check_point_numbers(request.goal, "goal", car);
   PlanRequest copy = request;
   core::LimitChecker::check(copy);
   check_guidance(request.guidance);
@@ -228,6 +304,16 @@ void check_request(const PlanRequest& request) {
                            "or informed-rrtstar");
   }
   check_one_source(source_options(guidance_of(request.planner), request.guidance));
+  if (car && request.planner == PlannerKind::kExact) {
+    throw core::InputError(
+        "planner exact: the exact optimum is the point robot's; a car has none (use rrt, "
+        "rrtstar, informed-rrtstar or a guided planner)");
+  }
+  if (car && request.stop_within) {
+    throw core::InputError(
+        "stop_within: a car has no exact optimum to measure against; use iterations or "
+        "time_limit");
+  }
 }
 
 PlanReport plan(const PlanRequest& request, const PlanOutputs& outputs) {
@@ -271,6 +357,12 @@ Region predict_region(const PlanRequest& request, const core::OccupancyGrid& map
   return guided_planner.region(map, problem);
 }
 
+std::vector<planner::DensePose> PlanReport::dense_path(double spacing) const {
+  if (!request.vehicle.is_car() || !solved()) return {};
+  const planner::CarSteering steering(request.vehicle.motion(), request.vehicle.turning_radius);
+  return planner::dense_path(steering, result, spacing);
+}
+
 std::size_t PlanReport::region_px() const {
   if (!region) return 0;
   return static_cast<std::size_t>(std::count_if(
@@ -290,7 +382,9 @@ std::string PlanReport::to_json() const {
             {"time_s", r.time_s},
             {"first_solution", r.first_solution ? guided::to_json(*r.first_solution) : json()},
             {"improvements", improvements}};
-  const bool known = optimum.exists && !optimum.over_budget;
+  const bool car = request.vehicle.is_car();
+  // The exact optimum is the point robot's: for a car it is only a lower bound.
+  const bool known = optimum.exists && !optimum.over_budget && !car;
   j["optimal_length"] = known ? json(optimum.length) : json();
   j["optimal_path"] = guided::to_json(optimum.path);
   j["optimum_over_budget"] = optimum.over_budget;
@@ -301,11 +395,36 @@ std::string PlanReport::to_json() const {
   j["start"] = {problem.start.x, problem.start.y};
   j["goal"] = {problem.goal.x, problem.goal.y};
   j["termination"] = termination;
+  if (car) {
+    const planner::Vehicle& v = request.vehicle;
+    j["vehicle"] = {{"motion", std::string(core::enum_name(v.kind))},
+                    {"turning_radius", v.turning_radius},
+                    {"robot_radius", v.robot_radius}};
+    const auto deg = [](double rad) { return rad / kDegree; };
+    json path = json::array();
+    for (std::size_t i = 0; i < r.path.size(); ++i) {
+      path.push_back({r.path[i].x, r.path[i].y, deg(r.headings[i])});
+    }
+    j["path"] = path;
+    json dense = json::array();
+    for (const planner::DensePose& d : dense_path()) {
+      dense.push_back({d.pose.x, d.pose.y, deg(d.pose.yaw), d.gear});
+    }
+    j["path_dense"] = dense;
+    j["start"] = {problem.start.x, problem.start.y, deg(problem.start_yaw)};
+    j["goal"] = {problem.goal.x, problem.goal.y, deg(problem.goal_yaw)};
+    j["lower_bound_2d"] = optimum.exists && !optimum.over_budget ? json(optimum.length) : json();
+  }
   j["frame"] = std::string(core::enum_name(request.frame));
   if (frame) {
     core::Path in_metres;
     for (const core::Point2& q : r.path) in_metres.push_back(frame->to_world(q));
     j["path_world"] = guided::to_json(in_metres);
+    if (car) {
+      for (std::size_t i = 0; i < r.headings.size(); ++i) {
+        j["path_world"][i].push_back(frame->to_world_yaw(r.headings[i]) / kDegree);
+      }
+    }
     j["length_world"] = solved() ? json(r.length * frame->resolution) : json();
     j["optimal_length_world"] = known ? json(optimum.length * frame->resolution) : json();
     j["resolution"] = frame->resolution;

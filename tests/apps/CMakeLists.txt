@@ -157,7 +157,7 @@ cganrrt_cli_test(start_equals_goal 1 "start and goal are the same point"
   plan --map ${DATA}/wall.png --start 8,32 --goal 8,32)
 cganrrt_cli_test(goal_inf 1 "--goal: expected X,Y with two finite numbers"
   plan --map ${DATA}/wall.png --start 8,32 --goal inf,3)
-cganrrt_cli_test(start_three_numbers 1 "--start: expected X,Y .* got '8,32,1'"
+cganrrt_cli_test(start_three_numbers 1 "start: expected x,y, .*got '8,32,1' .a yaw needs a car"
   plan --map ${DATA}/wall.png --start 8,32,1 --goal 56,32)
 cganrrt_cli_test(start_negative 1 "start -1,32 is outside the 64x64 map"
   plan --map ${DATA}/wall.png --start -1,32 --goal 56,32)

@@ -54,6 +54,10 @@ struct WorldFrame {
   int height_px = 0;
   Point2 to_world(Point2 pixel) const;
   Point2 to_pixel(Point2 world) const;
+  // Headings (radians): the world's counterclockwise yaw against the pixel frame's, which turns
+  // from +x toward +y with the rows running down.
+  double to_pixel_yaw(double world_yaw) const { return yaw - world_yaw; }
+  double to_world_yaw(double pixel_yaw) const { return yaw - pixel_yaw; }
 };
 // The world frame of a map file: a ROS map_server YAML with resolution and origin. InputError for
 // another format or a YAML without them.

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "cganrrt/guided/region.hpp"
+#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/sampler.hpp"
 #include "cganrrt/planner/termination.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
@@ -101,6 +102,9 @@ struct GuidedConfig {
   planner::Guidance sampling;
   RegionShaping shaping;
   InferenceMode inference = InferenceMode::kBefore;
+  // The robot: the point robot plans with planner::TreePlanner, a car with planner::CarPlanner
+  // (the region guides its (x, y); headings are drawn uniformly).
+  planner::Vehicle vehicle;
 };
 
 // The shaping chosen on validation maps (docs/gan.md) for a kind of guidance: the generator's
@@ -139,15 +143,21 @@ class GuidedPlanner {
   // The shaped region a run samples from (what plan() makes first), without planning. Needs a
   // source.
   Region region(const core::OccupancyGrid& map, const planner::Problem& problem);
-  // The tree planner of the last run (its map must still be alive), e.g. for drawing.
+  // The tree planner of the last run (its map must still be alive), e.g. for drawing: the point
+  // robot's, or the car's.
   const planner::TreePlanner& last_planner() const;
+  const planner::CarPlanner& last_car_planner() const;
   const GuidedConfig& config() const { return config_; }
 
  private:
   GuidedConfig config_;
   RegionSource* source_;
   std::unique_ptr<InferenceThread> worker_;
+  // Runs the planner of config_.vehicle on `sampler`.
+  planner::PlanResult solve(const planner::Problem& problem, planner::Sampler& sampler,
+                            core::Rng& rng, const planner::Termination& stop);
   std::unique_ptr<planner::TreePlanner> tree_planner_;
+  std::unique_ptr<planner::CarPlanner> car_planner_;
 };
 
 // Adds a region's time to a run's times (total, first solution, improvements): a user of a

@@ -18,6 +18,7 @@
 #include "cganrrt/guided/guided_planner.hpp"
 #include "cganrrt/guided/region.hpp"
 #include "cganrrt/guided/sources.hpp"
+#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 
@@ -79,8 +80,11 @@ RegionShaping region_shaping(GuidanceKind kind, const GuidanceOptions& options);
 struct PlanRequest {
   std::string map;  // a map file; for a map already in memory, its name in messages
   Frame frame = Frame::kPixel;
-  std::vector<double> start;  // x, y: pixels (x = column) or, in the world frame, metres
+  // x, y: pixels (x = column) or, in the world frame, metres; a car adds its yaw in degrees (from
+  // +x toward +y in pixels, so the heading is (cos, sin) there; counterclockwise in the world).
+  std::vector<double> start;
   std::vector<double> goal;
+  planner::Vehicle vehicle;  // the point robot, or a car
   PlannerKind planner = PlannerKind::kRrtStar;
   planner::PlannerConfig tree;  // step size, goal radius, rewiring
   GuidanceOptions guidance;
@@ -98,6 +102,7 @@ struct PlanRequest {
     a.visit("frame", frame);
     a.visit("start", start);
     a.visit("goal", goal);
+    a.visit("vehicle", vehicle);
     a.visit("planner", planner);
     a.visit("config", tree);
     guidance.serialize(a);
@@ -143,13 +148,16 @@ struct PlanReport {
   std::size_t guided_from_iteration = 0;
   std::string guidance;       // the region source, as words
   double model_load_s = 0.0;  // loading gen.pt with a warm-up prediction; not in the run's times
-  std::vector<core::Segment> tree_edges;  // with PlanOutputs::tree_edges
+  std::vector<core::Segment> tree_edges;  // with PlanOutputs::tree_edges (a car's as short chords)
   std::vector<std::string> warnings;      // what a user should know (printed by the front ends)
 
   bool solved() const { return result.status == planner::PlanStatus::kSolved; }
   // The region's pixel count with positive weight (0 without a region).
   std::size_t region_px() const;
   std::string to_json() const;
+  // A car's solved path every `spacing` px of arc (or less), a pose at every cusp; empty for the
+  // point robot or when unsolved.
+  std::vector<planner::DensePose> dense_path(double spacing = 0.5) const;
 };
 
 // The whole flow of one planning run: the request's checks, the map (request.map; a ROS YAML also

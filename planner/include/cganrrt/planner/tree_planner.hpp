@@ -79,6 +79,9 @@ struct PlanResult {
 struct Problem {
   core::Point2 start;
   core::Point2 goal;
+  // A car's headings at start and goal, radians from +x toward +y (ignored for the point robot).
+  double start_yaw = 0.0;
+  double goal_yaw = 0.0;
 };
 
 // Strategy for joining a collision-free point to the tree (see Connection).
