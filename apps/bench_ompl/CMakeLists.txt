@@ -1,4 +1,5 @@
-add_executable(cganrrt-bench-ompl bench_ompl.cpp)
+add_executable(cganrrt-bench-ompl bench_ompl.cpp car_bench.cpp)
 target_link_libraries(cganrrt-bench-ompl PRIVATE cganrrt::ompl_adaptor cganrrt::guided
-                                                 cganrrt::datagen CLI11::CLI11 spdlog::spdlog)
+                                                 cganrrt::datagen CLI11::CLI11 spdlog::spdlog
+                                                 nlohmann_json::nlohmann_json)
 cganrrt_set_warnings(cganrrt-bench-ompl)

@@ -28,6 +28,8 @@
 #include <string>
 #include <vector>
 
+#include "car_bench.hpp"
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/geometry.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
@@ -443,7 +445,33 @@ int main(int argc, char** argv) {
   app.add_option("--planners", only_planners,
                  "Only planners whose name contains one of these texts (e.g. 'whole-box,r-disc)')")
       ->delimiter(',');
+  // Cars: Table I in SE(2) (car_bench.hpp).
+  std::string vehicle = "holonomic";
+  cganrrt::bench::CarBenchOptions car;
+  app.add_option("--vehicle", vehicle,
+                 "holonomic (the point robot, the maps above) or a car, dubins or reeds-shepp: "
+                 "Table I for cars on generated maps of the paper preset's five families")
+      ->check(CLI::IsMember({"holonomic", "dubins", "reeds-shepp"}));
+  app.add_option("--turning-radii", car.turning_radii, "Cars: the turning radii (px)")
+      ->delimiter(',');
+  app.add_option("--robot-radius", car.robot_radius, "Cars: the disc footprint's radius (px)");
+  app.add_option("--reference-seconds", car.reference_seconds,
+                 "Cars: the long run that sets each problem's reference cost");
+  app.add_option("--json", car.json, "Cars: write every run's record and the table as JSON");
   CLI11_PARSE(app, argc, argv);
+  if (vehicle != "holonomic") {
+    try {
+      car.vehicle = *cganrrt::core::parse_enum<cganrrt::planner::VehicleKind>(vehicle);
+      car.seeds = seeds;
+      car.seconds = seconds;
+      car.problems = problems;
+      car.planners = only_planners;
+      return cganrrt::bench::run_car_bench(car);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 1;
+    }
+  }
   const auto selected = [](const std::string& name, const std::vector<std::string>& texts) {
     return texts.empty() || std::any_of(texts.begin(), texts.end(), [&](const std::string& t) {
              return name.find(t) != std::string::npos;

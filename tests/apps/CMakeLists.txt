@@ -207,6 +207,34 @@ cganrrt_cli_test(bench_no_dataset 1 "nothing/manifest.jsonl: cannot open"
 cganrrt_cli_test(unknown_subcommand 2 "subcommand is required|not expected"
   fly)
 
+# Cars: a solved run with its JSON checked, and bad input, one clear line each.
+set(CAR --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0)
+foreach(motion dubins reeds-shepp)
+  add_test(NAME cli.car_${motion}
+    COMMAND sh -c "$<TARGET_FILE:cganrrt> plan ${CAR} --vehicle ${motion} --turning-radius 6 --robot-radius 1 --iterations 30000 --json ${OUT}/car_${motion}.json --image ${OUT}/car_${motion}.png && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_car_json.py ${OUT}/car_${motion}.json ${motion}")
+  set_tests_properties(cli.car_${motion} PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "car-ok")
+endforeach()
+cganrrt_cli_test(car_turning_radius_zero 1 "vehicle.turning_radius: expected a number > 0, got 0"
+  ABSENT ${OUT}/car_zero.json plan ${CAR} --vehicle dubins --turning-radius 0 --json ${OUT}/car_zero.json)
+cganrrt_cli_test(car_turning_radius_nan 2 "--turning-radius: expected a number, got 'nan'"
+  plan ${CAR} --vehicle dubins --turning-radius nan)
+cganrrt_cli_test(car_turning_radius_huge 1 "vehicle.turning_radius: 500 px is too large for the 64x64 map"
+  plan ${CAR} --vehicle reeds-shepp --turning-radius 500)
+cganrrt_cli_test(car_footprint_at_start 1 "start 27,32,0: the car's footprint .a disc of radius 4 px. touches an obstacle .*clearance there is 3 px"
+  plan --map ${DATA}/wall.png --start 27,32,0 --goal 56,32,0 --vehicle reeds-shepp --robot-radius 4)
+cganrrt_cli_test(car_yaw_not_finite 1 "--start: expected X,Y with two finite numbers, or X,Y,YAW for a car"
+  plan --map ${DATA}/wall.png --start 8,32,inf --goal 56,32,0 --vehicle dubins)
+cganrrt_cli_test(car_needs_a_yaw 1 "start: a car needs x,y,yaw"
+  plan --map ${DATA}/wall.png --start 8,32 --goal 56,32,0 --vehicle dubins)
+cganrrt_cli_test(car_exact 1 "planner exact: the exact optimum is the point robot's"
+  plan ${CAR} --vehicle dubins --planner exact)
+# A dead end narrower than the turning circle: a Reeds-Shepp car backs out, a Dubins car cannot,
+# and its timeout says what a point robot could do.
+cganrrt_cli_test(car_dead_end_reeds_shepp 0 "solved"
+  plan --map ${DATA}/dead_end.map --start 70,24,0 --goal 15,24,180 --vehicle reeds-shepp --turning-radius 10 --robot-radius 2 --iterations 8000)
+cganrrt_cli_test(car_dead_end_dubins 3 "no path within the budget, though a point robot can reach the goal .*cannot reverse"
+  plan --map ${DATA}/dead_end.map --start 70,24,0 --goal 15,24,180 --vehicle dubins --turning-radius 10 --robot-radius 2 --iterations 3000)
+
 # Limits: a job that would not fit in memory is refused up front; an exact optimum over its time
 # budget is reported as unknown (null) while planning goes on, unless --stop-within needs it.
 cganrrt_cli_test(memory_refused 1 "this job needs about .* GiB .*lower iterations"

@@ -200,3 +200,40 @@ def test_the_exact_planner_is_the_optimum(tmp_path):
     cli = run_cli(tmp_path, "--planner", "exact")
     assert cli["status"] == "solved" and cli["length"] == pytest.approx(length, rel=1e-12)
     assert json.loads(r.json)["length"] == pytest.approx(length, rel=1e-12)
+
+
+def test_a_car_plans_as_on_the_command_line(tmp_path):
+    args = ["--vehicle", "reeds-shepp", "--turning-radius", "12", "--robot-radius", "2",
+            "--seed", "3", "--iterations", "4000"]
+    out = tmp_path / "car.json"
+    done = subprocess.run([CLI, "plan", "--map", EXAMPLE, "--start", "12,12,0", "--goal",
+                           "244,244,90", "--json", str(out), *args], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    cli = json.loads(out.read_text())
+    r = cganrrt.plan(EXAMPLE, (12, 12, 0), (244, 244, 90), vehicle="reeds-shepp",
+                     turning_radius=12, robot_radius=2, seed=3, iterations=4000)
+    assert r.status == cli["status"] == "solved"
+    assert r.length == pytest.approx(cli["length"], rel=1e-12)
+    np.testing.assert_allclose(r.path, np.array(cli["path"]), rtol=0, atol=1e-9)
+    assert r.path.shape[1] == 3 and r.path_dense.shape[1] == 4
+    np.testing.assert_allclose(r.path_dense, np.array(cli["path_dense"]), rtol=0, atol=1e-9)
+    assert set(np.unique(r.path_dense[:, 3])) <= {-1.0, 1.0}
+    assert r.optimal_length is None  # a car has no exact optimum
+    assert json.loads(r.json)["lower_bound_2d"] <= r.length
+
+
+@pytest.mark.parametrize("args, kwargs", [
+    (["--turning-radius", "0"], dict(turning_radius=0.0)),
+    (["--turning-radius", "900"], dict(turning_radius=900.0)),
+    (["--robot-radius", "-1"], dict(robot_radius=-1.0)),
+    (["--robot-radius", "30"], dict(robot_radius=30.0)),
+])
+def test_a_car_hears_the_same_words(args, kwargs):
+    done = subprocess.run([CLI, "plan", "--map", EXAMPLE, "--start", "12,12,0", "--goal",
+                           "244,244,90", "--vehicle", "dubins", *args],
+                          capture_output=True, text=True)
+    assert done.returncode == 1, done.stderr
+    cli_message = done.stderr.strip().splitlines()[-1].removeprefix("[error] ")
+    with pytest.raises(ValueError) as e:
+        cganrrt.plan(EXAMPLE, (12, 12, 0), (244, 244, 90), vehicle="dubins", **kwargs)
+    assert str(e.value) == cli_message

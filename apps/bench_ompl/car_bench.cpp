@@ -1,0 +1,423 @@
+#include "car_bench.hpp"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <spdlog/spdlog.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/files.hpp"
+#include "cganrrt/core/rng.hpp"
+#include "cganrrt/datagen/families.hpp"
+#include "cganrrt/guided/corridor.hpp"
+#include "cganrrt/guided/guided_planner.hpp"
+#include "cganrrt/planner/optimum.hpp"
+
+namespace cganrrt::bench {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using planner::Pose2;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kStep = 6.0;       // the paper's step: our extension, OMPL's range
+constexpr double kGoalBias = 0.05;  // OMPL's default, for every row
+// The paper preset's families: three seen in training, two unseen.
+const std::vector<datagen::Family> kFamilies{datagen::Family::kRectangles, datagen::Family::kWalls,
+                                             datagen::Family::kMaze, datagen::Family::kBugtraps,
+                                             datagen::Family::kBlobs};
+
+struct CarProblem {
+  std::string family;
+  int index = 0;
+  core::OccupancyGrid map;
+  Pose2 start;
+  Pose2 goal;
+  double lower_bound_2d = 0;  // the point robot's exact optimum
+};
+
+// One run: every solution it reported, (seconds, cost, nodes or iterations).
+struct Run {
+  std::string planner;
+  std::string family;
+  int problem = 0;
+  double radius = 0;
+  int seed = 0;
+  std::vector<std::array<double, 3>> trace;
+  double iterations_per_s = 0;
+  double best() const { return trace.empty() ? kInf : trace.back()[1]; }
+  // The first reported solution within `ratio` of `reference`: {seconds, nodes}.
+  std::pair<double, double> reach(double reference, double ratio) const {
+    for (const auto& t : trace) {
+      if (t[1] <= reference * ratio) return {t[0], t[2]};
+    }
+    return {kInf, kInf};
+  }
+};
+
+std::vector<CarProblem> make_problems(const CarBenchOptions& o, const planner::Vehicle& vehicle) {
+  std::vector<CarProblem> out;
+  for (const datagen::Family family : kFamilies) {
+    core::Rng rng = core::Rng::for_stream(o.seed, static_cast<std::uint64_t>(family));
+    for (int i = 0; i < o.problems; ++i) {
+      for (int attempt = 0;; ++attempt) {
+        CGANRRT_CHECK(attempt < 50,
+                      "no car problem found on " << core::enum_name(family) << " maps in 50 maps");
+        CarProblem p;
+        p.family = std::string(core::enum_name(family));
+        p.index = i;
+        p.map = datagen::generate_map(family, datagen::FamiliesConfig{}, o.map_size, rng);
+        const planner::FootprintChecker checker(p.map, vehicle.robot_radius);
+        const auto pose = [&] {
+          for (int k = 0; k < 2000; ++k) {
+            const Pose2 q{o.map_size * rng.uniform(), o.map_size * rng.uniform(),
+                          (2 * rng.uniform() - 1) * kPi};
+            if (checker.margin(q.point()) > 1.0) return q;
+          }
+          return Pose2{-1, -1, 0};
+        };
+        p.start = pose();
+        p.goal = pose();
+        if (p.start.x < 0 || p.goal.x < 0) continue;
+        if (core::distance(p.start.point(), p.goal.point()) < o.map_size / 2.0) continue;
+        const planner::OptimalPath opt =
+            planner::shortest_path(p.map, p.start.point(), p.goal.point());
+        if (!opt.exists || opt.over_budget) continue;
+        p.lower_bound_2d = opt.length;
+        out.push_back(std::move(p));
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+// Ours, through the guided planner: uniform, informed, or the 2-D corridor as its region.
+Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::PlannerKind kind,
+             int seed, double seconds) {
+  guided::GuidedConfig config = guided::guided_config(kind);
+  config.vehicle = vehicle;
+  config.planner.step_size = kStep;
+  config.sampling.goal_bias = kGoalBias;
+  guided::CorridorSource corridor;
+  const bool guided = guided::guidance_of(kind) == guided::GuidanceKind::kCorridor;
+  guided::GuidedPlanner gp(config, guided ? &corridor : nullptr);
+  core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), p.index * 131 + 7);
+  planner::Problem problem{p.start.point(), p.goal.point(), p.start.yaw, p.goal.yaw};
+  const guided::GuidedRun r =
+      gp.plan(p.map, problem, planner::iterations(std::size_t{1} << 40), seconds, rng);
+  Run run;
+  const auto add = [&](const planner::Milestone& m) {
+    run.trace.push_back({m.time_s, m.length, static_cast<double>(m.nodes)});
+  };
+  if (r.result.first_solution) add(*r.result.first_solution);
+  for (const auto& m : r.result.improvements) add(m);
+  run.iterations_per_s = r.result.iterations / std::max(1e-9, r.result.time_s);
+  return run;
+}
+
+// OMPL's word between two states as our curve, so that our footprint check walks exactly the
+// curve OMPL drives.
+planner::Curve ompl_word(const ob::StateSpace& space, const ob::State* a, const ob::State* b,
+                         double radius, planner::VehicleKind kind) {
+  using K = planner::CurveSegment;
+  planner::Curve c;
+  if (kind == planner::VehicleKind::kDubins) {
+    const auto path = space.as<ob::DubinsStateSpace>()->dubins(a, b);
+    for (int k = 0; k < 3; ++k) {
+      const auto t = path.type_[k];
+      c.segments[c.count++] = {t == ob::DubinsStateSpace::DUBINS_LEFT    ? K::kLeft
+                               : t == ob::DubinsStateSpace::DUBINS_RIGHT ? K::kRight
+                                                                         : K::kStraight,
+                               path.length_[k] * radius};
+    }
+    c.length = path.length() * radius;
+  } else {
+    const auto path = space.as<ob::ReedsSheppStateSpace>()->reedsShepp(a, b);
+    for (int k = 0; k < 5 && path.type_[k] != ob::ReedsSheppStateSpace::RS_NOP; ++k) {
+      const auto t = path.type_[k];
+      c.segments[c.count++] = {t == ob::ReedsSheppStateSpace::RS_LEFT    ? K::kLeft
+                               : t == ob::ReedsSheppStateSpace::RS_RIGHT ? K::kRight
+                                                                         : K::kStraight,
+                               path.length_[k] * radius};
+    }
+    c.length = path.length() * radius;
+  }
+  return c;
+}
+
+Pose2 pose_of(const ob::State* s) {
+  const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+  return {se2->getX(), se2->getY(), se2->getYaw()};
+}
+
+// Our footprint check along OMPL's own curves.
+class FootprintMotionValidator final : public ob::MotionValidator {
+ public:
+  FootprintMotionValidator(const ob::SpaceInformationPtr& si,
+                           std::shared_ptr<const planner::FootprintChecker> checker,
+                           const planner::Vehicle& vehicle)
+      : ob::MotionValidator(si),
+        checker_(std::move(checker)),
+        vehicle_(vehicle),
+        steering_(vehicle.motion(), vehicle.turning_radius) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const planner::Curve c =
+        ompl_word(*si_->getStateSpace(), s1, s2, vehicle_.turning_radius, vehicle_.kind);
+    const bool free = checker_->curve_free(steering_, pose_of(s1), c, c.length);
+    free ? ++valid_ : ++invalid_;
+    return free;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    if (checkMotion(s1, s2)) return true;
+    // The last free fraction, to 1/64 of the motion (only BIT* and RRT-Connect-style planners
+    // ask for it).
+    double lo = 0;
+    double hi = 1;
+    ob::State* probe = si_->allocState();
+    for (int k = 0; k < 6; ++k) {
+      const double mid = (lo + hi) / 2;
+      si_->getStateSpace()->interpolate(s1, s2, mid, probe);
+      (checkMotion(s1, probe) ? lo : hi) = mid;
+    }
+    if (last_valid.first != nullptr)
+      si_->getStateSpace()->interpolate(s1, s2, lo, last_valid.first);
+    last_valid.second = lo;
+    si_->freeState(probe);
+    return false;
+  }
+
+ private:
+  std::shared_ptr<const planner::FootprintChecker> checker_;
+  planner::Vehicle vehicle_;
+  planner::CarSteering steering_;
+};
+
+enum class OmplRow { kRrtStar, kBitStar };
+
+Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, int seed,
+             double seconds) {
+  ompl::RNG::setSeed(static_cast<std::uint32_t>(seed * 7919 + p.index));
+  ob::StateSpacePtr space;
+  if (vehicle.kind == planner::VehicleKind::kDubins) {
+    space = std::make_shared<ob::DubinsStateSpace>(vehicle.turning_radius);
+  } else {
+    space = std::make_shared<ob::ReedsSheppStateSpace>(vehicle.turning_radius);
+  }
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, 0);
+  bounds.setHigh(0, p.map.width());
+  bounds.setLow(1, 0);
+  bounds.setHigh(1, p.map.height());
+  space->as<ob::SE2StateSpace>()->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  auto checker = std::make_shared<const planner::FootprintChecker>(p.map, vehicle.robot_radius);
+  si->setStateValidityChecker(
+      [checker](const ob::State* s) { return checker->point_free(pose_of(s).point()); });
+  si->setMotionValidator(std::make_shared<FootprintMotionValidator>(si, checker, vehicle));
+  si->setup();
+  ob::ScopedState<> start(space);
+  ob::ScopedState<> goal(space);
+  const auto set = [](ob::ScopedState<>& s, const Pose2& q) {
+    auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+    se2->setXY(q.x, q.y);
+    se2->setYaw(q.yaw);
+  };
+  set(start, p.start);
+  set(goal, p.goal);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  // A goal reached to a thousandth of a pixel of curve: the exact goal pose, as ours.
+  pdef->setStartAndGoalStates(start, goal, 1e-3);
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  objective->setCostThreshold(ob::Cost(0.0));  // never satisfied: run the whole budget
+  pdef->setOptimizationObjective(objective);
+
+  Run run;
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point t0;
+  og::RRTstar* rrt_star = nullptr;
+  pdef->setIntermediateSolutionCallback(
+      [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost&) {
+        // The path's own length, start to the exact goal (states come goal side first).
+        std::vector<const ob::State*> chain(states.rbegin(), states.rend());
+        chain.insert(chain.begin(), start.get());
+        chain.push_back(goal.get());
+        double cost = 0;
+        for (std::size_t i = 1; i < chain.size(); ++i)
+          cost += space->distance(chain[i - 1], chain[i]);
+        const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+        const double iterations = rrt_star != nullptr ? rrt_star->numIterations() : 0;
+        if (run.trace.empty() || cost < run.trace.back()[1])
+          run.trace.push_back({t, cost, iterations});
+      });
+  std::shared_ptr<ob::Planner> planner;
+  if (row == OmplRow::kRrtStar) {
+    auto r = std::make_shared<og::RRTstar>(si);
+    r->setRange(kStep);
+    r->setGoalBias(kGoalBias);
+    rrt_star = r.get();
+    planner = r;
+  } else {
+    planner = std::make_shared<og::BITstar>(si);
+  }
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  t0 = Clock::now();
+  planner->solve(ob::timedPlannerTerminationCondition(seconds));
+  const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (rrt_star != nullptr) run.iterations_per_s = rrt_star->numIterations() / elapsed;
+  return run;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return kInf;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  if (!std::isfinite(v[n / 2])) return kInf;
+  return n % 2 ? v[n / 2] : (std::isfinite(v[n / 2 - 1]) ? 0.5 * (v[n / 2 - 1] + v[n / 2]) : kInf);
+}
+
+std::string fmt(double v, const char* f) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+int run_car_bench(const CarBenchOptions& o) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  if (!o.json.empty()) core::check_writable(o.json);
+  const std::vector<std::string> rows{"cganrrt RRT*", "cganrrt informed RRT*",
+                                      "cganrrt corridor-RRT* (2-D corridor)", "OMPL RRT*",
+                                      "OMPL BIT*"};
+  const auto wanted = [&](const std::string& name) {
+    if (o.planners.empty()) return true;
+    return std::any_of(o.planners.begin(), o.planners.end(),
+                       [&](const std::string& p) { return name.find(p) != std::string::npos; });
+  };
+  nlohmann::json records = nlohmann::json::array();
+  std::string table =
+      "| radius | family | planner | runs | reached 10% | time to 10% (s) | time to 5% (s) | "
+      "nodes at 10% | initial / ref | iterations/s |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const double radius : o.turning_radii) {
+    planner::Vehicle vehicle;
+    vehicle.kind = o.vehicle;
+    vehicle.turning_radius = radius;
+    vehicle.robot_radius = o.robot_radius;
+    const std::vector<CarProblem> problems = make_problems(o, vehicle);
+    std::vector<Run> runs;
+    std::vector<double> reference(problems.size(), kInf);
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      const CarProblem& p = problems[i];
+      // The reference: a long run of ours, lowered by any run below it.
+      reference[i] =
+          run_ours(p, vehicle, guided::PlannerKind::kRrtStar, 1000, o.reference_seconds).best();
+      for (int seed = 1; seed <= o.seeds; ++seed) {
+        const auto keep = [&](Run r, const std::string& name) {
+          r.planner = name;
+          r.family = p.family;
+          r.problem = p.index;
+          r.radius = radius;
+          r.seed = seed;
+          reference[i] = std::min(reference[i], r.best());
+          runs.push_back(std::move(r));
+        };
+        if (wanted(rows[0]))
+          keep(run_ours(p, vehicle, guided::PlannerKind::kRrtStar, seed, o.seconds), rows[0]);
+        if (wanted(rows[1]))
+          keep(run_ours(p, vehicle, guided::PlannerKind::kInformedRrtStar, seed, o.seconds),
+               rows[1]);
+        if (wanted(rows[2]))
+          keep(run_ours(p, vehicle, guided::PlannerKind::kCorridorRrtStar, seed, o.seconds),
+               rows[2]);
+        if (wanted(rows[3]))
+          keep(run_ompl(p, vehicle, OmplRow::kRrtStar, seed, o.seconds), rows[3]);
+        if (wanted(rows[4]))
+          keep(run_ompl(p, vehicle, OmplRow::kBitStar, seed, o.seconds), rows[4]);
+      }
+      spdlog::info("radius {} {} {}: reference {:.1f} px (2-D lower bound {:.1f})", radius,
+                   p.family, p.index, reference[i], p.lower_bound_2d);
+    }
+    const auto problem_of = [&](const Run& r) {
+      for (std::size_t i = 0; i < problems.size(); ++i) {
+        if (problems[i].family == r.family && problems[i].index == r.problem) return i;
+      }
+      return std::size_t{0};
+    };
+    for (const Run& r : runs) {
+      const double ref = reference[problem_of(r)];
+      nlohmann::json trace = nlohmann::json::array();
+      for (const auto& t : r.trace) trace.push_back({t[0], t[1], t[2]});
+      records.push_back({{"vehicle", std::string(core::enum_name(o.vehicle))},
+                         {"turning_radius", radius},
+                         {"robot_radius", o.robot_radius},
+                         {"family", r.family},
+                         {"problem", r.problem},
+                         {"planner", r.planner},
+                         {"seed", r.seed},
+                         {"seconds", o.seconds},
+                         {"reference_cost", ref},
+                         {"reference_source", "the best of a " + fmt(o.reference_seconds, "%.0f") +
+                                                  " s cganrrt RRT* run and of every run here"},
+                         {"lower_bound_2d", problems[problem_of(r)].lower_bound_2d},
+                         {"iterations_per_s", r.iterations_per_s},
+                         {"trace", trace}});
+    }
+    for (const datagen::Family family : kFamilies) {
+      const std::string f(core::enum_name(family));
+      for (const std::string& name : rows) {
+        std::vector<double> t10, t5, n10, init, ips;
+        int reached = 0;
+        for (const Run& r : runs) {
+          if (r.family != f || r.planner != name) continue;
+          const double ref = reference[problem_of(r)];
+          const auto a = r.reach(ref, 1.10);
+          t10.push_back(a.first);
+          n10.push_back(a.second);
+          t5.push_back(r.reach(ref, 1.05).first);
+          init.push_back(r.trace.empty() ? kInf : r.trace.front()[1] / ref);
+          if (r.iterations_per_s > 0) ips.push_back(r.iterations_per_s);
+          reached += std::isfinite(a.first);
+        }
+        if (t10.empty()) continue;
+        const bool ours = name.rfind("cganrrt", 0) == 0;
+        table += "| " + fmt(radius, "%.0f") + " | " + f + " | " + name + " | " +
+                 std::to_string(t10.size()) + " | " +
+                 fmt(100.0 * reached / static_cast<double>(t10.size()), "%.0f%%") + " | " +
+                 fmt(median(t10), "%.3f") + " | " + fmt(median(t5), "%.3f") + " | " +
+                 (ours ? fmt(median(n10), "%.0f") : std::string("n/a")) + " | " +
+                 fmt(median(init), "%.3f") + " | " + fmt(median(ips), "%.0f") + " |\n";
+      }
+    }
+  }
+  std::printf("%s", table.c_str());
+  if (!o.json.empty()) {
+    const nlohmann::json j = {{"kind", "car_bench"}, {"records", records}, {"table", table}};
+    core::write_file_atomic(o.json, j.dump(1) + "\n");
+  }
+  return 0;
+}
+
+}  // namespace cganrrt::bench

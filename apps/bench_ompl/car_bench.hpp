@@ -1,0 +1,30 @@
+#pragma once
+
+// Table I for cars: our SE(2) RRT*, informed RRT* and corridor-RRT* against OMPL's RRT* and BIT*
+// on the same Dubins or Reeds-Shepp state space, with the same footprint check, on maps of every
+// family of the paper's dataset preset.
+#include <string>
+#include <vector>
+
+#include "cganrrt/planner/car_planner.hpp"
+
+namespace cganrrt::bench {
+
+struct CarBenchOptions {
+  planner::VehicleKind vehicle = planner::VehicleKind::kReedsShepp;
+  std::vector<double> turning_radii{12, 25};
+  double robot_radius = 2.0;
+  int problems = 4;  // per family
+  int seeds = 2;
+  int map_size = 256;
+  double seconds = 5.0;               // per run
+  double reference_seconds = 20;      // the long run that sets each problem's reference cost
+  std::uint64_t seed = 1;             // maps and problems
+  std::vector<std::string> planners;  // only rows whose name contains one of these (all if empty)
+  std::string json;                   // the records, one per run, and the table
+};
+
+// Prints the table and writes the JSON records; returns the exit code.
+int run_car_bench(const CarBenchOptions& options);
+
+}  // namespace cganrrt::bench
