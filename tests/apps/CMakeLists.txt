@@ -211,7 +211,7 @@ cganrrt_cli_test(unknown_subcommand 2 "subcommand is required|not expected"
 set(CAR --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0)
 foreach(motion dubins reeds-shepp)
   add_test(NAME cli.car_${motion}
-    COMMAND sh -c "$<TARGET_FILE:cganrrt> plan ${CAR} --vehicle ${motion} --turning-radius 6 --robot-radius 1 --iterations 30000 --json ${OUT}/car_${motion}.json --image ${OUT}/car_${motion}.png && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_car_json.py ${OUT}/car_${motion}.json ${motion}")
+    COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0 --vehicle ${motion} --turning-radius 6 --robot-radius 1 --iterations 5000 --json ${OUT}/car_${motion}.json --image ${OUT}/car_${motion}.png && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_car_json.py ${OUT}/car_${motion}.json ${motion}")
   set_tests_properties(cli.car_${motion} PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "car-ok")
 endforeach()
 cganrrt_cli_test(car_turning_radius_zero 1 "vehicle.turning_radius: expected a number > 0, got 0"
