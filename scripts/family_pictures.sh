@@ -8,7 +8,7 @@ bin=$root/build/apps/cganrrt/cganrrt
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$bin" datagen --maps 48 --seed 3 --out "$tmp/ds" >/dev/null 2>&1
-"$bin" datagen --config "$root/configs/experiments/datagen_varied.yaml" --maps 48 --seed 3 \
+"$bin" datagen --config "$root/experiments/configs/datagen_varied.yaml" --maps 48 --seed 3 \
   --out "$tmp/varied" >/dev/null 2>&1
 mkdir -p "$root/docs/images"
 for family in rectangles walls maze bugtraps blobs rooms caves; do

@@ -28,7 +28,7 @@ ompl_commit_file = results / "ompl/commit.txt"
 ompl_commit = ompl_commit_file.read_text().strip() if ompl_commit_file.exists() else commit
 
 
-# Issue #16's targets on the test splits, stated once: connectivity of the model's own region
+# The targets on the test splits, stated once: connectivity of the model's own region
 # (seen families, the maze family, unseen families), the share of the optimal path inside it,
 # the region's area over the ground truth's, inference ms and training hours on 2 cores.
 TARGET = {"seen": 0.95, "maze": 0.85, "unseen": 0.92, "optimal_inside": 0.9, "area_ratio": 1.5,
@@ -496,7 +496,7 @@ Dijkstra searches), time to within 1% of the optimum including that cost, and no
 {chr(10).join(c_rows)}
 """
 
-# Issue #16's targets, each with its figure.
+# The targets, each with its figure.
 area_ratio = [seen["region_area"] / seen["truth_area"], unseen["region_area"] / unseen["truth_area"]]
 guidance_ms = [seen.get("guidance_ms", 0.0), unseen.get("guidance_ms", 0.0)]
 target_rows = [
@@ -524,7 +524,7 @@ if large_guidance:
          "cost", "time to 1% <= the corridor's", f"guidance {span(cost)} cheaper; time to 1% "
          f"{span(time)} the corridor's", bool(time) and time[-1] <= 1.0))
 targets_section = """
-## Issue #16's targets
+## The targets
 
 The default model's own region (grown as by default, no bridging) on the test splits (seen / unseen
 where two figures are given); the comparison with the corridor is the section above.
@@ -577,7 +577,7 @@ statistics stay active as in the paper (seeded, so a rerun gives the same table)
 | pathgan, SAGAN model (64 px maps) | 65.8% | 54.5% |
 | pathgan, pix2pix model (64 px maps) | 65.4% | 67.4% |
 | **cganrrt, default model, region grown {grow} px (the default)** | **{pct(seen['connectivity'])}** | **{pct(unseen['connectivity'])}** |
-{variant_rows}{paper_rows}| target (issue #16) | >= {aim(TARGET['seen'])} | >= {aim(TARGET['unseen'])} |
+{variant_rows}{paper_rows}| target | >= {aim(TARGET['seen'])} | >= {aim(TARGET['unseen'])} |
 
 Region scores against the ground truth (the union of 50 RRT paths; IoU and Dice score the
 generator's output itself, before growth), the share of the exact optimal path inside the predicted

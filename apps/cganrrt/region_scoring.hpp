@@ -40,7 +40,7 @@ struct Tally {
   void add(const MapScores& m);
   double mean(double sum) const { return sum / std::max(1, n); }  // of a summed score
   double connectivity() const { return mean(connected); }
-  // Mean region area over mean ground-truth area (issue #16's "region area" target).
+  // Mean region area over mean ground-truth area (the "region area" target).
   double area_ratio() const { return truth_area > 0 ? area / truth_area : 0.0; }
   nlohmann::json json() const;  // the means
 };

@@ -384,7 +384,7 @@ TEST_F(Gan, OneEpochChangesParametersWithFiniteLosses) {
   EXPECT_THROW(train(c, o), core::InputError);
 }
 
-// Issue #16's experiments (c) and (d) end to end: a generator with every extra input channel,
+// The experiments (c) and (d) end to end: a generator with every extra input channel,
 // trained on focal targets, exports a module of that many input channels that the Predictor runs
 // on a plain RGB input.
 TEST_F(Gan, ExtraInputChannelsAndFocalTargetsTrainExportAndPredict) {
@@ -414,7 +414,7 @@ TEST_F(Gan, ExtraInputChannelsAndFocalTargetsTrainExportAndPredict) {
   EXPECT_THROW(p.predict(core::RgbImage(64, 64)), core::InputError);
 }
 
-// Issue #16's experiment (b): the one-channel probability head trains with and without the GAN
+// The experiment (b): the one-channel probability head trains with and without the GAN
 // loss, exports a one-channel module equal to the frontend, and predicts the paper's picture: the
 // input with the pixels at or above the model's threshold green.
 TEST_F(Gan, ProbabilityHeadTrainsExportsAndPredictsItsThresholdedRegion) {

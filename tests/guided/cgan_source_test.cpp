@@ -76,7 +76,7 @@ INSTANTIATE_TEST_SUITE_P(Sizes, CganSourceSizes,
                                            std::pair{530, 481}, std::pair{1024, 1024},
                                            std::pair{4096, 4096}));
 
-// The native and tiled views (issue #14's comparison): the map at scale 1 in a square of whole
+// The native and tiled views (the comparison): the map at scale 1 in a square of whole
 // model tiles, and every free map pixel's weight is the green of the view pixel it sits on.
 TEST(CganSource, NativeAndTiledViewsPredictAtTheMapsOwnScale) {
   const int w = 530;

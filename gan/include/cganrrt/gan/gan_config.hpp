@@ -19,7 +19,7 @@ constexpr std::array<std::pair<DiscriminatorKind, std::string_view>, 2> enum_nam
 }
 
 // The generator's output: an RGB image with the region drawn green (pix2pix, the paper's), or one
-// channel of per-pixel path probability (issue #16's experiment b), the region being where it is
+// channel of per-pixel path probability (the experiment b), the region being where it is
 // at least ModelConfig::threshold.
 enum class HeadKind { kRgb, kProbability };
 constexpr std::array<std::pair<HeadKind, std::string_view>, 2> enum_names(HeadKind) {
@@ -42,7 +42,7 @@ struct ModelConfig {
   // radius in model pixels (datagen's render.disc_radius). It travels in gen.pt's metadata, so a
   // planner draws the discs as the model saw them.
   double disc_radius = 5.0;
-  // Channels the generator sees beside its RGB input (issue #16's experiment d), each computed
+  // Channels the generator sees beside its RGB input (the experiment d), each computed
   // from the RGB input alone (gan::extra_input_channels), so the planner's input is unchanged:
   // the distances to the start and to the goal (2 channels), the obstacle clearance (1), and the
   // x and y coordinates (2).
@@ -86,7 +86,7 @@ constexpr std::array<std::pair<SelectBy, std::string_view>, 2> enum_names(Select
 }
 
 // What the generator learns to draw: the dataset's target (the union of its RRT paths, the paper's)
-// or the focal corridor of the input (gan::focal_target, issue #16's experiment c).
+// or the focal corridor of the input (gan::focal_target, the experiment c).
 enum class TargetKind { kPaths, kFocal };
 constexpr std::array<std::pair<TargetKind, std::string_view>, 2> enum_names(TargetKind) {
   return {{{TargetKind::kPaths, "paths"}, {TargetKind::kFocal, "focal"}}};
@@ -118,7 +118,7 @@ struct TrainConfig {
   int cldice_iterations = 10;
   int cldice_pool = 2;
   bool flip = true;  // random horizontal/vertical flips of input and target together
-  // Also a random transpose: with flip, all 8 symmetries of the square (issue #16's pilot f).
+  // Also a random transpose: with flip, all 8 symmetries of the square (the pilot f).
   bool transpose = false;
   int threads = 0;  // intra-op threads; 0 = all cores
   int loader_threads = 2;

@@ -13,7 +13,7 @@ namespace cganrrt::gan {
 inline constexpr float kClearanceCapPx = 32.0f;
 
 // The channels a generator sees beside its RGB input, in this order, for the switches of `config`
-// that are on (issue #16's experiment d), each W x H in [-1, 1] and a function of the RGB input
+// that are on (the experiment d), each W x H in [-1, 1] and a function of the RGB input
 // alone, so that planners keep handing the model an RGB image:
 // - input_start_goal: the Euclidean distance of each pixel centre to the start, then to the goal
 //   (the disc centres, gan::disc_centres), over the image diagonal, as 2 d / diagonal - 1;

@@ -14,7 +14,7 @@ namespace cganrrt::gan {
 std::pair<core::Pixel, core::Pixel> disc_centres(const core::RgbImage& input,
                                                  const std::string& source);
 
-// The focal target of a model input (issue #16's experiment c): the input with its near-optimal
+// The focal target of a model input (the experiment c): the input with its near-optimal
 // corridor (core::near_optimal_cells between the disc centres, `slack`) painted path green under
 // the discs, as a dataset target carries its RRT paths. A function of the input alone, computed
 // when a training pair is loaded instead of the dataset's target. Where start and goal are not

@@ -1,4 +1,4 @@
-# Model experiment (e) of issue #16, resolution: a 128x128 generator at twice the baseline's width
+# Model experiment (e), resolution: a 128x128 generator at twice the baseline's width
 # (ngf and ndf 32, 7 levels), about the same training cost per sample, trained on the same layouts
 # generated at 128 px (data/paper128: cganrrt datagen --config configs/datagen.yaml --maps 3000
 # --size 128, every length halved: walls stay at least 2 px, discs of radius 2.5). It plans on
@@ -6,7 +6,7 @@
 # vanish, and its region mapped back. Everything else as in the baseline (3,000 maps, 11 epochs,
 # 2 ranks x 1 thread); compared with it on the 256 px validation split only.
 #   for r in 0 1; do RANK=$r WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=29500 nice -n 19 \
-#     cganrrt train --config configs/experiments/pilot_e_128.yaml --out runs/pilot_e & done
+#     cganrrt train --config experiments/configs/pilot_e_128.yaml --out runs/pilot_e & done
 model:
   image_size: 128
   ngf: 32

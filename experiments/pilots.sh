@@ -1,34 +1,34 @@
 #!/usr/bin/env bash
-# Issue #16's model pilots, one after another, resumable: each config of configs/experiments/pilot_*
+# The model pilots, one after another, resumable: each config of experiments/configs/pilot_*
 # trains as 2 ranks x 1 thread at nice 19 into runs/<name> (continuing a run that was stopped),
 # then is scored on the validation split with the bundled model's settings
 # (results/pilots/<name>/eval.md), and a table of all pilots is printed at the end.
-#   nohup scripts/pilots.sh [DATA] > runs/pilots.log 2>&1 &
+#   nohup experiments/pilots.sh [DATA] > runs/pilots.log 2>&1 &
 # Each pilot trains on its config's train.data unless DATA is given; all are scored on the
 # validation split of DATA (data/paper).
 # PILOTS="c_focal f_transpose" runs (and tables) only those pilots, in that order.
 # Pause it for timing runs with: pkill -STOP -f 'pilot_.*yaml'  (and -CONT to go on).
-# The pilots run a copy of build/'s cganrrt and its libraries (scripts/freeze_cganrrt.sh).
+# The pilots run a copy of build/'s cganrrt and its libraries (experiments/freeze_cganrrt.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-source "$root/scripts/freeze_cganrrt.sh"  # sets bin
+source "$root/experiments/freeze_cganrrt.sh"  # sets bin
 cd "$root"  # the configs' train.data are relative to it
 data_arg=()
 [[ -n ${1:-} ]] && data_arg=(--data "$1")
 data=${1:-$root/data/paper}
 mkdir -p "$root/runs" "$root/results/pilots"
 port=29600
-configs=("$root"/configs/experiments/pilot_*.yaml)
+configs=("$root"/experiments/configs/pilot_*.yaml)
 if [[ -n ${PILOTS:-} ]]; then
   configs=()
-  for p in $PILOTS; do configs+=("$root/configs/experiments/pilot_$p.yaml"); done
+  for p in $PILOTS; do configs+=("$root/experiments/configs/pilot_$p.yaml"); done
 fi
 for config in "${configs[@]}"; do
   [[ -f $config ]] || { echo "pilots: no such config $config" >&2; exit 1; }
   name=$(basename "$config" .yaml)
   run=$root/runs/$name
   if [[ ! -f $run/gen.pt || ! -f $run/done ]]; then
-    CGANRRT=$bin PORT=$port "$root/scripts/train_local.sh" "$config" "$run" "${data_arg[@]}" ||
+    CGANRRT=$bin PORT=$port "$root/experiments/train_local.sh" "$config" "$run" "${data_arg[@]}" ||
       { echo "pilots: $name failed (see $run.rank0.log)" >&2; exit 1; }
     touch "$run/done"
   fi

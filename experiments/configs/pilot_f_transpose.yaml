@@ -1,9 +1,9 @@
-# Model experiment (f) of issue #16, augmentation: the baseline pilot (pilot_a_baseline.yaml) with
+# Model experiment (f), augmentation: the baseline pilot (pilot_a_baseline.yaml) with
 # random transposes added to its flips, so that training sees all 8 symmetries of the square;
 # everything else as in the baseline (3,000 maps, 11 epochs, 2 ranks x 1 thread).
 # Compared with the baseline on the validation split only.
 #   for r in 0 1; do RANK=$r WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=29500 nice -n 19 \
-#     cganrrt train --config configs/experiments/pilot_f_transpose.yaml --out runs/pilot_f & done
+#     cganrrt train --config experiments/configs/pilot_f_transpose.yaml --out runs/pilot_f & done
 model:
   image_size: 256
   ngf: 16

@@ -1,4 +1,4 @@
-# Model experiment (c) of issue #16, targets: the baseline pilot (pilot_a_baseline.yaml) trained
+# Model experiment (c), targets: the baseline pilot (pilot_a_baseline.yaml) trained
 # to draw the focal corridor of each input (cells with d_s + d_g <= 1.1 d*, exact grid distances,
 # computed from the input when a pair is loaded) instead of the union of the dataset's 50 RRT
 # paths. Slack 0.1 gives the corridor the paper target's area on validation maps (20.1% of the
@@ -6,7 +6,7 @@
 # Everything else as in the baseline (3,000 maps, 11 epochs, 2 ranks x 1 thread); compared with it
 # on the validation split only.
 #   for r in 0 1; do RANK=$r WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=29500 nice -n 19 \
-#     cganrrt train --config configs/experiments/pilot_c_focal.yaml --out runs/pilot_c & done
+#     cganrrt train --config experiments/configs/pilot_c_focal.yaml --out runs/pilot_c & done
 model:
   image_size: 256
   ngf: 16

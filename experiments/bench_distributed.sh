@@ -3,7 +3,7 @@
 # model and batch on SAMPLES training maps of DATA, one epoch, as
 #   1 process x 2 threads   and   2 ranks x 1 thread (127.0.0.1, Gloo)
 # and the share of the 2-rank step time spent in the gradient all-reduce.
-#   scripts/bench_distributed.sh [DATA] [SAMPLES]     (defaults: data/paper, 96)
+#   experiments/bench_distributed.sh [DATA] [SAMPLES]     (defaults: data/paper, 96)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/apps/cganrrt/cganrrt

@@ -4,7 +4,7 @@
 # schedule) and trains 6 more epochs on the same 12,000 maps, 2 at 5e-5 and 4 of linear decay,
 # keeping the epoch with the best validation IoU; the threshold is then calibrated on the
 # validation split like the default model's:
-#   PORT=29613 nohup scripts/continue_run.sh configs/experiments/full_b3.yaml \
+#   PORT=29613 nohup experiments/continue_run.sh experiments/configs/full_b3.yaml \
 #     runs/full_b2/best.pt runs/full_b3 > runs/full_b3.log 2>&1 &
 # It replaces the default only if its calibrated validation connectivity beats full_b2's 91.6%
 # (models/default/calibrate.md). With full_b's 10 and full_b2's 6 epochs, the model would have had

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Issue #14's comparison of what the generator sees of a large map: the reduced view (one pass on
+# The comparison of what the generator sees of a large map: the reduced view (one pass on
 # the map reduced to the model's size, the default), one fully convolutional pass at the map's own
 # resolution, and one pass per model-sized tile; on validation maps scaled x4 (1024 px).
-#   scripts/view_compare.sh [DATA] [MODEL] [LIMIT]     (data/paper, the bundled model, 150 maps)
+#   experiments/view_compare.sh [DATA] [MODEL] [LIMIT]     (data/paper, the bundled model, 150 maps)
 # Prints a markdown table (docs/gan.md). Pause training runs first: guidance ms is timed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

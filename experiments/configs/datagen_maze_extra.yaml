@@ -1,24 +1,22 @@
-# Issue #16's experiment (f), varied layouts: the paper preset (configs/datagen.yaml) with two
-# more training families shaped after real maps, indoor floor plans (rooms: walls cut the map
-# recursively, one door each) and natural caves (caves: a cellular automaton, the look of game
-# and terrain maps). The unseen test families (bug traps, blobs) stay unseen; the seen-family
-# test is read for the original three families and for all five (docs/gan.md).
-#   cganrrt datagen --config configs/experiments/datagen_varied.yaml --maps 3000 --out data/varied
+# Extra maze maps for the maze-weighted run (experiments/configs/full_maze.yaml): the
+# paper preset's maze family alone, 8,000 training maps from another seed (no map repeats the
+# paper dataset's), no validation or test maps (those stay the paper dataset's).
+#   cganrrt datagen --config experiments/configs/datagen_maze_extra.yaml --out data/maze_extra
 size: 256
-seed: 1
+seed: 16
 splits:
   train:
-    maps: 12000
-    families: [rectangles, walls, maze, rooms, caves]
+    maps: 8000
+    families: [maze]
   val:
-    maps: 500
-    families: [rectangles, walls, maze, rooms, caves]
+    maps: 0
+    families: [maze]
   test_seen:
-    maps: 500
-    families: [rectangles, walls, maze, rooms, caves]
+    maps: 0
+    families: [maze]
   test_unseen:
-    maps: 500
-    families: [bugtraps, blobs]
+    maps: 0
+    families: [bugtraps]
 problem:
   min_distance: 100
   clearance: 5

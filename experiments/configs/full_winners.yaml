@@ -1,4 +1,4 @@
-# Issue #16's full run: the pilots that won on the validation split, together, on all 12,000
+# The full run: the pilots that won on the validation split, together, on all 12,000
 # training maps: (b) the one-channel probability head trained without the GAN loss (BCE with
 # positives weighted 4 + Dice; +9.6 points of connectivity, maze +16.9, over the baseline pilot),
 # (e) the 128 px generator at twice the width (ngf 32, 7 levels; +5.2, maze +12.7) and (d) the
@@ -6,8 +6,8 @@
 # configs/cpu.yaml's (6 epochs + 4 of decay), as 2 ranks x 1 thread; the epoch kept is the one with
 # the best validation connectivity (256 validation maps per epoch). Trains on data/paper128_full:
 #   cganrrt datagen --config configs/datagen.yaml --size 128 --out data/paper128_full
-#   scripts/train_local.sh configs/experiments/full_winners.yaml runs/full_winners
-# It is compared with the default model (configs/experiments/full_b.yaml) on the 256 px validation split
+#   experiments/train_local.sh experiments/configs/full_winners.yaml runs/full_winners
+# It is compared with the default model (experiments/configs/full_b.yaml) on the 256 px validation split
 # (cganrrt eval --data data/paper --splits val --model runs/full_winners/gen.pt --grid 0).
 model:
   image_size: 128

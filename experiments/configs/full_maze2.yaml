@@ -1,13 +1,13 @@
-# full_maze (the default model since session 14) continued on a still larger share of mazes:
+# full_maze (the default model) continued on a still larger share of mazes:
 # full_maze's 20,000 maps plus 8,000 more mazes from a third seed, so mazes are 71% of the samples
 # (36% in the paper dataset, 60% in full_maze's). full_maze gained along the whole validation
-# sweep over full_b2, most on the maze (docs/gan.md, "Model experiments", session 14); this asks
+# sweep over full_b2, most on the maze (docs/gan.md, "Model experiments"); this asks
 # whether more of the same gains more. Starts from runs/full_maze/best.pt (--init: a fresh
 # optimiser and schedule), 1 epoch at 5e-5 and 1 of linear decay (56,000 samples), keeping the
 # epoch whose region connects best on the validation maps; then calibrated like the default:
-#   cganrrt datagen --config configs/experiments/datagen_maze_extra.yaml --seed 17 \
+#   cganrrt datagen --config experiments/configs/datagen_maze_extra.yaml --seed 17 \
 #     --out data/maze_extra2
-#   PORT=29615 nohup scripts/continue_run.sh configs/experiments/full_maze2.yaml \
+#   PORT=29615 nohup experiments/continue_run.sh experiments/configs/full_maze2.yaml \
 #     runs/full_maze/best.pt runs/full_maze2 > runs/full_maze2.log 2>&1 &
 # It replaces the default only if its calibrated validation connectivity beats full_maze's 93.0%.
 model:

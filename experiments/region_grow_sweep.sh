@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # How far the predicted region should grow before CGAN-RRT* samples from it (--region-grow), on
 # the validation split only (the test splits stay unseen by this choice):
-#   scripts/region_grow_sweep.sh [MODEL] [DATA] [GROWS]
+#   experiments/region_grow_sweep.sh [MODEL] [DATA] [GROWS]
 # For each growth in GROWS ("0 1 2 3 4 6 8"): `cganrrt eval` on 300 validation maps and
 # `cganrrt bench` (predict first, no overlap) on 30 of them per family x 2 seeds; prints one
 # markdown table. Timings need an otherwise idle machine; the node counts do not.

@@ -1,10 +1,10 @@
-# Issue #16's full run of the pilots' winner alone: pilot (b) (pilot_b_prob_alone.yaml: the
+# The full run of the pilots' winner alone: pilot (b) (pilot_b_prob_alone.yaml: the
 # one-channel probability head trained with BCE, positives weighted 4, + Dice, without the GAN
 # loss; +9.6 points of validation connectivity over the baseline pilot) on all 12,000 training
 # maps with configs/cpu.yaml's schedule (6 epochs + 4 of decay) instead of 3,000 maps for 8 + 3.
 # Everything else as in the pilot, including the epoch kept (best validation IoU), so that the
 # difference is the data and the schedule. 2 ranks x 1 thread, about an hour on 2 cores:
-#   scripts/train_local.sh configs/experiments/full_b.yaml runs/full_b
+#   experiments/train_local.sh experiments/configs/full_b.yaml runs/full_b
 # It is compared with the default model (pilot b itself) on the validation split
 # (cganrrt eval --data data/paper --splits val --model runs/full_b/gen.pt --grid 0).
 model:

@@ -3,12 +3,12 @@
 # thread each unless the config says otherwise) at nice 19, continuing OUT's checkpoint when it
 # has one, with a checkpoint every 5 minutes; further arguments go to every rank's
 # `cganrrt train`. Rank R logs to OUT.rankR.log. Exits non-zero when a rank fails.
-#   [RANKS=2] [PORT=29500] scripts/train_local.sh CONFIG OUT [ARGS...]
-# It runs a copy of build/'s cganrrt and its libraries (scripts/freeze_cganrrt.sh), or CGANRRT
+#   [RANKS=2] [PORT=29500] experiments/train_local.sh CONFIG OUT [ARGS...]
+# It runs a copy of build/'s cganrrt and its libraries (experiments/freeze_cganrrt.sh), or CGANRRT
 # with LD_LIBRARY_PATH set by the caller. Pause it for timing runs with:
 #   pkill -STOP -f 'train --config CONFIG'  (-CONT goes on).
 set -euo pipefail
-[[ $# -ge 2 ]] || { echo "usage: scripts/train_local.sh CONFIG OUT [ARGS...]" >&2; exit 2; }
+[[ $# -ge 2 ]] || { echo "usage: experiments/train_local.sh CONFIG OUT [ARGS...]" >&2; exit 2; }
 config=$1 out=$2
 shift 2
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -16,7 +16,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 if [[ -n ${CGANRRT:-} ]]; then
   bin=$CGANRRT
 else
-  source "$root/scripts/freeze_cganrrt.sh"  # sets bin
+  source "$root/experiments/freeze_cganrrt.sh"  # sets bin
 fi
 ranks=${RANKS:-2}
 resume=()

@@ -2,9 +2,9 @@
 # epoch (0.585 to 0.591). Starts from runs/full_b's weights (--init: a fresh optimiser and
 # schedule) and trains 6 more epochs on the same 12,000 maps, 2 at half the initial rate and 4 of
 # linear decay, keeping the epoch with the best validation IoU as full_b did; the threshold is
-# then calibrated on the validation split like the default model's. scripts/full_b_continue.sh
+# then calibrated on the validation split like the default model's. experiments/full_b_continue.sh
 # runs it all, resumably:
-#   nohup scripts/full_b_continue.sh > runs/full_b_continue.log 2>&1 &
+#   nohup experiments/full_b_continue.sh > runs/full_b_continue.log 2>&1 &
 # It replaces the default only if its calibrated validation connectivity beats full_b's 89.4%
 # (models/default/calibrate.md).
 model:

@@ -1,11 +1,11 @@
-# Model experiment (f) of issue #16, varied layouts: the baseline pilot (pilot_a_baseline.yaml)
+# Model experiment (f), varied layouts: the baseline pilot (pilot_a_baseline.yaml)
 # trained on 3,000 maps of five families instead of three: the paper's rectangles, walls and maze
 # plus indoor floor plans (rooms) and caves (data/varied: cganrrt datagen --config
-# configs/experiments/datagen_varied.yaml --maps 3000 --out data/varied). Bug traps and blobs stay
+# experiments/configs/datagen_varied.yaml --maps 3000 --out data/varied). Bug traps and blobs stay
 # unseen. Scored on the paper's validation split (the original three families) like every pilot,
 # and on its own validation split for the five.
 #   for r in 0 1; do RANK=$r WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=29500 nice -n 19 \
-#     cganrrt train --config configs/experiments/pilot_f_varied.yaml --out runs/pilot_f_varied & done
+#     cganrrt train --config experiments/configs/pilot_f_varied.yaml --out runs/pilot_f_varied & done
 model:
   image_size: 256
   ngf: 16

@@ -1,22 +1,24 @@
-# Extra maze maps for issue #16's maze-weighted run (configs/experiments/full_maze.yaml): the
-# paper preset's maze family alone, 8,000 training maps from another seed (no map repeats the
-# paper dataset's), no validation or test maps (those stay the paper dataset's).
-#   cganrrt datagen --config configs/experiments/datagen_maze_extra.yaml --out data/maze_extra
+# The experiment (f), varied layouts: the paper preset (configs/datagen.yaml) with two
+# more training families shaped after real maps, indoor floor plans (rooms: walls cut the map
+# recursively, one door each) and natural caves (caves: a cellular automaton, the look of game
+# and terrain maps). The unseen test families (bug traps, blobs) stay unseen; the seen-family
+# test is read for the original three families and for all five (docs/gan.md).
+#   cganrrt datagen --config experiments/configs/datagen_varied.yaml --maps 3000 --out data/varied
 size: 256
-seed: 16
+seed: 1
 splits:
   train:
-    maps: 8000
-    families: [maze]
+    maps: 12000
+    families: [rectangles, walls, maze, rooms, caves]
   val:
-    maps: 0
-    families: [maze]
+    maps: 500
+    families: [rectangles, walls, maze, rooms, caves]
   test_seen:
-    maps: 0
-    families: [maze]
+    maps: 500
+    families: [rectangles, walls, maze, rooms, caves]
   test_unseen:
-    maps: 0
-    families: [bugtraps]
+    maps: 500
+    families: [bugtraps, blobs]
 problem:
   min_distance: 100
   clearance: 5

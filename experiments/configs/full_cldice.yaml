@@ -3,7 +3,7 @@
 # CVPR 2021), which charges a region broken across a corridor by the stretch of centre line it
 # loses rather than by its area, the error behind the maze family's misses. The A/B is then
 # full_b3 versus this run, on the validation split, both calibrated:
-#   PORT=29614 nohup scripts/continue_run.sh configs/experiments/full_cldice.yaml \
+#   PORT=29614 nohup experiments/continue_run.sh experiments/configs/full_cldice.yaml \
 #     runs/full_b2/best.pt runs/full_cldice > runs/full_cldice.log 2>&1 &
 # It replaces the default only if its calibrated validation connectivity beats both full_b2's
 # 91.6% (models/default/calibrate.md) and full_b3's.

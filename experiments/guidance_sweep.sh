@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The guidance settings chosen on validation maps only (the test splits stay unseen by them):
-#   scripts/guidance_sweep.sh [DATA] [MODEL]
+#   experiments/guidance_sweep.sh [DATA] [MODEL]
 # DATA: a dataset with a `val` split that no model was trained on (default data/val2, made by
 #   cganrrt datagen with configs/datagen.yaml at seed 2 and 1 training map, see docs/gan.md).
 # Prints three markdown tables:
