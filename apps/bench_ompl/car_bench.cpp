@@ -217,7 +217,7 @@ enum class OmplRow { kRrtStar, kBitStar };
 
 Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, int seed,
              double seconds) {
-  ompl::RNG::setSeed(static_cast<std::uint32_t>(seed * 7919 + p.index));
+  (void)seed;  // OMPL seeds once per process (run_car_bench): its runs are not repeatable one by one
   ob::StateSpacePtr space;
   if (vehicle.kind == planner::VehicleKind::kDubins) {
     space = std::make_shared<ob::DubinsStateSpace>(vehicle.turning_radius);
@@ -308,6 +308,7 @@ std::string fmt(double v, const char* f) {
 
 int run_car_bench(const CarBenchOptions& o) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  ompl::RNG::setSeed(static_cast<std::uint32_t>(o.seed));
   if (!o.json.empty()) core::check_writable(o.json);
   const std::vector<std::string> rows{"cganrrt RRT*", "cganrrt informed RRT*",
                                       "cganrrt corridor-RRT* (2-D corridor)", "OMPL RRT*",
