@@ -78,6 +78,7 @@ add_subdirectory(planner)
 add_subdirectory(datagen)
 add_subdirectory(gan)  # the torch-free metrics always; the networks with CGANRRT_WITH_TORCH
 add_subdirectory(guided)
+add_subdirectory(evaluation)  # dataset scoring over guided and datagen
 if(ompl_FOUND OR OMPL_FOUND)
   add_subdirectory(ompl_adaptor)  # beside apps: cganrrt inside OMPL
 endif()

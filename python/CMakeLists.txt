@@ -18,7 +18,8 @@ pybind11_add_module(cganrrt_python MODULE cganrrt_module.cpp)
 set_target_properties(cganrrt_python PROPERTIES
   OUTPUT_NAME cganrrt
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(cganrrt_python PRIVATE cganrrt::guided cganrrt::core cganrrt::planner)
+target_link_libraries(cganrrt_python PRIVATE cganrrt::guided cganrrt::evaluation cganrrt::core
+                                             cganrrt::planner)
 cganrrt_set_warnings(cganrrt_python)
 
 set(CGANRRT_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages

@@ -20,6 +20,7 @@
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/core/occupancy.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/evaluation/evaluate.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
 #include "cganrrt/guided/plan_request.hpp"
 #include "cganrrt/guided/sources.hpp"
@@ -305,6 +306,34 @@ py::array_t<float> predict(const py::object& map_arg, const py::object& start,
   return to_array(region.weight);
 }
 
+// The connectivity test over a dataset's splits (cganrrt eval), as eval.json's dict.
+py::object evaluate(const std::string& data, const std::string& guidance,
+                    std::optional<std::string> model, std::vector<std::string> splits, int limit,
+                    std::uint64_t seed, std::size_t rrt_iterations, int samples, bool deterministic,
+                    std::optional<double> threshold, int region_grow) {
+  evaluation::EvalRequest request;
+  request.data = data;
+  if (guidance == "cgan") {
+    request.guidance = guided::GuidanceKind::kCgan;
+  } else if (guidance == "corridor") {
+    request.guidance = guided::GuidanceKind::kCorridor;
+  } else {
+    throw core::InputError("guidance: expected cgan or corridor, got '" + guidance + "'");
+  }
+  request.splits = std::move(splits);
+  request.limit = limit;
+  request.seed = seed;
+  request.rrt_iterations = rrt_iterations;
+  set_guidance(request.options, std::move(model), samples, deterministic, "any", threshold,
+               region_grow, true);
+  std::string json;
+  {
+    const py::gil_scoped_release release;
+    json = evaluation::evaluate(request).to_json();
+  }
+  return py::module_::import("json").attr("loads")(json);
+}
+
 py::tuple optimum(const py::object& map_arg, const py::object& start, const py::object& goal,
                   double time_limit) {
   if (!(time_limit > 0)) {
@@ -433,6 +462,14 @@ PYBIND11_MODULE(cganrrt, m) {
         "The generator's region as the planner samples it: float32 (H, W) weight, 0 = never "
         "sampled (the same as `cganrrt plan --heatmap` for the same seed and options). "
         "threshold: the probability head's region threshold (default: the one in gen.pt).");
+  m.def("evaluate", &evaluate, "data"_a, py::kw_only(), "guidance"_a = "cgan",
+        "model"_a = py::none(), "splits"_a = std::vector<std::string>{"test_seen", "test_unseen"},
+        "limit"_a = 0, "seed"_a = 1, "rrt_iterations"_a = 20000, "samples"_a = 1,
+        "deterministic"_a = false, "threshold"_a = py::none(),
+        "region_grow"_a = guided::kValidatedGrowPx,
+        "The paper's connectivity test and the region scores over a dataset's splits, as "
+        "`cganrrt eval` writes them (its eval.json as a dict). guidance: 'cgan' (the generator, "
+        "model or the bundled one) or 'corridor' (the classical baseline).");
   m.def("optimum", &optimum, "map"_a, "start"_a, "goal"_a, py::kw_only(),
         "time_limit"_a = planner::kPlanOptimumSeconds,
         "The exact shortest collision-free path: (length, float64 (N, 2) path); (inf, empty) "

@@ -7,10 +7,9 @@ add_executable(cganrrt
   plan_command.cpp
   point_arg.cpp
   progress.cpp
-  region_scoring.cpp
   report.cpp
 )
-target_link_libraries(cganrrt PRIVATE cganrrt::datagen cganrrt::guided CLI11::CLI11 spdlog::spdlog
+target_link_libraries(cganrrt PRIVATE cganrrt::datagen cganrrt::guided cganrrt::evaluation CLI11::CLI11 spdlog::spdlog
                                       nlohmann_json::nlohmann_json)
 cganrrt_set_warnings(cganrrt)
 target_compile_definitions(cganrrt PRIVATE CGANRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

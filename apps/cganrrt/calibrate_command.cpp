@@ -12,16 +12,22 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
+#include "cganrrt/evaluation/region_scoring.hpp"
 #include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/sources.hpp"
 #include "cli_checks.hpp"
 #include "model_options.hpp"
-#include "region_scoring.hpp"
+#include "progress.hpp"
 #include "report.hpp"
 
 namespace cganrrt::apps {
 namespace {
+
+using evaluation::RegionsFor;
+using evaluation::Scores;
+using evaluation::ScoringOptions;
+using evaluation::Tally;
 
 // What the chosen threshold maximises, among those whose region stays within the area cap.
 enum class CalibrationRule { kConnectivity, kIou };
@@ -114,9 +120,11 @@ int run_calibrate(const CalibrateOptions& o) {
   };
   ScoringOptions scoring;
   scoring.seed = o.seed;
-  scoring.label = "calibrate";
-  std::vector<Scores> scores = score_region_variants(
+  Progress bar("calibrate", "maps");
+  scoring.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total, done); };
+  std::vector<Scores> scores = evaluation::score_region_variants(
       entries, sweep, o.thresholds.size(), region_shaping(guided::GuidanceKind::kCgan, m), scoring);
+  bar.finish();
   std::vector<Candidate> candidates;
   for (std::size_t i = 0; i < o.thresholds.size(); ++i) {
     candidates.push_back({o.thresholds[i], std::move(scores[i])});

@@ -14,10 +14,11 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
+#include "cganrrt/evaluation/evaluate.hpp"
 #include "cganrrt/guided/sources.hpp"
 #include "cli_checks.hpp"
 #include "model_options.hpp"
-#include "region_scoring.hpp"
+#include "progress.hpp"
 #include "report.hpp"
 
 namespace cganrrt::apps {
@@ -45,67 +46,31 @@ constexpr std::array<std::pair<EvalGuidance, std::string_view>, 2> enum_names(Ev
 }
 
 int run_eval(const EvalOptions& o) {
-  guided::check_guidance(o.model);
-  const std::vector<datagen::DatasetEntry> entries =
-      datagen::read_dataset(o.data, o.splits, o.limit);
-  datagen::check_images(entries);
-  const auto kind = *core::parse_enum<EvalGuidance>(o.guidance) == EvalGuidance::kCgan
-                        ? guided::GuidanceKind::kCgan
-                        : guided::GuidanceKind::kCorridor;
-  const std::unique_ptr<guided::RegionSource> source =
-      guided::make_region_source(source_options(kind, o.model, o.deterministic));
+  evaluation::EvalRequest request;
+  request.data = o.data;
+  request.splits = o.splits;
+  request.limit = o.limit;
+  request.guidance = *core::parse_enum<EvalGuidance>(o.guidance) == EvalGuidance::kCgan
+                         ? guided::GuidanceKind::kCgan
+                         : guided::GuidanceKind::kCorridor;
+  request.options = o.model;
+  request.options.deterministic = o.deterministic;
+  request.rrt_iterations = o.rrt_iterations;
+  request.seed = o.seed;
+  request.scale = o.scale;
+  request.grid_per_family = o.grid_per_family;
+  const std::vector<datagen::DatasetEntry> entries = evaluation::read_entries(request);
   const fs::path out = prepare_output_dir(o.out, "eval.json");
-
-  ScoringOptions scoring;
-  scoring.scale = o.scale;
-  scoring.rrt_iterations = o.rrt_iterations;
-  scoring.seed = o.seed;
-  scoring.grid_per_family = o.grid_per_family;
-  const Scores scores = score_regions(entries, *source, region_shaping(kind, o.model), scoring);
-  const auto& [by_split, by_family, grid_rows] = scores;
-
-  nlohmann::json j;
-  j["data"] = o.data;
-  j["guidance"] = o.guidance;
-  j["scale"] = o.scale;
-  j["source"] = source->describe();
-  j["rrt_iterations"] = o.rrt_iterations;
-  j["deterministic"] = o.deterministic;
-  j["samples"] = o.model.samples;
-  j["mirrored_samples"] = o.model.mirrored_samples;
-  j["region_grow"] = o.model.region_grow;
-  if (o.model.region_threshold) j["region_threshold"] = *o.model.region_threshold;
-  for (const auto& [k, t] : by_split) j["splits"][k] = t.json();
-  for (const auto& [k, t] : by_family) j["families"][k] = t.json();
-  write_json((out / "eval.json").string(), j);
-
-  std::ostringstream md;
-  md << "| set | maps | connectivity | bridged | IoU | Dice | optimal path inside (mean) | maps "
-        "with "
-        ">= 90% inside | region / free space | ground truth / free space | guidance ms "
-        "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const auto row = [&](const std::string& name, const Tally& t) {
-    const nlohmann::json v = t.json();
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "| %s | %d | %.1f%% | %.1f%% | %.3f | %.3f | %.1f%% | %.1f%% | %.1f%% | %.1f%% | "
-                  "%.1f |\n",
-                  name.c_str(), t.n, 100 * v["connectivity"].get<double>(),
-                  100 * v["connectivity_bridged"].get<double>(), v["iou"].get<double>(),
-                  v["dice"].get<double>(), 100 * v["optimal_path_share"].get<double>(),
-                  100 * v["maps_with_90pct_of_optimum_inside"].get<double>(),
-                  100 * v["region_area"].get<double>(), 100 * v["truth_area"].get<double>(),
-                  v["guidance_ms"].get<double>());
-    md << buf;
-  };
-  for (const auto& [k, t] : by_split) row(k, t);
-  for (const auto& [k, t] : by_family) row("family " + k, t);
-  core::write_file_atomic((out / "eval.md").string(), md.str());
-  std::fputs(md.str().c_str(), stdout);
-
-  std::vector<core::RgbImage> rows;
-  for (const auto& [family, r] : grid_rows) rows.insert(rows.end(), r.begin(), r.end());
-  if (!rows.empty()) core::save_png((out / "grid.png").string(), core::vstack(rows));
+  Progress bar("eval", "maps");
+  request.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total, done); };
+  const evaluation::EvalReport report = evaluation::evaluate(request, entries);
+  bar.finish();
+  core::write_file_atomic((out / "eval.json").string(), report.to_json());
+  const std::string md = report.table();
+  core::write_file_atomic((out / "eval.md").string(), md);
+  std::fputs(md.c_str(), stdout);
+  const core::RgbImage grid = report.grid();
+  if (grid.width > 0) core::save_png((out / "grid.png").string(), grid);
   spdlog::info("wrote {}/eval.json, eval.md and grid.png (input | ground truth | prediction)",
                o.out);
   return 0;

@@ -237,3 +237,23 @@ def test_a_car_hears_the_same_words(args, kwargs):
     with pytest.raises(ValueError) as e:
         cganrrt.plan(EXAMPLE, (12, 12, 0), (244, 244, 90), vehicle="dubins", **kwargs)
     assert str(e.value) == cli_message
+
+
+def test_evaluate_is_the_cli_eval(tmp_path):
+    data = tmp_path / "ds"
+    subprocess.run([CLI, "datagen", "--maps", "3", "--out", str(data)], check=True,
+                   capture_output=True)
+    out = tmp_path / "eval"
+    subprocess.run([CLI, "eval", "--data", str(data), "--guidance", "corridor", "--grid", "0",
+                    "--out", str(out)], check=True, capture_output=True)
+    cli = json.loads((out / "eval.json").read_text())
+    py = cganrrt.evaluate(str(data), guidance="corridor")
+    assert py["splits"].keys() == cli["splits"].keys()
+    for split, scores in cli["splits"].items():
+        assert py["splits"][split]["maps"] == scores["maps"] > 0
+        assert py["splits"][split]["connectivity"] == scores["connectivity"]
+        assert py["splits"][split]["iou"] == pytest.approx(scores["iou"], rel=1e-12)
+    with pytest.raises(ValueError, match="guidance: expected cgan or corridor"):
+        cganrrt.evaluate(str(data), guidance="oracle")
+    with pytest.raises(ValueError, match="manifest.jsonl"):
+        cganrrt.evaluate(str(tmp_path / "nothing"))

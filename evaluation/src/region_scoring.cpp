@@ -1,4 +1,4 @@
-#include "region_scoring.hpp"
+#include "cganrrt/evaluation/region_scoring.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -6,9 +6,8 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/planner/optimum.hpp"
-#include "progress.hpp"
 
-namespace cganrrt::apps {
+namespace cganrrt::evaluation {
 namespace {
 
 // Share of the path's length (sampled every 0.25 px) whose pixel lies in the free region. Points
@@ -97,7 +96,6 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
                                           guided::RegionShaping shaping, const ScoringOptions& o) {
   shaping.connect = false;
   std::vector<Scores> scores(variants);
-  Progress bar(o.label, "maps");
   std::size_t done = 0;
   for (const datagen::DatasetEntry& e : entries) {
     const datagen::DatasetSample s = datagen::load_sample(e);
@@ -157,10 +155,9 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
       }
     }
     ++done;
-    bar.update(done, entries.size(), done);
+    if (o.progress) o.progress(done, entries.size());
   }
-  bar.finish();
   return scores;
 }
 
-}  // namespace cganrrt::apps
+}  // namespace cganrrt::evaluation

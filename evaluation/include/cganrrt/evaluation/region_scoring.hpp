@@ -16,7 +16,7 @@
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/guided/region.hpp"
 
-namespace cganrrt::apps {
+namespace cganrrt::evaluation {
 
 // One map's scores.
 struct MapScores {
@@ -48,9 +48,10 @@ struct Tally {
 struct ScoringOptions {
   double scale = 1.0;  // each map scaled by this first (nearest neighbour)
   std::size_t rrt_iterations = 20000;
-  std::uint64_t seed = 1;      // of the RRT runs and of the dropout noise (per map)
-  int grid_per_family = 0;     // rows of input | truth | prediction kept per family
-  std::string label = "eval";  // the progress bar's
+  std::uint64_t seed = 1;   // of the RRT runs and of the dropout noise (per map)
+  int grid_per_family = 0;  // rows of input | truth | prediction kept per family
+  // Called after each map with (maps done, maps in all), e.g. for a progress bar.
+  std::function<void(std::size_t, std::size_t)> progress;
 };
 
 struct Scores {
@@ -77,4 +78,4 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
                                           guided::RegionShaping shaping,
                                           const ScoringOptions& options);
 
-}  // namespace cganrrt::apps
+}  // namespace cganrrt::evaluation

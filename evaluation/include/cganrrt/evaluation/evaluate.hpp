@@ -1,0 +1,50 @@
+#pragma once
+
+// Dataset scoring as a library call: the paper's connectivity test and the region scores of a
+// region source over a dataset's splits, what `cganrrt eval` writes and Python's
+// `cganrrt.evaluate` returns.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cganrrt/core/image.hpp"
+#include "cganrrt/datagen/dataset_reader.hpp"
+#include "cganrrt/evaluation/region_scoring.hpp"
+#include "cganrrt/guided/plan_request.hpp"
+
+namespace cganrrt::evaluation {
+
+struct EvalRequest {
+  std::string data;  // a dataset directory (cganrrt datagen)
+  std::vector<std::string> splits{"test_seen", "test_unseen"};
+  int limit = 0;  // maps per split; 0 = all
+  // The region scored: the generator's (kCgan) or the classical corridor (kCorridor).
+  guided::GuidanceKind guidance = guided::GuidanceKind::kCgan;
+  guided::GuidanceOptions options;  // model, samples, threshold, growth, ...
+  std::size_t rrt_iterations = 20000;
+  std::uint64_t seed = 1;
+  double scale = 1.0;  // each map scaled by this first
+  int grid_per_family = 0;
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+struct EvalReport {
+  EvalRequest request;
+  std::string source;  // the region source, as words
+  Scores scores;
+  std::string to_json() const;  // eval.json
+  std::string table() const;    // eval.md
+  core::RgbImage grid() const;  // input | ground truth | prediction rows; empty without rows
+};
+
+// The request's checks and its maps, read and checked (every image present and of its size):
+// what can go wrong before any work. Throws core::InputError for bad options, a kind other than
+// kCgan and kCorridor, or a dataset that cannot be read.
+std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request);
+// Scores the maps read_entries gave.
+EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::DatasetEntry>& entries);
+// Both.
+EvalReport evaluate(const EvalRequest& request);
+
+}  // namespace cganrrt::evaluation

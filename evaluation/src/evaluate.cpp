@@ -1,0 +1,103 @@
+#include "cganrrt/evaluation/evaluate.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/datagen/dataset_reader.hpp"
+
+namespace cganrrt::evaluation {
+
+std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request) {
+  if (request.guidance != guided::GuidanceKind::kCgan &&
+      request.guidance != guided::GuidanceKind::kCorridor) {
+    throw core::InputError("guidance: expected cgan or corridor");
+  }
+  guided::check_guidance(request.options);
+  if (request.limit < 0) {
+    throw core::InputError("limit: expected a number >= 0, got " + std::to_string(request.limit));
+  }
+  if (!(request.scale >= 0.25 && request.scale <= 16)) {
+    throw core::InputError("scale: expected a number in [0.25, 16], got " +
+                           std::to_string(request.scale));
+  }
+  if (request.rrt_iterations < 1) throw core::InputError("rrt_iterations: expected >= 1, got 0");
+  std::vector<datagen::DatasetEntry> entries =
+      datagen::read_dataset(request.data, request.splits, request.limit);
+  datagen::check_images(entries);
+  return entries;
+}
+
+EvalReport evaluate(const EvalRequest& request) { return evaluate(request, read_entries(request)); }
+
+EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::DatasetEntry>& entries) {
+  const std::unique_ptr<guided::RegionSource> source =
+      guided::make_region_source(guided::source_options(request.guidance, request.options));
+  ScoringOptions scoring;
+  scoring.scale = request.scale;
+  scoring.rrt_iterations = request.rrt_iterations;
+  scoring.seed = request.seed;
+  scoring.grid_per_family = request.grid_per_family;
+  scoring.progress = request.progress;
+  EvalReport report;
+  report.request = request;
+  report.source = source->describe();
+  report.scores = score_regions(entries, *source,
+                                guided::region_shaping(request.guidance, request.options), scoring);
+  return report;
+}
+
+std::string EvalReport::to_json() const {
+  const guided::GuidanceOptions& g = request.options;
+  nlohmann::json j;
+  j["data"] = request.data;
+  j["guidance"] = request.guidance == guided::GuidanceKind::kCgan ? "cgan" : "corridor";
+  j["scale"] = request.scale;
+  j["source"] = source;
+  j["rrt_iterations"] = request.rrt_iterations;
+  j["deterministic"] = g.deterministic;
+  j["samples"] = g.samples;
+  j["mirrored_samples"] = g.mirrored_samples;
+  j["region_grow"] = g.region_grow;
+  if (g.region_threshold) j["region_threshold"] = *g.region_threshold;
+  for (const auto& [k, t] : scores.by_split) j["splits"][k] = t.json();
+  for (const auto& [k, t] : scores.by_family) j["families"][k] = t.json();
+  return j.dump(2) + "\n";
+}
+
+std::string EvalReport::table() const {
+  std::ostringstream md;
+  md << "| set | maps | connectivity | bridged | IoU | Dice | optimal path inside (mean) | maps "
+        "with >= 90% inside | region / free space | ground truth / free space | guidance ms "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto row = [&](const std::string& name, const Tally& t) {
+    const nlohmann::json v = t.json();
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "| %s | %d | %.1f%% | %.1f%% | %.3f | %.3f | %.1f%% | %.1f%% | %.1f%% | %.1f%% | "
+                  "%.1f |\n",
+                  name.c_str(), t.n, 100 * v["connectivity"].get<double>(),
+                  100 * v["connectivity_bridged"].get<double>(), v["iou"].get<double>(),
+                  v["dice"].get<double>(), 100 * v["optimal_path_share"].get<double>(),
+                  100 * v["maps_with_90pct_of_optimum_inside"].get<double>(),
+                  100 * v["region_area"].get<double>(), 100 * v["truth_area"].get<double>(),
+                  v["guidance_ms"].get<double>());
+    md << buf;
+  };
+  for (const auto& [k, t] : scores.by_split) row(k, t);
+  for (const auto& [k, t] : scores.by_family) row("family " + k, t);
+  return md.str();
+}
+
+core::RgbImage EvalReport::grid() const {
+  std::vector<core::RgbImage> rows;
+  for (const auto& [family, r] : scores.grid_rows) rows.insert(rows.end(), r.begin(), r.end());
+  return rows.empty() ? core::RgbImage() : core::vstack(rows);
+}
+
+}  // namespace cganrrt::evaluation
