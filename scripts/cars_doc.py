@@ -16,9 +16,15 @@ OURS = "cganrrt RRT*"
 OMPL_RRT = "OMPL RRT*"
 
 
+def reference(record):
+    """The problem's reference cost; inf (null in JSON) where no run found any path."""
+    ref = record["reference_cost"]
+    return math.inf if ref is None else ref
+
+
 def reach(record, ratio):
     """(seconds, nodes) of the first solution within `ratio` of the reference, or (inf, inf)."""
-    target = record["reference_cost"] * ratio
+    target = reference(record) * ratio
     for t, cost, nodes in record["trace"]:
         if cost <= target:
             return t, nodes
@@ -62,7 +68,7 @@ def rows(records):
             "time_10": median(t10),
             "time_5": median([reach(r, 1.05)[0] for r in rs]),
             "nodes_10": median([reach(r, 1.10)[1] for r in rs]),
-            "initial": median([r["trace"][0][1] / r["reference_cost"] if r["trace"] else math.inf
+            "initial": median([r["trace"][0][1] / reference(r) if r["trace"] else math.inf
                                for r in rs]),
             "iterations_per_s": median([r["iterations_per_s"] for r in rs
                                         if r["iterations_per_s"] > 0]),
@@ -138,6 +144,12 @@ def document(records):
         lines.append("- Time to within 10%: OMPL's RRT* reached 10% of the reference in no group "
                      "where ours did, so no ratio exists (target 3x: met wherever ours got "
                      "there and OMPL's did not).")
+    unsolved = {(r["vehicle"], r["turning_radius"], r["family"], r["problem"]) for r in records
+                if not math.isfinite(reference(r))}
+    if unsolved:
+        lines.append(f"- No planner found any path on {len(unsolved)} problem(s): "
+                     + ", ".join(f"{v} radius {rad:g} {f} {p}" for v, rad, f, p in sorted(unsolved))
+                     + " (a turning circle too wide for the passages, or a budget too short).")
     lines.append(f"- Some planner came within 5% of the reference on "
                  f"{100 * reached_share(records, 1.05):.0f}% of the problems within one run's "
                  f"budget (target 90% in 10 s).")

@@ -46,3 +46,10 @@ def test_the_table_and_summary_come_from_the_records(tmp_path):
     assert "19.0x its iterations/s" in text and "target 3x: met" in text
     # Problem 0 reached 5% (104 <= 105), problem 1 did not.
     assert "within 5% of the reference on 50% of the problems" in text
+
+
+def test_a_problem_nobody_solved_is_reported_not_hidden():
+    unsolved = record("cganrrt RRT*", 2, [], 15000, reference=None)
+    text = cars_doc.document(FIXTURE + [unsolved])
+    assert "No planner found any path on 1 problem(s): reeds-shepp radius 12 maze 2" in text
+    assert "within 5% of the reference on 33% of the problems" in text
