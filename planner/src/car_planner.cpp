@@ -1,11 +1,11 @@
 #include "cganrrt/planner/car_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/planner/loop_state.hpp"
 
 namespace cganrrt::planner {
 namespace {
@@ -117,12 +117,7 @@ NodeId CarPlanner::nearest(const Pose2& q, Curve& curve) const {
 
 PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler& sampler,
                              HeadingSampler& headings, core::Rng& rng, const Termination& stop) {
-  CGANRRT_CHECK(stop.bounded(),
-                "the termination " << stop.describe() << " has no iteration or time budget");
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-
+  LoopState loop(stop, start.point(), goal_pose.point());
   PlanResult result;
   tree_.reset(start.point());
   yaw_.assign(1, start.yaw);
@@ -147,8 +142,6 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
   const double step = config_.step_size;
   const double goal_reach = std::max(config_.goal_radius, 2 * step);
   NodeId goal = kNoNode;
-  Progress progress;
-  SampleContext ctx{start.point(), goal_pose.point(), 0, progress.best_cost};
 
   // A node near the goal joins the goal pose to the tree by the exact curve, or re-parents it.
   const auto try_goal = [&](NodeId v) {
@@ -165,14 +158,7 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
     }
   };
   const auto record = [&] {
-    if (goal == kNoNode || !(tree_.cost(goal) < progress.best_cost)) return;
-    progress.best_cost = tree_.cost(goal);
-    const Milestone m{elapsed(), progress.iterations, tree_.size(), progress.best_cost};
-    if (result.first_solution) {
-      result.improvements.push_back(m);
-    } else {
-      result.first_solution = m;
-    }
+    if (goal != kNoNode) loop.offer(tree_.cost(goal), tree_.size(), result);
   };
 
   struct Candidate {
@@ -191,12 +177,8 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
 
   try_goal(0);
   record();
-  for (;;) {
-    if ((progress.iterations & 7) == 0) progress.seconds = elapsed();
-    if (stop.should_stop(progress)) break;
-    ++progress.iterations;
-    ctx.iteration = progress.iterations;
-    ctx.best_cost = progress.best_cost;
+  while (loop.next()) {
+    const SampleContext& ctx = loop.context();
     const core::Point2 x = sampler.sample(ctx, rng);
     const double yaw = x == goal_pose.point() ? goal_pose.yaw : headings.sample(x, ctx, rng);
     const Pose2 q{x.x, x.y, yaw};
@@ -221,8 +203,8 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
     if (config_.connection == Connection::kRrt) {
       id = add(p, from, tree_.cost(from) + length, piece);
     } else {
-      const double n = static_cast<double>(tree_.size() + 1);
-      const double radius = std::min(gamma_ * std::cbrt(std::log(n) / n), 2 * step);
+      const double count = static_cast<double>(tree_.size() + 1);
+      const double radius = std::min(gamma_ * std::cbrt(std::log(count) / count), 2 * step);
       // The neighbours with a lower bound of their curve to p, cheapest bound first. Exact curves
       // are computed only where the bound could still win: a parent must beat the steered-from
       // node (free already), a rewired neighbour its own cost.
@@ -270,9 +252,7 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
     record();
   }
 
-  result.iterations = progress.iterations;
-  result.nodes = tree_.size();
-  result.time_s = elapsed();
+  loop.finish(tree_.size(), result);
   if (goal == kNoNode) {
     result.status = PlanStatus::kTimeout;
     return result;

@@ -1,10 +1,10 @@
 #include "cganrrt/planner/tree_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/planner/loop_state.hpp"
 
 namespace cganrrt::planner {
 namespace {
@@ -119,12 +119,7 @@ TreePlanner::~TreePlanner() = default;
 
 PlanResult TreePlanner::solve(const Problem& problem, Sampler& sampler, core::Rng& rng,
                               const Termination& stop) {
-  CGANRRT_CHECK(stop.bounded(),
-                "the termination " << stop.describe() << " has no iteration or time budget");
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-
+  LoopState loop(stop, problem.start, problem.goal);
   PlanResult result;
   tree_.reset(problem.start);
   if (!map_.point_free(problem.start)) {
@@ -139,9 +134,6 @@ PlanResult TreePlanner::solve(const Problem& problem, Sampler& sampler, core::Rn
   }
 
   NodeId goal = kNoNode;
-  Progress progress;
-  SampleContext ctx{problem.start, problem.goal, 0, progress.best_cost};
-
   // A node within the goal radius joins the goal to the tree, or re-parents it when cheaper.
   const auto try_goal = [&](NodeId v) {
     const core::Point2 p = tree_.point(v);
@@ -157,25 +149,13 @@ PlanResult TreePlanner::solve(const Problem& problem, Sampler& sampler, core::Rn
     }
   };
   const auto record = [&] {
-    if (goal == kNoNode || !(tree_.cost(goal) < progress.best_cost)) return;
-    progress.best_cost = tree_.cost(goal);
-    const Milestone m{elapsed(), progress.iterations, tree_.size(), progress.best_cost};
-    if (result.first_solution) {
-      result.improvements.push_back(m);
-    } else {
-      result.first_solution = m;
-    }
+    if (goal != kNoNode) loop.offer(tree_.cost(goal), tree_.size(), result);
   };
 
   try_goal(0);
   record();
-  for (;;) {
-    if ((progress.iterations & 7) == 0) progress.seconds = elapsed();
-    if (stop.should_stop(progress)) break;
-    ++progress.iterations;
-    ctx.iteration = progress.iterations;
-    ctx.best_cost = progress.best_cost;
-    const core::Point2 x = sampler.sample(ctx, rng);
+  while (loop.next()) {
+    const core::Point2 x = sampler.sample(loop.context(), rng);
     const NodeId nearest = tree_.nearest(x);
     const core::Point2 from = tree_.point(nearest);
     const core::Point2 p = steer(from, x, config_.step_size);
@@ -184,9 +164,7 @@ PlanResult TreePlanner::solve(const Problem& problem, Sampler& sampler, core::Rn
     record();
   }
 
-  result.iterations = progress.iterations;
-  result.nodes = tree_.size();
-  result.time_s = elapsed();
+  loop.finish(tree_.size(), result);
   if (goal != kNoNode) {
     result.status = PlanStatus::kSolved;
     result.path = tree_.path_to(goal);
