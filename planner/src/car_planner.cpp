@@ -85,32 +85,31 @@ void CarPlanner::for_each_candidate(const Pose2& q, const double* bound, Visit&&
 }
 
 NodeId CarPlanner::nearest(const Pose2& q, Curve& curve) const {
+  // The candidates: the nodes within a Euclidean radius that starts at 2 step_size and doubles
+  // until it holds kNearestCandidates of them (or covers the map).
+  const double diagonal = std::hypot(map_.width(), map_.height());
+  double r = 2 * config_.step_size;
+  for (;;) {
+    bounded_.clear();
+    tree_.for_each_near(q.point(), r, [&](NodeId v, double) {
+      bounded_.push_back({curve_lower_bound(pose(v), q), v});
+    });
+    if (bounded_.size() >= kNearestCandidates || r >= diagonal) break;
+    r *= 2;
+  }
+  // The shortest curve among them, in the order of their lower bounds until a bound reaches the
+  // best found.
+  std::sort(bounded_.begin(), bounded_.end());
   NodeId best = kNoNode;
   double best_length = kInf;
-  const auto consider = [&](NodeId v) {
+  for (const auto& [lower, v] : bounded_) {
+    if (lower >= best_length) break;
     const Curve c = steering_.shortest(pose(v), q);
-    if (c.length < best_length || (c.length == best_length && v < best)) {
+    if (c.length < best_length) {
       best_length = c.length;
       best = v;
       curve = c;
     }
-  };
-  // A first bound from the Euclidean nearest node of q's own heading bin (or any bin), then the
-  // candidates under it in the order of their lower bounds, until a bound reaches the best.
-  const int own = bin_of(q.yaw);
-  for (int k = 0; k < kHeadingBins && best == kNoNode; ++k) {
-    const Bin& bin = bins_[(own + k) % kHeadingBins];
-    if (!bin.nodes.empty()) consider(bin.nodes[bin.index.nearest(q.point())]);
-  }
-  bounded_.clear();
-  const double bound = best_length;
-  for_each_candidate(q, &bound, [&](NodeId v) {
-    bounded_.push_back({curve_lower_bound(pose(v), q), v});
-  });
-  std::sort(bounded_.begin(), bounded_.end());
-  for (const auto& [lower, v] : bounded_) {
-    if (lower >= best_length) break;
-    consider(v);
   }
   return best;
 }

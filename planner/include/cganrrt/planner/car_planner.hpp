@@ -72,11 +72,14 @@ struct DensePose {
 // check the footprint along it -> connect (RRT: the nearest is the parent; RRT*: the cheapest
 // free parent among the neighbours, then rewiring) -> try the exact curve to the goal pose.
 //
-// Neighbours and the nearest node are exact under the curve metric, found through lower bounds
-// that prune most curve computations: a curve is never shorter than its chord, nor than the
-// turning radius times the heading change it makes (headings change only on arcs). The nodes are
-// indexed by position within heading bins, so a query visits the bins whose heading bound can
-// still beat the best curve found. The RRT* neighbourhood has the radius
+// The RRT* neighbours are exact under the curve metric, found through lower bounds that prune
+// most curve computations: a curve is never shorter than its chord, nor than the turning radius
+// times the heading change it makes (headings change only on arcs). The nodes are indexed by
+// position within heading bins, so a query visits only the bins whose heading bound can still be
+// within the radius. The node a sample extends from is the one with the shortest curve to it
+// among its Euclidean neighbours (at least kNearestCandidates of them when the tree has them):
+// an exact nearest would scan most of the tree for a car with a wide turning circle, whose curves
+// to a sample of another heading are long. The RRT* neighbourhood has the radius
 // min(gamma (log n / n)^(1/3), 2 step_size) in arc length, gamma from Karaman and Frazzoli for
 // d = 3 with the heading measured in arc length at the turning radius. Every new node within
 // max(goal_radius, 2 step_size) of the goal tries the shortest curve to the goal pose, so a
@@ -112,6 +115,7 @@ class CarPlanner {
     std::vector<NodeId> nodes;  // by the index's ids
   };
   static constexpr int kHeadingBins = 16;
+  static constexpr std::size_t kNearestCandidates = 32;
   int bin_of(double yaw) const;
   // A lower bound of the curve length between headings a and b.
   double heading_bound(double a, double b) const;
