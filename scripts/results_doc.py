@@ -621,7 +621,12 @@ path, less wall time including inference, and never a worse median:**
 Convergence (path length / exact optimum against time, median and quartiles over all runs):
 
 ![](images/convergence.png)
-{ompl_section}{scale_section}{corridor_section}{targets_section}"""
+{ompl_section}{scale_section}{corridor_section}{targets_section}
+## Cars
+
+Car-like robots (Dubins and Reeds-Shepp, SE(2)) have their own page, generated from the car
+benchmark's JSON records by `scripts/cars_results.sh`: [RESULTS_cars.md](RESULTS_cars.md).
+"""
 # The charts, from the runs' records.
 images = root / "docs/images"
 results_charts.convergence_chart(bench, images / "convergence.png")
