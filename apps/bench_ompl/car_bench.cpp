@@ -118,8 +118,14 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
   config.planner.step_size = kStep;
   config.sampling.goal_bias = kGoalBias;
   guided::CorridorSource corridor;
-  const bool guided = guided::guidance_of(kind) == guided::GuidanceKind::kCorridor;
-  guided::GuidedPlanner gp(config, guided ? &corridor : nullptr);
+  guided::CorridorSe2Options se2;
+  se2.vehicle = vehicle;
+  guided::CorridorSe2Source corridor_se2(se2);
+  const guided::GuidanceKind guidance = guided::guidance_of(kind);
+  guided::RegionSource* source = nullptr;
+  if (guidance == guided::GuidanceKind::kCorridor) source = &corridor;
+  if (guidance == guided::GuidanceKind::kCorridorSe2) source = &corridor_se2;
+  guided::GuidedPlanner gp(config, source);
   core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), p.index * 131 + 7);
   planner::Problem problem{p.start.point(), p.goal.point(), p.start.yaw, p.goal.yaw};
   const guided::GuidedRun r =
@@ -130,7 +136,7 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
   };
   if (r.result.first_solution) add(*r.result.first_solution);
   for (const auto& m : r.result.improvements) add(m);
-  run.iterations_per_s = r.result.iterations / std::max(1e-9, r.result.time_s);
+  run.iterations_per_s = static_cast<double>(r.result.iterations) / std::max(1e-9, r.result.time_s);
   return run;
 }
 
@@ -217,7 +223,8 @@ enum class OmplRow { kRrtStar, kBitStar };
 
 Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, int seed,
              double seconds) {
-  (void)seed;  // OMPL seeds once per process (run_car_bench): its runs are not repeatable one by one
+  (void)
+      seed;  // OMPL seeds once per process (run_car_bench): its runs are not repeatable one by one
   ob::StateSpacePtr space;
   if (vehicle.kind == planner::VehicleKind::kDubins) {
     space = std::make_shared<ob::DubinsStateSpace>(vehicle.turning_radius);
@@ -310,8 +317,11 @@ int run_car_bench(const CarBenchOptions& o) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   ompl::RNG::setSeed(static_cast<std::uint32_t>(o.seed));
   if (!o.json.empty()) core::check_writable(o.json);
-  const std::vector<std::string> rows{"cganrrt RRT*", "cganrrt informed RRT*",
-                                      "cganrrt corridor-RRT* (2-D corridor)", "OMPL RRT*",
+  const std::vector<std::string> rows{"cganrrt RRT*",
+                                      "cganrrt informed RRT*",
+                                      "cganrrt corridor-RRT* (2-D corridor)",
+                                      "cganrrt corridor-se2-RRT* (heading-aware corridor)",
+                                      "OMPL RRT*",
                                       "OMPL BIT*"};
   const auto wanted = [&](const std::string& name) {
     if (o.planners.empty()) return true;
@@ -354,9 +364,12 @@ int run_car_bench(const CarBenchOptions& o) {
           keep(run_ours(p, vehicle, guided::PlannerKind::kCorridorRrtStar, seed, o.seconds),
                rows[2]);
         if (wanted(rows[3]))
-          keep(run_ompl(p, vehicle, OmplRow::kRrtStar, seed, o.seconds), rows[3]);
+          keep(run_ours(p, vehicle, guided::PlannerKind::kCorridorSe2RrtStar, seed, o.seconds),
+               rows[3]);
         if (wanted(rows[4]))
-          keep(run_ompl(p, vehicle, OmplRow::kBitStar, seed, o.seconds), rows[4]);
+          keep(run_ompl(p, vehicle, OmplRow::kRrtStar, seed, o.seconds), rows[4]);
+        if (wanted(rows[5]))
+          keep(run_ompl(p, vehicle, OmplRow::kBitStar, seed, o.seconds), rows[5]);
       }
       spdlog::info("radius {} {} {}: reference {:.1f} px (2-D lower bound {:.1f})", radius,
                    p.family, p.index, reference[i], p.lower_bound_2d);

@@ -1,6 +1,7 @@
 #pragma once
 
-// Table I for cars: our SE(2) RRT*, informed RRT* and corridor-RRT* against OMPL's RRT* and BIT*
+// Table I for cars: our SE(2) RRT*, informed RRT*, corridor-RRT* (2-D corridor) and
+// corridor-se2-RRT* (heading-aware corridor) against OMPL's RRT* and BIT*
 // on the same Dubins or Reeds-Shepp state space, with the same footprint check, on maps of every
 // family of the paper's dataset preset.
 #include <string>

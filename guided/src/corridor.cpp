@@ -7,6 +7,7 @@
 
 #include "cganrrt/core/distances.hpp"
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/planner/lattice.hpp"
 #include "support.hpp"
 
 namespace cganrrt::guided {
@@ -32,6 +33,36 @@ Region CorridorSource::region(const core::OccupancyGrid& map, const planner::Pro
   r.weight = core::Grid<float>(map.width(), map.height(), 0.0f);
   std::transform(cells.cells().begin(), cells.cells().end(), r.weight.cells().begin(),
                  [](std::uint8_t c) { return static_cast<float>(c); });
+  r.guidance_s = detail::seconds_since(t0);
+  return r;
+}
+
+CorridorSe2Source::CorridorSe2Source(CorridorSe2Options options) : options_(options) {
+  if (!options.vehicle.is_car()) {
+    throw core::InputError(
+        "the corridor-se2 planners need a car (vehicle dubins or reeds-shepp); the point robot's "
+        "corridor is the corridor planners'");
+  }
+  CGANRRT_CHECK(options.slack >= 0 && std::isfinite(options.slack),
+                "corridor slack must be a finite number >= 0, got " << options.slack);
+}
+
+std::string CorridorSe2Source::describe() const {
+  std::ostringstream out;
+  out << "corridor-se2 (" << options_.headings << " headings, slack " << options_.slack << ")";
+  return out.str();
+}
+
+Region CorridorSe2Source::region(const core::OccupancyGrid& map, const planner::Problem& problem) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const planner::CarLattice lattice(map, options_.vehicle, options_.headings);
+  planner::LatticeCorridor c =
+      lattice.corridor({problem.start.x, problem.start.y, problem.start_yaw},
+                       {problem.goal.x, problem.goal.y, problem.goal_yaw}, options_.slack);
+  Region r;
+  r.weight = std::move(c.weight);
+  r.heading_bins = c.headings;
+  r.heading_weight = std::move(c.histogram);
   r.guidance_s = detail::seconds_since(t0);
   return r;
 }

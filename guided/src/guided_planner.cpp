@@ -19,16 +19,22 @@ GuidanceKind guidance_of(PlannerKind k) {
     case PlannerKind::kCorridorRrtStar:
     case PlannerKind::kCorridorInformedRrtStar:
       return GuidanceKind::kCorridor;
+    case PlannerKind::kCorridorSe2Rrt:
+    case PlannerKind::kCorridorSe2RrtStar:
+    case PlannerKind::kCorridorSe2InformedRrtStar:
+      return GuidanceKind::kCorridorSe2;
     default:
       return GuidanceKind::kNone;
   }
 }
 bool is_informed(PlannerKind k) {
   return k == PlannerKind::kInformedRrtStar || k == PlannerKind::kCganInformedRrtStar ||
-         k == PlannerKind::kCorridorInformedRrtStar;
+         k == PlannerKind::kCorridorInformedRrtStar ||
+         k == PlannerKind::kCorridorSe2InformedRrtStar;
 }
 planner::Connection connection_of(PlannerKind k) {
-  return k == PlannerKind::kRrt || k == PlannerKind::kCganRrt || k == PlannerKind::kCorridorRrt
+  return k == PlannerKind::kRrt || k == PlannerKind::kCganRrt || k == PlannerKind::kCorridorRrt ||
+                 k == PlannerKind::kCorridorSe2Rrt
              ? planner::Connection::kRrt
              : planner::Connection::kRrtStar;
 }
@@ -125,9 +131,18 @@ const planner::CarPlanner& GuidedPlanner::last_car_planner() const {
 }
 
 planner::PlanResult GuidedPlanner::solve(const planner::Problem& problem, planner::Sampler& sampler,
-                                         core::Rng& rng, const planner::Termination& stop) {
+                                         core::Rng& rng, const planner::Termination& stop,
+                                         const Region* region) {
   if (!config_.vehicle.is_car()) return tree_planner_->solve(problem, sampler, rng, stop);
-  planner::UniformHeading headings;
+  planner::UniformHeading uniform;
+  std::unique_ptr<planner::HistogramHeading> histogram;
+  if (region != nullptr && region->heading_bins > 0) {
+    histogram = std::make_unique<planner::HistogramHeading>(
+        region->weight.width(), region->weight.height(), region->heading_bins,
+        region->heading_weight, config_.sampling.heatmap_share);
+  }
+  planner::HeadingSampler& headings =
+      histogram ? static_cast<planner::HeadingSampler&>(*histogram) : uniform;
   return car_planner_->solve({problem.start.x, problem.start.y, problem.start_yaw},
                              {problem.goal.x, problem.goal.y, problem.goal_yaw}, sampler, headings,
                              rng, stop);
@@ -158,7 +173,8 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
     const double region_s = run.region ? run.region->guidance_s : 0.0;
     const auto sampler = planner::make_sampler(map, guidance);
     run.result = solve(problem, *sampler, rng,
-                       stop | planner::seconds(std::max(1e-3, time_limit - region_s)));
+                       stop | planner::seconds(std::max(1e-3, time_limit - region_s)),
+                       guidance.heatmap != nullptr ? &*run.region : nullptr);
     add_guidance_time(run.result, region_s);
     return run;
   }
@@ -175,7 +191,7 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   const double head_start = detail::seconds_since(t0);
   try {
     run.result = solve(problem, sampler, rng,
-                       stop | planner::seconds(std::max(1e-3, time_limit - head_start)));
+                       stop | planner::seconds(std::max(1e-3, time_limit - head_start)), nullptr);
   } catch (...) {
     done.wait();
     throw;

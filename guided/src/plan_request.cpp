@@ -200,7 +200,9 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   std::unique_ptr<RegionSource> owned;
   RegionSource* source = given_source;
   if (source == nullptr) {
-    owned = make_region_source(source_options(guidance_kind, request.guidance));
+    SourceOptions options = source_options(guidance_kind, request.guidance);
+    options.vehicle = vehicle;
+    owned = make_region_source(options);
     source = owned.get();
   }
   GuidedConfig config = guided_config(kind, request.guidance.share);
@@ -308,6 +310,11 @@ void check_request(const PlanRequest& request) {
     throw core::InputError(
         "planner exact: the exact optimum is the point robot's; a car has none (use rrt, "
         "rrtstar, informed-rrtstar or a guided planner)");
+  }
+  if (!car && guidance_of(request.planner) == GuidanceKind::kCorridorSe2) {
+    throw core::InputError("planner " + std::string(core::enum_name(request.planner)) +
+                           ": the heading-aware corridor needs a car (vehicle dubins or "
+                           "reeds-shepp); the point robot's is the corridor planners'");
   }
   if (car && request.stop_within) {
     throw core::InputError(
@@ -458,8 +465,10 @@ std::string PlanReport::to_json() const {
       }
     }
   }
-  if (guidance_of(request.planner) == GuidanceKind::kCorridor)
+  if (guidance_of(request.planner) == GuidanceKind::kCorridor ||
+      guidance_of(request.planner) == GuidanceKind::kCorridorSe2) {
     j["corridor_slack"] = g.corridor_slack;
+  }
   j["warnings"] = warnings;
   j["request"] = detail::JsonArchive::to_json(request);
   return j.dump(2) + "\n";

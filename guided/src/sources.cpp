@@ -22,6 +22,12 @@ std::unique_ptr<RegionSource> make_region_source(const SourceOptions& o) {
       return std::make_unique<CganSource>(o.cgan);
     case GuidanceKind::kCorridor:
       return std::make_unique<CorridorSource>(o.corridor);
+    case GuidanceKind::kCorridorSe2: {
+      CorridorSe2Options se2;
+      se2.vehicle = o.vehicle;
+      se2.slack = o.corridor.slack;
+      return std::make_unique<CorridorSe2Source>(se2);
+    }
     case GuidanceKind::kNone:
       break;
   }

@@ -19,6 +19,31 @@ double UniformHeading::sample(core::Point2 /*at*/, const SampleContext& /*ctx*/,
   return (2 * rng.uniform() - 1) * kPi;
 }
 
+HistogramHeading::HistogramHeading(int width, int height, int bins,
+                                   const std::vector<float>& weight, double share)
+    : width_(width), height_(height), bins_(bins), weight_(weight), share_(share) {
+  CGANRRT_CHECK(bins > 0 && weight.size() == static_cast<std::size_t>(width) * height * bins,
+                "HistogramHeading: " << weight.size() << " weights for a " << width << "x" << height
+                                     << " map of " << bins << " bins");
+  CGANRRT_CHECK(share >= 0 && share <= 1,
+                "HistogramHeading: share must be in [0, 1], got " << share);
+}
+
+double HistogramHeading::sample(core::Point2 at, const SampleContext& ctx, core::Rng& rng) {
+  if (rng.uniform() >= share_) return uniform_.sample(at, ctx, rng);
+  const int x = std::clamp(static_cast<int>(at.x), 0, width_ - 1);
+  const int y = std::clamp(static_cast<int>(at.y), 0, height_ - 1);
+  const float* w = weight_.data() + (static_cast<std::size_t>(y) * width_ + x) * bins_;
+  double total = 0;
+  for (int k = 0; k < bins_; ++k) total += w[k];
+  if (!(total > 0)) return uniform_.sample(at, ctx, rng);
+  double pick = rng.uniform() * total;
+  int k = 0;
+  while (k < bins_ - 1 && pick >= w[k]) pick -= w[k++];
+  const double bin = 2 * kPi / bins_;
+  return wrap_angle((k + rng.uniform() - 0.5) * bin);
+}
+
 CarPlanner::CarPlanner(const core::OccupancyGrid& map, const Vehicle& vehicle,
                        const PlannerConfig& config)
     : map_(map),

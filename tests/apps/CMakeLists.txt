@@ -228,6 +228,10 @@ cganrrt_cli_test(car_needs_a_yaw 1 "start: a car needs x,y,yaw"
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32,0 --vehicle dubins)
 cganrrt_cli_test(car_exact 1 "planner exact: the exact optimum is the point robot's"
   plan ${CAR} --vehicle dubins --planner exact)
+cganrrt_cli_test(car_corridor_se2_point_robot 1 "the heading-aware corridor needs a car"
+  plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner corridor-se2-rrtstar)
+cganrrt_cli_test(car_corridor_se2 0 "corridor-se2 .72 headings.*solved"
+  plan ${CAR} --vehicle reeds-shepp --turning-radius 6 --robot-radius 1 --planner corridor-se2-rrtstar --iterations 3000)
 # A dead end narrower than the turning circle: a Reeds-Shepp car backs out, a Dubins car cannot,
 # and its timeout says what a point robot could do.
 cganrrt_cli_test(car_dead_end_reeds_shepp 0 "solved"

@@ -141,7 +141,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{VehicleKind::kReedsShepp, Connection::kRrt, false},
                       Case{VehicleKind::kReedsShepp, Connection::kRrtStar, false},
                       Case{VehicleKind::kReedsShepp, Connection::kRrtStar, true}),
-    [](const auto& info) { return name_of(info.param); });
+    [](const auto& case_info) { return name_of(case_info.param); });
 
 PlanResult dead_end(VehicleKind kind, std::size_t budget, std::unique_ptr<CarPlanner>& planner,
                     const core::OccupancyGrid& map) {

@@ -56,8 +56,10 @@ TEST(PlanRequest, ExactPlannerIsTheBruteForceOptimumOnRandomMaps) {
       for (int x = 0; x < map.width(); ++x) map.set_occupied(x, y, rng.uniform() < 0.25);
     }
     map.update_clearance();
-    const core::Point2 s{0.5 + static_cast<double>(rng.below(10)), 0.5 + rng.below(9)};
-    const core::Point2 g{0.5 + static_cast<double>(rng.below(10)), 0.5 + rng.below(9)};
+    const core::Point2 s{0.5 + static_cast<double>(rng.below(10)),
+                         0.5 + static_cast<double>(rng.below(9))};
+    const core::Point2 g{0.5 + static_cast<double>(rng.below(10)),
+                         0.5 + static_cast<double>(rng.below(9))};
     if (!map.point_free(s) || !map.point_free(g) || s == g) continue;
     const double expected = testing::brute_force_length(map, s, g);
     if (!std::isfinite(expected)) continue;
@@ -172,6 +174,50 @@ TEST(PlanRequest, ExactPlannerOverItsBudgetIsATimeoutWithAWarning) {
   EXPECT_EQ(report.result.status, planner::PlanStatus::kTimeout);
   ASSERT_EQ(report.warnings.size(), 1u);
   EXPECT_NE(report.warnings[0].find("optimum_time_limit"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cganrrt::guided
+
+namespace cganrrt::guided {
+namespace {
+
+TEST(PlanRequest, ACarGuidedByItsHeadingAwareCorridorSamplesInsideIt) {
+  core::OccupancyGrid map(80, 60);
+  map.fill_rect(30, 0, 34, 40, true);
+  map.update_clearance();
+  PlanRequest r;
+  r.map = "two rooms";
+  r.planner = PlannerKind::kCorridorSe2RrtStar;
+  r.vehicle.kind = planner::VehicleKind::kReedsShepp;
+  r.vehicle.turning_radius = 8;
+  r.vehicle.robot_radius = 1.5;
+  r.start = {10.5, 50.5, 0};
+  r.goal = {60.5, 10.5, 90};
+  r.iterations = 3000;
+  PlanOutputs outputs;
+  const PlanReport report = plan(r, map, nullptr, outputs);
+  ASSERT_TRUE(report.solved());
+  ASSERT_TRUE(report.region.has_value());
+  // The guidance really happened: a region with headings, sampled from the first iteration.
+  EXPECT_GT(report.region_px(), 50u);
+  EXPECT_LT(report.region_px(), 80u * 60u / 2);
+  EXPECT_EQ(report.region->heading_bins, 72);
+  EXPECT_EQ(report.guided_from_iteration, 1u);
+  EXPECT_FALSE(report.region_empty);
+  // Most of the planned path lies in the corridor's pixels.
+  const std::vector<planner::DensePose> dense = report.dense_path(0.5);
+  std::size_t inside = 0;
+  for (const planner::DensePose& d : dense) {
+    inside += report.region->weight(static_cast<int>(d.pose.x), static_cast<int>(d.pose.y)) > 0;
+  }
+  EXPECT_GT(inside, dense.size() * 7 / 10);
+  // The point robot has no heading-aware corridor.
+  r.vehicle.kind = planner::VehicleKind::kHolonomic;
+  r.start.pop_back();
+  r.goal.pop_back();
+  EXPECT_NE(input_error([&] { plan(r, map); }).find("the heading-aware corridor needs a car"),
+            std::string::npos);
 }
 
 }  // namespace

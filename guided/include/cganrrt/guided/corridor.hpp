@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cganrrt/guided/region.hpp"
+#include "cganrrt/planner/car_planner.hpp"
 
 namespace cganrrt::guided {
 
@@ -25,6 +26,28 @@ class CorridorSource final : public RegionSource {
 
  private:
   CorridorOptions options_;
+};
+
+struct CorridorSe2Options {
+  planner::Vehicle vehicle;  // a car
+  int headings = 72;
+  double slack = CorridorOptions{}.slack;
+};
+
+// The heading-aware corridor of a car (planner::CarLattice): the lattice states within the slack
+// of the best lattice path, two Dijkstra searches over x, y and heading, projected to pixels with
+// a heading histogram each, which a car planner samples its headings from. Seconds on a 256 px
+// map, where the 2-D corridor takes milliseconds; it knows where a car can turn, which the 2-D
+// corridor does not.
+class CorridorSe2Source final : public RegionSource {
+ public:
+  // Throws core::InputError for a vehicle that is not a car.
+  explicit CorridorSe2Source(CorridorSe2Options options);
+  Region region(const core::OccupancyGrid& map, const planner::Problem& problem) override;
+  std::string describe() const override;
+
+ private:
+  CorridorSe2Options options_;
 };
 
 }  // namespace cganrrt::guided

@@ -33,9 +33,12 @@ enum class PlannerKind {
   kCorridorRrt,
   kCorridorRrtStar,
   kCorridorInformedRrtStar,
+  kCorridorSe2Rrt,  // a car's heading-aware corridor (CorridorSe2Source)
+  kCorridorSe2RrtStar,
+  kCorridorSe2InformedRrtStar,
   kExact,  // the exact any-angle optimum itself (planner::shortest_path), no tree
 };
-constexpr std::array<std::pair<PlannerKind, std::string_view>, 10> enum_names(PlannerKind) {
+constexpr std::array<std::pair<PlannerKind, std::string_view>, 13> enum_names(PlannerKind) {
   return {{{PlannerKind::kRrt, "rrt"},
            {PlannerKind::kRrtStar, "rrtstar"},
            {PlannerKind::kInformedRrtStar, "informed-rrtstar"},
@@ -45,10 +48,13 @@ constexpr std::array<std::pair<PlannerKind, std::string_view>, 10> enum_names(Pl
            {PlannerKind::kCorridorRrt, "corridor-rrt"},
            {PlannerKind::kCorridorRrtStar, "corridor-rrtstar"},
            {PlannerKind::kCorridorInformedRrtStar, "corridor-informed-rrtstar"},
+           {PlannerKind::kCorridorSe2Rrt, "corridor-se2-rrt"},
+           {PlannerKind::kCorridorSe2RrtStar, "corridor-se2-rrtstar"},
+           {PlannerKind::kCorridorSe2InformedRrtStar, "corridor-se2-informed-rrtstar"},
            {PlannerKind::kExact, "exact"}}};
 }
 // Where a planner's guidance comes from (kNone: uniform, or a region the caller brings).
-enum class GuidanceKind { kNone, kCgan, kCorridor };
+enum class GuidanceKind { kNone, kCgan, kCorridor, kCorridorSe2 };
 GuidanceKind guidance_of(PlannerKind kind);
 bool is_informed(PlannerKind kind);
 planner::Connection connection_of(PlannerKind kind);
@@ -154,8 +160,9 @@ class GuidedPlanner {
   RegionSource* source_;
   std::unique_ptr<InferenceThread> worker_;
   // Runs the planner of config_.vehicle on `sampler`.
+  // `region`: the region sampled from, whose heading histogram (if any) a car's headings follow.
   planner::PlanResult solve(const planner::Problem& problem, planner::Sampler& sampler,
-                            core::Rng& rng, const planner::Termination& stop);
+                            core::Rng& rng, const planner::Termination& stop, const Region* region);
   std::unique_ptr<planner::TreePlanner> tree_planner_;
   std::unique_ptr<planner::CarPlanner> car_planner_;
 };

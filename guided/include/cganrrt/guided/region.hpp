@@ -23,7 +23,11 @@ struct Region {
   core::RgbImage output;          // a generator's image at the model's size; empty otherwise
   std::optional<ModelView> view;  // how the map was fitted to a model's input
   std::size_t bridge_px = 0;      // pixels added by connect_region
-  double guidance_s = 0.0;        // making it: input, inference, mapping back, shaping
+  // A car's heading-aware region: per map pixel, a weight per heading bin (pixel-major,
+  // heading_bins each, bin k centred on k 360 / heading_bins degrees); empty otherwise.
+  int heading_bins = 0;
+  std::vector<float> heading_weight;
+  double guidance_s = 0.0;  // making it: input, inference, mapping back, shaping
 };
 
 // Where guidance comes from. region() may run on a worker thread while a planner runs.

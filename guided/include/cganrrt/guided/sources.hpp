@@ -15,6 +15,7 @@ struct SourceOptions {
   GuidanceKind kind = GuidanceKind::kNone;
   CganOptions cgan;
   CorridorOptions corridor;
+  planner::Vehicle vehicle;  // the car of kCorridorSe2 (its slack is corridor.slack)
   // A region brought along, only with kind kNone: a file (FileSource) or a weight per map pixel
   // (WeightSource, named `weight_name`).
   std::string file;

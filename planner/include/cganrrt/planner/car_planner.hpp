@@ -61,6 +61,25 @@ class UniformHeading final : public HeadingSampler {
   double sample(core::Point2 at, const SampleContext& ctx, core::Rng& rng) override;
 };
 
+// Headings from a per-pixel histogram (a heading-aware corridor) with probability `share`, and
+// uniformly otherwise or where the pixel has none: a bad histogram cannot make the planner
+// incomplete. A drawn bin is jittered uniformly within itself.
+class HistogramHeading final : public HeadingSampler {
+ public:
+  // `weight`: per pixel of a width x height map, `bins` weights (bin k centred on k 2 pi / bins);
+  // not owned, must outlive this.
+  HistogramHeading(int width, int height, int bins, const std::vector<float>& weight, double share);
+  double sample(core::Point2 at, const SampleContext& ctx, core::Rng& rng) override;
+
+ private:
+  int width_;
+  int height_;
+  int bins_;
+  const std::vector<float>& weight_;
+  double share_;
+  UniformHeading uniform_;
+};
+
 // A pose of a densely sampled path, with the gear it is driven in (+1 forward, -1 reverse).
 struct DensePose {
   Pose2 pose;
