@@ -46,7 +46,11 @@ PlannerKind parse_planner_kind(const std::string& text) {
 
 RegionShaping validated_shaping(GuidanceKind kind) {
   RegionShaping s;
-  s.grow_px = kind == GuidanceKind::kCgan ? kValidatedGrowPx : 0;
+  // The lattice's motions step over up to two pixels, so its corridor's pixels can leave gaps
+  // that one pixel of growth closes.
+  s.grow_px = kind == GuidanceKind::kCgan          ? kValidatedGrowPx
+              : kind == GuidanceKind::kCorridorSe2 ? 1
+                                                   : 0;
   s.connect = true;
   return s;
 }

@@ -279,8 +279,8 @@ SourceOptions source_options(GuidanceKind kind, const GuidanceOptions& o) {
 }
 
 RegionShaping region_shaping(GuidanceKind kind, const GuidanceOptions& o) {
-  RegionShaping s;
-  s.grow_px = kind == GuidanceKind::kCgan ? o.region_grow : 0;
+  RegionShaping s = validated_shaping(kind);
+  if (kind == GuidanceKind::kCgan) s.grow_px = o.region_grow;
   s.connect = o.region_connect;
   return s;
 }

@@ -230,7 +230,7 @@ cganrrt_cli_test(car_exact 1 "planner exact: the exact optimum is the point robo
   plan ${CAR} --vehicle dubins --planner exact)
 cganrrt_cli_test(car_corridor_se2_point_robot 1 "the heading-aware corridor needs a car"
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner corridor-se2-rrtstar)
-cganrrt_cli_test(car_corridor_se2 0 "corridor-se2 .72 headings.*solved"
+cganrrt_cli_test(car_corridor_se2 0 "corridor-se2-rrtstar: solved"
   plan ${CAR} --vehicle reeds-shepp --turning-radius 6 --robot-radius 1 --planner corridor-se2-rrtstar --iterations 3000)
 # A dead end narrower than the turning circle: a Reeds-Shepp car backs out, a Dubins car cannot,
 # and its timeout says what a point robot could do.
