@@ -137,22 +137,46 @@ def document(records):
                      f"{median(speed):.1f}x its iterations/s (median over vehicle x radius x "
                      f"family, range {min(speed):.1f}-{max(speed):.1f}x; target 3x: "
                      f"{'met' if median(speed) >= 3 else 'not met'}).")
+    ours_runs = [r for r in records if r["planner"] == OURS]
+    ompl_runs = [r for r in records if r["planner"] == OMPL_RRT]
+    ours_10 = sum(math.isfinite(reach(r, 1.10)[0]) for r in ours_runs)
+    ompl_10 = sum(math.isfinite(reach(r, 1.10)[0]) for r in ompl_runs)
     if time:
         lines.append(f"- Time to within 10% of the reference, OMPL RRT* over ours where both got "
                      f"there: median {median(time):.1f}x on {len(time)} groups.")
-    else:
-        lines.append("- Time to within 10%: OMPL's RRT* reached 10% of the reference in no group "
-                     "where ours did, so no ratio exists (target 3x: met wherever ours got "
-                     "there and OMPL's did not).")
+    lines.append(f"- Within 10% of the reference in a run's budget: our RRT* on {ours_10} of "
+                 f"{len(ours_runs)} runs, OMPL's RRT* on {ompl_10} of {len(ompl_runs)}.")
+    fastest, leanest = defaultdict(int), defaultdict(int)
+    groups = {(v, rad, f) for v, rad, f, _ in table}
+    for g in groups:
+        here = {p: row for (v, rad, f, p), row in table.items() if (v, rad, f) == g}
+        finite = {p: row for p, row in here.items() if math.isfinite(row["time_10"])}
+        if finite:
+            fastest[min(finite, key=lambda p: finite[p]["time_10"])] += 1
+        counted = {p: row for p, row in finite.items()
+                   if p.startswith("cganrrt") and math.isfinite(row["nodes_10"])}
+        if counted:
+            leanest[min(counted, key=lambda p: counted[p]["nodes_10"])] += 1
+    if fastest:
+        lines.append("- The least median time to 10% (guidance included), by vehicle x radius x "
+                     "family group: " + "; ".join(f"{p} on {n}" for p, n in
+                                                  sorted(fastest.items(), key=lambda x: -x[1]))
+                     + f" of {len(groups)}.")
+    if leanest:
+        lines.append("- The fewest nodes to 10% among ours: " + "; ".join(
+            f"{p} on {n}" for p, n in sorted(leanest.items(), key=lambda x: -x[1])) + ".")
     unsolved = {(r["vehicle"], r["turning_radius"], r["family"], r["problem"]) for r in records
                 if not math.isfinite(reference(r))}
     if unsolved:
         lines.append(f"- No planner found any path on {len(unsolved)} problem(s): "
                      + ", ".join(f"{v} radius {rad:g} {f} {p}" for v, rad, f, p in sorted(unsolved))
                      + " (a turning circle too wide for the passages, or a budget too short).")
-    lines.append(f"- Some planner came within 5% of the reference on "
-                 f"{100 * reached_share(records, 1.05):.0f}% of the problems within one run's "
-                 f"budget (target 90% in 10 s).")
+    lines.append(f"- Some run came within 5% of the reference on "
+                 f"{100 * reached_share(records, 1.05):.0f}% of the problems. The reference is the "
+                 f"best of all runs, so this says how close the runs come to each other, not to "
+                 f"an optimum: an independent reference (a lattice search whose path is shortened "
+                 f"by exact curves) is not built yet, so the target of 90% within 5% in 10 s "
+                 f"is not measured.")
     lines += ["", "## Table I for cars", "",
               "| vehicle | radius | family | planner | runs | reached 10% | time to 10% (s) | "
               "time to 5% (s) | nodes at 10% | initial / ref | iterations/s |",

@@ -44,8 +44,11 @@ def test_the_table_and_summary_come_from_the_records(tmp_path):
     assert ompl["reached_10"] == 0.5 and math.isinf(ompl["time_10"])
     assert "| reeds-shepp | 12 | maze | cganrrt RRT* | 2 | 100% | 0.500 | - | 450 | 1.210 | 19000 |" in text
     assert "19.0x its iterations/s" in text and "target 3x: met" in text
+    assert "our RRT* on 2 of 2 runs, OMPL's RRT* on 1 of 2" in text
     # Problem 0 reached 5% (104 <= 105), problem 1 did not.
     assert "within 5% of the reference on 50% of the problems" in text
+    assert "The least median time to 10% (guidance included), by vehicle x radius x family " \
+        "group: cganrrt RRT* on 1 of 1." in text
 
 
 def test_a_problem_nobody_solved_is_reported_not_hidden():
