@@ -140,6 +140,37 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
   return run;
 }
 
+Pose2 pose_of(const ob::State* s) {
+  const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+  return {se2->getX(), se2->getY(), se2->getYaw()};
+}
+
+// OMPL 1.5.2's DubinsStateSpace aborts on an internal assertion (in dubinsRSR) for some pose pairs
+// within a benchmark-length run, so the Dubins rows run OMPL's planners on this space: OMPL's
+// DubinsStateSpace with its distance and interpolation along our shortest curves (which have the
+// same lengths as OMPL's on 10,000 random pairs, tests/car/steering_test.cpp).
+class OurDubinsStateSpace final : public ob::DubinsStateSpace {
+ public:
+  explicit OurDubinsStateSpace(double radius)
+      : ob::DubinsStateSpace(radius), steering_(planner::Motion::kDubins, radius) {}
+  double distance(const ob::State* a, const ob::State* b) const override {
+    return steering_.distance(pose_of(a), pose_of(b));
+  }
+  void interpolate(const ob::State* from, const ob::State* to, double t,
+                   ob::State* state) const override {
+    const Pose2 a = pose_of(from);
+    const planner::Curve c = steering_.shortest(a, pose_of(to));
+    const Pose2 p = steering_.pose_at(a, c, std::clamp(t, 0.0, 1.0) * c.length);
+    auto* se2 = state->as<ob::SE2StateSpace::StateType>();
+    se2->setXY(p.x, p.y);
+    se2->setYaw(p.yaw);
+  }
+  const planner::CarSteering& steering() const { return steering_; }
+
+ private:
+  planner::CarSteering steering_;
+};
+
 // OMPL's word between two states as our curve, so that our footprint check walks exactly the
 // curve OMPL drives.
 planner::Curve ompl_word(const ob::StateSpace& space, const ob::State* a, const ob::State* b,
@@ -147,6 +178,9 @@ planner::Curve ompl_word(const ob::StateSpace& space, const ob::State* a, const 
   using K = planner::CurveSegment;
   planner::Curve c;
   if (kind == planner::VehicleKind::kDubins) {
+    if (const auto* ours = dynamic_cast<const OurDubinsStateSpace*>(&space)) {
+      return ours->steering().shortest(pose_of(a), pose_of(b));
+    }
     const auto path = space.as<ob::DubinsStateSpace>()->dubins(a, b);
     for (int k = 0; k < 3; ++k) {
       const auto t = path.type_[k];
@@ -168,11 +202,6 @@ planner::Curve ompl_word(const ob::StateSpace& space, const ob::State* a, const 
     c.length = path.length() * radius;
   }
   return c;
-}
-
-Pose2 pose_of(const ob::State* s) {
-  const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
-  return {se2->getX(), se2->getY(), se2->getYaw()};
 }
 
 // Our footprint check along OMPL's own curves.
@@ -227,7 +256,7 @@ Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, 
       seed;  // OMPL seeds once per process (run_car_bench): its runs are not repeatable one by one
   ob::StateSpacePtr space;
   if (vehicle.kind == planner::VehicleKind::kDubins) {
-    space = std::make_shared<ob::DubinsStateSpace>(vehicle.turning_radius);
+    space = std::make_shared<OurDubinsStateSpace>(vehicle.turning_radius);
   } else {
     space = std::make_shared<ob::ReedsSheppStateSpace>(vehicle.turning_radius);
   }
