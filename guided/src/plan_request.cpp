@@ -151,7 +151,8 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   const std::uint64_t pixels = static_cast<std::uint64_t>(map.width()) * map.height();
   const std::uint64_t nodes = static_cast<std::uint64_t>(request.iterations) + 2;
   std::uint64_t need = pixels * (core::bytes_per::kMapPixel + outputs.extra_bytes_per_pixel);
-  // A car's node also keeps its heading and the curve from its parent (about twice the bytes).
+  // A car's node also keeps its heading, the curve from its parent and its heading bin
+  // (about three times the bytes).
   if (kind != PlannerKind::kExact) {
     need += nodes * core::bytes_per::kTreeNode * (vehicle.is_car() ? 3 : 1);
   }
