@@ -86,7 +86,7 @@ NodeId CarPlanner::add(const Pose2& p, NodeId parent, double cost, const Curve& 
 }
 
 template <class Visit>
-void CarPlanner::for_each_candidate(const Pose2& q, const double* bound, Visit&& visit) const {
+void CarPlanner::for_each_near(const Pose2& q, double radius, Visit&& visit) const {
   // The bins by their heading bound: the smallest turn from q's heading into the bin's range.
   const double width = 2 * kPi / kHeadingBins;
   std::array<std::pair<double, int>, kHeadingBins> order;
@@ -97,14 +97,12 @@ void CarPlanner::for_each_candidate(const Pose2& q, const double* bound, Visit&&
   }
   std::sort(order.begin(), order.end());
   for (const auto& [bin_bound, b] : order) {
-    if (bin_bound >= *bound) break;
+    if (bin_bound > radius) break;
     const Bin& bin = bins_[b];
-    if (bin.nodes.empty()) continue;
-    if (!std::isfinite(*bound)) visit(bin.nodes[bin.index.nearest(q.point())]);
-    bin.index.for_each_within(q.point(), *bound, [&](std::uint32_t local, double d2) {
+    bin.index.for_each_within(q.point(), radius, [&](std::uint32_t local, double d2) {
       const NodeId v = bin.nodes[local];
-      if (d2 >= *bound * *bound || heading_bound(yaw_[v], q.yaw) >= *bound) return;
-      visit(v);
+      const double lower = std::max(std::sqrt(d2), heading_bound(yaw_[v], q.yaw));
+      if (lower <= radius) visit(v, lower);
     });
   }
 }
@@ -233,11 +231,8 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
       // are computed only where the bound could still win: a parent must beat the steered-from
       // node (free already), a rewired neighbour its own cost.
       near.clear();
-      const double bound = radius * (1 + 1e-12);  // the neighbourhood is closed
-      for_each_candidate(p, &bound, [&](NodeId v) {
-        if (v == from) return;
-        const double lower = curve_lower_bound(pose(v), p);
-        near.push_back({tree_.cost(v) + lower, lower, v});
+      for_each_near(p, radius, [&](NodeId v, double lower) {
+        if (v != from) near.push_back({tree_.cost(v) + lower, lower, v});
       });
       std::sort(near.begin(), near.end(),
                 [](const Near& a, const Near& b) { return a.key < b.key; });

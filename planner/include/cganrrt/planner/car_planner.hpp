@@ -140,10 +140,10 @@ class CarPlanner {
   double heading_bound(double a, double b) const;
   // max(chord, heading_bound): a lower bound of the curve length from a to b (and b to a).
   double curve_lower_bound(const Pose2& a, const Pose2& b) const;
-  // Calls visit(node) for every node whose curve lower bounds to q are below `*bound` (re-read
-  // after every call, so a shrinking bound prunes the rest).
+  // Calls visit(node, lower bound) for every node whose curve lower bound to q is at most
+  // `radius`: every node whose curve to q (or from q) can be that short.
   template <class Visit>
-  void for_each_candidate(const Pose2& q, const double* bound, Visit&& visit) const;
+  void for_each_near(const Pose2& q, double radius, Visit&& visit) const;
 
   const core::OccupancyGrid& map_;
   Vehicle vehicle_;
