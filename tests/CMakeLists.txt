@@ -28,10 +28,9 @@ cganrrt_add_gtest(car_tests LABEL unit
   SOURCES car/steering_test.cpp car/footprint_test.cpp car/car_planner_test.cpp
           car/lattice_test.cpp
   LIBS cganrrt::planner cganrrt::datagen)
-if(ompl_FOUND OR OMPL_FOUND)
+if(TARGET cganrrt_ompl_adaptor)
   target_compile_definitions(car_tests PRIVATE CGANRRT_TEST_WITH_OMPL)
-  target_include_directories(car_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(car_tests PRIVATE ${OMPL_LIBRARIES})
+  target_link_libraries(car_tests PRIVATE cganrrt::ompl_adaptor)
 endif()
 
 cganrrt_add_gtest(datagen_tests LABEL unit

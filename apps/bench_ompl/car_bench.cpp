@@ -28,6 +28,7 @@
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/guided/corridor.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
+#include "cganrrt/ompl_adaptor/car_curves.hpp"
 #include "cganrrt/planner/optimum.hpp"
 
 namespace cganrrt::bench {
@@ -165,46 +166,12 @@ class OurDubinsStateSpace final : public ob::DubinsStateSpace {
     se2->setXY(p.x, p.y);
     se2->setYaw(p.yaw);
   }
-  const planner::CarSteering& steering() const { return steering_; }
 
  private:
   planner::CarSteering steering_;
 };
 
-// OMPL's word between two states as our curve, so that our footprint check walks exactly the
-// curve OMPL drives.
-planner::Curve ompl_word(const ob::StateSpace& space, const ob::State* a, const ob::State* b,
-                         double radius, planner::VehicleKind kind) {
-  using K = planner::CurveSegment;
-  planner::Curve c;
-  if (kind == planner::VehicleKind::kDubins) {
-    if (const auto* ours = dynamic_cast<const OurDubinsStateSpace*>(&space)) {
-      return ours->steering().shortest(pose_of(a), pose_of(b));
-    }
-    const auto path = space.as<ob::DubinsStateSpace>()->dubins(a, b);
-    for (int k = 0; k < 3; ++k) {
-      const auto t = path.type_[k];
-      c.segments[c.count++] = {t == ob::DubinsStateSpace::DUBINS_LEFT    ? K::kLeft
-                               : t == ob::DubinsStateSpace::DUBINS_RIGHT ? K::kRight
-                                                                         : K::kStraight,
-                               path.length_[k] * radius};
-    }
-    c.length = path.length() * radius;
-  } else {
-    const auto path = space.as<ob::ReedsSheppStateSpace>()->reedsShepp(a, b);
-    for (int k = 0; k < 5 && path.type_[k] != ob::ReedsSheppStateSpace::RS_NOP; ++k) {
-      const auto t = path.type_[k];
-      c.segments[c.count++] = {t == ob::ReedsSheppStateSpace::RS_LEFT    ? K::kLeft
-                               : t == ob::ReedsSheppStateSpace::RS_RIGHT ? K::kRight
-                                                                         : K::kStraight,
-                               path.length_[k] * radius};
-    }
-    c.length = path.length() * radius;
-  }
-  return c;
-}
-
-// Our footprint check along OMPL's own curves.
+// Our footprint check along the curves OMPL drives (OMPL's own Reeds-Shepp words).
 class FootprintMotionValidator final : public ob::MotionValidator {
  public:
   FootprintMotionValidator(const ob::SpaceInformationPtr& si,
@@ -216,8 +183,12 @@ class FootprintMotionValidator final : public ob::MotionValidator {
         steering_(vehicle.motion(), vehicle.turning_radius) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    // The Dubins rows' space is OurDubinsStateSpace, whose curves are ours.
     const planner::Curve c =
-        ompl_word(*si_->getStateSpace(), s1, s2, vehicle_.turning_radius, vehicle_.kind);
+        vehicle_.kind == planner::VehicleKind::kDubins
+            ? steering_.shortest(pose_of(s1), pose_of(s2))
+            : ompl_adaptor::to_curve(*si_->getStateSpace()->as<ob::ReedsSheppStateSpace>(), s1, s2,
+                                     vehicle_.turning_radius);
     const bool free = checker_->curve_free(steering_, pose_of(s1), c, c.length);
     free ? ++valid_ : ++invalid_;
     return free;

@@ -131,7 +131,9 @@ INSTANTIATE_TEST_SUITE_P(Families, FootprintAlongCurves,
                                            datagen::Family::kMaze, datagen::Family::kBugtraps,
                                            datagen::Family::kBlobs, datagen::Family::kRooms,
                                            datagen::Family::kCaves),
-                         [](const auto& info) { return std::string(core::enum_name(info.param)); });
+                         [](const auto& family) {
+                           return std::string(core::enum_name(family.param));
+                         });
 
 }  // namespace
 }  // namespace cganrrt::planner

@@ -8,14 +8,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <type_traits>
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/rng.hpp"
 
 #ifdef CGANRRT_TEST_WITH_OMPL
-#include <ompl/base/spaces/DubinsStateSpace.h>
-#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include "cganrrt/ompl_adaptor/car_curves.hpp"
 #endif
 
 namespace cganrrt::planner {
@@ -110,37 +108,6 @@ INSTANTIATE_TEST_SUITE_P(Motions, Steering,
 #ifdef CGANRRT_TEST_WITH_OMPL
 namespace ob = ompl::base;
 
-// OMPL's word for a pair, as our Curve (in pixels).
-template <class Space>
-Curve ompl_curve(const Space& space, const ob::State* a, const ob::State* b, double radius) {
-  Curve c;
-  if constexpr (std::is_same_v<Space, ob::DubinsStateSpace>) {
-    const auto path = space.dubins(a, b);
-    for (int k = 0; k < 3; ++k) {
-      const auto kind =
-          path.type_[k] == ob::DubinsStateSpace::DUBINS_LEFT
-              ? CurveSegment::kLeft
-              : (path.type_[k] == ob::DubinsStateSpace::DUBINS_RIGHT ? CurveSegment::kRight
-                                                                     : CurveSegment::kStraight);
-      c.segments[c.count++] = {kind, path.length_[k] * radius};
-    }
-    c.length = path.length() * radius;
-  } else {
-    const auto path = space.reedsShepp(a, b);
-    for (int k = 0; k < 5; ++k) {
-      if (path.type_[k] == ob::ReedsSheppStateSpace::RS_NOP) break;
-      const auto kind =
-          path.type_[k] == ob::ReedsSheppStateSpace::RS_LEFT
-              ? CurveSegment::kLeft
-              : (path.type_[k] == ob::ReedsSheppStateSpace::RS_RIGHT ? CurveSegment::kRight
-                                                                     : CurveSegment::kStraight);
-      c.segments[c.count++] = {kind, path.length_[k] * radius};
-    }
-    c.length = path.length() * radius;
-  }
-  return c;
-}
-
 bool same_word(const Curve& a, const Curve& b) {
   std::size_t i = 0, j = 0;
   // Zero-length pieces do not count.
@@ -185,7 +152,7 @@ void against_ompl(Motion motion, double radius) {
     const Curve ours = steering.shortest(pa, pb);
     const double theirs = space->distance(a, b);
     ASSERT_NEAR(ours.length, theirs, 1e-6 * std::max(1.0, theirs)) << "pair " << i;
-    const Curve word = ompl_curve(*space, a, b, radius);
+    const Curve word = ompl_adaptor::to_curve(*space, a, b, radius);
     for (const double t : {1.0 / 3, 2.0 / 3}) {
       space->interpolate(a, b, t, mid);
       const auto* m = mid->as<ob::SE2StateSpace::StateType>();
