@@ -85,7 +85,7 @@ def reached_share(records, ratio):
     return sum(math.isfinite(t) for t in best.values()) / max(1, len(best))
 
 
-def ratio_ours_to_ompl(records, table):
+def ratio_ours_to_ompl(table):
     """Median over (vehicle, radius, family) of ours / OMPL RRT*: iterations/s, and OMPL's time to
     10% over ours where both got there."""
     speed, time = [], []
@@ -104,7 +104,7 @@ def ratio_ours_to_ompl(records, table):
 
 def document(records):
     table = rows(records)
-    speed, time = ratio_ours_to_ompl(records, table)
+    speed, time = ratio_ours_to_ompl(table)
     vehicles = sorted({r["vehicle"] for r in records})
     seconds = sorted({r["seconds"] for r in records})
     source = sorted({r["reference_source"] for r in records})

@@ -58,9 +58,7 @@ struct CarProblem {
 // One run: every solution it reported, (seconds, cost, nodes or iterations).
 struct Run {
   std::string planner;
-  std::string family;
-  int problem = 0;
-  double radius = 0;
+  std::size_t problem = 0;  // its index in the radius's problems
   int seed = 0;
   std::vector<std::array<double, 3>> trace;
   double iterations_per_s = 0;
@@ -221,10 +219,9 @@ class FootprintMotionValidator final : public ob::MotionValidator {
 
 enum class OmplRow { kRrtStar, kBitStar };
 
-Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, int seed,
-             double seconds) {
-  (void)
-      seed;  // OMPL seeds once per process (run_car_bench): its runs are not repeatable one by one
+// OMPL seeds its generator once per process (run_car_bench), so its runs are not repeatable one by
+// one and take no seed.
+Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, double seconds) {
   ob::StateSpacePtr space;
   if (vehicle.kind == planner::VehicleKind::kDubins) {
     space = std::make_shared<OurDubinsStateSpace>(vehicle.turning_radius);
@@ -348,9 +345,7 @@ int run_car_bench(const CarBenchOptions& o) {
       for (int seed = 1; seed <= o.seeds; ++seed) {
         const auto keep = [&](Run r, const std::string& name) {
           r.planner = name;
-          r.family = p.family;
-          r.problem = p.index;
-          r.radius = radius;
+          r.problem = i;
           r.seed = seed;
           reference[i] = std::min(reference[i], r.best());
           runs.push_back(std::move(r));
@@ -366,36 +361,29 @@ int run_car_bench(const CarBenchOptions& o) {
         if (wanted(rows[3]))
           keep(run_ours(p, vehicle, guided::PlannerKind::kCorridorSe2RrtStar, seed, o.seconds),
                rows[3]);
-        if (wanted(rows[4]))
-          keep(run_ompl(p, vehicle, OmplRow::kRrtStar, seed, o.seconds), rows[4]);
-        if (wanted(rows[5]))
-          keep(run_ompl(p, vehicle, OmplRow::kBitStar, seed, o.seconds), rows[5]);
+        if (wanted(rows[4])) keep(run_ompl(p, vehicle, OmplRow::kRrtStar, o.seconds), rows[4]);
+        if (wanted(rows[5])) keep(run_ompl(p, vehicle, OmplRow::kBitStar, o.seconds), rows[5]);
       }
       spdlog::info("radius {} {} {}: reference {:.1f} px (2-D lower bound {:.1f})", radius,
                    p.family, p.index, reference[i], p.lower_bound_2d);
     }
-    const auto problem_of = [&](const Run& r) {
-      for (std::size_t i = 0; i < problems.size(); ++i) {
-        if (problems[i].family == r.family && problems[i].index == r.problem) return i;
-      }
-      return std::size_t{0};
-    };
     for (const Run& r : runs) {
-      const double ref = reference[problem_of(r)];
+      const double ref = reference[r.problem];
+      const CarProblem& p = problems[r.problem];
       nlohmann::json trace = nlohmann::json::array();
       for (const auto& t : r.trace) trace.push_back({t[0], t[1], t[2]});
       records.push_back({{"vehicle", std::string(core::enum_name(o.vehicle))},
                          {"turning_radius", radius},
                          {"robot_radius", o.robot_radius},
-                         {"family", r.family},
-                         {"problem", r.problem},
+                         {"family", p.family},
+                         {"problem", p.index},
                          {"planner", r.planner},
                          {"seed", r.seed},
                          {"seconds", o.seconds},
                          {"reference_cost", ref},
                          {"reference_source", "the best of a " + fmt(o.reference_seconds, "%.0f") +
                                                   " s cganrrt RRT* run and of every run here"},
-                         {"lower_bound_2d", problems[problem_of(r)].lower_bound_2d},
+                         {"lower_bound_2d", p.lower_bound_2d},
                          {"iterations_per_s", r.iterations_per_s},
                          {"trace", trace}});
     }
@@ -405,8 +393,8 @@ int run_car_bench(const CarBenchOptions& o) {
         std::vector<double> t10, t5, n10, init, ips;
         int reached = 0;
         for (const Run& r : runs) {
-          if (r.family != f || r.planner != name) continue;
-          const double ref = reference[problem_of(r)];
+          if (problems[r.problem].family != f || r.planner != name) continue;
+          const double ref = reference[r.problem];
           const auto a = r.reach(ref, 1.10);
           t10.push_back(a.first);
           n10.push_back(a.second);
