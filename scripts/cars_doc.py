@@ -150,24 +150,24 @@ def document(records):
     lines.append(f"- Within 10% of the reference in a run's budget: our RRT* on {ours_10} of "
                  f"{len(ours_runs)} runs, OMPL's RRT* on {ompl_10} of {len(ompl_runs)}.")
     fastest, leanest = defaultdict(int), defaultdict(int)
-    groups = {(v, rad, f) for v, rad, f, _ in table}
+    groups = sorted({(v, rad, f) for v, rad, f, _ in table})
     for g in groups:
         here = {p: row for (v, rad, f, p), row in table.items() if (v, rad, f) == g}
         finite = {p: row for p, row in here.items() if math.isfinite(row["time_10"])}
         if finite:
-            fastest[min(finite, key=lambda p: finite[p]["time_10"])] += 1
+            fastest[min(sorted(finite), key=lambda p: finite[p]["time_10"])] += 1
         counted = {p: row for p, row in finite.items()
                    if p.startswith("cganrrt") and math.isfinite(row["nodes_10"])}
         if counted:
-            leanest[min(counted, key=lambda p: counted[p]["nodes_10"])] += 1
+            leanest[min(sorted(counted), key=lambda p: counted[p]["nodes_10"])] += 1
     if fastest:
         lines.append("- The least median time to 10% (guidance included), by vehicle x radius x "
                      "family group: " + "; ".join(f"{p} on {n}" for p, n in
-                                                  sorted(fastest.items(), key=lambda x: -x[1]))
+                                                  sorted(fastest.items(), key=lambda x: (-x[1], x[0])))
                      + f" of {len(groups)}.")
     if leanest:
         lines.append("- The fewest nodes to 10% among ours: " + "; ".join(
-            f"{p} on {n}" for p, n in sorted(leanest.items(), key=lambda x: -x[1])) + ".")
+            f"{p} on {n}" for p, n in sorted(leanest.items(), key=lambda x: (-x[1], x[0]))) + ".")
     unsolved = {(r["vehicle"], r["turning_radius"], r["family"], r["problem"]) for r in records
                 if not math.isfinite(reference(r))}
     if unsolved:
