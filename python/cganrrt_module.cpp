@@ -212,12 +212,11 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
 
   std::unique_ptr<guided::RegionSource> weight_source;
   if (guidance) {
-    if (guided::guidance_of(request.planner) != guided::GuidanceKind::kNone) {
-      guided::SourceOptions two;
-      two.kind = guided::guidance_of(request.planner);
-      two.weight = core::Grid<float>(1, 1);
-      guided::check_one_source(two);  // throws: two guidance sources
-    }
+    // The region brought along, with the planner's own guidance: two sources are refused first.
+    guided::SourceOptions brought;
+    brought.kind = guided::guidance_of(request.planner);
+    brought.weight.emplace();
+    guided::check_one_source(brought);
     if (guidance->ndim() != 2 || guidance->shape(0) != map.grid.height() ||
         guidance->shape(1) != map.grid.width()) {
       throw core::InputError(
@@ -226,7 +225,6 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
           std::string(py::str(py::repr(py::tuple(py::cast(std::vector<py::ssize_t>(
               guidance->shape(), guidance->shape() + guidance->ndim())))))));
     }
-    guided::SourceOptions brought;
     brought.weight = core::Grid<float>(map.grid.width(), map.grid.height());
     std::copy(guidance->data(), guidance->data() + brought.weight->size(), brought.weight->data());
     weight_source = guided::make_region_source(brought);
