@@ -166,7 +166,6 @@ LatticeCorridor CarLattice::corridor(const Pose2& start, const Pose2& goal, doub
   }
   const double limit = out.best_cost * (1 + slack);
   for (std::size_t s = 0; s < from.size(); ++s) {
-    out.expanded += std::isfinite(from[s]) + std::isfinite(to[s]);
     if (!(static_cast<double>(from[s]) + to[s] <= limit)) continue;
     const std::size_t pixel = s / headings_;
     out.weight.cells()[pixel] = 1.0f;

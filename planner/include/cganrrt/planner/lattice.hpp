@@ -25,7 +25,6 @@ struct LatticeCorridor {
   int headings = 0;              // K
   std::vector<float> histogram;  // per pixel, K weights (pixel-major): the corridor's headings
   double best_cost = 0;          // the lattice's shortest start-to-goal path (px); +inf if none
-  std::size_t expanded = 0;      // states settled by both searches
 };
 
 class CarLattice {
