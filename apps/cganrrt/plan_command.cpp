@@ -2,22 +2,16 @@
 
 #include <spdlog/spdlog.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
-#include <functional>
 #include <memory>
 #include <numeric>
-#include <optional>
-#include <sstream>
 
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
-#include "cganrrt/core/map_io.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/guided/plan_request.hpp"
-#include "cganrrt/planner/optimum.hpp"
-#include "cganrrt/planner/tree_planner.hpp"
 #include "cli_checks.hpp"
 #include "model_options.hpp"
 #include "point_arg.hpp"
