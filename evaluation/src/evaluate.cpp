@@ -18,15 +18,9 @@ std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request) {
       request.guidance != guided::GuidanceKind::kCorridor) {
     throw core::InputError("guidance: expected cgan or corridor");
   }
-  guided::check_guidance(request.options);
-  if (request.limit < 0) {
-    throw core::InputError("limit: expected a number >= 0, got " + std::to_string(request.limit));
-  }
-  if (!(request.scale >= 0.25 && request.scale <= 16)) {
-    throw core::InputError("scale: expected a number in [0.25, 16], got " +
-                           std::to_string(request.scale));
-  }
-  if (request.rrt_iterations < 1) throw core::InputError("rrt_iterations: expected >= 1, got 0");
+  EvalRequest copy = request;
+  core::LimitChecker::check(copy);
+  guided::check_guidance(request.options);  // and the combinations the limits cannot say
   std::vector<datagen::DatasetEntry> entries =
       datagen::read_dataset(request.data, request.splits, request.limit);
   datagen::check_images(entries);

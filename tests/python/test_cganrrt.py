@@ -257,3 +257,5 @@ def test_evaluate_is_the_cli_eval(tmp_path):
         cganrrt.evaluate(str(data), guidance="oracle")
     with pytest.raises(ValueError, match="manifest.jsonl"):
         cganrrt.evaluate(str(tmp_path / "nothing"))
+    with pytest.raises(ValueError, match=r"limit: expected a number >= 0, got -1"):
+        cganrrt.evaluate(str(data), guidance="corridor", limit=-1)

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cganrrt/core/config.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/evaluation/region_scoring.hpp"
@@ -27,6 +28,20 @@ struct EvalRequest {
   double scale = 1.0;  // each map scaled by this first
   int grid_per_family = 0;
   std::function<void(std::size_t, std::size_t)> progress;
+
+  // The fields a caller sets, with their limits (checked by core::LimitChecker, as a plan
+  // request's are); the guidance options flat beside them.
+  template <class A>
+  void serialize(A& a) {
+    a.visit("data", data);
+    a.visit("splits", splits);
+    a.visit("limit", limit, core::at_least(0));
+    options.serialize(a);
+    a.visit("rrt_iterations", rrt_iterations, core::at_least(1));
+    a.visit("seed", seed);
+    a.visit("scale", scale, core::between(0.25, 16));
+    a.visit("grid_per_family", grid_per_family, core::at_least(0));
+  }
 };
 
 struct EvalReport {
