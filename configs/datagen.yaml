@@ -20,14 +20,21 @@ problem:
   min_distance: 100
   clearance: 5
   max_attempts: 200
+vehicle:
+  motions: [holonomic]
+  turning_radius_min: 8
+  turning_radius_max: 32
+  robot_radius: 2
 ground_truth:
   rrt_runs: 50
   step_size: 6
   goal_radius: 3
   max_iterations: 50000
+  goal_bias: 0
   stroke: 2
 render:
   disc_radius: 5
+  heading_length: 8
   png_compression: 1
 families:
   rectangles:

@@ -77,6 +77,25 @@ void draw_problem(RgbImage& image, Point2 start, Point2 goal, double disc_radius
   draw_disc(image, goal, disc_radius, colors::kGoal);
 }
 
+void draw_problem(RgbImage& image, Point2 start, double start_yaw, Point2 goal, double goal_yaw,
+                  double disc_radius, double heading_length) {
+  RgbImage strokes = image;
+  const double reach = disc_radius + heading_length;
+  const auto stroke = [&](Point2 at, double yaw, Rgb color) {
+    draw_polyline(strokes, {at, at + reach * Point2{std::cos(yaw), std::sin(yaw)}}, color, 2);
+  };
+  stroke(start, start_yaw, colors::kStartHeading);
+  stroke(goal, goal_yaw, colors::kGoalHeading);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const Rgb c = image.at(x, y);
+      const bool obstacle = c.r < 128 && c.g < 128 && c.b < 128;  // as occupancy_from_image
+      if (!obstacle) image.set(x, y, strokes.at(x, y));
+    }
+  }
+  draw_problem(image, start, goal, disc_radius);
+}
+
 ProblemDiscs problem_discs(const RgbImage& image) {
   double sx = 0, sy = 0, gx = 0, gy = 0;
   int ns = 0, ng = 0;

@@ -22,6 +22,7 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/render.hpp"
+#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::datagen {
@@ -35,6 +36,9 @@ double since(Clock::time_point t) {
 }
 
 constexpr int kMaxMapAttempts = 100;
+// A car problem whose first this many truth runs all fail is redrawn: a start or goal pose the
+// car cannot leave or reach (facing a wall closer than its turning circle) within the budget.
+constexpr int kCarProbeRuns = 3;
 
 template <class Splits>  // SplitsConfig, const or not
 auto& split_config(Splits& s, int split) {
@@ -62,7 +66,76 @@ std::string sample_file(std::size_t index, int split) {
   return std::string(kSplitNames[split]) + "/" + name;
 }
 
+planner::VehicleKind vehicle_named(const std::string& name) {
+  const auto v = core::parse_enum<planner::VehicleKind>(name);
+  CGANRRT_CHECK(v.has_value(), "unknown vehicle motion '" << name << "'");
+  return *v;
+}
+
+// This map's robot: a motion of `config.motions` and a turning radius in its range.
+planner::Vehicle draw_vehicle(const VehicleConfig& config, core::Rng& rng) {
+  planner::Vehicle v;
+  v.kind = vehicle_named(config.motions[rng.below(config.motions.size())]);
+  v.turning_radius = rng.uniform(config.turning_radius_min, config.turning_radius_max);
+  v.robot_radius = config.robot_radius;
+  return v;
+}
+
+// The ground truth's RRT paths for one problem (for a car, its paths at 1 px of arc), their
+// lengths appended to `lengths`. A car problem whose first kCarProbeRuns runs all fail gets
+// none: the caller redraws it.
+std::vector<core::Path> truth_paths(const core::OccupancyGrid& map, const planner::Problem& problem,
+                                    const planner::Vehicle& vehicle,
+                                    const GroundTruthConfig& config, std::uint64_t seed,
+                                    std::vector<double>& lengths) {
+  planner::PlannerConfig pc;
+  pc.connection = planner::Connection::kRrt;
+  pc.step_size = config.step_size;
+  pc.goal_radius = config.goal_radius;
+  planner::UniformSampler uniform(map);
+  planner::GoalBiasSampler biased(config.goal_bias, std::make_shared<planner::UniformSampler>(map));
+  planner::Sampler& sampler =
+      config.goal_bias > 0 ? static_cast<planner::Sampler&>(biased) : uniform;
+  const planner::Termination stop =
+      planner::first_solution() |
+      planner::iterations(static_cast<std::size_t>(config.max_iterations));
+  std::vector<core::Path> paths;
+  lengths.clear();
+  if (!vehicle.is_car()) {
+    planner::TreePlanner rrt(map, pc);
+    for (int r = 0; r < config.rrt_runs; ++r) {
+      core::Rng run_rng = core::Rng::for_stream(seed, static_cast<std::uint64_t>(r) + 1);
+      planner::PlanResult result = rrt.solve(problem, sampler, run_rng, stop);
+      if (result.status != planner::PlanStatus::kSolved) continue;
+      lengths.push_back(result.length);
+      paths.push_back(std::move(result.path));
+    }
+    return paths;
+  }
+  planner::CarPlanner car(map, vehicle, pc);
+  planner::UniformHeading headings;
+  const planner::Pose2 start{problem.start.x, problem.start.y, problem.start_yaw};
+  const planner::Pose2 goal{problem.goal.x, problem.goal.y, problem.goal_yaw};
+  for (int r = 0; r < config.rrt_runs; ++r) {
+    if (r == kCarProbeRuns && paths.empty()) return {};
+    core::Rng run_rng = core::Rng::for_stream(seed, static_cast<std::uint64_t>(r) + 1);
+    const planner::PlanResult result = car.solve(start, goal, sampler, headings, run_rng, stop);
+    if (result.status != planner::PlanStatus::kSolved) continue;
+    lengths.push_back(result.length);
+    core::Path dense;
+    for (const planner::DensePose& d : planner::dense_path(car.steering(), result, 1.0)) {
+      dense.push_back({d.pose.x, d.pose.y});
+    }
+    paths.push_back(std::move(dense));
+  }
+  return paths;
+}
+
 }  // namespace
+
+bool VehicleConfig::is_car() const {
+  return !(motions.size() == 1 && motions.front() == "holonomic");
+}
 
 void DatagenConfig::validate(const std::string& source) const {
   const auto fail = [&](const std::string& key, const std::string& message) {
@@ -93,6 +166,28 @@ void DatagenConfig::validate(const std::string& source) const {
   }
   if (problem.clearance * 4 >= size) fail("problem.clearance", "must be below a quarter of size");
   if (render.disc_radius * 4 >= size) fail("render.disc_radius", "must be below a quarter of size");
+  if (vehicle.motions.empty()) fail("vehicle.motions", "needs at least one motion");
+  for (const auto& name : vehicle.motions) {
+    if (!core::parse_enum<planner::VehicleKind>(name)) {
+      fail("vehicle.motions", "unknown motion '" + name + "'; expected one of " +
+                                  core::enum_choices<planner::VehicleKind>());
+    }
+    if (name == "holonomic" && vehicle.motions.size() > 1) {
+      fail("vehicle.motions", "holonomic (the point robot) cannot be mixed with cars");
+    }
+  }
+  if (vehicle.turning_radius_min > vehicle.turning_radius_max) {
+    fail("vehicle.turning_radius_min", "must be at most turning_radius_max");
+  }
+  if (vehicle.is_car() && vehicle.turning_radius_max * 2 > size) {
+    fail("vehicle.turning_radius_max",
+         "a car that turns no tighter than " + std::to_string(vehicle.turning_radius_max) +
+             " px cannot turn around on a " + std::to_string(size) + " px map; at most size / 2");
+  }
+  if (vehicle.is_car() && vehicle.robot_radius + 1 > problem.clearance) {
+    fail("vehicle.robot_radius",
+         "must be at most problem.clearance - 1, so that the footprint is free at start and goal");
+  }
   families.validate(size, source);
 }
 
@@ -132,6 +227,10 @@ void DatagenConfig::resize_to(int new_size) {
   ground_truth.goal_radius *= k;
   px(ground_truth.stroke);
   render.disc_radius *= k;
+  render.heading_length *= k;
+  vehicle.turning_radius_min *= k;
+  vehicle.turning_radius_max *= k;
+  vehicle.robot_radius *= k;
   size = new_size;
 }
 
@@ -165,46 +264,39 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
   core::Rng rng(s.seed);
   core::OccupancyGrid map;
   std::optional<SampledProblem> problem;
+  std::vector<core::Path> paths;
   for (s.map_attempts = 1; s.map_attempts <= kMaxMapAttempts; ++s.map_attempts) {
     t = Clock::now();
     map = generate_map(s.family, config.families, config.size, rng);
     if (times) times->map += since(t);
     t = Clock::now();
     problem = sample_problem(map, config.problem, rng);
+    if (problem && config.vehicle.is_car()) {
+      s.vehicle = draw_vehicle(config.vehicle, rng);
+      problem->problem.start_yaw = rng.uniform(0.0, 2 * M_PI);
+      problem->problem.goal_yaw = rng.uniform(0.0, 2 * M_PI);
+    }
     if (times) times->problem += since(t);
-    if (problem) break;
+    if (!problem) continue;
+    t = Clock::now();
+    paths =
+        truth_paths(map, problem->problem, s.vehicle, config.ground_truth, s.seed, s.rrt_lengths);
+    if (times) {
+      times->rrt += since(t);
+      times->rrt_runs += static_cast<std::size_t>(config.ground_truth.rrt_runs);
+    }
+    if (!paths.empty() || !config.vehicle.is_car()) break;
+    problem.reset();
   }
   if (!problem) {
     throw core::ConfigError("family " + std::string(core::enum_name(s.family)) + ": no map of " +
                             std::to_string(kMaxMapAttempts) +
                             " had a valid start and goal; lower problem.min_distance or "
-                            "problem.clearance, or thin the family's obstacles");
+                            "problem.clearance, or thin the family's obstacles" +
+                            (config.vehicle.is_car() ? ", or lower the turning radii" : ""));
   }
   s.problem = problem->problem;
   s.optimal_length = problem->optimum.length;
-
-  t = Clock::now();
-  planner::PlannerConfig pc;
-  pc.connection = planner::Connection::kRrt;
-  pc.step_size = config.ground_truth.step_size;
-  pc.goal_radius = config.ground_truth.goal_radius;
-  planner::TreePlanner rrt(map, pc);
-  planner::UniformSampler uniform(map);
-  const planner::Termination stop =
-      planner::first_solution() |
-      planner::iterations(static_cast<std::size_t>(config.ground_truth.max_iterations));
-  std::vector<core::Path> paths;
-  for (int r = 0; r < config.ground_truth.rrt_runs; ++r) {
-    core::Rng run_rng = core::Rng::for_stream(s.seed, static_cast<std::uint64_t>(r) + 1);
-    planner::PlanResult result = rrt.solve(s.problem, uniform, run_rng, stop);
-    if (result.status != planner::PlanStatus::kSolved) continue;
-    s.rrt_lengths.push_back(result.length);
-    paths.push_back(std::move(result.path));
-  }
-  if (times) {
-    times->rrt += since(t);
-    times->rrt_runs += static_cast<std::size_t>(config.ground_truth.rrt_runs);
-  }
 
   t = Clock::now();
   const core::RgbImage base = core::render_map(map);
@@ -214,7 +306,13 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
     core::draw_polyline(s.target, path, core::colors::kPath, config.ground_truth.stroke);
   }
   for (core::RgbImage* image : {&s.input, &s.target}) {
-    core::draw_problem(*image, s.problem.start, s.problem.goal, config.render.disc_radius);
+    if (s.vehicle.is_car()) {
+      core::draw_problem(*image, s.problem.start, s.problem.start_yaw, s.problem.goal,
+                         s.problem.goal_yaw, config.render.disc_radius,
+                         config.render.heading_length);
+    } else {
+      core::draw_problem(*image, s.problem.start, s.problem.goal, config.render.disc_radius);
+    }
   }
   if (times) times->render += since(t);
   return s;
@@ -232,6 +330,13 @@ std::string manifest_line(const Sample& s, std::size_t image_bytes) {
                       {"rrt_lengths", s.rrt_lengths},
                       {"map_attempts", s.map_attempts},
                       {"bytes", image_bytes}};
+  if (s.vehicle.is_car()) {
+    j["vehicle"] = {{"motion", std::string(core::enum_name(s.vehicle.kind))},
+                    {"turning_radius", s.vehicle.turning_radius},
+                    {"robot_radius", s.vehicle.robot_radius}};
+    j["start_yaw"] = s.problem.start_yaw * 180.0 / M_PI;
+    j["goal_yaw"] = s.problem.goal_yaw * 180.0 / M_PI;
+  }
   return j.dump();
 }
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/map_io.hpp"
@@ -41,6 +42,22 @@ DatasetEntry parse_manifest_entry(const std::string& line, const std::string& di
     e.problem = {point("start"), point("goal")};
     e.optimal_length = j.at("optimal_length").get<double>();
     if (j.contains("bytes")) e.bytes = j.at("bytes").get<std::int64_t>();
+    if (j.contains("vehicle")) {
+      const auto& v = j.at("vehicle");
+      const auto kind = core::parse_enum<planner::VehicleKind>(v.at("motion").get<std::string>());
+      if (!kind)
+        throw bad("vehicle.motion: expected one of " + core::enum_choices<planner::VehicleKind>());
+      e.vehicle.kind = *kind;
+      e.vehicle.turning_radius = v.at("turning_radius").get<double>();
+      e.vehicle.robot_radius = v.at("robot_radius").get<double>();
+      e.problem.start_yaw = j.at("start_yaw").get<double>() * M_PI / 180.0;
+      e.problem.goal_yaw = j.at("goal_yaw").get<double>() * M_PI / 180.0;
+      if (!(e.vehicle.turning_radius > 0) || !(e.vehicle.robot_radius >= 0) ||
+          !std::isfinite(e.vehicle.turning_radius) || !std::isfinite(e.vehicle.robot_radius) ||
+          !std::isfinite(e.problem.start_yaw) || !std::isfinite(e.problem.goal_yaw)) {
+        throw bad("vehicle radii and yaws must be finite, the turning radius > 0");
+      }
+    }
   } catch (const nlohmann::json::exception& ex) {
     throw bad(std::string("missing or wrong field: ") + ex.what());
   }

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "cganrrt/core/grid.hpp"
+#include "cganrrt/core/occupancy.hpp"
 #include "cganrrt/core/render.hpp"
 
 namespace cganrrt::core {
@@ -16,6 +19,33 @@ TEST(Render, MapColoursAndDisc) {
   EXPECT_EQ(image.at(8, 8), colors::kStart);
   EXPECT_EQ(image.at(10, 8), colors::kStart);
   EXPECT_EQ(image.at(13, 8), colors::kFree);
+}
+
+TEST(Render, HeadingStrokesPaintNoObstacleAndKeepTheDiscCentres) {
+  OccupancyGrid map(40, 40);
+  for (int y = 0; y < 40; ++y) map.set_occupied(20, y, true);  // a wall 6.5 px right of the start
+  const RgbImage base = render_map(map);
+  RgbImage image = base;
+  draw_problem(image, {14.5, 20.5}, 0.0, {30.5, 10.5}, M_PI / 2, 3.0, 8.0);
+  int stroke = 0;
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 40; ++x) {
+      if (map.occupied(x, y)) EXPECT_EQ(image.at(x, y), colors::kObstacle) << x << "," << y;
+      stroke += image.at(x, y) == colors::kStartHeading;
+    }
+  }
+  EXPECT_GT(stroke, 0);                               // the part between the disc and the wall
+  EXPECT_EQ(image.at(30, 18), colors::kGoalHeading);  // yaw 90 deg: toward +y, below the disc
+  // The discs read back exactly as without strokes.
+  RgbImage plain = base;
+  draw_problem(plain, {14.5, 20.5}, {30.5, 10.5}, 3.0);
+  const ProblemDiscs discs = problem_discs(image);
+  const ProblemDiscs expected = problem_discs(plain);
+  ASSERT_TRUE(discs.start && discs.goal && expected.start && expected.goal);
+  EXPECT_EQ(discs.start->x, expected.start->x);
+  EXPECT_EQ(discs.start->y, expected.start->y);
+  EXPECT_EQ(discs.goal->x, expected.goal->x);
+  EXPECT_EQ(discs.goal->y, expected.goal->y);
 }
 
 TEST(Render, PolylineCoversItsPixels) {

@@ -3,11 +3,16 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/map_io.hpp"
+#include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset.hpp"
+#include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/datagen/problem.hpp"
 #include "support/scratch_dir.hpp"
@@ -176,6 +181,112 @@ TEST_F(Dataset, RefusesADirectoryMadeWithAnotherConfig) {
 namespace cganrrt::datagen {
 namespace {
 
+DatagenConfig car_config() {
+  DatagenConfig c = small_config();
+  c.splits.train.maps = 3;
+  c.splits.val.maps = 1;
+  c.splits.test_seen.maps = 1;
+  c.splits.test_unseen.maps = 1;
+  c.vehicle.motions = {"dubins", "reeds-shepp"};
+  c.vehicle.turning_radius_min = 6;
+  c.vehicle.turning_radius_max = 16;
+  c.ground_truth.rrt_runs = 4;
+  c.ground_truth.max_iterations = 8000;
+  c.ground_truth.goal_bias = 0.05;
+  return c;
+}
+
+// The mean offset from `centre` of the pixels of `color` in the left `side` columns of `image`.
+core::Point2 mean_offset(const core::RgbImage& image, int side, core::Rgb color,
+                         core::Point2 centre) {
+  core::Point2 sum{0, 0};
+  int n = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < side; ++x) {
+      if (!(image.at(x, y) == color)) continue;
+      sum = sum + core::Point2{x + 0.5 - centre.x, y + 0.5 - centre.y};
+      ++n;
+    }
+  }
+  return n == 0 ? core::Point2{0, 0} : (1.0 / n) * sum;
+}
+
+TEST(CarDataset, PosesHeadingsVehicleAndCarPaths) {
+  testing::ScratchDir scratch("cganrrt_car_dataset");
+  const DatagenConfig config = car_config();
+  RunOptions o;
+  o.out = scratch.path("car");
+  o.threads = 2;
+  ASSERT_TRUE(run_datagen(config, o).complete);
+  const std::vector<DatasetEntry> entries =
+      read_dataset(o.out, {"train", "val", "test_seen", "test_unseen"}, 0);
+  ASSERT_EQ(entries.size(), 6u);
+  std::set<planner::VehicleKind> motions;
+  for (const DatasetEntry& e : entries) {
+    SCOPED_TRACE(e.file);
+    ASSERT_TRUE(e.vehicle.is_car());
+    motions.insert(e.vehicle.kind);
+    EXPECT_GE(e.vehicle.turning_radius, 6);
+    EXPECT_LE(e.vehicle.turning_radius, 16);
+    EXPECT_EQ(e.vehicle.robot_radius, config.vehicle.robot_radius);
+    const core::RgbImage image = core::load_rgb_image(e.file);
+    const int side = image.height;
+    // The discs still read back as the start and goal ...
+    const core::RgbImage input = load_sample(e).input;
+    const core::ProblemDiscs discs = core::problem_discs(input);
+    ASSERT_TRUE(discs.start && discs.goal);
+    EXPECT_LT(core::distance(*discs.start, e.problem.start), 0.5);
+    EXPECT_LT(core::distance(*discs.goal, e.problem.goal), 0.5);
+    // ... and each heading stroke points along its yaw.
+    const auto along = [&](core::Rgb color, core::Point2 at, double yaw) {
+      const core::Point2 d = mean_offset(image, side, color, at);
+      return (d.x * std::cos(yaw) + d.y * std::sin(yaw)) / std::max(1e-9, std::hypot(d.x, d.y));
+    };
+    EXPECT_GT(along(core::colors::kStartHeading, e.problem.start, e.problem.start_yaw), 0.95);
+    EXPECT_GT(along(core::colors::kGoalHeading, e.problem.goal, e.problem.goal_yaw), 0.95);
+    // The map read back from the input is the map: strokes paint no obstacle.
+    EXPECT_EQ(load_sample(e).map.to_grid().cells(),
+              core::occupancy_from_image(load_sample(e).target).to_grid().cells());
+  }
+  EXPECT_EQ(motions.size(), 2u) << "both motions are drawn";
+  // Every truth run is a car path: no shorter than the point robot's optimum.
+  std::ifstream manifest(o.out + "/manifest.jsonl");
+  std::string line;
+  while (std::getline(manifest, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    ASSERT_FALSE(j.at("rrt_lengths").empty()) << line;
+    for (const double length : j.at("rrt_lengths")) {
+      EXPECT_GE(length, j.at("optimal_length").get<double>() - 1e-6) << line;
+    }
+  }
+}
+
+TEST(CarDataset, ImpossibleVehiclesFailNamingTheKey) {
+  const auto message = [](const DatagenConfig& c) {
+    try {
+      c.validate("car.yaml");
+    } catch (const core::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  DatagenConfig c = car_config();
+  c.vehicle.motions = {"holonomic", "dubins"};
+  EXPECT_NE(message(c).find("vehicle.motions"), std::string::npos) << message(c);
+  c.vehicle.motions = {"tank"};
+  EXPECT_NE(message(c).find("unknown motion 'tank'"), std::string::npos) << message(c);
+  c = car_config();
+  c.vehicle.turning_radius_min = 20;
+  EXPECT_NE(message(c).find("vehicle.turning_radius_min"), std::string::npos) << message(c);
+  c = car_config();
+  c.vehicle.turning_radius_max = 100;
+  EXPECT_NE(message(c).find("vehicle.turning_radius_max"), std::string::npos) << message(c);
+  c = car_config();
+  c.vehicle.robot_radius = 5;
+  EXPECT_NE(message(c).find("vehicle.robot_radius"), std::string::npos) << message(c);
+  EXPECT_EQ(message(car_config()), "no error");
+}
+
 TEST(DatagenResize, ScalesEveryLengthAndKeepsCounts) {
   DatagenConfig c;  // the paper preset at 256 px
   DatagenConfig big = c;
@@ -192,6 +303,9 @@ TEST(DatagenResize, ScalesEveryLengthAndKeepsCounts) {
   EXPECT_EQ(big.problem.clearance, 4 * c.problem.clearance);
   EXPECT_DOUBLE_EQ(big.ground_truth.step_size, 4 * c.ground_truth.step_size);
   EXPECT_DOUBLE_EQ(big.render.disc_radius, 4 * c.render.disc_radius);
+  EXPECT_DOUBLE_EQ(big.render.heading_length, 4 * c.render.heading_length);
+  EXPECT_DOUBLE_EQ(big.vehicle.turning_radius_max, 4 * c.vehicle.turning_radius_max);
+  EXPECT_DOUBLE_EQ(big.vehicle.robot_radius, 4 * c.vehicle.robot_radius);
   big.validate("resized");
   // Every family makes a 1024 px map with a solvable problem.
   for (const auto& [family, name] : enum_names(Family{})) {

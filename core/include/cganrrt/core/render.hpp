@@ -18,6 +18,9 @@ inline constexpr Rgb kFree{255, 255, 255};
 inline constexpr Rgb kObstacle{0, 0, 0};
 inline constexpr Rgb kStart{255, 0, 0};
 inline constexpr Rgb kGoal{0, 0, 255};
+// A car's start and goal headings (draw_problem with yaws): neither an obstacle nor a disc colour.
+inline constexpr Rgb kStartHeading{255, 160, 0};
+inline constexpr Rgb kGoalHeading{0, 170, 255};
 inline constexpr Rgb kPath{0, 255, 0};
 inline constexpr Rgb kRegion{173, 255, 47};   // green-yellow: predicted region
 inline constexpr Rgb kOptimal{186, 85, 211};  // medium orchid: optimal or planned path
@@ -41,6 +44,13 @@ void overlay_mask(RgbImage& image, const Grid<float>& weight, Rgb color, float t
 
 // The start (red) and goal (blue) discs a dataset input and the generator's input carry.
 void draw_problem(RgbImage& image, Point2 start, Point2 goal, double disc_radius);
+// A car's problem: the same discs over heading strokes, a line 2 px wide from each disc's centre
+// along its yaw (radians from +x toward +y) to `heading_length` px beyond the rim, in
+// colors::kStartHeading and colors::kGoalHeading. The discs cover the strokes' inner part, so
+// their centroids stay the centres, and a stroke paints no obstacle pixel, so the image still
+// reads back as the same map.
+void draw_problem(RgbImage& image, Point2 start, double start_yaw, Point2 goal, double goal_yaw,
+                  double disc_radius, double heading_length);
 // Start and goal read back from such an image: the centroids of its pure colors::kStart and
 // colors::kGoal pixels (each pixel counted at its centre); empty where a colour is absent.
 struct ProblemDiscs {

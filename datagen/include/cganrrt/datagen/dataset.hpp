@@ -11,6 +11,7 @@
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/datagen/problem.hpp"
+#include "cganrrt/planner/car_planner.hpp"
 
 namespace cganrrt::datagen {
 
@@ -20,25 +21,53 @@ struct GroundTruthConfig {
   double step_size = 6.0;
   double goal_radius = 3.0;
   int max_iterations = 50000;  // per RRT run; a run that does not connect is left out
-  int stroke = 2;              // green path width in pixels
+  // Share of samples that are the goal itself until a run connects (planner::GoalBiasSampler):
+  // the paper's RRT has none; a car, which must reach the goal's heading too, connects in about
+  // half the iterations with 0.05.
+  double goal_bias = 0.0;
+  int stroke = 2;  // green path width in pixels
   template <class A>
   void serialize(A& a) {
     a.visit("rrt_runs", rrt_runs, core::between(1, 10000));
     a.visit("step_size", step_size, core::positive());
     a.visit("goal_radius", goal_radius, core::non_negative());
     a.visit("max_iterations", max_iterations, core::positive());
+    a.visit("goal_bias", goal_bias, core::between(0, 0.99));
     a.visit("stroke", stroke, core::between(1, 32));
   }
 };
 
 struct RenderConfig {
   double disc_radius = 5.0;  // start (red) and goal (blue) discs
-  int png_compression = 1;   // 0-9; the pixels are the same at every level
+  // Cars: the heading stroke's length beyond the disc's rim (core::draw_headings).
+  double heading_length = 8.0;
+  int png_compression = 1;  // 0-9; the pixels are the same at every level
   template <class A>
   void serialize(A& a) {
     a.visit("disc_radius", disc_radius, core::positive());
+    a.visit("heading_length", heading_length, core::positive());
     a.visit("png_compression", png_compression, core::between(0, 9));
   }
+};
+
+// The robot whose paths the ground truth draws: the paper's point robot ("holonomic"), or cars.
+// For cars each map draws its motion from `motions` and its turning radius uniformly from
+// [turning_radius_min, turning_radius_max], so that one dataset teaches one model every car it
+// serves; start and goal get uniform random headings, and the truth's RRT runs are the car's own
+// (planner::CarPlanner, forward only or with reverse).
+struct VehicleConfig {
+  std::vector<std::string> motions{"holonomic"};  // names of planner::VehicleKind
+  double turning_radius_min = 8.0;                // px
+  double turning_radius_max = 32.0;
+  double robot_radius = 2.0;  // px: the disc footprint
+  template <class A>
+  void serialize(A& a) {
+    a.visit("motions", motions);
+    a.visit("turning_radius_min", turning_radius_min, core::positive());
+    a.visit("turning_radius_max", turning_radius_max, core::positive());
+    a.visit("robot_radius", robot_radius, core::non_negative());
+  }
+  bool is_car() const;
 };
 
 struct SplitConfig {
@@ -70,6 +99,7 @@ struct DatagenConfig {
   std::uint64_t seed = 1;
   SplitsConfig splits;
   ProblemConfig problem;
+  VehicleConfig vehicle;
   GroundTruthConfig ground_truth;
   RenderConfig render;
   FamiliesConfig families;
@@ -79,6 +109,7 @@ struct DatagenConfig {
     a.visit("seed", seed);
     a.visit("splits", splits);
     a.visit("problem", problem);
+    a.visit("vehicle", vehicle);
     a.visit("ground_truth", ground_truth);
     a.visit("render", render);
     a.visit("families", families);
@@ -89,7 +120,8 @@ struct DatagenConfig {
   void scale_to(int train_maps);
   // --size S: maps of S px a side with every length scaled by S / size (the families' sides,
   // thicknesses, gaps and radii, the problem's distance and clearance, the ground truth's RRT step,
-  // goal radius and stroke, the discs); counts stay, so an S px map is the same layout at a finer
+  // goal radius and stroke, the discs and heading strokes, the turning radii and the footprint);
+  // counts stay, so an S px map is the same layout at a finer
   // resolution.
   void resize_to(int new_size);
 };
@@ -102,13 +134,16 @@ struct Sample {
   std::size_t index = 0;
   int split = 0;  // index into kSplitNames
   Family family = Family::kRectangles;
-  std::uint64_t seed = 0;  // seed of this sample's random stream
-  planner::Problem problem;
+  std::uint64_t seed = 0;    // seed of this sample's random stream
+  planner::Problem problem;  // with headings for a car
+  planner::Vehicle vehicle;  // this map's robot (VehicleConfig)
+  // The exact 2-D optimum: the point robot's shortest path, a lower bound of a car's.
   double optimal_length = 0.0;
   std::vector<double> rrt_lengths;  // one per RRT run that connected
-  int map_attempts = 1;             // maps drawn until one had a valid problem
-  core::RgbImage input;             // map + start + goal
-  core::RgbImage target;            // map + green paths + start + goal
+  // Maps drawn until one had a valid problem (for a car, one that its first RRT runs solved).
+  int map_attempts = 1;
+  core::RgbImage input;   // map + start + goal
+  core::RgbImage target;  // map + green paths + start + goal
 };
 
 // Which split and position within it a global index falls in.
@@ -123,7 +158,7 @@ SplitSlot split_of(const DatagenConfig& config, std::size_t index);
 struct StageTimes {
   double map = 0.0;      // map generation
   double problem = 0.0;  // start/goal draws and the exact optimum (oracle)
-  double rrt = 0.0;      // ground-truth RRT runs
+  double rrt = 0.0;      // ground-truth RRT runs, those of refused car problems included
   double render = 0.0;   // drawing
   std::size_t rrt_runs = 0;
   void add(const StageTimes& o) {

@@ -7,6 +7,7 @@
 
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 
@@ -17,8 +18,10 @@ struct DatasetEntry {
   std::size_t index = 0;
   std::string split;
   std::string family;
-  std::string file;  // absolute or relative to the working directory
-  planner::Problem problem;
+  std::string file;          // absolute or relative to the working directory
+  planner::Problem problem;  // with headings (radians) for a car
+  planner::Vehicle vehicle;  // the point robot unless the line names a car
+  // The exact 2-D optimum: the point robot's shortest path, for a car a lower bound of its own.
   double optimal_length = 0.0;
   std::int64_t bytes = -1;  // size of the image file; -1 for datasets made before it was recorded
 };

@@ -96,7 +96,7 @@ struct DensePose {
 // times the heading change it makes (headings change only on arcs). The nodes are indexed by
 // position within heading bins, so a query visits only the bins whose heading bound can still be
 // within the radius. The node a sample extends from is the one with the shortest curve to it
-// among its Euclidean neighbours (at least kNearestCandidates of them when the tree has them):
+// among its kNearestCandidates nearest nodes in the plane (all of them in a smaller tree):
 // an exact nearest would scan most of the tree for a car with a wide turning circle, whose curves
 // to a sample of another heading are long. The RRT* neighbourhood has the radius
 // min(gamma (log n / n)^(1/3), 2 step_size) in arc length, gamma from Karaman and Frazzoli for
