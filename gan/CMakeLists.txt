@@ -20,6 +20,7 @@ add_library(cganrrt_gan
   src/threads.cpp
   src/torchscript.cpp
   src/trainer.cpp
+  src/training_images.cpp
 )
 cganrrt_module(cganrrt_gan gan)
 target_link_libraries(cganrrt_gan PUBLIC cganrrt::gan_metrics ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)

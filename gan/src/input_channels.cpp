@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+
+#include "cganrrt/core/error.hpp"
 
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/gan/targets.hpp"
@@ -61,6 +64,44 @@ std::vector<core::Grid<float>> extra_input_channels(const core::RgbImage& input,
     out.push_back(std::move(cx));
     out.push_back(std::move(cy));
   }
+  return out;
+}
+
+void check_vehicle(const VehicleInputs& model, const VehicleCondition& car,
+                   const std::string& source) {
+  std::ostringstream asked;
+  asked << car.motion << " car of turning radius " << car.turning_radius << " px";
+  if (!model.car()) {
+    throw core::InputError(source + ": a point-robot model cannot guide a " + asked.str() +
+                           "; use a car model");
+  }
+  const bool motion_ok =
+      std::find(model.motions.begin(), model.motions.end(), car.motion) != model.motions.end();
+  const double lo = model.turning_radius_min;
+  const double hi = model.turning_radius_max;
+  if (!motion_ok || !(car.turning_radius >= lo * (1 - 1e-9)) ||
+      !(car.turning_radius <= hi * (1 + 1e-9))) {
+    std::ostringstream serves;
+    for (std::size_t i = 0; i < model.motions.size(); ++i) {
+      serves << (i ? " and " : "") << model.motions[i];
+    }
+    serves << " cars of turning radius " << lo << "-" << hi << " px (model pixels)";
+    throw core::InputError(source + ": the model serves " + serves.str() + ", not a " +
+                           asked.str());
+  }
+}
+
+std::vector<core::Grid<float>> vehicle_planes(const VehicleInputs& model,
+                                              const VehicleCondition& car, int width, int height,
+                                              const std::string& source) {
+  check_vehicle(model, car, source);
+  const double span = model.turning_radius_max - model.turning_radius_min;
+  const double radius =
+      span > 0 ? 2.0 * (car.turning_radius - model.turning_radius_min) / span - 1.0 : 0.0;
+  const float motion = car.motion == "reeds-shepp" ? 1.0f : -1.0f;
+  std::vector<core::Grid<float>> out;
+  out.emplace_back(width, height, static_cast<float>(std::clamp(radius, -1.0, 1.0)));
+  out.emplace_back(width, height, motion);
   return out;
 }
 

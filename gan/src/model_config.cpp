@@ -22,6 +22,14 @@ void ModelConfig::validate(const std::string& source) const {
   }
   if (levels < 5) fail("levels", "must be at least 5 (three dropout blocks plus ends)");
   if ((image_size >> d_layers) < 4) fail("d_layers", "leaves the discriminator under 4 px");
+  for (const std::string& m : vehicle.motions) {
+    if (m != "dubins" && m != "reeds-shepp") {
+      fail("vehicle.motions", "unknown car motion '" + m + "'; expected dubins or reeds-shepp");
+    }
+  }
+  if (vehicle.turning_radius_min > vehicle.turning_radius_max) {
+    fail("vehicle.turning_radius_min", "must be at most turning_radius_max");
+  }
 }
 
 namespace {

@@ -192,7 +192,8 @@ void Predictor::set_threads(int n) {
 
 namespace {
 // The generator's input for `input`, checked against the model's size.
-torch::Tensor checked_input(const core::RgbImage& input, const ModelConfig& config) {
+torch::Tensor checked_input(const core::RgbImage& input, const ModelConfig& config,
+                            const VehicleCondition* car) {
   const int size = config.image_size;
   if (input.width < size || input.height < size || input.width % size != 0 ||
       input.height % size != 0) {
@@ -201,19 +202,20 @@ torch::Tensor checked_input(const core::RgbImage& input, const ModelConfig& conf
                            ", for a fully convolutional pass), got " + std::to_string(input.width) +
                            "x" + std::to_string(input.height));
   }
-  return model_input(input, config, "the model input");
+  return model_input(input, config, "the model input", car);
 }
 }  // namespace
 
-core::RgbImage Predictor::predict(const core::RgbImage& input) {
-  return output_image(input, impl_->forward(checked_input(input, impl_->config)), impl_->config);
+core::RgbImage Predictor::predict(const core::RgbImage& input, const VehicleCondition* car) {
+  return output_image(input, impl_->forward(checked_input(input, impl_->config, car)),
+                      impl_->config);
 }
 
-core::Grid<float> Predictor::probability(const core::RgbImage& input) {
+core::Grid<float> Predictor::probability(const core::RgbImage& input, const VehicleCondition* car) {
   if (impl_->config.head != HeadKind::kProbability) {
     throw core::InputError("an rgb-head generator draws its region green; it has no probability");
   }
-  return to_probability(impl_->forward(checked_input(input, impl_->config)));
+  return to_probability(impl_->forward(checked_input(input, impl_->config, car)));
 }
 
 }  // namespace cganrrt::gan

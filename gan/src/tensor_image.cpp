@@ -3,6 +3,7 @@
 #include <cstring>
 #include <vector>
 
+#include "cganrrt/core/error.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/gan/input_channels.hpp"
 #include "cganrrt/gan/metrics.hpp"
@@ -25,11 +26,21 @@ core::RgbImage to_image(const torch::Tensor& t) {
 }
 
 torch::Tensor model_input(const core::RgbImage& image, const ModelConfig& config,
-                          const std::string& source) {
+                          const std::string& source, const VehicleCondition* car) {
   torch::Tensor rgb = to_tensor(image);
   if (config.in_channels() == 3) return rgb;
   std::vector<torch::Tensor> channels{rgb};
-  for (core::Grid<float>& c : extra_input_channels(image, config, source)) {
+  std::vector<core::Grid<float>> extra = extra_input_channels(image, config, source);
+  if (config.vehicle.car()) {
+    if (car == nullptr) {
+      throw core::InputError(source + ": a car model needs the car it is asked about");
+    }
+    for (core::Grid<float>& c :
+         vehicle_planes(config.vehicle, *car, image.width, image.height, source)) {
+      extra.push_back(std::move(c));
+    }
+  }
+  for (core::Grid<float>& c : extra) {
     channels.push_back(
         torch::from_blob(c.cells().data(), {1, 1, image.height, image.width}, torch::kFloat32)
             .clone());

@@ -15,9 +15,10 @@ torch::Tensor to_tensor(const core::RgbImage& image);
 core::RgbImage to_image(const torch::Tensor& chw_or_nchw);
 
 // The generator's input for an RGB input image: 1 x config.in_channels() x H x W, the RGB
-// channels then gan::extra_input_channels. `source` names the image in errors.
+// channels, then gan::extra_input_channels, then for a car model gan::vehicle_planes of `car`
+// (required there, ignored by a point-robot model). `source` names the image in errors.
 torch::Tensor model_input(const core::RgbImage& image, const ModelConfig& config,
-                          const std::string& source);
+                          const std::string& source, const VehicleCondition* car = nullptr);
 
 // The first channel of a probability-head output (1 x 1 x H x W or 1 x H x W) as an H x W grid.
 core::Grid<float> to_probability(const torch::Tensor& output);

@@ -24,6 +24,7 @@
 #include "communicator.hpp"
 #include "tensor_image.hpp"
 #include "threads.hpp"
+#include "training_images.hpp"
 
 namespace cganrrt::gan {
 namespace fs = std::filesystem;
@@ -35,16 +36,6 @@ double lr_factor(int epoch_index, int epochs, int epochs_decay) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::vector<std::string> list_images(const fs::path& dir) {
-  std::vector<std::string> files;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.is_regular_file() && e.path().extension() == ".png") files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 struct Pair {
   torch::Tensor input;   // ModelConfig::in_channels() x S x S
@@ -69,8 +60,9 @@ struct Symmetry {
 // One pix2pix "aligned" image: input and target side by side; with train.target focal, the
 // target is the input's focal corridor instead (gan::focal_target). The input's extra channels
 // (model.input_*) are computed after the symmetry, so that the coordinates stay coordinates.
-Pair load_pair(const std::string& file, const ModelConfig& model, const TrainConfig& train,
+Pair load_pair(const TrainingImage& from, const ModelConfig& model, const TrainConfig& train,
                Symmetry sym = {}) {
+  const std::string& file = from.file;
   const int size = model.image_size;
   const core::RgbImage image = core::load_rgb_image(file);
   if (image.width != 2 * size || image.height != size) {
@@ -88,7 +80,9 @@ Pair load_pair(const std::string& file, const ModelConfig& model, const TrainCon
   if (sym.flip_h) p = {p.input.flip({2}), p.target.flip({2})};
   if (sym.flip_v) p = {p.input.flip({1}), p.target.flip({1})};
   if (sym.transpose) p = {p.input.transpose(1, 2), p.target.transpose(1, 2)};
-  if (model.in_channels() > 3) p.input = model_input(to_image(p.input), model, file)[0];
+  if (model.in_channels() > 3) {
+    p.input = model_input(to_image(p.input), model, file, from.car ? &*from.car : nullptr)[0];
+  }
   if (model.head == HeadKind::kProbability) p.target = green_probability(p.target);
   return {p.input.contiguous(), p.target.contiguous()};
 }
@@ -100,7 +94,7 @@ struct Batch {
 
 class Loader {
  public:
-  Loader(std::vector<std::string> files, const ModelConfig& model, const TrainConfig& train)
+  Loader(std::vector<TrainingImage> files, const ModelConfig& model, const TrainConfig& train)
       : files_(std::move(files)), model_(model), train_(train) {}
   std::size_t size() const { return files_.size(); }
   // Samples per step and rank: accumulate micro-batches of batch_size.
@@ -171,7 +165,7 @@ class Loader {
   }
 
  private:
-  std::vector<std::string> files_;
+  std::vector<TrainingImage> files_;
   ModelConfig model_;
   TrainConfig train_;
 };
@@ -502,14 +496,15 @@ class Run {
       load_weights(options_.init_from);
     }
     const fs::path data(t.data);
-    std::vector<std::string> train_files = list_images(data / "train");
+    std::vector<TrainingImage> train_files = training_images(data, "train", config_.model.vehicle);
     if (train_files.empty()) {
       throw core::InputError((data / "train").string() +
                              ": no training images; make a dataset with cganrrt datagen --out " +
                              t.data);
     }
     for (const std::string& extra : t.extra_train) {
-      const std::vector<std::string> more = list_images(fs::path(extra) / "train");
+      const std::vector<TrainingImage> more =
+          training_images(extra, "train", config_.model.vehicle);
       if (more.empty()) {
         throw core::InputError(options_.source + ": train.extra_train: " + extra +
                                "/train holds no training images");
@@ -521,7 +516,7 @@ class Run {
         train_files.size() > static_cast<std::size_t>(t.max_train_samples)) {
       train_files.resize(static_cast<std::size_t>(t.max_train_samples));
     }
-    std::vector<std::string> val_files = list_images(data / "val");
+    std::vector<TrainingImage> val_files = training_images(data, "val", config_.model.vehicle);
     if (val_files.size() > static_cast<std::size_t>(t.val_samples)) {
       val_files.resize(static_cast<std::size_t>(t.val_samples));
     }
@@ -719,7 +714,7 @@ class Run {
     pos.sum_l1 += l.g_l1;
   }
 
-  void validate(const std::vector<std::string>& files, EpochStats& e) {
+  void validate(const std::vector<TrainingImage>& files, EpochStats& e) {
     if (files.empty()) return;
     torch::NoGradGuard no_grad;
     g_->eval();  // dropout and batch statistics as configured for inference

@@ -1,9 +1,12 @@
 // The LibTorch half of the guided library: built only with CGANRRT_WITH_TORCH (otherwise
 // cgan_source_unavailable.cpp stands in).
 #include <chrono>
+#include <sstream>
 
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/render.hpp"
+#include "cganrrt/gan/input_channels.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
@@ -32,6 +35,10 @@ void check_threshold(const std::string& path, const gan::ModelConfig& config, do
 struct CganSource::Impl {
   gan::Predictor predictor;
   CganOptions options;
+  planner::Vehicle vehicle;
+  // A car model's car in model pixels for the prediction under way (set by view_input).
+  std::optional<gan::VehicleCondition> car;
+  const gan::VehicleCondition* car_input() const { return car ? &*car : nullptr; }
 
   bool probability_head() const { return predictor.config().head == gan::HeadKind::kProbability; }
 
@@ -90,7 +97,9 @@ struct CganSource::Impl {
 
   core::Grid<float> mean_probability(const core::RgbImage& input) {
     const int k = options.samples;
-    const auto pass = [this](const core::RgbImage& in) { return predictor.probability(in); };
+    const auto pass = [this](const core::RgbImage& in) {
+      return predictor.probability(in, car_input());
+    };
     core::Grid<float> mean = sample<core::Grid<float>>(input, 0, pass);
     for (int i = 1; i < k; ++i) {
       const core::Grid<float> p = sample<core::Grid<float>>(input, symmetry(i), pass);
@@ -117,7 +126,9 @@ struct CganSource::Impl {
   // drawn on the first output).
   std::pair<core::Grid<float>, core::RgbImage> union_region(const core::RgbImage& input) {
     const int k = options.samples;
-    const auto pass = [this](const core::RgbImage& in) { return predictor.predict(in); };
+    const auto pass = [this](const core::RgbImage& in) {
+      return predictor.predict(in, car_input());
+    };
     core::RgbImage output = run<core::RgbImage>(input, pass);
     core::Grid<float> share(input.width, input.height, 0.0f);
     const auto add = [&](const core::RgbImage& out, bool paint) {
@@ -138,10 +149,20 @@ struct CganSource::Impl {
   }
 };
 
-CganSource::CganSource(const CganOptions& options)
-    : path_(options.model.empty() ? default_model_path() : options.model) {
+CganSource::CganSource(const CganOptions& options, const planner::Vehicle& vehicle)
+    : path_(options.model.empty() ? default_model_path(vehicle.is_car()) : options.model) {
   CGANRRT_CHECK(options.samples >= 1, "samples must be at least 1, got " << options.samples);
-  impl_ = std::make_unique<Impl>(Impl{gan::Predictor::load(path_, options.device), options});
+  impl_ = std::make_unique<Impl>(
+      Impl{gan::Predictor::load(path_, options.device), options, vehicle, std::nullopt});
+  const gan::VehicleInputs& serves = impl_->predictor.config().vehicle;
+  if (serves.car() && !vehicle.is_car()) {
+    std::ostringstream out;
+    out << path_ << ": a car model (turning radius " << serves.turning_radius_min << "-"
+        << serves.turning_radius_max
+        << " model px) guides only cars; plan with --vehicle dubins or reeds-shepp, or use a "
+           "point-robot model";
+    throw core::InputError(out.str());
+  }
   impl_->predictor.set_inference_modes(options.dropout, options.batch_stats);
   if (options.threshold) {
     check_threshold(path_, impl_->predictor.config(), *options.threshold);
@@ -175,7 +196,19 @@ core::RgbImage CganSource::view_input(const core::OccupancyGrid& map,
   }
   core::RgbImage input =
       core::render_map(view.identity() ? map : reduce_map(map, view, impl_->options.reduction));
-  core::draw_problem(input, view.to_view(problem.start), view.to_view(problem.goal), disc_radius());
+  const gan::VehicleInputs& serves = impl_->predictor.config().vehicle;
+  if (!serves.car()) {
+    core::draw_problem(input, view.to_view(problem.start), view.to_view(problem.goal),
+                       disc_radius());
+    return input;
+  }
+  const planner::Vehicle& v = impl_->vehicle;
+  impl_->car =
+      gan::VehicleCondition{std::string(core::enum_name(v.kind)), v.turning_radius / view.scale};
+  gan::check_vehicle(serves, *impl_->car, path_);
+  core::draw_problem(input, view.to_view(problem.start), problem.start_yaw,
+                     view.to_view(problem.goal), problem.goal_yaw, disc_radius(),
+                     serves.heading_length);
   return input;
 }
 

@@ -7,7 +7,7 @@ namespace cganrrt::guided {
 
 struct CganSource::Impl {};
 
-CganSource::CganSource(const CganOptions&) {
+CganSource::CganSource(const CganOptions&, const planner::Vehicle&) {
   throw core::InputError(
       "this cganrrt was built without LibTorch (-DCGANRRT_WITH_TORCH=OFF); the cgan planners need "
       "it");

@@ -13,9 +13,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Where the bundled model sits below a prefix, in the build tree (CMake copies it there) and in an
-// installed tree alike.
+// Where the bundled models sit below a prefix, in the build tree (CMake copies them there) and in
+// an installed tree alike: the point robot's and the cars'.
 constexpr const char* kBundledModel = "share/cganrrt/models/default/gen.pt";
+constexpr const char* kBundledCarModel = "share/cganrrt/models/car/gen.pt";
 // How many directories above the binary's own the prefix may be: <prefix>/lib, <prefix>/bin,
 // <build>/guided, <prefix>/lib/python3/dist-packages.
 constexpr int kLevelsUp = 3;
@@ -34,20 +35,22 @@ fs::path binary_directory() {
 
 }  // namespace
 
-std::string default_model_path() {
-  if (const char* env = std::getenv("CGANRRT_MODEL"); env != nullptr && *env != 0) return env;
+std::string default_model_path(bool car) {
+  const char* variable = car ? "CGANRRT_CAR_MODEL" : "CGANRRT_MODEL";
+  if (const char* env = std::getenv(variable); env != nullptr && *env != 0) return env;
+  const char* bundled = car ? kBundledCarModel : kBundledModel;
   const fs::path start = binary_directory();
   fs::path dir = start;
   for (int level = 0; level <= kLevelsUp && !dir.empty(); ++level, dir = dir.parent_path()) {
-    const fs::path candidate = dir / kBundledModel;
+    const fs::path candidate = dir / bundled;
     std::error_code ec;
     if (fs::is_regular_file(candidate, ec)) return candidate.string();
     if (dir == dir.root_path()) break;
   }
-  throw core::InputError("no model named and the bundled model (" + std::string(kBundledModel) +
-                         ") is not in " + (start.empty() ? "?" : start.string()) + " or the " +
-                         std::to_string(kLevelsUp) +
-                         " directories above it; pass --model FILE or set CGANRRT_MODEL");
+  throw core::InputError(
+      std::string("no model named and the bundled ") + (car ? "car " : "") + "model (" + bundled +
+      ") is not in " + (start.empty() ? "?" : start.string()) + " or the " +
+      std::to_string(kLevelsUp) + " directories above it; pass --model FILE or set " + variable);
 }
 
 }  // namespace cganrrt::guided

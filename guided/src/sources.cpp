@@ -19,7 +19,7 @@ std::unique_ptr<RegionSource> make_region_source(const SourceOptions& o) {
   check_one_source(o);
   switch (o.kind) {
     case GuidanceKind::kCgan:
-      return std::make_unique<CganSource>(o.cgan);
+      return std::make_unique<CganSource>(o.cgan, o.vehicle);
     case GuidanceKind::kCorridor:
       return std::make_unique<CorridorSource>(o.corridor);
     case GuidanceKind::kCorridorSe2: {

@@ -1,6 +1,7 @@
 #include "cganrrt/planner/steering.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -79,10 +80,15 @@ Pose2 integrate(const Curve& c) {
   return p;
 }
 
-// Collects candidate words (unit radius) and keeps the shortest that really ends at the goal.
+// Collects candidate words (unit radius) and gives the shortest that really ends at the goal.
+// A word is checked by integrating it, which costs more than solving it, so the kKept shortest
+// offers are kept in offer order among equal lengths and checked shortest first when asked;
+// only when none of them ends at the goal (never seen) does the caller offer every word again
+// to a Best that checks each offer as it comes (`eager`). Both give the same word.
 class Best {
  public:
-  Best(double x, double y, double phi) : x_(x), y_(y), phi_(phi) {}
+  Best(double x, double y, double phi, bool eager = false)
+      : x_(x), y_(y), phi_(phi), eager_(eager) {}
 
   void offer(std::initializer_list<CurveSegment> segments) {
     Curve c;
@@ -91,24 +97,51 @@ class Best {
       c.segments[c.count++] = s;
       c.length += std::fabs(s.length);
     }
-    if (!(c.length < best_.length)) return;
-    const Pose2 end = integrate(c);
-    if (std::hypot(end.x - x_, end.y - y_) > kEndTolerance ||
-        std::fabs(wrap_angle(end.yaw - phi_)) > kEndTolerance) {
+    if (eager_) {
+      if (c.length < kept_[0].length && ends_at_goal(c)) kept_[0] = c;
       return;
     }
-    best_ = c;
+    if (!(c.length < kept_[kKept - 1].length)) return;
+    std::size_t i = kKept - 1;
+    for (; i > 0 && kept_[i - 1].length > c.length; --i) kept_[i] = kept_[i - 1];
+    kept_[i] = c;
   }
-  const Curve& curve() const { return best_; }
+  // The shortest checked word; nullptr when none of the kept ones ends at the goal.
+  const Curve* curve() const {
+    if (eager_) return &kept_[0];
+    for (const Curve& c : kept_) {
+      if (std::isinf(c.length)) break;
+      if (ends_at_goal(c)) return &c;
+    }
+    return nullptr;
+  }
 
  private:
+  static constexpr std::size_t kKept = 4;
+  bool ends_at_goal(const Curve& c) const {
+    const Pose2 end = integrate(c);
+    return std::hypot(end.x - x_, end.y - y_) <= kEndTolerance &&
+           std::fabs(wrap_angle(end.yaw - phi_)) <= kEndTolerance;
+  }
   double x_, y_, phi_;
-  Curve best_ = [] {
-    Curve c;
-    c.length = std::numeric_limits<double>::infinity();
-    return c;
+  bool eager_;
+  std::array<Curve, kKept> kept_ = [] {
+    std::array<Curve, kKept> a;
+    for (Curve& c : a) c.length = std::numeric_limits<double>::infinity();
+    return a;
   }();
 };
+
+// The shortest word `offer_all` offers that ends at the goal (see Best).
+template <class OfferAll>
+Curve shortest_word(double x, double y, double phi, OfferAll offer_all) {
+  Best lazy(x, y, phi);
+  offer_all(lazy);
+  if (const Curve* c = lazy.curve()) return *c;
+  Best eager(x, y, phi, /*eager=*/true);
+  offer_all(eager);
+  return *eager.curve();
+}
 
 // ---- Reeds-Shepp (Reeds & Shepp 1990, formulas 8.1-8.11), unit radius, start at the origin.
 
@@ -233,8 +266,7 @@ void symmetries(Best& best, Word word, const Goal& g, Offer offer) {
   if (word(g.both(), t, u, v)) offer(best, t, u, v, -1.0, kR, kL);
 }
 
-Curve reeds_shepp(double x, double y, double phi) {
-  Best best(x, y, phi);
+void reeds_shepp_words(Best& best, double x, double y, double phi) {
   // The backward forms: the same words solved for the reversed problem, segments reversed.
   const double sp = std::sin(phi);
   const double cp = std::cos(phi);
@@ -287,13 +319,15 @@ Curve reeds_shepp(double x, double y, double phi) {
              [](Best& b, double t, double u, double v, double f, Kind l, Kind r) {
                b.offer({{l, f * t}, {r, -f * kHalfPi}, {kS, f * u}, {l, -f * kHalfPi}, {r, f * v}});
              });
-  return best.curve();
+}
+
+Curve reeds_shepp(double x, double y, double phi) {
+  return shortest_word(x, y, phi, [&](Best& best) { reeds_shepp_words(best, x, y, phi); });
 }
 
 // ---- Dubins (1957): the six words CSC and CCC, forward only, unit radius.
 
-Curve dubins(double x, double y, double phi) {
-  Best best(x, y, phi);
+void dubins_words(Best& best, double x, double y, double phi) {
   const double d = std::hypot(x, y);
   const double theta = d > 0 ? std::atan2(y, x) : 0.0;
   const double a = mod_two_pi(-theta);
@@ -334,7 +368,10 @@ Curve dubins(double x, double y, double phi) {
     const double t = mod_two_pi(-a - std::atan2(ca - cb, d + sa - sb) + p / 2);
     best.offer({{kL, t}, {kR, p}, {kL, mod_two_pi(b - a - t + p)}});
   }
-  return best.curve();
+}
+
+Curve dubins(double x, double y, double phi) {
+  return shortest_word(x, y, phi, [&](Best& best) { dubins_words(best, x, y, phi); });
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/gan/input_channels.hpp"
 #include "cganrrt/gan/losses.hpp"
 #include "cganrrt/gan/networks.hpp"
 #include "cganrrt/gan/predictor.hpp"
@@ -501,6 +502,76 @@ TEST_F(Gan, ProbabilityHeadTrainsExportsAndPredictsItsThresholdedRegion) {
 // clDice (gan::cldice_loss): the soft skeleton of a bar is its centre line, and a corridor cut
 // off a room costs clDice far more than Dice, which weighs the cut by its area. Gradients reach the
 // prediction, and a run trains with it.
+// A car dataset's manifest for make_dataset's images: every map a car, the motions alternating.
+void write_car_manifest(const std::string& dir, int train, int val, double radius) {
+  std::string text;
+  int index = 0;
+  for (const auto& [split, n] : {std::pair<std::string, int>{"train", train}, {"val", val}}) {
+    for (int i = 0; i < n; ++i, ++index) {
+      char file[32];
+      std::snprintf(file, sizeof file, "%s/%06d.png", split.c_str(), i);
+      text += std::string("{\"index\":") + std::to_string(index) + ",\"file\":\"" + file +
+              "\",\"vehicle\":{\"motion\":\"" + (index % 2 ? "dubins" : "reeds-shepp") +
+              "\",\"turning_radius\":" + std::to_string(radius) + ",\"robot_radius\":2}}\n";
+    }
+  }
+  core::write_file_atomic(dir + "/manifest.jsonl", text);
+}
+
+TEST_F(Gan, CarModelSeesItsCarAndRefusesOthers) {
+  const std::string data = make_dataset(4, 2);
+  write_car_manifest(data, 4, 2, 10.0);
+  GanConfig c = tiny_config(data);
+  c.model.head = HeadKind::kProbability;
+  c.model.vehicle.motions = {"dubins", "reeds-shepp"};
+  c.model.vehicle.turning_radius_min = 6;
+  c.model.vehicle.turning_radius_max = 16;
+  c.train.lambda_gan = 0;
+  ASSERT_TRUE(train_in(c, "car").complete);
+  Predictor p = Predictor::load(path("car/gen.pt"));
+  EXPECT_EQ(p.config().in_channels(), 5);
+  EXPECT_EQ(p.config().vehicle.motions, c.model.vehicle.motions);
+  EXPECT_DOUBLE_EQ(p.config().vehicle.turning_radius_max, 16);
+  p.set_inference_modes(false, false);
+  core::RgbImage input = core::render_map(core::OccupancyGrid(64, 64));
+  core::draw_problem(input, {10, 10}, 0.0, {50, 50}, 1.0, 3, 4);
+  const VehicleCondition dubins{"dubins", 8.0};
+  const VehicleCondition reverse{"reeds-shepp", 8.0};
+  const VehicleCondition wide{"dubins", 15.0};
+  // The car reaches the network: another motion or radius is another prediction.
+  const core::Grid<float> a = p.probability(input, &dubins);
+  EXPECT_NE(a.cells(), p.probability(input, &reverse).cells());
+  EXPECT_NE(a.cells(), p.probability(input, &wide).cells());
+  EXPECT_EQ(a.cells(), p.probability(input, &dubins).cells());
+  // Without a car, or with one outside its range, the model refuses, naming both.
+  EXPECT_THROW(p.probability(input), core::InputError);
+  const VehicleCondition far{"dubins", 40.0};
+  try {
+    p.probability(input, &far);
+    FAIL() << "a 40 px car was accepted";
+  } catch (const core::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("serves dubins and reeds-shepp cars of turning radius 6-16 px"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("dubins car of turning radius 40 px"), std::string::npos) << what;
+  }
+  // A point-robot model takes no car planes and ignores a car.
+  const Predictor plain = Predictor::load(CGANRRT_TEST_MODEL);
+  EXPECT_EQ(plain.config().in_channels(), 3);
+  // A training image whose map has no car in the manifest, or a car the model does not serve,
+  // stops the run before it starts, naming the image.
+  write_car_manifest(data, 3, 2, 10.0);
+  try {
+    train_in(c, "missing");
+    FAIL() << "trained without the fourth map's car";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("000003.png: has no car"), std::string::npos) << e.what();
+  }
+  write_car_manifest(data, 4, 2, 30.0);
+  EXPECT_THROW(train_in(c, "outside"), core::InputError);
+}
+
 TEST_F(Gan, ClDiceSkeletonIsTheCentreLineAndPunishesABreak) {
   torch::Tensor bar = torch::zeros({1, 1, 64, 64});
   bar.index_put_({0, 0, torch::indexing::Slice(10, 15), torch::indexing::Slice(5, 59)}, 1.0);

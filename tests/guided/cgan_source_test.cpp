@@ -2,14 +2,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/gan/metrics.hpp"
+#include "cganrrt/gan/networks.hpp"
 #include "cganrrt/gan/predictor.hpp"
+#include "cganrrt/gan/torchscript.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace cganrrt::guided {
 namespace {
@@ -198,6 +202,73 @@ TEST(CganSource, RegionsAtThresholdsAreTheRegionsWithEachThresholdSet) {
   EXPECT_GT(area.front(), area.back());  // the thresholds cut different regions
   EXPECT_GT(area.back(), 0u);
   EXPECT_THROW(sweep.regions_at(map, problem, {1.5}), core::InputError);
+}
+
+// An untrained car model (64 px) for Dubins and Reeds-Shepp cars of 6-16 model px.
+std::string car_model(const testing::ScratchDir& scratch) {
+  gan::ModelConfig m;
+  m.image_size = 64;
+  m.ngf = 4;
+  m.ndf = 4;
+  m.levels = 6;
+  m.disc_radius = 3;
+  m.head = gan::HeadKind::kProbability;
+  m.vehicle.motions = {"dubins", "reeds-shepp"};
+  m.vehicle.turning_radius_min = 6;
+  m.vehicle.turning_radius_max = 16;
+  m.vehicle.heading_length = 4;
+  gan::UNetGenerator g(m);
+  gan::init_weights(*g, 3);
+  const std::string file = scratch.path("car.pt");
+  gan::export_generator(g, file);
+  return file;
+}
+
+TEST(CganSource, ACarModelSeesTheCarInModelPixels) {
+  const testing::ScratchDir scratch("cganrrt_car_model");
+  CganOptions options;
+  options.model = car_model(scratch);
+  const core::OccupancyGrid map = wall_with_door(128, 128);  // the model sees it at half scale
+  planner::Problem problem{{20.5, 40.5}, {108.5, 40.5}};
+  problem.start_yaw = 0.0;
+  problem.goal_yaw = M_PI / 2;
+  planner::Vehicle car;
+  car.kind = planner::VehicleKind::kDubins;
+  car.turning_radius = 24;  // 12 model px
+  CganSource cgan(options, car);
+  const Region r = cgan.region(map, problem);
+  // The model's input carries the heading strokes: the generator's picture is drawn on it.
+  std::size_t start_stroke = 0;
+  std::size_t goal_stroke = 0;
+  for (int y = 0; y < r.output.height; ++y) {
+    for (int x = 0; x < r.output.width; ++x) {
+      start_stroke += r.output.at(x, y) == core::colors::kStartHeading;
+      goal_stroke += r.output.at(x, y) == core::colors::kGoalHeading;
+    }
+  }
+  EXPECT_GT(start_stroke + goal_stroke, 0u);
+  // 40 map px on a map at half scale is 20 model px: outside the model's range, named.
+  car.turning_radius = 40;
+  CganSource wide(options, car);
+  try {
+    wide.region(map, problem);
+    FAIL() << "a 20 model px car was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a dubins car of turning radius 20 px"),
+              std::string::npos)
+        << e.what();
+  }
+  // The same car on a map of the model's size is 40 model px, and 8 px there is within range.
+  car.turning_radius = 8;
+  CganSource small(options, car);
+  EXPECT_NO_THROW(small.region(wall_with_door(64, 64), {{10.5, 20.5}, {54.5, 20.5}}));
+  // A car model guides only cars.
+  try {
+    CganSource point(options);
+    FAIL() << "a car model accepted the point robot";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a car model"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CganSource, AMissingModelIsAClearError) {

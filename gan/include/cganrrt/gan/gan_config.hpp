@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "cganrrt/core/config.hpp"
 
@@ -25,6 +26,32 @@ enum class HeadKind { kRgb, kProbability };
 constexpr std::array<std::pair<HeadKind, std::string_view>, 2> enum_names(HeadKind) {
   return {{{HeadKind::kRgb, "rgb"}, {HeadKind::kProbability, "probability"}}};
 }
+
+// Cars: what a car model was trained for. The generator then sees the car as two constant
+// planes after its other inputs (gan::vehicle_planes), and its input's discs carry heading
+// strokes (core::draw_problem with yaws). A point-robot model has no motions and no planes.
+struct VehicleInputs {
+  std::vector<std::string> motions;  // "dubins", "reeds-shepp"; empty: the point robot
+  double turning_radius_min = 8.0;   // model px: the range a planner may ask for
+  double turning_radius_max = 32.0;
+  double robot_radius = 2.0;    // the footprint of the training paths (model px)
+  double heading_length = 8.0;  // the strokes' length beyond the disc rim (model px)
+  bool car() const { return !motions.empty(); }
+  template <class A>
+  void serialize(A& a) {
+    a.visit("motions", motions);
+    a.visit("turning_radius_min", turning_radius_min, core::positive());
+    a.visit("turning_radius_max", turning_radius_max, core::positive());
+    a.visit("robot_radius", robot_radius, core::non_negative());
+    a.visit("heading_length", heading_length, core::positive());
+  }
+};
+
+// The car a car model is asked about: its motion's name and turning radius in model pixels.
+struct VehicleCondition {
+  std::string motion;
+  double turning_radius = 0.0;
+};
 
 struct ModelConfig {
   int image_size = 256;  // H = W; must be divisible by 2^levels
@@ -49,12 +76,14 @@ struct ModelConfig {
   bool input_start_goal = false;
   bool input_clearance = false;
   bool input_coords = false;
+  VehicleInputs vehicle;
   HeadKind head = HeadKind::kRgb;
   double threshold = 0.5;  // probability head: the region is p >= threshold
   int out_channels() const { return head == HeadKind::kRgb ? 3 : 1; }
   // 3 (RGB) plus the channels above.
   int in_channels() const {
-    return 3 + (input_start_goal ? 2 : 0) + (input_clearance ? 1 : 0) + (input_coords ? 2 : 0);
+    return 3 + (input_start_goal ? 2 : 0) + (input_clearance ? 1 : 0) + (input_coords ? 2 : 0) +
+           (vehicle.car() ? 2 : 0);
   }
   template <class A>
   void serialize(A& a) {
@@ -71,6 +100,7 @@ struct ModelConfig {
     a.visit("input_start_goal", input_start_goal);
     a.visit("input_clearance", input_clearance);
     a.visit("input_coords", input_coords);
+    a.visit("vehicle", vehicle);
     a.visit("head", head);
     a.visit("threshold", threshold, core::between(0, 1));
   }

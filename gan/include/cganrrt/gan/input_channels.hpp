@@ -26,4 +26,16 @@ std::vector<core::Grid<float>> extra_input_channels(const core::RgbImage& input,
                                                     const ModelConfig& config,
                                                     const std::string& source);
 
+// A car model's two constant planes, W x H each: the turning radius mapped from the model's
+// [turning_radius_min, turning_radius_max] to [-1, 1] (0 for a range of one radius), then the
+// motion, -1 for Dubins (forward only) and +1 for Reeds-Shepp. Calls check_vehicle first.
+std::vector<core::Grid<float>> vehicle_planes(const VehicleInputs& model,
+                                              const VehicleCondition& car, int width, int height,
+                                              const std::string& source);
+
+// Throws core::InputError naming `source`, the car asked for and the cars the model serves
+// when the model is not a car model or the car is outside its motions or radius range.
+void check_vehicle(const VehicleInputs& model, const VehicleCondition& car,
+                   const std::string& source);
+
 }  // namespace cganrrt::gan

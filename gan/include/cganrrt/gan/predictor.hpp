@@ -22,11 +22,13 @@ class Predictor {
 
   const ModelConfig& config() const;
   // Runs the generator on an input image (map + start and goal discs) of the model's size, or
-  // of sides that are multiples of it (one fully convolutional pass).
-  core::RgbImage predict(const core::RgbImage& input);
+  // of sides that are multiples of it (one fully convolutional pass). A car model also needs the
+  // car (`car`, checked against its range: gan::check_vehicle) and its input carries heading
+  // strokes; a point-robot model ignores `car`.
+  core::RgbImage predict(const core::RgbImage& input, const VehicleCondition* car = nullptr);
   // The probability head's path probability per pixel of `input` (what predict() thresholds).
   // Throws core::InputError for the rgb head, which has none.
-  core::Grid<float> probability(const core::RgbImage& input);
+  core::Grid<float> probability(const core::RgbImage& input, const VehicleCondition* car = nullptr);
   void set_inference_modes(bool dropout, bool batch_stats);
   // The probability head's region threshold for the predictions that follow (gen.pt carries the
   // one it was calibrated with). Throws core::InputError for the rgb head and outside (0, 1).

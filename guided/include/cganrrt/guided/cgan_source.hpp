@@ -8,6 +8,7 @@
 
 #include "cganrrt/guided/model_view.hpp"
 #include "cganrrt/guided/region.hpp"
+#include "cganrrt/planner/car_planner.hpp"
 
 namespace cganrrt::guided {
 
@@ -17,7 +18,7 @@ namespace cganrrt::guided {
 inline constexpr int kMaxNativeViewPx = 2048;
 
 struct CganOptions {
-  std::string model;  // gen.pt; empty: default_model_path()
+  std::string model;  // gen.pt; empty: default_model_path(), the car model's for a car
   std::string device = "cpu";
   bool dropout = true;      // the paper keeps dropout and batch statistics on when predicting
   bool batch_stats = true;  // off for both: a deterministic prediction
@@ -41,12 +42,14 @@ struct CganOptions {
 // fitted to the model's input (fit_view for CganOptions::view, reduce_map), the start and goal
 // discs are drawn at the model's scale with the radius the model was trained with, and the green
 // pixels come back to map pixels on real free space (weight_to_map). The source owns the loaded
-// model.
+// model. A car model (gen.pt's model.vehicle) also gets the car: heading strokes on the discs
+// and its motion and turning radius in model pixels, which must be within the model's range.
+// A point-robot model may guide a car too: its region then ignores heading.
 class CganSource : public RegionSource {
  public:
-  // Throws core::InputError naming the file for a missing or foreign model, and when this
-  // cganrrt was built without LibTorch.
-  explicit CganSource(const CganOptions& options);
+  // Throws core::InputError naming the file for a missing or foreign model, a car model without
+  // a car, and when this cganrrt was built without LibTorch.
+  explicit CganSource(const CganOptions& options, const planner::Vehicle& vehicle = {});
   ~CganSource() override;
   CganSource(const CganSource&) = delete;
   CganSource& operator=(const CganSource&) = delete;
@@ -80,8 +83,9 @@ class CganSource : public RegionSource {
 
 // The model used when none is named: $CGANRRT_MODEL, else the bundled default model, found at
 // share/cganrrt/models/default/gen.pt under the prefix of the binary that holds this library (the
-// build tree or an installed tree; never a source path). Throws core::InputError when neither is
-// set.
-std::string default_model_path();
+// build tree or an installed tree; never a source path). For a car ($CGANRRT_CAR_MODEL, else
+// share/cganrrt/models/car/gen.pt) the bundled car model. Throws core::InputError when neither
+// is there.
+std::string default_model_path(bool car = false);
 
 }  // namespace cganrrt::guided

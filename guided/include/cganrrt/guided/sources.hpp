@@ -15,7 +15,8 @@ struct SourceOptions {
   GuidanceKind kind = GuidanceKind::kNone;
   CganOptions cgan;
   CorridorOptions corridor;
-  planner::Vehicle vehicle;  // the car of kCorridorSe2 (its slack is corridor.slack)
+  // The car the region is for: kCorridorSe2's (its slack is corridor.slack), and a car model's.
+  planner::Vehicle vehicle;
   // A region brought along, only with kind kNone: a file (FileSource) or a weight per map pixel
   // (WeightSource, named `weight_name`).
   std::string file;

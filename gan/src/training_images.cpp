@@ -1,0 +1,73 @@
+#include "training_images.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/gan/input_channels.hpp"
+
+namespace cganrrt::gan {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The car of every manifest line that has one, by its file relative to the dataset.
+std::map<std::string, VehicleCondition> manifest_cars(const fs::path& dataset) {
+  const fs::path manifest = dataset / "manifest.jsonl";
+  std::ifstream in(manifest);
+  if (!in) {
+    throw core::InputError(manifest.string() +
+                           ": cannot open; a car model trains on a finished car dataset");
+  }
+  std::map<std::string, VehicleCondition> cars;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("vehicle")) continue;
+    try {
+      const auto& v = j.at("vehicle");
+      cars[j.at("file").get<std::string>()] = {v.at("motion").get<std::string>(),
+                                               v.at("turning_radius").get<double>()};
+    } catch (const nlohmann::json::exception& e) {
+      throw core::InputError(manifest.string() + ": line " + std::to_string(line_no) +
+                             ": missing or wrong field: " + e.what());
+    }
+  }
+  return cars;
+}
+
+}  // namespace
+
+std::vector<TrainingImage> training_images(const fs::path& dataset, const std::string& split,
+                                           const VehicleInputs& model) {
+  std::vector<TrainingImage> images;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dataset / split, ec)) {
+    if (e.is_regular_file() && e.path().extension() == ".png") {
+      images.push_back({e.path().string(), std::nullopt});
+    }
+  }
+  std::sort(images.begin(), images.end(),
+            [](const TrainingImage& a, const TrainingImage& b) { return a.file < b.file; });
+  if (!model.car() || images.empty()) return images;
+  const std::map<std::string, VehicleCondition> cars = manifest_cars(dataset);
+  for (TrainingImage& image : images) {
+    const std::string name = split + "/" + fs::path(image.file).filename().string();
+    const auto it = cars.find(name);
+    if (it == cars.end()) {
+      throw core::InputError(image.file + ": has no car in " +
+                             (dataset / "manifest.jsonl").string() +
+                             "; a car model (model.vehicle) trains on a car dataset");
+    }
+    check_vehicle(model, it->second, image.file);
+    image.car = it->second;
+  }
+  return images;
+}
+
+}  // namespace cganrrt::gan
