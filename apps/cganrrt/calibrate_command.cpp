@@ -112,9 +112,11 @@ int run_calibrate(const CalibrateOptions& o) {
   m.samples = o.samples;
   m.mirrored_samples = o.mirrored;
   guided::CganSource cgan(
-      source_options(guided::GuidanceKind::kCgan, m, /*deterministic=*/false).cgan);
+      source_options(guided::GuidanceKind::kCgan, m, /*deterministic=*/false).cgan,
+      entries.front().vehicle);
   const RegionsFor sweep = [&](const core::OccupancyGrid& map, const planner::Problem& problem,
-                               std::uint64_t seed) {
+                               const planner::Vehicle& vehicle, std::uint64_t seed) {
+    cgan.set_vehicle(vehicle);
     cgan.seed(seed);
     return cgan.regions_at(map, problem, o.thresholds);
   };

@@ -40,9 +40,11 @@ struct EvalOptions {
 };
 
 // Where a region comes from in eval.
-enum class EvalGuidance { kCgan, kCorridor };
-constexpr std::array<std::pair<EvalGuidance, std::string_view>, 2> enum_names(EvalGuidance) {
-  return {{{EvalGuidance::kCgan, "cgan"}, {EvalGuidance::kCorridor, "corridor"}}};
+using EvalGuidance = guided::GuidanceKind;
+constexpr std::array<std::pair<EvalGuidance, std::string_view>, 3> eval_guidance_names() {
+  return {{{EvalGuidance::kCgan, "cgan"},
+           {EvalGuidance::kCorridor, "corridor"},
+           {EvalGuidance::kCorridorSe2, "corridor-se2"}}};
 }
 
 int run_eval(const EvalOptions& o) {
@@ -50,9 +52,9 @@ int run_eval(const EvalOptions& o) {
   request.data = o.data;
   request.splits = o.splits;
   request.limit = o.limit;
-  request.guidance = *core::parse_enum<EvalGuidance>(o.guidance) == EvalGuidance::kCgan
-                         ? guided::GuidanceKind::kCgan
-                         : guided::GuidanceKind::kCorridor;
+  for (const auto& [kind, name] : eval_guidance_names()) {
+    if (name == o.guidance) request.guidance = kind;
+  }
   request.options = o.model;
   request.options.deterministic = o.deterministic;
   request.rrt_iterations = o.rrt_iterations;
@@ -84,9 +86,10 @@ void setup_eval_command(CLI::App& app) {
   cmd->add_option("--data", o->data, "Dataset directory (from cganrrt datagen)")->required();
   add_model_options(*cmd, o->model);
   cmd->add_option("--guidance", o->guidance,
-                  "The region scored: the generator's (cgan) or the classical corridor")
+                  "The region scored: the generator's (cgan), the classical corridor, or on a "
+                  "car dataset the heading-aware corridor (corridor-se2)")
       ->capture_default_str()
-      ->check(cli::one_of<EvalGuidance>());
+      ->check(CLI::IsMember({"cgan", "corridor", "corridor-se2"}));
   cmd->add_option("--splits", o->splits, "Splits to evaluate")
       ->delimiter(',')
       ->capture_default_str();

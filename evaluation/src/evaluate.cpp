@@ -14,9 +14,8 @@
 namespace cganrrt::evaluation {
 
 std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request) {
-  if (request.guidance != guided::GuidanceKind::kCgan &&
-      request.guidance != guided::GuidanceKind::kCorridor) {
-    throw core::InputError("guidance: expected cgan or corridor");
+  if (request.guidance == guided::GuidanceKind::kNone) {
+    throw core::InputError("guidance: expected cgan, corridor or corridor-se2");
   }
   EvalRequest copy = request;
   core::LimitChecker::check(copy);
@@ -30,8 +29,9 @@ std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request) {
 EvalReport evaluate(const EvalRequest& request) { return evaluate(request, read_entries(request)); }
 
 EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::DatasetEntry>& entries) {
-  const std::unique_ptr<guided::RegionSource> source =
-      guided::make_region_source(guided::source_options(request.guidance, request.options));
+  guided::SourceOptions options = guided::source_options(request.guidance, request.options);
+  if (!entries.empty()) options.vehicle = entries.front().vehicle;  // each map sets its own
+  const std::unique_ptr<guided::RegionSource> source = guided::make_region_source(options);
   ScoringOptions scoring;
   scoring.scale = request.scale;
   scoring.rrt_iterations = request.rrt_iterations;
@@ -50,10 +50,18 @@ std::string EvalReport::to_json() const {
   const guided::GuidanceOptions& g = request.options;
   nlohmann::json j;
   j["data"] = request.data;
-  j["guidance"] = request.guidance == guided::GuidanceKind::kCgan ? "cgan" : "corridor";
+  j["guidance"] = request.guidance == guided::GuidanceKind::kCgan       ? "cgan"
+                  : request.guidance == guided::GuidanceKind::kCorridor ? "corridor"
+                                                                        : "corridor-se2";
   j["scale"] = request.scale;
   j["source"] = source;
   j["rrt_iterations"] = request.rrt_iterations;
+  // What optimal_path_share measures the share of, and which robot the connectivity test drives.
+  j["reference_path"] = scores.cars ? "the car lattice's best paths (heading-aware corridor at "
+                                      "slack 0)"
+                                    : "the exact optimum";
+  j["robot"] = scores.cars ? "each map's car (its RRT inside the region grown by its footprint)"
+                           : "the point robot";
   j["deterministic"] = g.deterministic;
   j["samples"] = g.samples;
   j["mirrored_samples"] = g.mirrored_samples;
@@ -66,9 +74,10 @@ std::string EvalReport::to_json() const {
 
 std::string EvalReport::table() const {
   std::ostringstream md;
-  md << "| set | maps | connectivity | bridged | IoU | Dice | optimal path inside (mean) | maps "
-        "with >= 90% inside | region / free space | ground truth / free space | guidance ms "
-        "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const char* reference = scores.cars ? "car reference path" : "optimal path";
+  md << "| set | maps | connectivity | bridged | IoU | Dice | " << reference
+     << " inside (mean) | maps with >= 90% inside | region / free space | ground truth / free "
+        "space | guidance ms |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto row = [&](const std::string& name, const Tally& t) {
     const nlohmann::json v = t.json();
     char buf[256];

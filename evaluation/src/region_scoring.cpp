@@ -3,8 +3,10 @@
 #include <chrono>
 #include <cmath>
 
+#include "cganrrt/core/distances.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/render.hpp"
+#include "cganrrt/planner/lattice.hpp"
 #include "cganrrt/planner/optimum.hpp"
 
 namespace cganrrt::evaluation {
@@ -50,6 +52,48 @@ double free_share(const core::OccupancyGrid& region, const core::OccupancyGrid& 
   return free == 0 ? 0.0 : static_cast<double>(in) / static_cast<double>(free);
 }
 
+// A car's reference path as cells: those of the lattice's best start-to-goal paths (the
+// heading-aware corridor at a slack that only float rounding fills). Empty where the lattice finds
+// no path.
+std::vector<core::Pixel> car_reference_cells(const core::OccupancyGrid& map,
+                                             const planner::Problem& problem,
+                                             const planner::Vehicle& vehicle) {
+  const planner::CarLattice lattice(map, vehicle);
+  const planner::LatticeCorridor c =
+      lattice.corridor({problem.start.x, problem.start.y, problem.start_yaw},
+                       {problem.goal.x, problem.goal.y, problem.goal_yaw}, 1e-4);
+  std::vector<core::Pixel> cells;
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      if (c.weight(x, y) > 0) cells.push_back({x, y});
+    }
+  }
+  return cells;
+}
+
+// Share of `cells` that are free in `region`; 0 when there are none.
+double cells_inside(const std::vector<core::Pixel>& cells, const core::OccupancyGrid& region) {
+  std::size_t in = 0;
+  for (const auto& [x, y] : cells) in += !region.occupied(x, y);
+  return cells.empty() ? 0.0 : static_cast<double>(in) / static_cast<double>(cells.size());
+}
+
+// The connectivity test: RRT inside the region alone. A car's region is where its reference
+// point may go, so the car's footprint may stay within the region grown by the footprint's
+// radius (rounded up, plus a pixel for the cells it grazes).
+bool connects(const core::OccupancyGrid& map, const guided::Region& r,
+              const planner::Problem& problem, const planner::Vehicle& vehicle,
+              std::size_t iterations, std::uint64_t seed) {
+  if (!vehicle.is_car()) {
+    return guided::connects_in_region(guided::region_map(map, r.weight, problem, r.disc_radius),
+                                      problem, iterations, seed);
+  }
+  core::Grid<float> swept = r.weight;
+  gan::grow_region(swept, map, static_cast<int>(std::ceil(vehicle.robot_radius)) + 1);
+  return guided::connects_in_region(guided::region_map(map, swept, problem, r.disc_radius), problem,
+                                    iterations, seed, vehicle);
+}
+
 }  // namespace
 
 void Tally::add(const MapScores& m) {
@@ -84,7 +128,8 @@ Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
                      guided::RegionSource& source, guided::RegionShaping shaping,
                      const ScoringOptions& o) {
   const RegionsFor one = [&source](const core::OccupancyGrid& map, const planner::Problem& problem,
-                                   std::uint64_t seed) {
+                                   const planner::Vehicle& vehicle, std::uint64_t seed) {
+    source.set_vehicle(vehicle);
     source.seed(seed);
     return std::vector<guided::Region>{source.region(map, problem)};
   };
@@ -102,8 +147,11 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
     const datagen::ScaledProblem p =
         datagen::scale_problem(s.map, e.problem, e.optimal_length, o.scale);
     const core::OccupancyGrid& map = p.map;
+    planner::Vehicle vehicle = e.vehicle;  // at the map's scale
+    vehicle.turning_radius *= o.scale;
+    vehicle.robot_radius *= o.scale;
     // The dropout noise seeded per map, so a rerun gives the same table.
-    std::vector<guided::Region> rs = regions(map, p.problem, o.seed * 1000003 + e.index);
+    std::vector<guided::Region> rs = regions(map, p.problem, vehicle, o.seed * 1000003 + e.index);
     CGANRRT_CHECK(rs.size() == variants,
                   "expected " << variants << " regions per map, got " << rs.size());
     // The ground truth (the 50 RRT paths' green) at the same scale, and the exact optimum.
@@ -114,7 +162,12 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
     const double truth_area =
         free_share(guided::region_map(map, truth, p.problem, disc_radius), map);
     const planner::OptimalPath optimum =
-        p.optimum ? *p.optimum : planner::shortest_path(map, p.problem.start, p.problem.goal);
+        vehicle.is_car() ? planner::OptimalPath{}
+        : p.optimum      ? *p.optimum
+                         : planner::shortest_path(map, p.problem.start, p.problem.goal);
+    const std::vector<core::Pixel> reference = vehicle.is_car()
+                                                   ? car_reference_cells(map, p.problem, vehicle)
+                                                   : std::vector<core::Pixel>{};
     const std::uint64_t rrt_seed = o.seed ^ (e.index * 7919);
     for (std::size_t v = 0; v < variants; ++v) {
       guided::Region& r = rs[v];
@@ -125,21 +178,22 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
       guided::shape_region(r, map, p.problem, shaping);
       const core::OccupancyGrid region =
           guided::region_map(map, r.weight, p.problem, r.disc_radius);
-      m.connected = guided::connects_in_region(region, p.problem, o.rrt_iterations, rrt_seed);
+      m.connected = connects(map, r, p.problem, vehicle, o.rrt_iterations, rrt_seed);
       m.connected_bridged = m.connected;
       if (!m.connected) {
         const auto t0 = std::chrono::steady_clock::now();
         m.bridge_px = guided::connect_region(r.weight, map, p.problem, r.disc_radius);
         r.guidance_s +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        m.connected_bridged =
-            guided::connects_in_region(guided::region_map(map, r.weight, p.problem, r.disc_radius),
-                                       p.problem, o.rrt_iterations, rrt_seed);
+        m.connected_bridged = connects(map, r, p.problem, vehicle, o.rrt_iterations, rrt_seed);
       }
-      m.optimum_inside = optimum.exists ? share_inside(optimum.path, region) : 0.0;
+      m.optimum_inside = vehicle.is_car() ? cells_inside(reference, region)
+                         : optimum.exists ? share_inside(optimum.path, region)
+                                          : 0.0;
       m.guidance_s = r.guidance_s;
       m.area = free_share(region, map);
       m.truth_area = truth_area;
+      scores[v].cars = scores[v].cars || vehicle.is_car();
       scores[v].by_split[e.split].add(m);
       scores[v].by_family[e.family].add(m);
       auto& rows = scores[v].grid_rows[e.family];

@@ -154,15 +154,7 @@ CganSource::CganSource(const CganOptions& options, const planner::Vehicle& vehic
   CGANRRT_CHECK(options.samples >= 1, "samples must be at least 1, got " << options.samples);
   impl_ = std::make_unique<Impl>(
       Impl{gan::Predictor::load(path_, options.device), options, vehicle, std::nullopt});
-  const gan::VehicleInputs& serves = impl_->predictor.config().vehicle;
-  if (serves.car() && !vehicle.is_car()) {
-    std::ostringstream out;
-    out << path_ << ": a car model (turning radius " << serves.turning_radius_min << "-"
-        << serves.turning_radius_max
-        << " model px) guides only cars; plan with --vehicle dubins or reeds-shepp, or use a "
-           "point-robot model";
-    throw core::InputError(out.str());
-  }
+  set_vehicle(vehicle);
   impl_->predictor.set_inference_modes(options.dropout, options.batch_stats);
   if (options.threshold) {
     check_threshold(path_, impl_->predictor.config(), *options.threshold);
@@ -175,6 +167,19 @@ CganSource::CganSource(const CganOptions& options, const planner::Vehicle& vehic
   }
 }
 CganSource::~CganSource() = default;
+
+void CganSource::set_vehicle(const planner::Vehicle& vehicle) {
+  const gan::VehicleInputs& serves = impl_->predictor.config().vehicle;
+  if (serves.car() && !vehicle.is_car()) {
+    std::ostringstream out;
+    out << path_ << ": a car model (turning radius " << serves.turning_radius_min << "-"
+        << serves.turning_radius_max
+        << " model px) guides only cars; plan with --vehicle dubins or reeds-shepp, or use a "
+           "point-robot model";
+    throw core::InputError(out.str());
+  }
+  impl_->vehicle = vehicle;
+}
 
 int CganSource::image_size() const { return impl_->predictor.config().image_size; }
 double CganSource::disc_radius() const { return impl_->predictor.config().disc_radius; }

@@ -47,6 +47,12 @@ CorridorSe2Source::CorridorSe2Source(CorridorSe2Options options) : options_(opti
                 "corridor slack must be a finite number >= 0, got " << options.slack);
 }
 
+void CorridorSe2Source::set_vehicle(const planner::Vehicle& vehicle) {
+  CorridorSe2Options options = options_;
+  options.vehicle = vehicle;
+  *this = CorridorSe2Source(options);  // the same checks
+}
+
 std::string CorridorSe2Source::describe() const {
   std::ostringstream out;
   out << "corridor-se2 (" << options_.headings << " headings, slack " << options_.slack << ")";

@@ -122,15 +122,23 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
 }
 
 bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,
-                        std::size_t iterations, std::uint64_t seed) {
+                        std::size_t iterations, std::uint64_t seed,
+                        const planner::Vehicle& vehicle) {
   planner::PlannerConfig config;
   config.connection = planner::Connection::kRrt;
-  planner::TreePlanner rrt(region, config);
   planner::UniformSampler uniform(region);
   core::Rng rng(seed);
-  return rrt.solve(problem, uniform, rng,
-                   planner::first_solution() | planner::iterations(iterations))
-             .status == planner::PlanStatus::kSolved;
+  const planner::Termination stop = planner::first_solution() | planner::iterations(iterations);
+  if (vehicle.is_car()) {
+    planner::CarPlanner car(region, vehicle, config);
+    planner::UniformHeading headings;
+    return car.solve({problem.start.x, problem.start.y, problem.start_yaw},
+                     {problem.goal.x, problem.goal.y, problem.goal_yaw}, uniform, headings, rng,
+                     stop)
+               .status == planner::PlanStatus::kSolved;
+  }
+  planner::TreePlanner rrt(region, config);
+  return rrt.solve(problem, uniform, rng, stop).status == planner::PlanStatus::kSolved;
 }
 
 std::optional<planner::Problem> problem_from_image(const core::RgbImage& input) {

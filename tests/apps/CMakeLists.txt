@@ -258,6 +258,18 @@ set_tests_properties(cli.map_png_as_movingai cli.map_png_as_ros PROPERTIES
   FIXTURES_REQUIRED wrong_format)
 set_tests_properties(cli.datagen_small PROPERTIES FIXTURES_SETUP small_dataset)
 
+# A car dataset (headings, each map's car in the manifest) scored for cars by both corridors.
+add_test(NAME cli.datagen_car
+  COMMAND sh -c "rm -rf ${OUT}/car64 && $<TARGET_FILE:cganrrt> datagen --config ${DATA}/datagen_car_64.yaml --out ${OUT}/car64 && grep -q '\"vehicle\"' ${OUT}/car64/manifest.jsonl && echo car-data-ok")
+set_tests_properties(cli.datagen_car PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "car-data-ok" FIXTURES_SETUP car_dataset)
+foreach(guidance corridor corridor-se2)
+  add_test(NAME cli.eval_car_${guidance}
+    COMMAND sh -c "rm -rf ${OUT}/eval_car_${guidance} && $<TARGET_FILE:cganrrt> eval --data ${OUT}/car64 --guidance ${guidance} --out ${OUT}/eval_car_${guidance} && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_car_eval.py ${OUT}/eval_car_${guidance}/eval.json ${guidance}")
+  set_tests_properties(cli.eval_car_${guidance} PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "car-eval-ok" FIXTURES_REQUIRED car_dataset)
+endforeach()
+
 if(CGANRRT_WITH_TORCH)
   # datagen -> train -> gen.pt, through the binary.
   add_test(NAME cli.train_tiny

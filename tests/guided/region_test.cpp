@@ -40,6 +40,25 @@ std::size_t count_positive(const core::Grid<float>& w) {
   return n;
 }
 
+TEST(ConnectsInRegion, ACarDrivesItsOwnMotionInsideTheRegion) {
+  // A region that is a room with a dead-end corridor; the start deep in the corridor, facing its
+  // closed end, the goal in the room facing away: only a car that reverses gets out.
+  core::OccupancyGrid region(96, 48);
+  region.fill_rect(40, 0, 96, 20, true);
+  region.fill_rect(40, 28, 96, 48, true);
+  region.fill_rect(80, 20, 96, 28, true);
+  region.update_clearance();
+  planner::Problem problem{{70, 24}, {15, 24}};
+  problem.start_yaw = 0;
+  problem.goal_yaw = M_PI;
+  EXPECT_TRUE(connects_in_region(region, problem, 5000, 2));
+  planner::Vehicle car;
+  car.kind = planner::VehicleKind::kReedsShepp;
+  EXPECT_TRUE(connects_in_region(region, problem, 8000, 2, car));
+  car.kind = planner::VehicleKind::kDubins;
+  EXPECT_FALSE(connects_in_region(region, problem, 5000, 2, car));
+}
+
 TEST(ConnectRegion, BridgesABrokenRegionThroughFreeSpaceOnly) {
   for (const auto& fixture : {testing::fixture_single_wall(), testing::fixture_narrow_passage(),
                               testing::fixture_bugtrap(), testing::fixture_empty()}) {

@@ -20,7 +20,8 @@ struct EvalRequest {
   std::string data;  // a dataset directory (cganrrt datagen)
   std::vector<std::string> splits{"test_seen", "test_unseen"};
   int limit = 0;  // maps per split; 0 = all
-  // The region scored: the generator's (kCgan) or the classical corridor (kCorridor).
+  // The region scored: the generator's (kCgan), the classical corridor (kCorridor), or on a car
+  // dataset the heading-aware corridor (kCorridorSe2).
   guided::GuidanceKind guidance = guided::GuidanceKind::kCgan;
   guided::GuidanceOptions options;  // model, samples, threshold, growth, ...
   std::size_t rrt_iterations = 20000;
@@ -55,7 +56,7 @@ struct EvalReport {
 
 // The request's checks and its maps, read and checked (every image present and of its size):
 // what can go wrong before any work. Throws core::InputError for bad options, a kind other than
-// kCgan and kCorridor, or a dataset that cannot be read.
+// a guidance, or a dataset that cannot be read.
 std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request);
 // Scores the maps read_entries gave.
 EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::DatasetEntry>& entries);

@@ -23,7 +23,9 @@ struct MapScores {
   bool connected = false;          // the source's own region (grown, not bridged): its score
   bool connected_bridged = false;  // after the bridge (a planner feature, not the source's score)
   gan::RegionScores region;
-  double optimum_inside = 0;  // share of the exact optimal path inside the region
+  // Share of the reference path inside the region: the exact optimum's for the point robot; for
+  // a car the cells of the lattice's best paths (planner::CarLattice's corridor at slack 0).
+  double optimum_inside = 0;
   double guidance_s = 0;
   double area = 0;        // the region's share of the free space
   double truth_area = 0;  // the ground truth's
@@ -55,6 +57,7 @@ struct ScoringOptions {
 };
 
 struct Scores {
+  bool cars = false;  // the maps' robots are cars: the reference path is the lattice's
   std::map<std::string, Tally> by_split;
   std::map<std::string, Tally> by_family;
   std::map<std::string, std::vector<core::RgbImage>> grid_rows;  // per family
@@ -62,15 +65,18 @@ struct Scores {
 
 // Scores `source`'s region on every entry: grown by `shaping` but never bridged for the
 // connectivity test (the bridge is scored on its own, as "bridged"). The same options give the
-// same scores (the dropout noise is seeded per map).
+// same scores (the dropout noise is seeded per map). On a car dataset each map's car is the
+// source's (RegionSource::set_vehicle) and the connectivity test's: the car's own RRT inside the
+// region alone.
 Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
                      guided::RegionSource& source, guided::RegionShaping shaping,
                      const ScoringOptions& options);
 
-// For one map (and the seed of its dropout noise), the raw regions of several variants of one
-// source: guided::CganSource::regions_at's thresholds.
+// For one map (its robot, and the seed of its dropout noise), the raw regions of several
+// variants of one source: guided::CganSource::regions_at's thresholds.
 using RegionsFor = std::function<std::vector<guided::Region>(
-    const core::OccupancyGrid& map, const planner::Problem& problem, std::uint64_t seed)>;
+    const core::OccupancyGrid& map, const planner::Problem& problem,
+    const planner::Vehicle& vehicle, std::uint64_t seed)>;
 // score_regions for `variants` regions per map at once, each map loaded and its ground truth and
 // optimum found once: the i-th Scores are those of every map's i-th region.
 std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntry>& entries,

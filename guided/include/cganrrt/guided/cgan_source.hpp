@@ -62,6 +62,8 @@ class CganSource : public RegionSource {
   std::vector<Region> regions_at(const core::OccupancyGrid& map, const planner::Problem& problem,
                                  const std::vector<double>& thresholds);
   void seed(std::uint64_t seed) override;
+  // A car model's car (a point-robot model takes any robot); checked as the constructor does.
+  void set_vehicle(const planner::Vehicle& vehicle) override;
   void prepare_thread() override;
   std::string describe() const override { return path_; }
 

@@ -44,6 +44,7 @@ class CorridorSe2Source final : public RegionSource {
   // Throws core::InputError for a vehicle that is not a car.
   explicit CorridorSe2Source(CorridorSe2Options options);
   Region region(const core::OccupancyGrid& map, const planner::Problem& problem) override;
+  void set_vehicle(const planner::Vehicle& vehicle) override;
   std::string describe() const override;
 
  private:

@@ -9,6 +9,7 @@
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/occupancy.hpp"
 #include "cganrrt/guided/model_view.hpp"
+#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::guided {
@@ -38,6 +39,10 @@ class RegionSource {
   virtual Region region(const core::OccupancyGrid& map, const planner::Problem& problem) = 0;
   // Seeds the source's randomness (a generator's dropout noise) so a region can be repeated.
   virtual void seed(std::uint64_t /*seed*/) {}
+  // The robot the next regions are for (a dataset of cars has one per map). The sources that
+  // know cars (a car model, the heading-aware corridor) use it; the others plan for any robot.
+  // Throws core::InputError for a robot the source cannot guide.
+  virtual void set_vehicle(const planner::Vehicle& /*vehicle*/) {}
   // Called once on a fresh worker thread before it calls region() (overlapped planning).
   virtual void prepare_thread() {}
   // A short name for logs and records (a model's path, "corridor", a file).
@@ -76,8 +81,10 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
 
 // The paper's connectivity test: our RRT (step 6) restricted to `region` connects start and goal
 // within `iterations`.
+// For a car (`vehicle`), the car's own RRT (planner::CarPlanner) inside the region alone.
 bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,
-                        std::size_t iterations, std::uint64_t seed);
+                        std::size_t iterations, std::uint64_t seed,
+                        const planner::Vehicle& vehicle = {});
 
 // Start and goal read back from an input image: the centroids of its red and blue discs.
 std::optional<planner::Problem> problem_from_image(const core::RgbImage& input);

@@ -1,0 +1,17 @@
+"""Checks eval.json of a car dataset: every map's car drove the connectivity test, the reference
+is the car lattice's, and the scores are shares."""
+import json
+import sys
+
+j = json.load(open(sys.argv[1]))
+assert "car" in j["robot"], j["robot"]
+assert "lattice" in j["reference_path"], j["reference_path"]
+assert j["guidance"] == sys.argv[2], j["guidance"]
+assert set(j["splits"]) == {"test_seen", "test_unseen"}, j["splits"].keys()
+maps = 0
+for name, t in j["splits"].items():
+    maps += t["maps"]
+    for key in ("connectivity", "optimal_path_share", "region_area", "iou"):
+        assert 0 <= t[key] <= 1, (name, key, t[key])
+assert maps == 5, maps
+print("car-eval-ok")
