@@ -5,9 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -16,6 +18,7 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/guided/sources.hpp"
+#include "cganrrt/planner/lattice.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 #include "cli_checks.hpp"
 #include "model_options.hpp"
@@ -38,12 +41,14 @@ struct BenchOptions {
   std::string out = "results/bench";
   bool overlap = true;   // also run CGAN-RRT* with inference overlapped
   bool corridor = true;  // also run the classical corridor baseline
+  bool cgan = true;      // run CGAN-RRT* at all (a car dataset before a car model exists)
   double scale = 1.0;    // maps scaled by this factor (datagen::scale_problem)
 };
 
 struct RunRecord {
   std::string family;
   std::size_t problem = 0;
+  // The exact optimum; for a car, the problem's reference cost (see run_bench).
   double optimum = 0;
   double guidance_s = 0;  // the region's time (the generator's inference, the corridor's searches)
   planner::PlanResult result;
@@ -78,6 +83,28 @@ std::string fmt(double v, const char* f) {
   return buf;
 }
 
+// The car lattice's search as a run: its first and only solution is its best path's cost, found
+// when both searches end (planner::CarLattice::corridor at slack 0); its nodes are the lattice's
+// states.
+RunRecord lattice_run(const core::OccupancyGrid& map, const planner::Problem& problem,
+                      const planner::Vehicle& vehicle) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const planner::CarLattice lattice(map, vehicle);
+  const planner::LatticeCorridor c =
+      lattice.corridor({problem.start.x, problem.start.y, problem.start_yaw},
+                       {problem.goal.x, problem.goal.y, problem.goal_yaw}, 0.0);
+  RunRecord r;
+  if (std::isfinite(c.best_cost)) {
+    planner::Milestone m;
+    m.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    m.length = c.best_cost;
+    m.nodes = lattice.states();
+    r.result.first_solution = m;
+    r.result.length = c.best_cost;
+  }
+  return r;
+}
+
 int run_bench(const BenchOptions& o) {
   guided::check_guidance(o.model);
   std::vector<datagen::DatasetEntry> all = datagen::read_dataset(o.data, o.splits, 0);
@@ -87,10 +114,25 @@ int run_bench(const BenchOptions& o) {
     if (per_family[e.family]++ < o.problems) entries.push_back(std::move(e));
   }
   datagen::check_images(entries);
+  // A car dataset has no exact optimum: every run goes to the time limit and is measured against
+  // the problem's reference cost, the best cost any run reached (a path that exists, so at least
+  // the optimum); the milestones are then 5% and 10% of it instead of 1% and 5%. The car
+  // lattice's search is a row of its own: its states snap to pixels and 5-degree bins, so its
+  // cost estimates the optimum without being a drivable path's.
+  const bool cars = !entries.empty() && entries.front().vehicle.is_car();
+  const double near = cars ? 1.05 : 1.01;
+  const double far = cars ? 1.10 : 1.05;
+  const auto source_for = [&](guided::GuidanceKind kind) {
+    guided::SourceOptions options = source_options(kind, o.model, false);
+    if (!entries.empty()) options.vehicle = entries.front().vehicle;  // each map sets its own
+    return guided::make_region_source(options);
+  };
   const std::unique_ptr<guided::RegionSource> cgan =
-      guided::make_region_source(source_options(guided::GuidanceKind::kCgan, o.model, false));
+      o.cgan ? source_for(guided::GuidanceKind::kCgan) : nullptr;
   const std::unique_ptr<guided::RegionSource> corridor =
-      guided::make_region_source(source_options(guided::GuidanceKind::kCorridor, o.model, false));
+      source_for(guided::GuidanceKind::kCorridor);
+  const std::unique_ptr<guided::RegionSource> corridor_se2 =
+      cars ? source_for(guided::GuidanceKind::kCorridorSe2) : nullptr;
   const fs::path out = prepare_output_dir(o.out, "bench.json");
   // RRT*, CGAN-RRT* predicting first (the paper) and while it plans, and the corridor baseline.
   struct Variant {
@@ -101,11 +143,13 @@ int run_bench(const BenchOptions& o) {
   };
   const std::vector<Variant> variants{
       {"rrtstar", guided::PlannerKind::kRrtStar, guided::InferenceMode::kBefore, true},
-      {"cgan-rrtstar", guided::PlannerKind::kCganRrtStar, guided::InferenceMode::kBefore, true},
+      {"cgan-rrtstar", guided::PlannerKind::kCganRrtStar, guided::InferenceMode::kBefore, o.cgan},
       {"cgan-rrtstar-overlap", guided::PlannerKind::kCganRrtStar, guided::InferenceMode::kOverlap,
-       o.overlap},
+       o.cgan && o.overlap},
       {"corridor-rrtstar", guided::PlannerKind::kCorridorRrtStar, guided::InferenceMode::kBefore,
-       o.corridor}};
+       o.corridor},
+      {"corridor-se2-rrtstar", guided::PlannerKind::kCorridorSe2RrtStar,
+       guided::InferenceMode::kBefore, cars && o.corridor}};
   std::vector<std::unique_ptr<guided::GuidedPlanner>> planners;
   for (const Variant& v : variants) {
     const guided::GuidanceKind guidance = guided::guidance_of(v.kind);
@@ -114,7 +158,9 @@ int run_bench(const BenchOptions& o) {
     c.inference = v.mode;
     guided::RegionSource* source = guidance == guided::GuidanceKind::kCgan       ? cgan.get()
                                    : guidance == guided::GuidanceKind::kCorridor ? corridor.get()
-                                                                                 : nullptr;
+                                   : guidance == guided::GuidanceKind::kCorridorSe2
+                                       ? corridor_se2.get()
+                                       : nullptr;
     planners.push_back(v.wanted ? std::make_unique<guided::GuidedPlanner>(c, source) : nullptr);
   }
   std::map<std::string, std::vector<RunRecord>> runs;  // by planner name
@@ -124,20 +170,52 @@ int run_bench(const BenchOptions& o) {
     const datagen::DatasetSample s = datagen::load_sample(e);
     const datagen::ScaledProblem p =
         datagen::scale_problem(s.map, e.problem, e.optimal_length, o.scale);
+    planner::Vehicle vehicle = e.vehicle;  // at the map's scale
+    vehicle.turning_radius *= o.scale;
+    vehicle.robot_radius *= o.scale;
+    for (guided::RegionSource* source : {cgan.get(), corridor.get(), corridor_se2.get()}) {
+      if (source != nullptr) source->set_vehicle(vehicle);
+    }
+    // A car's runs have no target to stop at; the reference comes after them.
+    const planner::Termination stop =
+        cars ? planner::iterations(std::numeric_limits<std::size_t>::max())
+             : planner::cost_below(p.optimal_length * near);
+    std::vector<RunRecord*> of_problem;
     for (std::size_t k = 0; k < variants.size(); ++k) {
       if (!planners[k]) continue;
+      planners[k]->set_vehicle(vehicle);
       for (int seed = 1; seed <= o.seeds; ++seed) {
         RunRecord rec;
         rec.family = e.family;
         rec.problem = e.index;
         rec.optimum = p.optimal_length;
-        cgan->seed(static_cast<std::uint64_t>(seed) * 7919 + e.index);
+        if (cgan) cgan->seed(static_cast<std::uint64_t>(seed) * 7919 + e.index);
         core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), e.index);
-        guided::GuidedRun run = planners[k]->plan(
-            p.map, p.problem, planner::cost_below(p.optimal_length * 1.01), o.time_limit, rng);
+        guided::GuidedRun run = planners[k]->plan(p.map, p.problem, stop, o.time_limit, rng);
         rec.result = std::move(run.result);
         rec.guidance_s = run.region ? run.region->guidance_s : 0.0;
         runs[variants[k].name].push_back(std::move(rec));
+      }
+    }
+    if (cars) {
+      RunRecord lattice = lattice_run(p.map, p.problem, vehicle);
+      lattice.family = e.family;
+      lattice.problem = e.index;
+      double reference = kInf;
+      for (auto& [name, rs] : runs) {
+        if (name == "lattice") continue;
+        for (auto it = rs.end() - o.seeds; it != rs.end(); ++it) {
+          if (it->result.status == planner::PlanStatus::kSolved) {
+            reference = std::min(reference, it->result.length);
+          }
+        }
+      }
+      runs["lattice"].push_back(std::move(lattice));
+      for (auto& [name, rs] : runs) {
+        const std::size_t n = name == "lattice" ? 1 : static_cast<std::size_t>(o.seeds);
+        for (auto it = rs.end() - static_cast<std::ptrdiff_t>(n); it != rs.end(); ++it) {
+          it->optimum = reference;
+        }
       }
     }
     ++done;
@@ -148,7 +226,7 @@ int run_bench(const BenchOptions& o) {
   // Per family and planner: medians and quartiles.
   nlohmann::json j;
   j["data"] = o.data;
-  j["model"] = cgan->describe();
+  j["model"] = cgan ? cgan->describe() : "";
   j["corridor_slack"] = o.model.corridor_slack;
   j["samples"] = o.model.samples;
   j["mirrored_samples"] = o.model.mirrored_samples;
@@ -157,9 +235,14 @@ int run_bench(const BenchOptions& o) {
   j["scale"] = o.scale;
   j["time_limit_s"] = o.time_limit;
   std::ostringstream md;
-  md << "| family | planner | runs | reached 1% | time to 1% (s) median [q1, q3] | nodes at 1% "
-        "median [q1, q3] | time to 5% (s) | nodes at 5% | initial length / opt | guidance ms |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
+  const std::string a = cars ? "5%" : "1%";
+  const std::string b = cars ? "10%" : "5%";
+  const std::string opt = cars ? "reference" : "opt";
+  j["reference"] = cars ? "the best cost any run reached on the problem" : "the exact optimum";
+  md << "| family | planner | runs | reached " << a << " | time to " << a
+     << " (s) median [q1, q3] | nodes at " << a << " median [q1, q3] | time to " << b
+     << " (s) | nodes at " << b << " | initial length / " << opt
+     << " | guidance ms |\n|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> families;
   for (const auto& [f, n] : per_family) families.push_back(f);
   for (const auto& family : families) {
@@ -169,22 +252,24 @@ int run_bench(const BenchOptions& o) {
       for (const auto& r : rs) {
         if (r.family != family) continue;
         guidance.push_back(r.guidance_s);
-        const auto a = r.reach(1.01);
-        const auto b = r.reach(1.05);
-        t1.push_back(a.first);
-        n1.push_back(a.second);
-        t5.push_back(b.first);
-        n5.push_back(b.second);
+        const auto at_near = r.reach(near);
+        const auto at_far = r.reach(far);
+        t1.push_back(at_near.first);
+        n1.push_back(at_near.second);
+        t5.push_back(at_far.first);
+        n5.push_back(at_far.second);
         init.push_back(r.initial() / r.optimum);
-        reached += std::isfinite(a.first);
+        reached += std::isfinite(at_near.first);
       }
+      const std::string ka = cars ? "5pct" : "1pct";
+      const std::string kb = cars ? "10pct" : "5pct";
       j["families"][family][name] = {
           {"runs", t1.size()},
-          {"reached_1pct", t1.empty() ? 0.0 : reached / static_cast<double>(t1.size())},
-          {"time_1pct_s", {quantile(t1, 0.25), quantile(t1, 0.5), quantile(t1, 0.75)}},
-          {"nodes_1pct", {quantile(n1, 0.25), quantile(n1, 0.5), quantile(n1, 0.75)}},
-          {"time_5pct_s", {quantile(t5, 0.25), quantile(t5, 0.5), quantile(t5, 0.75)}},
-          {"nodes_5pct", {quantile(n5, 0.25), quantile(n5, 0.5), quantile(n5, 0.75)}},
+          {"reached_" + ka, t1.empty() ? 0.0 : reached / static_cast<double>(t1.size())},
+          {"time_" + ka + "_s", {quantile(t1, 0.25), quantile(t1, 0.5), quantile(t1, 0.75)}},
+          {"nodes_" + ka, {quantile(n1, 0.25), quantile(n1, 0.5), quantile(n1, 0.75)}},
+          {"time_" + kb + "_s", {quantile(t5, 0.25), quantile(t5, 0.5), quantile(t5, 0.75)}},
+          {"nodes_" + kb, {quantile(n5, 0.25), quantile(n5, 0.5), quantile(n5, 0.75)}},
           {"initial_over_optimum",
            {quantile(init, 0.25), quantile(init, 0.5), quantile(init, 0.75)}},
           {"guidance_s", quantile(guidance, 0.5)}};
@@ -201,8 +286,9 @@ int run_bench(const BenchOptions& o) {
   }
   // The paper's four-map format: the first problem of up to four families.
   md << "\nFour maps in the paper's format (medians over seeds; time includes inference):\n\n"
-        "| map | planner | time to 1% (s) | nodes | initial path length | optimal path length |\n"
-        "|---|---|---|---|---|---|\n";
+        "| map | planner | time to "
+     << a << " (s) | nodes | initial path length | " << (cars ? "reference" : "optimal")
+     << " path length |\n|---|---|---|---|---|---|\n";
   int shown = 0;
   for (const auto& family : families) {
     if (shown++ == 4) break;
@@ -221,8 +307,8 @@ int run_bench(const BenchOptions& o) {
       double opt = 0;
       for (const auto& r : rs) {
         if (r.problem != problem) continue;
-        t1.push_back(r.reach(1.01).first);
-        n1.push_back(r.reach(1.01).second);
+        t1.push_back(r.reach(near).first);
+        n1.push_back(r.reach(near).second);
         init.push_back(r.initial());
         opt = r.optimum;
       }
@@ -261,7 +347,9 @@ int run_bench(const BenchOptions& o) {
 void setup_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd =
-      app.add_subcommand("bench", "Table I: CGAN-RRT* vs RRT* against the exact optimum");
+      app.add_subcommand("bench",
+                         "Table I: CGAN-RRT* vs RRT* against the exact optimum (for a car "
+                         "dataset, against a reference cost)");
   cmd->add_option("--data", o->data, "Dataset directory (from cganrrt datagen)")->required();
   add_model_options(*cmd, o->model);
   cmd->add_option("--splits", o->splits, "Splits to draw problems from")
@@ -291,7 +379,11 @@ void setup_bench_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--corridor,!--no-corridor", o->corridor,
                 "Also run corridor-rrtstar: the classical corridor from exact grid distances "
-                "(--corridor-slack)")
+                "(--corridor-slack); on a car dataset also corridor-se2-rrtstar, the "
+                "heading-aware corridor")
+      ->capture_default_str();
+  cmd->add_flag("--cgan,!--no-cgan", o->cgan,
+                "Run cgan-rrtstar (and its overlapped form); --no-cgan leaves the model out")
       ->capture_default_str();
   cmd->callback([o] {
     const int rc = run_bench(*o);

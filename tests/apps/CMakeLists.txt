@@ -263,6 +263,10 @@ add_test(NAME cli.datagen_car
   COMMAND sh -c "rm -rf ${OUT}/car64 && $<TARGET_FILE:cganrrt> datagen --config ${DATA}/datagen_car_64.yaml --out ${OUT}/car64 && grep -q '\"vehicle\"' ${OUT}/car64/manifest.jsonl && echo car-data-ok")
 set_tests_properties(cli.datagen_car PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "car-data-ok" FIXTURES_SETUP car_dataset)
+add_test(NAME cli.bench_car
+  COMMAND sh -c "rm -rf ${OUT}/bench_car && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); names = set(); [names.update(v) for v in j['families'].values()]; assert names == {'rrtstar', 'corridor-rrtstar', 'corridor-se2-rrtstar', 'lattice'}, names; assert 'best cost' in j['reference'], j['reference']; assert all('time_5pct_s' in r for v in j['families'].values() for r in v.values()); print('bench-car-ok')\" ${OUT}/bench_car/bench.json")
+set_tests_properties(cli.bench_car PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "bench-car-ok" FIXTURES_REQUIRED car_dataset)
 foreach(guidance corridor corridor-se2)
   add_test(NAME cli.eval_car_${guidance}
     COMMAND sh -c "rm -rf ${OUT}/eval_car_${guidance} && $<TARGET_FILE:cganrrt> eval --data ${OUT}/car64 --guidance ${guidance} --out ${OUT}/eval_car_${guidance} && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_car_eval.py ${OUT}/eval_car_${guidance}/eval.json ${guidance}")

@@ -154,6 +154,8 @@ class GuidedPlanner {
   const planner::TreePlanner& last_planner() const;
   const planner::CarPlanner& last_car_planner() const;
   const GuidedConfig& config() const { return config_; }
+  // The robot of the runs that follow (a dataset of cars has one per map).
+  void set_vehicle(const planner::Vehicle& vehicle) { config_.vehicle = vehicle; }
 
  private:
   GuidedConfig config_;
