@@ -2,8 +2,10 @@
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -46,6 +48,21 @@ void set_point(ob::State* state, core::Point2 p) {
   v->values[0] = p.x;
   v->values[1] = p.y;
 }
+
+namespace {
+// A region draw as a state of `space`: the point, and on an SE(2) space (a car's: OMPL's Dubins
+// and Reeds-Shepp spaces are SE(2) spaces) a uniform yaw, as a region without headings says
+// nothing of the heading.
+void place(const ob::StateSpace* space, ob::State* state, core::Point2 p, ::ompl::RNG& rng) {
+  if (dynamic_cast<const ob::SE2StateSpace*>(space) != nullptr) {
+    auto* se2 = state->as<ob::SE2StateSpace::StateType>();
+    se2->setXY(p.x, p.y);
+    se2->setYaw(rng.uniformReal(-M_PI, M_PI));
+    return;
+  }
+  set_point(state, p);
+}
+}  // namespace
 
 core::Point2 to_point(const ob::State* state) {
   const auto* v = state->as<ob::RealVectorStateSpace::StateType>();
@@ -95,7 +112,7 @@ RegionStateSampler::RegionStateSampler(const ob::StateSpace* space, ob::StateSam
 
 void RegionStateSampler::sampleUniform(ob::State* state) {
   if (rng_.uniform01() < share_) {
-    set_point(state, region_.draw());
+    place(space_, state, region_.draw(), rng_);
   } else {
     base_->sampleUniform(state);
   }
@@ -139,7 +156,7 @@ bool RegionInformedSampler::draw_in_region(ob::State* state, const ob::Cost* min
   if (!(rng_.uniform01() < share_)) return false;
   const bool bounded = opt_->isFinite(max_cost);
   for (unsigned i = 0; i < std::max(1u, numIters_); ++i) {
-    set_point(state, region_.draw());
+    place(space_.get(), state, region_.draw(), rng_);
     if (!bounded) return true;
     const ob::Cost h = heuristicSolnCost(state);
     if (opt_->isCostBetterThan(h, max_cost) &&

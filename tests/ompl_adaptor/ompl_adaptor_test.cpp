@@ -1,9 +1,12 @@
 // cganrrt inside OMPL: the space's motion checks are our exact ones, the region samplers draw the
 // guidance share from the region and stay inside the informed set, and OMPL's BIT* plans with them.
 #include <gtest/gtest.h>
+
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/util/Console.h>
@@ -105,6 +108,36 @@ TEST(OmplAdaptor, StateSamplerDrawsTheShareFromTheRegion) {
     // Region draws land inside; uniform draws land inside with the block's area share.
     const double p = share + (1 - share) * 4.0 / 200.0;
     EXPECT_NEAR(inside / double(n), p, 4 * std::sqrt(p * (1 - p) / n) + 1e-9) << share;
+  }
+}
+
+TEST(OmplAdaptor, OnACarsSpaceRegionDrawsArePosesWithAnyYaw) {
+  const auto m = wall_map();
+  for (const bool reverse : {false, true}) {
+    ob::StateSpacePtr space =
+        reverse ? ob::StateSpacePtr(std::make_shared<ob::ReedsSheppStateSpace>(4.0))
+                : ob::StateSpacePtr(std::make_shared<ob::DubinsStateSpace>(4.0));
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0.0);
+    bounds.setHigh(0, m.map.width());
+    bounds.setHigh(1, m.map.height());
+    space->as<ob::SE2StateSpace>()->setBounds(bounds);
+    ::ompl::RNG::setSeed(6);
+    const core::Grid<float> w = block(m.map, 2, 6, 4, 8);
+    const auto sampler = ompl_adaptor::region_sampler_allocator(w, 1.0)(space.get());
+    ob::State* s = space->allocState();
+    double min_yaw = 10;
+    double max_yaw = -10;
+    for (int i = 0; i < 2000; ++i) {
+      sampler->sampleUniform(s);
+      const auto* pose = s->as<ob::SE2StateSpace::StateType>();
+      ASSERT_TRUE(in_block({pose->getX(), pose->getY()}, 2, 6, 4, 8)) << i;
+      min_yaw = std::min(min_yaw, pose->getYaw());
+      max_yaw = std::max(max_yaw, pose->getYaw());
+    }
+    space->freeState(s);
+    EXPECT_LT(min_yaw, -3.0);  // yaws over the whole circle
+    EXPECT_GT(max_yaw, 3.0);
   }
 }
 

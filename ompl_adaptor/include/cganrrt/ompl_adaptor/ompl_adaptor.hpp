@@ -49,7 +49,9 @@ class RegionDraw {
 };
 
 // A state sampler for planners that sample the space (RRT*, RRT, PRM...): with probability
-// `share` a region draw, otherwise `base`'s uniform draw. Near and Gaussian draws are base's.
+// `share` a region draw, otherwise `base`'s uniform draw. Near and Gaussian draws are base's. On
+// an SE(2) space (a car's Dubins or Reeds-Shepp space) a region draw is a pose: the drawn point
+// with a uniform yaw. The informed sampler below does the same.
 class RegionStateSampler : public ob::StateSampler {
  public:
   RegionStateSampler(const ob::StateSpace* space, ob::StateSamplerPtr base, RegionDraw region,
