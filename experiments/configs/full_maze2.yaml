@@ -1,7 +1,7 @@
 # full_maze (the default model) continued on a still larger share of mazes:
 # full_maze's 20,000 maps plus 8,000 more mazes from a third seed, so mazes are 71% of the samples
 # (36% in the paper dataset, 60% in full_maze's). full_maze gained along the whole validation
-# sweep over full_b2, most on the maze (docs/gan.md, "Model experiments"); this asks
+# sweep over full_b2, most on the maze (docs/experiments.md); this asks
 # whether more of the same gains more. Starts from runs/full_maze/best.pt (--init: a fresh
 # optimiser and schedule), 1 epoch at 5e-5 and 1 of linear decay (56,000 samples), keeping the
 # epoch whose region connects best on the validation maps; then calibrated like the default:
