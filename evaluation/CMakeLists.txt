@@ -1,6 +1,7 @@
 # Dataset scoring: the connectivity test and the region scores over a dataset's splits, for
 # cganrrt eval and calibrate and for Python.
 add_library(cganrrt_evaluation
+  src/calibrate.cpp
   src/evaluate.cpp
   src/region_scoring.cpp
 )

@@ -17,9 +17,11 @@
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/core/occupancy.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/evaluation/calibrate.hpp"
 #include "cganrrt/evaluation/evaluate.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
 #include "cganrrt/guided/plan_request.hpp"
@@ -315,8 +317,11 @@ py::object evaluate(const std::string& data, const std::string& guidance,
     request.guidance = guided::GuidanceKind::kCgan;
   } else if (guidance == "corridor") {
     request.guidance = guided::GuidanceKind::kCorridor;
+  } else if (guidance == "corridor-se2") {
+    request.guidance = guided::GuidanceKind::kCorridorSe2;
   } else {
-    throw core::InputError("guidance: expected cgan or corridor, got '" + guidance + "'");
+    throw core::InputError("guidance: expected cgan, corridor or corridor-se2, got '" + guidance +
+                           "'");
   }
   request.splits = std::move(splits);
   request.limit = limit;
@@ -328,6 +333,40 @@ py::object evaluate(const std::string& data, const std::string& guidance,
   {
     const py::gil_scoped_release release;
     json = evaluation::evaluate(request).to_json();
+  }
+  return py::module_::import("json").attr("loads")(json);
+}
+
+// The threshold sweep of cganrrt calibrate, as calibrate.json's dict; with `out`, the model
+// with the chosen threshold is written there too.
+py::object calibrate(const std::string& model, const std::string& data,
+                     std::optional<std::string> out, const std::string& split, int limit,
+                     std::optional<std::vector<double>> thresholds, const std::string& rule,
+                     double max_area_ratio, std::uint64_t seed, int samples, bool mirrored) {
+  evaluation::CalibrateRequest request;
+  request.model = model;
+  request.data = data;
+  request.split = split;
+  request.limit = limit;
+  if (thresholds) request.thresholds = *thresholds;
+  const auto rule_kind = core::parse_enum<evaluation::CalibrationRule>(rule);
+  if (!rule_kind) {
+    throw core::InputError("rule: expected one of " +
+                           core::enum_choices<evaluation::CalibrationRule>() + ", got '" + rule +
+                           "'");
+  }
+  request.rule = *rule_kind;
+  request.max_area_ratio = max_area_ratio;
+  request.seed = seed;
+  request.samples = samples;
+  request.mirrored = mirrored;
+  if (out) core::check_writable(*out);
+  std::string json;
+  {
+    const py::gil_scoped_release release;
+    const evaluation::CalibrateReport report = evaluation::calibrate(request);
+    if (out) report.write_model(*out);
+    json = report.to_json();
   }
   return py::module_::import("json").attr("loads")(json);
 }
@@ -468,6 +507,13 @@ PYBIND11_MODULE(cganrrt, m) {
         "The paper's connectivity test and the region scores over a dataset's splits, as "
         "`cganrrt eval` writes them (its eval.json as a dict). guidance: 'cgan' (the generator, "
         "model or the bundled one) or 'corridor' (the classical baseline).");
+  m.def("calibrate", &calibrate, "model"_a, "data"_a, py::kw_only(), "out"_a = py::none(),
+        "split"_a = "val", "limit"_a = 0, "thresholds"_a = py::none(), "rule"_a = "connectivity",
+        "max_area_ratio"_a = 1.5, "seed"_a = 1, "samples"_a = 1, "mirrored"_a = false,
+        "A probability-head model's region threshold swept on a dataset split, as `cganrrt "
+        "calibrate` does (its calibrate.json as a dict; 'chosen' is the threshold kept, absent "
+        "when none keeps the region within max_area_ratio x the truth's area). out: also write "
+        "the model with the chosen threshold there (ValueError when none was chosen).");
   m.def("optimum", &optimum, "map"_a, "start"_a, "goal"_a, py::kw_only(),
         "time_limit"_a = planner::kPlanOptimumSeconds,
         "The exact shortest collision-free path: (length, float64 (N, 2) path); (inf, empty) "

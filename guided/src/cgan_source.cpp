@@ -181,6 +181,11 @@ void CganSource::set_vehicle(const planner::Vehicle& vehicle) {
   impl_->vehicle = vehicle;
 }
 
+void write_calibrated(const std::string& in, const std::string& out, double threshold,
+                      const gan::CalibrationRecord& record) {
+  gan::write_calibrated(in, out, threshold, record);
+}
+
 int CganSource::image_size() const { return impl_->predictor.config().image_size; }
 double CganSource::disc_radius() const { return impl_->predictor.config().disc_radius; }
 void CganSource::seed(std::uint64_t seed) { gan::Predictor::seed(seed); }

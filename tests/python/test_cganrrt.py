@@ -239,6 +239,40 @@ def test_a_car_hears_the_same_words(args, kwargs):
     assert str(e.value) == cli_message
 
 
+def test_calibrate_is_the_cli_calibrate(tmp_path):
+    data = tmp_path / "ds"
+    subprocess.run([CLI, "datagen", "--maps", "12", "--out", str(data)], check=True,
+                   capture_output=True)
+    model = os.path.join(SOURCE, "models", "default", "gen.pt")
+    report = tmp_path / "cal"
+    subprocess.run([CLI, "calibrate", "--model", model, "--data", str(data), "--thresholds",
+                    "0.5,0.7", "--max-area-ratio", "3", "--out", str(tmp_path / "cli.pt"),
+                    "--report", str(report)], check=True, capture_output=True)
+    cli = json.loads((report / "calibrate.json").read_text())
+    out = tmp_path / "py.pt"
+    py = cganrrt.calibrate(model, str(data), thresholds=[0.5, 0.7], max_area_ratio=3,
+                           out=str(out))
+    assert py["chosen"] == cli["chosen"]
+    assert [c["threshold"] for c in py["candidates"]] == [0.5, 0.7]
+    for p, c in zip(py["candidates"], cli["candidates"]):
+        assert p["maps"] == c["maps"] > 0
+        assert p["connectivity"] == c["connectivity"]
+        assert p["iou"] == pytest.approx(c["iou"], rel=1e-12)
+    assert out.stat().st_size > 0
+    # The written model loads and predicts.
+    region = cganrrt.predict(wall_map(), (32, 8), (32, 56), model=str(out), deterministic=True)
+    assert region.shape == (64, 64)
+    with pytest.raises(ValueError, match="rule: expected one of connectivity, iou, got 'area'"):
+        cganrrt.calibrate(model, str(data), rule="area")
+    with pytest.raises(ValueError,
+                       match=r"thresholds: expected every item to be a number in \[0.01, 0.99\]"):
+        cganrrt.calibrate(model, str(data), thresholds=[1.5])
+    with pytest.raises(ValueError, match="no threshold keeps the region within"):
+        cganrrt.calibrate(model, str(data), thresholds=[0.5], max_area_ratio=0.001,
+                          out=str(tmp_path / "none.pt"))
+    assert not (tmp_path / "none.pt").exists()
+
+
 def test_evaluate_is_the_cli_eval(tmp_path):
     data = tmp_path / "ds"
     subprocess.run([CLI, "datagen", "--maps", "3", "--out", str(data)], check=True,
@@ -253,7 +287,7 @@ def test_evaluate_is_the_cli_eval(tmp_path):
         assert py["splits"][split]["maps"] == scores["maps"] > 0
         assert py["splits"][split]["connectivity"] == scores["connectivity"]
         assert py["splits"][split]["iou"] == pytest.approx(scores["iou"], rel=1e-12)
-    with pytest.raises(ValueError, match="guidance: expected cgan or corridor"):
+    with pytest.raises(ValueError, match="guidance: expected cgan, corridor or corridor-se2"):
         cganrrt.evaluate(str(data), guidance="oracle")
     with pytest.raises(ValueError, match="manifest.jsonl"):
         cganrrt.evaluate(str(tmp_path / "nothing"))

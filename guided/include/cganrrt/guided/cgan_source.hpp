@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "cganrrt/gan/gan_config.hpp"
 #include "cganrrt/guided/model_view.hpp"
 #include "cganrrt/guided/region.hpp"
 #include "cganrrt/planner/car_planner.hpp"
@@ -89,5 +90,11 @@ class CganSource : public RegionSource {
 // share/cganrrt/models/car/gen.pt) the bundled car model. Throws core::InputError when neither
 // is there.
 std::string default_model_path(bool car = false);
+
+// Writes a copy of the probability-head model `in` as `out` (atomically; it may be `in`) with
+// `threshold` and `record` in its metadata (gan::write_calibrated). Throws core::InputError for
+// what a planner would refuse to load, the rgb head, and a threshold outside (0, 1).
+void write_calibrated(const std::string& in, const std::string& out, double threshold,
+                      const gan::CalibrationRecord& record);
 
 }  // namespace cganrrt::guided
