@@ -41,18 +41,21 @@ constexpr int kMaxMapAttempts = 100;
 constexpr int kCarProbeRuns = 3;
 
 template <class Splits>  // SplitsConfig, const or not
-auto& split_config(Splits& s, int split) {
+auto& split_config(Splits& s, Split split) {
   switch (split) {
-    case 0:
+    case Split::kTrain:
       return s.train;
-    case 1:
+    case Split::kVal:
       return s.val;
-    case 2:
+    case Split::kTestSeen:
       return s.test_seen;
-    default:
-      return s.test_unseen;
+    case Split::kTestUnseen:
+      break;
   }
+  return s.test_unseen;
 }
+
+std::string split_name(Split split) { return std::string(core::enum_name(split)); }
 
 Family family_named(const std::string& name) {
   const auto f = core::parse_enum<Family>(name);
@@ -60,10 +63,10 @@ Family family_named(const std::string& name) {
   return *f;
 }
 
-std::string sample_file(std::size_t index, int split) {
+std::string sample_file(std::size_t index, Split split) {
   char name[32];
   std::snprintf(name, sizeof name, "%06zu.png", index);
-  return std::string(kSplitNames[split]) + "/" + name;
+  return split_name(split) + "/" + name;
 }
 
 planner::VehicleKind vehicle_named(const std::string& name) {
@@ -142,15 +145,15 @@ void DatagenConfig::validate(const std::string& source) const {
     throw core::ConfigError(source + ": " + key + ": " + message);
   };
   std::set<std::string> train_families;
-  for (int s = 0; s < 4; ++s) {
+  for (const Split s : kSplits) {
     const SplitConfig& split = split_config(splits, s);
-    const std::string key = std::string("splits.") + kSplitNames[s] + ".families";
+    const std::string key = "splits." + split_name(s) + ".families";
     if (split.maps > 0 && split.families.empty()) fail(key, "a split with maps needs families");
     for (const auto& name : split.families) {
       if (!core::parse_enum<Family>(name)) {
         fail(key, "unknown family '" + name + "'; expected one of " + core::enum_choices<Family>());
       }
-      if (s == 0) train_families.insert(name);
+      if (s == Split::kTrain) train_families.insert(name);
     }
   }
   for (const auto& name : splits.test_unseen.families) {
@@ -193,7 +196,8 @@ void DatagenConfig::validate(const std::string& source) const {
 
 void DatagenConfig::scale_to(int train_maps) {
   const double base = std::max(1, splits.train.maps);
-  for (int s = 1; s < 4; ++s) {
+  for (const Split s : kSplits) {
+    if (s == Split::kTrain) continue;
     SplitConfig& split = split_config(splits, s);
     if (split.maps == 0) continue;
     split.maps = std::max(1, static_cast<int>(std::lround(split.maps * train_maps / base)));
@@ -236,13 +240,15 @@ void DatagenConfig::resize_to(int new_size) {
 
 std::size_t total_samples(const DatagenConfig& config) {
   std::size_t n = 0;
-  for (int s = 0; s < 4; ++s) n += static_cast<std::size_t>(split_config(config.splits, s).maps);
+  for (const Split s : kSplits) {
+    n += static_cast<std::size_t>(split_config(config.splits, s).maps);
+  }
   return n;
 }
 
 SplitSlot split_of(const DatagenConfig& config, std::size_t index) {
   std::size_t begin = 0;
-  for (int s = 0; s < 4; ++s) {
+  for (const Split s : kSplits) {
     const auto n = static_cast<std::size_t>(split_config(config.splits, s).maps);
     if (index < begin + n) return {s, index - begin};
     begin += n;
@@ -320,7 +326,7 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
 
 std::string manifest_line(const Sample& s, std::size_t image_bytes) {
   nlohmann::json j = {{"index", s.index},
-                      {"split", kSplitNames[s.split]},
+                      {"split", split_name(s.split)},
                       {"family", std::string(core::enum_name(s.family))},
                       {"seed", s.seed},
                       {"file", sample_file(s.index, s.split)},
@@ -383,9 +389,12 @@ void prepare_directory(const DatagenConfig& config, const fs::path& out) {
   if (ec) {
     throw core::InputError(out.string() + ": cannot create the output directory: " + ec.message());
   }
-  for (const char* split : kSplitNames) {
-    fs::create_directories(out / split, ec);
-    if (ec) throw core::InputError((out / split).string() + ": cannot create: " + ec.message());
+  for (const Split split : kSplits) {
+    fs::create_directories(out / split_name(split), ec);
+    if (ec) {
+      throw core::InputError((out / split_name(split)).string() +
+                             ": cannot create: " + ec.message());
+    }
   }
   core::check_writable((out / "datagen.yaml").string());
   DatagenConfig copy = config;
@@ -402,7 +411,9 @@ void prepare_directory(const DatagenConfig& config, const fs::path& out) {
   }
   // Temporary files of a killed run are never read; remove them.
   core::remove_stale_temporaries(out.string());
-  for (const char* split : kSplitNames) core::remove_stale_temporaries((out / split).string());
+  for (const Split split : kSplits) {
+    core::remove_stale_temporaries((out / split_name(split)).string());
+  }
 }
 
 class Appender {

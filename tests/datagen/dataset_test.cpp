@@ -111,7 +111,7 @@ TEST_F(Dataset, UnseenFamiliesStayOutOfTraining) {
     const SplitSlot slot = split_of(c, i);
     const Family f = make_sample(c, i).family;
     const bool unseen = f == Family::kBugtraps || f == Family::kBlobs;
-    EXPECT_EQ(unseen, slot.split == 3) << i;
+    EXPECT_EQ(unseen, slot.split == Split::kTestUnseen) << i;
   }
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cganrrt/core/config.hpp"
@@ -126,13 +128,22 @@ struct DatagenConfig {
   void resize_to(int new_size);
 };
 
-inline constexpr const char* kSplitNames[] = {"train", "val", "test_seen", "test_unseen"};
+// A dataset's splits, in the order their samples are numbered.
+enum class Split { kTrain, kVal, kTestSeen, kTestUnseen };
+constexpr std::array<std::pair<Split, std::string_view>, 4> enum_names(Split) {
+  return {{{Split::kTrain, "train"},
+           {Split::kVal, "val"},
+           {Split::kTestSeen, "test_seen"},
+           {Split::kTestUnseen, "test_unseen"}}};
+}
+inline constexpr std::array<Split, 4> kSplits{Split::kTrain, Split::kVal, Split::kTestSeen,
+                                              Split::kTestUnseen};
 
 // One sample, computed from the config and its global index alone (so any thread, process or
 // machine computes the same bytes).
 struct Sample {
   std::size_t index = 0;
-  int split = 0;  // index into kSplitNames
+  Split split = Split::kTrain;
   Family family = Family::kRectangles;
   std::uint64_t seed = 0;    // seed of this sample's random stream
   planner::Problem problem;  // with headings for a car
@@ -148,7 +159,7 @@ struct Sample {
 
 // Which split and position within it a global index falls in.
 struct SplitSlot {
-  int split;
+  Split split;
   std::size_t offset;
 };
 std::size_t total_samples(const DatagenConfig& config);
