@@ -13,8 +13,11 @@ endif()
 add_library(cganrrt_gan
   src/communicator.cpp
   src/distributed_env.cpp
+  src/gan_step.cpp
+  src/loss_history.cpp
   src/losses.cpp
   src/networks.cpp
+  src/pair_loader.cpp
   src/predictor.cpp
   src/tensor_image.cpp
   src/threads.cpp

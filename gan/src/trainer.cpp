@@ -3,7 +3,6 @@
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <future>
@@ -15,13 +14,13 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/render.hpp"
-#include "cganrrt/core/rng.hpp"
-#include "cganrrt/gan/losses.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/networks.hpp"
-#include "cganrrt/gan/targets.hpp"
 #include "cganrrt/gan/torchscript.hpp"
 #include "communicator.hpp"
+#include "gan_step.hpp"
+#include "loss_history.hpp"
+#include "pair_loader.hpp"
 #include "tensor_image.hpp"
 #include "threads.hpp"
 #include "training_images.hpp"
@@ -36,231 +35,6 @@ double lr_factor(int epoch_index, int epochs, int epochs_decay) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct Pair {
-  torch::Tensor input;   // ModelConfig::in_channels() x S x S
-  torch::Tensor target;  // 3 x S x S, or 1 x S x S (0 or 1) for the probability head
-};
-
-// The probability head's target: 1 x H x W, 1 on the target's green pixels (gan::is_green), else 0.
-torch::Tensor green_probability(const torch::Tensor& target) {
-  const core::Grid<std::uint8_t> green = green_mask(to_image(target));
-  return torch::from_blob(const_cast<std::uint8_t*>(green.cells().data()),
-                          {1, green.height(), green.width()}, torch::kUInt8)
-      .to(torch::kFloat32);
-}
-
-// The symmetry of the square a pair is seen under.
-struct Symmetry {
-  bool flip_h = false;
-  bool flip_v = false;
-  bool transpose = false;
-};
-
-// One pix2pix "aligned" image: input and target side by side; with train.target focal, the
-// target is the input's focal corridor instead (gan::focal_target). The input's extra channels
-// (model.input_*) are computed after the symmetry, so that the coordinates stay coordinates.
-Pair load_pair(const TrainingImage& from, const ModelConfig& model, const TrainConfig& train,
-               Symmetry sym = {}) {
-  const std::string& file = from.file;
-  const int size = model.image_size;
-  const core::RgbImage image = core::load_rgb_image(file);
-  if (image.width != 2 * size || image.height != size) {
-    throw core::InputError(file + ": expected a " + std::to_string(2 * size) + "x" +
-                           std::to_string(size) + " image (input | target) for image_size " +
-                           std::to_string(size) + ", got " + std::to_string(image.width) + "x" +
-                           std::to_string(image.height));
-  }
-  torch::Tensor t = to_tensor(image)[0];
-  Pair p{t.slice(2, 0, size), t.slice(2, size, 2 * size)};
-  if (train.target == TargetKind::kFocal) {
-    p.target = to_tensor(focal_target(to_image(p.input), train.focal_slack, file))[0];
-  }
-  // Flips move input and target together and keep the discs where they belong.
-  if (sym.flip_h) p = {p.input.flip({2}), p.target.flip({2})};
-  if (sym.flip_v) p = {p.input.flip({1}), p.target.flip({1})};
-  if (sym.transpose) p = {p.input.transpose(1, 2), p.target.transpose(1, 2)};
-  if (model.in_channels() > 3) {
-    p.input = model_input(to_image(p.input), model, file, from.car ? &*from.car : nullptr)[0];
-  }
-  if (model.head == HeadKind::kProbability) p.target = green_probability(p.target);
-  return {p.input.contiguous(), p.target.contiguous()};
-}
-
-struct Batch {
-  torch::Tensor input;
-  torch::Tensor target;
-};
-
-class Loader {
- public:
-  Loader(std::vector<TrainingImage> files, const ModelConfig& model, const TrainConfig& train)
-      : files_(std::move(files)), model_(model), train_(train) {}
-  std::size_t size() const { return files_.size(); }
-  // Samples per step and rank: accumulate micro-batches of batch_size.
-  std::size_t per_step() const {
-    return static_cast<std::size_t>(train_.batch_size) *
-           static_cast<std::size_t>(train_.accumulate);
-  }
-  int steps(std::size_t shard_size) const {
-    return static_cast<int>((shard_size + per_step() - 1) / per_step());
-  }
-  // Rank `rank`'s share of an epoch's order: every world-th index from `rank`, the order padded
-  // by wrapping to a multiple of `world` first (PyTorch's DistributedSampler), so that every rank
-  // takes as many steps.
-  static std::size_t shard_size(std::size_t n, int world) {
-    const std::size_t w = static_cast<std::size_t>(world);
-    return (n + w - 1) / w;
-  }
-  static std::vector<std::size_t> shard(const std::vector<std::size_t>& order, int rank,
-                                        int world) {
-    if (world == 1) return order;
-    const std::size_t w = static_cast<std::size_t>(world);
-    const std::size_t total = shard_size(order.size(), world) * w;
-    std::vector<std::size_t> out;
-    for (std::size_t i = static_cast<std::size_t>(rank); i < total; i += w) {
-      out.push_back(order[i % order.size()]);
-    }
-    return out;
-  }
-  // The shuffled order of an epoch; a function of the seed and the epoch only.
-  std::vector<std::size_t> order(int epoch) const {
-    std::vector<std::size_t> idx(files_.size());
-    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-    core::Rng rng = core::Rng::for_stream(train_.seed, static_cast<std::uint64_t>(epoch));
-    for (std::size_t i = idx.size(); i > 1; --i) std::swap(idx[i - 1], idx[rng.below(i)]);
-    return idx;
-  }
-  Batch batch(const std::vector<std::size_t>& order, int epoch, int step) const {
-    const std::size_t begin = static_cast<std::size_t>(step) * per_step();
-    const std::size_t end = std::min(order.size(), begin + per_step());
-    std::vector<Pair> pairs(end - begin);
-    std::vector<std::future<void>> jobs;
-    const auto load = [&](std::size_t k) {
-      const std::size_t i = order[begin + k];
-      core::Rng flips = core::Rng::for_stream(train_.seed ^ 0xf11bULL,
-                                              static_cast<std::uint64_t>(epoch) * 1000003u + i);
-      Symmetry sym;
-      sym.flip_h = train_.flip && flips.below(2) == 1;
-      sym.flip_v = train_.flip && flips.below(2) == 1;
-      // Drawn after the flips, so that configs without it keep their exact draws.
-      sym.transpose = train_.transpose && flips.below(2) == 1;
-      pairs[k] = load_pair(files_[i], model_, train_, sym);
-    };
-    const std::size_t workers = std::min<std::size_t>(train_.loader_threads, pairs.size());
-    for (std::size_t w = 1; w < workers; ++w) {
-      jobs.push_back(std::async(std::launch::async, [&, w] {
-        for (std::size_t k = w; k < pairs.size(); k += workers) load(k);
-      }));
-    }
-    for (std::size_t k = 0; k < pairs.size(); k += std::max<std::size_t>(workers, 1)) load(k);
-    for (auto& j : jobs) j.get();
-    std::vector<torch::Tensor> in;
-    std::vector<torch::Tensor> tg;
-    for (auto& p : pairs) {
-      in.push_back(p.input);
-      tg.push_back(p.target);
-    }
-    return {torch::stack(in), torch::stack(tg)};
-  }
-
- private:
-  std::vector<TrainingImage> files_;
-  ModelConfig model_;
-  TrainConfig train_;
-};
-
-std::string csv_header() {
-  return "epoch,loss_d,loss_g_gan,loss_g_l1,val_iou,val_dice,lr,seconds,samples_per_s,"
-         "val_connectivity\n";
-}
-// Shortest text that reads back as the same double, so a resumed run's history is exact.
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-std::string csv_row(const EpochStats& e) {
-  return std::to_string(e.epoch) + "," + num(e.loss_d) + "," + num(e.loss_g_gan) + "," +
-         num(e.loss_g_l1) + "," + num(e.val_iou) + "," + num(e.val_dice) + "," + num(e.lr) + "," +
-         num(e.seconds) + "," + num(e.samples_per_s) + "," +
-         (e.val_connectivity >= 0 ? num(e.val_connectivity) : std::string()) + "\n";
-}
-
-struct StepLosses {
-  double d = 0.0;
-  double g_gan = 0.0;
-  double g_l1 = 0.0;  // reconstruction_loss: L1, or BCE + Dice (+ clDice) for the probability head
-};
-
-double reconstruction_weight(const ModelConfig& model, const TrainConfig& train) {
-  return model.head == HeadKind::kRgb ? train.lambda_l1 : 1.0;
-}
-
-// What D sees of an output or target: the image itself, or a probability p as 2 p - 1 (the
-// images' range).
-torch::Tensor for_discriminator(const torch::Tensor& y, const ModelConfig& model) {
-  return model.head == HeadKind::kRgb ? y : y * 2 - 1;
-}
-
-// One pix2pix step: forward G; update D on the detached fake and the real pair
-// (D = 0.5 [BCE(D(x, G(x)), 0) + BCE(D(x, y), 1)]); update G with D frozen
-// (G = lambda_gan BCE(D(x, G(x)), 1) + reconstruction_loss). With lambda_gan 0 there is no D
-// step. The batch is cut into micro-batches of train.batch_size whose losses are averaged into
-// one gradient (train.accumulate); with `comm`, each gradient is then averaged over the ranks
-// before the optimizer step.
-StepLosses gan_step(UNetGenerator& g, Discriminator& d, torch::optim::Adam& opt_g,
-                    torch::optim::Adam& opt_d, const torch::Tensor& input,
-                    const torch::Tensor& target, const TrainConfig& train, Communicator* comm) {
-  const ModelConfig& model = g->config();
-  const std::vector<torch::Tensor> inputs = input.split(train.batch_size);
-  const std::vector<torch::Tensor> targets = target.split(train.batch_size);
-  const std::size_t k = inputs.size();
-  const double share = 1.0 / static_cast<double>(k);
-  const auto scaled = [&](const torch::Tensor& loss) { return k == 1 ? loss : loss * share; };
-  const bool adversarial = train.lambda_gan > 0;
-  std::vector<torch::Tensor> fakes;
-  for (const auto& x : inputs) fakes.push_back(g->forward(x));
-  StepLosses out;
-
-  if (adversarial) {
-    opt_d.zero_grad();
-    for (std::size_t i = 0; i < k; ++i) {
-      const torch::Tensor pred_fake =
-          d->forward(torch::cat({inputs[i], for_discriminator(fakes[i].detach(), model)}, 1));
-      const torch::Tensor pred_real =
-          d->forward(torch::cat({inputs[i], for_discriminator(targets[i], model)}, 1));
-      const torch::Tensor loss_d =
-          0.5 * (torch::binary_cross_entropy_with_logits(pred_fake, torch::zeros_like(pred_fake)) +
-                 torch::binary_cross_entropy_with_logits(pred_real, torch::ones_like(pred_real)));
-      scaled(loss_d).backward();
-      out.d += share * loss_d.item<double>();
-    }
-    if (comm != nullptr) comm->average_gradients(d->parameters());
-    opt_d.step();
-  }
-
-  for (auto& p : d->parameters()) p.set_requires_grad(false);
-  opt_g.zero_grad();
-  for (std::size_t i = 0; i < k; ++i) {
-    const torch::Tensor recon = reconstruction_loss(fakes[i], targets[i], model, train);
-    out.g_l1 += share * recon.item<double>();
-    torch::Tensor loss = reconstruction_weight(model, train) * recon;
-    if (adversarial) {
-      const torch::Tensor pred =
-          d->forward(torch::cat({inputs[i], for_discriminator(fakes[i], model)}, 1));
-      const torch::Tensor loss_gan =
-          torch::binary_cross_entropy_with_logits(pred, torch::ones_like(pred));
-      out.g_gan += share * loss_gan.item<double>();
-      loss = loss + train.lambda_gan * loss_gan;
-    }
-    scaled(loss).backward();
-  }
-  if (comm != nullptr) comm->average_gradients(g->parameters());
-  opt_g.step();
-  for (auto& p : d->parameters()) p.set_requires_grad(true);
-  return out;
-}
 
 std::vector<torch::Tensor> parameters_and_buffers(torch::nn::Module& m) {
   std::vector<torch::Tensor> all = m.parameters();
@@ -797,28 +571,8 @@ class Run {
     GanConfig copy = config_;
     return core::ConfigWriter::to_yaml(copy);
   }
-  std::string history_csv() const {
-    std::string text = csv_header();
-    for (const auto& e : history_) text += csv_row(e);
-    return text;
-  }
-  void parse_history(const std::string& csv) {
-    history_.clear();
-    std::istringstream in(csv);
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line)) {
-      EpochStats e;
-      char comma;
-      std::istringstream row(line);
-      row >> e.epoch >> comma >> e.loss_d >> comma >> e.loss_g_gan >> comma >> e.loss_g_l1 >>
-          comma >> e.val_iou >> comma >> e.val_dice >> comma >> e.lr >> comma >> e.seconds >>
-          comma >> e.samples_per_s;
-      if (!row) continue;
-      if (!(row >> comma >> e.val_connectivity)) e.val_connectivity = -1.0;
-      history_.push_back(e);
-    }
-  }
+  std::string history_csv() const { return loss_history_csv(history_); }
+  void parse_history(const std::string& csv) { history_ = parse_loss_history(csv); }
 
   GanConfig config_;
   TrainOptions options_;
