@@ -1,0 +1,167 @@
+// One sample from the config and its index alone: a map, a start and goal (poses for a car),
+// the ground truth's RRT runs, and the pictures.
+#include <cmath>
+#include <optional>
+
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/render.hpp"
+#include "cganrrt/datagen/dataset.hpp"
+#include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+#include "dataset_internal.hpp"
+
+namespace cganrrt::datagen {
+
+using detail::Clock;
+using detail::since;
+using detail::split_config;
+
+namespace {
+
+constexpr int kMaxMapAttempts = 100;
+// A car problem whose first this many truth runs all fail is redrawn: a start or goal pose the
+// car cannot leave or reach (facing a wall closer than its turning circle) within the budget.
+constexpr int kCarProbeRuns = 3;
+
+Family family_named(const std::string& name) {
+  const auto f = core::parse_enum<Family>(name);
+  CGANRRT_CHECK(f.has_value(), "unknown family '" << name << "'");
+  return *f;
+}
+
+planner::VehicleKind vehicle_named(const std::string& name) {
+  const auto v = core::parse_enum<planner::VehicleKind>(name);
+  CGANRRT_CHECK(v.has_value(), "unknown vehicle motion '" << name << "'");
+  return *v;
+}
+
+// This map's robot: a motion of `config.motions` and a turning radius in its range.
+planner::Vehicle draw_vehicle(const VehicleConfig& config, core::Rng& rng) {
+  planner::Vehicle v;
+  v.kind = vehicle_named(config.motions[rng.below(config.motions.size())]);
+  v.turning_radius = rng.uniform(config.turning_radius_min, config.turning_radius_max);
+  v.robot_radius = config.robot_radius;
+  return v;
+}
+
+// The ground truth's RRT paths for one problem (for a car, its paths at 1 px of arc), their
+// lengths appended to `lengths`. A car problem whose first kCarProbeRuns runs all fail gets
+// none: the caller redraws it.
+std::vector<core::Path> truth_paths(const core::OccupancyGrid& map, const planner::Problem& problem,
+                                    const planner::Vehicle& vehicle,
+                                    const GroundTruthConfig& config, std::uint64_t seed,
+                                    std::vector<double>& lengths) {
+  planner::PlannerConfig pc;
+  pc.connection = planner::Connection::kRrt;
+  pc.step_size = config.step_size;
+  pc.goal_radius = config.goal_radius;
+  planner::UniformSampler uniform(map);
+  planner::GoalBiasSampler biased(config.goal_bias, std::make_shared<planner::UniformSampler>(map));
+  planner::Sampler& sampler =
+      config.goal_bias > 0 ? static_cast<planner::Sampler&>(biased) : uniform;
+  const planner::Termination stop =
+      planner::first_solution() |
+      planner::iterations(static_cast<std::size_t>(config.max_iterations));
+  std::vector<core::Path> paths;
+  lengths.clear();
+  if (!vehicle.is_car()) {
+    planner::TreePlanner rrt(map, pc);
+    for (int r = 0; r < config.rrt_runs; ++r) {
+      core::Rng run_rng = core::Rng::for_stream(seed, static_cast<std::uint64_t>(r) + 1);
+      planner::PlanResult result = rrt.solve(problem, sampler, run_rng, stop);
+      if (result.status != planner::PlanStatus::kSolved) continue;
+      lengths.push_back(result.length);
+      paths.push_back(std::move(result.path));
+    }
+    return paths;
+  }
+  planner::CarPlanner car(map, vehicle, pc);
+  planner::UniformHeading headings;
+  const planner::Pose2 start{problem.start.x, problem.start.y, problem.start_yaw};
+  const planner::Pose2 goal{problem.goal.x, problem.goal.y, problem.goal_yaw};
+  for (int r = 0; r < config.rrt_runs; ++r) {
+    if (r == kCarProbeRuns && paths.empty()) return {};
+    core::Rng run_rng = core::Rng::for_stream(seed, static_cast<std::uint64_t>(r) + 1);
+    const planner::PlanResult result = car.solve(start, goal, sampler, headings, run_rng, stop);
+    if (result.status != planner::PlanStatus::kSolved) continue;
+    lengths.push_back(result.length);
+    core::Path dense;
+    for (const planner::DensePose& d : planner::dense_path(car.steering(), result, 1.0)) {
+      dense.push_back({d.pose.x, d.pose.y});
+    }
+    paths.push_back(std::move(dense));
+  }
+  return paths;
+}
+
+}  // namespace
+
+Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* times) {
+  auto t = Clock::now();
+  Sample s;
+  s.index = index;
+  const SplitSlot slot = split_of(config, index);
+  s.split = slot.split;
+  const SplitConfig& split = split_config(config.splits, slot.split);
+  s.family = family_named(split.families[slot.offset % split.families.size()]);
+  s.seed = core::Rng::for_stream(config.seed, index)();
+
+  core::Rng rng(s.seed);
+  core::OccupancyGrid map;
+  std::optional<SampledProblem> problem;
+  std::vector<core::Path> paths;
+  for (s.map_attempts = 1; s.map_attempts <= kMaxMapAttempts; ++s.map_attempts) {
+    t = Clock::now();
+    map = generate_map(s.family, config.families, config.size, rng);
+    if (times) times->map += since(t);
+    t = Clock::now();
+    problem = sample_problem(map, config.problem, rng);
+    if (problem && config.vehicle.is_car()) {
+      s.vehicle = draw_vehicle(config.vehicle, rng);
+      problem->problem.start_yaw = rng.uniform(0.0, 2 * M_PI);
+      problem->problem.goal_yaw = rng.uniform(0.0, 2 * M_PI);
+    }
+    if (times) times->problem += since(t);
+    if (!problem) continue;
+    t = Clock::now();
+    paths =
+        truth_paths(map, problem->problem, s.vehicle, config.ground_truth, s.seed, s.rrt_lengths);
+    if (times) {
+      times->rrt += since(t);
+      times->rrt_runs += static_cast<std::size_t>(config.ground_truth.rrt_runs);
+    }
+    if (!paths.empty() || !config.vehicle.is_car()) break;
+    problem.reset();
+  }
+  if (!problem) {
+    throw core::ConfigError("family " + std::string(core::enum_name(s.family)) + ": no map of " +
+                            std::to_string(kMaxMapAttempts) +
+                            " had a valid start and goal; lower problem.min_distance or "
+                            "problem.clearance, or thin the family's obstacles" +
+                            (config.vehicle.is_car() ? ", or lower the turning radii" : ""));
+  }
+  s.problem = problem->problem;
+  s.optimal_length = problem->optimum.length;
+
+  t = Clock::now();
+  const core::RgbImage base = core::render_map(map);
+  s.input = base;
+  s.target = base;
+  for (const auto& path : paths) {
+    core::draw_polyline(s.target, path, core::colors::kPath, config.ground_truth.stroke);
+  }
+  for (core::RgbImage* image : {&s.input, &s.target}) {
+    if (s.vehicle.is_car()) {
+      core::draw_problem(*image, s.problem.start, s.problem.start_yaw, s.problem.goal,
+                         s.problem.goal_yaw, config.render.disc_radius,
+                         config.render.heading_length);
+    } else {
+      core::draw_problem(*image, s.problem.start, s.problem.goal, config.render.disc_radius);
+    }
+  }
+  if (times) times->render += since(t);
+  return s;
+}
+
+}  // namespace cganrrt::datagen
