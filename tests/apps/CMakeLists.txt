@@ -258,6 +258,14 @@ set_tests_properties(cli.map_png_as_movingai cli.map_png_as_ros PROPERTIES
   FIXTURES_REQUIRED wrong_format)
 set_tests_properties(cli.datagen_small PROPERTIES FIXTURES_SETUP small_dataset)
 
+# The OMPL benchmark's records: every run of every planner, with its cost trace.
+if(TARGET cganrrt-bench-ompl)
+  add_test(NAME cli.bench_ompl_records
+    COMMAND sh -c "$<TARGET_FILE:cganrrt-bench-ompl> --maps narrow --seeds 2 --seconds 0.05 --planners cganrrt,k-nearest --json ${OUT}/bench_ompl.json > /dev/null && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); runs = j['runs']; planners = {r['planner'] for r in runs}; assert planners == {'cganrrt RRT*', 'cganrrt RRT* (whole-box sampling, as OMPL)', 'OMPL RRT* (k-nearest, default)'}, planners; assert len(runs) == 6, len(runs); assert all(r['optimum'] > 0 and r['seed'] in (1, 2) for r in runs); assert all(len(p) == 3 and p[1] >= r['optimum'] - 1e-6 for r in runs for p in r['trace']); print('ompl-records-ok')\" ${OUT}/bench_ompl.json")
+  set_tests_properties(cli.bench_ompl_records PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "ompl-records-ok")
+endif()
+
 # A car dataset (headings, each map's car in the manifest) scored for cars by both corridors.
 add_test(NAME cli.datagen_car
   COMMAND sh -c "rm -rf ${OUT}/car64 && $<TARGET_FILE:cganrrt> datagen --config ${DATA}/datagen_car_64.yaml --out ${OUT}/car64 && grep -q '\"vehicle\"' ${OUT}/car64/manifest.jsonl && echo car-data-ok")
