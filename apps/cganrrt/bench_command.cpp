@@ -237,11 +237,11 @@ int run_bench(const BenchOptions& o) {
   std::ostringstream md;
   const std::string a = cars ? "5%" : "1%";
   const std::string b = cars ? "10%" : "5%";
-  const std::string opt = cars ? "reference" : "opt";
+  const std::string ref_name = cars ? "reference" : "opt";
   j["reference"] = cars ? "the best cost any run reached on the problem" : "the exact optimum";
   md << "| family | planner | runs | reached " << a << " | time to " << a
      << " (s) median [q1, q3] | nodes at " << a << " median [q1, q3] | time to " << b
-     << " (s) | nodes at " << b << " | initial length / " << opt
+     << " (s) | nodes at " << b << " | initial length / " << ref_name
      << " | guidance ms |\n|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> families;
   for (const auto& [f, n] : per_family) families.push_back(f);

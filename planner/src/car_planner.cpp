@@ -113,8 +113,9 @@ NodeId CarPlanner::nearest(const Pose2& q, Curve& curve) const {
   // least 2 step_size) and doubles until it does (or covers the map).
   const double diagonal = std::hypot(map_.width(), map_.height());
   const double area = static_cast<double>(map_.width()) * map_.height();
-  double r =
-      std::max(2 * config_.step_size, std::sqrt(kNearestCandidates * area / (M_PI * tree_.size())));
+  const double per_node = area / (M_PI * static_cast<double>(tree_.size()));
+  double r = std::max(2 * config_.step_size,
+                      std::sqrt(static_cast<double>(kNearestCandidates) * per_node));
   for (;;) {
     bounded_.clear();
     tree_.for_each_near(q.point(), r, [&](NodeId v, double d2) { bounded_.push_back({d2, v}); });

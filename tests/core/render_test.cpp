@@ -30,7 +30,9 @@ TEST(Render, HeadingStrokesPaintNoObstacleAndKeepTheDiscCentres) {
   int stroke = 0;
   for (int y = 0; y < 40; ++y) {
     for (int x = 0; x < 40; ++x) {
-      if (map.occupied(x, y)) EXPECT_EQ(image.at(x, y), colors::kObstacle) << x << "," << y;
+      if (map.occupied(x, y)) {
+        EXPECT_EQ(image.at(x, y), colors::kObstacle) << x << "," << y;
+      }
       stroke += image.at(x, y) == colors::kStartHeading;
     }
   }

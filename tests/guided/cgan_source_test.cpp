@@ -195,7 +195,9 @@ TEST(CganSource, RegionsAtThresholdsAreTheRegionsWithEachThresholdSet) {
         std::count(r.weight.cells().begin(), r.weight.cells().end(), 1.0f)));
     if (i > 0) {
       for (std::size_t c = 0; c < r.weight.size(); ++c) {
-        if (regions[i].weight.cells()[c] > 0) ASSERT_GT(regions[i - 1].weight.cells()[c], 0);
+        if (regions[i].weight.cells()[c] > 0) {
+          ASSERT_GT(regions[i - 1].weight.cells()[c], 0);
+        }
       }
     }
   }
