@@ -3,6 +3,7 @@
 #   P/lib/libcganrrt_*.so               the libraries (with the package in P/lib/cmake/cganrrt)
 #   P/bin/cganrrt, cganrrt-bench-*      the binaries
 #   P/share/cganrrt/models/default/     the bundled model, found relative to the libraries
+#   P/share/cganrrt/models/car/         the bundled car model, when models/car holds one
 include(CMakePackageConfigHelpers)
 
 set(CGANRRT_OMPL_ADAPTOR_BUILT OFF)
@@ -21,6 +22,17 @@ set(CGANRRT_MODEL_FILES
 foreach(file IN LISTS CGANRRT_MODEL_FILES)
   get_filename_component(name ${file} NAME)
   configure_file(${file} ${PROJECT_BINARY_DIR}/${CGANRRT_MODEL_INSTALL_DIR}/${name} COPYONLY)
+endforeach()
+# The car model (guided::default_model_path(true)), the same way, once one is bundled.
+set(CGANRRT_CAR_MODEL_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/cganrrt/models/car)
+set(CGANRRT_CAR_MODEL_FILES)
+if(EXISTS ${PROJECT_SOURCE_DIR}/models/car/gen.pt)
+  file(GLOB CGANRRT_CAR_MODEL_FILES ${PROJECT_SOURCE_DIR}/models/car/*.pt
+       ${PROJECT_SOURCE_DIR}/models/car/*.yaml ${PROJECT_SOURCE_DIR}/models/car/README.md)
+endif()
+foreach(file IN LISTS CGANRRT_CAR_MODEL_FILES)
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${PROJECT_BINARY_DIR}/${CGANRRT_CAR_MODEL_INSTALL_DIR}/${name} COPYONLY)
 endforeach()
 
 # The umbrella target cganrrt::cganrrt: every library that was built.
@@ -44,6 +56,9 @@ foreach(app cganrrt cganrrt-bench-ompl cganrrt-bench-inference cganrrt-bench-gui
   endif()
 endforeach()
 install(FILES ${CGANRRT_MODEL_FILES} DESTINATION ${CGANRRT_MODEL_INSTALL_DIR})
+if(CGANRRT_CAR_MODEL_FILES)
+  install(FILES ${CGANRRT_CAR_MODEL_FILES} DESTINATION ${CGANRRT_CAR_MODEL_INSTALL_DIR})
+endif()
 
 install(EXPORT cganrrtTargets NAMESPACE cganrrt:: DESTINATION ${CGANRRT_PACKAGE_INSTALL_DIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/cganrrtConfig.cmake.in
