@@ -275,6 +275,25 @@ add_test(NAME cli.bench_car
   COMMAND sh -c "rm -rf ${OUT}/bench_car && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); names = set(); [names.update(v) for v in j['families'].values()]; assert names == {'rrtstar', 'corridor-rrtstar', 'corridor-se2-rrtstar', 'lattice'}, names; assert 'best cost' in j['reference'], j['reference']; assert all('time_5pct_s' in r for v in j['families'].values() for r in v.values()); print('bench-car-ok')\" ${OUT}/bench_car/bench.json")
 set_tests_properties(cli.bench_car PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "bench-car-ok" FIXTURES_REQUIRED car_dataset)
+if(CGANRRT_WITH_TORCH)
+  # A tiny car model trained on the car dataset; with --vehicle and a cgan planner and no --model
+  # the car model is the one used ($CGANRRT_CAR_MODEL, else the bundled one), never the point
+  # robot's; a point-robot request with it is refused.
+  add_test(NAME cli.train_car
+    COMMAND sh -c "rm -rf ${OUT}/car_run && $<TARGET_FILE:cganrrt> train --config ${DATA}/train_car_64.yaml --data ${OUT}/car64 --out ${OUT}/car_run && test -s ${OUT}/car_run/gen.pt && echo car-train-ok")
+  set_tests_properties(cli.train_car PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "car-train-ok" FIXTURES_REQUIRED car_dataset FIXTURES_SETUP car_model)
+  add_test(NAME cli.plan_car_cgan
+    COMMAND sh -c "CGANRRT_CAR_MODEL=${OUT}/car_run/gen.pt $<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0 --vehicle reeds-shepp --turning-radius 4 --robot-radius 1 --planner cgan-rrtstar --iterations 3000 --json ${OUT}/car_cgan.json && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); assert j['model'].endswith('car_run/gen.pt'), j['model']; assert j['vehicle']['motion'] == 'reeds-shepp'; assert j['status'] == 'solved'; print('car-cgan-ok')\" ${OUT}/car_cgan.json")
+  set_tests_properties(cli.plan_car_cgan PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "car-cgan-ok" FIXTURES_REQUIRED car_model)
+  cganrrt_cli_test(plan_car_model_point_robot 1 "car_run/gen.pt: a car model .turning radius 3-6 model px. guides only cars"
+    plan ${WALL} --planner cgan-rrtstar --model ${OUT}/car_run/gen.pt)
+  cganrrt_cli_test(plan_car_model_out_of_range 1 "the model serves dubins and reeds-shepp cars of turning radius 3-6 px .model pixels., not a dubins car of turning radius 10 px"
+    plan --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0 --vehicle dubins --turning-radius 10 --robot-radius 1 --planner cgan-rrtstar --model ${OUT}/car_run/gen.pt)
+  set_tests_properties(cli.plan_car_model_point_robot cli.plan_car_model_out_of_range PROPERTIES
+    FIXTURES_REQUIRED car_model)
+endif()
 foreach(guidance corridor corridor-se2)
   add_test(NAME cli.eval_car_${guidance}
     COMMAND sh -c "rm -rf ${OUT}/eval_car_${guidance} && $<TARGET_FILE:cganrrt> eval --data ${OUT}/car64 --guidance ${guidance} --out ${OUT}/eval_car_${guidance} && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_car_eval.py ${OUT}/eval_car_${guidance}/eval.json ${guidance}")
