@@ -67,14 +67,14 @@ fi
 if [[ -x $ompl ]]; then
   mkdir -p "$root/results/ompl"
   stamp "$root/results/ompl"
+  # The records (every run, and the printed table) are what the page is made from.
   "$ompl" --data "$data" --problems "${OMPL_PROBLEMS:-20}" --seeds "${BENCH_SEEDS:-2}" \
-    --seconds 1 >"$root/results/ompl/ompl.md.tmp"
-  mv "$root/results/ompl/ompl.md.tmp" "$root/results/ompl/ompl.md"
+    --seconds 1 --json "$root/results/ompl/ompl.json" >"$root/results/ompl/ompl.md"
   if [[ -z $only ]]; then
     mkdir -p "$root/results/ompl1024"
     "$ompl" --data "$data" --scale 4 --problems "${SCALE_OMPL_PROBLEMS:-3}" --seeds "${BENCH_SEEDS:-2}" \
-      --seconds 5 --planners "cganrrt RRT*,r-disc),BIT*" --model "$model" >"$root/results/ompl1024/ompl.md.tmp"
-    mv "$root/results/ompl1024/ompl.md.tmp" "$root/results/ompl1024/ompl.md"
+      --seconds 5 --planners "cganrrt RRT*,r-disc),BIT*" --model "$model" \
+      --json "$root/results/ompl1024/ompl.json" >"$root/results/ompl1024/ompl.md"
   fi
 fi
 if [[ -z $only ]]; then
@@ -83,4 +83,4 @@ fi
 # Debian's python3 has matplotlib (python3-matplotlib); a python3 of its own may not.
 python=/usr/bin/python3
 [[ -x $python ]] || python=python3
-"$python" "$root/scripts/results_doc.py"
+"$python" "$root/scripts/results_doc.py" "$root/results" "$root/docs"

@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""Writes docs/RESULTS.md from the outputs of scripts/results.sh.
+"""Writes docs/RESULTS.md from the records of scripts/results.sh.
 
-Reads results/eval/eval.{json,md}, results/bench/bench.{json,md}, results/ompl/ompl.md (when the
-OMPL benchmark was built) and the shipped models' loss histories. Every figure in the document comes
-from those files; nothing is typed in by hand except the paper's and pathgan's published numbers.
-The charts (docs/images/convergence.png, connectivity.png) are drawn with matplotlib
-(scripts/results_charts.py) from the same JSON records.
+    scripts/results_doc.py [RESULTS [DOCS]]   (defaults: results/ and docs/)
+
+Reads only JSON records: RESULTS/eval*/eval.json, RESULTS/bench*/bench.json and, when the OMPL
+benchmark was built, RESULTS/ompl*/ompl.json (every run with its cost trace, and the table the
+program printed), plus the shipped models' loss histories. Every figure in the document comes from
+those files; nothing is typed in by hand except the paper's and pathgan's published numbers. The
+charts (DOCS/images/convergence.png, connectivity.png) are drawn with matplotlib
+(scripts/results_charts.py) from the same records.
 """
 import csv
 import json
@@ -14,14 +17,16 @@ import sys
 from pathlib import Path
 
 import results_charts
+from results_records import ompl_records
 
 root = Path(__file__).resolve().parent.parent
-results = root / "results"
+results = Path(sys.argv[1]).resolve() if len(sys.argv) > 1 else root / "results"
+docs = Path(sys.argv[2]).resolve() if len(sys.argv) > 2 else root / "docs"
 ev = json.loads((results / "eval/eval.json").read_text())
-eval_md = (results / "eval/eval.md").read_text().strip()
+eval_md = ev["table"].strip()
 bench = json.loads((results / "bench/bench.json").read_text())
-bench_md = (results / "bench/bench.md").read_text().strip()
-ompl_file = results / "ompl/ompl.md"
+bench_md = bench["table"].strip()
+ompl_file = results / "ompl/ompl.json"
 commit_file = results / "commit.txt"
 commit = commit_file.read_text().strip() if commit_file.exists() else "unknown"
 ompl_commit_file = results / "ompl/commit.txt"
@@ -147,13 +152,6 @@ def finite(v):
 
 def fmt(v, spec):
     return spec % v if finite(v) else "-"
-
-
-def problems_ompl(md):
-    for line in md.splitlines():
-        if line.startswith("### ") and " problems of " in line:
-            return int(line.split(": ")[1].split()[0])
-    return 0
 
 
 def met(ok):
@@ -330,29 +328,11 @@ better regions, ~{m_inf:.0f} ms of inference.
 """
 
 
-def ms(text):
-    """'12.5 ms' -> seconds; 'not reached' -> inf."""
-    return float(text.split()[0]) / 1e3 if text.endswith("ms") else math.inf
-
-
 ompl_section = ""
 if ompl_file.exists():
-    # The benchmark's own headings become subsections here, its ratio lines a list; its times to
-    # 1% per family are compared with CGAN-RRT*'s in the summary.
-    lines, family, t1 = [], None, {}
-    for line in ompl_file.read_text().strip().splitlines():
-        if line.startswith("# "):
-            line = line[2:]
-        elif line.startswith("## "):
-            family = line[3:].split(":")[0]
-            line = "### " + line[3:]
-        elif line.startswith(("ours / ", "cganrrt RRT*")) and " / OMPL" in line:
-            line = "- " + line
-        elif line.startswith("| ") and family and not line.startswith(("| planner", "|---")):
-            cells = [c.strip() for c in line.strip("|").split("|")]
-            t1.setdefault(family, {})[cells[0]] = ms(cells[5])
-        lines.append(line)
-    ompl_md = "\n".join(lines)
+    # The benchmark's report, and its times to 1% per family (from the runs' traces), compared
+    # with CGAN-RRT*'s in the summary.
+    ompl_md, ompl_problems, t1 = ompl_records(ompl_file)
     bit_faster = [f for f in families if t1.get(f, {}).get("OMPL BIT*", math.inf)
                   < families[f]["cgan-rrtstar"]["time_1pct_s"][1]]
     ours_vs_rdisc = [
@@ -360,7 +340,7 @@ if ompl_file.exists():
          if finite(t1[f].get("OMPL RRT* (r-disc)")) else f"{f} (OMPL's not within 1% in 1 s)")
         for f in t1 if finite(t1[f].get("cganrrt RRT*"))]
     summary += f"""
-- OMPL on the first {problems_ompl(ompl_md)} problems per family: our RRT* reaches 1% of the
+- OMPL on the first {ompl_problems} problems per family: our RRT* reaches 1% of the
   optimum faster than OMPL's RRT* (r-disc) by {', '.join(ours_vs_rdisc)}; OMPL's BIT* reaches it
   before CGAN-RRT* on {len(bit_faster)} of {n_fam} families ({', '.join(bit_faster) or 'none'})."""
     ompl_when = "" if ompl_commit == commit else f" Measured at commit `{ompl_commit}`."
@@ -382,7 +362,7 @@ scale_section = ""
 scale_file = results / "bench1024/bench.json"
 if scale_file.exists():
     sb = json.loads(scale_file.read_text())
-    sb_md = (results / "bench1024/bench.md").read_text().strip()
+    sb_md = sb["table"].strip()
     s_rows = []
     s_both = []
     for fam, d in sb["families"].items():
@@ -398,19 +378,11 @@ if scale_file.exists():
         s_rows.append(f"| {fam} | {fmt(t_r, '%.3f')} / {fmt(t_c, '%.3f')} ({tr}, {met(t_ok)}) | "
                       f"{fmt(n_r, '%.0f')} / {fmt(n_c, '%.0f')} ({nr}, {met(n_ok)}) |")
     s_runs = max(v["rrtstar"]["runs"] for v in sb["families"].values())
-    ompl1024 = results / "ompl1024/ompl.md"
+    ompl1024 = results / "ompl1024/ompl.json"
     ompl1024_md = ""
     if ompl1024.exists():
-        lines = []
-        for line in ompl1024.read_text().strip().splitlines():
-            if line.startswith("# "):
-                line = line[2:]
-            elif line.startswith("## "):
-                line = "#### " + line[3:]
-            elif " / OMPL" in line:
-                line = "- " + line
-            lines.append(line)
-        ompl1024_md = "\n### OMPL on the same 1024 px maps (`cganrrt-bench-ompl --scale 4`)\n\n" + "\n".join(lines)
+        text = ompl_records(ompl1024)[0].replace("\n### ", "\n#### ")
+        ompl1024_md = "\n### OMPL on the same 1024 px maps (`cganrrt-bench-ompl --scale 4`)\n\n" + text
     summary += f"""
 - At 1024x1024 (the test maps scaled x4, {s_runs // sb['seeds']} problems per family x {sb['seeds']} seeds): CGAN-RRT*
   (predict first, inference included) reaches 1% of the optimum in at most half RRT*'s median time
@@ -552,8 +524,9 @@ the default model only (`cganrrt bench --data data/paper --model models/paper_cp
 {settings}scripts/results.sh   # cganrrt eval, cganrrt bench, cganrrt-bench-ompl --data, then this page
 ```
 
-which writes `results/eval/eval.{{json,md}}`, `results/bench/bench.{{json,md}}` and
-`results/ompl/ompl.md`, copies the pictures here and runs `scripts/results_doc.py`. The test maps
+which writes the records `results/eval/eval.json`, `results/bench/bench.json` and
+`results/ompl/ompl.json` (each run's record and the table its program printed), copies the
+pictures here and runs `scripts/results_doc.py`, which reads only those records. The test maps
 are the dataset's `test_seen` (500 maps of the training families) and `test_unseen` (500 maps of
 bug traps and blobs, never trained on).
 
@@ -628,7 +601,7 @@ Car-like robots (Dubins and Reeds-Shepp, SE(2)) have their own page, generated f
 benchmark's JSON records by `scripts/cars_results.sh`: [RESULTS_cars.md](RESULTS_cars.md).
 """
 # The charts, from the runs' records.
-images = root / "docs/images"
+images = docs / "images"
 results_charts.convergence_chart(bench, images / "convergence.png")
 connectivity_evals = {"default model": ev}
 if paper_ev:
@@ -637,6 +610,8 @@ corridor_ev = eval_record("eval_corridor")
 if corridor_ev:
     connectivity_evals["corridor (classical)"] = corridor_ev
 results_charts.connectivity_chart(connectivity_evals, images / "connectivity.png")
-(root / "docs/RESULTS.md").write_text(doc)
+# Paths as the repository names them (the runs are given absolute ones).
+doc = doc.replace(str(root) + "/", "")
+(docs / "RESULTS.md").write_text(doc)
 print(f"results_doc: wrote docs/RESULTS.md ({epochs_done} epochs, {problems} problems x {seeds} seeds)")
 sys.exit(0)

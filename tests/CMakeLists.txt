@@ -79,9 +79,13 @@ endif()
 
 # The Python module's pytest suite (tests/python), against the module in <build>/python.
 if(CGANRRT_PYTHON_MODULE_BUILT)
+  set(cganrrt_bench_ompl "")
+  if(TARGET cganrrt-bench-ompl)
+    set(cganrrt_bench_ompl $<TARGET_FILE:cganrrt-bench-ompl>)
+  endif()
   add_test(NAME python.pytest
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh ${CGANRRT_PYTHON_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.pytest PROPERTIES LABELS integration TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CGANRRT_CLI=$<TARGET_FILE:cganrrt>;CGANRRT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CGANRRT_CLI=$<TARGET_FILE:cganrrt>;CGANRRT_SOURCE_DIR=${PROJECT_SOURCE_DIR};CGANRRT_BENCH_OMPL=${cganrrt_bench_ompl}")
 endif()

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -46,6 +47,24 @@ std::string fmt_ms(double s) {
   std::snprintf(buf, sizeof buf, "%.1f ms", s * 1e3);
   return buf;
 }
+
+// Prints to stdout and keeps the text: the JSON records carry the printed table too.
+class Printer {
+ public:
+  __attribute__((format(printf, 2, 3))) void operator()(const char* format, ...) {
+    char buf[1024];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buf, sizeof buf, format, args);
+    va_end(args);
+    std::fputs(buf, stdout);
+    text_ += buf;
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
 
 }  // namespace
 
@@ -120,6 +139,7 @@ int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
 
   nlohmann::json records = nlohmann::json::array();
+  Printer say;
   try {
     if (!car.json.empty()) cganrrt::core::check_writable(car.json);
     const std::vector<Group> groups =
@@ -145,26 +165,26 @@ int main(int argc, char** argv) {
     if (region_rows && !groups.empty() && !groups.front().maps.empty()) {
       region_for(groups.front().maps.front(), 0);
     }
-    std::printf(
+    say(
         "# cganrrt RRT* vs OMPL 1.5, range %.0f, goal radius %.0f, goal bias %.2f (both "
         "sides; BIT* has none), %d seeds, %.1f s limit\n",
         kRange, kGoalRadius, kGoalBias, seeds, seconds);
-    std::printf(
+    say(
         "OMPL planners use our exact segment check as their motion validator unless the\n"
         "row says otherwise; every run stops early once within 1%% of the optimum.\n");
-    std::printf("Medians over seeds; 'not reached' when fewer than half the runs got there.\n");
-    std::printf(
+    say("Medians over seeds; 'not reached' when fewer than half the runs got there.\n");
+    say(
         "Iterations/s are counted up to within 5%% (over the whole run when never), so that\n"
         "every planner is timed over trees of similar size.\n");
-    std::printf("The planners take turns on every map and seed (ours, then each OMPL planner).\n");
-    std::printf("Times to within 5%% / 1%% of the exact optimum; costs to the exact goal point.\n");
+    say("The planners take turns on every map and seed (ours, then each OMPL planner).\n");
+    say("Times to within 5%% / 1%% of the exact optimum; costs to the exact goal point.\n");
     for (const auto& group : groups) {
       if (!selected(group.title, only_maps)) continue;
-      std::printf("\n## %s\n\n", group.title.c_str());
-      std::printf(
+      say("\n## %s\n\n", group.title.c_str());
+      say(
           "| planner | iterations/s to 5%% | first solution | first cost / opt | to 5%% | to 1%% | "
           "iterations to 5%% |\n");
-      std::printf("|---|---|---|---|---|---|---|\n");
+      say("|---|---|---|---|---|---|---|\n");
       struct Summary {
         double ips, t5, t1, i1;  // medians: iterations/s, times to 5% and 1%, samples to 1%
       };
@@ -193,7 +213,7 @@ int main(int argc, char** argv) {
         const double med_i5 = median(i5);
         char i5_text[32] = "n/a";
         if (std::isfinite(med_i5)) std::snprintf(i5_text, sizeof i5_text, "%.0f", med_i5);
-        std::printf("| %s | %s | %s | %.3f | %s | %s | %s |\n", name.c_str(), ips_text,
+        say("| %s | %s | %s | %.3f | %s | %s | %s |\n", name.c_str(), ips_text,
                     fmt_ms(median(first_t)).c_str(), median(first_c), fmt_ms(median(t5)).c_str(),
                     fmt_ms(median(t1)).c_str(), i5_text);
         summary[name] = {med_ips, median(t5), median(t1), median(i1)};
@@ -270,7 +290,7 @@ int main(int argc, char** argv) {
         const double speed = them.t5 / us.t5;
         char t5_text[48] = "n/a (not reached by both)";
         if (std::isfinite(speed)) std::snprintf(t5_text, sizeof t5_text, "%.1fx faster", speed);
-        std::printf("\n%s / %s: iterations/s %.1fx, time to 5%% %s", ours.c_str(), theirs.c_str(),
+        say("\n%s / %s: iterations/s %.1fx, time to 5%% %s", ours.c_str(), theirs.c_str(),
                     us.ips / them.ips, t5_text);
       };
       // A region row against its plain row: samples and time (inference included) to 1%.
@@ -279,13 +299,13 @@ int main(int argc, char** argv) {
         const Summary& g = summary[name_of(guided)];
         const Summary& p = summary[name_of(plain)];
         const auto times = [](double a, double b) {
-          if (!std::isfinite(a) || !std::isfinite(b))
+          if (!std::isfinite(a) || !std::isfinite(b) || !(b > 0))
             return std::string("n/a (not reached by both)");
           char text[32];
           std::snprintf(text, sizeof text, "%.2fx", a / b);
           return std::string(text);
         };
-        std::printf("\n%s / %s: samples to 1%% %s, time to 1%% %s (inference included)",
+        say("\n%s / %s: samples to 1%% %s, time to 1%% %s (inference included)",
                     name_of(guided).c_str(), name_of(plain).c_str(), times(g.i1, p.i1).c_str(),
                     times(g.t1, p.t1).c_str());
       };
@@ -296,7 +316,7 @@ int main(int argc, char** argv) {
         ratio(kOursBox, name_of(p));
       }
       ratio(kOurs, name_of(OmplPlanner::kRrtStarRDisc));
-      std::printf("\n");
+      say("\n");
     }
     if (!car.json.empty()) {
       const nlohmann::json out = {
@@ -308,7 +328,8 @@ int main(int argc, char** argv) {
           {"goal_bias", kGoalBias},
           {"stop", "within 1% of the optimum"},
           {"trace", "per run: [seconds, cost to the exact goal, iterations] of each solution"},
-          {"runs", records}};
+          {"runs", records},
+          {"table", say.text()}};
       cganrrt::core::write_file_atomic(car.json, out.dump(1) + "\n");
       spdlog::info("wrote {} ({} runs)", car.json, records.size());
     }

@@ -318,15 +318,16 @@ int run_bench(const BenchOptions& o) {
     }
   }
   // Every run's record, for charts (scripts/results_doc.py draws the convergence per family):
-  // trace = (time s, length) at the first solution and at each later improvement.
+  // trace = (time s, length, nodes) at the first solution and at each later improvement.
   for (const auto& [name, rs] : runs) {
     nlohmann::json records = nlohmann::json::array();
     for (const auto& r : rs) {
       nlohmann::json trace = nlohmann::json::array();
       if (r.result.first_solution) {
-        trace.push_back({r.result.first_solution->time_s, r.result.first_solution->length});
+        const planner::Milestone& f = *r.result.first_solution;
+        trace.push_back({f.time_s, f.length, f.nodes});
       }
-      for (const auto& m : r.result.improvements) trace.push_back({m.time_s, m.length});
+      for (const auto& m : r.result.improvements) trace.push_back({m.time_s, m.length, m.nodes});
       records.push_back({{"family", r.family},
                          {"problem", r.problem},
                          {"optimum", r.optimum},
@@ -335,6 +336,7 @@ int run_bench(const BenchOptions& o) {
     }
     j["runs"][name] = std::move(records);
   }
+  j["table"] = md.str();  // bench.md, so that a report needs only this file
   write_json((out / "bench.json").string(), j);
   core::write_file_atomic((out / "bench.md").string(), md.str());
   std::fputs(md.str().c_str(), stdout);
