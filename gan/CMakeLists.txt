@@ -11,6 +11,7 @@ if(NOT CGANRRT_WITH_TORCH)
 endif()
 
 add_library(cganrrt_gan
+  src/checkpoint.cpp
   src/communicator.cpp
   src/distributed_env.cpp
   src/gan_step.cpp

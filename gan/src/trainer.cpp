@@ -17,6 +17,7 @@
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/networks.hpp"
 #include "cganrrt/gan/torchscript.hpp"
+#include "checkpoint.hpp"
 #include "communicator.hpp"
 #include "gan_step.hpp"
 #include "loss_history.hpp"
@@ -55,16 +56,6 @@ std::uint64_t fnv1a(const std::vector<torch::Tensor>& tensors) {
   }
   return h;
 }
-
-// Progress within an epoch, so that a stopped run resumes at the same step.
-struct Position {
-  int epoch = 0;  // 0-based epoch in progress
-  int step = 0;   // steps of it already done
-  double sum_d = 0.0;
-  double sum_gan = 0.0;
-  double sum_l1 = 0.0;
-  double seconds = 0.0;  // training time spent in this epoch so far
-};
 
 class Run {
  public:
@@ -108,146 +99,21 @@ class Run {
   bool lead() const { return rank() == 0; }  // the one rank that writes the run directory
 
   void save_checkpoint(const fs::path& file, const Position& pos) {
-    torch::serialize::OutputArchive archive;
-    torch::serialize::OutputArchive g, d, og, od;
-    g_->save(g);
-    d_->save(d);
-    opt_g_.save(og);
-    opt_d_.save(od);
-    archive.write("generator", g);
-    archive.write("discriminator", d);
-    archive.write("opt_generator", og);
-    archive.write("opt_discriminator", od);
-    archive.write("position",
-                  torch::tensor({static_cast<double>(pos.epoch), static_cast<double>(pos.step),
-                                 pos.sum_d, pos.sum_gan, pos.sum_l1, pos.seconds},
-                                torch::kFloat64));
-    archive.write("best_score", torch::tensor(best_score_, torch::kFloat64));
-    archive.write("world_size", torch::tensor(static_cast<std::int64_t>(world_size())));
-    archive.write("rng", at::detail::getDefaultCPUGenerator().get_state());
-    archive.write("config", c10::IValue(config_yaml()));
-    archive.write("history", c10::IValue(history_csv()));
-    std::ostringstream bytes;
-    archive.save_to(bytes);
-    core::write_file_atomic(file.string(), bytes.str());
+    gan::save_checkpoint(file, nets(),
+                         {pos, best_score_, world_size(), config_yaml(), history_csv()});
   }
-
-  static torch::serialize::InputArchive open_archive(const fs::path& file,
-                                                     const torch::Device& device) {
-    torch::serialize::InputArchive archive;
-    try {
-      archive.load_from(file.string(), device);
-    } catch (const c10::Error& e) {
-      const std::string what = e.what_without_backtrace();
-      throw core::InputError(file.string() +
-                             ": not a readable checkpoint: " + what.substr(0, what.find('\n')));
-    }
-    return archive;
-  }
-
   // Starts this run from the weights of another run's checkpoint with the same model.
   void load_weights(const fs::path& file) {
-    if (!fs::is_regular_file(file)) {
-      throw core::InputError(file.string() +
-                             ": no such checkpoint (--init takes a run's "
-                             "checkpoint.pt or best.pt)");
-    }
-    torch::serialize::InputArchive archive = open_archive(file, device_);
-    c10::IValue config_text;
-    if (!archive.try_read("config", config_text) || !config_text.isString()) {
-      throw core::InputError(file.string() +
-                             ": not a cganrrt training checkpoint (an exported gen.pt holds the "
-                             "generator only; use the run's checkpoint.pt or best.pt)");
-    }
-    GanConfig theirs;
-    try {
-      theirs = core::ConfigReader::read_string<GanConfig>(config_text.toStringRef(),
-                                                          file.string() + " (its config)");
-    } catch (const core::ConfigError& e) {
-      throw core::InputError(std::string(e.what()) + " (written by another cganrrt version?)");
-    }
-    const std::string diff = model_differences(theirs.model, config_.model);
-    if (!diff.empty()) {
-      throw core::InputError(file.string() + ": its model differs from " + options_.source +
-                             " in " + diff + "; --init needs the same model section");
-    }
-    torch::serialize::InputArchive g, d;
-    archive.read("generator", g);
-    archive.read("discriminator", d);
-    g_->load(g);
-    d_->load(d);
+    gan::load_weights(file, g_, d_, device_, config_.model, options_.source);
   }
-
-  // "ngf (checkpoint 16, config 32), ..." for the model keys whose values differ.
-  static std::string model_differences(ModelConfig a, ModelConfig b) {
-    std::istringstream ya(core::ConfigWriter::to_yaml(a));
-    std::istringstream yb(core::ConfigWriter::to_yaml(b));
-    std::string la, lb, out;
-    // "key: value" -> key, value
-    const auto split = [](const std::string& line) {
-      const std::size_t c = line.find(':');
-      if (c == std::string::npos) return std::make_pair(line, std::string());
-      return std::make_pair(line.substr(0, c), line.substr(std::min(line.size(), c + 2)));
-    };
-    while (std::getline(ya, la) && std::getline(yb, lb)) {
-      if (la == lb) continue;
-      const auto [key, theirs] = split(la);
-      out += (out.empty() ? "" : ", ") + key + " (checkpoint " + theirs + ", config " +
-             split(lb).second + ")";
-    }
-    return out;
-  }
-
   Position load_checkpoint(const fs::path& file) {
-    torch::serialize::InputArchive archive = open_archive(file, device_);
-    c10::IValue config_text;
-    archive.read("config", config_text);
-    // Compared as read back, so that a key added since (with its default) is no difference.
-    std::string theirs;
-    try {
-      GanConfig read = core::ConfigReader::read_string<GanConfig>(config_text.toStringRef(),
-                                                                  file.string() + " (its config)");
-      theirs = core::ConfigWriter::to_yaml(read);
-    } catch (const core::ConfigError& e) {
-      throw core::InputError(std::string(e.what()) + " (written by another cganrrt version?)");
-    }
-    if (theirs != config_yaml()) {
-      throw core::InputError(file.string() +
-                             ": was written with a different config (see config.yaml in the run "
-                             "directory); resume with the same config or use a new --out");
-    }
-    torch::serialize::InputArchive g, d, og, od;
-    archive.read("generator", g);
-    archive.read("discriminator", d);
-    archive.read("opt_generator", og);
-    archive.read("opt_discriminator", od);
-    g_->load(g);
-    d_->load(d);
-    opt_g_.load(og);
-    opt_d_.load(od);
-    torch::Tensor pos_t, best_t, rng;
-    archive.read("position", pos_t);
-    if (!archive.try_read("best_score", best_t)) archive.read("best_iou", best_t);  // older runs
-    torch::Tensor world_t;
-    const std::int64_t written_by =
-        archive.try_read("world_size", world_t) ? world_t.item<std::int64_t>() : 1;
-    if (written_by != world_size()) {
-      throw core::InputError(
-          file.string() + ": was written by a run of " + std::to_string(written_by) +
-          " rank(s); resume it with WORLD_SIZE=" + std::to_string(written_by) +
-          " (its position counts steps of that many shares), or start a new run from its "
-          "weights with --init");
-    }
-    archive.read("rng", rng);
-    at::Generator generator = at::detail::getDefaultCPUGenerator();
-    generator.set_state(rng);
-    best_score_ = best_t.item<double>();
-    c10::IValue history;
-    archive.read("history", history);
-    parse_history(history.toStringRef());
-    const auto p = pos_t.accessor<double, 1>();
-    return {static_cast<int>(p[0]), static_cast<int>(p[1]), p[2], p[3], p[4], p[5]};
+    const CheckpointState state =
+        gan::load_checkpoint(file, nets(), device_, config_yaml(), world_size());
+    best_score_ = state.best_score;
+    parse_history(state.history_csv);
+    return state.position;
   }
+  Networks nets() { return {g_, d_, opt_g_, opt_d_}; }
 
   TrainReport run() {
     const TrainConfig& t = config_.train;
