@@ -165,24 +165,20 @@ int main(int argc, char** argv) {
     if (region_rows && !groups.empty() && !groups.front().maps.empty()) {
       region_for(groups.front().maps.front(), 0);
     }
-    say(
-        "# cganrrt RRT* vs OMPL 1.5, range %.0f, goal radius %.0f, goal bias %.2f (both "
+    say("# cganrrt RRT* vs OMPL 1.5, range %.0f, goal radius %.0f, goal bias %.2f (both "
         "sides; BIT* has none), %d seeds, %.1f s limit\n",
         kRange, kGoalRadius, kGoalBias, seeds, seconds);
-    say(
-        "OMPL planners use our exact segment check as their motion validator unless the\n"
+    say("OMPL planners use our exact segment check as their motion validator unless the\n"
         "row says otherwise; every run stops early once within 1%% of the optimum.\n");
     say("Medians over seeds; 'not reached' when fewer than half the runs got there.\n");
-    say(
-        "Iterations/s are counted up to within 5%% (over the whole run when never), so that\n"
+    say("Iterations/s are counted up to within 5%% (over the whole run when never), so that\n"
         "every planner is timed over trees of similar size.\n");
     say("The planners take turns on every map and seed (ours, then each OMPL planner).\n");
     say("Times to within 5%% / 1%% of the exact optimum; costs to the exact goal point.\n");
     for (const auto& group : groups) {
       if (!selected(group.title, only_maps)) continue;
       say("\n## %s\n\n", group.title.c_str());
-      say(
-          "| planner | iterations/s to 5%% | first solution | first cost / opt | to 5%% | to 1%% | "
+      say("| planner | iterations/s to 5%% | first solution | first cost / opt | to 5%% | to 1%% | "
           "iterations to 5%% |\n");
       say("|---|---|---|---|---|---|---|\n");
       struct Summary {
@@ -214,8 +210,8 @@ int main(int argc, char** argv) {
         char i5_text[32] = "n/a";
         if (std::isfinite(med_i5)) std::snprintf(i5_text, sizeof i5_text, "%.0f", med_i5);
         say("| %s | %s | %s | %.3f | %s | %s | %s |\n", name.c_str(), ips_text,
-                    fmt_ms(median(first_t)).c_str(), median(first_c), fmt_ms(median(t5)).c_str(),
-                    fmt_ms(median(t1)).c_str(), i5_text);
+            fmt_ms(median(first_t)).c_str(), median(first_c), fmt_ms(median(t5)).c_str(),
+            fmt_ms(median(t1)).c_str(), i5_text);
         summary[name] = {med_ips, median(t5), median(t1), median(i1)};
         int unmatched = 0;
         for (const auto& r : runs) unmatched += r.unmatched;
@@ -291,7 +287,7 @@ int main(int argc, char** argv) {
         char t5_text[48] = "n/a (not reached by both)";
         if (std::isfinite(speed)) std::snprintf(t5_text, sizeof t5_text, "%.1fx faster", speed);
         say("\n%s / %s: iterations/s %.1fx, time to 5%% %s", ours.c_str(), theirs.c_str(),
-                    us.ips / them.ips, t5_text);
+            us.ips / them.ips, t5_text);
       };
       // A region row against its plain row: samples and time (inference included) to 1%.
       const auto region_ratio = [&](OmplPlanner guided, OmplPlanner plain) {
@@ -306,8 +302,8 @@ int main(int argc, char** argv) {
           return std::string(text);
         };
         say("\n%s / %s: samples to 1%% %s, time to 1%% %s (inference included)",
-                    name_of(guided).c_str(), name_of(plain).c_str(), times(g.i1, p.i1).c_str(),
-                    times(g.t1, p.t1).c_str());
+            name_of(guided).c_str(), name_of(plain).c_str(), times(g.i1, p.i1).c_str(),
+            times(g.t1, p.t1).c_str());
       };
       region_ratio(OmplPlanner::kBitStarRegion, OmplPlanner::kBitStar);
       region_ratio(OmplPlanner::kInformedRrtStarRegion, OmplPlanner::kInformedRrtStar);

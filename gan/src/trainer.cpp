@@ -6,7 +6,6 @@
 #include <chrono>
 #include <filesystem>
 #include <future>
-#include <sstream>
 #include <thread>
 
 #include "cganrrt/core/config.hpp"
