@@ -17,14 +17,14 @@ import sys
 from pathlib import Path
 
 import results_charts
-from results_records import ompl_records
+from results_records import load, ompl_records
 
 root = Path(__file__).resolve().parent.parent
 results = Path(sys.argv[1]).resolve() if len(sys.argv) > 1 else root / "results"
 docs = Path(sys.argv[2]).resolve() if len(sys.argv) > 2 else root / "docs"
-ev = json.loads((results / "eval/eval.json").read_text())
+ev = load(results / "eval/eval.json")
 eval_md = ev["table"].strip()
-bench = json.loads((results / "bench/bench.json").read_text())
+bench = load(results / "bench/bench.json")
 bench_md = bench["table"].strip()
 ompl_file = results / "ompl/ompl.json"
 commit_file = results / "commit.txt"
@@ -164,7 +164,7 @@ seen, unseen = ev["splits"]["test_seen"], ev["splits"]["test_unseen"]
 def eval_record(directory):
     """The eval.json of a `cganrrt eval` run under results/, or None if it did not run."""
     f = results / directory / "eval.json"
-    return json.loads(f.read_text()) if f.exists() else None
+    return load(f) if f.exists() else None
 
 
 def variant_eval(directory):
@@ -308,7 +308,7 @@ targets = "\n".join(rows)
 mirrored_bench_section = ""
 mirrored_bench_file = results / "bench_mirrored4/bench.json"
 if mirrored_bench_file.exists():
-    mb = json.loads(mirrored_bench_file.read_text())
+    mb = load(mirrored_bench_file)
     m_rows, m_nodes, m_time, m_init, m_never, _ = assess(mb["families"])
     m_inf = 1e3 * sorted(d["cgan-rrtstar"].get("guidance_s", d["cgan-rrtstar"].get("inference_s", 0.0))
                          for d in mb["families"].values())[len(mb["families"]) // 2]
@@ -361,7 +361,7 @@ with CGAN-RRT*'s in Table I above (that table's time includes inference).{ompl_w
 scale_section = ""
 scale_file = results / "bench1024/bench.json"
 if scale_file.exists():
-    sb = json.loads(scale_file.read_text())
+    sb = load(scale_file)
     sb_md = sb["table"].strip()
     s_rows = []
     s_both = []
@@ -439,7 +439,7 @@ if corridor_m and all("corridor-rrtstar" in d for d in families.values()):
     c_rows, c_wins, _, _ = corridor_rows(families, "256 px")
     sizes = [f"{len(c_wins)} of {n_fam} families at 256 px"]
     if scale_file.exists():
-        sfam = json.loads(scale_file.read_text())["families"]
+        sfam = load(scale_file)["families"]
         s_rows, s_wins, s_cost, s_time = corridor_rows(sfam, "1024 px")
         c_rows += s_rows
         large_guidance = (s_cost, s_time)

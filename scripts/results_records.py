@@ -5,6 +5,20 @@ import json
 import math
 
 
+def load(path):
+    """A JSON record with its nulls as inf: the C++ programs write an infinite time or count (a
+    target never reached) as null."""
+    def walk(v):
+        if v is None:
+            return math.inf
+        if isinstance(v, list):
+            return [walk(x) for x in v]
+        if isinstance(v, dict):
+            return {k: walk(x) for k, x in v.items()}
+        return v
+    return walk(json.loads(path.read_text()))
+
+
 def median(values):
     """The median as cganrrt-bench-ompl takes it: inf when the middle value is."""
     v = sorted(values)
@@ -18,7 +32,7 @@ def ompl_records(path):
     """An ompl.json: its printed report as page text (the program's headings one level down, its
     ratio lines a list), the problems per family, and each family's median time to 1% per
     planner, computed from the runs' cost traces."""
-    j = json.loads(path.read_text())
+    j = load(path)
     lines = []
     for line in j["table"].strip().splitlines():
         if line.startswith("# "):

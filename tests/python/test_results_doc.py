@@ -1,8 +1,10 @@
 """docs/RESULTS.md from the records alone: scripts/results_doc.py on a small run of `cganrrt eval`,
 `cganrrt bench` and (when it is built) `cganrrt-bench-ompl --json`, with every markdown file the
 programs wrote removed first."""
+import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -78,3 +80,22 @@ def test_ompl_times_to_1pct_from_the_traces_are_the_printed_ones(results):
                 assert math.isinf(t1[family][planner]), (family, planner)
             else:
                 assert t1[family][planner] == pytest.approx(seconds, abs=0.06e-3), (family, planner)
+
+
+def test_a_target_never_reached_is_not_a_crash(results, tmp_path):
+    # The programs write an infinite time or count (a target never reached) as null.
+    copy = tmp_path / "results"
+    shutil.copytree(results / "results", copy)
+    bench = json.loads((copy / "bench/bench.json").read_text())
+    for row in bench["families"].values():
+        row["cgan-rrtstar"]["time_1pct_s"] = [None, None, None]
+        row["rrtstar"]["nodes_1pct"] = [None, None, None]
+    (copy / "bench/bench.json").write_text(json.dumps(bench))
+    assert results_records.load(copy / "bench/bench.json")["families"]["maze"]["rrtstar"][
+        "nodes_1pct"] == [math.inf] * 3
+    docs = tmp_path / "docs"
+    (docs / "images").mkdir(parents=True)
+    subprocess.run([sys.executable, str(SOURCE / "scripts/results_doc.py"), str(copy), str(docs)],
+                   check=True)
+    assert "at most half the nodes of RRT* to\n  within 1% on 0 of 5 families" in (
+        docs / "RESULTS.md").read_text()
