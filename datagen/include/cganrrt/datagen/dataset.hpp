@@ -11,6 +11,7 @@
 
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/image.hpp"
+#include "cganrrt/core/vehicle_range.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/datagen/problem.hpp"
 #include "cganrrt/planner/car_planner.hpp"
@@ -57,18 +58,8 @@ struct RenderConfig {
 // [turning_radius_min, turning_radius_max], so that one dataset teaches one model every car it
 // serves; start and goal get uniform random headings, and the truth's RRT runs are the car's own
 // (planner::CarPlanner, forward only or with reverse).
-struct VehicleConfig {
-  std::vector<std::string> motions{"holonomic"};  // names of planner::VehicleKind
-  double turning_radius_min = 8.0;                // px
-  double turning_radius_max = 32.0;
-  double robot_radius = 2.0;  // px: the disc footprint
-  template <class A>
-  void serialize(A& a) {
-    a.visit("motions", motions);
-    a.visit("turning_radius_min", turning_radius_min, core::positive());
-    a.visit("turning_radius_max", turning_radius_max, core::positive());
-    a.visit("robot_radius", robot_radius, core::non_negative());
-  }
+struct VehicleConfig : core::VehicleRange {
+  VehicleConfig() { motions = {"holonomic"}; }
   bool is_car() const;
 };
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cganrrt/core/config.hpp"
+#include "cganrrt/core/vehicle_range.hpp"
 
 namespace cganrrt::gan {
 
@@ -30,19 +31,14 @@ constexpr std::array<std::pair<HeadKind, std::string_view>, 2> enum_names(HeadKi
 // Cars: what a car model was trained for. The generator then sees the car as two constant
 // planes after its other inputs (gan::vehicle_planes), and its input's discs carry heading
 // strokes (core::draw_problem with yaws). A point-robot model has no motions and no planes.
-struct VehicleInputs {
-  std::vector<std::string> motions;  // "dubins", "reeds-shepp"; empty: the point robot
-  double turning_radius_min = 8.0;   // model px: the range a planner may ask for
-  double turning_radius_max = 32.0;
-  double robot_radius = 2.0;    // the footprint of the training paths (model px)
+// The range is in model pixels: "dubins" and "reeds-shepp" motions (none: the point robot), the
+// radii a planner may ask for, and the footprint of the training paths.
+struct VehicleInputs : core::VehicleRange {
   double heading_length = 8.0;  // the strokes' length beyond the disc rim (model px)
   bool car() const { return !motions.empty(); }
   template <class A>
   void serialize(A& a) {
-    a.visit("motions", motions);
-    a.visit("turning_radius_min", turning_radius_min, core::positive());
-    a.visit("turning_radius_max", turning_radius_max, core::positive());
-    a.visit("robot_radius", robot_radius, core::non_negative());
+    VehicleRange::serialize(a);
     a.visit("heading_length", heading_length, core::positive());
   }
 };
