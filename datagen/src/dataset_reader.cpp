@@ -144,7 +144,9 @@ ScaledProblem scale_problem(const core::OccupancyGrid& map, const planner::Probl
   if (k == 1.0) return {map, problem, optimal_length, std::nullopt};
   ScaledProblem out;
   out.map = core::OccupancyGrid(core::resampled(map.to_grid(), k));
-  out.problem = {k * problem.start, k * problem.goal};
+  out.problem = problem;  // a car's headings stay
+  out.problem.start = k * problem.start;
+  out.problem.goal = k * problem.goal;
   planner::OptimalPath optimum =
       planner::shortest_path(out.map, out.problem.start, out.problem.goal);
   if (!optimum.exists || optimum.over_budget) {
