@@ -49,8 +49,8 @@ DatasetSample load_sample(const DatasetEntry& entry);
 
 // A problem on its map scaled by `k` (core::resampled; an integer k replicates each pixel k x k
 // times, the same layout scanned finer): start and goal scaled (a car's headings kept), the
-// exact optimum recomputed. k = 1 returns them as they are. Throws core::InputError when the scaled start or goal is not
-// free or the scaled map has no path.
+// exact optimum recomputed. k = 1 returns them as they are. Throws core::InputError when the scaled
+// start or goal is not free or the scaled map has no path.
 struct ScaledProblem {
   core::OccupancyGrid map;
   planner::Problem problem;
