@@ -110,7 +110,9 @@ struct CachedSource {
 CachedSource& cached_generator(guided::SourceOptions options) {
   static std::mutex cache_mutex;
   static std::map<std::string, std::unique_ptr<CachedSource>> cache;
-  if (options.cgan.model.empty()) options.cgan.model = guided::default_model_path();
+  if (options.cgan.model.empty()) {
+    options.cgan.model = guided::default_model_path(options.vehicle.is_car());
+  }
   const guided::CganOptions& c = options.cgan;
   const std::string key =
       c.model + "|" + c.device + "|" + std::to_string(c.samples) + "|" +
@@ -138,7 +140,9 @@ SourceLease lease_source(const guided::PlanRequest& request) {
   SourceLease lease;
   const guided::GuidanceKind kind = guided::guidance_of(request.planner);
   if (kind != guided::GuidanceKind::kCgan) return lease;
-  CachedSource& cached = cached_generator(guided::source_options(kind, request.guidance));
+  guided::SourceOptions options = guided::source_options(kind, request.guidance);
+  options.vehicle = request.vehicle;  // the model for it, and its first robot (plan sets each)
+  CachedSource& cached = cached_generator(options);
   lease.lock = std::unique_lock<std::mutex>(cached.busy);
   lease.source = cached.source.get();
   return lease;
@@ -179,6 +183,19 @@ void set_guidance(guided::GuidanceOptions& g, std::optional<std::string> model, 
   g.region_connect = region_connect;
 }
 
+// The robot of a request from Python's arguments (checked with the request).
+void set_vehicle(planner::Vehicle& v, const std::string& vehicle, double turning_radius,
+                 double robot_radius) {
+  const auto vehicle_kind = core::parse_enum<planner::VehicleKind>(vehicle);
+  if (!vehicle_kind) {
+    throw core::InputError("vehicle: expected one of " +
+                           core::enum_choices<planner::VehicleKind>() + ", got '" + vehicle + "'");
+  }
+  v.kind = *vehicle_kind;
+  v.turning_radius = turning_radius;
+  v.robot_radius = robot_radius;
+}
+
 PlanOutput plan(const py::object& map_arg, const py::object& start, const py::object& goal,
                 const std::string& planner_name, std::uint64_t seed, std::int64_t iterations,
                 double time_limit, std::optional<double> stop_within,
@@ -189,14 +206,7 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
                 double robot_radius) {
   guided::PlanRequest request;
   request.planner = guided::parse_planner_kind(planner_name);
-  const auto vehicle_kind = core::parse_enum<planner::VehicleKind>(vehicle);
-  if (!vehicle_kind) {
-    throw core::InputError("vehicle: expected one of " +
-                           core::enum_choices<planner::VehicleKind>() + ", got '" + vehicle + "'");
-  }
-  request.vehicle.kind = *vehicle_kind;
-  request.vehicle.turning_radius = turning_radius;
-  request.vehicle.robot_radius = robot_radius;
+  set_vehicle(request.vehicle, vehicle, turning_radius, robot_radius);
   request.seed = seed;
   request.iterations = iterations;
   request.time_limit = time_limit;
@@ -286,9 +296,11 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
 py::array_t<float> predict(const py::object& map_arg, const py::object& start,
                            const py::object& goal, std::optional<std::string> model, int samples,
                            std::uint64_t seed, bool deterministic, const std::string& reduction,
-                           std::optional<double> threshold, int region_grow, bool region_connect) {
+                           std::optional<double> threshold, int region_grow, bool region_connect,
+                           const std::string& vehicle, double turning_radius, double robot_radius) {
   guided::PlanRequest request;
   request.planner = guided::PlannerKind::kCganRrtStar;
+  set_vehicle(request.vehicle, vehicle, turning_radius, robot_radius);
   request.seed = seed;
   set_guidance(request.guidance, std::move(model), samples, deterministic, reduction, threshold,
                region_grow, region_connect);
@@ -495,9 +507,12 @@ PYBIND11_MODULE(cganrrt, m) {
   m.def("predict", &predict, "map"_a, "start"_a, "goal"_a, py::kw_only(), "model"_a = py::none(),
         "samples"_a = 1, "seed"_a = 1, "deterministic"_a = false, "reduction"_a = "any",
         "threshold"_a = py::none(), "region_grow"_a = guided::kValidatedGrowPx,
-        "region_connect"_a = true,
+        "region_connect"_a = true, "vehicle"_a = "holonomic",
+        "turning_radius"_a = planner::Vehicle{}.turning_radius,
+        "robot_radius"_a = planner::Vehicle{}.robot_radius,
         "The generator's region as the planner samples it: float32 (H, W) weight, 0 = never "
-        "sampled (the same as `cganrrt plan --heatmap` for the same seed and options). "
+        "sampled (the same as `cganrrt plan --heatmap` for the same seed and options; a car model "
+        "takes the car and start and goal poses as plan does). "
         "threshold: the probability head's region threshold (default: the one in gen.pt).");
   m.def("evaluate", &evaluate, "data"_a, py::kw_only(), "guidance"_a = "cgan",
         "model"_a = py::none(), "splits"_a = std::vector<std::string>{"test_seen", "test_unseen"},

@@ -205,6 +205,8 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
     options.vehicle = vehicle;
     owned = make_region_source(options);
     source = owned.get();
+  } else {
+    source->set_vehicle(vehicle);  // a source brought along plans for this request's robot
   }
   GuidedConfig config = guided_config(kind, request.guidance.share);
   config.planner = request.tree;
@@ -351,15 +353,22 @@ PlanReport plan(const PlanRequest& request, const core::OccupancyGrid& map, Regi
 Region predict_region(const PlanRequest& request, const core::OccupancyGrid& map,
                       RegionSource* source) {
   check_request(request);
-  const planner::Problem problem{resolve_point(request.start, "start", map, request.map, {}),
-                                 resolve_point(request.goal, "goal", map, request.map, {})};
+  planner::Problem problem{resolve_point(request.start, "start", map, request.map, {}),
+                           resolve_point(request.goal, "goal", map, request.map, {})};
+  problem.start_yaw = resolve_yaw(request.start, {});
+  problem.goal_yaw = resolve_yaw(request.goal, {});
   std::unique_ptr<RegionSource> owned;
   if (source == nullptr) {
-    owned = make_region_source(source_options(GuidanceKind::kCgan, request.guidance));
+    SourceOptions options = source_options(GuidanceKind::kCgan, request.guidance);
+    options.vehicle = request.vehicle;
+    owned = make_region_source(options);
     source = owned.get();
+  } else {
+    source->set_vehicle(request.vehicle);
   }
   GuidedConfig config = guided_config(PlannerKind::kCganRrtStar, request.guidance.share);
   config.shaping = region_shaping(GuidanceKind::kCgan, request.guidance);
+  config.vehicle = request.vehicle;
   GuidedPlanner guided_planner(config, source);
   source->seed(request.seed);
   return guided_planner.region(map, problem);

@@ -293,3 +293,28 @@ def test_evaluate_is_the_cli_eval(tmp_path):
         cganrrt.evaluate(str(tmp_path / "nothing"))
     with pytest.raises(ValueError, match=r"limit: expected a number >= 0, got -1"):
         cganrrt.evaluate(str(data), guidance="corridor", limit=-1)
+
+
+def test_a_car_model_plans_and_predicts_for_cars(tmp_path):
+    data, run = tmp_path / "car64", tmp_path / "run"
+    subprocess.run([CLI, "datagen", "--config",
+                    os.path.join(SOURCE, "tests", "data", "datagen_car_64.yaml"), "--out",
+                    str(data)], check=True, capture_output=True)
+    subprocess.run([CLI, "train", "--config",
+                    os.path.join(SOURCE, "tests", "data", "train_car_64.yaml"), "--data",
+                    str(data), "--out", str(run)], check=True, capture_output=True)
+    model = str(run / "gen.pt")
+    car = dict(vehicle="reeds-shepp", turning_radius=4, robot_radius=1)
+    region = cganrrt.predict(wall_map(), (8, 16, 0), (56, 16, 90), model=model,
+                             deterministic=True, **car)
+    assert region.shape == (64, 64) and region.dtype == np.float32
+    out = cganrrt.plan(wall_map(), (8, 16, 0), (56, 16, 90), planner="cgan-rrtstar",
+                       model=model, iterations=3000, **car)
+    assert out.status == "solved" and out.path.shape[1] == 3
+    assert json.loads(out.json)["model"] == model
+    # The car model guides only cars, and only those in its range, in the CLI's words.
+    with pytest.raises(ValueError, match="a car model .turning radius 3-6 model px. guides only"):
+        cganrrt.predict(wall_map(), (8, 16), (56, 16), model=model)
+    with pytest.raises(ValueError, match="not a dubins car of turning radius 10 px"):
+        cganrrt.plan(wall_map(), (8, 16, 0), (56, 16, 90), planner="cgan-rrtstar", model=model,
+                     vehicle="dubins", turning_radius=10, robot_radius=1)
