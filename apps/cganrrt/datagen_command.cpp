@@ -36,12 +36,13 @@ struct DatagenOptions {
   bool benchmark = false;
 };
 
-void print_benchmark(const datagen::DatagenConfig& config, const datagen::RunReport& r,
-                     int threads) {
-  const datagen::DatagenConfig paper;
+// `full`: the config as given, before --maps cut it to the benchmark's slice.
+void print_benchmark(const datagen::DatagenConfig& full, const datagen::DatagenConfig& config,
+                     const datagen::RunReport& r, int threads) {
   const double n = static_cast<double>(r.written);
   const double per_map = r.seconds / n;  // wall seconds per map with all threads
-  const double paper_total = static_cast<double>(datagen::total_samples(paper));
+  const double total = static_cast<double>(datagen::total_samples(full));
+  const double train = static_cast<double>(full.splits.train.maps);
   const auto ms = [&](double thread_seconds) { return 1e3 * thread_seconds / n; };
   std::printf(
       "datagen benchmark: %zu maps (train %d, val %d, test_seen %d, test_unseen %d), "
@@ -56,9 +57,9 @@ void print_benchmark(const datagen::DatagenConfig& config, const datagen::RunRep
       ms(r.times.map), ms(r.times.problem), ms(r.times.rrt), ms(r.times.render),
       ms(r.encode_seconds));
   std::printf(
-      "  paper preset (%.0f maps): extrapolated %.1f min with %d threads (target: under "
-      "10 min on 2 cores)\n",
-      paper_total, per_map * paper_total / 60.0, threads);
+      "  the config's %.0f maps (%.0f training): extrapolated %.1f min (the training maps "
+      "%.1f min) with %d threads\n",
+      total, train, per_map * total / 60.0, per_map * train / 60.0, threads);
 }
 
 std::pair<int, int> parse_shard(const std::string& text) {
@@ -96,6 +97,7 @@ int run(const DatagenOptions& o) {
     spdlog::info("merged {} samples into {}/manifest.jsonl", n, o.out);
     return 0;
   }
+  const datagen::DatagenConfig full = config;
   if (o.maps >= 0) config.scale_to(o.maps);
   if (o.seed >= 0) config.seed = static_cast<std::uint64_t>(o.seed);
   config.validate(o.config.empty() ? "defaults" : o.config);
@@ -116,7 +118,7 @@ int run(const DatagenOptions& o) {
   const datagen::RunReport r = datagen::run_datagen(config, run);
   bar.finish();
   if (o.benchmark && r.complete) {
-    print_benchmark(config, r, run.threads);
+    print_benchmark(full, config, r, run.threads);
     if (o.out.empty()) std::filesystem::remove_all(out);
     return 0;
   }
@@ -159,7 +161,7 @@ void setup_datagen_command(CLI::App& app) {
   cmd->add_flag("--print-config", o->print_config, "Print the resolved config and exit");
   cmd->add_flag("--benchmark", o->benchmark,
                 "Time a slice of --maps N training maps (plus the other splits' share) and "
-                "extrapolate to the paper preset");
+                "extrapolate to the config's full size");
   cmd->callback([o] {
     const int rc = run(*o);
     if (rc != 0) throw CLI::RuntimeError(rc);
