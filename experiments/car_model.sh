@@ -1,16 +1,31 @@
 #!/usr/bin/env bash
-# The car model, end to end and resumable (rerun it after any interruption):
+# The car model, end to end and resumable (rerun it after any interruption; finished steps are
+# skipped):
 #   nohup experiments/car_model.sh > runs/car_model.log 2>&1 &
 # 1. the car dataset of configs/datagen_car.yaml (data/car; datagen keeps what an earlier run
 #    wrote), at nice 19 on 2 threads;
 # 2. configs/car.yaml as 2 ranks x 1 thread at nice 19 into runs/car
-#    (experiments/train_local.sh continues its checkpoint).
+#    (experiments/train_local.sh continues its checkpoint);
+# 3. its threshold calibrated on the validation split (runs/car/calibrated.pt,
+#    results/car_learned/calibrate);
+# 4. the test splits scored for cars (cganrrt eval) with the calibrated model, the 2-D corridor
+#    and the heading-aware corridor (results/car_learned/eval_{cgan,corridor,corridor_se2});
+# 5. Table I for cars on the test splits (cganrrt bench, results/car_learned/bench; CAR_PROBLEMS
+#    problems per family, 10 unless set, 2 seeds, 3 s).
 # Pause it while timing anything: pkill -STOP -f 'cganrrt-bin' (-CONT goes on).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 source experiments/freeze_cganrrt.sh  # sets bin
-mkdir -p runs
+mkdir -p runs results/car_learned
+out=results/car_learned
+step() {  # step NAME COMMAND...: runs COMMAND at nice 19 unless NAME is done
+  local name=$1
+  shift
+  [[ -f $out/$name.done ]] && return 0
+  nice -n 19 "$@"
+  touch "$out/$name.done"
+}
 [[ -f data/car/done ]] || {
   nice -n 19 "$bin" datagen --config configs/datagen_car.yaml --out data/car --threads 2
   touch data/car/done
@@ -19,3 +34,13 @@ mkdir -p runs
   CGANRRT=$bin PORT=29620 experiments/train_local.sh configs/car.yaml runs/car
   touch runs/car/done
 }
+step calibrate "$bin" calibrate --model runs/car/gen.pt --data data/car --split val \
+  --out runs/car/calibrated.pt --report "$out/calibrate"
+step eval_cgan "$bin" eval --data data/car --model runs/car/calibrated.pt --out "$out/eval_cgan"
+step eval_corridor "$bin" eval --data data/car --guidance corridor --grid 0 \
+  --out "$out/eval_corridor"
+step eval_corridor_se2 "$bin" eval --data data/car --guidance corridor-se2 --grid 0 \
+  --out "$out/eval_corridor_se2"
+step bench "$bin" bench --data data/car --model runs/car/calibrated.pt \
+  --problems "${CAR_PROBLEMS:-10}" --seeds 2 --time-limit 3 --out "$out/bench"
+echo "car_model: done; results in $out"
