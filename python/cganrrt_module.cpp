@@ -203,9 +203,10 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
                 double guidance_share, double goal_bias, double optimum_time_limit, int samples,
                 bool deterministic, std::optional<double> threshold, int region_grow,
                 bool region_connect, const std::string& vehicle, double turning_radius,
-                double robot_radius) {
+                double robot_radius, bool reference) {
   guided::PlanRequest request;
   request.planner = guided::parse_planner_kind(planner_name);
+  request.reference = reference;
   set_vehicle(request.vehicle, vehicle, turning_radius, robot_radius);
   request.seed = seed;
   request.iterations = iterations;
@@ -497,13 +498,15 @@ PYBIND11_MODULE(cganrrt, m) {
         "deterministic"_a = false, "threshold"_a = py::none(),
         "region_grow"_a = guided::kValidatedGrowPx, "region_connect"_a = true,
         "vehicle"_a = "holonomic", "turning_radius"_a = planner::Vehicle{}.turning_radius,
-        "robot_radius"_a = planner::Vehicle{}.robot_radius,
+        "robot_radius"_a = planner::Vehicle{}.robot_radius, "reference"_a = false,
         "Plan on a map (an array or a file) through the library's plan request, with the command "
         "line's ranges and messages. planner: one of PLANNERS ('exact' returns the exact "
         "optimum); stop_within: stop within "
         "this many percent of the exact optimum; model: gen.pt for the cgan planners (default: "
         "the bundled model or $CGANRRT_MODEL); guidance: a float (H, W) sampling weight of your "
-        "own for rrt, rrtstar or informed-rrtstar, drawn from with probability guidance_share.");
+        "own for rrt, rrtstar or informed-rrtstar, drawn from with probability guidance_share; "
+        "reference: a car also gets the car "
+        "lattice's estimate of the optimum as the JSON's reference_cost.");
   m.def("predict", &predict, "map"_a, "start"_a, "goal"_a, py::kw_only(), "model"_a = py::none(),
         "samples"_a = 1, "seed"_a = 1, "deterministic"_a = false, "reduction"_a = "any",
         "threshold"_a = py::none(), "region_grow"_a = guided::kValidatedGrowPx,

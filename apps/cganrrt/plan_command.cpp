@@ -219,6 +219,10 @@ void setup_plan_command(CLI::App& app) {
                   "A car's footprint, a disc of this radius in pixels")
       ->capture_default_str()
       ->check(cli::number());
+  cmd->add_flag("--reference", r.reference,
+                "A car: also search the car lattice for a reference cost, an estimate of the "
+                "optimum (seconds on a 256 px map); the JSON's reference_cost, beside the point "
+                "robot's exact one");
   cli::add_enum_option(*cmd, "--frame", r.frame,
                        "pixel: --start/--goal in pixels; world: in metres in a ROS map's frame "
                        "(its YAML's origin and resolution); the JSON then adds path_world and "

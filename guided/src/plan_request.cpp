@@ -10,6 +10,7 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/memory.hpp"
+#include "cganrrt/planner/lattice.hpp"
 #include "json_archive.hpp"
 #include "support.hpp"
 
@@ -110,6 +111,35 @@ planner::PlanResult exact_result(const planner::OptimalPath& optimum, double sec
   return r;
 }
 
+// The report's reference cost (PlanReport::reference_cost).
+void set_reference(PlanReport& report, const core::OccupancyGrid& map) {
+  const PlanRequest& request = report.request;
+  if (!request.vehicle.is_car()) {
+    if (report.optimum.exists && !report.optimum.over_budget) {
+      report.reference_cost = report.optimum.length;
+      report.reference_source = "the exact optimum";
+    }
+    return;
+  }
+  if (!request.reference) {
+    report.reference_source = "none (a car has no exact optimum; request the lattice's estimate)";
+    return;
+  }
+  const auto t0 = Clock::now();
+  const planner::CarLattice lattice(map, request.vehicle);
+  const planner::Problem& p = report.problem;
+  const planner::LatticeCorridor c =
+      lattice.corridor({p.start.x, p.start.y, p.start_yaw}, {p.goal.x, p.goal.y, p.goal_yaw}, 0.0);
+  report.reference_s = detail::seconds_since(t0);
+  report.reference_source =
+      "the car lattice's best path (72 headings; its states snap to pixels and 5-degree bins, so "
+      "an estimate), and at least the point robot's optimum, a true lower bound";
+  if (!std::isfinite(c.best_cost)) return;
+  const planner::OptimalPath& o = report.optimum;
+  report.reference_cost =
+      o.exists && !o.over_budget ? std::max(c.best_cost, o.length) : c.best_cost;
+}
+
 PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
                std::optional<core::WorldFrame> frame, RegionSource* given_source,
                const PlanOutputs& outputs) {
@@ -192,6 +222,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   }
   if (kind == PlannerKind::kExact) {
     report.result = exact_result(optimum, report.optimum_time_s);
+    set_reference(report, map);
     report.termination = "the exact optimum";
     return report;
   }
@@ -228,6 +259,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   core::Rng rng(request.seed);
   GuidedRun guided_run = guided_planner.plan(map, problem, stop, request.time_limit, rng);
   report.result = std::move(guided_run.result);
+  set_reference(report, map);
   report.region = std::move(guided_run.region);
   report.region_empty = guided_run.region_empty;
   report.guided_from_iteration = guided_run.guided_from_iteration;
@@ -403,6 +435,9 @@ std::string PlanReport::to_json() const {
   // The exact optimum is the point robot's: for a car it is only a lower bound.
   const bool known = optimum.exists && !optimum.over_budget && !car;
   j["optimal_length"] = known ? json(optimum.length) : json();
+  j["reference_cost"] = reference_cost ? finite_or_null(*reference_cost) : json();
+  j["reference_source"] = reference_source;
+  if (car && request.reference) j["reference_s"] = reference_s;
   j["optimal_path"] = guided::to_json(optimum.path);
   j["optimum_over_budget"] = optimum.over_budget;
   j["optimum_time_s"] = optimum_time_s;
