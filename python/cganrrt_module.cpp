@@ -326,16 +326,12 @@ py::object evaluate(const std::string& data, const std::string& guidance,
                     std::optional<double> threshold, int region_grow) {
   evaluation::EvalRequest request;
   request.data = data;
-  if (guidance == "cgan") {
-    request.guidance = guided::GuidanceKind::kCgan;
-  } else if (guidance == "corridor") {
-    request.guidance = guided::GuidanceKind::kCorridor;
-  } else if (guidance == "corridor-se2") {
-    request.guidance = guided::GuidanceKind::kCorridorSe2;
-  } else {
+  const auto kind = core::parse_enum<guided::GuidanceKind>(guidance);
+  if (!kind || *kind == guided::GuidanceKind::kNone) {
     throw core::InputError("guidance: expected cgan, corridor or corridor-se2, got '" + guidance +
                            "'");
   }
+  request.guidance = *kind;
   request.splits = std::move(splits);
   request.limit = limit;
   request.seed = seed;

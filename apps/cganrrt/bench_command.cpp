@@ -91,8 +91,7 @@ RunRecord lattice_run(const core::OccupancyGrid& map, const planner::Problem& pr
   const auto t0 = std::chrono::steady_clock::now();
   const planner::CarLattice lattice(map, vehicle);
   const planner::LatticeCorridor c =
-      lattice.corridor({problem.start.x, problem.start.y, problem.start_yaw},
-                       {problem.goal.x, problem.goal.y, problem.goal_yaw}, 0.0);
+      lattice.corridor(planner::start_pose(problem), planner::goal_pose(problem), 0.0);
   RunRecord r;
   if (std::isfinite(c.best_cost)) {
     planner::Milestone m;

@@ -4,12 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/render.hpp"
@@ -39,12 +41,13 @@ struct EvalOptions {
   double scale = 1.0;
 };
 
-// Where a region comes from in eval.
-using EvalGuidance = guided::GuidanceKind;
-constexpr std::array<std::pair<EvalGuidance, std::string_view>, 3> eval_guidance_names() {
-  return {{{EvalGuidance::kCgan, "cgan"},
-           {EvalGuidance::kCorridor, "corridor"},
-           {EvalGuidance::kCorridorSe2, "corridor-se2"}}};
+// The regions eval scores: every guidance kind but none.
+std::vector<std::string> eval_guidance_choices() {
+  std::vector<std::string> out;
+  for (const auto& [kind, name] : enum_names(guided::GuidanceKind{})) {
+    if (kind != guided::GuidanceKind::kNone) out.emplace_back(name);
+  }
+  return out;
 }
 
 int run_eval(const EvalOptions& o) {
@@ -52,9 +55,7 @@ int run_eval(const EvalOptions& o) {
   request.data = o.data;
   request.splits = o.splits;
   request.limit = o.limit;
-  for (const auto& [kind, name] : eval_guidance_names()) {
-    if (name == o.guidance) request.guidance = kind;
-  }
+  request.guidance = *core::parse_enum<guided::GuidanceKind>(o.guidance);
   request.options = o.model;
   request.options.deterministic = o.deterministic;
   request.rrt_iterations = o.rrt_iterations;
@@ -89,7 +90,7 @@ void setup_eval_command(CLI::App& app) {
                   "The region scored: the generator's (cgan), the classical corridor, or on a "
                   "car dataset the heading-aware corridor (corridor-se2)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"cgan", "corridor", "corridor-se2"}));
+      ->check(CLI::IsMember(eval_guidance_choices()));
   cmd->add_option("--splits", o->splits, "Splits to evaluate")
       ->delimiter(',')
       ->capture_default_str();

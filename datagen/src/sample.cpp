@@ -8,6 +8,7 @@
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset.hpp"
 #include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/sampler.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 #include "dataset_internal.hpp"
 
@@ -45,54 +46,57 @@ planner::Vehicle draw_vehicle(const VehicleConfig& config, core::Rng& rng) {
   return v;
 }
 
-// The ground truth's RRT paths for one problem (for a car, its paths at 1 px of arc), their
-// lengths appended to `lengths`. A car problem whose first kCarProbeRuns runs all fail gets
-// none: the caller redraws it.
-std::vector<core::Path> truth_paths(const core::OccupancyGrid& map, const planner::Problem& problem,
-                                    const planner::Vehicle& vehicle,
-                                    const GroundTruthConfig& config, std::uint64_t seed,
-                                    std::vector<double>& lengths) {
+// The ground truth of one problem: the paths of the RRT runs that connected (for a car, at 1 px
+// of arc), their lengths, and how many runs were made.
+struct Truth {
+  std::vector<core::Path> paths;
+  std::vector<double> lengths;
+  std::size_t runs = 0;
+};
+
+// A car problem whose first kCarProbeRuns runs all fail gets no paths: the caller redraws it.
+Truth truth_paths(const core::OccupancyGrid& map, const planner::Problem& problem,
+                  const planner::Vehicle& vehicle, const GroundTruthConfig& config,
+                  std::uint64_t seed) {
   planner::PlannerConfig pc;
   pc.connection = planner::Connection::kRrt;
   pc.step_size = config.step_size;
   pc.goal_radius = config.goal_radius;
-  planner::UniformSampler uniform(map);
-  planner::GoalBiasSampler biased(config.goal_bias, std::make_shared<planner::UniformSampler>(map));
-  planner::Sampler& sampler =
-      config.goal_bias > 0 ? static_cast<planner::Sampler&>(biased) : uniform;
+  planner::Guidance uniform;
+  uniform.goal_bias = config.goal_bias;
+  const std::shared_ptr<planner::Sampler> sampler = planner::make_sampler(map, uniform);
   const planner::Termination stop =
       planner::first_solution() |
       planner::iterations(static_cast<std::size_t>(config.max_iterations));
-  std::vector<core::Path> paths;
-  lengths.clear();
+  Truth truth;
   if (!vehicle.is_car()) {
     planner::TreePlanner rrt(map, pc);
-    for (int r = 0; r < config.rrt_runs; ++r) {
+    for (int r = 0; r < config.rrt_runs; ++r, ++truth.runs) {
       core::Rng run_rng = core::Rng::for_stream(seed, static_cast<std::uint64_t>(r) + 1);
-      planner::PlanResult result = rrt.solve(problem, sampler, run_rng, stop);
+      planner::PlanResult result = rrt.solve(problem, *sampler, run_rng, stop);
       if (result.status != planner::PlanStatus::kSolved) continue;
-      lengths.push_back(result.length);
-      paths.push_back(std::move(result.path));
+      truth.lengths.push_back(result.length);
+      truth.paths.push_back(std::move(result.path));
     }
-    return paths;
+    return truth;
   }
   planner::CarPlanner car(map, vehicle, pc);
   planner::UniformHeading headings;
-  const planner::Pose2 start{problem.start.x, problem.start.y, problem.start_yaw};
-  const planner::Pose2 goal{problem.goal.x, problem.goal.y, problem.goal_yaw};
-  for (int r = 0; r < config.rrt_runs; ++r) {
-    if (r == kCarProbeRuns && paths.empty()) return {};
+  for (int r = 0; r < config.rrt_runs; ++r, ++truth.runs) {
+    if (r == kCarProbeRuns && truth.paths.empty()) break;
     core::Rng run_rng = core::Rng::for_stream(seed, static_cast<std::uint64_t>(r) + 1);
-    const planner::PlanResult result = car.solve(start, goal, sampler, headings, run_rng, stop);
+    const planner::PlanResult result =
+        car.solve(planner::start_pose(problem), planner::goal_pose(problem), *sampler, headings,
+                  run_rng, stop);
     if (result.status != planner::PlanStatus::kSolved) continue;
-    lengths.push_back(result.length);
+    truth.lengths.push_back(result.length);
     core::Path dense;
     for (const planner::DensePose& d : planner::dense_path(car.steering(), result, 1.0)) {
       dense.push_back({d.pose.x, d.pose.y});
     }
-    paths.push_back(std::move(dense));
+    truth.paths.push_back(std::move(dense));
   }
-  return paths;
+  return truth;
 }
 
 }  // namespace
@@ -125,11 +129,12 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
     if (times) times->problem += since(t);
     if (!problem) continue;
     t = Clock::now();
-    paths =
-        truth_paths(map, problem->problem, s.vehicle, config.ground_truth, s.seed, s.rrt_lengths);
+    Truth truth = truth_paths(map, problem->problem, s.vehicle, config.ground_truth, s.seed);
+    paths = std::move(truth.paths);
+    s.rrt_lengths = std::move(truth.lengths);
     if (times) {
       times->rrt += since(t);
-      times->rrt_runs += static_cast<std::size_t>(config.ground_truth.rrt_runs);
+      times->rrt_runs += truth.runs;
     }
     if (!paths.empty() || !config.vehicle.is_car()) break;
     problem.reset();

@@ -50,9 +50,7 @@ std::string EvalReport::to_json() const {
   const guided::GuidanceOptions& g = request.options;
   nlohmann::json j;
   j["data"] = request.data;
-  j["guidance"] = request.guidance == guided::GuidanceKind::kCgan       ? "cgan"
-                  : request.guidance == guided::GuidanceKind::kCorridor ? "corridor"
-                                                                        : "corridor-se2";
+  j["guidance"] = std::string(core::enum_name(request.guidance));
   j["scale"] = request.scale;
   j["source"] = source;
   j["rrt_iterations"] = request.rrt_iterations;

@@ -60,8 +60,7 @@ std::vector<core::Pixel> car_reference_cells(const core::OccupancyGrid& map,
                                              const planner::Vehicle& vehicle) {
   const planner::CarLattice lattice(map, vehicle);
   const planner::LatticeCorridor c =
-      lattice.corridor({problem.start.x, problem.start.y, problem.start_yaw},
-                       {problem.goal.x, problem.goal.y, problem.goal_yaw}, 1e-4);
+      lattice.corridor(planner::start_pose(problem), planner::goal_pose(problem), 1e-4);
   std::vector<core::Pixel> cells;
   for (int y = 0; y < map.height(); ++y) {
     for (int x = 0; x < map.width(); ++x) {
@@ -78,16 +77,13 @@ double cells_inside(const std::vector<core::Pixel>& cells, const core::Occupancy
   return cells.empty() ? 0.0 : static_cast<double>(in) / static_cast<double>(cells.size());
 }
 
-// The connectivity test: RRT inside the region alone. A car's region is where its reference
-// point may go, so the car's footprint may stay within the region grown by the footprint's
-// radius (rounded up, plus a pixel for the cells it grazes).
+// The connectivity test: RRT inside the region alone; `region` is r's region_map. A car's region
+// is where its reference point may go, so the car's footprint may stay within the region grown
+// by the footprint's radius (rounded up, plus a pixel for the cells it grazes).
 bool connects(const core::OccupancyGrid& map, const guided::Region& r,
-              const planner::Problem& problem, const planner::Vehicle& vehicle,
-              std::size_t iterations, std::uint64_t seed) {
-  if (!vehicle.is_car()) {
-    return guided::connects_in_region(guided::region_map(map, r.weight, problem, r.disc_radius),
-                                      problem, iterations, seed);
-  }
+              const core::OccupancyGrid& region, const planner::Problem& problem,
+              const planner::Vehicle& vehicle, std::size_t iterations, std::uint64_t seed) {
+  if (!vehicle.is_car()) return guided::connects_in_region(region, problem, iterations, seed);
   core::Grid<float> swept = r.weight;
   gan::grow_region(swept, map, static_cast<int>(std::ceil(vehicle.robot_radius)) + 1);
   return guided::connects_in_region(guided::region_map(map, swept, problem, r.disc_radius), problem,
@@ -178,14 +174,16 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
       guided::shape_region(r, map, p.problem, shaping);
       const core::OccupancyGrid region =
           guided::region_map(map, r.weight, p.problem, r.disc_radius);
-      m.connected = connects(map, r, p.problem, vehicle, o.rrt_iterations, rrt_seed);
+      m.connected = connects(map, r, region, p.problem, vehicle, o.rrt_iterations, rrt_seed);
       m.connected_bridged = m.connected;
       if (!m.connected) {
         const auto t0 = std::chrono::steady_clock::now();
         m.bridge_px = guided::connect_region(r.weight, map, p.problem, r.disc_radius);
         r.guidance_s +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        m.connected_bridged = connects(map, r, p.problem, vehicle, o.rrt_iterations, rrt_seed);
+        m.connected_bridged =
+            connects(map, r, guided::region_map(map, r.weight, p.problem, r.disc_radius), p.problem,
+                     vehicle, o.rrt_iterations, rrt_seed);
       }
       m.optimum_inside = vehicle.is_car() ? cells_inside(reference, region)
                          : optimum.exists ? share_inside(optimum.path, region)

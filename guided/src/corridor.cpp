@@ -63,8 +63,7 @@ Region CorridorSe2Source::region(const core::OccupancyGrid& map, const planner::
   const auto t0 = std::chrono::steady_clock::now();
   const planner::CarLattice lattice(map, options_.vehicle, options_.headings);
   planner::LatticeCorridor c =
-      lattice.corridor({problem.start.x, problem.start.y, problem.start_yaw},
-                       {problem.goal.x, problem.goal.y, problem.goal_yaw}, options_.slack);
+      lattice.corridor(planner::start_pose(problem), planner::goal_pose(problem), options_.slack);
   Region r;
   r.weight = std::move(c.weight);
   r.heading_bins = c.headings;

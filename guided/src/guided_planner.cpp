@@ -147,9 +147,8 @@ planner::PlanResult GuidedPlanner::solve(const planner::Problem& problem, planne
   }
   planner::HeadingSampler& headings =
       histogram ? static_cast<planner::HeadingSampler&>(*histogram) : uniform;
-  return car_planner_->solve({problem.start.x, problem.start.y, problem.start_yaw},
-                             {problem.goal.x, problem.goal.y, problem.goal_yaw}, sampler, headings,
-                             rng, stop);
+  return car_planner_->solve(planner::start_pose(problem), planner::goal_pose(problem), sampler,
+                             headings, rng, stop);
 }
 
 GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Problem& problem,

@@ -83,6 +83,30 @@ core::Point2 resolve_point(const std::vector<double>& v, const char* what,
   return px;
 }
 
+// A request's start and goal on the map, in pixels, with a car's yaws.
+planner::Problem resolve_problem(const PlanRequest& request, const core::OccupancyGrid& map,
+                                 const std::optional<core::WorldFrame>& frame) {
+  planner::Problem problem{resolve_point(request.start, "start", map, request.map, frame),
+                           resolve_point(request.goal, "goal", map, request.map, frame)};
+  problem.start_yaw = resolve_yaw(request.start, frame);
+  problem.goal_yaw = resolve_yaw(request.goal, frame);
+  return problem;
+}
+
+// The region source of a guided request: `given` (a front end's cached generator), set to the
+// request's robot, or one made from the request's options and kept in `owned`.
+RegionSource* source_for(const PlanRequest& request, GuidanceKind kind, RegionSource* given,
+                         std::unique_ptr<RegionSource>& owned) {
+  if (given != nullptr) {
+    given->set_vehicle(request.vehicle);
+    return given;
+  }
+  SourceOptions options = source_options(kind, request.guidance);
+  options.vehicle = request.vehicle;
+  owned = make_region_source(options);
+  return owned.get();
+}
+
 nlohmann::json to_json(const core::Path& path) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& p : path) out.push_back({p.x, p.y});
@@ -129,7 +153,7 @@ void set_reference(PlanReport& report, const core::OccupancyGrid& map) {
   const planner::CarLattice lattice(map, request.vehicle);
   const planner::Problem& p = report.problem;
   const planner::LatticeCorridor c =
-      lattice.corridor({p.start.x, p.start.y, p.start_yaw}, {p.goal.x, p.goal.y, p.goal_yaw}, 0.0);
+      lattice.corridor(planner::start_pose(p), planner::goal_pose(p), 0.0);
   report.reference_s = detail::seconds_since(t0);
   report.reference_source =
       "the car lattice's best path (72 headings; its states snap to pixels and 5-degree bins, so "
@@ -149,10 +173,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   report.map_height = map.height();
   report.frame = frame;
   const std::string& map_name = request.map;
-  planner::Problem problem{resolve_point(request.start, "start", map, map_name, frame),
-                           resolve_point(request.goal, "goal", map, map_name, frame)};
-  problem.start_yaw = resolve_yaw(request.start, frame);
-  problem.goal_yaw = resolve_yaw(request.goal, frame);
+  const planner::Problem problem = resolve_problem(request, map, frame);
   report.problem = problem;
   const planner::Vehicle& vehicle = request.vehicle;
   if (vehicle.is_car()) {
@@ -230,15 +251,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   // Guidance: a region source (the generator, the corridor, a file) and the guided planner.
   const auto load_start = Clock::now();
   std::unique_ptr<RegionSource> owned;
-  RegionSource* source = given_source;
-  if (source == nullptr) {
-    SourceOptions options = source_options(guidance_kind, request.guidance);
-    options.vehicle = vehicle;
-    owned = make_region_source(options);
-    source = owned.get();
-  } else {
-    source->set_vehicle(vehicle);  // a source brought along plans for this request's robot
-  }
+  RegionSource* source = source_for(request, guidance_kind, given_source, owned);
   GuidedConfig config = guided_config(kind, request.guidance.share);
   config.planner = request.tree;
   config.planner.connection = connection_of(kind);
@@ -385,19 +398,9 @@ PlanReport plan(const PlanRequest& request, const core::OccupancyGrid& map, Regi
 Region predict_region(const PlanRequest& request, const core::OccupancyGrid& map,
                       RegionSource* source) {
   check_request(request);
-  planner::Problem problem{resolve_point(request.start, "start", map, request.map, {}),
-                           resolve_point(request.goal, "goal", map, request.map, {})};
-  problem.start_yaw = resolve_yaw(request.start, {});
-  problem.goal_yaw = resolve_yaw(request.goal, {});
+  const planner::Problem problem = resolve_problem(request, map, {});
   std::unique_ptr<RegionSource> owned;
-  if (source == nullptr) {
-    SourceOptions options = source_options(GuidanceKind::kCgan, request.guidance);
-    options.vehicle = request.vehicle;
-    owned = make_region_source(options);
-    source = owned.get();
-  } else {
-    source->set_vehicle(request.vehicle);
-  }
+  source = source_for(request, GuidanceKind::kCgan, source, owned);
   GuidedConfig config = guided_config(PlannerKind::kCganRrtStar, request.guidance.share);
   config.shaping = region_shaping(GuidanceKind::kCgan, request.guidance);
   config.vehicle = request.vehicle;

@@ -132,9 +132,8 @@ bool connects_in_region(const core::OccupancyGrid& region, const planner::Proble
   if (vehicle.is_car()) {
     planner::CarPlanner car(region, vehicle, config);
     planner::UniformHeading headings;
-    return car.solve({problem.start.x, problem.start.y, problem.start_yaw},
-                     {problem.goal.x, problem.goal.y, problem.goal_yaw}, uniform, headings, rng,
-                     stop)
+    return car.solve(planner::start_pose(problem), planner::goal_pose(problem), uniform, headings,
+                     rng, stop)
                .status == planner::PlanStatus::kSolved;
   }
   planner::TreePlanner rrt(region, config);

@@ -55,6 +55,12 @@ constexpr std::array<std::pair<PlannerKind, std::string_view>, 13> enum_names(Pl
 }
 // Where a planner's guidance comes from (kNone: uniform, or a region the caller brings).
 enum class GuidanceKind { kNone, kCgan, kCorridor, kCorridorSe2 };
+constexpr std::array<std::pair<GuidanceKind, std::string_view>, 4> enum_names(GuidanceKind) {
+  return {{{GuidanceKind::kNone, "none"},
+           {GuidanceKind::kCgan, "cgan"},
+           {GuidanceKind::kCorridor, "corridor"},
+           {GuidanceKind::kCorridorSe2, "corridor-se2"}}};
+}
 GuidanceKind guidance_of(PlannerKind kind);
 bool is_informed(PlannerKind kind);
 planner::Connection connection_of(PlannerKind kind);

@@ -48,6 +48,10 @@ struct Vehicle {
   }
 };
 
+// A problem's start and goal as a car's poses (its yaws are Problem::start_yaw and goal_yaw).
+inline Pose2 start_pose(const Problem& p) { return {p.start.x, p.start.y, p.start_yaw}; }
+inline Pose2 goal_pose(const Problem& p) { return {p.goal.x, p.goal.y, p.goal_yaw}; }
+
 // Where a car's heading comes from when a sample is drawn at point `at`.
 class HeadingSampler {
  public:
