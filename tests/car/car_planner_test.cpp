@@ -13,6 +13,7 @@
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "support/car_maps.hpp"
 #include "support/car_path_check.hpp"
 
 namespace cganrrt::planner {
@@ -20,15 +21,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// 96 x 48: an open room on the left and, on the right, a dead-end corridor 8 px wide.
-core::OccupancyGrid dead_end_map() {
-  core::OccupancyGrid map(96, 48);
-  map.fill_rect(40, 0, 96, 20, true);
-  map.fill_rect(40, 28, 96, 48, true);
-  map.fill_rect(80, 20, 96, 28, true);
-  map.update_clearance();
-  return map;
-}
+using testing::dead_end_map;
 
 // 80 x 60 with two walls to weave around.
 core::OccupancyGrid two_walls_map() {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "cganrrt/core/rng.hpp"
+#include "support/car_maps.hpp"
 
 namespace cganrrt::planner {
 namespace {
@@ -47,11 +48,7 @@ TEST(CarLattice, ItsBestPathIsNearTheExactCurveOnAnEmptyMap) {
 }
 
 TEST(CarLattice, OnlyAReversingCarLeavesADeadEnd) {
-  core::OccupancyGrid map(96, 48);
-  map.fill_rect(40, 0, 96, 20, true);
-  map.fill_rect(40, 28, 96, 48, true);
-  map.fill_rect(80, 20, 96, 28, true);
-  map.update_clearance();
+  const core::OccupancyGrid map = testing::dead_end_map();
   const Pose2 start{70.5, 24.5, 0};
   const Pose2 goal{15.5, 24.5, kPi};
   EXPECT_FALSE(std::isfinite(

@@ -9,6 +9,7 @@
 #include "cganrrt/guided/region.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "support/ascii_map.hpp"
+#include "support/car_maps.hpp"
 
 namespace cganrrt::guided {
 namespace {
@@ -43,11 +44,7 @@ std::size_t count_positive(const core::Grid<float>& w) {
 TEST(ConnectsInRegion, ACarDrivesItsOwnMotionInsideTheRegion) {
   // A region that is a room with a dead-end corridor; the start deep in the corridor, facing its
   // closed end, the goal in the room facing away: only a car that reverses gets out.
-  core::OccupancyGrid region(96, 48);
-  region.fill_rect(40, 0, 96, 20, true);
-  region.fill_rect(40, 28, 96, 48, true);
-  region.fill_rect(80, 20, 96, 28, true);
-  region.update_clearance();
+  const core::OccupancyGrid region = testing::dead_end_map();
   planner::Problem problem{{70, 24}, {15, 24}};
   problem.start_yaw = 0;
   problem.goal_yaw = M_PI;
