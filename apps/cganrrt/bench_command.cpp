@@ -179,7 +179,7 @@ int run_bench(const BenchOptions& o) {
     const planner::Termination stop =
         cars ? planner::iterations(std::numeric_limits<std::size_t>::max())
              : planner::cost_below(p.optimal_length * near);
-    std::vector<RunRecord*> of_problem;
+    std::vector<std::pair<std::string, RunRecord>> of_problem;  // by planner name
     for (std::size_t k = 0; k < variants.size(); ++k) {
       if (!planners[k]) continue;
       planners[k]->set_vehicle(vehicle);
@@ -193,30 +193,23 @@ int run_bench(const BenchOptions& o) {
         guided::GuidedRun run = planners[k]->plan(p.map, p.problem, stop, o.time_limit, rng);
         rec.result = std::move(run.result);
         rec.guidance_s = run.region ? run.region->guidance_s : 0.0;
-        runs[variants[k].name].push_back(std::move(rec));
+        of_problem.emplace_back(variants[k].name, std::move(rec));
       }
     }
     if (cars) {
+      double reference = kInf;
+      for (const auto& [name, r] : of_problem) {
+        if (r.result.status == planner::PlanStatus::kSolved) {
+          reference = std::min(reference, r.result.length);
+        }
+      }
       RunRecord lattice = lattice_run(p.map, p.problem, vehicle);
       lattice.family = e.family;
       lattice.problem = e.index;
-      double reference = kInf;
-      for (auto& [name, rs] : runs) {
-        if (name == "lattice") continue;
-        for (auto it = rs.end() - o.seeds; it != rs.end(); ++it) {
-          if (it->result.status == planner::PlanStatus::kSolved) {
-            reference = std::min(reference, it->result.length);
-          }
-        }
-      }
-      runs["lattice"].push_back(std::move(lattice));
-      for (auto& [name, rs] : runs) {
-        const std::size_t n = name == "lattice" ? 1 : static_cast<std::size_t>(o.seeds);
-        for (auto it = rs.end() - static_cast<std::ptrdiff_t>(n); it != rs.end(); ++it) {
-          it->optimum = reference;
-        }
-      }
+      of_problem.emplace_back("lattice", std::move(lattice));
+      for (auto& [name, r] : of_problem) r.optimum = reference;
     }
+    for (auto& [name, r] : of_problem) runs[name].push_back(std::move(r));
     ++done;
     bar.update(done, entries.size(), done);
   }
