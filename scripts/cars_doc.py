@@ -1,6 +1,10 @@
 """Writes docs/RESULTS_cars.md from the JSON records of `cganrrt-bench-ompl --vehicle ...` only.
 
-Usage: cars_doc.py OUT.md RECORDS.json [RECORDS.json ...]
+Usage: cars_doc.py OUT.md RECORDS.json [RECORDS.json ...] [--learned DIR --model DIR]
+
+With --learned, the page ends with the "Learned guidance for cars" section of
+scripts/cars_learned_doc.py, from experiments/car_model.sh's records in DIR and the shipped car
+model's folder (its pictures are copied beside OUT.md, in images/).
 
 Each records file holds {"records": [...]}, one record per run: vehicle, turning_radius, family,
 problem, planner, seed, seconds, reference_cost, reference_source, lower_bound_2d,
@@ -11,6 +15,7 @@ import math
 import statistics
 import sys
 from collections import defaultdict
+from pathlib import Path
 
 OURS = "cganrrt RRT*"
 OMPL_RRT = "OMPL RRT*"
@@ -102,7 +107,7 @@ def ratio_ours_to_ompl(table):
     return speed, time
 
 
-def document(records):
+def document(records, learned=False):
     table = rows(records)
     speed, time = ratio_ours_to_ompl(table)
     vehicles = sorted({r["vehicle"] for r in records})
@@ -177,9 +182,11 @@ def document(records):
     lines.append(f"- Some run came within 5% of the reference on "
                  f"{100 * reached_share(records, 1.05):.0f}% of the problems. The reference is the "
                  f"best of all runs, so this says how close the runs come to each other, not to "
-                 f"an optimum: an independent reference (a lattice search whose path is shortened "
-                 f"by exact curves) is not built yet, so the target of 90% within 5% in 10 s "
-                 f"is not measured.")
+                 f"an optimum; "
+                 + ("against an independent reference (the car lattice's estimate), see "
+                    "\"Learned guidance for cars\" below." if learned else
+                    "an independent reference (the car lattice's estimate) is measured by "
+                    "experiments/car_model.sh's benchmark (cars_doc.py --learned)."))
     lines += ["", "## Table I for cars", "",
               "| vehicle | radius | family | planner | runs | reached 10% | time to 10% (s) | "
               "time to 5% (s) | nodes at 10% | initial / ref | iterations/s |",
@@ -196,13 +203,26 @@ def document(records):
 
 
 def main(argv):
-    if len(argv) < 3:
+    args, options = [], {}
+    it = iter(argv[1:])
+    for a in it:
+        if a in ("--learned", "--model"):
+            options[a] = next(it, None)
+        else:
+            args.append(a)
+    if len(args) < 2 or None in options.values() or ("--learned" in options) != (
+            "--model" in options):
         sys.exit(__doc__)
-    records = load(argv[2:])
+    records = load(args[1:])
     if not records:
-        sys.exit("cars_doc.py: no records in " + ", ".join(argv[2:]))
-    with open(argv[1], "w") as f:
-        f.write(document(records))
+        sys.exit("cars_doc.py: no records in " + ", ".join(args[1:]))
+    text = document(records, learned="--learned" in options)
+    if "--learned" in options:
+        import cars_learned_doc
+        images = Path(args[0]).resolve().parent / "images"
+        images.mkdir(exist_ok=True)
+        text += "\n" + cars_learned_doc.section(options["--learned"], options["--model"], images)
+    Path(args[0]).write_text(text)
 
 
 if __name__ == "__main__":

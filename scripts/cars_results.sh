@@ -4,6 +4,8 @@
 #   scripts/cars_results.sh            # CAR_PROBLEMS (2) per family, CAR_SEEDS (2), CAR_SECONDS (3)
 # Writes results/car_bench_{reeds_shepp,dubins}.{json,md} and docs/images/car_plan.png, then runs
 # scripts/cars_doc.py. About 30 minutes on 2 cores with the defaults; timings need an idle machine.
+# Where experiments/car_model.sh has finished (results/car_learned) and the car model is bundled
+# (models/car), the page ends with the learned-guidance section from those records.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bench=$root/build/apps/bench_ompl/cganrrt-bench-ompl
@@ -20,5 +22,9 @@ done
 "$bin" plan --map "$root/maps/example.png" --start 12,12,0 --goal 244,244,90 \
   --vehicle reeds-shepp --turning-radius 12 --robot-radius 2 --iterations 20000 \
   --image "$root/docs/images/car_plan.png" --image-scale 2
+learned=()
+if [[ -f $root/results/car_learned/bench/bench.json && -f $root/models/car/gen.pt ]]; then
+  learned=(--learned "$root/results/car_learned" --model "$root/models/car")
+fi
 python3 "$root/scripts/cars_doc.py" "$root/docs/RESULTS_cars.md" \
-  "$root/results/car_bench_reeds_shepp.json" "$root/results/car_bench_dubins.json"
+  "$root/results/car_bench_reeds_shepp.json" "$root/results/car_bench_dubins.json" "${learned[@]}"

@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cganrrt/core/error.hpp"
@@ -43,6 +44,8 @@ struct BenchOptions {
   bool corridor = true;  // also run the classical corridor baseline
   bool cgan = true;      // run CGAN-RRT* at all (a car dataset before a car model exists)
   double scale = 1.0;    // maps scaled by this factor (datagen::scale_problem)
+  double turning_radius =
+      0.0;  // a car dataset: every problem's car turns at this radius (0: its own)
 };
 
 struct RunRecord {
@@ -52,6 +55,9 @@ struct RunRecord {
   double optimum = 0;
   double guidance_s = 0;  // the region's time (the generator's inference, the corridor's searches)
   planner::PlanResult result;
+  // A car's: the car (at the map's scale) and the point robot's exact optimum, a lower bound.
+  std::optional<planner::Vehicle> vehicle;
+  double lower_bound_2d = 0;
   // Time, nodes at the first milestone within `ratio` of the optimum (kInf when never).
   std::pair<double, double> reach(double ratio) const {
     const double target = optimum * ratio;
@@ -119,6 +125,13 @@ int run_bench(const BenchOptions& o) {
   // lattice's search is a row of its own: its states snap to pixels and 5-degree bins, so its
   // cost estimates the optimum without being a drivable path's.
   const bool cars = !entries.empty() && entries.front().vehicle.is_car();
+  if (o.turning_radius > 0 && !cars) {
+    throw core::InputError("--turning-radius: " + o.data +
+                           " is a point-robot dataset; the option sets a car dataset's radius");
+  }
+  if (o.turning_radius > 0) {
+    for (datagen::DatasetEntry& e : entries) e.vehicle.turning_radius = o.turning_radius;
+  }
   const double near = cars ? 1.05 : 1.01;
   const double far = cars ? 1.10 : 1.05;
   const auto source_for = [&](guided::GuidanceKind kind) {
@@ -188,6 +201,8 @@ int run_bench(const BenchOptions& o) {
         rec.family = e.family;
         rec.problem = e.index;
         rec.optimum = p.optimal_length;
+        if (cars) rec.vehicle = vehicle;
+        rec.lower_bound_2d = p.optimal_length;
         if (cgan) cgan->seed(static_cast<std::uint64_t>(seed) * 7919 + e.index);
         core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), e.index);
         guided::GuidedRun run = planners[k]->plan(p.map, p.problem, stop, o.time_limit, rng);
@@ -206,6 +221,8 @@ int run_bench(const BenchOptions& o) {
       RunRecord lattice = lattice_run(p.map, p.problem, vehicle);
       lattice.family = e.family;
       lattice.problem = e.index;
+      lattice.vehicle = vehicle;
+      lattice.lower_bound_2d = p.optimal_length;
       of_problem.emplace_back("lattice", std::move(lattice));
       for (auto& [name, r] : of_problem) r.optimum = reference;
     }
@@ -226,6 +243,10 @@ int run_bench(const BenchOptions& o) {
   j["seeds"] = o.seeds;
   j["scale"] = o.scale;
   j["time_limit_s"] = o.time_limit;
+  if (cars) {
+    j["turning_radius"] =
+        o.turning_radius > 0 ? nlohmann::json(o.turning_radius) : nlohmann::json("each map's own");
+  }
   std::ostringstream md;
   const std::string a = cars ? "5%" : "1%";
   const std::string b = cars ? "10%" : "5%";
@@ -320,11 +341,18 @@ int run_bench(const BenchOptions& o) {
         trace.push_back({f.time_s, f.length, f.nodes});
       }
       for (const auto& m : r.result.improvements) trace.push_back({m.time_s, m.length, m.nodes});
-      records.push_back({{"family", r.family},
-                         {"problem", r.problem},
-                         {"optimum", r.optimum},
-                         {"guidance_s", r.guidance_s},
-                         {"trace", std::move(trace)}});
+      nlohmann::json record{{"family", r.family},
+                            {"problem", r.problem},
+                            {"optimum", r.optimum},
+                            {"guidance_s", r.guidance_s},
+                            {"trace", std::move(trace)}};
+      if (r.vehicle) {
+        record["vehicle"] = {{"motion", std::string(core::enum_name(r.vehicle->kind))},
+                             {"turning_radius", r.vehicle->turning_radius},
+                             {"robot_radius", r.vehicle->robot_radius}};
+        record["lower_bound_2d"] = r.lower_bound_2d;
+      }
+      records.push_back(std::move(record));
     }
     j["runs"][name] = std::move(records);
   }
@@ -366,6 +394,10 @@ void setup_bench_command(CLI::App& app) {
                   "same layout scanned finer; start, goal and optimum follow)")
       ->capture_default_str()
       ->check(cli::range(0.25, 16.0));
+  cmd->add_option("--turning-radius", o->turning_radius,
+                  "A car dataset: give every problem's car this turning radius in px (at the "
+                  "dataset's scale) instead of its own; its motion, footprint and poses stay")
+      ->check(cli::positive());
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_flag("--overlap,!--no-overlap", o->overlap,
                 "Also run cgan-rrtstar-overlap: the prediction on a second core while planning "

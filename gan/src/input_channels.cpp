@@ -89,6 +89,12 @@ void check_vehicle(const VehicleInputs& model, const VehicleCondition& car,
     throw core::InputError(source + ": the model serves " + serves.str() + ", not a " +
                            asked.str());
   }
+  if (!(car.robot_radius <= model.robot_radius * (1 + 1e-9) + 1e-9)) {
+    std::ostringstream out;
+    out << source << ": the model was trained for cars of footprint radius at most "
+        << model.robot_radius << " px (model pixels), not " << car.robot_radius << " px";
+    throw core::InputError(out.str());
+  }
 }
 
 std::vector<core::Grid<float>> vehicle_planes(const VehicleInputs& model,

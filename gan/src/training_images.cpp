@@ -32,7 +32,8 @@ std::map<std::string, VehicleCondition> manifest_cars(const fs::path& dataset) {
     try {
       const auto& v = j.at("vehicle");
       cars[j.at("file").get<std::string>()] = {v.at("motion").get<std::string>(),
-                                               v.at("turning_radius").get<double>()};
+                                               v.at("turning_radius").get<double>(),
+                                               v.at("robot_radius").get<double>()};
     } catch (const nlohmann::json::exception& e) {
       throw core::InputError(manifest.string() + ": line " + std::to_string(line_no) +
                              ": missing or wrong field: " + e.what());

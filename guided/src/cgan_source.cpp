@@ -213,8 +213,8 @@ core::RgbImage CganSource::view_input(const core::OccupancyGrid& map,
     return input;
   }
   const planner::Vehicle& v = impl_->vehicle;
-  impl_->car =
-      gan::VehicleCondition{std::string(core::enum_name(v.kind)), v.turning_radius / view.scale};
+  impl_->car = gan::VehicleCondition{std::string(core::enum_name(v.kind)),
+                                     v.turning_radius / view.scale, v.robot_radius / view.scale};
   gan::check_vehicle(serves, *impl_->car, path_);
   core::draw_problem(input, view.to_view(problem.start), problem.start_yaw,
                      view.to_view(problem.goal), problem.goal_yaw, disc_radius(),

@@ -280,6 +280,16 @@ add_test(NAME cli.bench_car
   COMMAND sh -c "rm -rf ${OUT}/bench_car && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); names = set(); [names.update(v) for v in j['families'].values()]; assert names == {'rrtstar', 'corridor-rrtstar', 'corridor-se2-rrtstar', 'lattice'}, names; assert 'best cost' in j['reference'], j['reference']; assert all('time_5pct_s' in r for v in j['families'].values() for r in v.values()); print('bench-car-ok')\" ${OUT}/bench_car/bench.json")
 set_tests_properties(cli.bench_car PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "bench-car-ok" FIXTURES_REQUIRED car_dataset)
+# --turning-radius gives every problem's car one radius; each run's record names its car and the
+# point robot's optimum beneath it.
+add_test(NAME cli.bench_car_radius
+  COMMAND sh -c "rm -rf ${OUT}/bench_car_radius && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --no-corridor --turning-radius 5 --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car_radius && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); assert j['turning_radius'] == 5, j['turning_radius']; runs = [r for rs in j['runs'].values() for r in rs]; assert len(runs) == 10, len(runs); assert all(r['vehicle']['turning_radius'] == 5 and r['vehicle']['motion'] in ('dubins', 'reeds-shepp') and 0 < r['lower_bound_2d'] for r in runs); print('bench-car-radius-ok')\" ${OUT}/bench_car_radius/bench.json")
+set_tests_properties(cli.bench_car_radius PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "bench-car-radius-ok" FIXTURES_REQUIRED car_dataset)
+add_test(NAME cli.bench_radius_needs_a_car
+  COMMAND sh -c "$<TARGET_FILE:cganrrt> bench --data ${OUT}/ds --no-cgan --turning-radius 5 --problems 1 --seeds 1 --time-limit 0.1 --out ${OUT}/bench_radius_point 2>&1; test $? -eq 1 && echo exit-1")
+set_tests_properties(cli.bench_radius_needs_a_car PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "point-robot dataset.*exit-1" FIXTURES_REQUIRED small_dataset)
 if(CGANRRT_WITH_TORCH)
   # A tiny car model trained on the car dataset; with --vehicle and a cgan planner and no --model
   # the car model is the one used ($CGANRRT_CAR_MODEL, else the bundled one), never the point

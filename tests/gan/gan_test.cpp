@@ -535,17 +535,30 @@ TEST_F(Gan, CarModelSeesItsCarAndRefusesOthers) {
   p.set_inference_modes(false, false);
   core::RgbImage input = core::render_map(core::OccupancyGrid(64, 64));
   core::draw_problem(input, {10, 10}, 0.0, {50, 50}, 1.0, 3, 4);
-  const VehicleCondition dubins{"dubins", 8.0};
-  const VehicleCondition reverse{"reeds-shepp", 8.0};
-  const VehicleCondition wide{"dubins", 15.0};
+  const VehicleCondition dubins{"dubins", 8.0, 2.0};
+  const VehicleCondition reverse{"reeds-shepp", 8.0, 2.0};
+  const VehicleCondition wide{"dubins", 15.0, 2.0};
+  const VehicleCondition thin{"dubins", 8.0, 0.5};
   // The car reaches the network: another motion or radius is another prediction.
   const core::Grid<float> a = p.probability(input, &dubins);
   EXPECT_NE(a.cells(), p.probability(input, &reverse).cells());
   EXPECT_NE(a.cells(), p.probability(input, &wide).cells());
   EXPECT_EQ(a.cells(), p.probability(input, &dubins).cells());
+  // A thinner footprint than the training paths' is served: its region is the same.
+  EXPECT_EQ(a.cells(), p.probability(input, &thin).cells());
+  // A wider one is refused, naming both footprints.
+  const VehicleCondition fat{"dubins", 8.0, 3.0};
+  try {
+    p.probability(input, &fat);
+    FAIL() << "a 3 px footprint was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("footprint radius at most 2 px (model pixels), not 3 px"),
+              std::string::npos)
+        << e.what();
+  }
   // Without a car, or with one outside its range, the model refuses, naming both.
   EXPECT_THROW(p.probability(input), core::InputError);
-  const VehicleCondition far{"dubins", 40.0};
+  const VehicleCondition far{"dubins", 40.0, 2.0};
   try {
     p.probability(input, &far);
     FAIL() << "a 40 px car was accepted";

@@ -43,10 +43,12 @@ struct VehicleInputs : core::VehicleRange {
   }
 };
 
-// The car a car model is asked about: its motion's name and turning radius in model pixels.
+// The car a car model is asked about: its motion's name, turning radius and footprint radius in
+// model pixels.
 struct VehicleCondition {
   std::string motion;
   double turning_radius = 0.0;
+  double robot_radius = 0.0;
 };
 
 struct ModelConfig {

@@ -34,7 +34,9 @@ std::vector<core::Grid<float>> vehicle_planes(const VehicleInputs& model,
                                               const std::string& source);
 
 // Throws core::InputError naming `source`, the car asked for and the cars the model serves
-// when the model is not a car model or the car is outside its motions or radius range.
+// when the model is not a car model, the car is outside its motions or radius range, or its
+// footprint is wider than the training paths' (a region drawn for a thinner car can lead
+// through gaps a wider one cannot pass; a thinner car is served).
 void check_vehicle(const VehicleInputs& model, const VehicleCondition& car,
                    const std::string& source);
 

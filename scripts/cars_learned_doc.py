@@ -1,0 +1,255 @@
+"""The "Learned guidance for cars" section of docs/RESULTS_cars.md, from records only.
+
+    section(LEARNED, MODEL, IMAGES) -> markdown
+
+LEARNED is the folder experiments/car_model.sh fills: eval_{cgan,corridor,corridor_se2}/eval.json
+(cganrrt eval on the car dataset's test splits), bench/bench.json (Table I for each map's own car),
+bench_r25/bench.json (every car at turning radius 25 px), calibrate/calibrate.json and the plan
+pictures plan_*.json/png. MODEL is the shipped car model's folder (config.yaml, losses.csv). The
+pictures are copied into IMAGES. Every figure comes from those files.
+"""
+import csv
+import json
+import math
+import shutil
+from pathlib import Path
+
+from results_records import load
+
+# The targets on the held-out test splits, stated once.
+TARGET = {"seen": 0.90, "unseen": 0.85, "reference_inside": 0.90, "vs_rrtstar": 0.5,
+          "vs_corridor": 0.8, "vs_corridor_families": 3, "inference_ms": 30, "train_hours": 3}
+SOURCES = [("eval_cgan", "CGAN (car model)"), ("eval_corridor", "corridor (2-D)"),
+           ("eval_corridor_se2", "corridor-se2 (heading-aware)")]
+PLANNERS = ["rrtstar", "cgan-rrtstar", "corridor-rrtstar", "corridor-se2-rrtstar", "lattice"]
+SAMPLING = {"rrtstar", "cgan-rrtstar", "cgan-rrtstar-overlap", "corridor-rrtstar",
+            "corridor-se2-rrtstar"}
+
+
+def pct(x):
+    return f"{100 * x:.1f}%" if math.isfinite(x) else "-"
+
+
+def secs(x):
+    return f"{x:.3f}" if math.isfinite(x) else "-"
+
+
+def met(ok):
+    return "met" if ok else "**not met**"
+
+
+def ratio_text(a, b):
+    """CGAN's time a over a baseline's b, or which of them never got within 5%."""
+    if math.isfinite(a) and math.isfinite(b) and b > 0:
+        return f"{a / b:.2f}"
+    if math.isfinite(b):
+        return "CGAN never"
+    return "baseline never" if math.isfinite(a) else "-"
+
+
+def time_5(bench, family, planner):
+    """The median time to within 5% of the reference (inf where the median run never got there)."""
+    row = bench["families"][family].get(planner)
+    return row["time_5pct_s"][0] if row else math.nan
+
+
+def model_history(model):
+    """Epochs, training hours and the config's schedule of the shipped car model."""
+    with open(model / "losses.csv") as f:
+        epochs = list(csv.DictReader(f))
+    hours = sum(float(e["seconds"]) for e in epochs) / 3600
+    best = max(epochs, key=lambda e: float(e["val_iou"]))
+    return {"epochs": len(epochs), "hours": hours, "best_epoch": int(best["epoch"]),
+            "best_iou": float(best["val_iou"])}
+
+
+def region_table(evals):
+    lines = ["| set | guidance | maps | connectivity | reference path inside (mean) | "
+             "maps with >= 90% inside | region / free space | guidance ms |",
+             "|---|---|---|---|---|---|---|---|"]
+    for split in ("test_seen", "test_unseen"):
+        for name, label in SOURCES:
+            if name not in evals:
+                continue
+            s = evals[name]["splits"][split]
+            lines.append(f"| {split} | {label} | {s['maps']} | {pct(s['connectivity'])} | "
+                         f"{pct(s['optimal_path_share'])} | "
+                         f"{pct(s['maps_with_90pct_of_optimum_inside'])} | "
+                         f"{pct(s['region_area'])} | {s['guidance_ms']:.1f} |")
+    return lines
+
+
+def planning_table(bench):
+    lines = ["| family | " + " | ".join(f"{p} time to 5% (s)" for p in PLANNERS)
+             + " | CGAN / RRT* | CGAN / corridor | CGAN / corridor-se2 |",
+             "|---" * (len(PLANNERS) + 4) + "|"]
+    for family in sorted(bench["families"]):
+        t = {p: time_5(bench, family, p) for p in PLANNERS}
+        r = [ratio_text(t["cgan-rrtstar"], t[p])
+             for p in ("rrtstar", "corridor-rrtstar", "corridor-se2-rrtstar")]
+        lines.append(f"| {family} | " + " | ".join(secs(t[p]) for p in PLANNERS) + " | "
+                     + " | ".join(r) + " |")
+    return lines
+
+
+def wins(bench, baseline, bound):
+    """Families where CGAN-RRT*'s median time to 5% is at most `bound` x the baseline's; a
+    baseline that never got there is beaten by any CGAN-RRT* that did."""
+    out = []
+    for family in sorted(bench["families"]):
+        c, b = time_5(bench, family, "cgan-rrtstar"), time_5(bench, family, baseline)
+        if math.isfinite(c) and (not math.isfinite(b) or c <= bound * b):
+            out.append(family)
+    return out
+
+
+def independent_reference(bench):
+    """Per problem: the lattice's estimate raised to the point robot's optimum (a true lower
+    bound), and whether some sampling run came within 5% of it in its budget. Returns (problems,
+    reached, [best run / reference])."""
+    problems = {}
+    for planner, runs in bench["runs"].items():
+        for r in runs:
+            key = (r["family"], r["problem"])
+            p = problems.setdefault(key, {"lattice": math.inf, "best": math.inf,
+                                          "lower": r.get("lower_bound_2d", 0.0)})
+            cost = min((c for _, c, _ in r["trace"]), default=math.inf)
+            if planner == "lattice":
+                p["lattice"] = cost
+            elif planner in SAMPLING:
+                p["best"] = min(p["best"], cost)
+    ratios = []
+    for p in problems.values():
+        if math.isfinite(p["lattice"]):
+            ratios.append(p["best"] / max(p["lattice"], p["lower"]))
+    reached = sum(x <= 1.05 for x in ratios)
+    return len(problems), reached, sorted(ratios)
+
+
+def picture(learned, images, name):
+    """Copies LEARNED/NAME.png into IMAGES as car_learned_NAME.png; returns its link name."""
+    target = images / f"car_learned_{name.replace('/', '_')}.png"
+    shutil.copyfile(learned / f"{name}.png", target)
+    return f"images/{target.name}"
+
+
+def section(learned, model, images):
+    learned, model, images = Path(learned), Path(model), Path(images)
+    evals = {name: load(learned / name / "eval.json") for name, _ in SOURCES
+             if (learned / name / "eval.json").exists()}
+    bench = load(learned / "bench/bench.json")
+    r25 = load(learned / "bench_r25/bench.json") if (learned / "bench_r25/bench.json").exists() \
+        else None
+    history = model_history(model)
+    calibrate = load(learned / "calibrate/calibrate.json")
+    cgan = evals["eval_cgan"]
+    seen, unseen = cgan["splits"]["test_seen"], cgan["splits"]["test_unseen"]
+    inside_ok = min(seen["optimal_path_share"], unseen["optimal_path_share"])
+    corridor = evals.get("eval_corridor")
+    families = sorted(bench["families"])
+    n = len(families)
+    vs_rrt = wins(bench, "rrtstar", TARGET["vs_rrtstar"])
+    vs_se2 = wins(bench, "corridor-se2-rrtstar", 1.0)
+    vs_cor = wins(r25, "corridor-rrtstar", TARGET["vs_corridor"]) if r25 else []
+    vs_rrt_25 = wins(r25, "rrtstar", TARGET["vs_rrtstar"]) if r25 else []
+    problems, reached, ratios = independent_reference(bench)
+    inference_ms = cgan["splits"]["test_seen"]["guidance_ms"]
+    lines = [
+        "## Learned guidance for cars",
+        "",
+        "The paper's recipe carried to cars (docs/gan.md, \"The car model\"): one U-Net for",
+        "Dubins and Reeds-Shepp cars of turning radius 8-32 px, the car given as two constant input",
+        "planes and the poses as heading strokes, trained on the car dataset of",
+        "`configs/datagen_car.yaml` (truth: 20 runs of the car's own RRT) and calibrated on its",
+        "validation split. Made by `experiments/car_model.sh`, which writes every record below;",
+        "the model is `models/car`.",
+        "",
+        f"- Training: {history['epochs']} epochs in {history['hours']:.2f} h on 2 cores (target "
+        f"<= {TARGET['train_hours']} h: {met(history['hours'] <= TARGET['train_hours'])}); the "
+        f"shipped weights are epoch {history['best_epoch']}'s (validation IoU "
+        f"{history['best_iou']:.3f}), thresholded at {calibrate['chosen']:g} (chosen on the "
+        f"validation split by {calibrate['rule']}).",
+        f"- Inference: {inference_ms:.1f} ms per map (mean over test_seen, one sample; target "
+        f"<= {TARGET['inference_ms']} ms: {met(inference_ms <= TARGET['inference_ms'])}).",
+        "",
+        "### The region",
+        "",
+        "Connectivity for cars: the map's own car (its motion and radius) runs RRT inside the",
+        "region grown by its footprint. The reference path is the car lattice's best path (72",
+        "headings); \"inside\" is the share of its cells in the region.",
+        "",
+    ] + region_table(evals) + [
+        "",
+        f"- Connectivity >= {pct(TARGET['seen'])} seen and >= {pct(TARGET['unseen'])} unseen: "
+        f"{pct(seen['connectivity'])} and {pct(unseen['connectivity'])}, "
+        f"{met(seen['connectivity'] >= TARGET['seen'] and unseen['connectivity'] >= TARGET['unseen'])}.",
+        f"- The region holds >= {pct(TARGET['reference_inside'])} of the reference path: "
+        f"{pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen, "
+        f"{met(inside_ok >= TARGET['reference_inside'])}"
+        + (f"; the 2-D corridor holds {pct(corridor['splits']['test_seen']['optimal_path_share'])}"
+           f" and {pct(corridor['splits']['test_unseen']['optimal_path_share'])}."
+           if corridor else "."),
+        "",
+        f"![input | truth | prediction]({picture(learned, images, 'eval_cgan/grid')})",
+        "",
+        "Input (the map, start and goal discs with heading strokes) | truth (the car RRT runs) |",
+        "the model's prediction, for test maps of every family.",
+        "",
+        "### Planning",
+        "",
+        f"`cganrrt bench` on the first problems of each family's test split, seeds: "
+        f"{bench['seeds']}, {bench['time_limit_s']:g} s a run, inference and the corridors'",
+        "searches included. The reference is the best cost any run reached on the problem; the",
+        "lattice row is its search's own time and cost. A time is the median run's (\"-\": the",
+        "median run never got within 5%).",
+        "",
+        "Each map's own car (radius 8-32 px, either motion):",
+        "",
+    ] + planning_table(bench)
+    if r25:
+        lines += ["", "Every car at turning radius 25 px (`--turning-radius 25`):", ""]
+        lines += planning_table(r25)
+    lines += [
+        "",
+        f"- CGAN-RRT* within 5% in <= {TARGET['vs_rrtstar']}x uniform RRT*'s time on every "
+        f"family: on {len(vs_rrt)} of {n} ({', '.join(vs_rrt) or 'none'})"
+        + (f"; at 25 px on {len(vs_rrt_25)} of {n}" if r25 else "")
+        + f", {met(len(vs_rrt) == n and (not r25 or len(vs_rrt_25) == n))}.",
+    ]
+    if r25:
+        lines.append(f"- <= {TARGET['vs_corridor']}x corridor-RRT* (2-D) at 25 px on >= "
+                     f"{TARGET['vs_corridor_families']} of {n} families: on {len(vs_cor)} "
+                     f"({', '.join(vs_cor) or 'none'}), "
+                     f"{met(len(vs_cor) >= TARGET['vs_corridor_families'])}.")
+    lines += [
+        f"- Less time than corridor-se2-RRT* (its lattice searches included) on every family: on "
+        f"{len(vs_se2)} of {n} ({', '.join(vs_se2) or 'none'}), {met(len(vs_se2) == n)}.",
+    ]
+    losses = [f for f in families if f not in vs_se2 or f not in vs_rrt]
+    if losses:
+        lines.append("- Where it loses: " + "; ".join(
+            f"{f} (CGAN {secs(time_5(bench, f, 'cgan-rrtstar'))} s, RRT* "
+            f"{secs(time_5(bench, f, 'rrtstar'))} s, corridor "
+            f"{secs(time_5(bench, f, 'corridor-rrtstar'))} s, corridor-se2 "
+            f"{secs(time_5(bench, f, 'corridor-se2-rrtstar'))} s)" for f in losses) + ".")
+    if ratios:
+        lines.append(
+            f"- An independent reference: the lattice's estimate, raised to the point robot's "
+            f"optimum where it falls below that lower bound. Some sampling run came within 5% "
+            f"of it on {reached} of {len(ratios)} problems the lattice solved "
+            f"({pct(reached / len(ratios))}; {problems} problems) in {bench['time_limit_s']:g} s; "
+            f"best run / reference median {ratios[len(ratios) // 2]:.3f}, range "
+            f"{ratios[0]:.3f}-{ratios[-1]:.3f}.")
+    plans = sorted(learned.glob("plan_*.json"))
+    if plans:
+        lines += ["", "### The car model's plans", ""]
+        for p in plans:
+            j = json.loads(p.read_text())
+            v = j["vehicle"]
+            name = p.stem
+            lines += [f"A {v['motion']} car (turning radius {v['turning_radius']:g} px, footprint "
+                      f"{v['robot_radius']:g} px) on a generated {name[len('plan_'):]} map: "
+                      f"{j['status']}, length {j['length']:.1f} px; the region in green, the "
+                      f"footprint along the path, the tree in grey.", "",
+                      f"![{name}]({picture(learned, images, name)})", ""]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,99 @@
+"""The "Learned guidance for cars" section from a small fixture of records: the targets' verdicts,
+the families where the learned region loses and the independent reference come from the records
+alone."""
+import json
+import os
+import sys
+from pathlib import Path
+
+sys.path.insert(0, os.path.join(os.environ["CGANRRT_SOURCE_DIR"], "scripts"))
+import cars_doc  # noqa: E402
+import cars_learned_doc  # noqa: E402
+
+PNG = bytes.fromhex("89504e470d0a1a0a")  # copied, never decoded
+
+
+def split(connectivity, share, ms):
+    return {"maps": 10, "connectivity": connectivity, "optimal_path_share": share,
+            "maps_with_90pct_of_optimum_inside": share, "region_area": 0.1, "guidance_ms": ms}
+
+
+def bench(times):
+    """times: {family: {planner: median time to 5%, None for never}}; one run per planner with
+    a lattice estimate of 100 and sampling runs ending at 104 (maze) or 120 (walls)."""
+    families, runs = {}, {}
+    for family, by_planner in times.items():
+        families[family] = {p: {"time_5pct_s": [t, t, t]} for p, t in by_planner.items()}
+        for p in by_planner:
+            end = 100.0 if p == "lattice" else (104.0 if family == "maze" else 120.0)
+            runs.setdefault(p, []).append({"family": family, "problem": 0, "lower_bound_2d": 90.0,
+                                           "trace": [[0.1, 150.0, 10], [1.0, end, 99]]})
+    return {"families": families, "runs": runs, "seeds": 2, "time_limit_s": 3}
+
+
+def write(path, value):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(value))
+
+
+def fixture(root):
+    learned, model = root / "learned", root / "model"
+    for name, (seen, unseen) in {"eval_cgan": ((0.95, 0.93), (0.88, 0.91)),
+                                 "eval_corridor": ((0.97, 0.6), (0.96, 0.55)),
+                                 "eval_corridor_se2": ((1.0, 0.99), (1.0, 0.98))}.items():
+        write(learned / name / "eval.json",
+              {"splits": {"test_seen": split(*seen, 14.0), "test_unseen": split(*unseen, 15.0)}})
+    null = None
+    # maze: CGAN beats everything; walls: RRT* is faster, the 2-D corridor never gets there.
+    write(learned / "bench/bench.json", bench({
+        "maze": {"rrtstar": 2.0, "cgan-rrtstar": 0.5, "corridor-rrtstar": 1.0,
+                 "corridor-se2-rrtstar": 1.5, "lattice": 1.2},
+        "walls": {"rrtstar": 0.4, "cgan-rrtstar": 0.6, "corridor-rrtstar": null,
+                  "corridor-se2-rrtstar": 2.0, "lattice": 1.9}}))
+    write(learned / "calibrate/calibrate.json", {"chosen": 0.45, "rule": "connectivity"})
+    (learned / "eval_cgan/grid.png").write_bytes(PNG)
+    model.mkdir()
+    (model / "losses.csv").write_text("epoch,val_iou,seconds\n1,0.30,1800\n2,0.35,1800\n"
+                                      "3,0.34,1800\n")
+    return learned, model
+
+
+def test_the_verdicts_come_from_the_records(tmp_path):
+    learned, model = fixture(tmp_path)
+    images = tmp_path / "images"
+    images.mkdir()
+    text = cars_learned_doc.section(learned, model, images)
+    assert "3 epochs in 1.50 h on 2 cores (target <= 3 h: met)" in text
+    assert "epoch 2's (validation IoU 0.350), thresholded at 0.45" in text
+    assert "Inference: 14.0 ms per map" in text
+    # Connectivity 95% seen (>= 90%) and 88% unseen (>= 85%); reference shares 93% and 91%.
+    assert "95.0% and 88.0%, met" in text
+    assert "93.0% seen, 91.0% unseen, met; the 2-D corridor holds 60.0% and 55.0%." in text
+    assert "| test_seen | CGAN (car model) | 10 | 95.0% | 93.0% |" in text
+    assert "| maze | 2.000 | 0.500 | 1.000 | 1.500 | 1.200 | 0.25 | 0.50 | 0.33 |" in text
+    assert "| walls | 0.400 | 0.600 | - | 2.000 | 1.900 | 1.50 | baseline never | 0.30 |" in text
+    assert "uniform RRT*'s time on every family: on 1 of 2 (maze), **not met**" in text
+    assert "corridor-se2-RRT* (its lattice searches included) on every family: on 2 of 2" in text
+    assert "Where it loses: walls (CGAN 0.600 s, RRT* 0.400 s" in text
+    # Lattice 100 against a 2-D bound of 90: the maze runs reach 104 (within 5%), walls 120.
+    assert "within 5% of it on 1 of 2 problems the lattice solved (50.0%; 2 problems)" in text
+    assert (images / "car_learned_eval_cgan_grid.png").read_bytes() == PNG
+    assert "bench_r25" not in text and "25 px" not in text  # no such records, no such claims
+
+
+def test_the_car_page_ends_with_the_section(tmp_path):
+    learned, model = fixture(tmp_path)
+    records = tmp_path / "records.json"
+    records.write_text(json.dumps({"records": [{
+        "vehicle": "dubins", "turning_radius": 12, "robot_radius": 2, "family": "maze",
+        "problem": 0, "planner": "cganrrt RRT*", "seed": 1, "seconds": 3, "reference_cost": 100.0,
+        "reference_source": "the best of every run", "lower_bound_2d": 90.0,
+        "iterations_per_s": 1000, "trace": [[0.5, 101.0, 40]]}]}))
+    out = tmp_path / "docs" / "cars.md"
+    out.parent.mkdir()
+    cars_doc.main(["cars_doc.py", str(out), str(records), "--learned", str(learned), "--model",
+                   str(model)])
+    text = out.read_text()
+    assert text.index("## Table I for cars") < text.index("## Learned guidance for cars")
+    assert "see \"Learned guidance for cars\" below" in text
+    assert (out.parent / "images/car_learned_eval_cgan_grid.png").exists()
