@@ -10,8 +10,12 @@
 #    results/car_learned/calibrate);
 # 4. the test splits scored for cars (cganrrt eval) with the calibrated model, the 2-D corridor
 #    and the heading-aware corridor (results/car_learned/eval_{cgan,corridor,corridor_se2});
-# 5. Table I for cars on the test splits (cganrrt bench, results/car_learned/bench; CAR_PROBLEMS
-#    problems per family, 10 unless set, 2 seeds, 3 s).
+# 5. Table I for cars on the test splits (cganrrt bench, 2 seeds, 3 s, no overlapped inference):
+#    each map's own car (results/car_learned/bench; CAR_PROBLEMS problems per family, 8 unless
+#    set), and every car at turning radius 25 px (results/car_learned/bench_r25; CAR_PROBLEMS_R25,
+#    6 unless set);
+# 6. the pictures of docs/RESULTS_cars.md's learned section: the car model's plan on a generated
+#    map of a seen and of an unseen family (results/car_learned/plan_{walls,bugtraps}.png).
 # Pause it while timing anything: pkill -STOP -f 'cganrrt-bin' (-CONT goes on).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -41,6 +45,22 @@ step eval_corridor "$bin" eval --data data/car --guidance corridor --grid 0 \
   --out "$out/eval_corridor"
 step eval_corridor_se2 "$bin" eval --data data/car --guidance corridor-se2 --grid 0 \
   --out "$out/eval_corridor_se2"
-step bench "$bin" bench --data data/car --model runs/car/calibrated.pt \
-  --problems "${CAR_PROBLEMS:-10}" --seeds 2 --time-limit 3 --out "$out/bench"
+step bench "$bin" bench --data data/car --model runs/car/calibrated.pt --no-overlap \
+  --problems "${CAR_PROBLEMS:-8}" --seeds 2 --time-limit 3 --out "$out/bench"
+step bench_r25 "$bin" bench --data data/car --model runs/car/calibrated.pt --no-overlap \
+  --turning-radius 25 --problems "${CAR_PROBLEMS_R25:-6}" --seeds 2 --time-limit 3 \
+  --out "$out/bench_r25"
+# The cgan planner with the car model on maps of the generator's families (makemap's defaults are
+# the dataset's): a Reeds-Shepp car through the walls, a Dubins car out of a bug trap.
+picture() {  # picture FAMILY MOTION START GOAL
+  nice -n 19 "$bin" makemap --family "$1" --seed 11 --out "$out/map_$1.png"
+  nice -n 19 "$bin" plan --map "$out/map_$1.png" --start "$3" --goal "$4" --vehicle "$2" \
+    --turning-radius 16 --robot-radius 2 --planner cgan-rrtstar --model runs/car/calibrated.pt \
+    --iterations 20000 --image "$out/plan_$1.png" --json "$out/plan_$1.json"
+}
+[[ -f $out/pictures.done ]] || {
+  picture walls reeds-shepp 30,30,0 226,226,90
+  picture bugtraps dubins 30,128,0 226,128,0
+  touch "$out/pictures.done"
+}
 echo "car_model: done; results in $out"
