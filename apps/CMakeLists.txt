@@ -1,4 +1,5 @@
 add_subdirectory(cganrrt)
+add_subdirectory(bench_exact)
 if(CGANRRT_WITH_TORCH)
   add_subdirectory(bench_inference)
   add_subdirectory(bench_guidance)

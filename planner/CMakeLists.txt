@@ -2,6 +2,7 @@ add_library(cganrrt_planner
   src/car_planner.cpp
   src/footprint.cpp
   src/lattice.cpp
+  src/mesh_search.cpp
   src/optimum.cpp
   src/point_index.cpp
   src/sampler.cpp

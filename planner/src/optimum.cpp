@@ -1,9 +1,12 @@
 #include "cganrrt/planner/optimum.hpp"
 
+#include "mesh_search.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <queue>
 #include <vector>
 
@@ -31,6 +34,7 @@ struct Entry {
   std::uint32_t parent;
   bool operator>(const Entry& o) const { return f > o.f; }
 };
+static_assert(sizeof(Entry) <= kOptimumOpenEntryBytes);
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
@@ -85,9 +89,10 @@ bool reachable(const core::OccupancyGrid& map, core::Point2 start, core::Point2 
   return found;
 }
 
-OptimalPath shortest_path(const core::OccupancyGrid& map, core::Point2 start, core::Point2 goal,
-                          const OptimumBudget& budget) {
+OptimalPath visibility_graph_path(const core::OccupancyGrid& map, core::Point2 start,
+                                  core::Point2 goal, const OptimumBudget& budget) {
   OptimalPath out;
+  out.method = "visibility graph";
   if (!reachable(map, start, goal)) return out;
   if (start == goal) {
     out.exists = true;
@@ -159,6 +164,52 @@ OptimalPath shortest_path(const core::OccupancyGrid& map, core::Point2 start, co
   for (std::uint32_t v = 1; v != kNone; v = parent[v]) out.path.push_back(vertices[v].p);
   std::reverse(out.path.begin(), out.path.end());
   return out;
+}
+
+namespace {
+
+std::size_t convex_corners(const core::OccupancyGrid& map) {
+  std::size_t n = 0;
+  for (int vy = 1; vy < map.height(); ++vy) {
+    for (int vx = 1; vx < map.width(); ++vx) {
+      n += map.occupied(vx - 1, vy - 1) + map.occupied(vx, vy - 1) + map.occupied(vx - 1, vy) +
+               map.occupied(vx, vy) ==
+           1;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+OptimalPath shortest_path(const core::OccupancyGrid& map, core::Point2 start, core::Point2 goal,
+                          const OptimumBudget& budget) {
+  OptimalPath out;
+  out.method = "mesh";
+  if (!reachable(map, start, goal)) return out;
+  out.corners = convex_corners(map);
+  if (start == goal) {
+    out.exists = true;
+    out.path = {start, goal};
+    out.length = 0.0;
+    return out;
+  }
+  std::optional<OptimalPath> found = detail::mesh_shortest_path(map, start, goal, budget);
+  if (!found) {
+    out.exists = true;  // reachable, as checked above
+    out.over_budget = true;
+    return out;
+  }
+  // The exact segment test has the last word over the search's rounding: a path it refuses (none
+  // seen in the tests) goes to the visibility graph's search instead.
+  if (found->exists && map.path_free(found->path)) {
+    found->corners = out.corners;
+    found->method = out.method;
+    return *std::move(found);
+  }
+  OptimalPath fallback = visibility_graph_path(map, start, goal, budget);
+  fallback.corners = out.corners;
+  return fallback;
 }
 
 }  // namespace cganrrt::planner

@@ -448,3 +448,15 @@ if(CGANRRT_WITH_TORCH)
     COMMAND sh -c "$<TARGET_FILE:cganrrt> makemap --family rooms --size 2304 --out ${OUT}/rooms2304.png >/dev/null && ${EXPECT} --absent ${OUT}/native_large.json 1 'model-view native: .* allowed up to 2048 px' $<TARGET_FILE:cganrrt> plan --map ${OUT}/rooms2304.png --start 10,10 --goal 2290,2290 --planner cgan-rrtstar --model-view native --json ${OUT}/native_large.json")
   set_tests_properties(cli.model_view_native_too_large PROPERTIES LABELS integration)
 endif()
+
+# The exact optimum on a MovingAI map with its scenarios: every answer passes the benchmark's
+# checks (exact segment test, between the straight line and the 8-connected optimum) and the
+# visibility graph's search gives the same lengths; a map without its scenario file is one line.
+add_test(NAME cli.bench_exact
+  COMMAND $<TARGET_FILE:cganrrt-bench-exact> --scenarios 12 --baseline 3 ${DATA}/movingai/den312d.map)
+set_tests_properties(cli.bench_exact PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "Over all 12 problems: .*; 0 answer\\(s\\) failed the checks")
+add_test(NAME cli.bench_exact_without_scenarios
+  COMMAND sh -c "$<TARGET_FILE:cganrrt-bench-exact> ${DATA}/small.map 2>&1; test $? -eq 1 && echo exit-1")
+set_tests_properties(cli.bench_exact_without_scenarios PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "small.map.scen: cannot open the scenario file.*exit-1")

@@ -73,8 +73,54 @@ TEST(Optimum, MatchesBruteForceOnRandomMaps) {
     EXPECT_NEAR(p.length, expected, 1e-9) << "trial " << trial;
     EXPECT_NEAR(core::path_length(p.path), p.length, 1e-9);
     EXPECT_TRUE(map.path_free(p.path));
+    EXPECT_EQ(p.method, "mesh") << "trial " << trial;
   }
   EXPECT_GT(with_path, 20);
+}
+
+// The mesh search against the brute force with start and goal anywhere: pixel centres, edges,
+// lattice vertices and arbitrary points, on maps from nearly empty to dense, and the visibility
+// graph's search (its former engine) giving the same lengths.
+TEST(Optimum, MeshSearchMatchesBruteForceAnywhere) {
+  core::Rng rng(57);
+  int with_path = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int w = 6 + static_cast<int>(rng.below(12));
+    const int h = 6 + static_cast<int>(rng.below(12));
+    const double density = 0.05 + 0.4 * rng.uniform();
+    core::OccupancyGrid map(w, h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) map.set_occupied(x, y, rng.uniform() < density);
+    }
+    if (trial % 3 == 0)
+      map.fill_rect(w / 3, 1, w / 3 + 1 + static_cast<int>(rng.below(3)), h - 1, true);
+    map.update_clearance();
+    const auto coord = [&](int n) {
+      switch (rng.below(3)) {
+        case 0:
+          return 0.5 * static_cast<double>(1 + rng.below(2 * n - 1));  // centre, edge, vertex
+        case 1:
+          return static_cast<double>(1 + rng.below(n - 1));  // a lattice line
+        default:
+          return 0.01 + (n - 0.02) * rng.uniform();  // anywhere
+      }
+    };
+    const core::Point2 s{coord(w), coord(h)};
+    const core::Point2 g{coord(w), coord(h)};
+    if (!map.point_free(s) || !map.point_free(g) || s == g) continue;
+    const OptimalPath p = shortest_path(map, s, g);
+    const double expected = brute_force_length(map, s, g);
+    ASSERT_EQ(p.exists, std::isfinite(expected)) << "trial " << trial;
+    if (!p.exists) continue;
+    ++with_path;
+    EXPECT_NEAR(p.length, expected, 1e-9) << "trial " << trial;
+    EXPECT_EQ(p.method, "mesh") << "trial " << trial;
+    EXPECT_TRUE(map.path_free(p.path)) << "trial " << trial;
+    EXPECT_EQ(p.path.front(), s);
+    EXPECT_EQ(p.path.back(), g);
+    EXPECT_NEAR(visibility_graph_path(map, s, g).length, expected, 1e-9) << "trial " << trial;
+  }
+  EXPECT_GT(with_path, 150);
 }
 
 // Start and goal on pixel edges and corners too: the flood fill that decides reachability must
