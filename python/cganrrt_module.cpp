@@ -203,10 +203,13 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
                 double guidance_share, double goal_bias, double optimum_time_limit, int samples,
                 bool deterministic, std::optional<double> threshold, int region_grow,
                 bool region_connect, const std::string& vehicle, double turning_radius,
-                double robot_radius, bool reference) {
+                double robot_radius, bool reference, double goal_radius,
+                double goal_yaw_tolerance) {
   guided::PlanRequest request;
   request.planner = guided::parse_planner_kind(planner_name);
   request.reference = reference;
+  request.tree.goal_radius = goal_radius;
+  request.tree.goal_yaw_tolerance = goal_yaw_tolerance;
   set_vehicle(request.vehicle, vehicle, turning_radius, robot_radius);
   request.seed = seed;
   request.iterations = iterations;
@@ -495,6 +498,8 @@ PYBIND11_MODULE(cganrrt, m) {
         "region_grow"_a = guided::kValidatedGrowPx, "region_connect"_a = true,
         "vehicle"_a = "holonomic", "turning_radius"_a = planner::Vehicle{}.turning_radius,
         "robot_radius"_a = planner::Vehicle{}.robot_radius, "reference"_a = false,
+        "goal_radius"_a = planner::PlannerConfig{}.goal_radius,
+        "goal_yaw_tolerance"_a = planner::PlannerConfig{}.goal_yaw_tolerance,
         "Plan on a map (an array or a file) through the library's plan request, with the command "
         "line's ranges and messages. planner: one of PLANNERS ('exact' returns the exact "
         "optimum); stop_within: stop within "

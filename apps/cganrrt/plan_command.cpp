@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <numeric>
+#include <optional>
 
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/error.hpp"
@@ -30,6 +31,9 @@ struct PlanOptions {
   std::string image;
   int image_scale = 3;
   std::string heatmap;
+  // Over the --config file's planner section.
+  std::optional<double> goal_radius;
+  std::optional<double> goal_yaw_tolerance;
 };
 
 // A file with an optional `planner:` section (see PlannerConfig).
@@ -160,6 +164,8 @@ int run_plan(PlanOptions o) {
   if (!o.config.empty()) {
     request.tree = core::ConfigReader::read_file<PlanFileConfig>(o.config).planner;
   }
+  if (o.goal_radius) request.tree.goal_radius = *o.goal_radius;
+  if (o.goal_yaw_tolerance) request.tree.goal_yaw_tolerance = *o.goal_yaw_tolerance;
   request.start = parse_pose(o.start, "--start");
   request.goal = parse_pose(o.goal, "--goal");
   if (!o.json.empty()) core::check_writable(o.json);
@@ -218,6 +224,15 @@ void setup_plan_command(CLI::App& app) {
   cmd->add_option("--robot-radius", r.vehicle.robot_radius,
                   "A car's footprint, a disc of this radius in pixels")
       ->capture_default_str()
+      ->check(cli::number());
+  cmd->add_option("--goal-radius", options->goal_radius,
+                  "A node this close to the goal (px) tries the exact connection to it (default "
+                  "3; over --config)")
+      ->check(cli::number());
+  cmd->add_option("--goal-yaw-tolerance", options->goal_yaw_tolerance,
+                  "A car: a node within --goal-radius whose heading is within this many degrees "
+                  "of the goal's reaches the goal as it is (default 0: a path ends exactly at the "
+                  "goal pose; over --config)")
       ->check(cli::number());
   cmd->add_flag("--reference", r.reference,
                 "A car: also search the car lattice for a reference cost, an estimate of the "

@@ -186,8 +186,26 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
       curve_[goal] = c;
     }
   };
+  // The nodes inside the goal set (goal_radius and goal_yaw_tolerance); rewiring lowers their
+  // costs, so the cheapest of them and the goal node is looked up when it is needed.
+  const double yaw_tolerance = config_.goal_yaw_tolerance * kPi / 180;
+  std::vector<NodeId> arrived;
+  const auto arrive = [&](NodeId v) {
+    if (yaw_tolerance > 0 && v != goal &&
+        core::distance(tree_.point(v), goal_pose.point()) <= config_.goal_radius &&
+        std::fabs(wrap_angle(yaw_[v] - goal_pose.yaw)) <= yaw_tolerance) {
+      arrived.push_back(v);
+    }
+  };
+  const auto solution = [&] {
+    NodeId best = goal;
+    for (const NodeId v : arrived) {
+      if (best == kNoNode || tree_.cost(v) < tree_.cost(best)) best = v;
+    }
+    return best;
+  };
   const auto record = [&] {
-    if (goal != kNoNode) loop.offer(tree_.cost(goal), tree_.size(), result);
+    if (const NodeId s = solution(); s != kNoNode) loop.offer(tree_.cost(s), tree_.size(), result);
   };
 
   struct Candidate {
@@ -275,18 +293,20 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
       }
     }
     try_goal(id);
+    arrive(id);
     record();
   }
 
   loop.finish(tree_.size(), result);
-  if (goal == kNoNode) {
+  const NodeId end = solution();
+  if (end == kNoNode) {
     result.status = PlanStatus::kTimeout;
     return result;
   }
   result.status = PlanStatus::kSolved;
-  result.length = tree_.cost(goal);
+  result.length = tree_.cost(end);
   std::vector<NodeId> chain;
-  for (NodeId v = goal; v != kNoNode; v = tree_.parent(v)) chain.push_back(v);
+  for (NodeId v = end; v != kNoNode; v = tree_.parent(v)) chain.push_back(v);
   std::reverse(chain.begin(), chain.end());
   for (std::size_t i = 0; i < chain.size(); ++i) {
     result.path.push_back(tree_.point(chain[i]));

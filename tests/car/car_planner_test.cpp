@@ -62,9 +62,11 @@ std::shared_ptr<Sampler> sampler_for(const core::OccupancyGrid& map, bool inform
 class CarPlanners : public ::testing::TestWithParam<Case> {
  protected:
   PlanResult run(const core::OccupancyGrid& map, const Pose2& start, const Pose2& goal,
-                 std::uint64_t seed, std::size_t budget, CarPlanner** out = nullptr) {
+                 std::uint64_t seed, std::size_t budget, CarPlanner** out = nullptr,
+                 double goal_yaw_tolerance = 0.0) {
     PlannerConfig config;
     config.connection = GetParam().connection;
+    config.goal_yaw_tolerance = goal_yaw_tolerance;
     planner_ = std::make_unique<CarPlanner>(map, car(GetParam().kind), config);
     const auto sampler = sampler_for(map, GetParam().informed);
     UniformHeading headings;
@@ -74,6 +76,31 @@ class CarPlanners : public ::testing::TestWithParam<Case> {
   }
   std::unique_ptr<CarPlanner> planner_;
 };
+
+// A goal yaw tolerance widens the goal to a set: the same seed grows the same tree, so the run
+// with it solves no later and ends no longer, inside the set (goal_radius 3 px, 10 degrees), and
+// without it the path ends exactly at the goal pose.
+TEST_P(CarPlanners, AGoalYawToleranceEndsInsideTheGoalSetNoLater) {
+  const core::OccupancyGrid map = two_walls_map();
+  const Pose2 start{10, 50, -kPi / 2};
+  const Pose2 goal{70, 10, 0};
+  const PlanResult exact = run(map, start, goal, 5, 4000);
+  CarPlanner* planner = nullptr;
+  const PlanResult loose = run(map, start, goal, 5, 4000, &planner, 10.0);
+  ASSERT_EQ(exact.status, PlanStatus::kSolved) << name_of(GetParam());
+  ASSERT_EQ(loose.status, PlanStatus::kSolved) << name_of(GetParam());
+  EXPECT_LE(loose.first_solution->iteration, exact.first_solution->iteration);
+  EXPECT_LE(loose.length, exact.length + 1e-9);
+  EXPECT_EQ(exact.path.back(), goal.point());
+  EXPECT_DOUBLE_EQ(exact.headings.back(), goal.yaw);
+  EXPECT_LE(core::distance(loose.path.back(), goal.point()), 3.0 + 1e-9);
+  EXPECT_LE(std::fabs(wrap_angle(loose.headings.back() - goal.yaw)), 10 * kPi / 180 + 1e-9);
+  const auto dense = dense_path(planner->steering(), loose, 0.05);
+  const Pose2 end{loose.path.back().x, loose.path.back().y, loose.headings.back()};
+  EXPECT_EQ(testing::check_car_path(dense, planner->checker().clearance(), car(GetParam().kind),
+                                    start, end, 0.05 + 1e-9),
+            "");
+}
 
 TEST_P(CarPlanners, PathsPassTheIndependentCheckAndCostsOnlyFall) {
   const core::OccupancyGrid map = two_walls_map();

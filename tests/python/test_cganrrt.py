@@ -2,6 +2,7 @@
 raises ValueError with the command line's message. Needs CGANRRT_CLI (the cganrrt binary) and
 CGANRRT_SOURCE_DIR, which CTest sets."""
 import json
+import math
 import os
 import subprocess
 import threading
@@ -202,17 +203,22 @@ def test_the_exact_planner_is_the_optimum(tmp_path):
     assert json.loads(r.json)["length"] == pytest.approx(length, rel=1e-12)
 
 
-def test_a_car_plans_as_on_the_command_line(tmp_path):
+@pytest.mark.parametrize("tolerance", [0.0, 10.0])
+def test_a_car_plans_as_on_the_command_line(tmp_path, tolerance):
     args = ["--vehicle", "reeds-shepp", "--turning-radius", "12", "--robot-radius", "2",
-            "--seed", "3", "--iterations", "4000"]
+            "--seed", "3", "--iterations", "4000", "--goal-yaw-tolerance", str(tolerance)]
     out = tmp_path / "car.json"
     done = subprocess.run([CLI, "plan", "--map", EXAMPLE, "--start", "12,12,0", "--goal",
                            "244,244,90", "--json", str(out), *args], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     cli = json.loads(out.read_text())
     r = cganrrt.plan(EXAMPLE, (12, 12, 0), (244, 244, 90), vehicle="reeds-shepp",
-                     turning_radius=12, robot_radius=2, seed=3, iterations=4000)
+                     turning_radius=12, robot_radius=2, seed=3, iterations=4000,
+                     goal_yaw_tolerance=tolerance)
     assert r.status == cli["status"] == "solved"
+    end = r.path[-1]
+    assert math.hypot(end[0] - 244, end[1] - 244) <= (3 + 1e-9 if tolerance else 1e-9)
+    assert abs((end[2] - 90 + 180) % 360 - 180) <= tolerance + 1e-9
     assert r.length == pytest.approx(cli["length"], rel=1e-12)
     np.testing.assert_allclose(r.path, np.array(cli["path"]), rtol=0, atol=1e-9)
     assert r.path.shape[1] == 3 and r.path_dense.shape[1] == 4
@@ -227,6 +233,8 @@ def test_a_car_plans_as_on_the_command_line(tmp_path):
     (["--turning-radius", "900"], dict(turning_radius=900.0)),
     (["--robot-radius", "-1"], dict(robot_radius=-1.0)),
     (["--robot-radius", "30"], dict(robot_radius=30.0)),
+    (["--goal-yaw-tolerance", "200"], dict(goal_yaw_tolerance=200.0)),
+    (["--goal-radius", "-2"], dict(goal_radius=-2.0)),
 ])
 def test_a_car_hears_the_same_words(args, kwargs):
     done = subprocess.run([CLI, "plan", "--map", EXAMPLE, "--start", "12,12,0", "--goal",

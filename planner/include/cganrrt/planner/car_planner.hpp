@@ -106,8 +106,9 @@ struct DensePose {
 // min(gamma (log n / n)^(1/3), 2 step_size) in arc length, gamma from Karaman and Frazzoli for
 // d = 3 with the heading measured in arc length at the turning radius. Every new node within
 // max(goal_radius, 2 step_size) of the goal tries the shortest curve to the goal pose, so a
-// solved path ends exactly at the goal, heading included. A sample that is the goal point itself
-// (a goal bias) takes the goal's heading.
+// solved path ends exactly at the goal, heading included; with a goal_yaw_tolerance, a node within
+// goal_radius and that tolerance of the goal pose ends one as well, whichever is cheaper. A sample
+// that is the goal point itself (a goal bias) takes the goal's heading.
 class CarPlanner {
  public:
   // Throws core::Error for a non-car vehicle or a bad config.

@@ -35,6 +35,10 @@ struct PlannerConfig {
   // gamma = rewire_factor * gamma*, gamma* = 2 (1 + 1/d)^(1/d) (free area / pi)^(1/2), d = 2
   // (Karaman & Frazzoli 2011); rewire_factor > 1 keeps asymptotic optimality.
   double rewire_factor = 1.1;
+  // Cars: a node within goal_radius of the goal whose heading is within this many degrees of the
+  // goal's reaches the goal as it is. 0: a path ends exactly at the goal pose (the exact curve to
+  // it is tried either way).
+  double goal_yaw_tolerance = 0.0;
 
   template <class A>
   void serialize(A& a) {
@@ -42,6 +46,7 @@ struct PlannerConfig {
     a.visit("step_size", step_size, core::positive());
     a.visit("goal_radius", goal_radius, core::non_negative());
     a.visit("rewire_factor", rewire_factor, core::positive());
+    a.visit("goal_yaw_tolerance", goal_yaw_tolerance, core::between(0, 180));
   }
 };
 
