@@ -10,6 +10,7 @@
 #include "cganrrt/core/rng.hpp"
 #include "support/ascii_map.hpp"
 #include "support/brute_force.hpp"
+#include "support/guided_run_check.hpp"
 
 namespace cganrrt::guided {
 namespace {
@@ -195,23 +196,15 @@ TEST(PlanRequest, ACarGuidedByItsHeadingAwareCorridorSamplesInsideIt) {
   r.start = {10.5, 50.5, 0};
   r.goal = {60.5, 10.5, 90};
   r.iterations = 3000;
-  PlanOutputs outputs;
-  const PlanReport report = plan(r, map, nullptr, outputs);
-  ASSERT_TRUE(report.solved());
+  const PlanReport report = plan(r, map);
   ASSERT_TRUE(report.region.has_value());
-  // The guidance really happened: a region with headings, sampled from the first iteration.
-  EXPECT_GT(report.region_px(), 50u);
-  EXPECT_LT(report.region_px(), 80u * 60u / 2);
+  // The guidance really happened: a region with headings, sampled from the first iteration,
+  // holding most of the planned path; with an empty region in its place the check fails.
   EXPECT_EQ(report.region->heading_bins, 72);
-  EXPECT_EQ(report.guided_from_iteration, 1u);
-  EXPECT_FALSE(report.region_empty);
-  // Most of the planned path lies in the corridor's pixels.
-  const std::vector<planner::DensePose> dense = report.dense_path(0.5);
-  std::size_t inside = 0;
-  for (const planner::DensePose& d : dense) {
-    inside += report.region->weight(static_cast<int>(d.pose.x), static_cast<int>(d.pose.y)) > 0;
-  }
-  EXPECT_GT(inside, dense.size() * 7 / 10);
+  EXPECT_GT(report.region_px(), 50u);
+  EXPECT_TRUE(testing::guided_along_its_path(report, map, 0.7));
+  testing::EmptySource empty;
+  EXPECT_FALSE(testing::guided_along_its_path(plan(r, map, &empty), map, 0.7));
   // The point robot has no heading-aware corridor.
   r.vehicle.kind = planner::VehicleKind::kHolonomic;
   r.start.pop_back();
