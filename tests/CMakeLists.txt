@@ -60,7 +60,8 @@ if(CGANRRT_WITH_TORCH)
   cganrrt_add_gtest(guided_cgan_tests LABEL unit SOURCES guided/cgan_source_test.cpp
     LIBS cganrrt::guided cganrrt::gan)
   target_compile_definitions(guided_cgan_tests PRIVATE
-    CGANRRT_TEST_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt")
+    CGANRRT_TEST_MODEL="${PROJECT_SOURCE_DIR}/models/default/gen.pt"
+    CGANRRT_TEST_CAR_MODEL="${PROJECT_SOURCE_DIR}/models/car/gen.pt")
 endif()
 
 add_subdirectory(apps)

@@ -218,7 +218,8 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   budget.seconds = request.optimum_time_limit;
   // The optimum's open list may take a quarter of what is available, at most its default cap.
   if (const std::uint64_t available = core::available_memory_bytes(); available > 0) {
-    budget.max_open = std::min<std::size_t>(budget.max_open, available / 4 / planner::kOptimumOpenEntryBytes);
+    budget.max_open =
+        std::min<std::size_t>(budget.max_open, available / 4 / planner::kOptimumOpenEntryBytes);
   }
   report.optimum = planner::shortest_path(map, problem.start, problem.goal, budget);
   report.optimum_time_s = detail::seconds_since(t0);

@@ -191,6 +191,8 @@ cganrrt_cli_test(json_is_directory 1 "cannot write: it is a directory"
   plan ${WALL} --json ${OUT})
 cganrrt_cli_test(image_unwritable_keeps_json_away 1 "cannot write: directory '/nonexistent'"
   ABSENT ${OUT}/early.json plan ${WALL} --json ${OUT}/early.json --image /nonexistent/x.png)
+cganrrt_cli_test(datagen_bad_split 2 "--splits: expected one of train, val, test_seen, test_unseen, got .tests."
+  ABSENT ${OUT}/ds_split datagen --maps 3 --out ${OUT}/ds_split --splits val,tests)
 cganrrt_cli_test(datagen_zero_maps 2 "--maps: expected a number > 0, got '0'"
   ABSENT ${OUT}/ds_zero datagen --maps 0 --out ${OUT}/ds_zero)
 cganrrt_cli_test(datagen_wrong_key 1 "datagen_wrong_type.yaml: maps: unknown key"
@@ -302,6 +304,12 @@ if(CGANRRT_WITH_TORCH)
     COMMAND sh -c "CGANRRT_CAR_MODEL=${OUT}/car_run/gen.pt $<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0 --vehicle reeds-shepp --turning-radius 4 --robot-radius 1 --planner cgan-rrtstar --iterations 3000 --json ${OUT}/car_cgan.json && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); assert j['model'].endswith('car_run/gen.pt'), j['model']; assert j['vehicle']['motion'] == 'reeds-shepp'; assert j['status'] == 'solved'; print('car-cgan-ok')\" ${OUT}/car_cgan.json")
   set_tests_properties(cli.plan_car_cgan PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "car-cgan-ok" FIXTURES_REQUIRED car_model)
+  # Without $CGANRRT_CAR_MODEL the bundled car model (models/car, copied beside the build's
+  # libraries) guides the car; on a 64 px map its radii are 4x in model pixels.
+  add_test(NAME cli.plan_car_bundled_model
+    COMMAND sh -c "env -u CGANRRT_CAR_MODEL $<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0 --vehicle reeds-shepp --turning-radius 4 --robot-radius 0.5 --planner cgan-rrtstar --iterations 3000 --json ${OUT}/car_bundled.json && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); assert j['model'].endswith('models/car/gen.pt'), j['model']; assert j['region_px'] > 0, j['region_px']; assert j['status'] == 'solved'; print('car-bundled-ok')\" ${OUT}/car_bundled.json")
+  set_tests_properties(cli.plan_car_bundled_model PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "car-bundled-ok")
   cganrrt_cli_test(plan_car_model_point_robot 1 "car_run/gen.pt: a car model .turning radius 3-6 model px. guides only cars"
     plan ${WALL} --planner cgan-rrtstar --model ${OUT}/car_run/gen.pt)
   cganrrt_cli_test(plan_car_model_out_of_range 1 "the model serves dubins and reeds-shepp cars of turning radius 3-6 px .model pixels., not a dubins car of turning radius 10 px"

@@ -13,6 +13,8 @@
 #include "cganrrt/gan/torchscript.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
+#include "cganrrt/guided/plan_request.hpp"
+#include "support/guided_run_check.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace cganrrt::guided {
@@ -271,6 +273,32 @@ TEST(CganSource, ACarModelSeesTheCarInModelPixels) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("a car model"), std::string::npos) << e.what();
   }
+}
+
+// The bundled car model guides a Reeds-Shepp car through a door: its region alone (no bridge)
+// holds most of the car's path, and the same request with an empty region fails the check.
+TEST(CganSource, TheBundledCarModelGuidesACarThroughADoor) {
+  const core::OccupancyGrid map = wall_with_door(256, 256);
+  PlanRequest r;
+  r.map = "wall with a door";
+  r.planner = PlannerKind::kCganRrtStar;
+  r.vehicle.kind = planner::VehicleKind::kReedsShepp;
+  r.vehicle.turning_radius = 12;
+  r.vehicle.robot_radius = 2;
+  r.start = {40.5, 70.5, 0};
+  r.goal = {215.5, 70.5, 0};
+  r.guidance.model = CGANRRT_TEST_CAR_MODEL;
+  r.guidance.region_connect = false;
+  r.iterations = 6000;
+  r.seed = 3;
+  const PlanReport learned = plan(r, map);
+  EXPECT_TRUE(testing::guided_along_its_path(learned, map, 0.7));
+  EXPECT_EQ(learned.guidance, CGANRRT_TEST_CAR_MODEL);
+
+  testing::EmptySource empty;
+  const PlanReport unguided = plan(r, map, &empty);
+  EXPECT_FALSE(testing::guided_along_its_path(unguided, map, 0.7));
+  EXPECT_TRUE(unguided.region_empty);
 }
 
 TEST(CganSource, AMissingModelIsAClearError) {
