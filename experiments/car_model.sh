@@ -9,13 +9,17 @@
 # 3. its threshold calibrated on the validation split (runs/car/calibrated.pt,
 #    results/car_learned/calibrate);
 # 4. the test splits scored for cars (cganrrt eval) with the calibrated model, the 2-D corridor
-#    and the heading-aware corridor (results/car_learned/eval_{cgan,corridor,corridor_se2});
+#    and the heading-aware corridor (results/car_learned/eval_{cgan,corridor,corridor_se2}), on
+#    the first CAR_EVAL_LIMIT maps of each split (all unless set; the heading-aware corridor's
+#    searches take seconds a map, so it scores the first CAR_SE2_LIMIT, 50 unless set);
 # 5. Table I for cars on the test splits (cganrrt bench, 2 seeds, 3 s, no overlapped inference):
 #    each map's own car (results/car_learned/bench; CAR_PROBLEMS problems per family, 8 unless
 #    set), and every car at turning radius 25 px (results/car_learned/bench_r25; CAR_PROBLEMS_R25,
 #    6 unless set);
 # 6. the pictures of docs/RESULTS_cars.md's learned section: the car model's plan on a generated
 #    map of a seen and of an unseen family (results/car_learned/plan_{walls,bugtraps}.png).
+# CAR_MODEL=PATH measures that model instead of training one (steps 4-6 only, on data/car's
+# validation and test splits, which it makes if missing).
 # Pause it while timing anything: pkill -STOP -f 'cganrrt-bin' (-CONT goes on).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -30,32 +34,42 @@ step() {  # step NAME COMMAND...: runs COMMAND at nice 19 unless NAME is done
   nice -n 19 "$@"
   touch "$out/$name.done"
 }
-[[ -f data/car/done ]] || {
-  nice -n 19 "$bin" datagen --config configs/datagen_car.yaml --out data/car --threads 2
-  touch data/car/done
+datagen() {  # datagen DONE_FILE [OPTION...]
+  [[ -f data/car/done || -f $1 ]] && return 0
+  nice -n 19 "$bin" datagen --config configs/datagen_car.yaml --out data/car --threads 2 "${@:2}"
+  touch "$1"
 }
-[[ -f runs/car/done ]] || {
-  CGANRRT=$bin PORT=29620 experiments/train_local.sh configs/car.yaml runs/car
-  touch runs/car/done
-}
-step calibrate "$bin" calibrate --model runs/car/gen.pt --data data/car --split val \
-  --out runs/car/calibrated.pt --report "$out/calibrate"
-step eval_cgan "$bin" eval --data data/car --model runs/car/calibrated.pt --out "$out/eval_cgan"
-step eval_corridor "$bin" eval --data data/car --guidance corridor --grid 0 \
+if [[ -n ${CAR_MODEL:-} ]]; then
+  # A model already trained and calibrated (the bundled one: CAR_MODEL=models/car/gen.pt) is
+  # measured on the validation and test splits alone; steps 2 and 3 are skipped.
+  model=$CAR_MODEL
+  datagen data/car/eval_splits.done --splits val,test_seen,test_unseen
+else
+  model=runs/car/calibrated.pt
+  datagen data/car/done
+  [[ -f runs/car/done ]] || {
+    CGANRRT=$bin PORT=29620 experiments/train_local.sh configs/car.yaml runs/car
+    touch runs/car/done
+  }
+  step calibrate "$bin" calibrate --model runs/car/gen.pt --data data/car --split val \
+    --out "$model" --report "$out/calibrate"
+fi
+limit=${CAR_EVAL_LIMIT:-0}
+step eval_cgan "$bin" eval --data data/car --model "$model" --limit "$limit" \
+  --out "$out/eval_cgan"
+step eval_corridor "$bin" eval --data data/car --guidance corridor --grid 0 --limit "$limit" \
   --out "$out/eval_corridor"
-step eval_corridor_se2 "$bin" eval --data data/car --guidance corridor-se2 --grid 0 \
-  --out "$out/eval_corridor_se2"
-step bench "$bin" bench --data data/car --model runs/car/calibrated.pt --no-overlap \
+step bench "$bin" bench --data data/car --model "$model" --no-overlap \
   --problems "${CAR_PROBLEMS:-8}" --seeds 2 --time-limit 3 --out "$out/bench"
-step bench_r25 "$bin" bench --data data/car --model runs/car/calibrated.pt --no-overlap \
+step bench_r25 "$bin" bench --data data/car --model "$model" --no-overlap \
   --turning-radius 25 --problems "${CAR_PROBLEMS_R25:-6}" --seeds 2 --time-limit 3 \
   --out "$out/bench_r25"
 # The cgan planner with the car model on maps of the generator's families (makemap's defaults are
-# the dataset's): a Reeds-Shepp car through the walls, a Dubins car out of a bug trap.
+# the dataset's): a Reeds-Shepp car through the walls, a Dubins car past the bug traps.
 picture() {  # picture FAMILY MOTION START GOAL
   nice -n 19 "$bin" makemap --family "$1" --seed 11 --out "$out/map_$1.png"
   nice -n 19 "$bin" plan --map "$out/map_$1.png" --start "$3" --goal "$4" --vehicle "$2" \
-    --turning-radius 16 --robot-radius 2 --planner cgan-rrtstar --model runs/car/calibrated.pt \
+    --turning-radius 16 --robot-radius 2 --planner cgan-rrtstar --model "$model" \
     --iterations 20000 --image "$out/plan_$1.png" --json "$out/plan_$1.json"
 }
 [[ -f $out/pictures.done ]] || {
@@ -63,4 +77,6 @@ picture() {  # picture FAMILY MOTION START GOAL
   picture bugtraps dubins 30,128,0 226,128,0
   touch "$out/pictures.done"
 }
+step eval_corridor_se2 "$bin" eval --data data/car --guidance corridor-se2 --grid 0 \
+  --limit "${CAR_SE2_LIMIT:-50}" --out "$out/eval_corridor_se2"
 echo "car_model: done; results in $out"

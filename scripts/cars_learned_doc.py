@@ -4,8 +4,8 @@
 
 LEARNED is the folder experiments/car_model.sh fills: eval_{cgan,corridor,corridor_se2}/eval.json
 (cganrrt eval on the car dataset's test splits), bench/bench.json (Table I for each map's own car),
-bench_r25/bench.json (every car at turning radius 25 px), calibrate/calibrate.json and the plan
-pictures plan_*.json/png. MODEL is the shipped car model's folder (config.yaml, losses.csv). The
+bench_r25/bench.json (every car at turning radius 25 px) and the plan pictures plan_*.json/png.
+MODEL is the shipped car model's folder (config.yaml, losses.csv, calibrate.json). The
 pictures are copied into IMAGES. Every figure comes from those files.
 """
 import csv
@@ -141,7 +141,7 @@ def section(learned, model, images):
     r25 = load(learned / "bench_r25/bench.json") if (learned / "bench_r25/bench.json").exists() \
         else None
     history = model_history(model)
-    calibrate = load(learned / "calibrate/calibrate.json")
+    calibrate = load(model / "calibrate.json")
     cgan = evals["eval_cgan"]
     seen, unseen = cgan["splits"]["test_seen"], cgan["splits"]["test_unseen"]
     inside_ok = min(seen["optimal_path_share"], unseen["optimal_path_share"])

@@ -31,6 +31,7 @@ struct DatagenOptions {
   std::int64_t seed = -1;
   int threads = 0;
   std::string shard;
+  std::vector<std::string> splits;
   bool merge = false;
   bool print_config = false;
   bool benchmark = false;
@@ -106,6 +107,8 @@ int run(const DatagenOptions& o) {
   run.out = out;
   run.threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
   if (!o.shard.empty()) std::tie(run.shard_index, run.shard_count) = parse_shard(o.shard);
+  for (const std::string& name : o.splits)
+    run.splits.push_back(*core::parse_enum<datagen::Split>(name));
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   run.should_stop = [] { return g_stop.load(); };
@@ -157,6 +160,11 @@ void setup_datagen_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(cli::positive());
   cmd->add_option("--shard", o->shard, "Write only shard I of K (I/K), e.g. one job of an array");
+  cmd->add_option("--splits", o->splits,
+                  "Write only these splits (e.g. val,test_seen,test_unseen to evaluate a model "
+                  "without its training maps); a later run with more completes the same dataset")
+      ->delimiter(',')
+      ->check(cli::one_of<datagen::Split>());
   cmd->add_flag("--merge", o->merge, "Join the shard manifests in --out into manifest.jsonl");
   cmd->add_flag("--print-config", o->print_config, "Print the resolved config and exit");
   cmd->add_flag("--benchmark", o->benchmark,

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <exception>
@@ -111,8 +112,13 @@ RunReport run_datagen(const DatagenConfig& config, const RunOptions& options) {
   RunReport report;
   std::vector<std::size_t> todo;
   const std::size_t total = total_samples(config);
+  const auto wanted = [&](std::size_t i) {
+    return options.splits.empty() || std::find(options.splits.begin(), options.splits.end(),
+                                               split_of(config, i).split) != options.splits.end();
+  };
   for (std::size_t i = static_cast<std::size_t>(options.shard_index); i < total;
        i += static_cast<std::size_t>(options.shard_count)) {
+    if (!wanted(i)) continue;
     ++report.total;
     if (!done.count(i)) todo.push_back(i);
   }
@@ -161,7 +167,7 @@ RunReport run_datagen(const DatagenConfig& config, const RunOptions& options) {
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
 
-  report.complete = done.size() == report.total;
+  report.complete = report.skipped + report.written == report.total;
   if (report.complete) write_manifest(manifest, done);  // sorted: the same bytes every time
   report.seconds = since(t0);
   return report;

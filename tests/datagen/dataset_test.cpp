@@ -144,6 +144,29 @@ TEST_F(Dataset, ShardsMergeToTheSingleRun) {
   EXPECT_EQ(files("sharded"), files("single"));
 }
 
+TEST_F(Dataset, SomeSplitsFirstThenTheRestMakeTheSameDataset) {
+  RunOptions o;
+  o.out = dir("eval_only");
+  o.threads = 2;
+  o.splits = {Split::kVal, Split::kTestUnseen};
+  const RunReport r = run_datagen(small_config(), o);
+  EXPECT_TRUE(r.complete);
+  EXPECT_EQ(r.total, 4u);
+  EXPECT_EQ(r.written, 4u);
+  const auto f = files("eval_only");
+  EXPECT_TRUE(f.count("val/000006.png"));
+  EXPECT_TRUE(f.count("test_unseen/000011.png"));
+  EXPECT_FALSE(f.count("train/000000.png"));
+  EXPECT_FALSE(f.count("test_seen/000008.png"));
+
+  const RunReport rest = run("eval_only", 1);
+  EXPECT_TRUE(rest.complete);
+  EXPECT_EQ(rest.skipped, 4u);
+  EXPECT_EQ(rest.written, 8u);
+  run("whole", 2);
+  EXPECT_EQ(files("eval_only"), files("whole"));
+}
+
 TEST_F(Dataset, BadSettingsFailBeforeAnyWork) {
   DatagenConfig c = small_config();
   c.problem.min_distance = 1000;

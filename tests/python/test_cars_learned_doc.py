@@ -50,9 +50,8 @@ def fixture(root):
                  "corridor-se2-rrtstar": 1.5, "lattice": 1.2},
         "walls": {"rrtstar": 0.4, "cgan-rrtstar": 0.6, "corridor-rrtstar": null,
                   "corridor-se2-rrtstar": 2.0, "lattice": 1.9}}))
-    write(learned / "calibrate/calibrate.json", {"chosen": 0.45, "rule": "connectivity"})
     (learned / "eval_cgan/grid.png").write_bytes(PNG)
-    model.mkdir()
+    write(model / "calibrate.json", {"chosen": 0.45, "rule": "connectivity"})
     (model / "losses.csv").write_text("epoch,val_iou,seconds\n1,0.30,1800\n2,0.35,1800\n"
                                       "3,0.34,1800\n")
     return learned, model

@@ -183,6 +183,9 @@ struct RunOptions {
   int threads = 1;
   int shard_index = 0;
   int shard_count = 1;
+  // Only these splits' samples (empty: all). Each sample is the same whichever splits a run
+  // makes, so a later run with more splits completes the same dataset.
+  std::vector<Split> splits;
   // Polled between samples; returning true stops the run cleanly (e.g. on SIGINT).
   std::function<bool()> should_stop;
   // Called after each completed sample with (done, total) of this shard.
