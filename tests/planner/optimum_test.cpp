@@ -13,6 +13,15 @@ namespace {
 
 using testing::brute_force_length;
 
+// A w x h map whose every pixel is an obstacle with probability `density`, drawn row by row.
+core::OccupancyGrid random_map(core::Rng& rng, int w, int h, double density) {
+  core::OccupancyGrid map(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) map.set_occupied(x, y, rng.uniform() < density);
+  }
+  return map;
+}
+
 TEST(Optimum, StraightLineOnEmptyMap) {
   const auto m = testing::fixture_empty();
   const OptimalPath p = shortest_path(m.map, m.start, m.goal);
@@ -56,10 +65,7 @@ TEST(Optimum, MatchesBruteForceOnRandomMaps) {
   for (int trial = 0; trial < 60; ++trial) {
     const int w = 10 + static_cast<int>(rng.below(6));
     const int h = 10 + static_cast<int>(rng.below(6));
-    core::OccupancyGrid map(w, h);
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) map.set_occupied(x, y, rng.uniform() < 0.22);
-    }
+    core::OccupancyGrid map = random_map(rng, w, h, 0.22);
     const auto centre = [&](int n) { return static_cast<double>(rng.below(n)) + 0.5; };
     const core::Point2 s{centre(w), centre(h)};
     const core::Point2 g{centre(w), centre(h)};
@@ -80,7 +86,7 @@ TEST(Optimum, MatchesBruteForceOnRandomMaps) {
 
 // The mesh search against the brute force with start and goal anywhere: pixel centres, edges,
 // lattice vertices and arbitrary points, on maps from nearly empty to dense, and the visibility
-// graph's search (its former engine) giving the same lengths.
+// graph's search (the fallback) giving the same lengths.
 TEST(Optimum, MeshSearchMatchesBruteForceAnywhere) {
   core::Rng rng(57);
   int with_path = 0;
@@ -88,10 +94,7 @@ TEST(Optimum, MeshSearchMatchesBruteForceAnywhere) {
     const int w = 6 + static_cast<int>(rng.below(12));
     const int h = 6 + static_cast<int>(rng.below(12));
     const double density = 0.05 + 0.4 * rng.uniform();
-    core::OccupancyGrid map(w, h);
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) map.set_occupied(x, y, rng.uniform() < density);
-    }
+    core::OccupancyGrid map = random_map(rng, w, h, density);
     if (trial % 3 == 0)
       map.fill_rect(w / 3, 1, w / 3 + 1 + static_cast<int>(rng.below(3)), h - 1, true);
     map.update_clearance();
@@ -131,10 +134,7 @@ TEST(Optimum, ReachabilityMatchesBruteForceOnEdgesAndCorners) {
   for (int trial = 0; trial < 200 && tried < 60; ++trial) {
     const int w = 8 + static_cast<int>(rng.below(5));
     const int h = 8 + static_cast<int>(rng.below(5));
-    core::OccupancyGrid map(w, h);
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) map.set_occupied(x, y, rng.uniform() < 0.3);
-    }
+    core::OccupancyGrid map = random_map(rng, w, h, 0.3);
     const auto coord = [&](int n) { return 0.5 * static_cast<double>(1 + rng.below(2 * n - 1)); };
     const core::Point2 s{coord(w), coord(h)};
     const core::Point2 g{coord(w), coord(h)};
