@@ -18,7 +18,8 @@ from results_records import load
 
 # The targets on the held-out test splits, stated once.
 TARGET = {"seen": 0.90, "unseen": 0.85, "reference_inside": 0.90, "vs_rrtstar": 0.5,
-          "vs_corridor": 0.8, "vs_corridor_families": 3, "inference_ms": 30, "train_hours": 3}
+          "vs_corridor": 0.8, "vs_corridor_families": 3, "inference_ms": 30, "train_hours": 3,
+          "reference_reached": 0.90, "reference_seconds": 10}
 SOURCES = [("eval_cgan", "CGAN (car model)"), ("eval_corridor", "corridor (2-D)"),
            ("eval_corridor_se2", "corridor-se2 (heading-aware)")]
 PLANNERS = ["rrtstar", "cgan-rrtstar", "corridor-rrtstar", "corridor-se2-rrtstar", "lattice"]
@@ -76,6 +77,25 @@ def region_table(evals):
                          f"{pct(s['optimal_path_share'])} | "
                          f"{pct(s['maps_with_90pct_of_optimum_inside'])} | "
                          f"{pct(s['region_area'])} | {s['guidance_ms']:.1f} |")
+    return lines
+
+
+def family_table(evals):
+    """Per family, over both test splits: each source's connectivity, reference share and region
+    size against the truth's; the rows say where the region breaks."""
+    lines = ["| family | guidance | maps | connectivity | reference path inside (mean) | "
+             "maps with >= 90% inside | region / truth |", "|---|---|---|---|---|---|---|"]
+    cgan = evals["eval_cgan"].get("families", {})
+    for family in sorted(cgan, key=lambda f: cgan[f]["connectivity"]):
+        for name, label in SOURCES:
+            row = evals.get(name, {}).get("families", {}).get(family)
+            if not row:
+                continue
+            area = row["region_area"] / row["truth_area"] if row.get("truth_area") else math.nan
+            lines.append(f"| {family} | {label} | {row['maps']} | {pct(row['connectivity'])} | "
+                         f"{pct(row['optimal_path_share'])} | "
+                         f"{pct(row['maps_with_90pct_of_optimum_inside'])} | "
+                         + (f"{area:.2f}x |" if math.isfinite(area) else "- |"))
     return lines
 
 
@@ -145,7 +165,9 @@ def section(learned, model, images):
     cgan = evals["eval_cgan"]
     seen, unseen = cgan["splits"]["test_seen"], cgan["splits"]["test_unseen"]
     inside_ok = min(seen["optimal_path_share"], unseen["optimal_path_share"])
+    connected = seen["connectivity"] >= TARGET["seen"] and unseen["connectivity"] >= TARGET["unseen"]
     corridor = evals.get("eval_corridor")
+    se2 = evals.get("eval_corridor_se2")
     families = sorted(bench["families"])
     n = len(families)
     vs_rrt = wins(bench, "rrtstar", TARGET["vs_rrtstar"])
@@ -182,13 +204,41 @@ def section(learned, model, images):
         "",
         f"- Connectivity >= {pct(TARGET['seen'])} seen and >= {pct(TARGET['unseen'])} unseen: "
         f"{pct(seen['connectivity'])} and {pct(unseen['connectivity'])}, "
-        f"{met(seen['connectivity'] >= TARGET['seen'] and unseen['connectivity'] >= TARGET['unseen'])}.",
+        f"{met(connected)}.",
         f"- The region holds >= {pct(TARGET['reference_inside'])} of the reference path: "
         f"{pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen, "
         f"{met(inside_ok >= TARGET['reference_inside'])}"
         + (f"; the 2-D corridor holds {pct(corridor['splits']['test_seen']['optimal_path_share'])}"
            f" and {pct(corridor['splits']['test_unseen']['optimal_path_share'])}."
            if corridor else "."),
+    ]
+    if cgan.get("families"):
+        fam = cgan["families"]
+        worst = min(fam, key=lambda f: fam[f]["connectivity"])
+        broken = [seen, unseen]
+        lines += [
+            "",
+            "Where the region breaks, by family (both test splits; the heading-aware corridor "
+            "on its first maps of each split):",
+            "",
+        ] + family_table(evals) + [
+            "",
+            "- " + ("" if connected else "Why the learned region loses: it breaks. ")
+            + f"The car's RRT inside it reaches the goal "
+            f"on {pct(seen['connectivity'])} and {pct(unseen['connectivity'])} of the maps, "
+            f"worst on {worst} ({pct(fam[worst]['connectivity'])}), and only "
+            f"{pct(min(b['maps_with_90pct_of_optimum_inside'] for b in broken))}-"
+            f"{pct(max(b['maps_with_90pct_of_optimum_inside'] for b in broken))} of the maps "
+            f"have >= 90% of the reference path inside it."
+            + ("" if connected else " Where it breaks, the guided share of the samples lands "
+               "off the car's way and only the uniform rest can find it.")
+            + (" The heading-aware corridor reaches the goal on "
+               f"{pct(se2['splits']['test_seen']['connectivity'])} and "
+               f"{pct(se2['splits']['test_unseen']['connectivity'])} of its maps, but its two "
+               f"lattice searches take {se2['splits']['test_seen']['guidance_ms'] / 1e3:.1f} s a "
+               f"map against the model's {inference_ms:.0f} ms." if se2 else ""),
+        ]
+    lines += [
         "",
         f"![input | truth | prediction]({picture(learned, images, 'eval_cgan/grid')})",
         "",
@@ -239,7 +289,14 @@ def section(learned, model, images):
             f"of it on {reached} of {len(ratios)} problems the lattice solved "
             f"({pct(reached / len(ratios))}; {problems} problems) in {bench['time_limit_s']:g} s; "
             f"best run / reference median {ratios[len(ratios) // 2]:.3f}, range "
-            f"{ratios[0]:.3f}-{ratios[-1]:.3f}.")
+            f"{ratios[0]:.3f}-{ratios[-1]:.3f}. Target: within 5% on >= "
+            f"{pct(TARGET['reference_reached'])} of problems in {TARGET['reference_seconds']} s: "
+            + ("met (in the shorter budget)" if reached >= TARGET["reference_reached"] * len(ratios)
+               and bench["time_limit_s"] <= TARGET["reference_seconds"] else
+               f"**not met** in {bench['time_limit_s']:g} s"
+               + (f" (the target's {TARGET['reference_seconds']} s was not run)"
+                  if bench["time_limit_s"] < TARGET["reference_seconds"] else ""))
+            + ".")
     plans = sorted(learned.glob("plan_*.json"))
     if plans:
         lines += ["", "### The car model's plans", ""]

@@ -598,7 +598,9 @@ Convergence (path length / exact optimum against time, median and quartiles over
 ## Cars
 
 Car-like robots (Dubins and Reeds-Shepp, SE(2)) have their own page, generated from the car
-benchmark's JSON records by `scripts/cars_results.sh`: [RESULTS_cars.md](RESULTS_cars.md).
+benchmark's JSON records by `scripts/cars_results.sh`: [RESULTS_cars.md](RESULTS_cars.md). It
+ends with the learned guidance for cars, the bundled car model against both corridors
+(`experiments/car_model.sh`'s records).
 """
 # The charts, from the runs' records.
 images = docs / "images"

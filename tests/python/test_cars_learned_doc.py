@@ -41,8 +41,11 @@ def fixture(root):
     for name, (seen, unseen) in {"eval_cgan": ((0.95, 0.93), (0.88, 0.91)),
                                  "eval_corridor": ((0.97, 0.6), (0.96, 0.55)),
                                  "eval_corridor_se2": ((1.0, 0.99), (1.0, 0.98))}.items():
+        families = {"maze": dict(split(seen[0] - 0.2, seen[1], 14.0), truth_area=0.05),
+                    "walls": dict(split(seen[0], seen[1], 14.0), truth_area=0.04)}
         write(learned / name / "eval.json",
-              {"splits": {"test_seen": split(*seen, 14.0), "test_unseen": split(*unseen, 15.0)}})
+              {"splits": {"test_seen": split(*seen, 14.0), "test_unseen": split(*unseen, 15.0)},
+               "families": families})
     null = None
     # maze: CGAN beats everything; walls: RRT* is faster, the 2-D corridor never gets there.
     write(learned / "bench/bench.json", bench({
@@ -76,6 +79,13 @@ def test_the_verdicts_come_from_the_records(tmp_path):
     assert "Where it loses: walls (CGAN 0.600 s, RRT* 0.400 s" in text
     # Lattice 100 against a 2-D bound of 90: the maze runs reach 104 (within 5%), walls 120.
     assert "within 5% of it on 1 of 2 problems the lattice solved (50.0%; 2 problems)" in text
+    assert "in 10 s: **not met** in 3 s (the target's 10 s was not run)." in text
+    # The families by the model's connectivity, weakest first, each source beside it.
+    assert "| maze | CGAN (car model) | 10 | 75.0% | 93.0% | 93.0% | 2.00x |" in text
+    assert "| maze | corridor-se2 (heading-aware) | 10 | 80.0% | 99.0% | 99.0% | 2.00x |" in text
+    assert text.index("| maze | CGAN") < text.index("| walls | CGAN")
+    assert "worst on maze (75.0%)" in text and "it breaks" not in text  # connectivity met
+    assert "reaches the goal on 100.0% and 100.0% of its maps" in text
     assert (images / "car_learned_eval_cgan_grid.png").read_bytes() == PNG
     assert "bench_r25" not in text and "25 px" not in text  # no such records, no such claims
 
@@ -96,3 +106,17 @@ def test_the_car_page_ends_with_the_section(tmp_path):
     assert text.index("## Table I for cars") < text.index("## Learned guidance for cars")
     assert "see \"Learned guidance for cars\" below" in text
     assert (out.parent / "images/car_learned_eval_cgan_grid.png").exists()
+
+
+def test_a_region_that_breaks_is_said_to_lose(tmp_path):
+    learned, model = fixture(tmp_path)
+    path = learned / "eval_cgan/eval.json"
+    records = json.loads(path.read_text())
+    records["splits"]["test_seen"]["connectivity"] = 0.6
+    path.write_text(json.dumps(records))
+    images = tmp_path / "images"
+    images.mkdir()
+    text = cars_learned_doc.section(learned, model, images)
+    assert "60.0% and 88.0%, **not met**" in text
+    assert "Why the learned region loses: it breaks. The car's RRT inside it reaches the goal on " \
+           "60.0% and 88.0% of the maps, worst on maze (75.0%)" in text
