@@ -156,7 +156,9 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   tree_planner_.reset();
   car_planner_.reset();
   if (config_.vehicle.is_car()) {
-    car_planner_ = std::make_unique<planner::CarPlanner>(map, config_.vehicle, config_.planner);
+    const bool shared = clearance_ != nullptr && &clearance_->map() == &map;
+    car_planner_ = std::make_unique<planner::CarPlanner>(map, config_.vehicle, config_.planner,
+                                                         shared ? clearance_ : nullptr);
   } else {
     tree_planner_ = std::make_unique<planner::TreePlanner>(map, config_.planner);
   }

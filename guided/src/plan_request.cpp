@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
+#include <utility>
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
@@ -136,7 +138,8 @@ planner::PlanResult exact_result(const planner::OptimalPath& optimum, double sec
 }
 
 // The report's reference cost (PlanReport::reference_cost).
-void set_reference(PlanReport& report, const core::OccupancyGrid& map) {
+void set_reference(PlanReport& report, const core::OccupancyGrid& map,
+                   std::shared_ptr<const planner::ClearanceField> clearance) {
   const PlanRequest& request = report.request;
   if (!request.vehicle.is_car()) {
     if (report.optimum.exists && !report.optimum.over_budget) {
@@ -150,7 +153,7 @@ void set_reference(PlanReport& report, const core::OccupancyGrid& map) {
     return;
   }
   const auto t0 = Clock::now();
-  const planner::CarLattice lattice(map, request.vehicle);
+  const planner::CarLattice lattice(map, request.vehicle, 72, std::move(clearance));
   const planner::Problem& p = report.problem;
   const planner::LatticeCorridor c =
       lattice.corridor(planner::start_pose(p), planner::goal_pose(p), 0.0);
@@ -176,6 +179,9 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   const planner::Problem problem = resolve_problem(request, map, frame);
   report.problem = problem;
   const planner::Vehicle& vehicle = request.vehicle;
+  // A car's clearance field, built once for the start and goal checks, the planner and the
+  // reference lattice.
+  std::shared_ptr<const planner::ClearanceField> clearance;
   if (vehicle.is_car()) {
     const int side = std::max(map.width(), map.height());
     if (vehicle.turning_radius > side) {
@@ -185,7 +191,8 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
           << " (a car that turns no tighter cannot turn on it); at most " << side << " px";
       throw core::InputError(out.str());
     }
-    const planner::FootprintChecker checker(map, vehicle.robot_radius);
+    clearance = std::make_shared<const planner::ClearanceField>(map);
+    const planner::FootprintChecker checker(clearance, vehicle.robot_radius);
     check_footprint(checker, problem.start, request.start, "start", map_name);
     check_footprint(checker, problem.goal, request.goal, "goal", map_name);
   }
@@ -244,7 +251,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   }
   if (kind == PlannerKind::kExact) {
     report.result = exact_result(optimum, report.optimum_time_s);
-    set_reference(report, map);
+    set_reference(report, map, clearance);
     report.termination = "the exact optimum";
     return report;
   }
@@ -261,7 +268,8 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   config.shaping = region_shaping(guidance_kind, request.guidance);
   config.inference = request.guidance.inference;
   config.vehicle = vehicle;
-  GuidedPlanner guided_planner(config, source);       // warms up a worker for overlapped inference
+  GuidedPlanner guided_planner(config, source);  // warms up a worker for overlapped inference
+  guided_planner.share_clearance(clearance);
   if (source != nullptr) source->seed(request.seed);  // the dropout noise follows the seed too
   report.model_load_s = detail::seconds_since(load_start);
 
@@ -273,7 +281,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   core::Rng rng(request.seed);
   GuidedRun guided_run = guided_planner.plan(map, problem, stop, request.time_limit, rng);
   report.result = std::move(guided_run.result);
-  set_reference(report, map);
+  set_reference(report, map, clearance);
   report.region = std::move(guided_run.region);
   report.region_empty = guided_run.region_empty;
   report.guided_from_iteration = guided_run.guided_from_iteration;

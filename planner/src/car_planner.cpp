@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/planner/loop_state.hpp"
@@ -45,12 +46,12 @@ double HistogramHeading::sample(core::Point2 at, const SampleContext& ctx, core:
 }
 
 CarPlanner::CarPlanner(const core::OccupancyGrid& map, const Vehicle& vehicle,
-                       const PlannerConfig& config)
+                       const PlannerConfig& config, std::shared_ptr<const ClearanceField> clearance)
     : map_(map),
       vehicle_(vehicle),
       config_(config),
       steering_(vehicle.motion(), vehicle.turning_radius),
-      checker_(map, vehicle.robot_radius),
+      checker_(clearance_of(map, std::move(clearance)), vehicle.robot_radius),
       tree_(map.width(), map.height()) {
   for (int b = 0; b < kHeadingBins; ++b)
     bins_.push_back({PointIndex(map.width(), map.height()), {}});

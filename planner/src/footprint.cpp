@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "cganrrt/core/error.hpp"
 
@@ -142,16 +143,27 @@ double ClearanceField::at(core::Point2 p) const {
   return best;
 }
 
+std::shared_ptr<const ClearanceField> clearance_of(const core::OccupancyGrid& map,
+                                                   std::shared_ptr<const ClearanceField> field) {
+  if (field == nullptr) return std::make_shared<const ClearanceField>(map);
+  CGANRRT_CHECK(&field->map() == &map, "the shared clearance field was built from another map");
+  return field;
+}
+
 FootprintChecker::FootprintChecker(const core::OccupancyGrid& map, double robot_radius)
-    : field_(map), radius_(robot_radius) {
+    : FootprintChecker(std::make_shared<const ClearanceField>(map), robot_radius) {}
+
+FootprintChecker::FootprintChecker(std::shared_ptr<const ClearanceField> field, double robot_radius)
+    : field_(std::move(field)), radius_(robot_radius) {
+  CGANRRT_CHECK(field_ != nullptr, "FootprintChecker needs a clearance field");
   CGANRRT_CHECK(robot_radius >= 0 && std::isfinite(robot_radius),
                 "robot_radius must be finite and >= 0, got " << robot_radius);
 }
 
 double FootprintChecker::margin(core::Point2 p) const {
-  const double cheap = field_.lower_bound(p) - radius_;
+  const double cheap = field_->lower_bound(p) - radius_;
   if (cheap >= kSkin) return cheap;
-  return field_.at(p) - radius_;
+  return field_->at(p) - radius_;
 }
 
 bool FootprintChecker::point_free(core::Point2 p) const { return margin(p) >= kSkin; }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <utility>
 
 #include "cganrrt/core/error.hpp"
 
@@ -17,11 +18,12 @@ constexpr double kMinStep = 1.5;
 
 }  // namespace
 
-CarLattice::CarLattice(const core::OccupancyGrid& map, const Vehicle& vehicle, int headings)
+CarLattice::CarLattice(const core::OccupancyGrid& map, const Vehicle& vehicle, int headings,
+                       std::shared_ptr<const ClearanceField> clearance)
     : width_(map.width()), height_(map.height()), headings_(headings) {
   CGANRRT_CHECK(vehicle.is_car(), "CarLattice needs a car, got the holonomic robot");
   CGANRRT_CHECK(headings >= 8 && headings <= 360, "headings must be 8 to 360, got " << headings);
-  const FootprintChecker checker(map, vehicle.robot_radius);
+  const FootprintChecker checker(clearance_of(map, std::move(clearance)), vehicle.robot_radius);
   free_.resize(static_cast<std::size_t>(width_) * height_);
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {

@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/error.hpp"
 #include "cganrrt/core/rng.hpp"
 #include "support/car_maps.hpp"
 #include "support/car_path_check.hpp"
@@ -135,6 +136,31 @@ TEST_P(CarPlanners, SameSeedSameResult) {
   EXPECT_EQ(a.nodes, b.nodes);
   EXPECT_EQ(a.length, b.length);
   EXPECT_EQ(a.path.size(), b.path.size());
+}
+
+// A clearance field shared by two planners of one map gives each the run of its own field; a
+// field built from another map (even an equal one) is refused.
+TEST_P(CarPlanners, ASharedClearanceFieldGivesTheSameRun) {
+  const core::OccupancyGrid map = two_walls_map();
+  const Pose2 start{10, 50, 0};
+  const Pose2 goal{70, 10, kPi};
+  const PlanResult own = run(map, start, goal, 8, 3000);
+  PlannerConfig config;
+  config.connection = GetParam().connection;
+  const auto field = std::make_shared<const ClearanceField>(map);
+  for (int i = 0; i < 2; ++i) {
+    CarPlanner shared(map, car(GetParam().kind), config, field);
+    const auto sampler = sampler_for(map, GetParam().informed);
+    UniformHeading headings;
+    core::Rng rng(8);
+    const PlanResult r = shared.solve(start, goal, *sampler, headings, rng, iterations(3000));
+    EXPECT_EQ(r.status, own.status);
+    EXPECT_EQ(r.nodes, own.nodes);
+    EXPECT_EQ(r.length, own.length);
+    EXPECT_EQ(&shared.checker().clearance(), field.get());
+  }
+  const core::OccupancyGrid copy = two_walls_map();
+  EXPECT_THROW(CarPlanner(copy, car(GetParam().kind), config, field), core::Error);
 }
 
 TEST_P(CarPlanners, AnUnreachableGoalEndsByItsBudget) {

@@ -162,6 +162,10 @@ class GuidedPlanner {
   const GuidedConfig& config() const { return config_; }
   // The robot of the runs that follow (a dataset of cars has one per map).
   void set_vehicle(const planner::Vehicle& vehicle) { config_.vehicle = vehicle; }
+  // A car's clearance field for runs on the map it was built from (others build their own).
+  void share_clearance(std::shared_ptr<const planner::ClearanceField> field) {
+    clearance_ = std::move(field);
+  }
 
  private:
   GuidedConfig config_;
@@ -173,6 +177,7 @@ class GuidedPlanner {
                             core::Rng& rng, const planner::Termination& stop, const Region* region);
   std::unique_ptr<planner::TreePlanner> tree_planner_;
   std::unique_ptr<planner::CarPlanner> car_planner_;
+  std::shared_ptr<const planner::ClearanceField> clearance_;
 };
 
 // Adds a region's time to a run's times (total, first solution, improvements): a user of a

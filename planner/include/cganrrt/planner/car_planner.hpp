@@ -111,8 +111,10 @@ struct DensePose {
 // that is the goal point itself (a goal bias) takes the goal's heading.
 class CarPlanner {
  public:
-  // Throws core::Error for a non-car vehicle or a bad config.
-  CarPlanner(const core::OccupancyGrid& map, const Vehicle& vehicle, const PlannerConfig& config);
+  // Throws core::Error for a non-car vehicle or a bad config. `clearance`, when given, is the
+  // map's field (built from this very map) shared with other checkers; else one is built.
+  CarPlanner(const core::OccupancyGrid& map, const Vehicle& vehicle, const PlannerConfig& config,
+             std::shared_ptr<const ClearanceField> clearance = nullptr);
   CarPlanner(const CarPlanner&) = delete;
   CarPlanner& operator=(const CarPlanner&) = delete;
 

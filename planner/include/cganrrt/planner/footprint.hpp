@@ -2,6 +2,7 @@
 
 // The validity check of a car: a disc footprint against the map, along whole steering curves.
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "cganrrt/core/geometry.hpp"
@@ -26,6 +27,8 @@ class ClearanceField {
 
   int width() const { return width_; }
   int height() const { return height_; }
+  // The map it was built from (which must outlive it).
+  const core::OccupancyGrid& map() const { return map_; }
   // A lower bound of at(p), cheap (four lookups); <= 0 near or in an obstacle.
   double lower_bound(core::Point2 p) const;
   // The exact distance.
@@ -40,6 +43,10 @@ class ClearanceField {
   std::vector<float> vertex_distance_;  // (W + 1) x (H + 1), exact
 };
 
+// `field` when given (it must have been built from `map` itself), else a new field of `map`.
+std::shared_ptr<const ClearanceField> clearance_of(const core::OccupancyGrid& map,
+                                                   std::shared_ptr<const ClearanceField> field);
+
 // A disc robot of radius `robot_radius` whose centre drives along steering curves.
 //
 // A pose is free when the disc stays off every obstacle square and inside the map: the clearance
@@ -52,10 +59,16 @@ class FootprintChecker {
  public:
   static constexpr double kSkin = 1e-3;  // px
 
+  // Builds the map's clearance field (a distance transform of the whole map: about a second at
+  // 4096 x 4096 px).
   FootprintChecker(const core::OccupancyGrid& map, double robot_radius);
+  // Uses one already built, shared by the checkers of one map (the plan request's start and goal
+  // checks, the planner and the lattice).
+  FootprintChecker(std::shared_ptr<const ClearanceField> field, double robot_radius);
 
   double robot_radius() const { return radius_; }
-  const ClearanceField& clearance() const { return field_; }
+  const ClearanceField& clearance() const { return *field_; }
+  const std::shared_ptr<const ClearanceField>& shared_clearance() const { return field_; }
   bool pose_free(const Pose2& p) const { return point_free(p.point()); }
   bool point_free(core::Point2 p) const;
   // The curve from `from` over arc lengths [0, length] (length <= curve.length).
@@ -65,7 +78,7 @@ class FootprintChecker {
   double margin(core::Point2 p) const;
 
  private:
-  ClearanceField field_;
+  std::shared_ptr<const ClearanceField> field_;
   double radius_;
 };
 

@@ -12,6 +12,7 @@
 // the pixel holding its end, with the end's heading bin. Ends snap to pixel centres, so lattice
 // paths are approximate: a corridor to sample from and a reference, not a path to drive.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "cganrrt/core/grid.hpp"
@@ -29,8 +30,10 @@ struct LatticeCorridor {
 
 class CarLattice {
  public:
-  // Throws core::Error for a non-car vehicle or headings outside [8, 360].
-  CarLattice(const core::OccupancyGrid& map, const Vehicle& vehicle, int headings = 72);
+  // Throws core::Error for a non-car vehicle or headings outside [8, 360]. `clearance` as for
+  // CarPlanner: the map's own field, shared, or none (one is built).
+  CarLattice(const core::OccupancyGrid& map, const Vehicle& vehicle, int headings = 72,
+             std::shared_ptr<const ClearanceField> clearance = nullptr);
 
   int headings() const { return headings_; }
   double step() const { return step_; }
