@@ -35,6 +35,10 @@ def secs(x):
     return f"{x:.3f}" if math.isfinite(x) else "-"
 
 
+def took(x):
+    return f"{x:.3f} s" if math.isfinite(x) else "never"
+
+
 def met(ok):
     return "met" if ok else "**not met**"
 
@@ -51,7 +55,7 @@ def ratio_text(a, b):
 def time_5(bench, family, planner):
     """The median time to within 5% of the reference (inf where the median run never got there)."""
     row = bench["families"][family].get(planner)
-    return row["time_5pct_s"][0] if row else math.nan
+    return row["time_5pct_s"][1] if row else math.nan  # [q1, median, q3]
 
 
 def model_history(model):
@@ -66,8 +70,8 @@ def model_history(model):
 
 def region_table(evals):
     lines = ["| set | guidance | maps | connectivity | reference path inside (mean) | "
-             "maps with >= 90% inside | region / free space | guidance ms |",
-             "|---|---|---|---|---|---|---|---|"]
+             "maps with >= 90% inside | region / free space |",
+             "|---|---|---|---|---|---|---|"]
     for split in ("test_seen", "test_unseen"):
         for name, label in SOURCES:
             if name not in evals:
@@ -76,7 +80,7 @@ def region_table(evals):
             lines.append(f"| {split} | {label} | {s['maps']} | {pct(s['connectivity'])} | "
                          f"{pct(s['optimal_path_share'])} | "
                          f"{pct(s['maps_with_90pct_of_optimum_inside'])} | "
-                         f"{pct(s['region_area'])} | {s['guidance_ms']:.1f} |")
+                         f"{pct(s['region_area'])} |")
     return lines
 
 
@@ -110,6 +114,15 @@ def planning_table(bench):
         lines.append(f"| {family} | " + " | ".join(secs(t[p]) for p in PLANNERS) + " | "
                      + " | ".join(r) + " |")
     return lines
+
+
+def guidance_ms(bench, planner):
+    """A planner's guidance time per run in the planning benchmark (ms): the median over
+    families, and the range. Timings come from the benchmark, not from eval, which does not time
+    on an idle machine."""
+    values = sorted(1e3 * rows[planner]["guidance_s"] for rows in bench["families"].values()
+                    if planner in rows)
+    return values[len(values) // 2], values[0], values[-1]
 
 
 def wins(bench, baseline, bound):
@@ -175,7 +188,7 @@ def section(learned, model, images):
     vs_cor = wins(r25, "corridor-rrtstar", TARGET["vs_corridor"]) if r25 else []
     vs_rrt_25 = wins(r25, "rrtstar", TARGET["vs_rrtstar"]) if r25 else []
     problems, reached, ratios = independent_reference(bench)
-    inference_ms = cgan["splits"]["test_seen"]["guidance_ms"]
+    inference_ms, inference_lo, inference_hi = guidance_ms(bench, "cgan-rrtstar")
     lines = [
         "## Learned guidance for cars",
         "",
@@ -191,8 +204,9 @@ def section(learned, model, images):
         f"shipped weights are epoch {history['best_epoch']}'s (validation IoU "
         f"{history['best_iou']:.3f}), thresholded at {calibrate['chosen']:g} (chosen on the "
         f"validation split by {calibrate['rule']}).",
-        f"- Inference: {inference_ms:.1f} ms per map (mean over test_seen, one sample; target "
-        f"<= {TARGET['inference_ms']} ms: {met(inference_ms <= TARGET['inference_ms'])}).",
+        f"- Inference: {inference_ms:.1f} ms per map (one sample, in the planning benchmark below: "
+        f"the median over families of their mean, range {inference_lo:.1f}-{inference_hi:.1f}; "
+        f"target <= {TARGET['inference_ms']} ms: {met(inference_ms <= TARGET['inference_ms'])}).",
         "",
         "### The region",
         "",
@@ -204,7 +218,10 @@ def section(learned, model, images):
         "",
         f"- Connectivity >= {pct(TARGET['seen'])} seen and >= {pct(TARGET['unseen'])} unseen: "
         f"{pct(seen['connectivity'])} and {pct(unseen['connectivity'])}, "
-        f"{met(connected)}.",
+        f"{met(connected)}"
+        + "".join(f"; {label}: {pct(evals[name]['splits']['test_seen']['connectivity'])} and "
+                  f"{pct(evals[name]['splits']['test_unseen']['connectivity'])}"
+                  for name, label in SOURCES[1:] if name in evals) + ".",
         f"- The region holds >= {pct(TARGET['reference_inside'])} of the reference path: "
         f"{pct(seen['optimal_path_share'])} seen, {pct(unseen['optimal_path_share'])} unseen, "
         f"{met(inside_ok >= TARGET['reference_inside'])}"
@@ -235,8 +252,9 @@ def section(learned, model, images):
             + (" The heading-aware corridor reaches the goal on "
                f"{pct(se2['splits']['test_seen']['connectivity'])} and "
                f"{pct(se2['splits']['test_unseen']['connectivity'])} of its maps, but its two "
-               f"lattice searches take {se2['splits']['test_seen']['guidance_ms'] / 1e3:.1f} s a "
-               f"map against the model's {inference_ms:.0f} ms." if se2 else ""),
+               f"lattice searches take {guidance_ms(bench, 'corridor-se2-rrtstar')[0] / 1e3:.1f} s "
+               f"a map in the planning benchmark against the model's {inference_ms:.0f} ms."
+               if se2 and "corridor-se2-rrtstar" in bench["families"][families[0]] else ""),
         ]
     lines += [
         "",
@@ -278,10 +296,10 @@ def section(learned, model, images):
     losses = [f for f in families if f not in vs_se2 or f not in vs_rrt]
     if losses:
         lines.append("- Where it loses: " + "; ".join(
-            f"{f} (CGAN {secs(time_5(bench, f, 'cgan-rrtstar'))} s, RRT* "
-            f"{secs(time_5(bench, f, 'rrtstar'))} s, corridor "
-            f"{secs(time_5(bench, f, 'corridor-rrtstar'))} s, corridor-se2 "
-            f"{secs(time_5(bench, f, 'corridor-se2-rrtstar'))} s)" for f in losses) + ".")
+            f"{f} (CGAN {took(time_5(bench, f, 'cgan-rrtstar'))}, RRT* "
+            f"{took(time_5(bench, f, 'rrtstar'))}, corridor "
+            f"{took(time_5(bench, f, 'corridor-rrtstar'))}, corridor-se2 "
+            f"{took(time_5(bench, f, 'corridor-se2-rrtstar'))})" for f in losses) + ".")
     if ratios:
         lines.append(
             f"- An independent reference: the lattice's estimate, raised to the point robot's "

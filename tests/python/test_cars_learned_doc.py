@@ -18,12 +18,18 @@ def split(connectivity, share, ms):
             "maps_with_90pct_of_optimum_inside": share, "region_area": 0.1, "guidance_ms": ms}
 
 
+GUIDANCE = {"cgan-rrtstar": 0.014, "corridor-rrtstar": 0.01, "corridor-se2-rrtstar": 1.2}
+
+
 def bench(times):
     """times: {family: {planner: median time to 5%, None for never}}; one run per planner with
     a lattice estimate of 100 and sampling runs ending at 104 (maze) or 120 (walls)."""
     families, runs = {}, {}
     for family, by_planner in times.items():
-        families[family] = {p: {"time_5pct_s": [t, t, t]} for p, t in by_planner.items()}
+        # [q1, median, q3], as cganrrt bench writes them: only the median is a row's time.
+        families[family] = {p: {"time_5pct_s": [t and t / 2, t, None],
+                                "guidance_s": GUIDANCE.get(p, 0.0)}
+                            for p, t in by_planner.items()}
         for p in by_planner:
             end = 100.0 if p == "lattice" else (104.0 if family == "maze" else 120.0)
             runs.setdefault(p, []).append({"family": family, "problem": 0, "lower_bound_2d": 90.0,
@@ -69,9 +75,10 @@ def test_the_verdicts_come_from_the_records(tmp_path):
     assert "epoch 2's (validation IoU 0.350), thresholded at 0.45" in text
     assert "Inference: 14.0 ms per map" in text
     # Connectivity 95% seen (>= 90%) and 88% unseen (>= 85%); reference shares 93% and 91%.
-    assert "95.0% and 88.0%, met" in text
+    assert "95.0% and 88.0%, met; corridor (2-D): 97.0% and 96.0%; corridor-se2 (heading-aware): " \
+           "100.0% and 100.0%." in text
     assert "93.0% seen, 91.0% unseen, met; the 2-D corridor holds 60.0% and 55.0%." in text
-    assert "| test_seen | CGAN (car model) | 10 | 95.0% | 93.0% |" in text
+    assert "| test_seen | CGAN (car model) | 10 | 95.0% | 93.0% | 93.0% | 10.0% |" in text
     assert "| maze | 2.000 | 0.500 | 1.000 | 1.500 | 1.200 | 0.25 | 0.50 | 0.33 |" in text
     assert "| walls | 0.400 | 0.600 | - | 2.000 | 1.900 | 1.50 | baseline never | 0.30 |" in text
     assert "uniform RRT*'s time on every family: on 1 of 2 (maze), **not met**" in text
@@ -85,7 +92,8 @@ def test_the_verdicts_come_from_the_records(tmp_path):
     assert "| maze | corridor-se2 (heading-aware) | 10 | 80.0% | 99.0% | 99.0% | 2.00x |" in text
     assert text.index("| maze | CGAN") < text.index("| walls | CGAN")
     assert "worst on maze (75.0%)" in text and "it breaks" not in text  # connectivity met
-    assert "reaches the goal on 100.0% and 100.0% of its maps" in text
+    assert "reaches the goal on 100.0% and 100.0% of its maps, but its two lattice searches " \
+           "take 1.2 s a map in the planning benchmark against the model's 14 ms." in text
     assert (images / "car_learned_eval_cgan_grid.png").read_bytes() == PNG
     assert "bench_r25" not in text and "25 px" not in text  # no such records, no such claims
 
