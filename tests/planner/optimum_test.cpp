@@ -22,6 +22,18 @@ core::OccupancyGrid random_map(core::Rng& rng, int w, int h, double density) {
   return map;
 }
 
+// A path found is the brute force's length, as long as its own polyline, free, from s to g, and
+// the mesh search's.
+void expect_optimal(const OptimalPath& p, const core::OccupancyGrid& map, core::Point2 s,
+                    core::Point2 g, double expected, int trial) {
+  EXPECT_NEAR(p.length, expected, 1e-9) << "trial " << trial;
+  EXPECT_NEAR(core::path_length(p.path), p.length, 1e-9) << "trial " << trial;
+  EXPECT_TRUE(map.path_free(p.path)) << "trial " << trial;
+  EXPECT_EQ(p.path.front(), s) << "trial " << trial;
+  EXPECT_EQ(p.path.back(), g) << "trial " << trial;
+  EXPECT_EQ(p.method, "mesh") << "trial " << trial;
+}
+
 TEST(Optimum, StraightLineOnEmptyMap) {
   const auto m = testing::fixture_empty();
   const OptimalPath p = shortest_path(m.map, m.start, m.goal);
@@ -76,10 +88,7 @@ TEST(Optimum, MatchesBruteForceOnRandomMaps) {
     ASSERT_EQ(p.exists, std::isfinite(expected)) << "trial " << trial;
     if (!p.exists) continue;
     ++with_path;
-    EXPECT_NEAR(p.length, expected, 1e-9) << "trial " << trial;
-    EXPECT_NEAR(core::path_length(p.path), p.length, 1e-9);
-    EXPECT_TRUE(map.path_free(p.path));
-    EXPECT_EQ(p.method, "mesh") << "trial " << trial;
+    expect_optimal(p, map, s, g, expected, trial);
   }
   EXPECT_GT(with_path, 20);
 }
@@ -116,11 +125,7 @@ TEST(Optimum, MeshSearchMatchesBruteForceAnywhere) {
     ASSERT_EQ(p.exists, std::isfinite(expected)) << "trial " << trial;
     if (!p.exists) continue;
     ++with_path;
-    EXPECT_NEAR(p.length, expected, 1e-9) << "trial " << trial;
-    EXPECT_EQ(p.method, "mesh") << "trial " << trial;
-    EXPECT_TRUE(map.path_free(p.path)) << "trial " << trial;
-    EXPECT_EQ(p.path.front(), s);
-    EXPECT_EQ(p.path.back(), g);
+    expect_optimal(p, map, s, g, expected, trial);
     EXPECT_NEAR(visibility_graph_path(map, s, g).length, expected, 1e-9) << "trial " << trial;
   }
   EXPECT_GT(with_path, 150);
