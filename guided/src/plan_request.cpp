@@ -153,14 +153,18 @@ void set_reference(PlanReport& report, const core::OccupancyGrid& map,
     return;
   }
   const auto t0 = Clock::now();
-  const planner::CarLattice lattice(map, request.vehicle, 72, std::move(clearance));
+  const planner::CarLattice lattice(map, request.vehicle, planner::CarLattice::kDefaultHeadings,
+                                    std::move(clearance));
   const planner::Problem& p = report.problem;
   const planner::LatticeCorridor c =
       lattice.corridor(planner::start_pose(p), planner::goal_pose(p), 0.0);
   report.reference_s = detail::seconds_since(t0);
-  report.reference_source =
-      "the car lattice's best path (72 headings; its states snap to pixels and 5-degree bins, so "
-      "an estimate), and at least the point robot's optimum, a true lower bound";
+  constexpr int kHeadings = planner::CarLattice::kDefaultHeadings;
+  report.reference_source = "the car lattice's best path (" + std::to_string(kHeadings) +
+                            " headings; its states snap to pixels and " +
+                            std::to_string(360 / kHeadings) +
+                            "-degree bins, so an estimate), and at least the point robot's "
+                            "optimum, a true lower bound";
   if (!std::isfinite(c.best_cost)) return;
   const planner::OptimalPath& o = report.optimum;
   report.reference_cost =

@@ -5,6 +5,7 @@
 
 #include "cganrrt/guided/region.hpp"
 #include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/lattice.hpp"
 
 namespace cganrrt::guided {
 
@@ -30,7 +31,7 @@ class CorridorSource final : public RegionSource {
 
 struct CorridorSe2Options {
   planner::Vehicle vehicle;  // a car
-  int headings = 72;
+  int headings = planner::CarLattice::kDefaultHeadings;
   double slack = CorridorOptions{}.slack;
 };
 

@@ -68,7 +68,6 @@ class FootprintChecker {
 
   double robot_radius() const { return radius_; }
   const ClearanceField& clearance() const { return *field_; }
-  const std::shared_ptr<const ClearanceField>& shared_clearance() const { return field_; }
   bool pose_free(const Pose2& p) const { return point_free(p.point()); }
   bool point_free(core::Point2 p) const;
   // The curve from `from` over arc lengths [0, length] (length <= curve.length).

@@ -30,9 +30,13 @@ struct LatticeCorridor {
 
 class CarLattice {
  public:
+  // 5-degree heading bins: the reference's and the heading-aware corridor's default.
+  static constexpr int kDefaultHeadings = 72;
+
   // Throws core::Error for a non-car vehicle or headings outside [8, 360]. `clearance` as for
   // CarPlanner: the map's own field, shared, or none (one is built).
-  CarLattice(const core::OccupancyGrid& map, const Vehicle& vehicle, int headings = 72,
+  CarLattice(const core::OccupancyGrid& map, const Vehicle& vehicle,
+             int headings = kDefaultHeadings,
              std::shared_ptr<const ClearanceField> clearance = nullptr);
 
   int headings() const { return headings_; }
