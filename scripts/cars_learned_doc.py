@@ -68,6 +68,12 @@ def model_history(model):
             "best_iou": float(best["val_iou"])}
 
 
+def quality_cells(row):
+    """maps | connectivity | reference path inside | maps with >= 90% inside, of one eval row."""
+    return (f"{row['maps']} | {pct(row['connectivity'])} | {pct(row['optimal_path_share'])} | "
+            f"{pct(row['maps_with_90pct_of_optimum_inside'])}")
+
+
 def region_table(evals):
     lines = ["| set | guidance | maps | connectivity | reference path inside (mean) | "
              "maps with >= 90% inside | region / free space |",
@@ -77,10 +83,7 @@ def region_table(evals):
             if name not in evals:
                 continue
             s = evals[name]["splits"][split]
-            lines.append(f"| {split} | {label} | {s['maps']} | {pct(s['connectivity'])} | "
-                         f"{pct(s['optimal_path_share'])} | "
-                         f"{pct(s['maps_with_90pct_of_optimum_inside'])} | "
-                         f"{pct(s['region_area'])} |")
+            lines.append(f"| {split} | {label} | {quality_cells(s)} | {pct(s['region_area'])} |")
     return lines
 
 
@@ -96,9 +99,7 @@ def family_table(evals):
             if not row:
                 continue
             area = row["region_area"] / row["truth_area"] if row.get("truth_area") else math.nan
-            lines.append(f"| {family} | {label} | {row['maps']} | {pct(row['connectivity'])} | "
-                         f"{pct(row['optimal_path_share'])} | "
-                         f"{pct(row['maps_with_90pct_of_optimum_inside'])} | "
+            lines.append(f"| {family} | {label} | {quality_cells(row)} | "
                          + (f"{area:.2f}x |" if math.isfinite(area) else "- |"))
     return lines
 
@@ -122,7 +123,21 @@ def guidance_ms(bench, planner):
     on an idle machine."""
     values = sorted(1e3 * rows[planner]["guidance_s"] for rows in bench["families"].values()
                     if planner in rows)
+    if not values:
+        return None
     return values[len(values) // 2], values[0], values[-1]
+
+
+def reference_verdict(reached_ok, seconds):
+    """The independent-reference target's verdict from runs of `seconds`: reaching it sooner
+    meets it, missing it later misses it, and the other two cases say what was not run."""
+    target = TARGET["reference_seconds"]
+    if reached_ok:
+        return "met" if seconds <= target else \
+            f"not shown (the runs had {seconds:g} s, more than the target's {target} s)"
+    if seconds >= target:
+        return "**not met**"
+    return f"**not met** in {seconds:g} s (the target's {target} s was not run)"
 
 
 def wins(bench, baseline, bound):
@@ -232,7 +247,7 @@ def section(learned, model, images):
     if cgan.get("families"):
         fam = cgan["families"]
         worst = min(fam, key=lambda f: fam[f]["connectivity"])
-        broken = [seen, unseen]
+        se2_ms = guidance_ms(bench, "corridor-se2-rrtstar")
         lines += [
             "",
             "Where the region breaks, by family (both test splits; the heading-aware corridor "
@@ -244,17 +259,16 @@ def section(learned, model, images):
             + f"The car's RRT inside it reaches the goal "
             f"on {pct(seen['connectivity'])} and {pct(unseen['connectivity'])} of the maps, "
             f"worst on {worst} ({pct(fam[worst]['connectivity'])}), and only "
-            f"{pct(min(b['maps_with_90pct_of_optimum_inside'] for b in broken))}-"
-            f"{pct(max(b['maps_with_90pct_of_optimum_inside'] for b in broken))} of the maps "
+            f"{pct(min(b['maps_with_90pct_of_optimum_inside'] for b in (seen, unseen)))}-"
+            f"{pct(max(b['maps_with_90pct_of_optimum_inside'] for b in (seen, unseen)))} of the maps "
             f"have >= 90% of the reference path inside it."
             + ("" if connected else " Where it breaks, the guided share of the samples lands "
                "off the car's way and only the uniform rest can find it.")
             + (" The heading-aware corridor reaches the goal on "
                f"{pct(se2['splits']['test_seen']['connectivity'])} and "
                f"{pct(se2['splits']['test_unseen']['connectivity'])} of its maps, but its two "
-               f"lattice searches take {guidance_ms(bench, 'corridor-se2-rrtstar')[0] / 1e3:.1f} s "
-               f"a map in the planning benchmark against the model's {inference_ms:.0f} ms."
-               if se2 and "corridor-se2-rrtstar" in bench["families"][families[0]] else ""),
+               f"lattice searches take {se2_ms[0] / 1e3:.1f} s a map in the planning benchmark "
+               f"against the model's {inference_ms:.0f} ms." if se2 and se2_ms else ""),
         ]
     lines += [
         "",
@@ -309,12 +323,8 @@ def section(learned, model, images):
             f"best run / reference median {ratios[len(ratios) // 2]:.3f}, range "
             f"{ratios[0]:.3f}-{ratios[-1]:.3f}. Target: within 5% on >= "
             f"{pct(TARGET['reference_reached'])} of problems in {TARGET['reference_seconds']} s: "
-            + ("met (in the shorter budget)" if reached >= TARGET["reference_reached"] * len(ratios)
-               and bench["time_limit_s"] <= TARGET["reference_seconds"] else
-               f"**not met** in {bench['time_limit_s']:g} s"
-               + (f" (the target's {TARGET['reference_seconds']} s was not run)"
-                  if bench["time_limit_s"] < TARGET["reference_seconds"] else ""))
-            + ".")
+            + reference_verdict(reached >= TARGET["reference_reached"] * len(ratios),
+                                bench["time_limit_s"]) + ".")
     plans = sorted(learned.glob("plan_*.json"))
     if plans:
         lines += ["", "### The car model's plans", ""]

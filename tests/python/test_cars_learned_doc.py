@@ -128,3 +128,11 @@ def test_a_region_that_breaks_is_said_to_lose(tmp_path):
     assert "60.0% and 88.0%, **not met**" in text
     assert "Why the learned region loses: it breaks. The car's RRT inside it reaches the goal on " \
            "60.0% and 88.0% of the maps, worst on maze (75.0%)" in text
+
+
+def test_the_reference_verdict_says_what_the_budget_shows():
+    verdict = cars_learned_doc.reference_verdict
+    assert verdict(True, 3) == "met"  # reached sooner than the target's 10 s
+    assert verdict(True, 20).startswith("not shown (the runs had 20 s")
+    assert verdict(False, 20) == "**not met**"  # missed with more time than the target's
+    assert verdict(False, 3) == "**not met** in 3 s (the target's 10 s was not run)"
