@@ -64,11 +64,12 @@ class CarPlanners : public ::testing::TestWithParam<Case> {
  protected:
   PlanResult run(const core::OccupancyGrid& map, const Pose2& start, const Pose2& goal,
                  std::uint64_t seed, std::size_t budget, CarPlanner** out = nullptr,
-                 double goal_yaw_tolerance = 0.0) {
+                 double goal_yaw_tolerance = 0.0,
+                 std::shared_ptr<const ClearanceField> clearance = nullptr) {
     PlannerConfig config;
     config.connection = GetParam().connection;
     config.goal_yaw_tolerance = goal_yaw_tolerance;
-    planner_ = std::make_unique<CarPlanner>(map, car(GetParam().kind), config);
+    planner_ = std::make_unique<CarPlanner>(map, car(GetParam().kind), config, clearance);
     const auto sampler = sampler_for(map, GetParam().informed);
     UniformHeading headings;
     core::Rng rng(seed);
@@ -145,22 +146,17 @@ TEST_P(CarPlanners, ASharedClearanceFieldGivesTheSameRun) {
   const Pose2 start{10, 50, 0};
   const Pose2 goal{70, 10, kPi};
   const PlanResult own = run(map, start, goal, 8, 3000);
-  PlannerConfig config;
-  config.connection = GetParam().connection;
   const auto field = std::make_shared<const ClearanceField>(map);
   for (int i = 0; i < 2; ++i) {
-    CarPlanner shared(map, car(GetParam().kind), config, field);
-    const auto sampler = sampler_for(map, GetParam().informed);
-    UniformHeading headings;
-    core::Rng rng(8);
-    const PlanResult r = shared.solve(start, goal, *sampler, headings, rng, iterations(3000));
+    CarPlanner* shared = nullptr;
+    const PlanResult r = run(map, start, goal, 8, 3000, &shared, 0.0, field);
     EXPECT_EQ(r.status, own.status);
     EXPECT_EQ(r.nodes, own.nodes);
     EXPECT_EQ(r.length, own.length);
-    EXPECT_EQ(&shared.checker().clearance(), field.get());
+    EXPECT_EQ(&shared->checker().clearance(), field.get());
   }
   const core::OccupancyGrid copy = two_walls_map();
-  EXPECT_THROW(CarPlanner(copy, car(GetParam().kind), config, field), core::Error);
+  EXPECT_THROW(run(copy, start, goal, 8, 3000, nullptr, 0.0, field), core::Error);
 }
 
 TEST_P(CarPlanners, AnUnreachableGoalEndsByItsBudget) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -40,13 +41,14 @@ class Dataset : public ::testing::Test {
  protected:
   std::string dir(const std::string& name) const { return scratch_.path(name); }
   RunReport run(const std::string& name, int threads, int shard = 0, int shards = 1,
-                std::function<bool()> stop = {}) const {
+                std::function<bool()> stop = {}, std::vector<Split> splits = {}) const {
     RunOptions o;
     o.out = dir(name);
     o.threads = threads;
     o.shard_index = shard;
     o.shard_count = shards;
     o.should_stop = std::move(stop);
+    o.splits = std::move(splits);
     return run_datagen(small_config(), o);
   }
   // Every file of a dataset directory (but the shard manifests) with its bytes.
@@ -145,11 +147,7 @@ TEST_F(Dataset, ShardsMergeToTheSingleRun) {
 }
 
 TEST_F(Dataset, SomeSplitsFirstThenTheRestMakeTheSameDataset) {
-  RunOptions o;
-  o.out = dir("eval_only");
-  o.threads = 2;
-  o.splits = {Split::kVal, Split::kTestUnseen};
-  const RunReport r = run_datagen(small_config(), o);
+  const RunReport r = run("eval_only", 2, 0, 1, {}, {Split::kVal, Split::kTestUnseen});
   EXPECT_TRUE(r.complete);
   EXPECT_EQ(r.total, 4u);
   EXPECT_EQ(r.written, 4u);
