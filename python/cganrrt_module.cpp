@@ -166,18 +166,24 @@ struct PlanOutput {
 };
 
 // The guidance keywords of plan and predict, onto the request.
+// The enum value `value` names, or the command line's message for key `key`.
+template <class E>
+E enum_arg(const std::string& key, const std::string& value) {
+  const auto parsed = core::parse_enum<E>(value);
+  if (!parsed) {
+    throw core::InputError(key + ": expected one of " + core::enum_choices<E>() + ", got '" +
+                           value + "'");
+  }
+  return *parsed;
+}
+
 void set_guidance(guided::GuidanceOptions& g, std::optional<std::string> model, int samples,
                   bool deterministic, const std::string& reduction, std::optional<double> threshold,
                   int region_grow, bool region_connect) {
   if (model) g.model = *model;
   g.samples = samples;
   g.deterministic = deterministic;
-  const auto reduction_kind = core::parse_enum<guided::Reduction>(reduction);
-  if (!reduction_kind) {
-    throw core::InputError("reduction: expected one of " + core::enum_choices<guided::Reduction>() +
-                           ", got '" + reduction + "'");
-  }
-  g.reduction = *reduction_kind;
+  g.reduction = enum_arg<guided::Reduction>("reduction", reduction);
   g.region_threshold = threshold;
   g.region_grow = region_grow;
   g.region_connect = region_connect;
@@ -186,12 +192,7 @@ void set_guidance(guided::GuidanceOptions& g, std::optional<std::string> model, 
 // The robot of a request from Python's arguments (checked with the request).
 void set_vehicle(planner::Vehicle& v, const std::string& vehicle, double turning_radius,
                  double robot_radius) {
-  const auto vehicle_kind = core::parse_enum<planner::VehicleKind>(vehicle);
-  if (!vehicle_kind) {
-    throw core::InputError("vehicle: expected one of " +
-                           core::enum_choices<planner::VehicleKind>() + ", got '" + vehicle + "'");
-  }
-  v.kind = *vehicle_kind;
+  v.kind = enum_arg<planner::VehicleKind>("vehicle", vehicle);
   v.turning_radius = turning_radius;
   v.robot_radius = robot_radius;
 }
@@ -203,8 +204,8 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
                 double guidance_share, double goal_bias, double optimum_time_limit, int samples,
                 bool deterministic, std::optional<double> threshold, int region_grow,
                 bool region_connect, const std::string& vehicle, double turning_radius,
-                double robot_radius, bool reference, double goal_radius,
-                double goal_yaw_tolerance) {
+                double robot_radius, bool reference, double goal_radius, double goal_yaw_tolerance,
+                const std::string& region_headings) {
   guided::PlanRequest request;
   request.planner = guided::parse_planner_kind(planner_name);
   request.reference = reference;
@@ -218,6 +219,7 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   request.goal_bias = goal_bias;
   request.optimum_time_limit = optimum_time_limit;
   request.guidance.share = guidance_share;
+  request.guidance.headings = enum_arg<guided::RegionHeadings>("region_headings", region_headings);
   set_guidance(request.guidance, std::move(model), samples, deterministic, "any", threshold,
                region_grow, region_connect);
   request.start = to_numbers(start, "start");
@@ -361,13 +363,7 @@ py::object calibrate(const std::string& model, const std::string& data,
   request.split = split;
   request.limit = limit;
   if (thresholds) request.thresholds = *thresholds;
-  const auto rule_kind = core::parse_enum<evaluation::CalibrationRule>(rule);
-  if (!rule_kind) {
-    throw core::InputError("rule: expected one of " +
-                           core::enum_choices<evaluation::CalibrationRule>() + ", got '" + rule +
-                           "'");
-  }
-  request.rule = *rule_kind;
+  request.rule = enum_arg<evaluation::CalibrationRule>("rule", rule);
   request.max_area_ratio = max_area_ratio;
   request.seed = seed;
   request.samples = samples;
@@ -500,6 +496,7 @@ PYBIND11_MODULE(cganrrt, m) {
         "robot_radius"_a = planner::Vehicle{}.robot_radius, "reference"_a = false,
         "goal_radius"_a = planner::PlannerConfig{}.goal_radius,
         "goal_yaw_tolerance"_a = planner::PlannerConfig{}.goal_yaw_tolerance,
+        "region_headings"_a = "flow",
         "Plan on a map (an array or a file) through the library's plan request, with the command "
         "line's ranges and messages. planner: one of PLANNERS ('exact' returns the exact "
         "optimum); stop_within: stop within "
@@ -507,7 +504,9 @@ PYBIND11_MODULE(cganrrt, m) {
         "the bundled model or $CGANRRT_MODEL); guidance: a float (H, W) sampling weight of your "
         "own for rrt, rrtstar or informed-rrtstar, drawn from with probability guidance_share; "
         "reference: a car also gets the car "
-        "lattice's estimate of the optimum as the JSON's reference_cost.");
+        "lattice's estimate of the optimum as the JSON's reference_cost; region_headings: a "
+        "car's headings in a region without its own, 'flow' (the region's way to the goal) or "
+        "'uniform'.");
   m.def("predict", &predict, "map"_a, "start"_a, "goal"_a, py::kw_only(), "model"_a = py::none(),
         "samples"_a = 1, "seed"_a = 1, "deterministic"_a = false, "reduction"_a = "any",
         "threshold"_a = py::none(), "region_grow"_a = guided::kValidatedGrowPx,

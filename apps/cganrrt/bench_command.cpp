@@ -167,6 +167,7 @@ int run_bench(const BenchOptions& o) {
     const guided::GuidanceKind guidance = guided::guidance_of(v.kind);
     guided::GuidedConfig c = guided::guided_config(v.kind, o.guidance_share);
     c.shaping = region_shaping(guidance, o.model);
+    c.headings = o.model.headings;
     c.inference = v.mode;
     guided::RegionSource* source = guidance == guided::GuidanceKind::kCgan       ? cgan.get()
                                    : guidance == guided::GuidanceKind::kCorridor ? corridor.get()

@@ -101,6 +101,9 @@ void setup_calibrate_command(CLI::App& app) {
   cmd->add_option("--seed", r.seed, "Seed of the RRT runs and the dropout noise")
       ->capture_default_str();
   add_sample_options(*cmd, r.samples, r.mirrored);
+  cli::add_enum_option(*cmd, "--region-headings", r.headings,
+                       "A car's headings in the connectivity test: flow (the region's way to "
+                       "the goal, as plan draws them) or uniform");
   cmd->callback([o] {
     const int rc = run_calibrate(*o);
     if (rc != 0) throw CLI::RuntimeError(rc);

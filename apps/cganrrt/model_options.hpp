@@ -60,6 +60,10 @@ inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
          "on: when the region does not join start and goal, add the cheapest bridge "
          "through free space (default: on)")
       ->check(CLI::IsMember({"on", "off"}));
+  cli::add_enum_option(cmd, "--region-headings", o.headings,
+                       "A car in a region without headings of its own (all but corridor-se2's): "
+                       "flow (the guidance share of its samples head the region's way to the "
+                       "goal, jittered) or uniform");
   cmd.add_option("--corridor-slack", o.corridor_slack,
                  "corridor planners: the region holds the pixels with d_start + d_goal <= (1 + "
                  "slack) x the shortest")

@@ -47,6 +47,7 @@ CalibrateReport calibrate(const CalibrateRequest& request) {
   };
   ScoringOptions scoring;
   scoring.seed = request.seed;
+  scoring.headings = request.headings;
   scoring.progress = request.progress;
   std::vector<Scores> scores =
       score_region_variants(entries, sweep, request.thresholds.size(),
@@ -107,6 +108,7 @@ std::string CalibrateReport::to_json() const {
   j["max_area_ratio"] = request.max_area_ratio;
   j["samples"] = request.samples;
   j["mirrored_samples"] = request.mirrored;
+  j["region_headings"] = std::string(core::enum_name(request.headings));
   for (const CalibrationCandidate& c : candidates) {
     nlohmann::json row = c.all().json();
     row["threshold"] = c.threshold;

@@ -37,6 +37,8 @@ EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::Datas
   scoring.rrt_iterations = request.rrt_iterations;
   scoring.seed = request.seed;
   scoring.grid_per_family = request.grid_per_family;
+  scoring.headings = request.options.headings;
+  scoring.heading_share = request.options.share;
   scoring.progress = request.progress;
   EvalReport report;
   report.request = request;
@@ -54,6 +56,7 @@ std::string EvalReport::to_json() const {
   j["scale"] = request.scale;
   j["source"] = source;
   j["rrt_iterations"] = request.rrt_iterations;
+  j["region_headings"] = std::string(core::enum_name(g.headings));
   // What optimal_path_share measures the share of, and which robot the connectivity test drives.
   j["reference_path"] = scores.cars ? "the car lattice's best paths (heading-aware corridor at "
                                       "slack 0)"

@@ -79,15 +79,21 @@ double cells_inside(const std::vector<core::Pixel>& cells, const core::Occupancy
 
 // The connectivity test: RRT inside the region alone; `region` is r's region_map. A car's region
 // is where its reference point may go, so the car's footprint may stay within the region grown
-// by the footprint's radius (rounded up, plus a pixel for the cells it grazes).
+// by the footprint's radius (rounded up, plus a pixel for the cells it grazes); its headings are
+// the region's (guided::region_headings through that grown region).
 bool connects(const core::OccupancyGrid& map, const guided::Region& r,
               const core::OccupancyGrid& region, const planner::Problem& problem,
-              const planner::Vehicle& vehicle, std::size_t iterations, std::uint64_t seed) {
-  if (!vehicle.is_car()) return guided::connects_in_region(region, problem, iterations, seed);
+              const planner::Vehicle& vehicle, const ScoringOptions& o, std::uint64_t seed) {
+  if (!vehicle.is_car()) {
+    return guided::connects_in_region(region, problem, o.rrt_iterations, seed);
+  }
   core::Grid<float> swept = r.weight;
   gan::grow_region(swept, map, static_cast<int>(std::ceil(vehicle.robot_radius)) + 1);
-  return guided::connects_in_region(guided::region_map(map, swept, problem, r.disc_radius), problem,
-                                    iterations, seed, vehicle);
+  const core::OccupancyGrid swept_region = guided::region_map(map, swept, problem, r.disc_radius);
+  const std::unique_ptr<planner::HeadingSampler> headings =
+      guided::region_headings(r, swept_region, problem, o.headings, o.heading_share);
+  return guided::connects_in_region(swept_region, problem, o.rrt_iterations, seed, vehicle,
+                                    headings.get());
 }
 
 }  // namespace
@@ -174,7 +180,7 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
       guided::shape_region(r, map, p.problem, shaping);
       const core::OccupancyGrid region =
           guided::region_map(map, r.weight, p.problem, r.disc_radius);
-      m.connected = connects(map, r, region, p.problem, vehicle, o.rrt_iterations, rrt_seed);
+      m.connected = connects(map, r, region, p.problem, vehicle, o, rrt_seed);
       m.connected_bridged = m.connected;
       if (!m.connected) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -183,7 +189,7 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         m.connected_bridged =
             connects(map, r, guided::region_map(map, r.weight, p.problem, r.disc_radius), p.problem,
-                     vehicle, o.rrt_iterations, rrt_seed);
+                     vehicle, o, rrt_seed);
       }
       m.optimum_inside = vehicle.is_car() ? cells_inside(reference, region)
                          : optimum.exists ? share_inside(optimum.path, region)

@@ -136,19 +136,11 @@ const planner::CarPlanner& GuidedPlanner::last_car_planner() const {
 
 planner::PlanResult GuidedPlanner::solve(const planner::Problem& problem, planner::Sampler& sampler,
                                          core::Rng& rng, const planner::Termination& stop,
-                                         const Region* region) {
+                                         planner::HeadingSampler* headings) {
   if (!config_.vehicle.is_car()) return tree_planner_->solve(problem, sampler, rng, stop);
   planner::UniformHeading uniform;
-  std::unique_ptr<planner::HistogramHeading> histogram;
-  if (region != nullptr && region->heading_bins > 0) {
-    histogram = std::make_unique<planner::HistogramHeading>(
-        region->weight.width(), region->weight.height(), region->heading_bins,
-        region->heading_weight, config_.sampling.heatmap_share);
-  }
-  planner::HeadingSampler& headings =
-      histogram ? static_cast<planner::HeadingSampler&>(*histogram) : uniform;
   return car_planner_->solve(planner::start_pose(problem), planner::goal_pose(problem), sampler,
-                             headings, rng, stop);
+                             headings != nullptr ? *headings : uniform, rng, stop);
 }
 
 GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Problem& problem,
@@ -171,15 +163,23 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   };
   planner::Guidance guidance = config_.sampling;
   if (source_ == nullptr || config_.inference == InferenceMode::kBefore) {
+    std::unique_ptr<planner::HeadingSampler> headings;
     if (source_ != nullptr && make_region()) {
       guidance.heatmap = &run.region->weight;
       run.guided_from_iteration = 1;
+      if (config_.vehicle.is_car()) {  // the region's headings are part of its time
+        const auto t0 = std::chrono::steady_clock::now();
+        Region& r = *run.region;
+        headings = region_headings(r, region_map(map, r.weight, problem, r.disc_radius), problem,
+                                   config_.headings, config_.sampling.heatmap_share);
+        r.guidance_s += detail::seconds_since(t0);
+      }
     }
     const double region_s = run.region ? run.region->guidance_s : 0.0;
     const auto sampler = planner::make_sampler(map, guidance);
-    run.result = solve(problem, *sampler, rng,
-                       stop | planner::seconds(std::max(1e-3, time_limit - region_s)),
-                       guidance.heatmap != nullptr ? &*run.region : nullptr);
+    run.result =
+        solve(problem, *sampler, rng,
+              stop | planner::seconds(std::max(1e-3, time_limit - region_s)), headings.get());
     add_guidance_time(run.result, region_s);
     return run;
   }

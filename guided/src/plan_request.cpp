@@ -271,6 +271,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   config.sampling.whole_box = request.uniform == UniformKind::kBox;
   config.shaping = region_shaping(guidance_kind, request.guidance);
   config.inference = request.guidance.inference;
+  config.headings = request.guidance.headings;
   config.vehicle = vehicle;
   GuidedPlanner guided_planner(config, source);  // warms up a worker for overlapped inference
   guided_planner.share_clearance(clearance);

@@ -121,9 +121,24 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
   return added;
 }
 
+std::unique_ptr<planner::HeadingSampler> region_headings(const Region& region,
+                                                         const core::OccupancyGrid& region_map,
+                                                         const planner::Problem& problem,
+                                                         RegionHeadings headings, double share) {
+  if (region.heading_bins > 0) {
+    return std::make_unique<planner::HistogramHeading>(region.weight.width(),
+                                                       region.weight.height(), region.heading_bins,
+                                                       region.heading_weight, share);
+  }
+  if (headings == RegionHeadings::kUniform) return std::make_unique<planner::UniformHeading>();
+  planner::FlowHeadingOptions flow;
+  flow.share = share;
+  return std::make_unique<planner::FlowHeading>(region_map, problem.goal, flow);
+}
+
 bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,
-                        std::size_t iterations, std::uint64_t seed,
-                        const planner::Vehicle& vehicle) {
+                        std::size_t iterations, std::uint64_t seed, const planner::Vehicle& vehicle,
+                        planner::HeadingSampler* headings) {
   planner::PlannerConfig config;
   config.connection = planner::Connection::kRrt;
   planner::UniformSampler uniform(region);
@@ -131,9 +146,9 @@ bool connects_in_region(const core::OccupancyGrid& region, const planner::Proble
   const planner::Termination stop = planner::first_solution() | planner::iterations(iterations);
   if (vehicle.is_car()) {
     planner::CarPlanner car(region, vehicle, config);
-    planner::UniformHeading headings;
-    return car.solve(planner::start_pose(problem), planner::goal_pose(problem), uniform, headings,
-                     rng, stop)
+    planner::UniformHeading any;
+    return car.solve(planner::start_pose(problem), planner::goal_pose(problem), uniform,
+                     headings != nullptr ? *headings : any, rng, stop)
                .status == planner::PlanStatus::kSolved;
   }
   planner::TreePlanner rrt(region, config);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <utility>
 
+#include "cganrrt/core/distances.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/planner/loop_state.hpp"
 
@@ -13,6 +14,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr float kInfF = std::numeric_limits<float>::infinity();
 
 }  // namespace
 
@@ -43,6 +45,48 @@ double HistogramHeading::sample(core::Point2 at, const SampleContext& ctx, core:
   while (k < bins_ - 1 && pick >= w[k]) pick -= w[k++];
   const double bin = 2 * kPi / bins_;
   return wrap_angle((k + rng.uniform() - 0.5) * bin);
+}
+
+FlowHeading::FlowHeading(const core::OccupancyGrid& region, core::Point2 goal,
+                         FlowHeadingOptions options)
+    : width_(region.width()), height_(region.height()), options_(options) {
+  CGANRRT_CHECK(options.share >= 0 && options.share <= 1,
+                "FlowHeading: share must be in [0, 1], got " << options.share);
+  CGANRRT_CHECK(options.jitter >= 0 && options.jitter <= kPi,
+                "FlowHeading: jitter must be in [0, pi], got " << options.jitter);
+  distance_ = core::grid_distances(region, static_cast<int>(std::floor(goal.x)),
+                                   static_cast<int>(std::floor(goal.y)));
+}
+
+std::optional<double> FlowHeading::way(int x, int y) const {
+  const auto distance = [this](int px, int py) {
+    if (px < 0 || py < 0 || px >= width_ || py >= height_) return kInfF;
+    return distance_[static_cast<std::size_t>(py) * width_ + px];
+  };
+  const float here = distance(x, y);
+  if (!std::isfinite(here)) return std::nullopt;
+  // One component of the distance's gradient: central where both neighbours reach the goal,
+  // one-sided where one does, 0 where neither does (a corridor one pixel wide).
+  const auto slope = [here](float before, float after) -> double {
+    const bool b = std::isfinite(before);
+    const bool a = std::isfinite(after);
+    if (b && a) return 0.5 * (static_cast<double>(after) - before);
+    if (a) return static_cast<double>(after) - here;
+    if (b) return static_cast<double>(here) - before;
+    return 0.0;
+  };
+  const double gx = slope(distance(x - 1, y), distance(x + 1, y));
+  const double gy = slope(distance(x, y - 1), distance(x, y + 1));
+  if (gx == 0 && gy == 0) return std::nullopt;  // the goal's pixel
+  return std::atan2(-gy, -gx);
+}
+
+double FlowHeading::sample(core::Point2 at, const SampleContext& ctx, core::Rng& rng) {
+  if (rng.uniform() >= options_.share) return uniform_.sample(at, ctx, rng);
+  const std::optional<double> w =
+      way(static_cast<int>(std::floor(at.x)), static_cast<int>(std::floor(at.y)));
+  if (!w) return uniform_.sample(at, ctx, rng);
+  return wrap_angle(*w + (2 * rng.uniform() - 1) * options_.jitter);
 }
 
 CarPlanner::CarPlanner(const core::OccupancyGrid& map, const Vehicle& vehicle,

@@ -239,6 +239,13 @@ cganrrt_cli_test(car_corridor_se2_point_robot 1 "the heading-aware corridor need
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner corridor-se2-rrtstar)
 cganrrt_cli_test(car_corridor_se2 0 "corridor-se2-rrtstar: solved"
   plan ${CAR} --vehicle reeds-shepp --turning-radius 6 --robot-radius 1 --planner corridor-se2-rrtstar --iterations 3000)
+# The 2-D corridor guides a car's headings along its way to the goal, or leaves them uniform.
+foreach(headings flow uniform)
+  cganrrt_cli_test(car_corridor_headings_${headings} 0 "corridor-rrtstar: solved"
+    plan ${CAR} --vehicle dubins --turning-radius 6 --robot-radius 1 --planner corridor-rrtstar --region-headings ${headings} --iterations 3000)
+endforeach()
+cganrrt_cli_test(car_region_headings_typo 2 "--region-headings: .*sideways"
+  plan ${CAR} --vehicle dubins --planner corridor-rrtstar --region-headings sideways)
 # A dead end narrower than the turning circle: a Reeds-Shepp car backs out, a Dubins car cannot,
 # and its timeout says what a point robot could do.
 cganrrt_cli_test(car_dead_end_reeds_shepp 0 "solved"

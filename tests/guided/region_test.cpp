@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <memory>
+#include <vector>
 
 #include "cganrrt/core/distances.hpp"
 #include "cganrrt/guided/corridor.hpp"
@@ -54,6 +57,74 @@ TEST(ConnectsInRegion, ACarDrivesItsOwnMotionInsideTheRegion) {
   EXPECT_TRUE(connects_in_region(region, problem, 8000, 2, car));
   car.kind = planner::VehicleKind::kDubins;
   EXPECT_FALSE(connects_in_region(region, problem, 5000, 2, car));
+}
+
+// 120 x 80: a corridor 12 px wide that runs right along the top, down the right side and back
+// left along the bottom, as a region a car follows.
+core::OccupancyGrid u_turn_region() {
+  core::OccupancyGrid map(120, 80);
+  map.fill_rect(0, 0, 120, 80, true);
+  map.fill_rect(5, 8, 110, 20, false);
+  map.fill_rect(98, 8, 110, 60, false);
+  map.fill_rect(5, 48, 110, 60, false);
+  map.update_clearance();
+  return map;
+}
+const planner::Problem kUTurn{{12, 14}, {12, 54}, 0, M_PI};  // in along the top, out the bottom
+
+// Iterations a Reeds-Shepp car's RRT (turning radius 8 px) takes to join start and goal inside
+// `region`, half its headings from the region as `headings` says; the budget when it does not.
+std::size_t iterations_to_join(const core::OccupancyGrid& region, RegionHeadings headings,
+                               std::uint64_t seed) {
+  planner::Vehicle car;
+  car.kind = planner::VehicleKind::kReedsShepp;
+  car.turning_radius = 8;
+  car.robot_radius = 1;
+  const std::unique_ptr<planner::HeadingSampler> sampler =
+      region_headings(Region{}, region, kUTurn, headings, 0.5);
+  planner::PlannerConfig config;
+  config.connection = planner::Connection::kRrt;
+  planner::CarPlanner rrt(region, car, config);
+  planner::UniformSampler uniform(region);
+  core::Rng rng(seed);
+  return rrt
+      .solve(planner::start_pose(kUTurn), planner::goal_pose(kUTurn), uniform, *sampler, rng,
+             planner::first_solution() | planner::iterations(20000))
+      .iterations;
+}
+
+TEST(ConnectsInRegion, TheRegionsWayToTheGoalGuidesACarsHeadings) {
+  const core::OccupancyGrid region = u_turn_region();
+  std::vector<std::size_t> flow;
+  std::vector<std::size_t> uniform;
+  for (std::uint64_t seed = 1; seed <= 25; ++seed) {
+    flow.push_back(iterations_to_join(region, RegionHeadings::kFlow, seed));
+    uniform.push_back(iterations_to_join(region, RegionHeadings::kUniform, seed));
+  }
+  std::sort(flow.begin(), flow.end());
+  std::sort(uniform.begin(), uniform.end());
+  // The medians: headings along the way join the two ends in fewer iterations.
+  EXPECT_LT(static_cast<double>(flow[12]), 0.9 * static_cast<double>(uniform[12]))
+      << flow[12] << " against " << uniform[12];
+}
+
+TEST(RegionHeadings, AHistogramOfItsOwnComesFirstThenTheFlowOrUniform) {
+  const core::OccupancyGrid region = u_turn_region();
+  Region with_histogram;
+  with_histogram.weight = core::Grid<float>(region.width(), region.height(), 1.0f);
+  with_histogram.heading_bins = 4;
+  with_histogram.heading_weight.assign(region.width() * region.height() * 4, 1.0f);
+  const auto is = [&](const Region& r, RegionHeadings h, const auto* type) {
+    const auto sampler = region_headings(r, region, kUTurn, h, 0.5);
+    return dynamic_cast<decltype(type)>(sampler.get()) != nullptr;
+  };
+  const auto* histogram = static_cast<const planner::HistogramHeading*>(nullptr);
+  const auto* flow = static_cast<const planner::FlowHeading*>(nullptr);
+  const auto* uniform = static_cast<const planner::UniformHeading*>(nullptr);
+  EXPECT_TRUE(is(with_histogram, RegionHeadings::kFlow, histogram));
+  EXPECT_TRUE(is(with_histogram, RegionHeadings::kUniform, histogram));
+  EXPECT_TRUE(is(Region{}, RegionHeadings::kFlow, flow));
+  EXPECT_TRUE(is(Region{}, RegionHeadings::kUniform, uniform));
 }
 
 TEST(ConnectRegion, BridgesABrokenRegionThroughFreeSpaceOnly) {

@@ -37,6 +37,8 @@ struct CalibrateRequest {
   std::uint64_t seed = 1;       // of the RRT runs and the dropout noise
   int samples = 1;              // generator samples merged per map (guided::CganOptions)
   bool mirrored = false;
+  // A car's headings in the connectivity test (ScoringOptions::headings).
+  guided::RegionHeadings headings = guided::RegionHeadings::kFlow;
   std::function<void(std::size_t, std::size_t)> progress;
 
   // The fields a caller sets, with their limits (core::LimitChecker).
@@ -52,6 +54,7 @@ struct CalibrateRequest {
     a.visit("seed", seed);
     a.visit("samples", samples, core::between(1, 64));
     a.visit("mirrored", mirrored);
+    a.visit("region_headings", headings);
   }
 };
 

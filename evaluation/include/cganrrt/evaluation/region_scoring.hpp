@@ -52,6 +52,10 @@ struct ScoringOptions {
   std::size_t rrt_iterations = 20000;
   std::uint64_t seed = 1;   // of the RRT runs and of the dropout noise (per map)
   int grid_per_family = 0;  // rows of input | truth | prediction kept per family
+  // A car's headings in the connectivity test (guided::region_headings), `heading_share` of them
+  // from the region.
+  guided::RegionHeadings headings = guided::RegionHeadings::kFlow;
+  double heading_share = 0.5;
   // Called after each map with (maps done, maps in all), e.g. for a progress bar.
   std::function<void(std::size_t, std::size_t)> progress;
 };

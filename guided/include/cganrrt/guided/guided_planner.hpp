@@ -114,9 +114,11 @@ struct GuidedConfig {
   planner::Guidance sampling;
   RegionShaping shaping;
   InferenceMode inference = InferenceMode::kBefore;
-  // The robot: the point robot plans with planner::TreePlanner, a car with planner::CarPlanner
-  // (the region guides its (x, y); headings are drawn uniformly).
+  // The robot: the point robot plans with planner::TreePlanner, a car with planner::CarPlanner.
+  // The region guides a car's (x, y), and its headings as region_headings() says (inference
+  // before planning; overlapped runs draw them uniformly).
   planner::Vehicle vehicle;
+  RegionHeadings headings = RegionHeadings::kFlow;
 };
 
 // The shaping chosen on validation maps (docs/gan.md) for a kind of guidance: the generator's
@@ -172,9 +174,10 @@ class GuidedPlanner {
   RegionSource* source_;
   std::unique_ptr<InferenceThread> worker_;
   // Runs the planner of config_.vehicle on `sampler`.
-  // `region`: the region sampled from, whose heading histogram (if any) a car's headings follow.
+  // `headings`: where a car's headings come from (uniform when null).
   planner::PlanResult solve(const planner::Problem& problem, planner::Sampler& sampler,
-                            core::Rng& rng, const planner::Termination& stop, const Region* region);
+                            core::Rng& rng, const planner::Termination& stop,
+                            planner::HeadingSampler* headings);
   std::unique_ptr<planner::TreePlanner> tree_planner_;
   std::unique_ptr<planner::CarPlanner> car_planner_;
   std::shared_ptr<const planner::ClearanceField> clearance_;

@@ -47,6 +47,7 @@ struct GuidanceOptions {
   std::string file;            // a region of your own: an 8-bit grayscale PNG of the map's size
   double share = 0.5;          // share of samples drawn from the region
   InferenceMode inference = InferenceMode::kBefore;
+  RegionHeadings headings = RegionHeadings::kFlow;  // a car's, in a region without its own
 
   template <class A>
   void serialize(A& a) {
@@ -64,6 +65,7 @@ struct GuidanceOptions {
     a.visit("guidance", file);
     a.visit("guidance_share", share, core::between(0, 1));
     a.visit("inference", inference);
+    a.visit("region_headings", headings);
   }
 };
 

@@ -1,9 +1,13 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/image.hpp"
@@ -79,12 +83,29 @@ core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<
 std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid& map,
                            const planner::Problem& problem, double disc_radius);
 
+// Where a car's headings come from in a region without a heading histogram of its own: uniform,
+// or the region's way to the goal (planner::FlowHeading).
+enum class RegionHeadings { kUniform, kFlow };
+constexpr std::array<std::pair<RegionHeadings, std::string_view>, 2> enum_names(RegionHeadings) {
+  return {{{RegionHeadings::kUniform, "uniform"}, {RegionHeadings::kFlow, "flow"}}};
+}
+
+// The headings a car samples in `region` (its map `region_map`, as region_map() makes it), with
+// `share` of them from the region: its heading histogram when it has one (the heading-aware
+// corridor), else with kFlow the way to the goal through `region_map`; uniform otherwise.
+std::unique_ptr<planner::HeadingSampler> region_headings(const Region& region,
+                                                         const core::OccupancyGrid& region_map,
+                                                         const planner::Problem& problem,
+                                                         RegionHeadings headings, double share);
+
 // The paper's connectivity test: our RRT (step 6) restricted to `region` connects start and goal
 // within `iterations`.
-// For a car (`vehicle`), the car's own RRT (planner::CarPlanner) inside the region alone.
+// For a car (`vehicle`), the car's own RRT (planner::CarPlanner) inside the region alone, its
+// headings from `headings` (uniform when null).
 bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,
                         std::size_t iterations, std::uint64_t seed,
-                        const planner::Vehicle& vehicle = {});
+                        const planner::Vehicle& vehicle = {},
+                        planner::HeadingSampler* headings = nullptr);
 
 // Start and goal read back from an input image: the centroids of its red and blue discs.
 std::optional<planner::Problem> problem_from_image(const core::RgbImage& input);

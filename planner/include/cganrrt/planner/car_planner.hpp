@@ -4,6 +4,7 @@
 // edges, the curve length as the metric, and a disc footprint checked along every curve.
 #include <array>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -81,6 +82,36 @@ class HistogramHeading final : public HeadingSampler {
   int bins_;
   const std::vector<float>& weight_;
   double share_;
+  UniformHeading uniform_;
+};
+
+// How FlowHeading draws: with probability `share` the way to the goal at the sample's pixel,
+// turned by a uniform jitter of at most `jitter` radians; any heading otherwise. A Reeds-Shepp
+// car still reverses where its curve to the sample does.
+struct FlowHeadingOptions {
+  double share = 0.5;
+  double jitter = 0.5;  // radians, about 29 degrees
+};
+
+// Headings along a region's way to the goal, for a region that has no heading histogram of its
+// own (a generator's, the 2-D corridor's). The way at a pixel is down the gradient of the grid
+// distance to the goal through the region's free pixels (core::grid_distances; finite
+// differences): the direction a shortest path inside the region leaves the pixel in, to the
+// 22.5 degrees of an 8-connected grid. Where the pixel cannot reach the goal through the region,
+// or is the goal's own, any heading: like HistogramHeading, a bad region cannot make the planner
+// incomplete.
+class FlowHeading final : public HeadingSampler {
+ public:
+  FlowHeading(const core::OccupancyGrid& region, core::Point2 goal, FlowHeadingOptions options);
+  double sample(core::Point2 at, const SampleContext& ctx, core::Rng& rng) override;
+  // The way to the goal at pixel (x, y) in radians, or nullopt where there is none.
+  std::optional<double> way(int x, int y) const;
+
+ private:
+  int width_;
+  int height_;
+  std::vector<float> distance_;  // to the goal, +inf where unreachable
+  FlowHeadingOptions options_;
   UniformHeading uniform_;
 };
 
