@@ -8,18 +8,23 @@
 #    (experiments/train_local.sh continues its checkpoint);
 # 3. its threshold calibrated on the validation split (runs/car/calibrated.pt,
 #    results/car_learned/calibrate);
-# 4. the test splits scored for cars (cganrrt eval) with the calibrated model, the 2-D corridor
+# 4. a car's headings in regions without their own, compared on the validation split: the
+#    connectivity test and the planning benchmark (6 problems a family, 2 seeds, 3 s) with
+#    --region-headings flow and uniform (results/car_learned/val_headings_{flow,uniform}_*);
+#    the steps after it use the default, flow;
+# 5. the test splits scored for cars (cganrrt eval) with the calibrated model, the 2-D corridor
 #    and the heading-aware corridor (results/car_learned/eval_{cgan,corridor,corridor_se2}), on
 #    the first CAR_EVAL_LIMIT maps of each split (all unless set; the heading-aware corridor's
 #    searches take seconds a map, so it scores the first CAR_SE2_LIMIT, 50 unless set);
-# 5. Table I for cars on the test splits (cganrrt bench, 2 seeds, 3 s, no overlapped inference):
+# 6. Table I for cars on the test splits (cganrrt bench, 2 seeds, 3 s, no overlapped inference):
 #    each map's own car (results/car_learned/bench; CAR_PROBLEMS problems per family, 8 unless
 #    set), and every car at turning radius 25 px (results/car_learned/bench_r25; CAR_PROBLEMS_R25,
 #    6 unless set);
-# 6. the pictures of docs/RESULTS_cars.md's learned section: the car model's plan on a generated
+# 7. the pictures of docs/RESULTS_cars.md's learned section: the car model's plan on a generated
 #    map of a seen and of an unseen family (results/car_learned/plan_{walls,bugtraps}.png).
-# CAR_MODEL=PATH measures that model instead of training one (steps 4-6 only, on data/car's
-# validation and test splits, which it makes if missing).
+# CAR_MODEL=PATH measures that model instead of training one (steps 4-7 only, on data/car's
+# validation and test splits, which it makes if missing). Steps 4 and 6 time planners: keep the
+# machine otherwise idle while they run.
 # Pause it while timing anything: pkill -STOP -f 'cganrrt-bin' (-CONT goes on).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -54,6 +59,13 @@ else
   step calibrate "$bin" calibrate --model runs/car/gen.pt --data data/car --split val \
     --out "$model" --report "$out/calibrate"
 fi
+for headings in flow uniform; do
+  step "val_headings_${headings}_eval" "$bin" eval --data data/car --splits val --model "$model" \
+    --region-headings "$headings" --grid 0 --out "$out/val_headings_${headings}_eval"
+  step "val_headings_${headings}_bench" "$bin" bench --data data/car --splits val \
+    --model "$model" --no-overlap --region-headings "$headings" --problems 6 --seeds 2 \
+    --time-limit 3 --out "$out/val_headings_${headings}_bench"
+done
 limit=${CAR_EVAL_LIMIT:-0}
 step eval_cgan "$bin" eval --data data/car --model "$model" --limit "$limit" \
   --out "$out/eval_cgan"

@@ -181,6 +181,48 @@ def picture(learned, images, name):
     return f"images/{target.name}"
 
 
+HEADINGS = ["flow", "uniform"]  # --region-headings, the default first
+
+
+def headings_choice(learned):
+    """The validation comparison of a car's headings in a region without its own, from
+    LEARNED/val_headings_{flow,uniform}_{eval,bench}; no lines while any record is missing."""
+    paths = {h: (learned / f"val_headings_{h}_eval/eval.json",
+                 learned / f"val_headings_{h}_bench/bench.json") for h in HEADINGS}
+    if not all(e.exists() and b.exists() for e, b in paths.values()):
+        return []
+    evals = {h: load(e)["splits"]["val"] for h, (e, _) in paths.items()}
+    benches = {h: load(b) for h, (_, b) in paths.items()}
+    lines = ["### Headings, chosen on validation", "",
+             "A car in a region without a heading histogram of its own (the model's, the 2-D",
+             "corridor's) takes the guidance share of its headings down the region's way to the",
+             "goal (`--region-headings flow`, the default) or every heading uniformly (`uniform`).",
+             "Both on the validation split: the connectivity test (the car's RRT in the region",
+             "alone) and the planning benchmark below, on its first problems of each family.", "",
+             "- Connectivity for cars: " + ", ".join(
+                 f"{h} {pct(evals[h]['connectivity'])} ({evals[h]['maps']} maps)"
+                 for h in HEADINGS) + ".", "",
+             "| family | planner | headings | reached 5% | time to 5% (s) | time to 10% (s) | "
+             "initial length / reference |", "|---|---|---|---|---|---|---|"]
+    sooner = pairs = 0
+    for family in sorted(benches[HEADINGS[0]]["families"]):
+        for planner in ("cgan-rrtstar", "corridor-rrtstar"):
+            rows = {h: benches[h]["families"][family].get(planner) for h in HEADINGS}
+            if not all(rows.values()):
+                continue
+            for h in HEADINGS:
+                r = rows[h]
+                lines.append(f"| {family} | {planner} | {h} | {pct(r['reached_5pct'])} | "
+                             f"{secs(r['time_5pct_s'][1])} | {secs(r['time_10pct_s'][1])} | "
+                             f"{r['initial_over_optimum'][1]:.3f} |")
+            pairs += 1  # medians: inf where the median run never got there
+            sooner += rows["flow"]["time_10pct_s"][1] < rows["uniform"]["time_10pct_s"][1]
+    lines += ["", f"- With flow the median run gets within 10% sooner on {sooner} of {pairs} "
+              "family x planner pairs. Uniform RRT* and the heading-aware corridor (its own "
+              "histogram) do not depend on the choice.", ""]
+    return lines
+
+
 def section(learned, model, images):
     learned, model, images = Path(learned), Path(model), Path(images)
     evals = {name: load(learned / name / "eval.json") for name, _ in SOURCES
@@ -223,11 +265,15 @@ def section(learned, model, images):
         f"the median over families of their mean, range {inference_lo:.1f}-{inference_hi:.1f}; "
         f"target <= {TARGET['inference_ms']} ms: {met(inference_ms <= TARGET['inference_ms'])}).",
         "",
+    ] + headings_choice(learned) + [
         "### The region",
         "",
         "Connectivity for cars: the map's own car (its motion and radius) runs RRT inside the",
-        "region grown by its footprint. The reference path is the car lattice's best path (72",
-        "headings); \"inside\" is the share of its cells in the region.",
+        "region grown by its footprint, its headings "
+        + ("the region's (`--region-headings " + cgan["region_headings"] + "`; the "
+           "heading-aware corridor's from its own histogram)" if "region_headings" in cgan
+           else "uniform") + ". The reference path is the car",
+        "lattice's best path (72 headings); \"inside\" is the share of its cells in the region.",
         "",
     ] + region_table(evals) + [
         "",

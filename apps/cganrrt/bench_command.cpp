@@ -15,6 +15,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
@@ -245,6 +246,7 @@ int run_bench(const BenchOptions& o) {
   j["scale"] = o.scale;
   j["time_limit_s"] = o.time_limit;
   if (cars) {
+    j["region_headings"] = std::string(core::enum_name(o.model.headings));
     j["turning_radius"] =
         o.turning_radius > 0 ? nlohmann::json(o.turning_radius) : nlohmann::json("each map's own");
   }

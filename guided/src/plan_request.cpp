@@ -218,7 +218,12 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   if (kind != PlannerKind::kExact) {
     need += nodes * core::bytes_per::kTreeNode * (vehicle.is_car() ? 3 : 1);
   }
-  if (guided) need += pixels * core::bytes_per::kHeatmapPixel;
+  if (guided) {
+    need += pixels * (core::bytes_per::kHeatmapPixel +
+                      (vehicle.is_car() && request.guidance.headings == RegionHeadings::kFlow
+                           ? core::bytes_per::kFlowHeadingPixel
+                           : 0));
+  }
   core::check_memory(
       need,
       std::to_string(pixels) + " map pixels and up to " + std::to_string(nodes) + " tree nodes",

@@ -58,10 +58,10 @@ TEST(FlowHeading, PointsAlongTheRegionTowardTheGoal) {
   }
   EXPECT_EQ(checked, 30 * 10 + 24 * 10);
   EXPECT_NEAR(*flow.way(45, 30), kPi / 2, kFloat);  // the goal's own column: straight down
-  EXPECT_FALSE(flow.way(45, 55));                 // the goal's pixel has no way
-  EXPECT_FALSE(flow.way(20, 30));                 // an obstacle
-  EXPECT_FALSE(flow.way(7, 42));                  // free, but it cannot reach the goal
-  EXPECT_FALSE(flow.way(-1, 15));                 // off the map
+  EXPECT_FALSE(flow.way(45, 55));                   // the goal's pixel has no way
+  EXPECT_FALSE(flow.way(20, 30));                   // an obstacle
+  EXPECT_FALSE(flow.way(7, 42));                    // free, but it cannot reach the goal
+  EXPECT_FALSE(flow.way(-1, 15));                   // off the map
 }
 
 // Share of 2,000 draws at `at` within `tolerance` of `heading`.

@@ -136,3 +136,38 @@ def test_the_reference_verdict_says_what_the_budget_shows():
     assert verdict(True, 20).startswith("not shown (the runs had 20 s")
     assert verdict(False, 20) == "**not met**"  # missed with more time than the target's
     assert verdict(False, 3) == "**not met** in 3 s (the target's 10 s was not run)"
+
+
+def headings_records(learned, flow_10, uniform_10):
+    """The validation comparison's records: maze's median times to 10% for cgan-rrtstar under
+    flow and uniform headings (None for never); corridor-rrtstar the same under both."""
+    for h, (connectivity, t) in {"flow": (0.625, flow_10), "uniform": (0.615, uniform_10)}.items():
+        write(learned / f"val_headings_{h}_eval/eval.json",
+              {"splits": {"val": split(connectivity, 0.8, 14.0)}, "region_headings": h})
+        row = {"reached_5pct": 0.5, "time_5pct_s": [0.2, None, None],
+               "initial_over_optimum": [1.2, 1.3, 1.4]}
+        write(learned / f"val_headings_{h}_bench/bench.json",
+              {"families": {"maze": {"cgan-rrtstar": dict(row, time_10pct_s=[0.1, t, None]),
+                                     "corridor-rrtstar": dict(row, time_10pct_s=[0.1, 0.3, 0.5]),
+                                     "rrtstar": dict(row, time_10pct_s=[1.0, 2.0, None])}}})
+
+
+def test_the_headings_are_compared_on_validation(tmp_path):
+    learned, model = fixture(tmp_path)
+    images = tmp_path / "images"
+    images.mkdir()
+    # Without the validation records there is no comparison, and old records say uniform.
+    text = cars_learned_doc.section(learned, model, images)
+    assert "Headings, chosen on validation" not in text
+    assert "its headings uniform." in text
+    headings_records(learned, 0.5, None)  # flow gets within 10%, uniform's median run never
+    lines = cars_learned_doc.headings_choice(learned)
+    assert "- Connectivity for cars: flow 62.5% (10 maps), uniform 61.5% (10 maps)." in lines
+    assert "| maze | cgan-rrtstar | flow | 50.0% | - | 0.500 | 1.300 |" in lines
+    assert "| maze | cgan-rrtstar | uniform | 50.0% | - | - | 1.300 |" in lines
+    # cgan-rrtstar sooner with flow; corridor-rrtstar tied, so not sooner; rrtstar not compared.
+    assert any("sooner on 1 of 2 family x planner pairs" in line for line in lines)
+    headings_records(learned, 0.5, 0.4)
+    assert any("sooner on 0 of 2" in line for line in cars_learned_doc.headings_choice(learned))
+    (learned / "val_headings_uniform_bench/bench.json").unlink()
+    assert cars_learned_doc.headings_choice(learned) == []

@@ -12,6 +12,8 @@ inline constexpr std::uint64_t kMapPixel = 16;  // occupancy + clearance + decod
 inline constexpr std::uint64_t kHeatmapPixel =
     48;                                          // weights, alias table, bridge or corridor search
 inline constexpr std::uint64_t kTreeNode = 100;  // 64 in use, vectors grow by doubling
+// A car's headings in a region (planner::FlowHeading): its map, the distances and their search.
+inline constexpr std::uint64_t kFlowHeadingPixel = 16;
 }  // namespace bytes_per
 
 // Memory the system can still give this process without swapping (MemAvailable of /proc/meminfo,
