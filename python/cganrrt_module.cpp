@@ -165,7 +165,6 @@ struct PlanOutput {
   std::optional<py::array_t<double>> path_dense;  // a car's: (M, 4) x, y, yaw, gear
 };
 
-// The guidance keywords of plan and predict, onto the request.
 // The enum value `value` names, or the command line's message for key `key`.
 template <class E>
 E enum_arg(const std::string& key, const std::string& value) {
@@ -177,6 +176,7 @@ E enum_arg(const std::string& key, const std::string& value) {
   return *parsed;
 }
 
+// The guidance keywords of plan and predict, onto the request.
 void set_guidance(guided::GuidanceOptions& g, std::optional<std::string> model, int samples,
                   bool deterministic, const std::string& reduction, std::optional<double> threshold,
                   int region_grow, bool region_connect) {

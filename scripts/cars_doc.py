@@ -122,7 +122,10 @@ def document(records, learned=False):
         "256 px with random start and goal poses; each run "
         + " / ".join(f"{s:g} s" for s in seconds) + ". There is no exact optimum for a car: each",
         "problem's reference cost is " + "; ".join(source) + ".",
-        "Times include the corridor's searches for the corridor row. OMPL's RRT* uses its defaults",
+        "Times include the corridors' searches for the corridor rows. A car in the 2-D corridor",
+        "takes the guidance share of its headings down the corridor's way to the goal (`cganrrt",
+        "plan --region-headings flow`, the default), the heading-aware corridor's from its own",
+        "histogram. OMPL's RRT* uses its defaults",
         "(k-nearest rewiring) with range 6 and goal bias 0.05 as ours; every row checks the same disc",
         "footprint with our clearance field, along OMPL's own curves for its Reeds-Shepp rows. Its",
         "Dubins rows use our Dubins curves (the same lengths as OMPL's, tested): OMPL 1.5.2's",
