@@ -90,8 +90,8 @@ bool connects(const core::OccupancyGrid& map, const guided::Region& r,
   core::Grid<float> swept = r.weight;
   gan::grow_region(swept, map, static_cast<int>(std::ceil(vehicle.robot_radius)) + 1);
   const core::OccupancyGrid swept_region = guided::region_map(map, swept, problem, r.disc_radius);
-  const std::unique_ptr<planner::HeadingSampler> headings =
-      guided::region_headings(r, swept_region, problem, o.headings, o.heading_share);
+  const std::unique_ptr<planner::HeadingSampler> headings = guided::region_headings(
+      r, [&] { return swept_region; }, problem, o.headings, o.heading_share);
   return guided::connects_in_region(swept_region, problem, o.rrt_iterations, seed, vehicle,
                                     headings.get());
 }

@@ -170,8 +170,9 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
       if (config_.vehicle.is_car()) {  // the region's headings are part of its time
         const auto t0 = std::chrono::steady_clock::now();
         Region& r = *run.region;
-        headings = region_headings(r, region_map(map, r.weight, problem, r.disc_radius), problem,
-                                   config_.headings, config_.sampling.heatmap_share);
+        headings = region_headings(
+            r, [&] { return region_map(map, r.weight, problem, r.disc_radius); }, problem,
+            config_.headings, config_.sampling.heatmap_share);
         r.guidance_s += detail::seconds_since(t0);
       }
     }

@@ -121,10 +121,9 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
   return added;
 }
 
-std::unique_ptr<planner::HeadingSampler> region_headings(const Region& region,
-                                                         const core::OccupancyGrid& region_map,
-                                                         const planner::Problem& problem,
-                                                         RegionHeadings headings, double share) {
+std::unique_ptr<planner::HeadingSampler> region_headings(
+    const Region& region, const std::function<core::OccupancyGrid()>& region_map,
+    const planner::Problem& problem, RegionHeadings headings, double share) {
   if (region.heading_bins > 0) {
     return std::make_unique<planner::HistogramHeading>(region.weight.width(),
                                                        region.weight.height(), region.heading_bins,
@@ -133,7 +132,7 @@ std::unique_ptr<planner::HeadingSampler> region_headings(const Region& region,
   if (headings == RegionHeadings::kUniform) return std::make_unique<planner::UniformHeading>();
   planner::FlowHeadingOptions flow;
   flow.share = share;
-  return std::make_unique<planner::FlowHeading>(region_map, problem.goal, flow);
+  return std::make_unique<planner::FlowHeading>(region_map(), problem.goal, flow);
 }
 
 bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,

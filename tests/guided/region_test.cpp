@@ -80,8 +80,8 @@ std::size_t iterations_to_join(const core::OccupancyGrid& region, RegionHeadings
   car.kind = planner::VehicleKind::kReedsShepp;
   car.turning_radius = 8;
   car.robot_radius = 1;
-  const std::unique_ptr<planner::HeadingSampler> sampler =
-      region_headings(Region{}, region, kUTurn, headings, 0.5);
+  const std::unique_ptr<planner::HeadingSampler> sampler = region_headings(
+      Region{}, [&] { return region; }, kUTurn, headings, 0.5);
   planner::PlannerConfig config;
   config.connection = planner::Connection::kRrt;
   planner::CarPlanner rrt(region, car, config);
@@ -114,8 +114,13 @@ TEST(RegionHeadings, AHistogramOfItsOwnComesFirstThenTheFlowOrUniform) {
   with_histogram.weight = core::Grid<float>(region.width(), region.height(), 1.0f);
   with_histogram.heading_bins = 4;
   with_histogram.heading_weight.assign(region.width() * region.height() * 4, 1.0f);
+  int maps_made = 0;  // the region's map is made for the flow alone
   const auto is = [&](const Region& r, RegionHeadings h, const auto* type) {
-    const auto sampler = region_headings(r, region, kUTurn, h, 0.5);
+    const auto make_map = [&] {
+      ++maps_made;
+      return region;
+    };
+    const auto sampler = region_headings(r, make_map, kUTurn, h, 0.5);
     return dynamic_cast<decltype(type)>(sampler.get()) != nullptr;
   };
   const auto* histogram = static_cast<const planner::HistogramHeading*>(nullptr);
@@ -125,6 +130,7 @@ TEST(RegionHeadings, AHistogramOfItsOwnComesFirstThenTheFlowOrUniform) {
   EXPECT_TRUE(is(with_histogram, RegionHeadings::kUniform, histogram));
   EXPECT_TRUE(is(Region{}, RegionHeadings::kFlow, flow));
   EXPECT_TRUE(is(Region{}, RegionHeadings::kUniform, uniform));
+  EXPECT_EQ(maps_made, 1);
 }
 
 TEST(ConnectRegion, BridgesABrokenRegionThroughFreeSpaceOnly) {

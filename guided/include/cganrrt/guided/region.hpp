@@ -3,6 +3,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -90,13 +91,13 @@ constexpr std::array<std::pair<RegionHeadings, std::string_view>, 2> enum_names(
   return {{{RegionHeadings::kUniform, "uniform"}, {RegionHeadings::kFlow, "flow"}}};
 }
 
-// The headings a car samples in `region` (its map `region_map`, as region_map() makes it), with
-// `share` of them from the region: its heading histogram when it has one (the heading-aware
-// corridor), else with kFlow the way to the goal through `region_map`; uniform otherwise.
-std::unique_ptr<planner::HeadingSampler> region_headings(const Region& region,
-                                                         const core::OccupancyGrid& region_map,
-                                                         const planner::Problem& problem,
-                                                         RegionHeadings headings, double share);
+// The headings a car samples in `region`, with `share` of them from the region: its heading
+// histogram when it has one (the heading-aware corridor), else with kFlow the way to the goal
+// through the region's map, which `region_map` makes (as region_map() does) and is called for
+// only then; uniform otherwise.
+std::unique_ptr<planner::HeadingSampler> region_headings(
+    const Region& region, const std::function<core::OccupancyGrid()>& region_map,
+    const planner::Problem& problem, RegionHeadings headings, double share);
 
 // The paper's connectivity test: our RRT (step 6) restricted to `region` connects start and goal
 // within `iterations`.
