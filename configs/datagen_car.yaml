@@ -3,7 +3,7 @@
 # 8-32 px, start and goal headings uniformly; the inputs carry heading strokes
 # (core::draw_problem with yaws) and the truth overlays 20 runs of the car's own RRT.
 # 20 runs rather than the paper's 50, with a 0.05 goal bias and 20,000 iterations per run, make
-# 4,000 training maps in about 67 minutes on 2 cores (docs/benchmarks.md, "Dataset generation").
+# 4,000 training maps in about 55 minutes on 2 cores (docs/benchmarks.md, "Dataset generation").
 #   cganrrt datagen --config configs/datagen_car.yaml --out data/car
 size: 256
 seed: 1

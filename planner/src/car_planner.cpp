@@ -153,24 +153,8 @@ void CarPlanner::for_each_near(const Pose2& q, double radius, Visit&& visit) con
 }
 
 NodeId CarPlanner::nearest(const Pose2& q, Curve& curve) const {
-  // The candidates: the kNearestCandidates nodes nearest to q in the plane, found within a
-  // Euclidean radius that starts where the tree's density says it holds about that many (at
-  // least 2 step_size) and doubles until it does (or covers the map).
-  const double diagonal = std::hypot(map_.width(), map_.height());
-  const double area = static_cast<double>(map_.width()) * map_.height();
-  const double per_node = area / (M_PI * static_cast<double>(tree_.size()));
-  double r = std::max(2 * config_.step_size,
-                      std::sqrt(static_cast<double>(kNearestCandidates) * per_node));
-  for (;;) {
-    bounded_.clear();
-    tree_.for_each_near(q.point(), r, [&](NodeId v, double d2) { bounded_.push_back({d2, v}); });
-    if (bounded_.size() >= kNearestCandidates || r >= diagonal) break;
-    r *= 2;
-  }
-  if (bounded_.size() > kNearestCandidates) {
-    std::nth_element(bounded_.begin(), bounded_.begin() + kNearestCandidates, bounded_.end());
-    bounded_.resize(kNearestCandidates);
-  }
+  // The candidates: the kNearestCandidates nodes nearest to q in the plane.
+  tree_.nearest_k(q.point(), kNearestCandidates, bounded_);
   for (auto& [key, v] : bounded_) key = curve_lower_bound(pose(v), q);
   // The shortest curve among them, in the order of their lower bounds until a bound reaches the
   // best found.

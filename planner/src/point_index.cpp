@@ -63,20 +63,12 @@ std::uint32_t PointIndex::insert(core::Point2 p) {
   return id;
 }
 
-std::uint32_t PointIndex::nearest(core::Point2 q) const {
-  CGANRRT_CHECK(!points_.empty(), "nearest() on an empty index");
+template <class Visit, class Done>
+void PointIndex::for_each_ring(core::Point2 q, Visit&& visit, Done&& done) const {
   const int c0 = col(q.x);
   const int r0 = row(q.y);
-  double best = std::numeric_limits<double>::infinity();
-  std::int64_t best_id = -1;
   const auto scan = [&](int c, int r) {
-    for_each_in_bucket(static_cast<std::size_t>(r) * cols_ + c, [&](const Slot& s) {
-      const double d = core::squared_distance(s.p, q);
-      if (d < best || (d == best && s.id < best_id)) {
-        best = d;
-        best_id = s.id;
-      }
-    });
+    for_each_in_bucket(static_cast<std::size_t>(r) * cols_ + c, visit);
   };
   const int max_ring = std::max({c0, cols_ - 1 - c0, r0, rows_ - 1 - r0});
   for (int k = 0; k <= max_ring; ++k) {
@@ -98,14 +90,51 @@ std::uint32_t PointIndex::nearest(core::Point2 q) const {
     if (c0 + k < cols_ && k > 0) {
       for (int r = rr_lo; r <= rr_hi; ++r) scan(c0 + k, r);
     }
-    if (best_id >= 0) {
-      // Every point outside rings 0..k lies beyond the block's border.
-      const double gap = std::min({q.x - (c0 - k) * cell_, (c0 + k + 1) * cell_ - q.x,
-                                   q.y - (r0 - k) * cell_, (r0 + k + 1) * cell_ - q.y});
-      if (gap > 0 && best <= gap * gap) break;
-    }
+    // Every point outside rings 0..k lies beyond the block's border.
+    const double gap = std::min({q.x - (c0 - k) * cell_, (c0 + k + 1) * cell_ - q.x,
+                                 q.y - (r0 - k) * cell_, (r0 + k + 1) * cell_ - q.y});
+    if (done(gap)) return;
   }
+}
+
+std::uint32_t PointIndex::nearest(core::Point2 q) const {
+  CGANRRT_CHECK(!points_.empty(), "nearest() on an empty index");
+  double best = std::numeric_limits<double>::infinity();
+  std::int64_t best_id = -1;
+  for_each_ring(
+      q,
+      [&](const Slot& s) {
+        const double d = core::squared_distance(s.p, q);
+        if (d < best || (d == best && s.id < best_id)) {
+          best = d;
+          best_id = s.id;
+        }
+      },
+      [&](double gap) { return best_id >= 0 && gap > 0 && best <= gap * gap; });
   return static_cast<std::uint32_t>(best_id);
+}
+
+void PointIndex::nearest_k(core::Point2 q, std::size_t k,
+                           std::vector<std::pair<double, std::uint32_t>>& out) const {
+  // A max-heap of the k least pairs seen.
+  out.clear();
+  if (k == 0) return;
+  for_each_ring(
+      q,
+      [&](const Slot& s) {
+        const std::pair<double, std::uint32_t> e{core::squared_distance(s.p, q), s.id};
+        if (out.size() < k) {
+          out.push_back(e);
+          std::push_heap(out.begin(), out.end());
+        } else if (e < out.front()) {
+          std::pop_heap(out.begin(), out.end());
+          out.back() = e;
+          std::push_heap(out.begin(), out.end());
+        }
+      },
+      // Strictly inside the gap: a point beyond it at the same distance could have a smaller id.
+      [&](double gap) { return out.size() == k && gap > 0 && out.front().first < gap * gap; });
+  std::sort_heap(out.begin(), out.end());
 }
 
 }  // namespace cganrrt::planner

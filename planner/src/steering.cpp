@@ -25,8 +25,11 @@ constexpr Kind kL = CurveSegment::kLeft;
 constexpr Kind kS = CurveSegment::kStraight;
 constexpr Kind kR = CurveSegment::kRight;
 
-// To (-pi, pi], as the Reeds-Shepp formulas expect.
+// To (-pi, pi], as the Reeds-Shepp formulas expect. The words' angles are sums of a few angles
+// in (-pi, pi], so one or two turns bring them home; fmod only for the rest.
 double mod_pi(double a) {
+  if (a > -kPi && a <= kPi) return a;
+  if (a > -3 * kPi && a <= 3 * kPi) return a > 0 ? a - kTwoPi : a + kTwoPi;
   double v = std::fmod(a, kTwoPi);
   if (v <= -kPi) {
     v += kTwoPi;
@@ -37,45 +40,59 @@ double mod_pi(double a) {
 }
 // To [0, 2 pi), as the Dubins formulas expect.
 double mod_two_pi(double a) {
-  double v = std::fmod(a, kTwoPi);
+  if (a >= 0 && a < kTwoPi) return a;
+  if (a >= -kTwoPi && a < 2 * kTwoPi) {
+    const double v = a < 0 ? a + kTwoPi : a - kTwoPi;
+    return v < kTwoPi ? v : 0.0;  // a = -0 or a tiny negative rounds to 2 pi
+  }
+  const double v = std::fmod(a, kTwoPi);
   return v < 0 ? v + kTwoPi : v;
 }
 
-void polar(double x, double y, double& r, double& theta) {
-  r = std::sqrt(x * x + y * y);
-  theta = std::atan2(y, x);
-}
-
-// The goal of a word in the start's frame, with the sine and cosine of its heading computed once
-// (the words are evaluated 48 times per pair, under four symmetries).
+// The goal of a word in the start's frame, with what the words share computed once per goal (the
+// words are evaluated 48 times per pair, under four symmetries): the sine and cosine of its
+// heading, and the two circle centres the formulas measure, left = (x - sin phi, y - 1 + cos phi)
+// and right = (x + sin phi, y - 1 - cos phi), in polar form.
 struct Goal {
   double x, y, phi, sin_phi, cos_phi;
+  double xi_l, eta_l, rho_l, theta_l;
+  double xi_r, eta_r, rho_r, theta_r;
+
+  Goal(double x_, double y_, double phi_, double sin_phi_, double cos_phi_)
+      : x(x_), y(y_), phi(phi_), sin_phi(sin_phi_), cos_phi(cos_phi_) {
+    xi_l = x - sin_phi;
+    eta_l = y - 1.0 + cos_phi;
+    rho_l = std::sqrt(xi_l * xi_l + eta_l * eta_l);
+    theta_l = std::atan2(eta_l, xi_l);
+    xi_r = x + sin_phi;
+    eta_r = y - 1.0 - cos_phi;
+    rho_r = std::sqrt(xi_r * xi_r + eta_r * eta_r);
+    theta_r = std::atan2(eta_r, xi_r);
+  }
   Goal flipped() const { return {-x, y, -phi, -sin_phi, cos_phi}; }    // time-flip
   Goal reflected() const { return {x, -y, -phi, -sin_phi, cos_phi}; }  // reflection
   Goal both() const { return {-x, -y, phi, sin_phi, cos_phi}; }
 };
 
-// The end of a unit-radius curve driven from the origin with heading 0.
+// The end of a unit-radius curve driven from the origin with heading 0; the heading's sine and
+// cosine are carried from piece to piece, one sincos an arc.
 Pose2 integrate(const Curve& c) {
   Pose2 p;
+  double sin_yaw = 0.0, cos_yaw = 1.0;
   for (std::size_t i = 0; i < c.count; ++i) {
     const double t = c.segments[i].length;
-    switch (c.segments[i].kind) {
-      case kL:
-        p.x += std::sin(p.yaw + t) - std::sin(p.yaw);
-        p.y += -std::cos(p.yaw + t) + std::cos(p.yaw);
-        p.yaw += t;
-        break;
-      case kR:
-        p.x += -std::sin(p.yaw - t) + std::sin(p.yaw);
-        p.y += std::cos(p.yaw - t) - std::cos(p.yaw);
-        p.yaw -= t;
-        break;
-      case kS:
-        p.x += t * std::cos(p.yaw);
-        p.y += t * std::sin(p.yaw);
-        break;
+    if (c.segments[i].kind == kS) {
+      p.x += t * cos_yaw;
+      p.y += t * sin_yaw;
+      continue;
     }
+    const double side = c.segments[i].kind == kL ? 1.0 : -1.0;  // left turns raise the yaw
+    p.yaw += side * t;
+    const double s = std::sin(p.yaw), co = std::cos(p.yaw);
+    p.x += side * (s - sin_yaw);
+    p.y += side * (cos_yaw - co);
+    sin_yaw = s;
+    cos_yaw = co;
   }
   return p;
 }
@@ -120,7 +137,8 @@ class Best {
   static constexpr std::size_t kKept = 4;
   bool ends_at_goal(const Curve& c) const {
     const Pose2 end = integrate(c);
-    return std::hypot(end.x - x_, end.y - y_) <= kEndTolerance &&
+    return (end.x - x_) * (end.x - x_) + (end.y - y_) * (end.y - y_) <=
+               kEndTolerance * kEndTolerance &&
            std::fabs(wrap_angle(end.yaw - phi_)) <= kEndTolerance;
   }
   double x_, y_, phi_;
@@ -156,99 +174,74 @@ void tau_omega(double u, double v, double xi, double eta, double phi, double& ta
 }
 
 bool lp_sp_lp(const Goal& g, double& t, double& u, double& v) {
-  const double x = g.x, y = g.y, phi = g.phi;
-  polar(x - g.sin_phi, y - 1.0 + g.cos_phi, u, t);
+  u = g.rho_l;
+  t = g.theta_l;
   if (t < -kZero) return false;
-  v = mod_pi(phi - t);
+  v = mod_pi(g.phi - t);
   return v >= -kZero;
 }
 
 bool lp_sp_rp(const Goal& g, double& t, double& u, double& v) {
-  const double x = g.x, y = g.y, phi = g.phi;
-  double r = 0, t1 = 0;
-  polar(x + g.sin_phi, y - 1.0 - g.cos_phi, r, t1);
-  const double r2 = r * r;
+  const double r2 = g.rho_r * g.rho_r;
   if (r2 < 4.0) return false;
   u = std::sqrt(r2 - 4.0);
-  t = mod_pi(t1 + std::atan2(2.0, u));
-  v = mod_pi(t - phi);
+  t = mod_pi(g.theta_r + std::atan2(2.0, u));
+  v = mod_pi(t - g.phi);
   return t >= -kZero && v >= -kZero;
 }
 
 bool lp_rm_l(const Goal& g, double& t, double& u, double& v) {
-  const double x = g.x, y = g.y, phi = g.phi;
-  const double xi = x - g.sin_phi;
-  const double eta = y - 1.0 + g.cos_phi;
-  double r = 0, theta = 0;
-  polar(xi, eta, r, theta);
+  const double r = g.rho_l;
   if (r > 4.0) return false;
   u = -2.0 * std::asin(0.25 * r);
-  t = mod_pi(theta + 0.5 * u + kPi);
-  v = mod_pi(phi - t + u);
+  t = mod_pi(g.theta_l + 0.5 * u + kPi);
+  v = mod_pi(g.phi - t + u);
   return t >= -kZero && u <= kZero;
 }
 
 bool lp_rup_lum_rm(const Goal& g, double& t, double& u, double& v) {
-  const double x = g.x, y = g.y, phi = g.phi;
-  const double xi = x + g.sin_phi;
-  const double eta = y - 1.0 - g.cos_phi;
-  const double rho = 0.25 * (2.0 + std::sqrt(xi * xi + eta * eta));
+  const double rho = 0.25 * (2.0 + g.rho_r);
   if (rho > 1.0) return false;
   u = std::acos(rho);
-  tau_omega(u, -u, xi, eta, phi, t, v);
+  tau_omega(u, -u, g.xi_r, g.eta_r, g.phi, t, v);
   return t >= -kZero && v <= kZero;
 }
 
 bool lp_rum_lum_rp(const Goal& g, double& t, double& u, double& v) {
-  const double x = g.x, y = g.y, phi = g.phi;
-  const double xi = x + g.sin_phi;
-  const double eta = y - 1.0 - g.cos_phi;
-  const double rho = (20.0 - xi * xi - eta * eta) / 16.0;
+  const double rho = (20.0 - g.xi_r * g.xi_r - g.eta_r * g.eta_r) / 16.0;
   if (rho < 0 || rho > 1) return false;
   u = -std::acos(rho);
   if (u < -kHalfPi) return false;
-  tau_omega(u, u, xi, eta, phi, t, v);
+  tau_omega(u, u, g.xi_r, g.eta_r, g.phi, t, v);
   return t >= -kZero && v >= -kZero;
 }
 
 bool lp_rm_sm_lm(const Goal& g, double& t, double& u, double& v) {
-  const double x = g.x, y = g.y, phi = g.phi;
-  const double xi = x - g.sin_phi;
-  const double eta = y - 1.0 + g.cos_phi;
-  double rho = 0, theta = 0;
-  polar(xi, eta, rho, theta);
+  const double rho = g.rho_l;
   if (rho < 2.0) return false;
   const double r = std::sqrt(rho * rho - 4.0);
   u = 2.0 - r;
-  t = mod_pi(theta + std::atan2(r, -2.0));
-  v = mod_pi(phi - kHalfPi - t);
+  t = mod_pi(g.theta_l + std::atan2(r, -2.0));
+  v = mod_pi(g.phi - kHalfPi - t);
   return t >= -kZero && u <= kZero && v <= kZero;
 }
 
 bool lp_rm_sm_rm(const Goal& g, double& t, double& u, double& v) {
-  const double x = g.x, y = g.y, phi = g.phi;
-  const double xi = x + g.sin_phi;
-  const double eta = y - 1.0 - g.cos_phi;
-  double rho = 0, theta = 0;
-  polar(-eta, xi, rho, theta);
+  const double rho = g.rho_r;
   if (rho < 2.0) return false;
-  t = theta;
+  t = std::atan2(g.xi_r, -g.eta_r);
   u = 2.0 - rho;
-  v = mod_pi(t + kHalfPi - phi);
+  v = mod_pi(t + kHalfPi - g.phi);
   return t >= -kZero && u <= kZero && v <= kZero;
 }
 
 bool lp_rm_s_lm_rp(const Goal& g, double& t, double& u, double& v) {
-  const double x = g.x, y = g.y, phi = g.phi;
-  const double xi = x + g.sin_phi;
-  const double eta = y - 1.0 - g.cos_phi;
-  double rho = 0, theta = 0;
-  polar(xi, eta, rho, theta);
+  const double xi = g.xi_r, eta = g.eta_r, rho = g.rho_r;
   if (rho < 2.0) return false;
   u = 4.0 - std::sqrt(rho * rho - 4.0);
   if (u > kZero) return false;
   t = mod_pi(std::atan2((4.0 - u) * xi - 2.0 * eta, -2.0 * xi + (u - 4.0) * eta));
-  v = mod_pi(t - phi);
+  v = mod_pi(t - g.phi);
   return t >= -kZero && v >= -kZero;
 }
 
@@ -256,22 +249,26 @@ using Word = bool (*)(const Goal&, double&, double&, double&);
 
 // Offers a word under the four symmetries of the problem: as is, time-flipped (x -> -x,
 // phi -> -phi, lengths negated: `offer` gets f = -1), reflected (y -> -y, phi -> -phi, left and
-// right exchanged: `offer` gets l = R, r = L) and both.
+// right exchanged: `offer` gets l = R, r = L) and both; `g` holds the goal under each, in that
+// order (Symmetric).
+using Symmetric = std::array<Goal, 4>;
+Symmetric symmetric(const Goal& g) { return {g, g.flipped(), g.reflected(), g.both()}; }
+
 template <class Offer>
-void symmetries(Best& best, Word word, const Goal& g, Offer offer) {
+void symmetries(Best& best, Word word, const Symmetric& g, Offer offer) {
   double t = 0, u = 0, v = 0;
-  if (word(g, t, u, v)) offer(best, t, u, v, 1.0, kL, kR);
-  if (word(g.flipped(), t, u, v)) offer(best, t, u, v, -1.0, kL, kR);
-  if (word(g.reflected(), t, u, v)) offer(best, t, u, v, 1.0, kR, kL);
-  if (word(g.both(), t, u, v)) offer(best, t, u, v, -1.0, kR, kL);
+  if (word(g[0], t, u, v)) offer(best, t, u, v, 1.0, kL, kR);
+  if (word(g[1], t, u, v)) offer(best, t, u, v, -1.0, kL, kR);
+  if (word(g[2], t, u, v)) offer(best, t, u, v, 1.0, kR, kL);
+  if (word(g[3], t, u, v)) offer(best, t, u, v, -1.0, kR, kL);
 }
 
 void reeds_shepp_words(Best& best, double x, double y, double phi) {
   // The backward forms: the same words solved for the reversed problem, segments reversed.
   const double sp = std::sin(phi);
   const double cp = std::cos(phi);
-  const Goal g{x, y, phi, sp, cp};
-  const Goal back{x * cp + y * sp, x * sp - y * cp, phi, sp, cp};
+  const Symmetric g = symmetric(Goal(x, y, phi, sp, cp));
+  const Symmetric back = symmetric(Goal(x * cp + y * sp, x * sp - y * cp, phi, sp, cp));
   // CSC
   symmetries(best, lp_sp_lp, g, [](Best& b, double t, double u, double v, double f, Kind l, Kind) {
     b.offer({{l, f * t}, {kS, f * u}, {l, f * v}});
@@ -328,21 +325,29 @@ Curve reeds_shepp(double x, double y, double phi) {
 // ---- Dubins (1957): the six words CSC and CCC, forward only, unit radius.
 
 void dubins_words(Best& best, double x, double y, double phi) {
-  const double d = std::hypot(x, y);
+  // In the frame of the line from start to goal: the start's heading a = -theta, the goal's
+  // b = phi - theta. Their sines and cosines come from the line's direction (x, y) / d and phi's.
+  const double d = std::sqrt(x * x + y * y);
   const double theta = d > 0 ? std::atan2(y, x) : 0.0;
   const double a = mod_two_pi(-theta);
   const double b = mod_two_pi(phi - theta);
-  const double sa = std::sin(a), sb = std::sin(b), ca = std::cos(a), cb = std::cos(b);
-  const double cab = std::cos(a - b);
+  const double ct = d > 0 ? x / d : 1.0, st = d > 0 ? y / d : 0.0;
+  const double sp = std::sin(phi), cp = std::cos(phi);
+  const double sa = -st, ca = ct;
+  const double sb = sp * ct - cp * st, cb = cp * ct + sp * st;
+  const double cab = cp;  // cos(a - b)
+  // The angles RSR and RLR share, and LSL and LRL (atan2 is odd in its first argument).
+  const double right_tmp = std::atan2(ca - cb, d - sa + sb);
+  const double left_tmp = std::atan2(cb - ca, d + sa - sb);
   // LSL
   if (const double p2 = 2 + d * d - 2 * cab + 2 * d * (sa - sb); p2 >= 0) {
-    const double tmp = std::atan2(cb - ca, d + sa - sb);
-    best.offer({{kL, mod_two_pi(tmp - a)}, {kS, std::sqrt(p2)}, {kL, mod_two_pi(b - tmp)}});
+    best.offer(
+        {{kL, mod_two_pi(left_tmp - a)}, {kS, std::sqrt(p2)}, {kL, mod_two_pi(b - left_tmp)}});
   }
   // RSR
   if (const double p2 = 2 + d * d - 2 * cab + 2 * d * (sb - sa); p2 >= 0) {
-    const double tmp = std::atan2(ca - cb, d - sa + sb);
-    best.offer({{kR, mod_two_pi(a - tmp)}, {kS, std::sqrt(p2)}, {kR, mod_two_pi(tmp - b)}});
+    best.offer(
+        {{kR, mod_two_pi(a - right_tmp)}, {kS, std::sqrt(p2)}, {kR, mod_two_pi(right_tmp - b)}});
   }
   // LSR
   if (const double p2 = -2 + d * d + 2 * cab + 2 * d * (sa + sb); p2 >= 0) {
@@ -359,13 +364,13 @@ void dubins_words(Best& best, double x, double y, double phi) {
   // RLR
   if (const double c = (6 - d * d + 2 * cab + 2 * d * (sa - sb)) / 8; std::fabs(c) <= 1) {
     const double p = mod_two_pi(kTwoPi - std::acos(c));
-    const double t = mod_two_pi(a - std::atan2(ca - cb, d - sa + sb) + p / 2);
+    const double t = mod_two_pi(a - right_tmp + p / 2);
     best.offer({{kR, t}, {kL, p}, {kR, mod_two_pi(a - b - t + p)}});
   }
   // LRL
   if (const double c = (6 - d * d + 2 * cab + 2 * d * (sb - sa)) / 8; std::fabs(c) <= 1) {
     const double p = mod_two_pi(kTwoPi - std::acos(c));
-    const double t = mod_two_pi(-a - std::atan2(ca - cb, d + sa - sb) + p / 2);
+    const double t = mod_two_pi(-a + left_tmp + p / 2);
     best.offer({{kL, t}, {kR, p}, {kL, mod_two_pi(b - a - t + p)}});
   }
 }
@@ -377,6 +382,9 @@ Curve dubins(double x, double y, double phi) {
 }  // namespace
 
 double wrap_angle(double a) {
+  if (a >= -kPi && a < kPi) return a;
+  if (a >= kPi && a < 3 * kPi) return a - kTwoPi;
+  if (a >= -3 * kPi && a < -kPi) return a + kTwoPi;
   double v = std::fmod(a + kPi, kTwoPi);
   if (v < 0) v += kTwoPi;
   return v - kPi;

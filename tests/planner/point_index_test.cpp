@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "cganrrt/core/rng.hpp"
 #include "cganrrt/planner/point_index.hpp"
@@ -37,6 +39,36 @@ TEST(PointIndex, NearestAndWithinMatchBruteForce) {
     }
     EXPECT_EQ(found, expected);
   }
+}
+
+TEST(PointIndex, NearestKMatchesBruteForceTiesIncluded) {
+  core::Rng rng(2);
+  PointIndex index(256, 200);
+  std::vector<core::Point2> points;
+  std::vector<std::pair<double, std::uint32_t>> found;
+  for (int n = 0; n < 3000; ++n) {
+    // A cluster, spread points, and repeated points (equal distances: ties go to the smaller id).
+    core::Point2 p = n % 4 == 0 ? core::Point2{rng.uniform(0, 256), rng.uniform(0, 200)}
+                                : core::Point2{rng.uniform(100, 130), rng.uniform(20, 60)};
+    if (n % 13 == 0) p = {120.0, 40.0};
+    index.insert(p);
+    points.push_back(p);
+    if (n % 11 != 0) continue;
+    const core::Point2 q = n % 3 == 0 ? core::Point2{120.0, 40.0}
+                                      : core::Point2{rng.uniform(0, 256), rng.uniform(0, 200)};
+    for (const std::size_t k : {std::size_t{1}, std::size_t{32}, points.size() + 5}) {
+      std::vector<std::pair<double, std::uint32_t>> expected;
+      for (std::uint32_t i = 0; i < points.size(); ++i) {
+        expected.push_back({core::squared_distance(points[i], q), i});
+      }
+      std::sort(expected.begin(), expected.end());
+      expected.resize(std::min(k, expected.size()));
+      index.nearest_k(q, k, found);
+      ASSERT_EQ(found, expected) << "n " << n << ", k " << k;
+    }
+  }
+  index.nearest_k({5, 5}, 0, found);
+  EXPECT_TRUE(found.empty());
 }
 
 TEST(PointIndex, ClearEmpties) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "cganrrt/core/geometry.hpp"
@@ -27,6 +28,11 @@ class PointIndex {
 
   // Id of a closest point to q; the index must not be empty.
   std::uint32_t nearest(core::Point2 q) const;
+  // The k points nearest to q (all of them when there are fewer), as (squared distance, id)
+  // pairs in `out` (replaced), ascending: the k least pairs in that order, so ties go to the
+  // smaller id. An exact ring search, like nearest.
+  void nearest_k(core::Point2 q, std::size_t k,
+                 std::vector<std::pair<double, std::uint32_t>>& out) const;
   // Appends to `out` the ids of all points within distance r of q (inclusive).
   void within(core::Point2 q, double r, std::vector<std::uint32_t>& out) const {
     for_each_within(q, r, [&](std::uint32_t id, double) { out.push_back(id); });
@@ -73,6 +79,11 @@ class PointIndex {
   std::size_t bucket_of(core::Point2 p) const {
     return static_cast<std::size_t>(row(p.y)) * cols_ + col(p.x);
   }
+  // Visits the points bucket ring by bucket ring around q's bucket; after each ring, stops when
+  // done(gap) says so, gap being a distance from q that every point not yet visited lies beyond
+  // (<= 0 while the rings have not left the box on any side).
+  template <class Visit, class Done>
+  void for_each_ring(core::Point2 q, Visit&& visit, Done&& done) const;
   template <class Visit>
   void for_each_in_bucket(std::size_t b, Visit&& visit) const {
     for (std::uint32_t i = start_[b]; i < start_[b + 1]; ++i) visit(packed_[i]);

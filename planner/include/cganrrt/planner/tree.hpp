@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "cganrrt/core/geometry.hpp"
@@ -29,6 +30,10 @@ class Tree {
   double cost(NodeId n) const { return cost_[n]; }
 
   NodeId nearest(core::Point2 q) const { return index_.nearest(q); }
+  // The k nodes nearest to q as (squared distance, node) pairs, ascending (PointIndex::nearest_k).
+  void nearest_k(core::Point2 q, std::size_t k, std::vector<std::pair<double, NodeId>>& out) const {
+    index_.nearest_k(q, k, out);
+  }
   // Calls visit(node, squared distance) for every node within distance r of q.
   template <class Visit>
   void for_each_near(core::Point2 q, double r, Visit&& visit) const {
