@@ -19,6 +19,9 @@ from pathlib import Path
 
 OURS = "cganrrt RRT*"
 OMPL_RRT = "OMPL RRT*"
+BIT = "OMPL BIT*"
+BIT_CORRIDOR = "OMPL BIT* + 2-D corridor region"
+BIT_CGAN = "OMPL BIT* + CGAN region"
 
 
 def reference(record):
@@ -107,6 +110,36 @@ def ratio_ours_to_ompl(table):
     return speed, time
 
 
+def guided_bit_star(records, table):
+    """Summary lines for OMPL's BIT* guided by a region, against itself unguided; [] without
+    region rows."""
+    runs = {p: [r for r in records if r["planner"] == p] for p in (BIT, BIT_CORRIDOR, BIT_CGAN)}
+    if not runs[BIT_CORRIDOR] and not runs[BIT_CGAN]:
+        return []
+
+    def reached(p):
+        return f"{sum(math.isfinite(reach(r, 1.10)[0]) for r in runs[p])} of {len(runs[p])}"
+
+    lines = ["- OMPL's BIT* guided through cganrrt::ompl_adaptor (half its samples from the "
+             "region, their headings the region's way to the goal, the region's time included): "
+             f"within 10% of the reference in a run's budget on {reached(BIT_CORRIDOR)} runs with "
+             f"the 2-D corridor's region, {reached(BIT_CGAN)} with the car model's, "
+             f"{reached(BIT)} unguided."]
+    ratios = []
+    for (vehicle, radius, family, planner), row in table.items():
+        other = table.get((vehicle, radius, family, BIT_CORRIDOR))
+        if planner == BIT_CGAN and other is not None and math.isfinite(row["time_10"]) \
+                and math.isfinite(other["time_10"]):
+            ratios.append(row["time_10"] / other["time_10"])
+    if ratios:
+        faster = sum(x < 1 for x in ratios)
+        lines.append(f"- BIT* with the car model's region against BIT* with the 2-D corridor's, "
+                     f"median time to 10% by vehicle x radius x family group where both got "
+                     f"there: the model's is faster on {faster} of {len(ratios)} (median ratio "
+                     f"{median(ratios):.2f}x).")
+    return lines
+
+
 def document(records, learned=False):
     table = rows(records)
     speed, time = ratio_ours_to_ompl(table)
@@ -125,7 +158,10 @@ def document(records, learned=False):
         "Times include the corridors' searches for the corridor rows. A car in the 2-D corridor",
         "takes the guidance share of its headings down the corridor's way to the goal (`cganrrt",
         "plan --region-headings flow`, the default), the heading-aware corridor's from its own",
-        "histogram. OMPL's RRT* uses its defaults",
+        "histogram. The BIT* region rows draw half of OMPL's samples from a region through",
+        "cganrrt::ompl_adaptor (the 2-D corridor's, or the bundled car model's; shaped as our",
+        "planners shape it, the headings its way to the goal), the region's time included.",
+        "OMPL's RRT* uses its defaults",
         "(k-nearest rewiring) with range 6 and goal bias 0.05 as ours; every row checks the same disc",
         "footprint with our clearance field, along OMPL's own curves for its Reeds-Shepp rows. Its",
         "Dubins rows use our Dubins curves (the same lengths as OMPL's, tested): OMPL 1.5.2's",
@@ -173,6 +209,7 @@ def document(records, learned=False):
                      "family group: " + "; ".join(f"{p} on {n}" for p, n in
                                                   sorted(fastest.items(), key=lambda x: (-x[1], x[0])))
                      + f" of {len(groups)}.")
+    lines += guided_bit_star(records, table)
     if leanest:
         lines.append("- The fewest nodes to 10% among ours: " + "; ".join(
             f"{p} on {n}" for p, n in sorted(leanest.items(), key=lambda x: (-x[1], x[0]))) + ".")

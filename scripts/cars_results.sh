@@ -3,7 +3,8 @@
 # Reeds-Shepp and a Dubins car at turning radii 12 and 25 px, and a picture of a car's plan.
 #   scripts/cars_results.sh            # CAR_PROBLEMS (2) per family, CAR_SEEDS (2), CAR_SECONDS (3)
 # Writes results/car_bench_{reeds_shepp,dubins}.{json,md} and docs/images/car_plan.png, then runs
-# scripts/cars_doc.py. About 30 minutes on 2 cores with the defaults; timings need an idle machine.
+# scripts/cars_doc.py. About 40 minutes on 2 cores with the defaults; timings need an idle machine.
+# The BIT* region rows use the bundled car model (or $CGANRRT_CAR_MODEL).
 # Where experiments/car_model.sh has finished (results/car_learned) and the car model is bundled
 # (models/car), the page ends with the learned-guidance section from those records.
 set -euo pipefail

@@ -125,6 +125,8 @@ int main(int argc, char** argv) {
       car.seconds = seconds;
       car.problems = problems;
       car.planners = only_planners;
+      car.model = model;
+      car.guidance_share = guidance_share;
       return cganrrt::bench::run_car_bench(car);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s\n", e.what());

@@ -26,10 +26,13 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/rng.hpp"
 #include "cganrrt/datagen/families.hpp"
+#include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/corridor.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
 #include "cganrrt/ompl_adaptor/car_curves.hpp"
+#include "cganrrt/ompl_adaptor/ompl_adaptor.hpp"
 #include "cganrrt/planner/optimum.hpp"
+#include "cganrrt/planner/sampler.hpp"
 
 namespace cganrrt::bench {
 namespace {
@@ -219,9 +222,35 @@ class FootprintMotionValidator final : public ob::MotionValidator {
 
 enum class OmplRow { kRrtStar, kBitStar };
 
+// A region for OMPL's samplers (RegionObjective): shaped as our planner of `kind` shapes its own,
+// with its headings; its time, the headings' included, counts in the run. `weight` has no mass
+// when the region came out empty: the run is then OMPL's own.
+struct OmplGuidance {
+  guided::Region region;
+  std::shared_ptr<planner::HeadingSampler> headings;
+  bool has_mass = false;
+};
+
+OmplGuidance ompl_guidance(const CarProblem& p, const planner::Vehicle& vehicle,
+                           guided::PlannerKind kind, guided::RegionSource& source, double share) {
+  guided::GuidedConfig config = guided::guided_config(kind, share);
+  config.vehicle = vehicle;
+  guided::GuidedPlanner shaper(config, &source);
+  const planner::Problem problem{p.start.point(), p.goal.point(), p.start.yaw, p.goal.yaw};
+  OmplGuidance g;
+  g.region = shaper.region(p.map, problem);
+  g.has_mass = planner::HeatmapSampler::has_mass(g.region.weight);
+  if (g.has_mass) g.headings = shaper.headings(p.map, problem, g.region);
+  return g;
+}
+
 // OMPL seeds its generator once per process (run_car_bench), so its runs are not repeatable one by
-// one and take no seed.
-Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, double seconds) {
+// one and take no seed. With `guidance`, the objective hands out region samplers and the run's
+// times include the region's.
+Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, double seconds,
+             const OmplGuidance* guidance = nullptr, double share = 0.5) {
+  const bool guided = guidance != nullptr && guidance->has_mass;
+  const double guidance_s = guidance != nullptr ? guidance->region.guidance_s : 0.0;
   ob::StateSpacePtr space;
   if (vehicle.kind == planner::VehicleKind::kDubins) {
     space = std::make_shared<OurDubinsStateSpace>(vehicle.turning_radius);
@@ -252,7 +281,13 @@ Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   // A goal reached to a thousandth of a pixel of curve: the exact goal pose, as ours.
   pdef->setStartAndGoalStates(start, goal, 1e-3);
-  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  std::shared_ptr<ob::PathLengthOptimizationObjective> objective;
+  if (guided) {
+    objective = std::make_shared<ompl_adaptor::RegionObjective>(si, guidance->region.weight, share,
+                                                                guidance->headings);
+  } else {
+    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  }
   objective->setCostThreshold(ob::Cost(0.0));  // never satisfied: run the whole budget
   pdef->setOptimizationObjective(objective);
 
@@ -269,7 +304,7 @@ Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, 
         double cost = 0;
         for (std::size_t i = 1; i < chain.size(); ++i)
           cost += space->distance(chain[i - 1], chain[i]);
-        const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+        const double t = guidance_s + std::chrono::duration<double>(Clock::now() - t0).count();
         const double iterations = rrt_star != nullptr ? rrt_star->numIterations() : 0;
         if (run.trace.empty() || cost < run.trace.back()[1])
           run.trace.push_back({t, cost, iterations});
@@ -287,7 +322,7 @@ Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, 
   planner->setProblemDefinition(pdef);
   planner->setup();
   t0 = Clock::now();
-  planner->solve(ob::timedPlannerTerminationCondition(seconds));
+  planner->solve(ob::timedPlannerTerminationCondition(std::max(1e-3, seconds - guidance_s)));
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
   if (rrt_star != nullptr) run.iterations_per_s = rrt_star->numIterations() / elapsed;
   return run;
@@ -319,7 +354,9 @@ int run_car_bench(const CarBenchOptions& o) {
                                       "cganrrt corridor-RRT* (2-D corridor)",
                                       "cganrrt corridor-se2-RRT* (heading-aware corridor)",
                                       "OMPL RRT*",
-                                      "OMPL BIT*"};
+                                      "OMPL BIT*",
+                                      "OMPL BIT* + 2-D corridor region",
+                                      "OMPL BIT* + CGAN region"};
   const auto wanted = [&](const std::string& name) {
     if (o.planners.empty()) return true;
     return std::any_of(o.planners.begin(), o.planners.end(),
@@ -335,6 +372,17 @@ int run_car_bench(const CarBenchOptions& o) {
     vehicle.turning_radius = radius;
     vehicle.robot_radius = o.robot_radius;
     const std::vector<CarProblem> problems = make_problems(o, vehicle);
+    // The region rows' sources: the 2-D corridor, and the car model (loaded once per radius; its
+    // first prediction, which sets LibTorch up, is not in a timed run).
+    guided::CorridorSource corridor;
+    std::unique_ptr<guided::CganSource> cgan;
+    if (wanted(rows[7]) && !problems.empty()) {
+      guided::CganOptions cgan_options;
+      cgan_options.model = o.model;
+      cgan = std::make_unique<guided::CganSource>(cgan_options, vehicle);
+      ompl_guidance(problems.front(), vehicle, guided::PlannerKind::kCganRrtStar, *cgan,
+                    o.guidance_share);
+    }
     std::vector<Run> runs;
     std::vector<double> reference(problems.size(), kInf);
     for (std::size_t i = 0; i < problems.size(); ++i) {
@@ -363,6 +411,17 @@ int run_car_bench(const CarBenchOptions& o) {
                rows[3]);
         if (wanted(rows[4])) keep(run_ompl(p, vehicle, OmplRow::kRrtStar, o.seconds), rows[4]);
         if (wanted(rows[5])) keep(run_ompl(p, vehicle, OmplRow::kBitStar, o.seconds), rows[5]);
+        if (wanted(rows[6])) {
+          const OmplGuidance g = ompl_guidance(p, vehicle, guided::PlannerKind::kCorridorRrtStar,
+                                               corridor, o.guidance_share);
+          keep(run_ompl(p, vehicle, OmplRow::kBitStar, o.seconds, &g, o.guidance_share), rows[6]);
+        }
+        if (wanted(rows[7])) {
+          cgan->seed(static_cast<std::uint64_t>(seed));
+          const OmplGuidance g =
+              ompl_guidance(p, vehicle, guided::PlannerKind::kCganRrtStar, *cgan, o.guidance_share);
+          keep(run_ompl(p, vehicle, OmplRow::kBitStar, o.seconds, &g, o.guidance_share), rows[7]);
+        }
       }
       spdlog::info("radius {} {} {}: reference {:.1f} px (2-D lower bound {:.1f})", radius,
                    p.family, p.index, reference[i], p.lower_bound_2d);

@@ -1,9 +1,10 @@
 #pragma once
 
 // Table I for cars: our SE(2) RRT*, informed RRT*, corridor-RRT* (2-D corridor) and
-// corridor-se2-RRT* (heading-aware corridor) against OMPL's RRT* and BIT*
-// on the same Dubins or Reeds-Shepp state space, with the same footprint check, on maps of every
-// family of the paper's dataset preset.
+// corridor-se2-RRT* (heading-aware corridor) against OMPL's RRT* and BIT* on the same Dubins or
+// Reeds-Shepp state space, with the same footprint check, on maps of every family of the paper's
+// dataset preset; and OMPL's BIT* guided through cganrrt::ompl_adaptor by the 2-D corridor's
+// region and by the car model's, with the region's headings.
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ struct CarBenchOptions {
   double reference_seconds = 20;      // the long run that sets each problem's reference cost
   std::uint64_t seed = 1;             // maps and problems
   std::vector<std::string> planners;  // only rows whose name contains one of these (all if empty)
+  std::string model;                  // the CGAN region row's gen.pt; empty: the bundled car model
+  double guidance_share = 0.5;        // the region rows' share of samples from the region
   std::string json;                   // the records, one per run, and the table
 };
 

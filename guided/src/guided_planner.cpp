@@ -124,6 +124,17 @@ Region GuidedPlanner::region(const core::OccupancyGrid& map, const planner::Prob
   return r;
 }
 
+std::unique_ptr<planner::HeadingSampler> GuidedPlanner::headings(const core::OccupancyGrid& map,
+                                                                 const planner::Problem& problem,
+                                                                 Region& r) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto out = region_headings(
+      r, [&] { return region_map(map, r.weight, problem, r.disc_radius); }, problem,
+      config_.headings, config_.sampling.heatmap_share);
+  r.guidance_s += detail::seconds_since(t0);
+  return out;
+}
+
 const planner::TreePlanner& GuidedPlanner::last_planner() const {
   CGANRRT_CHECK(tree_planner_ != nullptr, "GuidedPlanner: no point-robot run yet");
   return *tree_planner_;
@@ -167,13 +178,9 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
     if (source_ != nullptr && make_region()) {
       guidance.heatmap = &run.region->weight;
       run.guided_from_iteration = 1;
-      if (config_.vehicle.is_car()) {  // the region's headings are part of its time
-        const auto t0 = std::chrono::steady_clock::now();
-        Region& r = *run.region;
-        headings = region_headings(
-            r, [&] { return region_map(map, r.weight, problem, r.disc_radius); }, problem,
-            config_.headings, config_.sampling.heatmap_share);
-        r.guidance_s += detail::seconds_since(t0);
+      if (config_.vehicle.is_car()) {
+        headings = this->headings(map, problem, *run.region);
+        run.region_headings = true;
       }
     }
     const double region_s = run.region ? run.region->guidance_s : 0.0;
@@ -188,8 +195,11 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   // guided sampler over. The time from queuing the job to the planner's start is added to the run.
   const auto t0 = std::chrono::steady_clock::now();
   planner::HandoverSampler sampler(planner::make_sampler(map, guidance));
+  planner::HandoverHeading headings;
   std::future<void> done = worker_->submit([&] {
     if (!make_region()) return;
+    // The headings first: a car's first region sample already takes the region's heading.
+    if (config_.vehicle.is_car()) headings.hand_over(this->headings(map, problem, *run.region));
     planner::Guidance g = guidance;
     g.heatmap = &run.region->weight;
     sampler.hand_over(planner::make_sampler(map, g));
@@ -197,7 +207,7 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   const double head_start = detail::seconds_since(t0);
   try {
     run.result = solve(problem, sampler, rng,
-                       stop | planner::seconds(std::max(1e-3, time_limit - head_start)), nullptr);
+                       stop | planner::seconds(std::max(1e-3, time_limit - head_start)), &headings);
   } catch (...) {
     done.wait();
     throw;
@@ -205,6 +215,7 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   done.get();  // the region (or what making it threw)
   add_guidance_time(run.result, head_start);
   run.guided_from_iteration = sampler.handover_iteration();
+  run.region_headings = headings.served();
   return run;
 }
 

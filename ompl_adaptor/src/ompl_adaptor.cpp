@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/sampler.hpp"
 
 namespace cganrrt::ompl_adaptor {
@@ -51,13 +52,13 @@ void set_point(ob::State* state, core::Point2 p) {
 
 namespace {
 // A region draw as a state of `space`: the point, and on an SE(2) space (a car's: OMPL's Dubins
-// and Reeds-Shepp spaces are SE(2) spaces) a uniform yaw, as a region without headings says
-// nothing of the heading.
-void place(const ob::StateSpace* space, ob::State* state, core::Point2 p, ::ompl::RNG& rng) {
+// and Reeds-Shepp spaces are SE(2) spaces) the region's heading there.
+void place(const ob::StateSpace* space, ob::State* state, RegionDraw& region) {
+  const core::Point2 p = region.draw();
   if (dynamic_cast<const ob::SE2StateSpace*>(space) != nullptr) {
     auto* se2 = state->as<ob::SE2StateSpace::StateType>();
     se2->setXY(p.x, p.y);
-    se2->setYaw(rng.uniformReal(-M_PI, M_PI));
+    se2->setYaw(region.heading(p));
     return;
   }
   set_point(state, p);
@@ -92,18 +93,29 @@ ob::SpaceInformationPtr make_space_information(const core::OccupancyGrid& map,
 struct RegionDraw::Impl {
   planner::HeatmapSampler sampler;
   core::Rng rng;
+  std::shared_ptr<planner::HeadingSampler> headings;  // uniform when null
 };
 
-RegionDraw::RegionDraw(const core::Grid<float>& weight) {
+RegionDraw::RegionDraw(const core::Grid<float>& weight,
+                       std::shared_ptr<planner::HeadingSampler> headings) {
   // Seeded from OMPL's seed sequence: repeatable after ompl::RNG::setSeed.
   ::ompl::RNG seeder;
   const auto seed =
       static_cast<std::uint64_t>(seeder.uniformInt(0, std::numeric_limits<int>::max()));
-  impl_ = std::make_shared<Impl>(Impl{planner::HeatmapSampler(weight), core::Rng(seed)});
+  impl_ = std::make_shared<Impl>(
+      Impl{planner::HeatmapSampler(weight), core::Rng(seed), std::move(headings)});
 }
 
 core::Point2 RegionDraw::draw() {
   return impl_->sampler.sample(planner::SampleContext{}, impl_->rng);
+}
+
+double RegionDraw::heading(core::Point2 at) {
+  if (impl_->headings == nullptr) {
+    planner::UniformHeading uniform;
+    return uniform.sample(at, planner::SampleContext{}, impl_->rng);
+  }
+  return impl_->headings->sample(at, planner::SampleContext{}, impl_->rng);
 }
 
 RegionStateSampler::RegionStateSampler(const ob::StateSpace* space, ob::StateSamplerPtr base,
@@ -112,7 +124,7 @@ RegionStateSampler::RegionStateSampler(const ob::StateSpace* space, ob::StateSam
 
 void RegionStateSampler::sampleUniform(ob::State* state) {
   if (rng_.uniform01() < share_) {
-    place(space_, state, region_.draw(), rng_);
+    place(space_, state, region_);
   } else {
     base_->sampleUniform(state);
   }
@@ -125,10 +137,12 @@ void RegionStateSampler::sampleGaussian(ob::State* state, const ob::State* mean,
   base_->sampleGaussian(state, mean, std_dev);
 }
 
-ob::StateSamplerAllocator region_sampler_allocator(const core::Grid<float>& weight, double share) {
-  return [weight, share](const ob::StateSpace* space) -> ob::StateSamplerPtr {
+ob::StateSamplerAllocator region_sampler_allocator(
+    const core::Grid<float>& weight, double share,
+    std::shared_ptr<planner::HeadingSampler> headings) {
+  return [weight, share, headings](const ob::StateSpace* space) -> ob::StateSamplerPtr {
     return std::make_shared<RegionStateSampler>(space, space->allocDefaultStateSampler(),
-                                                RegionDraw(weight), share);
+                                                RegionDraw(weight, headings), share);
   };
 }
 
@@ -156,7 +170,7 @@ bool RegionInformedSampler::draw_in_region(ob::State* state, const ob::Cost* min
   if (!(rng_.uniform01() < share_)) return false;
   const bool bounded = opt_->isFinite(max_cost);
   for (unsigned i = 0; i < std::max(1u, numIters_); ++i) {
-    place(space_.get(), state, region_.draw(), rng_);
+    place(space_.get(), state, region_);
     if (!bounded) return true;
     const ob::Cost h = heuristicSolnCost(state);
     if (opt_->isCostBetterThan(h, max_cost) &&
@@ -168,8 +182,10 @@ bool RegionInformedSampler::draw_in_region(ob::State* state, const ob::Cost* min
 }
 
 RegionObjective::RegionObjective(const ob::SpaceInformationPtr& si, const core::Grid<float>& weight,
-                                 double share)
-    : ob::PathLengthOptimizationObjective(si), region_(weight), share_(share) {}
+                                 double share, std::shared_ptr<planner::HeadingSampler> headings)
+    : ob::PathLengthOptimizationObjective(si),
+      region_(weight, std::move(headings)),
+      share_(share) {}
 
 ob::InformedSamplerPtr RegionObjective::allocInformedStateSampler(
     const ob::ProblemDefinitionPtr& pdef, unsigned int max_calls) const {

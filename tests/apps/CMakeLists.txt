@@ -278,6 +278,14 @@ if(TARGET cganrrt-bench-ompl)
     COMMAND sh -c "$<TARGET_FILE:cganrrt-bench-ompl> --maps narrow --seeds 2 --seconds 0.05 --planners cganrrt,k-nearest --json ${OUT}/bench_ompl.json > /dev/null && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); runs = j['runs']; planners = {r['planner'] for r in runs}; assert planners == {'cganrrt RRT*', 'cganrrt RRT* (whole-box sampling, as OMPL)', 'OMPL RRT* (k-nearest, default)'}, planners; assert len(runs) == 6, len(runs); assert all(r['optimum'] > 0 and r['seed'] in (1, 2) for r in runs); assert all(len(p) == 3 and p[1] >= r['optimum'] - 1e-6 for r in runs for p in r['trace']); print('ompl-records-ok')\" ${OUT}/bench_ompl.json")
   set_tests_properties(cli.bench_ompl_records PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "ompl-records-ok")
+  if(CGANRRT_WITH_TORCH)
+    # Cars: OMPL's BIT* guided by the 2-D corridor's region and by the bundled car model's, each
+    # run's record with its cost trace; the region's time is in every time of a guided trace.
+    add_test(NAME cli.bench_ompl_car_regions
+      COMMAND sh -c "env -u CGANRRT_CAR_MODEL $<TARGET_FILE:cganrrt-bench-ompl> --vehicle reeds-shepp --turning-radii 12 --problems 1 --seeds 1 --seconds 0.3 --reference-seconds 0.3 --planners region --json ${OUT}/bench_ompl_car.json > /dev/null && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); runs = j['records']; planners = {r['planner'] for r in runs}; assert planners == {'OMPL BIT* + 2-D corridor region', 'OMPL BIT* + CGAN region'}, planners; assert len(runs) == 10, len(runs); assert any(r['trace'] for r in runs); assert all(t[0] > 0 and t[1] >= r['lower_bound_2d'] - 1e-6 for r in runs for t in r['trace']); print('ompl-car-regions-ok')\" ${OUT}/bench_ompl_car.json")
+    set_tests_properties(cli.bench_ompl_car_regions PROPERTIES LABELS integration
+      PASS_REGULAR_EXPRESSION "ompl-car-regions-ok")
+  endif()
 endif()
 
 # A car dataset (headings, each map's car in the manifest) scored for cars by both corridors.

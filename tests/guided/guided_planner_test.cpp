@@ -130,6 +130,27 @@ TEST(GuidedPlanner, OverlappedRunsStartUnguidedAndSwitchOnTheWorker) {
   EXPECT_EQ(box.calls.load(), 2);
 }
 
+TEST(GuidedPlanner, ACarTakesTheRegionsHeadingsPredictingFirstAndOverlapped) {
+  const core::OccupancyGrid map(200, 200);
+  const planner::Problem problem{{20.5, 20.5}, {180.5, 180.5}, 0.0, 1.5};
+  for (const InferenceMode mode : {InferenceMode::kBefore, InferenceMode::kOverlap}) {
+    BoxSource box(0, 0, 200, 200, std::chrono::milliseconds(30));
+    GuidedConfig config = config_with(0.5, mode);
+    config.vehicle.kind = planner::VehicleKind::kReedsShepp;
+    GuidedPlanner guided(config, &box);
+    core::Rng rng(4);
+    const GuidedRun run = guided.plan(map, problem, planner::seconds(0.3), 30.0, rng);
+    ASSERT_TRUE(run.region);
+    EXPECT_TRUE(run.region_headings) << static_cast<int>(mode);
+    if (mode == InferenceMode::kOverlap) {
+      EXPECT_GT(run.guided_from_iteration, 1u);  // the car started on uniform draws
+    }
+    // The point robot has no headings to take.
+    GuidedPlanner point(config_with(0.5, mode), &box);
+    EXPECT_FALSE(point.plan(map, problem, planner::seconds(0.1), 30.0, rng).region_headings);
+  }
+}
+
 TEST(GuidedPlanner, AnEmptyRegionFallsBackToUniformSampling) {
   const auto f = testing::fixture_single_wall();
   BoxSource nothing(0, 0, 0, 0);

@@ -12,9 +12,12 @@
 #include <ompl/util/Console.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "cganrrt/core/rng.hpp"
 #include "cganrrt/ompl_adaptor/ompl_adaptor.hpp"
+#include "cganrrt/planner/car_planner.hpp"
 #include "support/ascii_map.hpp"
 
 namespace cganrrt {
@@ -139,6 +142,65 @@ TEST(OmplAdaptor, OnACarsSpaceRegionDrawsArePosesWithAnyYaw) {
     EXPECT_LT(min_yaw, -3.0);  // yaws over the whole circle
     EXPECT_GT(max_yaw, 3.0);
   }
+}
+
+// A heading sampler for tests: a fixed yaw, recording where it was asked.
+class FixedHeading final : public planner::HeadingSampler {
+ public:
+  explicit FixedHeading(double yaw) : yaw_(yaw) {}
+  double sample(core::Point2 at, const planner::SampleContext&, core::Rng&) override {
+    asked_at.push_back(at);
+    return yaw_;
+  }
+  std::vector<core::Point2> asked_at;
+
+ private:
+  double yaw_;
+};
+
+TEST(OmplAdaptor, OnACarsSpaceRegionDrawsTakeTheRegionsHeadingAtTheirPoint) {
+  const auto m = wall_map();
+  auto space = std::make_shared<ob::ReedsSheppStateSpace>(4.0);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0.0);
+  bounds.setHigh(0, m.map.width());
+  bounds.setHigh(1, m.map.height());
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  ::ompl::RNG::setSeed(8);
+  const core::Grid<float> w = block(m.map, 2, 6, 4, 8);
+  const auto headings = std::make_shared<FixedHeading>(1.25);
+  // The state sampler and the objective's informed sampler, every draw from the region.
+  const auto sampler = ompl_adaptor::region_sampler_allocator(w, 1.0, headings)(space.get());
+  auto objective = std::make_shared<ompl_adaptor::RegionObjective>(si, w, 1.0, headings);
+  ob::ScopedState<> start(space);
+  ob::ScopedState<> goal(space);
+  start[0] = 1.5;
+  start[1] = 1.5;
+  goal[0] = 18.5;
+  goal[1] = 8.5;
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(start, goal);
+  pdef->setOptimizationObjective(objective);
+  const auto informed = objective->allocInformedStateSampler(pdef, 100);
+  ob::State* s = space->allocState();
+  for (int i = 0; i < 200; ++i) {
+    if (i % 2 == 0) {
+      sampler->sampleUniform(s);
+    } else {
+      ASSERT_TRUE(informed->sampleUniform(s, objective->infiniteCost()));
+    }
+    const auto* pose = s->as<ob::SE2StateSpace::StateType>();
+    ASSERT_TRUE(in_block({pose->getX(), pose->getY()}, 2, 6, 4, 8)) << i;
+    ASSERT_EQ(pose->getYaw(), 1.25) << i;
+    // Asked at the drawn point.
+    ASSERT_EQ(headings->asked_at.size(), static_cast<std::size_t>(i + 1));
+    EXPECT_EQ(headings->asked_at.back().x, pose->getX());
+    EXPECT_EQ(headings->asked_at.back().y, pose->getY());
+  }
+  space->freeState(s);
 }
 
 TEST(OmplAdaptor, InformedSamplerStaysInTheInformedSet) {

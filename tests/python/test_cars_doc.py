@@ -56,3 +56,22 @@ def test_a_problem_nobody_solved_is_reported_not_hidden():
     text = cars_doc.document(FIXTURE + [unsolved])
     assert "No planner found any path on 1 problem(s): reeds-shepp radius 12 maze 2" in text
     assert "within 5% of the reference on 33% of the problems" in text
+
+
+def test_the_region_rows_of_bit_star_are_summed_up_against_plain_bit_star():
+    bit = [record("OMPL BIT*", 0, [[1.0, 130.0, 0]], 0),
+           record("OMPL BIT*", 1, [], 0)]
+    corridor = [record("OMPL BIT* + 2-D corridor region", 0, [[0.2, 108.0, 0]], 0),
+                record("OMPL BIT* + 2-D corridor region", 1, [[0.4, 109.0, 0]], 0)]
+    cgan = [record("OMPL BIT* + CGAN region", 0, [[0.1, 105.0, 0]], 0),
+            record("OMPL BIT* + CGAN region", 1, [[0.2, 150.0, 0]], 0)]
+    text = cars_doc.document(FIXTURE + bit + corridor + cgan)
+    assert ("within 10% of the reference in a run's budget on 2 of 2 runs with the 2-D "
+            "corridor's region, 1 of 2 with the car model's, 0 of 2 unguided.") in text
+    # Medians to 10%: the corridor's (0.2 + 0.4) / 2 = 0.3; the model's never (one run of two).
+    assert "against BIT* with the 2-D corridor's" not in text
+    cgan[1]["trace"] = [[0.2, 101.0, 0]]
+    text = cars_doc.document(FIXTURE + bit + corridor + cgan)
+    assert "the model's is faster on 1 of 1 (median ratio 0.50x)" in text
+    # Without region rows the page says nothing of them.
+    assert "cganrrt::ompl_adaptor (half" not in cars_doc.document(FIXTURE)

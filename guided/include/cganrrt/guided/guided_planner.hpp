@@ -115,8 +115,8 @@ struct GuidedConfig {
   RegionShaping shaping;
   InferenceMode inference = InferenceMode::kBefore;
   // The robot: the point robot plans with planner::TreePlanner, a car with planner::CarPlanner.
-  // The region guides a car's (x, y), and its headings as region_headings() says (inference
-  // before planning; overlapped runs draw them uniformly).
+  // The region guides a car's (x, y), and its headings as region_headings() says (overlapped
+  // runs: uniform until the region is handed over, then the region's).
   planner::Vehicle vehicle;
   RegionHeadings headings = RegionHeadings::kFlow;
 };
@@ -134,6 +134,7 @@ struct GuidedRun {
   std::optional<Region> region;
   bool region_empty = false;              // the region had no mass: the run sampled uniformly
   std::size_t guided_from_iteration = 0;  // first iteration with guided samples; 0 = none
+  bool region_headings = false;           // a car drew headings from the region (region_headings())
 };
 
 // Guided planning, the method itself: a region source, the region shaped into a sampler, and the
@@ -157,6 +158,11 @@ class GuidedPlanner {
   // The shaped region a run samples from (what plan() makes first), without planning. Needs a
   // source.
   Region region(const core::OccupancyGrid& map, const planner::Problem& problem);
+  // A car's headings in `r`, a region of this planner on `map` (region_headings with the config's
+  // headings and guidance share); their making counts in r.guidance_s.
+  std::unique_ptr<planner::HeadingSampler> headings(const core::OccupancyGrid& map,
+                                                    const planner::Problem& problem,
+                                                    Region& r) const;
   // The tree planner of the last run (its map must still be alive), e.g. for drawing: the point
   // robot's, or the car's.
   const planner::TreePlanner& last_planner() const;

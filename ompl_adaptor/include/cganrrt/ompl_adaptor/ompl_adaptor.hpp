@@ -2,7 +2,9 @@
 
 // cganrrt inside OMPL: a 2-D space for a cganrrt map with its exact motion validator, and a
 // region (the generator's, the corridor's, your own) as OMPL samplers, so OMPL's planners draw
-// with probability `share` from the region and otherwise as they always do.
+// with probability `share` from the region and otherwise as they always do. On a car's space
+// (OMPL's Dubins and Reeds-Shepp spaces are SE(2) spaces) a region draw is a pose, its heading from
+// a planner::HeadingSampler (guided::region_headings: the region's way to the goal) or uniform.
 //
 //   auto si = ompl_adaptor::make_space_information(map);
 //   auto objective = std::make_shared<ompl_adaptor::RegionObjective>(si, region_weight, 0.5);
@@ -18,6 +20,10 @@
 #include "cganrrt/core/geometry.hpp"
 #include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/occupancy.hpp"
+
+namespace cganrrt::planner {
+class HeadingSampler;
+}
 
 namespace cganrrt::ompl_adaptor {
 
@@ -35,13 +41,17 @@ ob::SpaceInformationPtr make_space_information(const core::OccupancyGrid& map,
                                                double discrete_step_px = 0.0);
 
 // A region as OMPL samples it: a weight per map pixel (>= 0, some mass), a pixel drawn in
-// proportion to it and a uniform point inside the pixel. Draws come from OMPL's RNG, so
+// proportion to it and a uniform point inside the pixel; for a car, a heading at the point from
+// `headings`, or uniform without one. Draws come from a generator seeded from OMPL's, so
 // ompl::RNG::setSeed makes them repeatable.
 class RegionDraw {
  public:
   // Throws core::InputError for weights without mass.
-  explicit RegionDraw(const core::Grid<float>& weight);
+  explicit RegionDraw(const core::Grid<float>& weight,
+                      std::shared_ptr<planner::HeadingSampler> headings = nullptr);
   core::Point2 draw();
+  // A car's heading (radians) at a drawn point.
+  double heading(core::Point2 at);
 
  private:
   struct Impl;
@@ -51,7 +61,8 @@ class RegionDraw {
 // A state sampler for planners that sample the space (RRT*, RRT, PRM...): with probability
 // `share` a region draw, otherwise `base`'s uniform draw. Near and Gaussian draws are base's. On
 // an SE(2) space (a car's Dubins or Reeds-Shepp space) a region draw is a pose: the drawn point
-// with a uniform yaw. The informed sampler below does the same.
+// with the region's heading there (RegionDraw::heading). The informed sampler below does the
+// same.
 class RegionStateSampler : public ob::StateSampler {
  public:
   RegionStateSampler(const ob::StateSpace* space, ob::StateSamplerPtr base, RegionDraw region,
@@ -66,7 +77,10 @@ class RegionStateSampler : public ob::StateSampler {
   double share_;
 };
 // Hands RegionStateSampler out: space->setStateSamplerAllocator(region_sampler_allocator(...)).
-ob::StateSamplerAllocator region_sampler_allocator(const core::Grid<float>& weight, double share);
+// `headings`: a car's, as RegionDraw takes them.
+ob::StateSamplerAllocator region_sampler_allocator(
+    const core::Grid<float>& weight, double share,
+    std::shared_ptr<planner::HeadingSampler> headings = nullptr);
 
 // An informed sampler: with probability `share` a region draw, kept when it lies inside the
 // informed set (its heuristic solution cost within [min_cost, max_cost)); otherwise, or after
@@ -94,10 +108,12 @@ class RegionInformedSampler : public ob::InformedSampler {
 };
 
 // Path length, handing out RegionInformedSampler wherever OMPL asks its objective for an informed
-// sampler (BIT*, Informed RRT*, RRT* with setInformedSampling(true)).
+// sampler (BIT*, Informed RRT*, RRT* with setInformedSampling(true)). `headings`: a car's, as
+// RegionDraw takes them.
 class RegionObjective : public ob::PathLengthOptimizationObjective {
  public:
-  RegionObjective(const ob::SpaceInformationPtr& si, const core::Grid<float>& weight, double share);
+  RegionObjective(const ob::SpaceInformationPtr& si, const core::Grid<float>& weight, double share,
+                  std::shared_ptr<planner::HeadingSampler> headings = nullptr);
   ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
                                                    unsigned int max_calls) const override;
 

@@ -3,6 +3,7 @@
 // RRT and RRT* for a car-like robot (SE(2)): the paper's algorithms with steering curves for
 // edges, the curve length as the metric, and a disc footprint checked along every curve.
 #include <array>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -113,6 +114,24 @@ class FlowHeading final : public HeadingSampler {
   std::vector<float> distance_;  // to the goal, +inf where unreachable
   FlowHeadingOptions options_;
   UniformHeading uniform_;
+};
+
+// Uniform headings until another thread hands over a heading sampler (a region's, made while
+// the planner already runs), then that one's. The handover is thread-safe and happens at most
+// once; the owner joins the handing thread before destroying it.
+class HandoverHeading final : public HeadingSampler {
+ public:
+  // Callable from any thread, once.
+  void hand_over(std::shared_ptr<HeadingSampler> next);
+  double sample(core::Point2 at, const SampleContext& ctx, core::Rng& rng) override;
+  // Whether a draw came from the handed-over sampler.
+  bool served() const { return served_; }
+
+ private:
+  UniformHeading first_;
+  std::shared_ptr<HeadingSampler> next_;
+  std::atomic<HeadingSampler*> ready_{nullptr};
+  bool served_ = false;
 };
 
 // A pose of a densely sampled path, with the gear it is driven in (+1 forward, -1 reverse).
