@@ -6,6 +6,7 @@
 // region rows, OMPL's Informed RRT* and BIT* also draw from the generator's region through
 // cganrrt::ompl_adaptor (the region is predicted before each run and its time is counted).
 #include <ompl/util/Console.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -69,6 +70,8 @@ class Printer {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Progress to stderr: stdout is the tables (scripts redirect it into results/*.md).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("cganrrt-bench-ompl"));
   CLI::App app{"Our RRT* against OMPL's planners, side by side"};
   int seeds = 10;
   double seconds = 1.0;
