@@ -22,15 +22,8 @@ double UniformHeading::sample(core::Point2 /*at*/, const SampleContext& /*ctx*/,
   return (2 * rng.uniform() - 1) * kPi;
 }
 
-void HandoverHeading::hand_over(std::shared_ptr<HeadingSampler> next) {
-  CGANRRT_CHECK(next != nullptr, "hand_over needs a heading sampler");
-  CGANRRT_CHECK(ready_.load(std::memory_order_relaxed) == nullptr, "hand_over happens once");
-  next_ = std::move(next);
-  ready_.store(next_.get(), std::memory_order_release);
-}
-
 double HandoverHeading::sample(core::Point2 at, const SampleContext& ctx, core::Rng& rng) {
-  HeadingSampler* const next = ready_.load(std::memory_order_acquire);
+  HeadingSampler* const next = next_.get();
   if (next == nullptr) return first_.sample(at, ctx, rng);
   served_ = true;
   return next->sample(at, ctx, rng);

@@ -164,15 +164,8 @@ HandoverSampler::HandoverSampler(std::shared_ptr<Sampler> first) : first_(std::m
   CGANRRT_CHECK(first_ != nullptr, "HandoverSampler needs a first sampler");
 }
 
-void HandoverSampler::hand_over(std::shared_ptr<Sampler> next) {
-  CGANRRT_CHECK(next != nullptr, "hand_over needs a sampler");
-  CGANRRT_CHECK(ready_.load(std::memory_order_relaxed) == nullptr, "hand_over happens once");
-  next_ = std::move(next);
-  ready_.store(next_.get(), std::memory_order_release);
-}
-
 core::Point2 HandoverSampler::sample(const SampleContext& ctx, core::Rng& rng) {
-  Sampler* const next = ready_.load(std::memory_order_acquire);
+  Sampler* const next = next_.get();
   if (next == nullptr) return first_->sample(ctx, rng);
   if (handover_iteration_ == 0) handover_iteration_ = std::max<std::size_t>(1, ctx.iteration);
   return next->sample(ctx, rng);

@@ -3,7 +3,6 @@
 // RRT and RRT* for a car-like robot (SE(2)): the paper's algorithms with steering curves for
 // edges, the curve length as the metric, and a disc footprint checked along every curve.
 #include <array>
-#include <atomic>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -122,15 +121,16 @@ class FlowHeading final : public HeadingSampler {
 class HandoverHeading final : public HeadingSampler {
  public:
   // Callable from any thread, once.
-  void hand_over(std::shared_ptr<HeadingSampler> next);
+  void hand_over(std::shared_ptr<HeadingSampler> next) {
+    next_.hand_over(std::move(next), "a heading sampler");
+  }
   double sample(core::Point2 at, const SampleContext& ctx, core::Rng& rng) override;
   // Whether a draw came from the handed-over sampler.
   bool served() const { return served_; }
 
  private:
   UniformHeading first_;
-  std::shared_ptr<HeadingSampler> next_;
-  std::atomic<HeadingSampler*> ready_{nullptr};
+  Handover<HeadingSampler> next_;
   bool served_ = false;
 };
 

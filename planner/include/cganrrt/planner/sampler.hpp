@@ -4,8 +4,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
+#include "cganrrt/core/error.hpp"
 #include "cganrrt/core/geometry.hpp"
 #include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/occupancy.hpp"
@@ -130,6 +132,26 @@ class InformedSampler final : public Sampler {
   const core::OccupancyGrid& map_;
 };
 
+// A `T` another thread hands over once (guidance made while the planner already runs), kept
+// alive here: readers see it or nothing. The owner joins the handing thread before destroying it.
+template <class T>
+class Handover {
+ public:
+  // Callable from any thread, once; `what` names a T in the error for a null one.
+  void hand_over(std::shared_ptr<T> next, const char* what) {
+    CGANRRT_CHECK(next != nullptr, "hand_over needs " << what);
+    CGANRRT_CHECK(ready_.load(std::memory_order_relaxed) == nullptr, "hand_over happens once");
+    next_ = std::move(next);
+    ready_.store(next_.get(), std::memory_order_release);
+  }
+  // The handed-over T; null before the handover.
+  T* get() const { return ready_.load(std::memory_order_acquire); }
+
+ private:
+  std::shared_ptr<T> next_;
+  std::atomic<T*> ready_{nullptr};
+};
+
 // Draws from `first` until another thread hands over a sampler, then from that one: planning can
 // start while its guidance (a generator's prediction) is still being computed. The handover is
 // thread-safe and happens at most once; the owner joins the handing thread before destroying it.
@@ -137,15 +159,14 @@ class HandoverSampler final : public Sampler {
  public:
   explicit HandoverSampler(std::shared_ptr<Sampler> first);
   // Callable from any thread, once.
-  void hand_over(std::shared_ptr<Sampler> next);
+  void hand_over(std::shared_ptr<Sampler> next) { next_.hand_over(std::move(next), "a sampler"); }
   core::Point2 sample(const SampleContext& ctx, core::Rng& rng) override;
   // The iteration of the first draw from the handed-over sampler; 0 while there was none.
   std::size_t handover_iteration() const { return handover_iteration_; }
 
  private:
   std::shared_ptr<Sampler> first_;
-  std::shared_ptr<Sampler> next_;
-  std::atomic<Sampler*> ready_{nullptr};
+  Handover<Sampler> next_;
   std::size_t handover_iteration_ = 0;
 };
 
