@@ -12,8 +12,9 @@
 #    connectivity test and the planning benchmark (6 problems a family, 2 seeds, 3 s) with
 #    --region-headings flow and uniform (results/car_learned/val_headings_{flow,uniform}_*);
 #    the steps after it use the default, flow;
-# 5. the test splits scored for cars (cganrrt eval) with the calibrated model, the 2-D corridor
-#    and the heading-aware corridor (results/car_learned/eval_{cgan,corridor,corridor_se2}), on
+# 5. the test splits scored for cars (cganrrt eval) with the calibrated model, the 2-D corridor,
+#    the heading-aware corridor and the dataset's own truth, the model's target
+#    (results/car_learned/eval_{cgan,corridor,corridor_se2,truth}), on
 #    the first CAR_EVAL_LIMIT maps of each split (all unless set; the heading-aware corridor's
 #    searches take seconds a map, so it scores the first CAR_SE2_LIMIT, 50 unless set);
 # 6. Table I for cars on the test splits (cganrrt bench, 2 seeds, 3 s, no overlapped inference):
@@ -22,6 +23,9 @@
 #    6 unless set);
 # 7. the pictures of docs/RESULTS_cars.md's learned section: the car model's plan on a generated
 #    map of a seen and of an unseen family (results/car_learned/plan_{walls,bugtraps}.png).
+# CAR_CONFIG, CAR_RUN and CAR_RESULTS name another training config, run directory and results
+# directory (configs/car.yaml, runs/car and results/car_learned unless set; the paths above are
+# the defaults); CAR_UNTIL=calibrate stops after step 3, a candidate's validation figures.
 # CAR_MODEL=PATH measures that model instead of training one (steps 4-7 only, on data/car's
 # validation and test splits, which it makes if missing). Steps 4 and 6 time planners: keep the
 # machine otherwise idle while they run.
@@ -30,8 +34,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 source experiments/freeze_cganrrt.sh  # sets bin
-mkdir -p runs results/car_learned
-out=results/car_learned
+config=${CAR_CONFIG:-configs/car.yaml}
+run=${CAR_RUN:-runs/car}
+out=${CAR_RESULTS:-results/car_learned}
+mkdir -p runs "$out"
 step() {  # step NAME COMMAND...: runs COMMAND at nice 19 unless NAME is done
   local name=$1
   shift
@@ -50,14 +56,15 @@ if [[ -n ${CAR_MODEL:-} ]]; then
   model=$CAR_MODEL
   datagen data/car/eval_splits.done --splits val,test_seen,test_unseen
 else
-  model=runs/car/calibrated.pt
+  model=$run/calibrated.pt
   datagen data/car/done
-  [[ -f runs/car/done ]] || {
-    CGANRRT=$bin PORT=29620 experiments/train_local.sh configs/car.yaml runs/car
-    touch runs/car/done
+  [[ -f $run/done ]] || {
+    CGANRRT=$bin PORT=${PORT:-29620} experiments/train_local.sh "$config" "$run"
+    touch "$run/done"
   }
-  step calibrate "$bin" calibrate --model runs/car/gen.pt --data data/car --split val \
+  step calibrate "$bin" calibrate --model "$run/gen.pt" --data data/car --split val \
     --out "$model" --report "$out/calibrate"
+  [[ ${CAR_UNTIL:-} == calibrate ]] && { echo "car_model: calibrated; $out/calibrate.md"; exit 0; }
 fi
 for headings in flow uniform; do
   step "val_headings_${headings}_eval" "$bin" eval --data data/car --splits val --model "$model" \
@@ -71,6 +78,8 @@ step eval_cgan "$bin" eval --data data/car --model "$model" --limit "$limit" \
   --out "$out/eval_cgan"
 step eval_corridor "$bin" eval --data data/car --guidance corridor --grid 0 --limit "$limit" \
   --out "$out/eval_corridor"
+step eval_truth "$bin" eval --data data/car --guidance truth --grid 0 --limit "$limit" \
+  --out "$out/eval_truth"
 step bench "$bin" bench --data data/car --model "$model" --no-overlap \
   --problems "${CAR_PROBLEMS:-8}" --seeds 2 --time-limit 3 --out "$out/bench"
 step bench_r25 "$bin" bench --data data/car --model "$model" --no-overlap \

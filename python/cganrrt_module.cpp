@@ -331,12 +331,7 @@ py::object evaluate(const std::string& data, const std::string& guidance,
                     std::optional<double> threshold, int region_grow) {
   evaluation::EvalRequest request;
   request.data = data;
-  const auto kind = core::parse_enum<guided::GuidanceKind>(guidance);
-  if (!kind || *kind == guided::GuidanceKind::kNone) {
-    throw core::InputError("guidance: expected cgan, corridor or corridor-se2, got '" + guidance +
-                           "'");
-  }
-  request.guidance = *kind;
+  request.guidance = enum_arg<evaluation::EvalRegion>("guidance", guidance);
   request.splits = std::move(splits);
   request.limit = limit;
   request.seed = seed;
@@ -524,7 +519,9 @@ PYBIND11_MODULE(cganrrt, m) {
         "region_grow"_a = guided::kValidatedGrowPx,
         "The paper's connectivity test and the region scores over a dataset's splits, as "
         "`cganrrt eval` writes them (its eval.json as a dict). guidance: 'cgan' (the generator, "
-        "model or the bundled one) or 'corridor' (the classical baseline).");
+        "model or the bundled one), 'corridor' (the classical baseline), 'corridor-se2' (on a car "
+        "dataset, the heading-aware corridor) or 'truth' (the dataset's own truth, shaped as the "
+        "generator's region).");
   m.def("calibrate", &calibrate, "model"_a, "data"_a, py::kw_only(), "out"_a = py::none(),
         "split"_a = "val", "limit"_a = 0, "thresholds"_a = py::none(), "rule"_a = "connectivity",
         "max_area_ratio"_a = 1.5, "seed"_a = 1, "samples"_a = 1, "mirrored"_a = false,

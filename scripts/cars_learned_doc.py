@@ -2,9 +2,10 @@
 
     section(LEARNED, MODEL, IMAGES) -> markdown
 
-LEARNED is the folder experiments/car_model.sh fills: eval_{cgan,corridor,corridor_se2}/eval.json
-(cganrrt eval on the car dataset's test splits), bench/bench.json (Table I for each map's own car),
-bench_r25/bench.json (every car at turning radius 25 px) and the plan pictures plan_*.json/png.
+LEARNED is the folder experiments/car_model.sh fills: eval_{cgan,corridor,corridor_se2,truth}/
+eval.json (cganrrt eval on the car dataset's test splits; truth: the dataset's own truth as the
+region), bench/bench.json (Table I for each map's own car), bench_r25/bench.json (every car at
+turning radius 25 px) and the plan pictures plan_*.json/png.
 MODEL is the shipped car model's folder (config.yaml, losses.csv, calibrate.json). The
 pictures are copied into IMAGES. Every figure comes from those files.
 """
@@ -21,7 +22,8 @@ TARGET = {"seen": 0.90, "unseen": 0.85, "reference_inside": 0.90, "vs_rrtstar": 
           "vs_corridor": 0.8, "vs_corridor_families": 3, "inference_ms": 30, "train_hours": 3,
           "reference_reached": 0.90, "reference_seconds": 10}
 SOURCES = [("eval_cgan", "CGAN (car model)"), ("eval_corridor", "corridor (2-D)"),
-           ("eval_corridor_se2", "corridor-se2 (heading-aware)")]
+           ("eval_corridor_se2", "corridor-se2 (heading-aware)"),
+           ("eval_truth", "truth (the model's target)")]
 PLANNERS = ["rrtstar", "cgan-rrtstar", "corridor-rrtstar", "corridor-se2-rrtstar", "lattice"]
 SAMPLING = {"rrtstar", "cgan-rrtstar", "cgan-rrtstar-overlap", "corridor-rrtstar",
             "corridor-se2-rrtstar"}
@@ -102,6 +104,30 @@ def family_table(evals):
             lines.append(f"| {family} | {label} | {quality_cells(row)} | "
                          + (f"{area:.2f}x |" if math.isfinite(area) else "- |"))
     return lines
+
+
+def truth_ceiling(truth, seen, unseen):
+    """What a model that predicted its training target exactly would score against the targets,
+    and the model's distance from it; no lines without the truth's record."""
+    if not truth:
+        return []
+    t_seen, t_unseen = truth["splits"]["test_seen"], truth["splits"]["test_unseen"]
+    connects = (t_seen["connectivity"] >= TARGET["seen"]
+                and t_unseen["connectivity"] >= TARGET["unseen"])
+    holds = min(t_seen["optimal_path_share"], t_unseen["optimal_path_share"]) \
+        >= TARGET["reference_inside"]
+    return [
+        f"- The model's own target, the truth it is trained on (the car RRT runs), scored as its "
+        f"region: connectivity {pct(t_seen['connectivity'])} and "
+        f"{pct(t_unseen['connectivity'])}, the reference path "
+        f"{pct(t_seen['optimal_path_share'])} and {pct(t_unseen['optimal_path_share'])} inside, "
+        f"at {pct(t_seen['region_area'])} and {pct(t_unseen['region_area'])} of the free space. "
+        f"A model that predicted it exactly {'meets' if connects else 'misses'} the connectivity "
+        f"target and {'meets' if holds else 'misses'} the reference-path target; the model's "
+        f"region ({pct(seen['connectivity'])} and {pct(unseen['connectivity'])} connected, "
+        f"{pct(seen['region_area'])} and {pct(unseen['region_area'])} of the free space) is "
+        f"that far from what it was trained to draw.",
+    ]
 
 
 def planning_table(bench):
@@ -289,7 +315,7 @@ def section(learned, model, images):
         + (f"; the 2-D corridor holds {pct(corridor['splits']['test_seen']['optimal_path_share'])}"
            f" and {pct(corridor['splits']['test_unseen']['optimal_path_share'])}."
            if corridor else "."),
-    ]
+    ] + truth_ceiling(evals.get("eval_truth"), seen, unseen)
     if cgan.get("families"):
         fam = cgan["families"]
         worst = min(fam, key=lambda f: fam[f]["connectivity"])

@@ -41,12 +41,10 @@ struct EvalOptions {
   double scale = 1.0;
 };
 
-// The regions eval scores: every guidance kind but none.
+// The regions eval scores.
 std::vector<std::string> eval_guidance_choices() {
   std::vector<std::string> out;
-  for (const auto& [kind, name] : enum_names(guided::GuidanceKind{})) {
-    if (kind != guided::GuidanceKind::kNone) out.emplace_back(name);
-  }
+  for (const auto& [kind, name] : enum_names(evaluation::EvalRegion{})) out.emplace_back(name);
   return out;
 }
 
@@ -55,7 +53,7 @@ int run_eval(const EvalOptions& o) {
   request.data = o.data;
   request.splits = o.splits;
   request.limit = o.limit;
-  request.guidance = *core::parse_enum<guided::GuidanceKind>(o.guidance);
+  request.guidance = *core::parse_enum<evaluation::EvalRegion>(o.guidance);
   request.options = o.model;
   request.options.deterministic = o.deterministic;
   request.rrt_iterations = o.rrt_iterations;
@@ -87,8 +85,10 @@ void setup_eval_command(CLI::App& app) {
   cmd->add_option("--data", o->data, "Dataset directory (from cganrrt datagen)")->required();
   add_model_options(*cmd, o->model);
   cmd->add_option("--guidance", o->guidance,
-                  "The region scored: the generator's (cgan), the classical corridor, or on a "
-                  "car dataset the heading-aware corridor (corridor-se2)")
+                  "The region scored: the generator's (cgan), the classical corridor, on a car "
+                  "dataset the heading-aware corridor (corridor-se2), or the dataset's own truth "
+                  "shaped as the generator's region (truth: what a model that predicted it "
+                  "exactly would score)")
       ->capture_default_str()
       ->check(CLI::IsMember(eval_guidance_choices()));
   cmd->add_option("--splits", o->splits, "Splits to evaluate")

@@ -40,7 +40,8 @@ CalibrateReport calibrate(const CalibrateRequest& request) {
   guided::CganSource cgan(guided::source_options(guided::GuidanceKind::kCgan, g).cgan,
                           entries.front().vehicle);
   const RegionsFor sweep = [&](const core::OccupancyGrid& map, const planner::Problem& problem,
-                               const planner::Vehicle& vehicle, std::uint64_t seed) {
+                               const planner::Vehicle& vehicle, const core::Grid<float>&,
+                               std::uint64_t seed) {
     cgan.set_vehicle(vehicle);
     cgan.seed(seed);
     return cgan.regions_at(map, problem, request.thresholds);

@@ -3,20 +3,50 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/render.hpp"
+#include "cganrrt/datagen/dataset.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 
 namespace cganrrt::evaluation {
 
-std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request) {
-  if (request.guidance == guided::GuidanceKind::kNone) {
-    throw core::InputError("guidance: expected cgan, corridor or corridor-se2");
+namespace fs = std::filesystem;
+
+namespace {
+
+// The guidance whose region is scored; the truth is shaped as the generator's region.
+guided::GuidanceKind guidance_kind(EvalRegion region) {
+  switch (region) {
+    case EvalRegion::kCorridor:
+      return guided::GuidanceKind::kCorridor;
+    case EvalRegion::kCorridorSe2:
+      return guided::GuidanceKind::kCorridorSe2;
+    case EvalRegion::kCgan:
+    case EvalRegion::kTruth:
+      break;
   }
+  return guided::GuidanceKind::kCgan;
+}
+
+// The radius of the start and goal discs the dataset drew over its truth (its datagen.yaml).
+double truth_disc_radius(const std::string& data) {
+  const fs::path resolved = fs::path(data) / "datagen.yaml";
+  if (!fs::exists(resolved)) {
+    throw core::InputError(data + ": no datagen.yaml; is this a dataset directory?");
+  }
+  return core::ConfigReader::read_file<datagen::DatagenConfig>(resolved.string())
+      .render.disc_radius;
+}
+
+}  // namespace
+
+std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request) {
+  if (request.guidance == EvalRegion::kTruth) truth_disc_radius(request.data);
   EvalRequest copy = request;
   core::LimitChecker::check(copy);
   guided::check_guidance(request.options);  // and the combinations the limits cannot say
@@ -29,9 +59,7 @@ std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request) {
 EvalReport evaluate(const EvalRequest& request) { return evaluate(request, read_entries(request)); }
 
 EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::DatasetEntry>& entries) {
-  guided::SourceOptions options = guided::source_options(request.guidance, request.options);
-  if (!entries.empty()) options.vehicle = entries.front().vehicle;  // each map sets its own
-  const std::unique_ptr<guided::RegionSource> source = guided::make_region_source(options);
+  const guided::GuidanceKind kind = guidance_kind(request.guidance);
   ScoringOptions scoring;
   scoring.scale = request.scale;
   scoring.rrt_iterations = request.rrt_iterations;
@@ -40,11 +68,19 @@ EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::Datas
   scoring.headings = request.options.headings;
   scoring.heading_share = request.options.share;
   scoring.progress = request.progress;
+  const guided::RegionShaping shaping = guided::region_shaping(kind, request.options);
   EvalReport report;
   report.request = request;
+  if (request.guidance == EvalRegion::kTruth) {
+    report.source = "the dataset's truth";
+    report.scores = score_truth(entries, truth_disc_radius(request.data), shaping, scoring);
+    return report;
+  }
+  guided::SourceOptions options = guided::source_options(kind, request.options);
+  if (!entries.empty()) options.vehicle = entries.front().vehicle;  // each map sets its own
+  const std::unique_ptr<guided::RegionSource> source = guided::make_region_source(options);
   report.source = source->describe();
-  report.scores = score_regions(entries, *source,
-                                guided::region_shaping(request.guidance, request.options), scoring);
+  report.scores = score_regions(entries, *source, shaping, scoring);
   return report;
 }
 

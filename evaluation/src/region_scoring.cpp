@@ -130,12 +130,26 @@ Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
                      guided::RegionSource& source, guided::RegionShaping shaping,
                      const ScoringOptions& o) {
   const RegionsFor one = [&source](const core::OccupancyGrid& map, const planner::Problem& problem,
-                                   const planner::Vehicle& vehicle, std::uint64_t seed) {
+                                   const planner::Vehicle& vehicle, const core::Grid<float>&,
+                                   std::uint64_t seed) {
     source.set_vehicle(vehicle);
     source.seed(seed);
     return std::vector<guided::Region>{source.region(map, problem)};
   };
   return std::move(score_region_variants(entries, one, 1, shaping, o).front());
+}
+
+Scores score_truth(const std::vector<datagen::DatasetEntry>& entries, double disc_radius,
+                   guided::RegionShaping shaping, const ScoringOptions& o) {
+  const RegionsFor truth = [&](const core::OccupancyGrid&, const planner::Problem&,
+                               const planner::Vehicle&, const core::Grid<float>& weight,
+                               std::uint64_t) {
+    guided::Region r;
+    r.weight = weight;
+    r.disc_radius = disc_radius * o.scale;
+    return std::vector<guided::Region>{std::move(r)};
+  };
+  return std::move(score_region_variants(entries, truth, 1, shaping, o).front());
 }
 
 std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntry>& entries,
@@ -152,17 +166,19 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
     planner::Vehicle vehicle = e.vehicle;  // at the map's scale
     vehicle.turning_radius *= o.scale;
     vehicle.robot_radius *= o.scale;
+    // The ground truth (the RRT paths' green) at the map's scale.
+    const core::Grid<float> truth = core::resampled(gan::region_weights(s.target, s.map), o.scale);
     // The dropout noise seeded per map, so a rerun gives the same table.
-    std::vector<guided::Region> rs = regions(map, p.problem, vehicle, o.seed * 1000003 + e.index);
+    std::vector<guided::Region> rs =
+        regions(map, p.problem, vehicle, truth, o.seed * 1000003 + e.index);
     CGANRRT_CHECK(rs.size() == variants,
                   "expected " << variants << " regions per map, got " << rs.size());
-    // The ground truth (the 50 RRT paths' green) at the same scale, and the exact optimum.
-    const core::Grid<float> truth = core::resampled(gan::region_weights(s.target, s.map), o.scale);
     const core::Grid<std::uint8_t> truth_mask = gan::positive_mask(truth);
     // The discs count as inside; variants of one source on one map share its view and radius.
     const double disc_radius = rs.front().disc_radius;
     const double truth_area =
         free_share(guided::region_map(map, truth, p.problem, disc_radius), map);
+    // The exact optimum, or a car's reference path.
     const planner::OptimalPath optimum =
         vehicle.is_car() ? planner::OptimalPath{}
         : p.optimum      ? *p.optimum

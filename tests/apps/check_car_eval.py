@@ -1,5 +1,6 @@
 """Checks eval.json of a car dataset: every map's car drove the connectivity test, the reference
-is the car lattice's, and the scores are shares."""
+is the car lattice's, and the scores are shares; the truth scored as a region is the truth
+(IoU 1, grown to at least its area)."""
 import json
 import sys
 
@@ -13,5 +14,8 @@ for name, t in j["splits"].items():
     maps += t["maps"]
     for key in ("connectivity", "optimal_path_share", "region_area", "iou"):
         assert 0 <= t[key] <= 1, (name, key, t[key])
+    if sys.argv[2] == "truth":
+        assert t["iou"] == 1, (name, t["iou"])
+        assert t["region_area"] >= t["truth_area"] > 0, (name, t["region_area"], t["truth_area"])
 assert maps == 5, maps
 print("car-eval-ok")

@@ -46,7 +46,8 @@ def fixture(root):
     learned, model = root / "learned", root / "model"
     for name, (seen, unseen) in {"eval_cgan": ((0.95, 0.93), (0.88, 0.91)),
                                  "eval_corridor": ((0.97, 0.6), (0.96, 0.55)),
-                                 "eval_corridor_se2": ((1.0, 0.99), (1.0, 0.98))}.items():
+                                 "eval_corridor_se2": ((1.0, 0.99), (1.0, 0.98)),
+                                 "eval_truth": ((0.99, 0.8), (0.97, 0.85))}.items():
         families = {"maze": dict(split(seen[0] - 0.2, seen[1], 14.0), truth_area=0.05),
                     "walls": dict(split(seen[0], seen[1], 14.0), truth_area=0.04)}
         write(learned / name / "eval.json",
@@ -76,8 +77,12 @@ def test_the_verdicts_come_from_the_records(tmp_path):
     assert "Inference: 14.0 ms per map" in text
     # Connectivity 95% seen (>= 90%) and 88% unseen (>= 85%); reference shares 93% and 91%.
     assert "95.0% and 88.0%, met; corridor (2-D): 97.0% and 96.0%; corridor-se2 (heading-aware): " \
-           "100.0% and 100.0%." in text
+           "100.0% and 100.0%; truth (the model's target): 99.0% and 97.0%." in text
     assert "93.0% seen, 91.0% unseen, met; the 2-D corridor holds 60.0% and 55.0%." in text
+    # The truth connects (99% and 97%) but holds 80% and 85% of the reference path.
+    assert "scored as its region: connectivity 99.0% and 97.0%, the reference path 80.0% and " \
+           "85.0% inside, at 10.0% and 10.0% of the free space. A model that predicted it " \
+           "exactly meets the connectivity target and misses the reference-path target" in text
     assert "| test_seen | CGAN (car model) | 10 | 95.0% | 93.0% | 93.0% | 10.0% |" in text
     assert "| maze | 2.000 | 0.500 | 1.000 | 1.500 | 1.200 | 0.25 | 0.50 | 0.33 |" in text
     assert "| walls | 0.400 | 0.600 | - | 2.000 | 1.900 | 1.50 | baseline never | 0.30 |" in text
@@ -96,6 +101,15 @@ def test_the_verdicts_come_from_the_records(tmp_path):
            "take 1.2 s a map in the planning benchmark against the model's 14 ms." in text
     assert (images / "car_learned_eval_cgan_grid.png").read_bytes() == PNG
     assert "bench_r25" not in text and "25 px" not in text  # no such records, no such claims
+
+
+def test_without_the_truths_record_no_ceiling_is_claimed(tmp_path):
+    learned, model = fixture(tmp_path)
+    (learned / "eval_truth/eval.json").unlink()
+    images = tmp_path / "images"
+    images.mkdir()
+    text = cars_learned_doc.section(learned, model, images)
+    assert "model's target" not in text and "model's own target" not in text
 
 
 def test_the_car_page_ends_with_the_section(tmp_path):

@@ -3,9 +3,12 @@
 // Dataset scoring as a library call: the paper's connectivity test and the region scores of a
 // region source over a dataset's splits, what `cganrrt eval` writes and Python's
 // `cganrrt.evaluate` returns.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "cganrrt/core/config.hpp"
@@ -16,13 +19,22 @@
 
 namespace cganrrt::evaluation {
 
+// The region eval scores: a guidance's (the generator's, the classical corridor, or on a car
+// dataset the heading-aware corridor), or the dataset's own truth, shaped as the generator's
+// region: the ceiling of a model trained on that truth.
+enum class EvalRegion { kCgan, kCorridor, kCorridorSe2, kTruth };
+constexpr std::array<std::pair<EvalRegion, std::string_view>, 4> enum_names(EvalRegion) {
+  return {{{EvalRegion::kCgan, "cgan"},
+           {EvalRegion::kCorridor, "corridor"},
+           {EvalRegion::kCorridorSe2, "corridor-se2"},
+           {EvalRegion::kTruth, "truth"}}};
+}
+
 struct EvalRequest {
   std::string data;  // a dataset directory (cganrrt datagen)
   std::vector<std::string> splits{"test_seen", "test_unseen"};
   int limit = 0;  // maps per split; 0 = all
-  // The region scored: the generator's (kCgan), the classical corridor (kCorridor), or on a car
-  // dataset the heading-aware corridor (kCorridorSe2).
-  guided::GuidanceKind guidance = guided::GuidanceKind::kCgan;
+  EvalRegion guidance = EvalRegion::kCgan;
   guided::GuidanceOptions options;  // model, samples, threshold, growth, ...
   std::size_t rrt_iterations = 20000;
   std::uint64_t seed = 1;
@@ -55,8 +67,8 @@ struct EvalReport {
 };
 
 // The request's checks and its maps, read and checked (every image present and of its size):
-// what can go wrong before any work. Throws core::InputError for bad options, a kind other than
-// a guidance, or a dataset that cannot be read.
+// what can go wrong before any work. Throws core::InputError for bad options or a dataset that
+// cannot be read.
 std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request);
 // Scores the maps read_entries gave.
 EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::DatasetEntry>& entries);

@@ -76,11 +76,17 @@ Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
                      guided::RegionSource& source, guided::RegionShaping shaping,
                      const ScoringOptions& options);
 
-// For one map (its robot, and the seed of its dropout noise), the raw regions of several
-// variants of one source: guided::CganSource::regions_at's thresholds.
+// The dataset's own truth as the region (its green paths at the map's scale, the start and goal
+// discs of `disc_radius` map pixels inside), shaped and scored as score_regions shapes and scores
+// a source's: what a model that predicted its training target exactly would score.
+Scores score_truth(const std::vector<datagen::DatasetEntry>& entries, double disc_radius,
+                   guided::RegionShaping shaping, const ScoringOptions& options);
+
+// For one map (its robot, its ground truth at the map's scale, and the seed of its dropout noise),
+// the raw regions of several variants of one source: guided::CganSource::regions_at's thresholds.
 using RegionsFor = std::function<std::vector<guided::Region>(
     const core::OccupancyGrid& map, const planner::Problem& problem,
-    const planner::Vehicle& vehicle, std::uint64_t seed)>;
+    const planner::Vehicle& vehicle, const core::Grid<float>& truth, std::uint64_t seed)>;
 // score_regions for `variants` regions per map at once, each map loaded and its ground truth and
 // optimum found once: the i-th Scores are those of every map's i-th region.
 std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntry>& entries,
