@@ -48,7 +48,9 @@ void prepare_directory(const DatagenConfig& config, const fs::path& out) {
   const std::string yaml = core::ConfigWriter::to_yaml(copy);
   const fs::path resolved = out / "datagen.yaml";
   if (fs::exists(resolved)) {
-    if (core::read_file(resolved.string()) != yaml) {
+    // Compared as configs: a key added since, at its default, does not refuse an older dataset.
+    DatagenConfig existing = core::ConfigReader::read_file<DatagenConfig>(resolved.string());
+    if (core::ConfigWriter::to_yaml(existing) != yaml) {
       throw core::InputError(out.string() +
                              ": holds a dataset made with a different configuration "
                              "(see its datagen.yaml); use a new --out or the same settings");

@@ -69,6 +69,11 @@ void DatagenConfig::validate(const std::string& source) const {
     fail("vehicle.robot_radius",
          "must be at most problem.clearance - 1, so that the footprint is free at start and goal");
   }
+  if (ground_truth.source == TruthSource::kLattice && !vehicle.is_car()) {
+    fail("ground_truth.source",
+         "lattice is the car lattice's corridor; it needs a car "
+         "(vehicle.motions dubins or reeds-shepp)");
+  }
   families.validate(size, source);
 }
 

@@ -1,5 +1,5 @@
 // One sample from the config and its index alone: a map, a start and goal (poses for a car),
-// the ground truth's RRT runs, and the pictures.
+// the ground truth (RRT runs, or a car's lattice corridor), and the pictures.
 #include <cmath>
 #include <optional>
 
@@ -8,6 +8,7 @@
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset.hpp"
 #include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/lattice.hpp"
 #include "cganrrt/planner/sampler.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 #include "dataset_internal.hpp"
@@ -47,12 +48,27 @@ planner::Vehicle draw_vehicle(const VehicleConfig& config, core::Rng& rng) {
 }
 
 // The ground truth of one problem: the paths of the RRT runs that connected (for a car, at 1 px
-// of arc), their lengths, and how many runs were made.
+// of arc), their lengths, and how many runs were made; or the lattice corridor's pixels (`cells`,
+// 1 inside). Empty (no paths, no cells) when the problem must be redrawn.
 struct Truth {
   std::vector<core::Path> paths;
   std::vector<double> lengths;
   std::size_t runs = 0;
+  core::Grid<float> cells;
+  bool empty() const { return paths.empty() && cells.size() == 0; }
 };
+
+// A car's truth from the car lattice: its corridor at `slack`; empty where the lattice finds no
+// path from the start pose to the goal pose.
+Truth truth_cells(const core::OccupancyGrid& map, const planner::Problem& problem,
+                  const planner::Vehicle& vehicle, double slack) {
+  const planner::CarLattice lattice(map, vehicle);
+  planner::LatticeCorridor c =
+      lattice.corridor(planner::start_pose(problem), planner::goal_pose(problem), slack);
+  Truth truth;
+  if (std::isfinite(c.best_cost)) truth.cells = std::move(c.weight);
+  return truth;
+}
 
 // A car problem whose first kCarProbeRuns runs all fail gets no paths: the caller redraws it.
 Truth truth_paths(const core::OccupancyGrid& map, const planner::Problem& problem,
@@ -114,7 +130,7 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
   core::Rng rng(s.seed);
   core::OccupancyGrid map;
   std::optional<SampledProblem> problem;
-  std::vector<core::Path> paths;
+  Truth truth;
   for (s.map_attempts = 1; s.map_attempts <= kMaxMapAttempts; ++s.map_attempts) {
     t = Clock::now();
     map = generate_map(s.family, config.families, config.size, rng);
@@ -129,14 +145,14 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
     if (times) times->problem += since(t);
     if (!problem) continue;
     t = Clock::now();
-    Truth truth = truth_paths(map, problem->problem, s.vehicle, config.ground_truth, s.seed);
-    paths = std::move(truth.paths);
-    s.rrt_lengths = std::move(truth.lengths);
+    truth = config.ground_truth.source == TruthSource::kLattice
+                ? truth_cells(map, problem->problem, s.vehicle, config.ground_truth.lattice_slack)
+                : truth_paths(map, problem->problem, s.vehicle, config.ground_truth, s.seed);
     if (times) {
-      times->rrt += since(t);
+      times->truth += since(t);
       times->rrt_runs += truth.runs;
     }
-    if (!paths.empty() || !config.vehicle.is_car()) break;
+    if (!truth.empty() || !config.vehicle.is_car()) break;
     problem.reset();
   }
   if (!problem) {
@@ -148,13 +164,19 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
   }
   s.problem = problem->problem;
   s.optimal_length = problem->optimum.length;
+  s.rrt_lengths = std::move(truth.lengths);
 
   t = Clock::now();
   const core::RgbImage base = core::render_map(map);
   s.input = base;
   s.target = base;
-  for (const auto& path : paths) {
+  for (const auto& path : truth.paths) {
     core::draw_polyline(s.target, path, core::colors::kPath, config.ground_truth.stroke);
+  }
+  for (int y = 0; y < truth.cells.height(); ++y) {
+    for (int x = 0; x < truth.cells.width(); ++x) {
+      if (truth.cells(x, y) > 0) s.target.set(x, y, core::colors::kPath);
+    }
   }
   for (core::RgbImage* image : {&s.input, &s.target}) {
     if (s.vehicle.is_car()) {

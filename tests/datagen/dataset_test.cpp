@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +18,7 @@
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/datagen/problem.hpp"
+#include "cganrrt/planner/lattice.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace cganrrt::datagen {
@@ -196,6 +199,25 @@ TEST_F(Dataset, RefusesADirectoryMadeWithAnotherConfig) {
   EXPECT_THROW(run_datagen(other, o), core::InputError);
 }
 
+TEST_F(Dataset, ResumesADatasetWrittenBeforeAKeyWasAdded) {
+  run("a", 1);
+  // The datagen.yaml of a version without ground_truth.source and lattice_slack: the same
+  // settings at their defaults, so the dataset is the same.
+  const std::string path = dir("a") + "/datagen.yaml";
+  std::istringstream in(core::read_file(path));
+  std::string older, line;
+  int dropped = 0;
+  while (std::getline(in, line)) {
+    const bool added = line.find("source:") != std::string::npos ||
+                       line.find("lattice_slack:") != std::string::npos;
+    dropped += added;
+    if (!added) older += line + "\n";
+  }
+  ASSERT_EQ(dropped, 2);
+  core::write_file_atomic(path, older);
+  EXPECT_TRUE(run("a", 1).complete);
+}
+
 }  // namespace
 }  // namespace cganrrt::datagen
 
@@ -279,6 +301,54 @@ TEST(CarDataset, PosesHeadingsVehicleAndCarPaths) {
     for (const double length : j.at("rrt_lengths")) {
       EXPECT_GE(length, j.at("optimal_length").get<double>() - 1e-6) << line;
     }
+  }
+}
+
+TEST(CarDataset, LatticeTruthIsTheCarLatticesCorridor) {
+  testing::ScratchDir scratch("cganrrt_car_lattice_dataset");
+  DatagenConfig config = car_config();
+  config.ground_truth.source = TruthSource::kLattice;
+  config.ground_truth.lattice_slack = 0.05;
+  RunOptions o;
+  o.out = scratch.path("car");
+  o.threads = 2;
+  ASSERT_TRUE(run_datagen(config, o).complete);
+  const std::vector<DatasetEntry> entries =
+      read_dataset(o.out, {"train", "val", "test_seen", "test_unseen"}, 0);
+  ASSERT_EQ(entries.size(), 6u);
+  for (const DatasetEntry& e : entries) {
+    SCOPED_TRACE(e.file);
+    const DatasetSample s = load_sample(e);
+    const planner::CarLattice lattice(s.map, e.vehicle);
+    const planner::LatticeCorridor corridor =
+        lattice.corridor(planner::start_pose(e.problem), planner::goal_pose(e.problem), 0.05);
+    ASSERT_TRUE(std::isfinite(corridor.best_cost));
+    // Green exactly where the corridor is, but where the discs and heading strokes are drawn
+    // over it.
+    int green = 0;
+    for (int y = 0; y < s.map.height(); ++y) {
+      for (int x = 0; x < s.map.width(); ++x) {
+        const core::Rgb c = s.target.at(x, y);
+        const bool path = c == core::colors::kPath;
+        green += path;
+        if (corridor.weight(x, y) > 0) {
+          const bool drawn_over = !(s.input.at(x, y) == core::colors::kFree);
+          EXPECT_TRUE(path || drawn_over) << x << "," << y;
+        } else {
+          EXPECT_FALSE(path) << x << "," << y;
+        }
+      }
+    }
+    EXPECT_GT(green, 0);
+  }
+  DatagenConfig point = small_config();
+  point.ground_truth.source = TruthSource::kLattice;
+  try {
+    point.validate("lattice.yaml");
+    ADD_FAILURE() << "a lattice truth for the point robot was accepted";
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("ground_truth.source: lattice"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -18,8 +18,20 @@
 
 namespace cganrrt::datagen {
 
-// Ground truth: the union of `rrt_runs` RRT paths (our planner, step size 6) drawn in green.
+// What a sample's truth draws green: the union of RRT paths (the paper's recipe), or for a car
+// the car lattice's heading-aware corridor (planner::CarLattice at its default 72 headings): every
+// pixel that a lattice path within (1 + lattice_slack) of the lattice's best passes through, a
+// truth that is a function of the input and holds the car's near-optimal paths.
+enum class TruthSource { kRrt, kLattice };
+constexpr std::array<std::pair<TruthSource, std::string_view>, 2> enum_names(TruthSource) {
+  return {{{TruthSource::kRrt, "rrt"}, {TruthSource::kLattice, "lattice"}}};
+}
+
+// Ground truth: the union of `rrt_runs` RRT paths (our planner, step size 6) drawn in green, or
+// with source lattice a car's lattice corridor (the RRT keys unused).
 struct GroundTruthConfig {
+  TruthSource source = TruthSource::kRrt;
+  double lattice_slack = 0.05;
   int rrt_runs = 50;
   double step_size = 6.0;
   double goal_radius = 3.0;
@@ -31,6 +43,8 @@ struct GroundTruthConfig {
   int stroke = 2;  // green path width in pixels
   template <class A>
   void serialize(A& a) {
+    a.visit("source", source);
+    a.visit("lattice_slack", lattice_slack, core::between(0, 1));
     a.visit("rrt_runs", rrt_runs, core::between(1, 10000));
     a.visit("step_size", step_size, core::positive());
     a.visit("goal_radius", goal_radius, core::non_negative());
@@ -160,13 +174,13 @@ SplitSlot split_of(const DatagenConfig& config, std::size_t index);
 struct StageTimes {
   double map = 0.0;      // map generation
   double problem = 0.0;  // start/goal draws and the exact optimum (oracle)
-  double rrt = 0.0;      // ground-truth RRT runs, those of refused car problems included
+  double truth = 0.0;    // ground truth (RRT runs or lattice), refused car problems' included
   double render = 0.0;   // drawing
   std::size_t rrt_runs = 0;
   void add(const StageTimes& o) {
     map += o.map;
     problem += o.problem;
-    rrt += o.rrt;
+    truth += o.truth;
     render += o.render;
     rrt_runs += o.rrt_runs;
   }
