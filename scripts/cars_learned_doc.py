@@ -118,7 +118,7 @@ def truth_ceiling(truth, seen, unseen):
         >= TARGET["reference_inside"]
     return [
         f"- The model's own target, the truth it is trained on (the car RRT runs), scored as its "
-        f"region: connectivity {pct(t_seen['connectivity'])} and "
+        f"region (grown as the model's is): connectivity {pct(t_seen['connectivity'])} and "
         f"{pct(t_unseen['connectivity'])}, the reference path "
         f"{pct(t_seen['optimal_path_share'])} and {pct(t_unseen['optimal_path_share'])} inside, "
         f"at {pct(t_seen['region_area'])} and {pct(t_unseen['region_area'])} of the free space. "

@@ -80,7 +80,7 @@ def test_the_verdicts_come_from_the_records(tmp_path):
            "100.0% and 100.0%; truth (the model's target): 99.0% and 97.0%." in text
     assert "93.0% seen, 91.0% unseen, met; the 2-D corridor holds 60.0% and 55.0%." in text
     # The truth connects (99% and 97%) but holds 80% and 85% of the reference path.
-    assert "scored as its region: connectivity 99.0% and 97.0%, the reference path 80.0% and " \
+    assert "scored as its region (grown as the model's is): connectivity 99.0% and 97.0%, the reference path 80.0% and " \
            "85.0% inside, at 10.0% and 10.0% of the free space. A model that predicted it " \
            "exactly meets the connectivity target and misses the reference-path target" in text
     assert "| test_seen | CGAN (car model) | 10 | 95.0% | 93.0% | 93.0% | 10.0% |" in text
