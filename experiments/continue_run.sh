@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Trains CONFIG into OUT from the weights of the checkpoint INIT (a run's checkpoint.pt or
 # best.pt; a fresh optimiser and schedule), then calibrates OUT's threshold on the validation split
-# of data/paper as the default model's was (OUT/calibrated.pt, results/NAME/calibrate.md with NAME
-# OUT's last component). Resumable: rerun it after any interruption (--init on the first start
+# of CALIBRATE_DATA (data/paper unless set) as the default model's was (OUT/calibrated.pt,
+# results/NAME/calibrate.md with NAME OUT's last component). Resumable: rerun it after any interruption (--init on the first start
 # only; experiments/train_local.sh continues OUT's checkpoint after that). Shipping is by hand.
-#   [PORT=29612] nohup experiments/continue_run.sh CONFIG INIT OUT > OUT.log 2>&1 &
+#   [PORT=29612] [CALIBRATE_DATA=DIR] nohup experiments/continue_run.sh CONFIG INIT OUT > OUT.log 2>&1 &
 set -euo pipefail
 [[ $# -eq 3 ]] || { echo "usage: experiments/continue_run.sh CONFIG INIT OUT" >&2; exit 2; }
 config=$1 parent=$2 out=$3
@@ -20,5 +20,5 @@ init=()
 }
 name=$(basename "$out")
 mkdir -p "results/$name"
-nice -n 19 "$bin" calibrate --model "$out/gen.pt" --data data/paper \
+nice -n 19 "$bin" calibrate --model "$out/gen.pt" --data "${CALIBRATE_DATA:-data/paper}" \
   --out "$out/calibrated.pt" --report "results/$name"
