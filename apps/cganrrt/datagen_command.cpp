@@ -37,12 +37,14 @@ struct DatagenOptions {
   bool benchmark = false;
 };
 
-// What the truth is, in the header: "20 RRT runs each" or "the lattice corridor at slack 0.05".
+// What the truth is, in the header: "20 RRT runs each", "the lattice corridor at slack 0.05" or
+// both.
 std::string truth_words(const datagen::GroundTruthConfig& t) {
-  if (t.source == datagen::TruthSource::kRrt) return std::to_string(t.rrt_runs) + " RRT runs each";
+  const std::string runs = std::to_string(t.rrt_runs) + " RRT runs each";
+  if (t.source == datagen::TruthSource::kRrt) return runs;
   char buf[64];
   std::snprintf(buf, sizeof buf, "the lattice corridor at slack %g", t.lattice_slack);
-  return buf;
+  return t.source == datagen::TruthSource::kLattice ? buf : runs + " and " + buf;
 }
 
 // `full`: the config as given, before --maps cut it to the benchmark's slice.
@@ -58,15 +60,19 @@ void print_benchmark(const datagen::DatagenConfig& full, const datagen::DatagenC
       "%s, %d threads\n",
       r.written, config.splits.train.maps, config.splits.val.maps, config.splits.test_seen.maps,
       config.splits.test_unseen.maps, truth_words(config.ground_truth).c_str(), threads);
-  const bool rrt = config.ground_truth.source == datagen::TruthSource::kRrt;
+  const datagen::TruthSource source = config.ground_truth.source;
+  const bool rrt = source != datagen::TruthSource::kLattice;
   std::printf("  wall %.2f s: %.1f maps/s", r.seconds, n / r.seconds);
   if (rrt) std::printf(", %.0f RRT runs/s", static_cast<double>(r.times.rrt_runs) / r.seconds);
   std::printf("\n");
   std::printf(
       "  per map, thread-ms: map %.2f, start/goal + oracle %.2f, %s %.2f, drawing %.2f, "
       "PNG encoding %.2f\n",
-      ms(r.times.map), ms(r.times.problem), rrt ? "RRT" : "lattice", ms(r.times.truth),
-      ms(r.times.render), ms(r.encode_seconds));
+      ms(r.times.map), ms(r.times.problem),
+      source == datagen::TruthSource::kRrt       ? "RRT"
+      : source == datagen::TruthSource::kLattice ? "lattice"
+                                                 : "RRT + lattice",
+      ms(r.times.truth), ms(r.times.render), ms(r.encode_seconds));
   std::printf(
       "  the config's %.0f maps (%.0f training): extrapolated %.1f min (the training maps "
       "%.1f min) with %d threads\n",

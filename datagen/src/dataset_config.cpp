@@ -69,10 +69,10 @@ void DatagenConfig::validate(const std::string& source) const {
     fail("vehicle.robot_radius",
          "must be at most problem.clearance - 1, so that the footprint is free at start and goal");
   }
-  if (ground_truth.source == TruthSource::kLattice && !vehicle.is_car()) {
-    fail("ground_truth.source",
-         "lattice is the car lattice's corridor; it needs a car "
-         "(vehicle.motions dubins or reeds-shepp)");
+  if (ground_truth.source != TruthSource::kRrt && !vehicle.is_car()) {
+    fail("ground_truth.source", std::string(core::enum_name(ground_truth.source)) +
+                                    " draws the car lattice's corridor; it needs a car "
+                                    "(vehicle.motions dubins or reeds-shepp)");
   }
   families.validate(size, source);
 }

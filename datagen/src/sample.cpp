@@ -60,14 +60,12 @@ struct Truth {
 
 // A car's truth from the car lattice: its corridor at `slack`; empty where the lattice finds no
 // path from the start pose to the goal pose.
-Truth truth_cells(const core::OccupancyGrid& map, const planner::Problem& problem,
-                  const planner::Vehicle& vehicle, double slack) {
+core::Grid<float> lattice_cells(const core::OccupancyGrid& map, const planner::Problem& problem,
+                                const planner::Vehicle& vehicle, double slack) {
   const planner::CarLattice lattice(map, vehicle);
   planner::LatticeCorridor c =
       lattice.corridor(planner::start_pose(problem), planner::goal_pose(problem), slack);
-  Truth truth;
-  if (std::isfinite(c.best_cost)) truth.cells = std::move(c.weight);
-  return truth;
+  return std::isfinite(c.best_cost) ? std::move(c.weight) : core::Grid<float>{};
 }
 
 // A car problem whose first kCarProbeRuns runs all fail gets no paths: the caller redraws it.
@@ -145,9 +143,16 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
     if (times) times->problem += since(t);
     if (!problem) continue;
     t = Clock::now();
-    truth = config.ground_truth.source == TruthSource::kLattice
-                ? truth_cells(map, problem->problem, s.vehicle, config.ground_truth.lattice_slack)
+    const TruthSource source = config.ground_truth.source;
+    truth = source == TruthSource::kLattice
+                ? Truth{}
                 : truth_paths(map, problem->problem, s.vehicle, config.ground_truth, s.seed);
+    // A union's runs go first: a problem they refuse is redrawn without the lattice's searches.
+    if (source != TruthSource::kRrt && (source == TruthSource::kLattice || !truth.empty())) {
+      truth.cells =
+          lattice_cells(map, problem->problem, s.vehicle, config.ground_truth.lattice_slack);
+      if (truth.cells.size() == 0) truth.paths.clear();  // the lattice refuses it: redrawn
+    }
     if (times) {
       times->truth += since(t);
       times->rrt_runs += truth.runs;

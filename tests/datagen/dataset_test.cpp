@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/map_io.hpp"
@@ -304,51 +305,76 @@ TEST(CarDataset, PosesHeadingsVehicleAndCarPaths) {
   }
 }
 
-TEST(CarDataset, LatticeTruthIsTheCarLatticesCorridor) {
-  testing::ScratchDir scratch("cganrrt_car_lattice_dataset");
+// Per map of a car dataset made with `source`: the green pixels inside the car lattice's
+// corridor at slack 0.05 and outside it, checking that every corridor pixel is green (but where
+// the discs and heading strokes are drawn over it) and returning the entries' RRT runs.
+struct TruthCounts {
+  int inside = 0, outside = 0;
+  std::size_t runs = 0;
+};
+TruthCounts lattice_truth_counts(TruthSource source, const std::string& out) {
   DatagenConfig config = car_config();
-  config.ground_truth.source = TruthSource::kLattice;
+  config.ground_truth.source = source;
   config.ground_truth.lattice_slack = 0.05;
   RunOptions o;
-  o.out = scratch.path("car");
+  o.out = out;
   o.threads = 2;
-  ASSERT_TRUE(run_datagen(config, o).complete);
+  EXPECT_TRUE(run_datagen(config, o).complete);
   const std::vector<DatasetEntry> entries =
       read_dataset(o.out, {"train", "val", "test_seen", "test_unseen"}, 0);
-  ASSERT_EQ(entries.size(), 6u);
+  EXPECT_EQ(entries.size(), 6u);
+  TruthCounts counts;
+  std::ifstream manifest(o.out + "/manifest.jsonl");
+  std::string line;
+  while (std::getline(manifest, line)) {
+    counts.runs += nlohmann::json::parse(line).at("rrt_lengths").size();
+  }
   for (const DatasetEntry& e : entries) {
     SCOPED_TRACE(e.file);
     const DatasetSample s = load_sample(e);
     const planner::CarLattice lattice(s.map, e.vehicle);
     const planner::LatticeCorridor corridor =
         lattice.corridor(planner::start_pose(e.problem), planner::goal_pose(e.problem), 0.05);
-    ASSERT_TRUE(std::isfinite(corridor.best_cost));
-    // Green exactly where the corridor is, but where the discs and heading strokes are drawn
-    // over it.
-    int green = 0;
+    EXPECT_TRUE(std::isfinite(corridor.best_cost));
     for (int y = 0; y < s.map.height(); ++y) {
       for (int x = 0; x < s.map.width(); ++x) {
-        const core::Rgb c = s.target.at(x, y);
-        const bool path = c == core::colors::kPath;
-        green += path;
+        const bool path = s.target.at(x, y) == core::colors::kPath;
         if (corridor.weight(x, y) > 0) {
           const bool drawn_over = !(s.input.at(x, y) == core::colors::kFree);
           EXPECT_TRUE(path || drawn_over) << x << "," << y;
+          counts.inside += path;
         } else {
-          EXPECT_FALSE(path) << x << "," << y;
+          counts.outside += path;
         }
       }
     }
-    EXPECT_GT(green, 0);
   }
-  DatagenConfig point = small_config();
-  point.ground_truth.source = TruthSource::kLattice;
-  try {
-    point.validate("lattice.yaml");
-    ADD_FAILURE() << "a lattice truth for the point robot was accepted";
-  } catch (const core::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("ground_truth.source: lattice"), std::string::npos)
-        << e.what();
+  return counts;
+}
+
+TEST(CarDataset, LatticeTruthIsTheCarLatticesCorridor) {
+  testing::ScratchDir scratch("cganrrt_car_lattice_dataset");
+  const TruthCounts lattice = lattice_truth_counts(TruthSource::kLattice, scratch.path("lattice"));
+  EXPECT_GT(lattice.inside, 0);
+  EXPECT_EQ(lattice.outside, 0) << "green outside the corridor";
+  EXPECT_EQ(lattice.runs, 0u);
+  // The union adds the RRT runs, which wander outside the corridor.
+  const TruthCounts both = lattice_truth_counts(TruthSource::kUnion, scratch.path("union"));
+  EXPECT_GT(both.inside, 0);
+  EXPECT_GT(both.outside, 0);
+  EXPECT_GT(both.runs, 0u);
+  for (const TruthSource source : {TruthSource::kLattice, TruthSource::kUnion}) {
+    DatagenConfig point = small_config();
+    point.ground_truth.source = source;
+    try {
+      point.validate("lattice.yaml");
+      ADD_FAILURE() << "a lattice truth for the point robot was accepted";
+    } catch (const core::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("ground_truth.source: " +
+                                           std::string(core::enum_name(source))),
+                std::string::npos)
+          << e.what();
+    }
   }
 }
 

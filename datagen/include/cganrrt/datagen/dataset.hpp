@@ -18,17 +18,20 @@
 
 namespace cganrrt::datagen {
 
-// What a sample's truth draws green: the union of RRT paths (the paper's recipe), or for a car
-// the car lattice's heading-aware corridor (planner::CarLattice at its default 72 headings): every
+// What a sample's truth draws green: the union of RRT paths (the paper's recipe); for a car the
+// car lattice's heading-aware corridor (planner::CarLattice at its default 72 headings), every
 // pixel that a lattice path within (1 + lattice_slack) of the lattice's best passes through, a
-// truth that is a function of the input and holds the car's near-optimal paths.
-enum class TruthSource { kRrt, kLattice };
-constexpr std::array<std::pair<TruthSource, std::string_view>, 2> enum_names(TruthSource) {
-  return {{{TruthSource::kRrt, "rrt"}, {TruthSource::kLattice, "lattice"}}};
+// truth that holds the car's near-optimal paths; or both at once (union): the corridor's
+// lattice paths are snapped to pixels, the runs' are drivable.
+enum class TruthSource { kRrt, kLattice, kUnion };
+constexpr std::array<std::pair<TruthSource, std::string_view>, 3> enum_names(TruthSource) {
+  return {{{TruthSource::kRrt, "rrt"},
+           {TruthSource::kLattice, "lattice"},
+           {TruthSource::kUnion, "union"}}};
 }
 
-// Ground truth: the union of `rrt_runs` RRT paths (our planner, step size 6) drawn in green, or
-// with source lattice a car's lattice corridor (the RRT keys unused).
+// Ground truth: the union of `rrt_runs` RRT paths (our planner, step size 6) drawn in green, with
+// source lattice a car's lattice corridor instead (the RRT keys unused), with union both.
 struct GroundTruthConfig {
   TruthSource source = TruthSource::kRrt;
   double lattice_slack = 0.05;
