@@ -1,27 +1,32 @@
 #!/usr/bin/env bash
-# The car model's recipe (configs/car.yaml) trained on the lattice-truth car dataset instead of
-# the RRT runs' overlay, and compared with the bundled car model on the same validation maps,
+# The car model's recipe (configs/car.yaml) trained on a car dataset with another truth than the
+# RRT runs' overlay, and compared with the bundled car model on the same validation maps,
 # resumably (rerun it after any interruption; finished steps are skipped):
-#   nohup experiments/car_lattice.sh > runs/car_lattice.log 2>&1 &
-# 1. the training and validation splits of experiments/configs/datagen_car_lattice.yaml
-#    (data/car_lattice), at nice 19 on 2 threads;
-# 2. configs/car.yaml trained on it, 2 ranks x 1 thread at nice 19, into runs/car_lattice (its
-#    epochs chosen by validation IoU against the lattice truth);
+#   nohup experiments/car_truth.sh TRUTH > runs/car_TRUTH.log 2>&1 &
+# TRUTH is lattice (the car lattice's corridor) or union (5 RRT runs and the corridor), the
+# dataset experiments/configs/datagen_car_TRUTH.yaml.
+# 1. its training and validation splits (data/car_TRUTH), at nice 19 on 2 threads;
+# 2. configs/car.yaml trained on it, 2 ranks x 1 thread at nice 19, into runs/car_TRUTH (its
+#    epochs chosen by validation IoU against that truth);
 # 3. its threshold calibrated on data/car's validation split, the bundled model's
-#    (runs/car_lattice/calibrated.pt, results/car_lattice/calibrate.md), so that both truths are
-#    judged on the same maps, cars and area cap (1.5x the RRT truth's area); data/car's
+#    (runs/car_TRUTH/calibrated.pt, results/car_TRUTH/calibrate/calibrate.md), so that the truths
+#    are judged on the same maps, cars and area cap (1.5x the RRT truth's area); data/car's
 #    validation and test splits are made first where missing, as experiments/car_model.sh does;
 # 4. the dataset's own truth scored as a region on its validation split
-#    (results/car_lattice/val_truth): the ceiling of a model trained on it.
+#    (results/car_TRUTH/val_truth): the ceiling of a model trained on it.
 # Pause it while timing anything: pkill -STOP -f 'cganrrt-bin' (-CONT goes on).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 source experiments/freeze_cganrrt.sh  # sets bin
-data=data/car_lattice run=runs/car_lattice out=results/car_lattice
+[[ $# -eq 1 && ($1 == lattice || $1 == union) ]] || {
+  echo "usage: experiments/car_truth.sh lattice|union" >&2
+  exit 2
+}
+data=data/car_$1 run=runs/car_$1 out=results/car_$1
 mkdir -p runs "$out"
 [[ -f $data/done ]] || {
-  nice -n 19 "$bin" datagen --config experiments/configs/datagen_car_lattice.yaml --out "$data" \
+  nice -n 19 "$bin" datagen --config experiments/configs/datagen_car_$1.yaml --out "$data" \
     --splits train,val --threads 2
   touch "$data/done"
 }
@@ -44,4 +49,4 @@ mkdir -p runs "$out"
     --out "$out/val_truth"
   touch "$out/val_truth.done"
 }
-echo "car_lattice: done; $out/calibrate.md against models/car/calibrate.md"
+echo "car_truth: done; $out/calibrate/calibrate.md against models/car/calibrate_flow.md"
