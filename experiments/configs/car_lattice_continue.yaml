@@ -1,5 +1,5 @@
-# The lattice-truth car model (experiments/car_truth.sh lattice, runs/car_lattice) trained longer: its
-# validation IoU still rose at its last epoch (0.397 to 0.406). Starts from runs/car_lattice's
+# The lattice-truth car model (experiments/car_truth.sh lattice, runs/car_lattice) trained longer:
+# its validation IoU still rose at its last epoch (0.397 to 0.406). Starts from runs/car_lattice's
 # best weights (--init: a fresh optimiser and schedule) and trains 12 more epochs on the same
 # 4,000 maps, 4 at half the initial rate and 8 of linear decay; calibrated on data/car's
 # validation split like its parent:
