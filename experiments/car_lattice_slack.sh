@@ -11,17 +11,17 @@ cd "$root"
 source experiments/freeze_cganrrt.sh  # sets bin
 out=results/car_lattice_slack
 mkdir -p "$out" runs
-for slack in "${@:-0.05 0.1 0.2}"; do
-  for s in $slack; do
-    data=data/car_lattice_s$s
-    [[ $s == 0.05 ]] && data=data/car_lattice
-    [[ -f $out/s$s.done ]] && continue
-    config=$frozen/datagen_s$s.yaml
-    sed "s/^  lattice_slack: .*/  lattice_slack: $s/" experiments/configs/datagen_car_lattice.yaml \
-      >"$config"
-    nice -n 19 "$bin" datagen --config "$config" --out "$data" --splits val --threads 2
-    nice -n 19 "$bin" eval --data "$data" --splits val --guidance truth --grid 0 --out "$out/s$s"
-    touch "$out/s$s.done"
-  done
+slacks=("$@")
+[[ $# -gt 0 ]] || slacks=(0.05 0.1 0.2)
+for s in "${slacks[@]}"; do
+  data=data/car_lattice_s$s
+  [[ $s == 0.05 ]] && data=data/car_lattice
+  [[ -f $out/s$s.done ]] && continue
+  config=$frozen/datagen_s$s.yaml
+  sed "s/^  lattice_slack: .*/  lattice_slack: $s/" experiments/configs/datagen_car_lattice.yaml \
+    >"$config"
+  nice -n 19 "$bin" datagen --config "$config" --out "$data" --splits val --threads 2
+  nice -n 19 "$bin" eval --data "$data" --splits val --guidance truth --grid 0 --out "$out/s$s"
+  touch "$out/s$s.done"
 done
 echo "car_lattice_slack: done; $out/s*/eval.md"
