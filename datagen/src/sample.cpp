@@ -1,5 +1,5 @@
 // One sample from the config and its index alone: a map, a start and goal (poses for a car),
-// the ground truth (RRT runs, or a car's lattice corridor), and the pictures.
+// the ground truth (RRT runs, a car's lattice corridor, or both), and the pictures.
 #include <cmath>
 #include <optional>
 
@@ -48,8 +48,9 @@ planner::Vehicle draw_vehicle(const VehicleConfig& config, core::Rng& rng) {
 }
 
 // The ground truth of one problem: the paths of the RRT runs that connected (for a car, at 1 px
-// of arc), their lengths, and how many runs were made; or the lattice corridor's pixels (`cells`,
-// 1 inside). Empty (no paths, no cells) when the problem must be redrawn.
+// of arc), their lengths, and how many runs were made; with a lattice or union truth, the lattice
+// corridor's pixels (`cells`, 1 inside). Empty (no paths, no cells) when the problem must be
+// redrawn.
 struct Truth {
   std::vector<core::Path> paths;
   std::vector<double> lengths;

@@ -166,7 +166,7 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
     planner::Vehicle vehicle = e.vehicle;  // at the map's scale
     vehicle.turning_radius *= o.scale;
     vehicle.robot_radius *= o.scale;
-    // The ground truth (the RRT paths' green) at the map's scale.
+    // The ground truth (its green) at the map's scale.
     const core::Grid<float> truth = core::resampled(gan::region_weights(s.target, s.map), o.scale);
     // The dropout noise seeded per map, so a rerun gives the same table.
     std::vector<guided::Region> rs =
