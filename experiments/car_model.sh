@@ -64,7 +64,10 @@ else
   }
   step calibrate "$bin" calibrate --model "$run/gen.pt" --data data/car --split val \
     --out "$model" --report "$out/calibrate"
-  [[ ${CAR_UNTIL:-} == calibrate ]] && { echo "car_model: calibrated; $out/calibrate.md"; exit 0; }
+  if [[ ${CAR_UNTIL:-} == calibrate ]]; then
+    echo "car_model: calibrated; $out/calibrate/calibrate.md"
+    exit 0
+  fi
 fi
 for headings in flow uniform; do
   step "val_headings_${headings}_eval" "$bin" eval --data data/car --splits val --model "$model" \

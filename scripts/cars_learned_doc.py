@@ -117,7 +117,7 @@ def truth_ceiling(truth, seen, unseen):
     holds = min(t_seen["optimal_path_share"], t_unseen["optimal_path_share"]) \
         >= TARGET["reference_inside"]
     return [
-        f"- The model's own target, the truth it is trained on (the car RRT runs), scored as its "
+        f"- The model's own target, the truth it is trained on, scored as its "
         f"region (grown as the model's is): connectivity {pct(t_seen['connectivity'])} and "
         f"{pct(t_unseen['connectivity'])}, the reference path "
         f"{pct(t_seen['optimal_path_share'])} and {pct(t_unseen['optimal_path_share'])} inside, "
