@@ -175,13 +175,17 @@ RunReport run_datagen(const DatagenConfig& config, const RunOptions& options) {
   return report;
 }
 
+DatagenConfig read_dataset_config(const std::string& dir) {
+  const fs::path resolved = fs::path(dir) / "datagen.yaml";
+  if (!fs::exists(resolved)) {
+    throw core::InputError(dir + ": no datagen.yaml; is this a dataset directory?");
+  }
+  return core::ConfigReader::read_file<DatagenConfig>(resolved.string());
+}
+
 std::size_t merge_shards(const std::string& out_dir) {
   const fs::path out(out_dir);
-  const fs::path resolved = out / "datagen.yaml";
-  if (!fs::exists(resolved)) {
-    throw core::InputError(out_dir + ": no datagen.yaml; is this a dataset directory?");
-  }
-  const DatagenConfig config = core::ConfigReader::read_file<DatagenConfig>(resolved.string());
+  const DatagenConfig config = read_dataset_config(out_dir);
   std::map<std::size_t, std::string> all;
   int shards = 0;
   std::error_code ec;

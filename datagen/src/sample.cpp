@@ -144,12 +144,12 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
     if (times) times->problem += since(t);
     if (!problem) continue;
     t = Clock::now();
-    const TruthSource source = config.ground_truth.source;
-    truth = source == TruthSource::kLattice
-                ? Truth{}
-                : truth_paths(map, problem->problem, s.vehicle, config.ground_truth, s.seed);
+    const bool runs = config.ground_truth.source != TruthSource::kLattice;
+    const bool corridor = config.ground_truth.source != TruthSource::kRrt;
+    truth =
+        runs ? truth_paths(map, problem->problem, s.vehicle, config.ground_truth, s.seed) : Truth{};
     // A union's runs go first: a problem they refuse is redrawn without the lattice's searches.
-    if (source != TruthSource::kRrt && (source == TruthSource::kLattice || !truth.empty())) {
+    if (corridor && (!runs || !truth.paths.empty())) {
       truth.cells =
           lattice_cells(map, problem->problem, s.vehicle, config.ground_truth.lattice_slack);
       if (truth.cells.size() == 0) truth.paths.clear();  // the lattice refuses it: redrawn

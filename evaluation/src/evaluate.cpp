@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <sstream>
 
@@ -14,8 +13,6 @@
 #include "cganrrt/datagen/dataset_reader.hpp"
 
 namespace cganrrt::evaluation {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -33,14 +30,9 @@ guided::GuidanceKind guidance_kind(EvalRegion region) {
   return guided::GuidanceKind::kCgan;
 }
 
-// The radius of the start and goal discs the dataset drew over its truth (its datagen.yaml).
+// The radius of the start and goal discs the dataset drew over its truth.
 double truth_disc_radius(const std::string& data) {
-  const fs::path resolved = fs::path(data) / "datagen.yaml";
-  if (!fs::exists(resolved)) {
-    throw core::InputError(data + ": no datagen.yaml; is this a dataset directory?");
-  }
-  return core::ConfigReader::read_file<datagen::DatagenConfig>(resolved.string())
-      .render.disc_radius;
+  return datagen::read_dataset_config(data).render.disc_radius;
 }
 
 }  // namespace

@@ -229,6 +229,10 @@ RunReport run_datagen(const DatagenConfig& config, const RunOptions& options);
 // every sample is present exactly once and that its image exists.
 std::size_t merge_shards(const std::string& out);
 
+// The configuration a dataset directory was made with (its datagen.yaml). Throws core::InputError
+// for a directory without one.
+DatagenConfig read_dataset_config(const std::string& dir);
+
 // Name of the manifest a shard writes ("manifest.jsonl" for a single run).
 std::string manifest_name(int shard_index, int shard_count);
 
