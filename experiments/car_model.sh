@@ -23,9 +23,12 @@
 #    6 unless set);
 # 7. the pictures of docs/RESULTS_cars.md's learned section: the car model's plan on a generated
 #    map of a seen and of an unseen family (results/car_learned/plan_{walls,bugtraps}.png).
-# CAR_CONFIG, CAR_RUN and CAR_RESULTS name another training config, run directory and results
-# directory (configs/car.yaml, runs/car and results/car_learned unless set; the paths above are
-# the defaults); CAR_UNTIL=calibrate stops after step 3, a candidate's validation figures.
+# CAR_DATAGEN and CAR_DATA train on another car dataset (a config and its directory;
+# configs/datagen_car.yaml and data/car unless set), of which only the training and validation
+# splits are made: calibration and measurement stay on data/car's. CAR_RUN and CAR_RESULTS name
+# another run and results directory (runs/car and results/car_learned unless set; the paths
+# above are the defaults); CAR_UNTIL=calibrate stops after step 3, a candidate's validation
+# figures (experiments/car_truth.sh).
 # CAR_MODEL=PATH measures that model instead of training one (steps 4-7 only, on data/car's
 # validation and test splits, which it makes if missing). Steps 4 and 6 time planners: keep the
 # machine otherwise idle while they run.
@@ -34,7 +37,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 source experiments/freeze_cganrrt.sh  # sets bin
-config=${CAR_CONFIG:-configs/car.yaml}
+train_config=${CAR_DATAGEN:-configs/datagen_car.yaml}
+train_data=${CAR_DATA:-data/car}
 run=${CAR_RUN:-runs/car}
 out=${CAR_RESULTS:-results/car_learned}
 mkdir -p runs "$out"
@@ -45,21 +49,31 @@ step() {  # step NAME COMMAND...: runs COMMAND at nice 19 unless NAME is done
   nice -n 19 "$@"
   touch "$out/$name.done"
 }
-datagen() {  # datagen DONE_FILE [OPTION...]
-  [[ -f data/car/done || -f $1 ]] && return 0
-  nice -n 19 "$bin" datagen --config configs/datagen_car.yaml --out data/car --threads 2 "${@:2}"
+datagen() {  # datagen DONE_FILE CONFIG DIR [OPTION...]: skipped once DIR/done or DONE_FILE is
+  [[ -f $3/done || -f $1 ]] && return 0
+  nice -n 19 "$bin" datagen --config "$2" --out "$3" --threads 2 "${@:4}"
   touch "$1"
+}
+eval_splits() {  # data/car's validation and test splits
+  datagen data/car/eval_splits.done configs/datagen_car.yaml data/car \
+    --splits val,test_seen,test_unseen
 }
 if [[ -n ${CAR_MODEL:-} ]]; then
   # A model already trained and calibrated (the bundled one: CAR_MODEL=models/car/gen.pt) is
   # measured on the validation and test splits alone; steps 2 and 3 are skipped.
   model=$CAR_MODEL
-  datagen data/car/eval_splits.done --splits val,test_seen,test_unseen
+  eval_splits
 else
   model=$run/calibrated.pt
-  datagen data/car/done
+  if [[ $train_data == data/car ]]; then
+    datagen data/car/done configs/datagen_car.yaml data/car
+  else
+    datagen "$train_data/done" "$train_config" "$train_data" --splits train,val
+    eval_splits
+  fi
   [[ -f $run/done ]] || {
-    CGANRRT=$bin PORT=${PORT:-29620} experiments/train_local.sh "$config" "$run"
+    CGANRRT=$bin PORT=${PORT:-29620} experiments/train_local.sh configs/car.yaml "$run" \
+      --data "$train_data"
     touch "$run/done"
   }
   step calibrate "$bin" calibrate --model "$run/gen.pt" --data data/car --split val \
