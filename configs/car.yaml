@@ -1,4 +1,12 @@
 # The car model: the default model's recipe (the U-Net at ngf 16 with the one-channel probability
+# head, BCE + soft Dice, no discriminator) on the car dataset of configs/datagen_car_lattice.yaml
+# (the lattice corridor's truth; configs/datagen_car.yaml's RRT runs are the other), with the car
+# as two input planes (its turning radius in 8-32 px and its motion). One model serves Dubins and
+# Reeds-Shepp cars of every radius in that range. The bundled car model is this run trained 12
+# epochs longer (models/car/README.md).
+#   cganrrt datagen --config configs/datagen_car_lattice.yaml --out data/car_lattice --splits train,val
+#   experiments/train_local.sh configs/car.yaml runs/car   (2 ranks x 1 thread, as the default model)
+model: the default model's recipe (the U-Net at ngf 16 with the one-channel probability
 # head, BCE + soft Dice, no discriminator) on the car dataset of configs/datagen_car.yaml, with
 # the car as two input planes (its turning radius in 8-32 px and its motion). One model serves
 # Dubins and Reeds-Shepp cars of every radius in that range.
@@ -18,7 +26,7 @@ model:
     robot_radius: 2
     heading_length: 8
 train:
-  data: data/car
+  data: data/car_lattice
   batch_size: 4
   epochs: 10
   epochs_decay: 6

@@ -2,10 +2,13 @@
 # The car model, end to end and resumable (rerun it after any interruption; finished steps are
 # skipped):
 #   nohup experiments/car_model.sh > runs/car_model.log 2>&1 &
-# 1. the car dataset of configs/datagen_car.yaml (data/car; datagen keeps what an earlier run
-#    wrote), at nice 19 on 2 threads;
+# 1. the training and validation splits of the car dataset the model learns from
+#    (configs/datagen_car_lattice.yaml, data/car_lattice), and the validation and test splits of
+#    the one it is measured on (configs/datagen_car.yaml, data/car; datagen keeps what an earlier
+#    run wrote), at nice 19 on 2 threads;
 # 2. configs/car.yaml as 2 ranks x 1 thread at nice 19 into runs/car
-#    (experiments/train_local.sh continues its checkpoint);
+#    (experiments/train_local.sh continues its checkpoint); the bundled model is this run
+#    trained 12 epochs longer (models/car/README.md);
 # 3. its threshold calibrated on the validation split (runs/car/calibrated.pt,
 #    results/car_learned/calibrate);
 # 4. a car's headings in regions without their own, compared on the validation split: the
@@ -13,7 +16,7 @@
 #    --region-headings flow and uniform (results/car_learned/val_headings_{flow,uniform}_*);
 #    the steps after it use the default, flow;
 # 5. the test splits scored for cars (cganrrt eval) with the calibrated model, the 2-D corridor,
-#    the heading-aware corridor and the dataset's own truth, the model's target
+#    the heading-aware corridor and the training dataset's own truth, the model's target
 #    (results/car_learned/eval_{cgan,corridor,corridor_se2,truth}), on
 #    the first CAR_EVAL_LIMIT maps of each split (all unless set; the heading-aware corridor's
 #    searches take seconds a map, so it scores the first CAR_SE2_LIMIT, 50 unless set);
@@ -24,21 +27,22 @@
 # 7. the pictures of docs/RESULTS_cars.md's learned section: the car model's plan on a generated
 #    map of a seen and of an unseen family (results/car_learned/plan_{walls,bugtraps}.png).
 # CAR_DATAGEN and CAR_DATA train on another car dataset (a config and its directory;
-# configs/datagen_car.yaml and data/car unless set), of which only the training and validation
-# splits are made: calibration and measurement stay on data/car's. CAR_RUN and CAR_RESULTS name
-# another run and results directory (runs/car and results/car_learned unless set; the paths
-# above are the defaults); CAR_UNTIL=calibrate stops after step 3, a candidate's validation
-# figures (experiments/car_truth.sh).
+# configs/datagen_car_lattice.yaml and data/car_lattice unless set; with data/car itself, the RRT
+# runs' truth, all its splits are made); calibration and measurement stay on data/car's.
+# CAR_RUN and CAR_RESULTS name another run and results directory (runs/car and
+# results/car_learned unless set; the paths above are the defaults); CAR_UNTIL=calibrate stops
+# after step 3, a candidate's validation figures (experiments/car_truth.sh).
 # CAR_MODEL=PATH measures that model instead of training one (steps 4-7 only, on data/car's
-# validation and test splits, which it makes if missing). Steps 4 and 6 time planners: keep the
-# machine otherwise idle while they run.
+# validation and test splits, which it makes if missing); CAR_DATAGEN and CAR_DATA then name the
+# dataset it was trained on, whose truth step 5 scores (the defaults are the bundled model's).
+# Steps 4 and 6 time planners: keep the machine otherwise idle while they run.
 # Pause it while timing anything: pkill -STOP -f 'cganrrt-bin' (-CONT goes on).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 source experiments/freeze_cganrrt.sh  # sets bin
-train_config=${CAR_DATAGEN:-configs/datagen_car.yaml}
-train_data=${CAR_DATA:-data/car}
+train_config=${CAR_DATAGEN:-configs/datagen_car_lattice.yaml}
+train_data=${CAR_DATA:-data/car_lattice}
 run=${CAR_RUN:-runs/car}
 out=${CAR_RESULTS:-results/car_learned}
 mkdir -p runs "$out"
@@ -95,7 +99,15 @@ step eval_cgan "$bin" eval --data data/car --model "$model" --limit "$limit" \
   --out "$out/eval_cgan"
 step eval_corridor "$bin" eval --data data/car --guidance corridor --grid 0 --limit "$limit" \
   --out "$out/eval_corridor"
-step eval_truth "$bin" eval --data data/car --guidance truth --grid 0 --limit "$limit" \
+# The model's own target: the training dataset's truth, on that dataset's test splits (made where
+# missing; the same families, seed and cars as data/car's).
+if [[ ! -f $out/eval_truth.done && $train_data != data/car && ! -f $train_data/test_splits.done ]]
+then
+  nice -n 19 "$bin" datagen --config "$train_config" --out "$train_data" --threads 2 \
+    --splits test_seen,test_unseen
+  touch "$train_data/test_splits.done"
+fi
+step eval_truth "$bin" eval --data "$train_data" --guidance truth --grid 0 --limit "$limit" \
   --out "$out/eval_truth"
 step bench "$bin" bench --data data/car --model "$model" --no-overlap \
   --problems "${CAR_PROBLEMS:-8}" --seeds 2 --time-limit 3 --out "$out/bench"

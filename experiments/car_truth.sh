@@ -3,8 +3,9 @@
 # RRT runs' overlay, and compared with the bundled car model on the same validation maps,
 # resumably (rerun it after any interruption; finished steps are skipped):
 #   nohup experiments/car_truth.sh TRUTH > runs/car_TRUTH.log 2>&1 &
-# TRUTH is lattice (the car lattice's corridor) or union (5 RRT runs and the corridor), the
-# dataset experiments/configs/datagen_car_TRUTH.yaml. Steps 1-3 of experiments/car_model.sh:
+# TRUTH is lattice (the car lattice's corridor, configs/datagen_car_lattice.yaml, the first run of
+# the bundled car model) or union (5 RRT runs and the corridor,
+# experiments/configs/datagen_car_union.yaml). Steps 1-3 of experiments/car_model.sh:
 # 1. its training and validation splits (data/car_TRUTH), at nice 19 on 2 threads;
 # 2. configs/car.yaml trained on it, 2 ranks x 1 thread at nice 19, into runs/car_TRUTH (its
 #    epochs chosen by validation IoU against that truth);
@@ -22,8 +23,9 @@ cd "$root"
   echo "usage: experiments/car_truth.sh lattice|union" >&2
   exit 2
 }
-data=data/car_$1 out=results/car_$1
-CAR_DATAGEN=experiments/configs/datagen_car_$1.yaml CAR_DATA=$data CAR_RUN=runs/car_$1 \
+data=data/car_$1 out=results/car_$1 config=experiments/configs/datagen_car_$1.yaml
+[[ $1 == lattice ]] && config=configs/datagen_car_lattice.yaml
+CAR_DATAGEN=$config CAR_DATA=$data CAR_RUN=runs/car_$1 \
   CAR_RESULTS=$out CAR_UNTIL=calibrate PORT=${PORT:-29640} experiments/car_model.sh
 [[ -f $out/val_truth.done ]] || {
   source experiments/freeze_cganrrt.sh  # sets bin
@@ -31,4 +33,4 @@ CAR_DATAGEN=experiments/configs/datagen_car_$1.yaml CAR_DATA=$data CAR_RUN=runs/
     --out "$out/val_truth"
   touch "$out/val_truth.done"
 }
-echo "car_truth: done; $out/calibrate/calibrate.md against models/car/calibrate_flow.md"
+echo "car_truth: done; $out/calibrate/calibrate.md"

@@ -6,16 +6,16 @@ LEARNED is the folder experiments/car_model.sh fills: eval_{cgan,corridor,corrid
 eval.json (cganrrt eval on the car dataset's test splits; truth: the dataset's own truth as the
 region), bench/bench.json (Table I for each map's own car), bench_r25/bench.json (every car at
 turning radius 25 px) and the plan pictures plan_*.json/png.
-MODEL is the shipped car model's folder (config.yaml, losses.csv, calibrate.json). The
+MODEL is the shipped car model's folder (config.yaml, losses.csv, calibrate.json, and the
+stage*_ files of the runs it started from). The
 pictures are copied into IMAGES. Every figure comes from those files.
 """
-import csv
 import json
 import math
 import shutil
 from pathlib import Path
 
-from results_records import load
+from results_records import load, training_runs
 
 # The targets on the held-out test splits, stated once.
 TARGET = {"seen": 0.90, "unseen": 0.85, "reference_inside": 0.90, "vs_rrtstar": 0.5,
@@ -61,13 +61,17 @@ def time_5(bench, family, planner):
 
 
 def model_history(model):
-    """Epochs, training hours and the config's schedule of the shipped car model."""
-    with open(model / "losses.csv") as f:
-        epochs = list(csv.DictReader(f))
-    hours = sum(float(e["seconds"]) for e in epochs) / 3600
-    best = max(epochs, key=lambda e: float(e["val_iou"]))
-    return {"epochs": len(epochs), "hours": hours, "best_epoch": int(best["epoch"]),
-            "best_iou": float(best["val_iou"])}
+    """Epochs, training hours and the shipped epoch of the car model over all its runs
+    (results_records.training_runs): the weights shipped are its last run's best by validation
+    IoU, numbered among all the epochs."""
+    runs = training_runs(model)
+    _, config, own = runs[-1]
+    epochs = [e for _, _, run in runs for e in run]
+    best = max(range(len(own)), key=lambda i: float(own[i]["val_iou"]))  # the first of equals
+    return {"epochs": len(epochs), "runs": len(runs),
+            "hours": sum(float(e["seconds"]) for e in epochs) / 3600,
+            "best_epoch": len(epochs) - len(own) + best + 1,
+            "best_iou": float(own[best]["val_iou"]), "data": config["train"]["data"]}
 
 
 def quality_cells(row):
@@ -258,6 +262,9 @@ def section(learned, model, images):
         else None
     history = model_history(model)
     calibrate = load(model / "calibrate.json")
+    if evals.get("eval_truth", {}).get("data", history["data"]) != history["data"]:
+        del evals["eval_truth"]  # another dataset's truth is not this model's target
+    truth = evals.get("eval_truth")
     cgan = evals["eval_cgan"]
     seen, unseen = cgan["splits"]["test_seen"], cgan["splits"]["test_unseen"]
     inside_ok = min(seen["optimal_path_share"], unseen["optimal_path_share"])
@@ -277,12 +284,16 @@ def section(learned, model, images):
         "",
         "The paper's recipe carried to cars (docs/gan.md, \"The car model\"): one U-Net for",
         "Dubins and Reeds-Shepp cars of turning radius 8-32 px, the car given as two constant input",
-        "planes and the poses as heading strokes, trained on the car dataset of",
-        "`configs/datagen_car.yaml` (truth: 20 runs of the car's own RRT) and calibrated on its",
-        "validation split. Made by `experiments/car_model.sh`, which writes every record below;",
-        "the model is `models/car`.",
+        f"planes and the poses as heading strokes, trained on `{history['data']}`"
+        + (f" (truth: {truth['truth']})" if truth and "truth" in truth else "") + ".",
+        f"It was calibrated on the validation split of `{calibrate['data']}` and is measured on its",
+        "test splits: the car dataset of `configs/datagen_car.yaml`, whose truth is 20 runs of the",
+        "car's own RRT, the paper's recipe. The records below are written by",
+        "`experiments/car_model.sh`; the model is `models/car`.",
         "",
-        f"- Training: {history['epochs']} epochs in {history['hours']:.2f} h on 2 cores (target "
+        f"- Training: {history['epochs']} epochs"
+        + (f" in {history['runs']} runs" if history["runs"] > 1 else "")
+        + f" in {history['hours']:.2f} h on 2 cores (target "
         f"<= {TARGET['train_hours']} h: {met(history['hours'] <= TARGET['train_hours'])}); the "
         f"shipped weights are epoch {history['best_epoch']}'s (validation IoU "
         f"{history['best_iou']:.3f}), thresholded at {calibrate['chosen']:g} (chosen on the "
@@ -346,8 +357,8 @@ def section(learned, model, images):
         "",
         f"![input | truth | prediction]({picture(learned, images, 'eval_cgan/grid')})",
         "",
-        "Input (the map, start and goal discs with heading strokes) | truth (the car RRT runs) |",
-        "the model's prediction, for test maps of every family.",
+        "Input (the map, start and goal discs with heading strokes) | the test dataset's truth",
+        "(the car RRT runs) | the model's prediction, for test maps of every family.",
         "",
         "### Planning",
         "",

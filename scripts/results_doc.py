@@ -10,14 +10,13 @@ those files; nothing is typed in by hand except the paper's and pathgan's publis
 charts (DOCS/images/convergence.png, connectivity.png) are drawn with matplotlib
 (scripts/results_charts.py) from the same records.
 """
-import csv
 import json
 import math
 import sys
 from pathlib import Path
 
 import results_charts
-from results_records import load, ompl_records
+from results_records import load, ompl_records, training_runs
 
 root = Path(__file__).resolve().parent.parent
 results = Path(sys.argv[1]).resolve() if len(sys.argv) > 1 else root / "results"
@@ -41,41 +40,16 @@ TARGET = {"seen": 0.95, "maze": 0.85, "unseen": 0.92, "optimal_inside": 0.9, "ar
 PAPER_TRAIN_MAPS = 12_000  # the paper preset's training split (configs/datagen.yaml)
 
 
-def read_config(path):
-    """A resolved config.yaml of cganrrt train (two levels of `key: value`) as {section: {key: str}}."""
-    sections, current = {}, None
-    for line in path.read_text().splitlines():
-        if not line.strip() or line.lstrip().startswith("#"):
-            continue
-        key, _, value = line.strip().partition(":")
-        if not line.startswith(" "):
-            current = sections.setdefault(key, {})
-        else:
-            current[key] = value.strip().strip('"')
-    return sections
-
-
 def model_history(directory):
     """A shipped model's config and loss history: what it is, how long it trained, which epoch."""
-    config = read_config(directory / "config.yaml")
+    trained = training_runs(directory)
+    _, config, epochs = trained[-1]
     m, t = config["model"], config["train"]
-    with open(directory / "losses.csv") as f:
-        epochs = list(csv.DictReader(f))
-    # A run started from other runs' weights (cganrrt train --init) ships their histories too, as
-    # stage1_losses.csv and stage1_config.yaml, stage2_..., in the order they ran: their epochs
-    # come first and count as training.
-    stages = sorted(directory.glob("stage*_losses.csv"),
-                    key=lambda p: int(p.name[len("stage"):-len("_losses.csv")]))
-    earlier, earlier_total = [], 0
-    runs = []  # (epochs trained, extra training directories) of each run, in order
-    for losses in stages:
-        with open(losses) as f:
-            rows = list(csv.DictReader(f))
-        earlier += rows
-        ti = read_config(directory / losses.name.replace("_losses.csv", "_config.yaml"))["train"]
-        earlier_total += int(ti["epochs"]) + int(ti.get("epochs_decay", 0))
-        runs.append((len(rows), ti.get("extra_train", "[]").strip("[]")))
-    runs.append((len(epochs), t.get("extra_train", "[]").strip("[]")))
+    earlier = [e for _, _, run in trained[:-1] for e in run]  # their epochs count as training
+    earlier_total = sum(int(c["train"]["epochs"]) + int(c["train"].get("epochs_decay", 0))
+                        for _, c, _ in trained[:-1])
+    # (epochs trained, extra training directories) of each run, in order
+    runs = [(len(run), c["train"].get("extra_train", "[]").strip("[]")) for _, c, run in trained]
     select_by = t.get("select_by", "iou")
     score = [float(e["val_connectivity"] if select_by == "connectivity" else e["val_iou"])
              for e in earlier + epochs]
@@ -124,7 +98,7 @@ def model_history(directory):
         "threshold_note": threshold_note,
         "head": head,
         "history_files": " then ".join(f"`{directory.relative_to(root)}/{name}`" for name in
-                                       [s.name for s in stages] + ["losses.csv"]),
+                                       [losses.name for losses, _, _ in trained]),
         # A threshold calibrated for connectivity widens the region, which costs planner nodes.
         "threshold_cost_note": ("\n  The calibrated threshold's region is wider than the trainer's; docs/gan.md (\"Region "
                                 "threshold\") measures what that costs in nodes and time against the trainer's, on "

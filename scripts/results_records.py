@@ -1,6 +1,8 @@
 """The OMPL benchmark's records (cganrrt-bench-ompl --json) as a report's pieces: its printed
 table as page text and each family's median time to within 1% per planner, computed from the
-runs' cost traces. Used by scripts/results_doc.py."""
+runs' cost traces; a shipped model's training runs. Used by scripts/results_doc.py and
+scripts/cars_learned_doc.py."""
+import csv
 import json
 import math
 
@@ -17,6 +19,36 @@ def load(path):
             return {k: walk(x) for k, x in v.items()}
         return v
     return walk(json.loads(path.read_text()))
+
+
+def read_config(path):
+    """A resolved config.yaml of cganrrt train (two levels of `key: value`) as {section: {key: str}}."""
+    sections, current = {}, None
+    for line in path.read_text().splitlines():
+        if not line.strip() or line.lstrip().startswith("#"):
+            continue
+        key, _, value = line.strip().partition(":")
+        if not line.startswith(" "):
+            current = sections.setdefault(key, {})
+        else:
+            current[key] = value.strip().strip('"')
+    return sections
+
+
+def training_runs(directory):
+    """A shipped model's training runs in the order they ran, as [(losses file, config, epochs)]:
+    a run started
+    from other runs' weights (cganrrt train --init) ships their histories too, as
+    stage1_losses.csv and stage1_config.yaml, stage2_..., before its own losses.csv and
+    config.yaml."""
+    stages = sorted(directory.glob("stage*_losses.csv"),
+                    key=lambda p: int(p.name[len("stage"):-len("_losses.csv")]))
+    runs = []
+    for losses in stages + [directory / "losses.csv"]:
+        config = directory / losses.name.replace("losses.csv", "config.yaml")
+        with open(losses) as f:
+            runs.append((losses, read_config(config), list(csv.DictReader(f))))
+    return runs
 
 
 def median(values):

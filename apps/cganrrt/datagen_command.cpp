@@ -39,14 +39,6 @@ struct DatagenOptions {
 
 // What the truth is, in the header: "20 RRT runs each", "the lattice corridor at slack 0.05" or
 // both.
-std::string truth_words(const datagen::GroundTruthConfig& t) {
-  const std::string runs = std::to_string(t.rrt_runs) + " RRT runs each";
-  if (t.source == datagen::TruthSource::kRrt) return runs;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "the lattice corridor at slack %g", t.lattice_slack);
-  return t.source == datagen::TruthSource::kLattice ? buf : runs + " and " + buf;
-}
-
 // `full`: the config as given, before --maps cut it to the benchmark's slice.
 void print_benchmark(const datagen::DatagenConfig& full, const datagen::DatagenConfig& config,
                      const datagen::RunReport& r, int threads) {
@@ -59,7 +51,7 @@ void print_benchmark(const datagen::DatagenConfig& full, const datagen::DatagenC
       "datagen benchmark: %zu maps (train %d, val %d, test_seen %d, test_unseen %d), "
       "%s, %d threads\n",
       r.written, config.splits.train.maps, config.splits.val.maps, config.splits.test_seen.maps,
-      config.splits.test_unseen.maps, truth_words(config.ground_truth).c_str(), threads);
+      config.splits.test_unseen.maps, datagen::describe(config.ground_truth).c_str(), threads);
   const datagen::TruthSource source = config.ground_truth.source;
   const bool rrt = source != datagen::TruthSource::kLattice;
   std::printf("  wall %.2f s: %.1f maps/s", r.seconds, n / r.seconds);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -173,6 +174,14 @@ RunReport run_datagen(const DatagenConfig& config, const RunOptions& options) {
   if (report.complete) write_manifest(manifest, done);  // sorted: the same bytes every time
   report.seconds = since(t0);
   return report;
+}
+
+std::string describe(const GroundTruthConfig& truth) {
+  const std::string runs = std::to_string(truth.rrt_runs) + " RRT runs each";
+  if (truth.source == TruthSource::kRrt) return runs;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "the lattice corridor at slack %g", truth.lattice_slack);
+  return truth.source == TruthSource::kLattice ? buf : runs + " and " + buf;
 }
 
 DatagenConfig read_dataset_config(const std::string& dir) {

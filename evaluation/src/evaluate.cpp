@@ -30,15 +30,11 @@ guided::GuidanceKind guidance_kind(EvalRegion region) {
   return guided::GuidanceKind::kCgan;
 }
 
-// The radius of the start and goal discs the dataset drew over its truth.
-double truth_disc_radius(const std::string& data) {
-  return datagen::read_dataset_config(data).render.disc_radius;
-}
-
 }  // namespace
 
 std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request) {
-  if (request.guidance == EvalRegion::kTruth) truth_disc_radius(request.data);
+  // The truth's settings must be readable before any map is.
+  if (request.guidance == EvalRegion::kTruth) datagen::read_dataset_config(request.data);
   EvalRequest copy = request;
   core::LimitChecker::check(copy);
   guided::check_guidance(request.options);  // and the combinations the limits cannot say
@@ -64,8 +60,11 @@ EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::Datas
   EvalReport report;
   report.request = request;
   if (request.guidance == EvalRegion::kTruth) {
+    const datagen::DatagenConfig dataset = datagen::read_dataset_config(request.data);
     report.source = "the dataset's truth";
-    report.scores = score_truth(entries, truth_disc_radius(request.data), shaping, scoring);
+    report.truth = datagen::describe(dataset.ground_truth);
+    // The start and goal discs, drawn over the truth, are put back inside the region.
+    report.scores = score_truth(entries, dataset.render.disc_radius, shaping, scoring);
     return report;
   }
   guided::SourceOptions options = guided::source_options(kind, request.options);
@@ -83,6 +82,7 @@ std::string EvalReport::to_json() const {
   j["guidance"] = std::string(core::enum_name(request.guidance));
   j["scale"] = request.scale;
   j["source"] = source;
+  if (!truth.empty()) j["truth"] = truth;
   j["rrt_iterations"] = request.rrt_iterations;
   j["region_headings"] = std::string(core::enum_name(g.headings));
   // What optimal_path_share measures the share of, and which robot the connectivity test drives.

@@ -21,12 +21,12 @@ model:
   head: "probability"
   threshold: 0.5
 train:
-  data: "data/car"
+  data: "data/car_lattice"
   extra_train: []
   batch_size: 4
-  epochs: 10
-  epochs_decay: 6
-  lr: 2e-04
+  epochs: 4
+  epochs_decay: 8
+  lr: 1e-04
   beta1: 0.5
   beta2: 0.999
   lambda_l1: 100
@@ -40,7 +40,7 @@ train:
   transpose: false
   threads: 1
   loader_threads: 1
-  seed: 1
+  seed: 2
   max_train_samples: 0
   val_samples: 128
   select_by: "iou"

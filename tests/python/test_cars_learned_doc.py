@@ -52,7 +52,7 @@ def fixture(root):
                     "walls": dict(split(seen[0], seen[1], 14.0), truth_area=0.04)}
         write(learned / name / "eval.json",
               {"splits": {"test_seen": split(*seen, 14.0), "test_unseen": split(*unseen, 15.0)},
-               "families": families})
+               "families": families, "data": "data/car_x" if name == "eval_truth" else "data/car"})
     null = None
     # maze: CGAN beats everything; walls: RRT* is faster, the 2-D corridor never gets there.
     write(learned / "bench/bench.json", bench({
@@ -61,10 +61,20 @@ def fixture(root):
         "walls": {"rrtstar": 0.4, "cgan-rrtstar": 0.6, "corridor-rrtstar": null,
                   "corridor-se2-rrtstar": 2.0, "lattice": 1.9}}))
     (learned / "eval_cgan/grid.png").write_bytes(PNG)
-    write(model / "calibrate.json", {"chosen": 0.45, "rule": "connectivity"})
+    truth = json.loads((learned / "eval_truth/eval.json").read_text())
+    write(learned / "eval_truth/eval.json", dict(truth, truth="the lattice corridor at slack 0.05"))
+    write(model / "calibrate.json", {"chosen": 0.45, "rule": "connectivity", "data": "data/car"})
     (model / "losses.csv").write_text("epoch,val_iou,seconds\n1,0.30,1800\n2,0.35,1800\n"
                                       "3,0.34,1800\n")
+    (model / "config.yaml").write_text("model:\n  ngf: 16\ntrain:\n  data: \"data/car_x\"\n")
     return learned, model
+
+
+def trained_before(model):
+    """A first run (stage1_*) before the model's own: 2 epochs, the second better than any of the
+    last run's."""
+    (model / "stage1_losses.csv").write_text("epoch,val_iou,seconds\n1,0.20,900\n2,0.40,900\n")
+    (model / "stage1_config.yaml").write_text("train:\n  data: \"data/car_x\"\n")
 
 
 def test_the_verdicts_come_from_the_records(tmp_path):
@@ -74,6 +84,8 @@ def test_the_verdicts_come_from_the_records(tmp_path):
     text = cars_learned_doc.section(learned, model, images)
     assert "3 epochs in 1.50 h on 2 cores (target <= 3 h: met)" in text
     assert "epoch 2's (validation IoU 0.350), thresholded at 0.45" in text
+    assert "trained on `data/car_x` (truth: the lattice corridor at slack 0.05)." in text
+    assert "calibrated on the validation split of `data/car`" in text
     assert "Inference: 14.0 ms per map" in text
     # Connectivity 95% seen (>= 90%) and 88% unseen (>= 85%); reference shares 93% and 91%.
     assert "95.0% and 88.0%, met; corridor (2-D): 97.0% and 96.0%; corridor-se2 (heading-aware): " \
@@ -101,6 +113,27 @@ def test_the_verdicts_come_from_the_records(tmp_path):
            "take 1.2 s a map in the planning benchmark against the model's 14 ms." in text
     assert (images / "car_learned_eval_cgan_grid.png").read_bytes() == PNG
     assert "bench_r25" not in text and "25 px" not in text  # no such records, no such claims
+
+
+def test_a_model_trained_in_two_runs_counts_both(tmp_path):
+    learned, model = fixture(tmp_path)
+    trained_before(model)
+    images = tmp_path / "images"
+    images.mkdir()
+    text = cars_learned_doc.section(learned, model, images)
+    # 5 epochs in 2 h; the weights are the last run's best (its 2nd, the 4th in all), not the
+    # first run's better IoU, which that run's weights had.
+    assert "5 epochs in 2 runs in 2.00 h on 2 cores (target <= 3 h: met)" in text
+    assert "epoch 4's (validation IoU 0.350)" in text
+
+
+def test_another_datasets_truth_is_not_the_models_target(tmp_path):
+    learned, model = fixture(tmp_path)
+    (model / "config.yaml").write_text("train:\n  data: \"data/car_y\"\n")
+    images = tmp_path / "images"
+    images.mkdir()
+    text = cars_learned_doc.section(learned, model, images)
+    assert "model's target" not in text and "(truth:" not in text
 
 
 def test_without_the_truths_record_no_ceiling_is_claimed(tmp_path):

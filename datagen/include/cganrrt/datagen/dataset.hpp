@@ -57,6 +57,9 @@ struct GroundTruthConfig {
   }
 };
 
+// What a truth draws, in words: "20 RRT runs each", "the lattice corridor at slack 0.05", or both.
+std::string describe(const GroundTruthConfig& truth);
+
 struct RenderConfig {
   double disc_radius = 5.0;  // start (red) and goal (blue) discs
   // Cars: the heading stroke's length beyond the disc's rim (core::draw_headings).

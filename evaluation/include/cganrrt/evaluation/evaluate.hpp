@@ -60,6 +60,7 @@ struct EvalRequest {
 struct EvalReport {
   EvalRequest request;
   std::string source;  // the region source, as words
+  std::string truth;   // with guidance truth: what the dataset's truth draws (datagen::describe)
   Scores scores;
   std::string to_json() const;  // eval.json
   std::string table() const;    // eval.md

@@ -1,9 +1,11 @@
-# The car dataset of configs/datagen_car.yaml (the same families, splits, seed and cars)
-# with another truth: the car lattice's heading-aware corridor at slack 0.05 (every pixel a
-# lattice path within 5% of the lattice's best passes through) instead of 20 runs of the car's
-# RRT. It holds the car's near-optimal paths, which the runs' overlay does not (cganrrt eval
-# --guidance truth), and it is a function of the input.
-#   cganrrt datagen --config experiments/configs/datagen_car_lattice.yaml --out data/car_lattice
+# The bundled car model's dataset (models/car/README.md): the car dataset of
+# configs/datagen_car.yaml (the same families, splits, seed and cars) with another truth, the car
+# lattice's heading-aware corridor at slack 0.05 (every pixel a lattice path within 5% of the
+# lattice's best passes through) instead of 20 runs of the car's RRT. It holds the car's
+# near-optimal paths, which the runs' overlay does not (cganrrt eval --guidance truth), and it is a
+# function of the input. A problem the lattice cannot solve is drawn again, so a few problems
+# differ from configs/datagen_car.yaml's.
+#   cganrrt datagen --config configs/datagen_car_lattice.yaml --out data/car_lattice
 size: 256
 seed: 1
 splits:

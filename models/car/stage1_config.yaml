@@ -1,0 +1,50 @@
+model:
+  image_size: 256
+  ngf: 16
+  ndf: 16
+  levels: 8
+  d_layers: 3
+  discriminator: "patch"
+  dropout: 0.5
+  dropout_at_inference: true
+  batch_stats_at_inference: true
+  disc_radius: 5
+  input_start_goal: false
+  input_clearance: false
+  input_coords: false
+  vehicle:
+    motions: [dubins, reeds-shepp]
+    turning_radius_min: 8
+    turning_radius_max: 32
+    robot_radius: 2
+    heading_length: 8
+  head: "probability"
+  threshold: 0.5
+train:
+  data: "data/car_lattice"
+  extra_train: []
+  batch_size: 4
+  epochs: 10
+  epochs_decay: 6
+  lr: 2e-04
+  beta1: 0.5
+  beta2: 0.999
+  lambda_l1: 100
+  lambda_gan: 0
+  bce_pos_weight: 4
+  lambda_dice: 1
+  lambda_cldice: 0
+  cldice_iterations: 10
+  cldice_pool: 2
+  flip: true
+  transpose: false
+  threads: 1
+  loader_threads: 1
+  seed: 1
+  max_train_samples: 0
+  val_samples: 128
+  select_by: "iou"
+  sample_images: 4
+  accumulate: 1
+  target: "paths"
+  focal_slack: 0.1
