@@ -7,8 +7,8 @@ eval.json (cganrrt eval on the car dataset's test splits; truth: the dataset's o
 region), bench/bench.json (Table I for each map's own car), bench_r25/bench.json (every car at
 turning radius 25 px) and the plan pictures plan_*.json/png.
 MODEL is the shipped car model's folder (config.yaml, losses.csv, calibrate.json, and the
-stage*_ files of the runs it started from). The
-pictures are copied into IMAGES. Every figure comes from those files.
+stage*_ files of the runs it started from). The pictures are copied into IMAGES. Every figure
+comes from those files.
 """
 import json
 import math
@@ -292,7 +292,7 @@ def section(learned, model, images):
         "`experiments/car_model.sh`; the model is `models/car`.",
         "",
         f"- Training: {history['epochs']} epochs"
-        + (f" in {history['runs']} runs" if history["runs"] > 1 else "")
+        + (f" ({history['runs']} runs)" if history["runs"] > 1 else "")
         + f" in {history['hours']:.2f} h on 2 cores (target "
         f"<= {TARGET['train_hours']} h: {met(history['hours'] <= TARGET['train_hours'])}); the "
         f"shipped weights are epoch {history['best_epoch']}'s (validation IoU "

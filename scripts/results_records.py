@@ -37,8 +37,7 @@ def read_config(path):
 
 def training_runs(directory):
     """A shipped model's training runs in the order they ran, as [(losses file, config, epochs)]:
-    a run started
-    from other runs' weights (cganrrt train --init) ships their histories too, as
+    a run started from other runs' weights (cganrrt train --init) ships their histories too, as
     stage1_losses.csv and stage1_config.yaml, stage2_..., before its own losses.csv and
     config.yaml."""
     stages = sorted(directory.glob("stage*_losses.csv"),

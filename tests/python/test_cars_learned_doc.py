@@ -123,7 +123,7 @@ def test_a_model_trained_in_two_runs_counts_both(tmp_path):
     text = cars_learned_doc.section(learned, model, images)
     # 5 epochs in 2 h; the weights are the last run's best (its 2nd, the 4th in all), not the
     # first run's better IoU, which that run's weights had.
-    assert "5 epochs in 2 runs in 2.00 h on 2 cores (target <= 3 h: met)" in text
+    assert "5 epochs (2 runs) in 2.00 h on 2 cores (target <= 3 h: met)" in text
     assert "epoch 4's (validation IoU 0.350)" in text
 
 
