@@ -6,12 +6,6 @@
 # epochs longer (models/car/README.md).
 #   cganrrt datagen --config configs/datagen_car_lattice.yaml --out data/car_lattice --splits train,val
 #   experiments/train_local.sh configs/car.yaml runs/car   (2 ranks x 1 thread, as the default model)
-model: the default model's recipe (the U-Net at ngf 16 with the one-channel probability
-# head, BCE + soft Dice, no discriminator) on the car dataset of configs/datagen_car.yaml, with
-# the car as two input planes (its turning radius in 8-32 px and its motion). One model serves
-# Dubins and Reeds-Shepp cars of every radius in that range.
-#   cganrrt datagen --config configs/datagen_car.yaml --out data/car
-#   experiments/train_local.sh configs/car.yaml runs/car   (2 ranks x 1 thread, as the default model)
 model:
   image_size: 256
   ngf: 16
