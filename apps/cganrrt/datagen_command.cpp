@@ -37,8 +37,6 @@ struct DatagenOptions {
   bool benchmark = false;
 };
 
-// What the truth is, in the header: "20 RRT runs each", "the lattice corridor at slack 0.05" or
-// both.
 // `full`: the config as given, before --maps cut it to the benchmark's slice.
 void print_benchmark(const datagen::DatagenConfig& full, const datagen::DatagenConfig& config,
                      const datagen::RunReport& r, int threads) {
