@@ -53,8 +53,9 @@ step() {  # step NAME COMMAND...: runs COMMAND at nice 19 unless NAME is done
   nice -n 19 "$@"
   touch "$out/$name.done"
 }
-datagen() {  # datagen DONE_FILE CONFIG DIR [OPTION...]: skipped once DIR/done or DONE_FILE is
-  [[ -f $3/done || -f $1 ]] && return 0
+datagen() {  # datagen DONE_FILE CONFIG DIR [OPTION...]: skipped once DONE_FILE is (datagen keeps
+  # the samples an earlier run wrote, so a split already made costs it a check)
+  [[ -f $1 ]] && return 0
   nice -n 19 "$bin" datagen --config "$2" --out "$3" --threads 2 "${@:4}"
   touch "$1"
 }
@@ -72,7 +73,7 @@ else
   if [[ $train_data == data/car ]]; then
     datagen data/car/done configs/datagen_car.yaml data/car
   else
-    datagen "$train_data/done" "$train_config" "$train_data" --splits train,val
+    datagen "$train_data/train_val.done" "$train_config" "$train_data" --splits train,val
     eval_splits
   fi
   [[ -f $run/done ]] || {
@@ -101,12 +102,8 @@ step eval_corridor "$bin" eval --data data/car --guidance corridor --grid 0 --li
   --out "$out/eval_corridor"
 # The model's own target: the training dataset's truth, on that dataset's test splits (made where
 # missing; the same families, seed and cars as data/car's).
-if [[ ! -f $out/eval_truth.done && $train_data != data/car && ! -f $train_data/test_splits.done ]]
-then
-  nice -n 19 "$bin" datagen --config "$train_config" --out "$train_data" --threads 2 \
-    --splits test_seen,test_unseen
-  touch "$train_data/test_splits.done"
-fi
+[[ -f $out/eval_truth.done ]] || datagen "$train_data/test_splits.done" "$train_config" \
+  "$train_data" --splits test_seen,test_unseen
 step eval_truth "$bin" eval --data "$train_data" --guidance truth --grid 0 --limit "$limit" \
   --out "$out/eval_truth"
 step bench "$bin" bench --data data/car --model "$model" --no-overlap \

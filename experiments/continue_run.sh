@@ -2,8 +2,9 @@
 # Trains CONFIG into OUT from the weights of the checkpoint INIT (a run's checkpoint.pt or
 # best.pt; a fresh optimiser and schedule), then calibrates OUT's threshold on the validation split
 # of CALIBRATE_DATA (data/paper unless set) as the default model's was (OUT/calibrated.pt,
-# results/NAME/calibrate.md with NAME OUT's last component). Resumable: rerun it after any interruption (--init on the first start
-# only; experiments/train_local.sh continues OUT's checkpoint after that). Shipping is by hand.
+# results/NAME/calibrate.md with NAME OUT's last component). Resumable: rerun it after any
+# interruption (--init on the first start only; experiments/train_local.sh continues OUT's
+# checkpoint after that). Shipping is by hand.
 #   [PORT=29612] [CALIBRATE_DATA=DIR] nohup experiments/continue_run.sh CONFIG INIT OUT > OUT.log 2>&1 &
 set -euo pipefail
 [[ $# -eq 3 ]] || { echo "usage: experiments/continue_run.sh CONFIG INIT OUT" >&2; exit 2; }
