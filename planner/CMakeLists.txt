@@ -12,4 +12,4 @@ add_library(cganrrt_planner
   src/tree_planner.cpp
 )
 cganrrt_module(cganrrt_planner planner)
-target_link_libraries(cganrrt_planner PUBLIC cganrrt::core)
+target_link_libraries(cganrrt_planner PUBLIC cganrrt::core nlohmann_json::nlohmann_json)

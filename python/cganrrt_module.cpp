@@ -324,7 +324,8 @@ py::array_t<float> predict(const py::object& map_arg, const py::object& start,
   return to_array(region.weight);
 }
 
-// The connectivity test over a dataset's splits (cganrrt eval), as eval.json's dict.
+// The connectivity test over a dataset's splits (cganrrt eval), as eval.json's dict, with
+// maps.jsonl's rows as its "maps".
 py::object evaluate(const std::string& data, const std::string& guidance,
                     std::optional<std::string> model, std::vector<std::string> splits, int limit,
                     std::uint64_t seed, std::size_t rrt_iterations, int samples, bool deterministic,
@@ -339,11 +340,21 @@ py::object evaluate(const std::string& data, const std::string& guidance,
   set_guidance(request.options, std::move(model), samples, deterministic, "any", threshold,
                region_grow, true);
   std::string json;
+  std::string maps;
   {
     const py::gil_scoped_release release;
-    json = evaluation::evaluate(request).to_json();
+    const evaluation::EvalReport report = evaluation::evaluate(request);
+    json = report.to_json();
+    maps = report.maps_jsonl();
   }
-  return py::module_::import("json").attr("loads")(json);
+  const py::object loads = py::module_::import("json").attr("loads");
+  py::dict out = loads(json);
+  py::list rows;
+  for (std::size_t at = 0, end; (end = maps.find('\n', at)) != std::string::npos; at = end + 1) {
+    rows.append(loads(maps.substr(at, end - at)));
+  }
+  out["maps"] = rows;
+  return std::move(out);
 }
 
 // The threshold sweep of cganrrt calibrate, as calibrate.json's dict; with `out`, the model
@@ -518,10 +529,10 @@ PYBIND11_MODULE(cganrrt, m) {
         "deterministic"_a = false, "threshold"_a = py::none(),
         "region_grow"_a = guided::kValidatedGrowPx,
         "The paper's connectivity test and the region scores over a dataset's splits, as "
-        "`cganrrt eval` writes them (its eval.json as a dict). guidance: 'cgan' (the generator, "
-        "model or the bundled one), 'corridor' (the classical baseline), 'corridor-se2' (on a car "
-        "dataset, the heading-aware corridor) or 'truth' (the dataset's own truth, shaped as the "
-        "generator's region).");
+        "`cganrrt eval` writes them (its eval.json as a dict, and under 'maps' its maps.jsonl: "
+        "each map's scores). guidance: 'cgan' (the generator, model or the bundled one), "
+        "'corridor' (the classical baseline), 'corridor-se2' (on a car dataset, the heading-aware "
+        "corridor) or 'truth' (the dataset's own truth, shaped as the generator's region).");
   m.def("calibrate", &calibrate, "model"_a, "data"_a, py::kw_only(), "out"_a = py::none(),
         "split"_a = "val", "limit"_a = 0, "thresholds"_a = py::none(), "rule"_a = "connectivity",
         "max_area_ratio"_a = 1.5, "seed"_a = 1, "samples"_a = 1, "mirrored"_a = false,

@@ -22,6 +22,7 @@
 #include "cganrrt/guided/sources.hpp"
 #include "cganrrt/planner/lattice.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
+#include "cganrrt/planner/vehicle_json.hpp"
 #include "cli_checks.hpp"
 #include "model_options.hpp"
 #include "progress.hpp"
@@ -350,9 +351,7 @@ int run_bench(const BenchOptions& o) {
                             {"guidance_s", r.guidance_s},
                             {"trace", std::move(trace)}};
       if (r.vehicle) {
-        record["vehicle"] = {{"motion", std::string(core::enum_name(r.vehicle->kind))},
-                             {"turning_radius", r.vehicle->turning_radius},
-                             {"robot_radius", r.vehicle->robot_radius}};
+        record["vehicle"] = planner::vehicle_json(*r.vehicle);
         record["lower_bound_2d"] = r.lower_bound_2d;
       }
       records.push_back(std::move(record));

@@ -69,11 +69,14 @@ int run_eval(const EvalOptions& o) {
   core::write_file_atomic((out / "eval.json").string(), report.to_json());
   const std::string md = report.table();
   core::write_file_atomic((out / "eval.md").string(), md);
+  core::write_file_atomic((out / "maps.jsonl").string(), report.maps_jsonl());
   std::fputs(md.c_str(), stdout);
   const core::RgbImage grid = report.grid();
   if (grid.width > 0) core::save_png((out / "grid.png").string(), grid);
-  spdlog::info("wrote {}/eval.json, eval.md and grid.png (input | ground truth | prediction)",
-               o.out);
+  spdlog::info(
+      "wrote {}/eval.json, eval.md, maps.jsonl (each map's scores) and grid.png (input | ground "
+      "truth | prediction)",
+      o.out);
   return 0;
 }
 

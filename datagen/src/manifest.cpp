@@ -9,6 +9,7 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/datagen/dataset.hpp"
+#include "cganrrt/planner/vehicle_json.hpp"
 #include "dataset_internal.hpp"
 
 namespace cganrrt::datagen {
@@ -66,9 +67,7 @@ std::string manifest_line(const Sample& s, std::size_t image_bytes) {
                       {"map_attempts", s.map_attempts},
                       {"bytes", image_bytes}};
   if (s.vehicle.is_car()) {
-    j["vehicle"] = {{"motion", std::string(core::enum_name(s.vehicle.kind))},
-                    {"turning_radius", s.vehicle.turning_radius},
-                    {"robot_radius", s.vehicle.robot_radius}};
+    j["vehicle"] = planner::vehicle_json(s.vehicle);
     j["start_yaw"] = s.problem.start_yaw * 180.0 / M_PI;
     j["goal_yaw"] = s.problem.goal_yaw * 180.0 / M_PI;
   }

@@ -102,6 +102,12 @@ std::string EvalReport::to_json() const {
   return j.dump(2) + "\n";
 }
 
+std::string EvalReport::maps_jsonl() const {
+  std::string out;
+  for (const MapRecord& m : scores.maps) out += m.json().dump() + "\n";
+  return out;
+}
+
 std::string EvalReport::table() const {
   std::ostringstream md;
   const char* reference = scores.cars ? "car reference path" : "optimal path";

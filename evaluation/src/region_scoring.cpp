@@ -8,6 +8,7 @@
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/planner/lattice.hpp"
 #include "cganrrt/planner/optimum.hpp"
+#include "cganrrt/planner/vehicle_json.hpp"
 
 namespace cganrrt::evaluation {
 namespace {
@@ -126,6 +127,23 @@ nlohmann::json Tally::json() const {
           {"guidance_ms", 1e3 * mean(guidance)}};
 }
 
+nlohmann::json MapRecord::json() const {
+  nlohmann::json j{{"split", split},
+                   {"family", family},
+                   {"index", index},
+                   {"connected", scores.connected},
+                   {"connected_bridged", scores.connected_bridged},
+                   {"bridge_px", scores.bridge_px},
+                   {"iou", scores.region.iou},
+                   {"dice", scores.region.dice},
+                   {"optimal_path_share", scores.optimum_inside},
+                   {"region_area", scores.area},
+                   {"truth_area", scores.truth_area},
+                   {"guidance_ms", 1e3 * scores.guidance_s}};
+  if (vehicle.is_car()) j["vehicle"] = planner::vehicle_json(vehicle);
+  return j;
+}
+
 Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
                      guided::RegionSource& source, guided::RegionShaping shaping,
                      const ScoringOptions& o) {
@@ -214,6 +232,7 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
       m.area = free_share(region, map);
       m.truth_area = truth_area;
       scores[v].cars = scores[v].cars || vehicle.is_car();
+      scores[v].maps.push_back({e.split, e.family, e.index, e.vehicle, m});
       scores[v].by_split[e.split].add(m);
       scores[v].by_family[e.family].add(m);
       auto& rows = scores[v].grid_rows[e.family];

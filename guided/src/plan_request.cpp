@@ -13,6 +13,7 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/memory.hpp"
 #include "cganrrt/planner/lattice.hpp"
+#include "cganrrt/planner/vehicle_json.hpp"
 #include "json_archive.hpp"
 #include "support.hpp"
 
@@ -470,10 +471,7 @@ std::string PlanReport::to_json() const {
   j["goal"] = {problem.goal.x, problem.goal.y};
   j["termination"] = termination;
   if (car) {
-    const planner::Vehicle& v = request.vehicle;
-    j["vehicle"] = {{"motion", std::string(core::enum_name(v.kind))},
-                    {"turning_radius", v.turning_radius},
-                    {"robot_radius", v.robot_radius}};
+    j["vehicle"] = planner::vehicle_json(request.vehicle);
     const auto deg = [](double rad) { return rad / kDegree; };
     json path = json::array();
     for (std::size_t i = 0; i < r.path.size(); ++i) {

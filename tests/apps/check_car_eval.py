@@ -1,8 +1,10 @@
 """Checks eval.json of a car dataset: every map's car drove the connectivity test, the reference
 is the car lattice's, and the scores are shares; the truth scored as a region is the truth
 (IoU 1, grown to at least its area), and the record says what that truth draws (the test
-dataset's: 4 RRT runs)."""
+dataset's: 4 RRT runs). maps.jsonl beside it holds each map's scores, one line a map, and its
+lines sum to eval.json's figures."""
 import json
+import os
 import sys
 
 j = json.load(open(sys.argv[1]))
@@ -23,4 +25,18 @@ for name, t in j["splits"].items():
         assert t["iou"] == 1, (name, t["iou"])
         assert t["region_area"] >= t["truth_area"] > 0, (name, t["region_area"], t["truth_area"])
 assert maps == 5, maps
+maps_file = os.path.join(os.path.dirname(sys.argv[1]), "maps.jsonl")
+rows = [json.loads(line) for line in open(maps_file)]
+assert len(rows) == maps, len(rows)
+assert len({r["index"] for r in rows}) == maps, [r["index"] for r in rows]
+for name, t in j["splits"].items():
+    mine = [r for r in rows if r["split"] == name]
+    assert len(mine) == t["maps"], (name, len(mine))
+    for key in ("connectivity", "region_area", "optimal_path_share", "iou"):
+        field = "connected" if key == "connectivity" else key
+        mean = sum(float(r[field]) for r in mine) / len(mine)
+        assert abs(mean - t[key]) < 1e-9, (name, key, mean, t[key])
+for r in rows:
+    assert r["vehicle"]["motion"] in ("dubins", "reeds-shepp"), r
+    assert r["family"] in j["families"], r
 print("car-eval-ok")

@@ -297,6 +297,10 @@ def test_evaluate_is_the_cli_eval(tmp_path):
         assert py["splits"][split]["maps"] == scores["maps"] > 0
         assert py["splits"][split]["connectivity"] == scores["connectivity"]
         assert py["splits"][split]["iou"] == pytest.approx(scores["iou"], rel=1e-12)
+    rows = [json.loads(line) for line in (out / "maps.jsonl").read_text().splitlines()]
+    assert len(rows) == sum(s["maps"] for s in cli["splits"].values())
+    assert [(r["index"], r["connected"]) for r in py["maps"]] == [
+        (r["index"], r["connected"]) for r in rows]
     truth = cganrrt.evaluate(str(data), guidance="truth")  # the truth as the region is itself
     assert truth["guidance"] == "truth"
     assert all(t["iou"] == 1 and t["maps"] > 0 for t in truth["splits"].values())

@@ -62,9 +62,10 @@ struct EvalReport {
   std::string source;  // the region source, as words
   std::string truth;   // with guidance truth: what the dataset's truth draws (datagen::describe)
   Scores scores;
-  std::string to_json() const;  // eval.json
-  std::string table() const;    // eval.md
-  core::RgbImage grid() const;  // input | ground truth | prediction rows; empty without rows
+  std::string to_json() const;     // eval.json
+  std::string table() const;       // eval.md
+  std::string maps_jsonl() const;  // maps.jsonl: each map's scores, a JSON object a line
+  core::RgbImage grid() const;     // input | ground truth | prediction rows; empty without rows
 };
 
 // The request's checks and its maps, read and checked (every image present and of its size):

@@ -60,8 +60,19 @@ struct ScoringOptions {
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
+// One map's scores with what identifies the map: a row of `cganrrt eval`'s maps.jsonl.
+struct MapRecord {
+  std::string split;
+  std::string family;
+  std::size_t index = 0;  // the dataset's map index
+  planner::Vehicle vehicle;
+  MapScores scores;
+  nlohmann::json json() const;
+};
+
 struct Scores {
-  bool cars = false;  // the maps' robots are cars: the reference path is the lattice's
+  bool cars = false;            // the maps' robots are cars: the reference path is the lattice's
+  std::vector<MapRecord> maps;  // in the dataset's order
   std::map<std::string, Tally> by_split;
   std::map<std::string, Tally> by_family;
   std::map<std::string, std::vector<core::RgbImage>> grid_rows;  // per family
