@@ -532,7 +532,8 @@ PYBIND11_MODULE(cganrrt, m) {
         "`cganrrt eval` writes them (its eval.json as a dict, and under 'maps' its maps.jsonl: "
         "each map's scores). guidance: 'cgan' (the generator, model or the bundled one), "
         "'corridor' (the classical baseline), 'corridor-se2' (on a car dataset, the heading-aware "
-        "corridor) or 'truth' (the dataset's own truth, shaped as the generator's region).");
+        "corridor), 'truth' (the dataset's own truth, shaped as the generator's region) or 'free' "
+        "(the whole free space, the ceiling of any region).");
   m.def("calibrate", &calibrate, "model"_a, "data"_a, py::kw_only(), "out"_a = py::none(),
         "split"_a = "val", "limit"_a = 0, "thresholds"_a = py::none(), "rule"_a = "connectivity",
         "max_area_ratio"_a = 1.5, "seed"_a = 1, "samples"_a = 1, "mirrored"_a = false,

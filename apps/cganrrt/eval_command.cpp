@@ -89,9 +89,10 @@ void setup_eval_command(CLI::App& app) {
   add_model_options(*cmd, o->model);
   cmd->add_option("--guidance", o->guidance,
                   "The region scored: the generator's (cgan), the classical corridor, on a car "
-                  "dataset the heading-aware corridor (corridor-se2), or the dataset's own truth "
+                  "dataset the heading-aware corridor (corridor-se2), the dataset's own truth "
                   "shaped as the generator's region (truth: what a model that predicted it "
-                  "exactly would score)")
+                  "exactly would score), or the whole free space (free: how many maps the "
+                  "connectivity test's RRT solves at all, the ceiling of any region)")
       ->capture_default_str()
       ->check(CLI::IsMember(eval_guidance_choices()));
   cmd->add_option("--splits", o->splits, "Splits to evaluate")

@@ -25,6 +25,7 @@ guided::GuidanceKind guidance_kind(EvalRegion region) {
       return guided::GuidanceKind::kCorridorSe2;
     case EvalRegion::kCgan:
     case EvalRegion::kTruth:
+    case EvalRegion::kFree:
       break;
   }
   return guided::GuidanceKind::kCgan;
@@ -65,6 +66,11 @@ EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::Datas
     report.truth = datagen::describe(dataset.ground_truth);
     // The start and goal discs, drawn over the truth, are put back inside the region.
     report.scores = score_truth(entries, dataset.render.disc_radius, shaping, scoring);
+    return report;
+  }
+  if (request.guidance == EvalRegion::kFree) {
+    report.source = "the whole free space";
+    report.scores = score_free_space(entries, shaping, scoring);
     return report;
   }
   guided::SourceOptions options = guided::source_options(kind, request.options);

@@ -170,6 +170,20 @@ Scores score_truth(const std::vector<datagen::DatasetEntry>& entries, double dis
   return std::move(score_region_variants(entries, truth, 1, shaping, o).front());
 }
 
+Scores score_free_space(const std::vector<datagen::DatasetEntry>& entries,
+                        guided::RegionShaping shaping, const ScoringOptions& o) {
+  const RegionsFor free = [](const core::OccupancyGrid& map, const planner::Problem&,
+                             const planner::Vehicle&, const core::Grid<float>&, std::uint64_t) {
+    guided::Region r;
+    r.weight = core::Grid<float>(map.width(), map.height(), 0.0f);
+    for (int y = 0; y < map.height(); ++y) {
+      for (int x = 0; x < map.width(); ++x) r.weight(x, y) = map.occupied(x, y) ? 0.0f : 1.0f;
+    }
+    return std::vector<guided::Region>{std::move(r)};
+  };
+  return std::move(score_region_variants(entries, free, 1, shaping, o).front());
+}
+
 std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntry>& entries,
                                           const RegionsFor& regions, std::size_t variants,
                                           guided::RegionShaping shaping, const ScoringOptions& o) {

@@ -332,7 +332,7 @@ if(CGANRRT_WITH_TORCH)
   set_tests_properties(cli.plan_car_model_point_robot cli.plan_car_model_out_of_range PROPERTIES
     FIXTURES_REQUIRED car_model)
 endif()
-foreach(guidance corridor corridor-se2 truth)
+foreach(guidance corridor corridor-se2 truth free)
   add_test(NAME cli.eval_car_${guidance}
     COMMAND sh -c "rm -rf ${OUT}/eval_car_${guidance} && $<TARGET_FILE:cganrrt> eval --data ${OUT}/car64 --guidance ${guidance} --out ${OUT}/eval_car_${guidance} && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_car_eval.py ${OUT}/eval_car_${guidance}/eval.json ${guidance}")
   set_tests_properties(cli.eval_car_${guidance} PROPERTIES LABELS integration

@@ -1,8 +1,8 @@
 """Checks eval.json of a car dataset: every map's car drove the connectivity test, the reference
 is the car lattice's, and the scores are shares; the truth scored as a region is the truth
-(IoU 1, grown to at least its area), and the record says what that truth draws (the test
-dataset's: 4 RRT runs). maps.jsonl beside it holds each map's scores, one line a map, and its
-lines sum to eval.json's figures."""
+(IoU 1, grown to at least its area), the whole free space is all of it, and the record says what
+the truth draws (the test dataset's: 4 RRT runs). maps.jsonl beside it holds each map's scores,
+one line a map, and its lines sum to eval.json's figures."""
 import json
 import os
 import sys
@@ -21,6 +21,8 @@ for name, t in j["splits"].items():
     maps += t["maps"]
     for key in ("connectivity", "optimal_path_share", "region_area", "iou"):
         assert 0 <= t[key] <= 1, (name, key, t[key])
+    if sys.argv[2] == "free":  # the region is all of the free space, and no less connected
+        assert abs(t["region_area"] - 1) < 1e-9, (name, t["region_area"])
     if sys.argv[2] == "truth":
         assert t["iou"] == 1, (name, t["iou"])
         assert t["region_area"] >= t["truth_area"] > 0, (name, t["region_area"], t["truth_area"])

@@ -304,7 +304,7 @@ def test_evaluate_is_the_cli_eval(tmp_path):
     truth = cganrrt.evaluate(str(data), guidance="truth")  # the truth as the region is itself
     assert truth["guidance"] == "truth"
     assert all(t["iou"] == 1 and t["maps"] > 0 for t in truth["splits"].values())
-    with pytest.raises(ValueError, match="guidance: expected one of cgan, corridor, corridor-se2, truth, got .oracle."):
+    with pytest.raises(ValueError, match="guidance: expected one of cgan, corridor, corridor-se2, truth, free, got .oracle."):
         cganrrt.evaluate(str(data), guidance="oracle")
     with pytest.raises(ValueError, match="manifest.jsonl"):
         cganrrt.evaluate(str(tmp_path / "nothing"))

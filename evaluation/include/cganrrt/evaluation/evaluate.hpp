@@ -20,14 +20,16 @@
 namespace cganrrt::evaluation {
 
 // The region eval scores: a guidance's (the generator's, the classical corridor, or on a car
-// dataset the heading-aware corridor), or the dataset's own truth, shaped as the generator's
-// region: the ceiling of a model trained on that truth.
-enum class EvalRegion { kCgan, kCorridor, kCorridorSe2, kTruth };
-constexpr std::array<std::pair<EvalRegion, std::string_view>, 4> enum_names(EvalRegion) {
+// dataset the heading-aware corridor), the dataset's own truth, shaped as the generator's
+// region (the ceiling of a model trained on that truth), or the whole free space (the ceiling of
+// any region: how many of the maps the connectivity test's RRT solves at all).
+enum class EvalRegion { kCgan, kCorridor, kCorridorSe2, kTruth, kFree };
+constexpr std::array<std::pair<EvalRegion, std::string_view>, 5> enum_names(EvalRegion) {
   return {{{EvalRegion::kCgan, "cgan"},
            {EvalRegion::kCorridor, "corridor"},
            {EvalRegion::kCorridorSe2, "corridor-se2"},
-           {EvalRegion::kTruth, "truth"}}};
+           {EvalRegion::kTruth, "truth"},
+           {EvalRegion::kFree, "free"}}};
 }
 
 struct EvalRequest {

@@ -93,6 +93,11 @@ Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
 Scores score_truth(const std::vector<datagen::DatasetEntry>& entries, double disc_radius,
                    guided::RegionShaping shaping, const ScoringOptions& options);
 
+// The whole free space as the region, scored as score_regions scores a source's: the connectivity
+// test's own ceiling on these maps at this budget, for any region.
+Scores score_free_space(const std::vector<datagen::DatasetEntry>& entries,
+                        guided::RegionShaping shaping, const ScoringOptions& options);
+
 // For one map (its robot, its ground truth at the map's scale, and the seed of its dropout noise),
 // the raw regions of several variants of one source: guided::CganSource::regions_at's thresholds.
 using RegionsFor = std::function<std::vector<guided::Region>(
