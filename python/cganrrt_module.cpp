@@ -179,7 +179,7 @@ E enum_arg(const std::string& key, const std::string& value) {
 // The guidance keywords of plan and predict, onto the request.
 void set_guidance(guided::GuidanceOptions& g, std::optional<std::string> model, int samples,
                   bool deterministic, const std::string& reduction, std::optional<double> threshold,
-                  int region_grow, bool region_connect) {
+                  int region_grow, bool region_connect, bool turning_room) {
   if (model) g.model = *model;
   g.samples = samples;
   g.deterministic = deterministic;
@@ -187,6 +187,7 @@ void set_guidance(guided::GuidanceOptions& g, std::optional<std::string> model, 
   g.region_threshold = threshold;
   g.region_grow = region_grow;
   g.region_connect = region_connect;
+  g.turning_room = turning_room;
 }
 
 // The robot of a request from Python's arguments (checked with the request).
@@ -205,7 +206,7 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
                 bool deterministic, std::optional<double> threshold, int region_grow,
                 bool region_connect, const std::string& vehicle, double turning_radius,
                 double robot_radius, bool reference, double goal_radius, double goal_yaw_tolerance,
-                const std::string& region_headings) {
+                const std::string& region_headings, bool turning_room) {
   guided::PlanRequest request;
   request.planner = guided::parse_planner_kind(planner_name);
   request.reference = reference;
@@ -221,7 +222,7 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   request.guidance.share = guidance_share;
   request.guidance.headings = enum_arg<guided::RegionHeadings>("region_headings", region_headings);
   set_guidance(request.guidance, std::move(model), samples, deterministic, "any", threshold,
-               region_grow, region_connect);
+               region_grow, region_connect, turning_room);
   request.start = to_numbers(start, "start");
   request.goal = to_numbers(goal, "goal");
   guided::check_request(request);  // before the map is read, as on the command line
@@ -303,13 +304,14 @@ py::array_t<float> predict(const py::object& map_arg, const py::object& start,
                            const py::object& goal, std::optional<std::string> model, int samples,
                            std::uint64_t seed, bool deterministic, const std::string& reduction,
                            std::optional<double> threshold, int region_grow, bool region_connect,
-                           const std::string& vehicle, double turning_radius, double robot_radius) {
+                           const std::string& vehicle, double turning_radius, double robot_radius,
+                           bool turning_room) {
   guided::PlanRequest request;
   request.planner = guided::PlannerKind::kCganRrtStar;
   set_vehicle(request.vehicle, vehicle, turning_radius, robot_radius);
   request.seed = seed;
   set_guidance(request.guidance, std::move(model), samples, deterministic, reduction, threshold,
-               region_grow, region_connect);
+               region_grow, region_connect, turning_room);
   request.start = to_numbers(start, "start");
   request.goal = to_numbers(goal, "goal");
   guided::check_request(request);
@@ -329,7 +331,7 @@ py::array_t<float> predict(const py::object& map_arg, const py::object& start,
 py::object evaluate(const std::string& data, const std::string& guidance,
                     std::optional<std::string> model, std::vector<std::string> splits, int limit,
                     std::uint64_t seed, std::size_t rrt_iterations, int samples, bool deterministic,
-                    std::optional<double> threshold, int region_grow) {
+                    std::optional<double> threshold, int region_grow, bool turning_room) {
   evaluation::EvalRequest request;
   request.data = data;
   request.guidance = enum_arg<evaluation::EvalRegion>("guidance", guidance);
@@ -338,7 +340,7 @@ py::object evaluate(const std::string& data, const std::string& guidance,
   request.seed = seed;
   request.rrt_iterations = rrt_iterations;
   set_guidance(request.options, std::move(model), samples, deterministic, "any", threshold,
-               region_grow, true);
+               region_grow, true, turning_room);
   std::string json;
   std::string maps;
   {
@@ -502,7 +504,7 @@ PYBIND11_MODULE(cganrrt, m) {
         "robot_radius"_a = planner::Vehicle{}.robot_radius, "reference"_a = false,
         "goal_radius"_a = planner::PlannerConfig{}.goal_radius,
         "goal_yaw_tolerance"_a = planner::PlannerConfig{}.goal_yaw_tolerance,
-        "region_headings"_a = "flow",
+        "region_headings"_a = "flow", "turning_room"_a = true,
         "Plan on a map (an array or a file) through the library's plan request, with the command "
         "line's ranges and messages. planner: one of PLANNERS ('exact' returns the exact "
         "optimum); stop_within: stop within "
@@ -512,13 +514,14 @@ PYBIND11_MODULE(cganrrt, m) {
         "reference: a car also gets the car "
         "lattice's estimate of the optimum as the JSON's reference_cost; region_headings: a "
         "car's headings in a region without its own, 'flow' (the region's way to the goal) or "
-        "'uniform'.");
+        "'uniform'; turning_room: a car's region also holds its turning circles at start and "
+        "goal.");
   m.def("predict", &predict, "map"_a, "start"_a, "goal"_a, py::kw_only(), "model"_a = py::none(),
         "samples"_a = 1, "seed"_a = 1, "deterministic"_a = false, "reduction"_a = "any",
         "threshold"_a = py::none(), "region_grow"_a = guided::kValidatedGrowPx,
         "region_connect"_a = true, "vehicle"_a = "holonomic",
         "turning_radius"_a = planner::Vehicle{}.turning_radius,
-        "robot_radius"_a = planner::Vehicle{}.robot_radius,
+        "robot_radius"_a = planner::Vehicle{}.robot_radius, "turning_room"_a = true,
         "The generator's region as the planner samples it: float32 (H, W) weight, 0 = never "
         "sampled (the same as `cganrrt plan --heatmap` for the same seed and options; a car model "
         "takes the car and start and goal poses as plan does). "
@@ -527,7 +530,7 @@ PYBIND11_MODULE(cganrrt, m) {
         "model"_a = py::none(), "splits"_a = std::vector<std::string>{"test_seen", "test_unseen"},
         "limit"_a = 0, "seed"_a = 1, "rrt_iterations"_a = 20000, "samples"_a = 1,
         "deterministic"_a = false, "threshold"_a = py::none(),
-        "region_grow"_a = guided::kValidatedGrowPx,
+        "region_grow"_a = guided::kValidatedGrowPx, "turning_room"_a = true,
         "The paper's connectivity test and the region scores over a dataset's splits, as "
         "`cganrrt eval` writes them (its eval.json as a dict, and under 'maps' its maps.jsonl: "
         "each map's scores). guidance: 'cgan' (the generator, model or the bundled one), "

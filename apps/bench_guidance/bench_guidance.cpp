@@ -70,7 +70,8 @@ int run(const std::string& model, const std::vector<int>& sizes, int repeats) {
         model_ms.push_back(time_ms([&] { region = cgan.region(map, problem); }));
         guided::RegionShaping grow;
         grow.grow_px = 2;
-        grow_ms.push_back(time_ms([&] { guided::shape_region(region, map, problem, grow); }));
+        grow_ms.push_back(
+            time_ms([&] { guided::shape_region(region, map, problem, grow, planner::Vehicle{}); }));
         model_px = static_cast<std::size_t>(std::count_if(region.weight.cells().begin(),
                                                           region.weight.cells().end(),
                                                           [](float v) { return v > 0; }));

@@ -101,6 +101,7 @@ std::string EvalReport::to_json() const {
   j["samples"] = g.samples;
   j["mirrored_samples"] = g.mirrored_samples;
   j["region_grow"] = g.region_grow;
+  if (scores.cars) j["turning_room"] = g.turning_room ? "on" : "off";
   if (g.region_threshold) j["region_threshold"] = *g.region_threshold;
   for (const auto& [k, t] : scores.by_split) j["splits"][k] = t.json();
   for (const auto& [k, t] : scores.by_family) j["families"][k] = t.json();

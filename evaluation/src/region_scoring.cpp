@@ -225,7 +225,7 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
                                                       << r.disc_radius << " and " << disc_radius);
       MapScores m;
       m.region = gan::region_scores(gan::positive_mask(r.weight), truth_mask);
-      guided::shape_region(r, map, p.problem, shaping);
+      guided::shape_region(r, map, p.problem, shaping, vehicle);
       const core::OccupancyGrid region =
           guided::region_map(map, r.weight, p.problem, r.disc_radius);
       m.connected = connects(map, r, region, p.problem, vehicle, o, rrt_seed);

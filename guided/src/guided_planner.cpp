@@ -51,6 +51,7 @@ RegionShaping validated_shaping(GuidanceKind kind) {
   s.grow_px = kind == GuidanceKind::kCgan          ? kValidatedGrowPx
               : kind == GuidanceKind::kCorridorSe2 ? 1
                                                    : 0;
+  s.turning_room = true;
   s.connect = true;
   return s;
 }
@@ -120,7 +121,7 @@ GuidedPlanner::~GuidedPlanner() = default;
 Region GuidedPlanner::region(const core::OccupancyGrid& map, const planner::Problem& problem) {
   CGANRRT_CHECK(source_ != nullptr, "GuidedPlanner::region: no region source");
   Region r = source_->region(map, problem);
-  shape_region(r, map, problem, config_.shaping);
+  shape_region(r, map, problem, config_.shaping, config_.vehicle);
   return r;
 }
 

@@ -350,6 +350,7 @@ RegionShaping region_shaping(GuidanceKind kind, const GuidanceOptions& o) {
   RegionShaping s = validated_shaping(kind);
   if (kind == GuidanceKind::kCgan) s.grow_px = o.region_grow;
   s.connect = o.region_connect;
+  s.turning_room = o.turning_room;
   return s;
 }
 
@@ -513,6 +514,7 @@ std::string PlanReport::to_json() const {
     j["guided_from_iteration"] = guided_from_iteration;
     j["guidance_share"] = g.share;
     j["region_connect"] = g.region_connect ? "on" : "off";
+    if (request.vehicle.is_car()) j["turning_room"] = g.turning_room ? "on" : "off";
     j["region_bridge_px"] = region->bridge_px;
     j["region_px"] = region_px();
     if (guidance_of(request.planner) == GuidanceKind::kCgan) {

@@ -22,16 +22,44 @@ bool in_disc(int x, int y, const planner::Problem& problem, double r) {
 }  // namespace
 
 void shape_region(Region& region, const core::OccupancyGrid& map, const planner::Problem& problem,
-                  const RegionShaping& shaping) {
+                  const RegionShaping& shaping, const planner::Vehicle& vehicle) {
   const auto t0 = std::chrono::steady_clock::now();
   if (shaping.grow_px > 0) {
     const double scale = region.view ? std::max(1.0, region.view->scale) : 1.0;
     gan::grow_region(region.weight, map, static_cast<int>(std::lround(shaping.grow_px * scale)));
   }
+  if (shaping.turning_room && vehicle.is_car()) {
+    add_turning_room(region.weight, map, problem, vehicle.turning_radius);
+  }
   if (shaping.connect) {
     region.bridge_px = connect_region(region.weight, map, problem, region.disc_radius);
   }
   region.guidance_s += detail::seconds_since(t0);
+}
+
+std::size_t add_turning_room(core::Grid<float>& weight, const core::OccupancyGrid& map,
+                             const planner::Problem& problem, double turning_radius) {
+  std::size_t added = 0;
+  const double reach = turning_radius + kTurningBandPx;
+  for (const planner::Pose2& p : {planner::start_pose(problem), planner::goal_pose(problem)}) {
+    for (const double side : {-1.0, 1.0}) {  // the centre to the right, then to the left
+      const core::Point2 c{p.x - side * turning_radius * std::sin(p.yaw),
+                           p.y + side * turning_radius * std::cos(p.yaw)};
+      const int x0 = std::max(0, static_cast<int>(std::floor(c.x - reach)));
+      const int x1 = std::min(map.width() - 1, static_cast<int>(std::floor(c.x + reach)));
+      const int y0 = std::max(0, static_cast<int>(std::floor(c.y - reach)));
+      const int y1 = std::min(map.height() - 1, static_cast<int>(std::floor(c.y + reach)));
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const double off = std::fabs(core::distance({x + 0.5, y + 0.5}, c) - turning_radius);
+          if (off > kTurningBandPx || map.occupied(x, y) || weight(x, y) > 0) continue;
+          weight(x, y) = 1.0f;
+          ++added;
+        }
+      }
+    }
+  }
+  return added;
 }
 
 core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<float>& weight,

@@ -59,6 +59,79 @@ TEST(ConnectsInRegion, ACarDrivesItsOwnMotionInsideTheRegion) {
   EXPECT_FALSE(connects_in_region(region, problem, 5000, 2, car));
 }
 
+TEST(TurningRoom, AddsTheFreePixelsOnTheFourTurningCirclesOnly) {
+  core::OccupancyGrid map(100, 100);
+  map.fill_rect(60, 0, 100, 100, true);  // the goal's circles cross into this block
+  map.update_clearance();
+  const planner::Problem problem{{30, 50}, {55, 30}, 0.5, -M_PI / 2};
+  const double radius = 12;
+  core::Grid<float> weight(100, 100, 0.0f);
+  weight(30, 50) = 0.5f;  // a pixel already in the region keeps its weight
+  const std::size_t added = add_turning_room(weight, map, problem, radius);
+  // The oracle: each pose's circle centres, radius to its left and to its right.
+  std::vector<core::Point2> centres;
+  for (const planner::Pose2 p : {planner::start_pose(problem), planner::goal_pose(problem)}) {
+    for (const double side : {-1.0, 1.0}) {
+      centres.push_back({p.x + side * radius * std::cos(p.yaw + M_PI / 2),
+                         p.y + side * radius * std::sin(p.yaw + M_PI / 2)});
+    }
+  }
+  std::size_t expected = 0;
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 100; ++x) {
+      double off = std::numeric_limits<double>::infinity();
+      for (const core::Point2 c : centres) {
+        off = std::min(off, std::fabs(core::distance({x + 0.5, y + 0.5}, c) - radius));
+      }
+      const bool band = off <= kTurningBandPx && !map.occupied(x, y);
+      if (x == 30 && y == 50) {
+        EXPECT_EQ(weight(x, y), 0.5f);
+        continue;
+      }
+      expected += band;
+      EXPECT_EQ(weight(x, y), band ? 1.0f : 0.0f) << x << "," << y << " off the circles by " << off;
+    }
+  }
+  EXPECT_EQ(added, expected);
+  EXPECT_GT(added, 4 * 2 * M_PI * radius * kTurningBandPx * 0.7);  // most of four bands: free
+}
+
+// A forward-only car starting in a straight region 12 px wide, facing away from its goal: it
+// cannot turn round inside the region (the turn needs twice its turning radius, 16 px, plus its
+// footprint), and can once the region holds its turning room.
+TEST(TurningRoom, LetsAForwardOnlyCarTurnRoundWhereTheRegionIsTooNarrow) {
+  core::OccupancyGrid map(160, 100);
+  const planner::Problem problem{{30, 50}, {130, 50}, M_PI, 0};
+  core::Grid<float> weight(160, 100, 0.0f);
+  for (int y = 44; y < 56; ++y) {
+    for (int x = 20; x < 140; ++x) weight(x, y) = 1.0f;
+  }
+  planner::Vehicle car;
+  car.kind = planner::VehicleKind::kDubins;
+  car.turning_radius = 8;
+  car.robot_radius = 1;
+  const auto connects = [&](const core::Grid<float>& w) {
+    int joined_runs = 0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      joined_runs += connects_in_region(region_map(map, w, problem, 3), problem, 20000, seed, car);
+    }
+    return joined_runs;
+  };
+  EXPECT_EQ(connects(weight), 0);
+  RegionShaping shaping;
+  shaping.turning_room = true;
+  Region r;
+  r.weight = weight;
+  shape_region(r, map, problem, shaping, car);
+  EXPECT_GT(count_positive(r.weight), count_positive(weight));
+  EXPECT_EQ(connects(r.weight), 5);
+  // The point robot has no turning room.
+  Region point;
+  point.weight = weight;
+  shape_region(point, map, problem, shaping, planner::Vehicle{});
+  EXPECT_EQ(count_positive(point.weight), count_positive(weight));
+}
+
 // 120 x 80: a corridor 12 px wide that runs right along the top, down the right side and back
 // left along the bottom, as a region a car follows.
 core::OccupancyGrid u_turn_region() {

@@ -325,6 +325,12 @@ def test_a_car_model_plans_and_predicts_for_cars(tmp_path):
     region = cganrrt.predict(wall_map(), (8, 16, 0), (56, 16, 90), model=model,
                              deterministic=True, **car)
     assert region.shape == (64, 64) and region.dtype == np.float32
+    # The turning room adds its circles to a car region and takes nothing away.
+    tight = dict(model=model, deterministic=True, threshold=0.99, region_grow=0,
+                 region_connect=False, **car)
+    bare = cganrrt.predict(wall_map(), (8, 16, 0), (56, 16, 90), turning_room=False, **tight)
+    room = cganrrt.predict(wall_map(), (8, 16, 0), (56, 16, 90), **tight)
+    assert np.all(room[bare > 0] > 0) and (room > 0).sum() > (bare > 0).sum()
     out = cganrrt.plan(wall_map(), (8, 16, 0), (56, 16, 90), planner="cgan-rrtstar",
                        model=model, iterations=3000, **car)
     assert out.status == "solved" and out.path.shape[1] == 3

@@ -42,6 +42,8 @@ struct GuidanceOptions {
   // Model pixels the generator's region grows through free space (chosen on validation maps).
   int region_grow = kValidatedGrowPx;
   bool region_connect = true;  // bridge a region that does not join start and goal
+  // A car's region holds its turning room at start and goal (add_turning_room).
+  bool turning_room = true;
   double corridor_slack = CorridorOptions{}.slack;
   bool deterministic = false;  // dropout and batch statistics off when predicting
   std::string file;            // a region of your own: an 8-bit grayscale PNG of the map's size
@@ -60,6 +62,7 @@ struct GuidanceOptions {
     a.visit("region_threshold", region_threshold, core::between(0.01, 0.99));
     a.visit("region_grow", region_grow, core::between(0, 64));
     a.visit("region_connect", region_connect);
+    a.visit("turning_room", turning_room);
     a.visit("corridor_slack", corridor_slack, core::between(0, 10));
     a.visit("deterministic", deterministic);
     a.visit("guidance", file);

@@ -63,11 +63,23 @@ struct RegionShaping {
   // Growth through free space (gan::grow_region), in model pixels: a region made on a model view
   // of scale s grows round(grow_px * max(1, s)) map pixels, one without a view grow_px.
   int grow_px = 0;
+  // A car's turning room (add_turning_room), after the growth; not for the point robot.
+  bool turning_room = false;
   bool connect = false;  // connect_region when the region does not join start and goal
 };
-// Applies `shaping` in place; its time is added to region.guidance_s.
+// Applies `shaping` in place for `vehicle` (the map's robot, at the map's scale); its time is
+// added to region.guidance_s.
 void shape_region(Region& region, const core::OccupancyGrid& map, const planner::Problem& problem,
-                  const RegionShaping& shaping);
+                  const RegionShaping& shaping, const planner::Vehicle& vehicle);
+
+// A car's turning room at its start and goal: the free pixels within kTurningBandPx of the four
+// turning circles (left and right of the start pose and of the goal pose, of the car's turning
+// radius) get weight 1. A car leaves its start and reaches its goal in their headings along one
+// of those arcs, and a car that cannot reverse loops on one to turn round, room that a region
+// following the path's planar shape leaves out. Returns the number of pixels added.
+inline constexpr double kTurningBandPx = 3.0;
+std::size_t add_turning_room(core::Grid<float>& weight, const core::OccupancyGrid& map,
+                             const planner::Problem& problem, double turning_radius);
 
 // The region as a map: free where the weight is positive on real free space or inside the start
 // and goal discs; everything else is an obstacle.
