@@ -248,6 +248,7 @@ int run_bench(const BenchOptions& o) {
   j["time_limit_s"] = o.time_limit;
   if (cars) {
     j["region_headings"] = std::string(core::enum_name(o.model.headings));
+    j["turning_room"] = o.model.turning_room ? "on" : "off";
     j["turning_radius"] =
         o.turning_radius > 0 ? nlohmann::json(o.turning_radius) : nlohmann::json("each map's own");
   }
