@@ -16,8 +16,9 @@
 #    --region-headings flow and uniform (results/car_learned/val_headings_{flow,uniform}_*);
 #    the steps after it use the default, flow;
 # 5. the test splits scored for cars (cganrrt eval) with the calibrated model, the 2-D corridor,
-#    the heading-aware corridor and the training dataset's own truth, the model's target
-#    (results/car_learned/eval_{cgan,corridor,corridor_se2,truth}), on
+#    the heading-aware corridor, the training dataset's own truth (the model's target) and the
+#    whole free space (any region's ceiling)
+#    (results/car_learned/eval_{cgan,corridor,corridor_se2,truth,free}), on
 #    the first CAR_EVAL_LIMIT maps of each split (all unless set; the heading-aware corridor's
 #    searches take seconds a map, so it scores the first CAR_SE2_LIMIT, 50 unless set);
 # 6. Table I for cars on the test splits (cganrrt bench, 2 seeds, 3 s, no overlapped inference):
@@ -100,6 +101,9 @@ step eval_cgan "$bin" eval --data data/car --model "$model" --limit "$limit" \
   --out "$out/eval_cgan"
 step eval_corridor "$bin" eval --data data/car --guidance corridor --grid 0 --limit "$limit" \
   --out "$out/eval_corridor"
+# The whole free space: how many test maps the connectivity test's RRT solves at all.
+step eval_free "$bin" eval --data data/car --guidance free --grid 0 --limit "$limit" \
+  --out "$out/eval_free"
 # The model's own target: the training dataset's truth, on that dataset's test splits (made where
 # missing; the same families, seed and cars as data/car's).
 [[ -f $out/eval_truth.done ]] || datagen "$train_data/test_splits.done" "$train_config" \

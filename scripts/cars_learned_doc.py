@@ -2,9 +2,9 @@
 
     section(LEARNED, MODEL, IMAGES) -> markdown
 
-LEARNED is the folder experiments/car_model.sh fills: eval_{cgan,corridor,corridor_se2,truth}/
-eval.json (cganrrt eval on the car dataset's test splits; truth: the dataset's own truth as the
-region), bench/bench.json (Table I for each map's own car), bench_r25/bench.json (every car at
+LEARNED is the folder experiments/car_model.sh fills: eval_{cgan,corridor,corridor_se2,truth,free}/
+eval.json and maps.jsonl (cganrrt eval on the car dataset's test splits; truth: the dataset's own
+truth as the region; free: the whole free space), bench/bench.json (Table I for each map's own car), bench_r25/bench.json (every car at
 turning radius 25 px) and the plan pictures plan_*.json/png.
 MODEL is the shipped car model's folder (config.yaml, losses.csv, calibrate.json, and the
 stage*_ files of the runs it started from). The pictures are copied into IMAGES. Every figure
@@ -23,7 +23,8 @@ TARGET = {"seen": 0.90, "unseen": 0.85, "reference_inside": 0.90, "vs_rrtstar": 
           "reference_reached": 0.90, "reference_seconds": 10}
 SOURCES = [("eval_cgan", "CGAN (car model)"), ("eval_corridor", "corridor (2-D)"),
            ("eval_corridor_se2", "corridor-se2 (heading-aware)"),
-           ("eval_truth", "truth (the model's target)")]
+           ("eval_truth", "truth (the model's target)"),
+           ("eval_free", "whole free space (any region's ceiling)")]
 PLANNERS = ["rrtstar", "cgan-rrtstar", "corridor-rrtstar", "corridor-se2-rrtstar", "lattice"]
 SAMPLING = {"rrtstar", "cgan-rrtstar", "cgan-rrtstar-overlap", "corridor-rrtstar",
             "corridor-se2-rrtstar"}
@@ -107,6 +108,38 @@ def family_table(evals):
             area = row["region_area"] / row["truth_area"] if row.get("truth_area") else math.nan
             lines.append(f"| {family} | {label} | {quality_cells(row)} | "
                          + (f"{area:.2f}x |" if math.isfinite(area) else "- |"))
+    return lines
+
+
+def by_motion(learned, name):
+    """{motion: [maps, connected, reference inside, region area]} summed over eval `name`'s
+    maps.jsonl (both test splits); {} without one."""
+    path = learned / name / "maps.jsonl"
+    if not path.exists():
+        return {}
+    out = {}
+    for line in path.read_text().splitlines():
+        m = json.loads(line)
+        row = out.setdefault(m["vehicle"]["motion"], [0, 0, 0.0, 0.0])
+        row[0] += 1
+        row[1] += bool(m["connected"])
+        row[2] += m["optimal_path_share"]
+        row[3] += m["region_area"]
+    return out
+
+
+def motion_table(learned, evals):
+    """Each source's scores by the car's motion, over both test splits: forward-only cars are
+    where regions break. No lines without a maps.jsonl."""
+    rows = [(label, motion, r) for name, label in SOURCES if name in evals
+            for motion, r in sorted(by_motion(learned, name).items())]
+    if not rows:
+        return []
+    lines = ["| motion | guidance | maps | connectivity | reference path inside (mean) | "
+             "region / free space |", "|---|---|---|---|---|---|"]
+    for label, motion, (n, connected, inside, area) in sorted(rows, key=lambda r: r[1]):
+        lines.append(f"| {motion} | {label} | {n} | {pct(connected / n)} | {pct(inside / n)} | "
+                     f"{pct(area / n)} |")
     return lines
 
 
@@ -352,6 +385,21 @@ def section(learned, model, images):
                f"{pct(se2['splits']['test_unseen']['connectivity'])} of its maps, but its two "
                f"lattice searches take {se2_ms[0] / 1e3:.1f} s a map in the planning benchmark "
                f"against the model's {inference_ms:.0f} ms." if se2 and se2_ms else ""),
+        ]
+    motions = motion_table(learned, evals)
+    if motions:
+        cars = by_motion(learned, "eval_cgan")
+        share = {m: r[1] / r[0] for m, r in cars.items()}
+        lines += [
+            "",
+            "By the car's motion (both test splits; from each eval's maps.jsonl):",
+            "",
+        ] + motions + [
+            "",
+            "- " + ", ".join(f"{m} cars {pct(v)}" for m, v in sorted(share.items()))
+            + " connected in the model's region. A forward-only car cannot turn round where a "
+            "region is narrow, so its failures are most of the model's; even the whole free "
+            "space leaves some of its problems unsolved by the test's RRT in its budget.",
         ]
     lines += [
         "",

@@ -177,6 +177,31 @@ def test_a_region_that_breaks_is_said_to_lose(tmp_path):
            "60.0% and 88.0% of the maps, worst on maze (75.0%)" in text
 
 
+def maps_rows(rows):
+    """maps.jsonl text of (motion, connected, inside, area) rows."""
+    return "".join(json.dumps({"vehicle": {"motion": m}, "connected": c, "optimal_path_share": i,
+                               "region_area": a}) + "\n" for m, c, i, a in rows)
+
+
+def test_the_motion_table_sums_each_sources_maps(tmp_path):
+    learned, model = fixture(tmp_path)
+    (learned / "eval_cgan/maps.jsonl").write_text(maps_rows(
+        [("dubins", True, 0.8, 0.2), ("dubins", False, 0.6, 0.4), ("reeds-shepp", True, 1.0, 0.1)]))
+    (learned / "eval_corridor/maps.jsonl").write_text(maps_rows([("dubins", False, 0.5, 0.1)]))
+    images = tmp_path / "images"
+    images.mkdir()
+    text = cars_learned_doc.section(learned, model, images)
+    assert "| dubins | CGAN (car model) | 2 | 50.0% | 70.0% | 30.0% |" in text
+    assert "| dubins | corridor (2-D) | 1 | 0.0% | 50.0% | 10.0% |" in text
+    assert "| reeds-shepp | CGAN (car model) | 1 | 100.0% | 100.0% | 10.0% |" in text
+    assert "dubins cars 50.0%, reeds-shepp cars 100.0% connected" in text
+    assert text.index("| dubins | corridor") < text.index("| reeds-shepp | CGAN")
+    # Without any maps.jsonl there is no such table.
+    for name in ("eval_cgan", "eval_corridor"):
+        (learned / name / "maps.jsonl").unlink()
+    assert "By the car's motion" not in cars_learned_doc.section(learned, model, images)
+
+
 def test_the_reference_verdict_says_what_the_budget_shows():
     verdict = cars_learned_doc.reference_verdict
     assert verdict(True, 3) == "met"  # reached sooner than the target's 10 s
