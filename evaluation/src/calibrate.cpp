@@ -37,6 +37,7 @@ CalibrateReport calibrate(const CalibrateRequest& request) {
   g.region_threshold = request.thresholds.front();  // refuses the rgb head before any map
   g.samples = request.samples;
   g.mirrored_samples = request.mirrored;
+  g.turning_room = request.turning_room;
   guided::CganSource cgan(guided::source_options(guided::GuidanceKind::kCgan, g).cgan,
                           entries.front().vehicle);
   const RegionsFor sweep = [&](const core::OccupancyGrid& map, const planner::Problem& problem,
@@ -110,6 +111,7 @@ std::string CalibrateReport::to_json() const {
   j["samples"] = request.samples;
   j["mirrored_samples"] = request.mirrored;
   j["region_headings"] = std::string(core::enum_name(request.headings));
+  j["turning_room"] = request.turning_room ? "on" : "off";
   for (const CalibrationCandidate& c : candidates) {
     nlohmann::json row = c.all().json();
     row["threshold"] = c.threshold;

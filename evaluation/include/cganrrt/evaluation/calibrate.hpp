@@ -39,6 +39,7 @@ struct CalibrateRequest {
   bool mirrored = false;
   // A car's headings in the connectivity test (ScoringOptions::headings).
   guided::RegionHeadings headings = guided::RegionHeadings::kFlow;
+  bool turning_room = true;  // a car's region holds its turning room (guided::add_turning_room)
   std::function<void(std::size_t, std::size_t)> progress;
 
   // The fields a caller sets, with their limits (core::LimitChecker).
@@ -55,6 +56,7 @@ struct CalibrateRequest {
     a.visit("samples", samples, core::between(1, 64));
     a.visit("mirrored", mirrored);
     a.visit("region_headings", headings);
+    a.visit("turning_room", turning_room);
   }
 };
 
