@@ -160,7 +160,10 @@ def document(records, learned=False):
         "plan --region-headings flow`, the default), the heading-aware corridor's from its own",
         "histogram. The BIT* region rows draw half of OMPL's samples from a region through",
         "cganrrt::ompl_adaptor (the 2-D corridor's, or the bundled car model's; shaped as our",
-        "planners shape it, the headings its way to the goal), the region's time included.",
+        "planners shape it, the headings its way to the goal), the region's time included"
+        + ("." if all(r.get("turning_room") == "on" for r in records) else
+           "; these records predate regions holding a car's turning room at start and goal, so "
+           "the region rows are those of regions without it."),
         "OMPL's RRT* uses its defaults",
         "(k-nearest rewiring) with range 6 and goal bias 0.05 as ours; every row checks the same disc",
         "footprint with our clearance field, along OMPL's own curves for its Reeds-Shepp rows. Its",

@@ -254,14 +254,18 @@ def headings_choice(learned):
                  learned / f"val_headings_{h}_bench/bench.json") for h in HEADINGS}
     if not all(e.exists() and b.exists() for e, b in paths.values()):
         return []
-    evals = {h: load(e)["splits"]["val"] for h, (e, _) in paths.items()}
+    records = {h: load(e) for h, (e, _) in paths.items()}
+    evals = {h: r["splits"]["val"] for h, r in records.items()}
     benches = {h: load(b) for h, (_, b) in paths.items()}
     lines = ["### Headings, chosen on validation", "",
              "A car in a region without a heading histogram of its own (the model's, the 2-D",
              "corridor's) takes the guidance share of its headings down the region's way to the",
              "goal (`--region-headings flow`, the default) or every heading uniformly (`uniform`).",
              "Both on the validation split: the connectivity test (the car's RRT in the region",
-             "alone) and the planning benchmark below, on its first problems of each family.", "",
+             "alone) and the planning benchmark below, on its first problems of each family"
+             + ("" if all(r.get("turning_room") == "on" for r in records.values()) else
+                ", measured before regions held a car's turning room (their threshold was "
+                "calibrated without it)") + ".", "",
              "- Connectivity for cars: " + ", ".join(
                  f"{h} {pct(evals[h]['connectivity'])} ({evals[h]['maps']} maps)"
                  for h in HEADINGS) + ".", "",

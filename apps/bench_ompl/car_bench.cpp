@@ -444,6 +444,8 @@ int run_car_bench(const CarBenchOptions& o) {
                                                   " s cganrrt RRT* run and of every run here"},
                          {"lower_bound_2d", p.lower_bound_2d},
                          {"iterations_per_s", r.iterations_per_s},
+                         // The regions' shaping: guided::validated_shaping's, with the turning room.
+                         {"turning_room", "on"},
                          {"trace", trace}});
     }
     for (const datagen::Family family : kFamilies) {

@@ -75,3 +75,10 @@ def test_the_region_rows_of_bit_star_are_summed_up_against_plain_bit_star():
     assert "the model's is faster on 1 of 1 (median ratio 0.50x)" in text
     # Without region rows the page says nothing of them.
     assert "cganrrt::ompl_adaptor (half" not in cars_doc.document(FIXTURE)
+
+
+def test_records_from_before_the_turning_room_say_so():
+    old = cars_doc.document(FIXTURE)
+    assert "these records predate regions holding a car's turning room" in old
+    now = cars_doc.document([dict(r, turning_room="on") for r in FIXTURE])
+    assert "turning room" not in now

@@ -239,6 +239,12 @@ def test_the_headings_are_compared_on_validation(tmp_path):
     assert "| maze | cgan-rrtstar | uniform | 50.0% | - | - | 1.300 |" in lines
     # cgan-rrtstar sooner with flow; corridor-rrtstar tied, so not sooner; rrtstar not compared.
     assert any("sooner on 1 of 2 family x planner pairs" in line for line in lines)
+    # Records without the turning room's setting predate it, and say so.
+    assert any("measured before regions held a car's turning room" in line for line in lines)
+    for h in ("flow", "uniform"):
+        path = learned / f"val_headings_{h}_eval/eval.json"
+        path.write_text(json.dumps(dict(json.loads(path.read_text()), turning_room="on")))
+    assert not any("turning room" in line for line in cars_learned_doc.headings_choice(learned))
     headings_records(learned, 0.5, 0.4)
     assert any("sooner on 0 of 2" in line for line in cars_learned_doc.headings_choice(learned))
     (learned / "val_headings_uniform_bench/bench.json").unlink()
