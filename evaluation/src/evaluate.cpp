@@ -105,6 +105,7 @@ std::string EvalReport::to_json() const {
   if (g.region_threshold) j["region_threshold"] = *g.region_threshold;
   for (const auto& [k, t] : scores.by_split) j["splits"][k] = t.json();
   for (const auto& [k, t] : scores.by_family) j["families"][k] = t.json();
+  for (const auto& [k, t] : scores.by_motion) j["motions"][k] = t.json();
   j["table"] = table();  // eval.md, so that a report needs only this file
   return j.dump(2) + "\n";
 }
@@ -137,6 +138,7 @@ std::string EvalReport::table() const {
   };
   for (const auto& [k, t] : scores.by_split) row(k, t);
   for (const auto& [k, t] : scores.by_family) row("family " + k, t);
+  for (const auto& [k, t] : scores.by_motion) row("motion " + k, t);
   return md.str();
 }
 

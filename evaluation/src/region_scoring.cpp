@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cganrrt/core/distances.hpp"
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/planner/lattice.hpp"
@@ -249,6 +250,7 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
       scores[v].maps.push_back({e.split, e.family, e.index, e.vehicle, m});
       scores[v].by_split[e.split].add(m);
       scores[v].by_family[e.family].add(m);
+      if (vehicle.is_car()) scores[v].by_motion[std::string(core::enum_name(vehicle.kind))].add(m);
       auto& rows = scores[v].grid_rows[e.family];
       if (static_cast<int>(rows.size()) < o.grid_per_family) {
         core::RgbImage shown = r.output;

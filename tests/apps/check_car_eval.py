@@ -2,7 +2,7 @@
 is the car lattice's, and the scores are shares; the truth scored as a region is the truth
 (IoU 1, grown to at least its area), the whole free space is all of it, and the record says what
 the truth draws (the test dataset's: 4 RRT runs). maps.jsonl beside it holds each map's scores,
-one line a map, and its lines sum to eval.json's figures."""
+one line a map, and its lines sum to eval.json's figures, by split and by motion."""
 import json
 import os
 import sys
@@ -41,4 +41,10 @@ for name, t in j["splits"].items():
 for r in rows:
     assert r["vehicle"]["motion"] in ("dubins", "reeds-shepp"), r
     assert r["family"] in j["families"], r
+# The by-motion rows are the maps of each motion.
+assert sum(t["maps"] for t in j["motions"].values()) == maps, j["motions"]
+for motion, t in j["motions"].items():
+    mine = [r for r in rows if r["vehicle"]["motion"] == motion]
+    assert len(mine) == t["maps"], (motion, len(mine))
+    assert abs(sum(r["connected"] for r in mine) / len(mine) - t["connectivity"]) < 1e-9, motion
 print("car-eval-ok")

@@ -75,6 +75,7 @@ struct Scores {
   std::vector<MapRecord> maps;  // in the dataset's order
   std::map<std::string, Tally> by_split;
   std::map<std::string, Tally> by_family;
+  std::map<std::string, Tally> by_motion;  // a car dataset's, by its cars' motion
   std::map<std::string, std::vector<core::RgbImage>> grid_rows;  // per family
 };
 
