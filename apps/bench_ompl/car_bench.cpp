@@ -431,22 +431,23 @@ int run_car_bench(const CarBenchOptions& o) {
       const CarProblem& p = problems[r.problem];
       nlohmann::json trace = nlohmann::json::array();
       for (const auto& t : r.trace) trace.push_back({t[0], t[1], t[2]});
-      records.push_back({{"vehicle", std::string(core::enum_name(o.vehicle))},
-                         {"turning_radius", radius},
-                         {"robot_radius", o.robot_radius},
-                         {"family", p.family},
-                         {"problem", p.index},
-                         {"planner", r.planner},
-                         {"seed", r.seed},
-                         {"seconds", o.seconds},
-                         {"reference_cost", ref},
-                         {"reference_source", "the best of a " + fmt(o.reference_seconds, "%.0f") +
-                                                  " s cganrrt RRT* run and of every run here"},
-                         {"lower_bound_2d", p.lower_bound_2d},
-                         {"iterations_per_s", r.iterations_per_s},
-                         // The regions' shaping: guided::validated_shaping's, with the turning room.
-                         {"turning_room", "on"},
-                         {"trace", trace}});
+      records.push_back(
+          {{"vehicle", std::string(core::enum_name(o.vehicle))},
+           {"turning_radius", radius},
+           {"robot_radius", o.robot_radius},
+           {"family", p.family},
+           {"problem", p.index},
+           {"planner", r.planner},
+           {"seed", r.seed},
+           {"seconds", o.seconds},
+           {"reference_cost", ref},
+           {"reference_source", "the best of a " + fmt(o.reference_seconds, "%.0f") +
+                                    " s cganrrt RRT* run and of every run here"},
+           {"lower_bound_2d", p.lower_bound_2d},
+           {"iterations_per_s", r.iterations_per_s},
+           // The regions' shaping: guided::validated_shaping's, with the turning room.
+           {"turning_room", "on"},
+           {"trace", trace}});
     }
     for (const datagen::Family family : kFamilies) {
       const std::string f(core::enum_name(family));

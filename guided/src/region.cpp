@@ -28,7 +28,10 @@ void shape_region(Region& region, const core::OccupancyGrid& map, const planner:
     const double scale = region.view ? std::max(1.0, region.view->scale) : 1.0;
     gan::grow_region(region.weight, map, static_cast<int>(std::lround(shaping.grow_px * scale)));
   }
-  if (shaping.turning_room && vehicle.is_car()) {
+  // An empty region (a source that found nothing) stays empty: the planner then samples
+  // uniformly, rather than from the turning circles alone.
+  if (shaping.turning_room && vehicle.is_car() &&
+      planner::HeatmapSampler::has_mass(region.weight)) {
     add_turning_room(region.weight, map, problem, vehicle.turning_radius);
   }
   if (shaping.connect) {

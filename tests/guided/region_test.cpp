@@ -125,7 +125,12 @@ TEST(TurningRoom, LetsAForwardOnlyCarTurnRoundWhereTheRegionIsTooNarrow) {
   shape_region(r, map, problem, shaping, car);
   EXPECT_GT(count_positive(r.weight), count_positive(weight));
   EXPECT_EQ(connects(r.weight), 5);
-  // The point robot has no turning room.
+  // An empty region (a source that found nothing) stays empty, and the point robot has no
+  // turning room.
+  Region none;
+  none.weight = core::Grid<float>(160, 100, 0.0f);
+  shape_region(none, map, problem, shaping, car);
+  EXPECT_EQ(count_positive(none.weight), 0u);
   Region point;
   point.weight = weight;
   shape_region(point, map, problem, shaping, planner::Vehicle{});

@@ -63,7 +63,8 @@ struct RegionShaping {
   // Growth through free space (gan::grow_region), in model pixels: a region made on a model view
   // of scale s grows round(grow_px * max(1, s)) map pixels, one without a view grow_px.
   int grow_px = 0;
-  // A car's turning room (add_turning_room), after the growth; not for the point robot.
+  // A car's turning room (add_turning_room), after the growth, to a region that is not empty;
+  // not for the point robot.
   bool turning_room = false;
   bool connect = false;  // connect_region when the region does not join start and goal
 };
