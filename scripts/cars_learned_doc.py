@@ -90,7 +90,8 @@ def region_table(evals):
             if name not in evals:
                 continue
             s = evals[name]["splits"][split]
-            lines.append(f"| {split} | {label} | {quality_cells(s)} | {pct(s['region_area'])} |")
+            lines.append(f"| {split} | {label}{without_room(evals[name])} | {quality_cells(s)} | "
+                         f"{pct(s['region_area'])} |")
     return lines
 
 
@@ -109,6 +110,12 @@ def family_table(evals):
             lines.append(f"| {family} | {label} | {quality_cells(row)} | "
                          + (f"{area:.2f}x |" if math.isfinite(area) else "- |"))
     return lines
+
+
+def without_room(record):
+    """" (before the turning room)" for a record that predates regions holding a car's turning
+    circles (it has no turning_room setting), else ""."""
+    return "" if record.get("turning_room") == "on" else " (before the turning room)"
 
 
 def by_motion(learned, name):
@@ -420,11 +427,12 @@ def section(learned, model, images):
         "lattice row is its search's own time and cost. A time is the median run's (\"-\": the",
         "median run never got within 5%).",
         "",
-        "Each map's own car (radius 8-32 px, either motion):",
+        f"Each map's own car (radius 8-32 px, either motion){without_room(bench)}:",
         "",
     ] + planning_table(bench)
     if r25:
-        lines += ["", "Every car at turning radius 25 px (`--turning-radius 25`):", ""]
+        lines += ["", f"Every car at turning radius 25 px (`--turning-radius 25`)"
+                  f"{without_room(r25)}:", ""]
         lines += planning_table(r25)
     lines += [
         "",

@@ -34,7 +34,8 @@ def bench(times):
             end = 100.0 if p == "lattice" else (104.0 if family == "maze" else 120.0)
             runs.setdefault(p, []).append({"family": family, "problem": 0, "lower_bound_2d": 90.0,
                                            "trace": [[0.1, 150.0, 10], [1.0, end, 99]]})
-    return {"families": families, "runs": runs, "seeds": 2, "time_limit_s": 3}
+    return {"families": families, "runs": runs, "seeds": 2, "time_limit_s": 3,
+            "turning_room": "on"}
 
 
 def write(path, value):
@@ -52,7 +53,8 @@ def fixture(root):
                     "walls": dict(split(seen[0], seen[1], 14.0), truth_area=0.04)}
         write(learned / name / "eval.json",
               {"splits": {"test_seen": split(*seen, 14.0), "test_unseen": split(*unseen, 15.0)},
-               "families": families, "data": "data/car_x" if name == "eval_truth" else "data/car"})
+               "families": families, "data": "data/car_x" if name == "eval_truth" else "data/car",
+               "turning_room": "on"})
     null = None
     # maze: CGAN beats everything; walls: RRT* is faster, the 2-D corridor never gets there.
     write(learned / "bench/bench.json", bench({
@@ -200,6 +202,21 @@ def test_the_motion_table_sums_each_sources_maps(tmp_path):
     for name in ("eval_cgan", "eval_corridor"):
         (learned / name / "maps.jsonl").unlink()
     assert "By the car's motion" not in cars_learned_doc.section(learned, model, images)
+
+
+def test_records_from_before_the_turning_room_are_marked(tmp_path):
+    learned, model = fixture(tmp_path)
+    images = tmp_path / "images"
+    images.mkdir()
+    assert "before the turning room" not in cars_learned_doc.section(learned, model, images)
+    for name in ("eval_corridor/eval.json", "bench/bench.json"):
+        record = json.loads((learned / name).read_text())
+        del record["turning_room"]
+        (learned / name).write_text(json.dumps(record))
+    text = cars_learned_doc.section(learned, model, images)
+    assert "| test_seen | corridor (2-D) (before the turning room) | 10 |" in text
+    assert "| test_seen | CGAN (car model) | 10 |" in text
+    assert "Each map's own car (radius 8-32 px, either motion) (before the turning room):" in text
 
 
 def test_the_reference_verdict_says_what_the_budget_shows():
