@@ -325,12 +325,15 @@ def test_a_car_model_plans_and_predicts_for_cars(tmp_path):
     region = cganrrt.predict(wall_map(), (8, 16, 0), (56, 16, 90), model=model,
                              deterministic=True, **car)
     assert region.shape == (64, 64) and region.dtype == np.float32
-    # The turning room adds its circles to a car region and takes nothing away.
-    tight = dict(model=model, deterministic=True, threshold=0.99, region_grow=0,
-                 region_connect=False, **car)
-    bare = cganrrt.predict(wall_map(), (8, 16, 0), (56, 16, 90), turning_room=False, **tight)
-    room = cganrrt.predict(wall_map(), (8, 16, 0), (56, 16, 90), **tight)
-    assert np.all(room[bare > 0] > 0) and (room > 0).sum() > (bare > 0).sum()
+    # The turning room adds a car's turning circles to its region and takes nothing away: a
+    # region of your own along the top, with and without it.
+    own = np.zeros((64, 64), dtype=np.float32)
+    own[12:20, 4:60] = 1
+    rooms = [cganrrt.plan(wall_map(), (8, 16, 0), (56, 16, 0), planner="rrt", guidance=own,
+                          iterations=200, turning_room=t, **car).region for t in (False, True)]
+    assert np.all(rooms[1][rooms[0] > 0] > 0)
+    assert (rooms[1] > 0).sum() > (rooms[0] > 0).sum() == (own > 0).sum()
+    assert rooms[1][16 - 8, 8] > 0 == rooms[0][16 - 8, 8]  # on the start's left circle
     out = cganrrt.plan(wall_map(), (8, 16, 0), (56, 16, 90), planner="cgan-rrtstar",
                        model=model, iterations=3000, **car)
     assert out.status == "solved" and out.path.shape[1] == 3
