@@ -150,6 +150,26 @@ def motion_table(learned, evals):
     return lines
 
 
+def corridor_verdict(seen, unseen, corridor):
+    """Whether the 2-D corridor's region connects more often than the model's, split by split,
+    said plainly; no lines without the corridor's record."""
+    if not corridor:
+        return []
+    splits = {"seen": (seen, corridor["splits"]["test_seen"]),
+              "unseen": (unseen, corridor["splits"]["test_unseen"])}
+    beaten = [name for name, (m, c) in splits.items() if c["connectivity"] > m["connectivity"]]
+    if not beaten:
+        return ["- The model's region connects at least as often as the 2-D corridor's on both "
+                "test splits."]
+    return [f"- **The 2-D corridor's region connects more often than the model's** on the "
+            f"{' and '.join(beaten)} test split{'s' if len(beaten) > 1 else ''}: "
+            + "; ".join(f"{pct(c['connectivity'])} against {pct(m['connectivity'])}, at "
+                        f"{pct(c['region_area'])} of the free space against "
+                        f"{pct(m['region_area'])}, holding {pct(c['optimal_path_share'])} of the "
+                        f"reference path against {pct(m['optimal_path_share'])}"
+                        for name, (m, c) in splits.items() if name in beaten) + "."]
+
+
 def truth_ceiling(truth, seen, unseen):
     """What a model that predicted its training target exactly would score against the targets,
     and the model's distance from it; no lines without the truth's record."""
@@ -370,7 +390,8 @@ def section(learned, model, images):
         + (f"; the 2-D corridor holds {pct(corridor['splits']['test_seen']['optimal_path_share'])}"
            f" and {pct(corridor['splits']['test_unseen']['optimal_path_share'])}."
            if corridor else "."),
-    ] + truth_ceiling(evals.get("eval_truth"), seen, unseen)
+    ] + corridor_verdict(seen, unseen, corridor) + truth_ceiling(evals.get("eval_truth"), seen,
+                                                                  unseen)
     if cgan.get("families"):
         fam = cgan["families"]
         worst = min(fam, key=lambda f: fam[f]["connectivity"])

@@ -93,6 +93,10 @@ def test_the_verdicts_come_from_the_records(tmp_path):
     assert "95.0% and 88.0%, met; corridor (2-D): 97.0% and 96.0%; corridor-se2 (heading-aware): " \
            "100.0% and 100.0%; truth (the model's target): 99.0% and 97.0%." in text
     assert "93.0% seen, 91.0% unseen, met; the 2-D corridor holds 60.0% and 55.0%." in text
+    # The corridor connects more often on both splits (97% and 96% against 95% and 88%).
+    assert "**The 2-D corridor's region connects more often than the model's** on the seen and " \
+           "unseen test splits: 97.0% against 95.0%, at 10.0% of the free space against 10.0%, " \
+           "holding 60.0% of the reference path against 93.0%; 96.0% against 88.0%" in text
     # The truth connects (99% and 97%) but holds 80% and 85% of the reference path.
     assert "scored as its region (grown as the model's is): connectivity 99.0% and 97.0%, the reference path 80.0% and " \
            "85.0% inside, at 10.0% and 10.0% of the free space. A model that predicted it " \
@@ -177,6 +181,11 @@ def test_a_region_that_breaks_is_said_to_lose(tmp_path):
     assert "60.0% and 88.0%, **not met**" in text
     assert "Why the learned region loses: it breaks. The car's RRT inside it reaches the goal on " \
            "60.0% and 88.0% of the maps, worst on maze (75.0%)" in text
+    records["splits"]["test_seen"]["connectivity"] = 0.98
+    records["splits"]["test_unseen"]["connectivity"] = 0.97
+    path.write_text(json.dumps(records))
+    text = cars_learned_doc.section(learned, model, images)
+    assert "connects at least as often as the 2-D corridor's on both test splits" in text
 
 
 def maps_rows(rows):
