@@ -72,6 +72,13 @@ def fixture(root):
     return learned, model
 
 
+def render(learned, model, tmp_path):
+    """The section from the fixture's records, and the folder its pictures were copied into."""
+    images = tmp_path / "images"
+    images.mkdir(exist_ok=True)
+    return cars_learned_doc.section(learned, model, images), images
+
+
 def trained_before(model):
     """A first run (stage1_*) before the model's own: 2 epochs, the second better than any of the
     last run's."""
@@ -81,9 +88,7 @@ def trained_before(model):
 
 def test_the_verdicts_come_from_the_records(tmp_path):
     learned, model = fixture(tmp_path)
-    images = tmp_path / "images"
-    images.mkdir()
-    text = cars_learned_doc.section(learned, model, images)
+    text, images = render(learned, model, tmp_path)
     assert "3 epochs in 1.50 h on 2 cores (target <= 3 h: met)" in text
     assert "epoch 2's (validation IoU 0.350), thresholded at 0.45" in text
     assert "trained on `data/car_x` (truth: the lattice corridor at slack 0.05)." in text
@@ -124,9 +129,7 @@ def test_the_verdicts_come_from_the_records(tmp_path):
 def test_a_model_trained_in_two_runs_counts_both(tmp_path):
     learned, model = fixture(tmp_path)
     trained_before(model)
-    images = tmp_path / "images"
-    images.mkdir()
-    text = cars_learned_doc.section(learned, model, images)
+    text, images = render(learned, model, tmp_path)
     # 5 epochs in 2 h; the weights are the last run's best (its 2nd, the 4th in all), not the
     # first run's better IoU, which that run's weights had.
     assert "5 epochs (2 runs) in 2.00 h on 2 cores (target <= 3 h: met)" in text
@@ -136,18 +139,14 @@ def test_a_model_trained_in_two_runs_counts_both(tmp_path):
 def test_another_datasets_truth_is_not_the_models_target(tmp_path):
     learned, model = fixture(tmp_path)
     (model / "config.yaml").write_text("train:\n  data: \"data/car_y\"\n")
-    images = tmp_path / "images"
-    images.mkdir()
-    text = cars_learned_doc.section(learned, model, images)
+    text, images = render(learned, model, tmp_path)
     assert "model's target" not in text and "(truth:" not in text
 
 
 def test_without_the_truths_record_no_ceiling_is_claimed(tmp_path):
     learned, model = fixture(tmp_path)
     (learned / "eval_truth/eval.json").unlink()
-    images = tmp_path / "images"
-    images.mkdir()
-    text = cars_learned_doc.section(learned, model, images)
+    text, images = render(learned, model, tmp_path)
     assert "model's target" not in text and "model's own target" not in text
 
 
@@ -175,9 +174,7 @@ def test_a_region_that_breaks_is_said_to_lose(tmp_path):
     records = json.loads(path.read_text())
     records["splits"]["test_seen"]["connectivity"] = 0.6
     path.write_text(json.dumps(records))
-    images = tmp_path / "images"
-    images.mkdir()
-    text = cars_learned_doc.section(learned, model, images)
+    text, images = render(learned, model, tmp_path)
     assert "60.0% and 88.0%, **not met**" in text
     assert "Why the learned region loses: it breaks. The car's RRT inside it reaches the goal on " \
            "60.0% and 88.0% of the maps, worst on maze (75.0%)" in text
@@ -199,9 +196,7 @@ def test_the_motion_table_sums_each_sources_maps(tmp_path):
     (learned / "eval_cgan/maps.jsonl").write_text(maps_rows(
         [("dubins", True, 0.8, 0.2), ("dubins", False, 0.6, 0.4), ("reeds-shepp", True, 1.0, 0.1)]))
     (learned / "eval_corridor/maps.jsonl").write_text(maps_rows([("dubins", False, 0.5, 0.1)]))
-    images = tmp_path / "images"
-    images.mkdir()
-    text = cars_learned_doc.section(learned, model, images)
+    text, images = render(learned, model, tmp_path)
     assert "| dubins | CGAN (car model) | 2 | 50.0% | 70.0% | 30.0% |" in text
     assert "| dubins | corridor (2-D) | 1 | 0.0% | 50.0% | 10.0% |" in text
     assert "| reeds-shepp | CGAN (car model) | 1 | 100.0% | 100.0% | 10.0% |" in text
@@ -215,14 +210,12 @@ def test_the_motion_table_sums_each_sources_maps(tmp_path):
 
 def test_records_from_before_the_turning_room_are_marked(tmp_path):
     learned, model = fixture(tmp_path)
-    images = tmp_path / "images"
-    images.mkdir()
-    assert "before the turning room" not in cars_learned_doc.section(learned, model, images)
+    assert "before the turning room" not in render(learned, model, tmp_path)[0]
     for name in ("eval_corridor/eval.json", "bench/bench.json"):
         record = json.loads((learned / name).read_text())
         del record["turning_room"]
         (learned / name).write_text(json.dumps(record))
-    text = cars_learned_doc.section(learned, model, images)
+    text = render(learned, model, tmp_path)[0]
     assert "| test_seen | corridor (2-D) (before the turning room) | 10 |" in text
     assert "| test_seen | CGAN (car model) | 10 |" in text
     assert "Each map's own car (radius 8-32 px, either motion) (before the turning room):" in text
@@ -252,10 +245,8 @@ def headings_records(learned, flow_10, uniform_10):
 
 def test_the_headings_are_compared_on_validation(tmp_path):
     learned, model = fixture(tmp_path)
-    images = tmp_path / "images"
-    images.mkdir()
     # Without the validation records there is no comparison, and old records say uniform.
-    text = cars_learned_doc.section(learned, model, images)
+    text = render(learned, model, tmp_path)[0]
     assert "Headings, chosen on validation" not in text
     assert "its headings uniform." in text
     headings_records(learned, 0.5, None)  # flow gets within 10%, uniform's median run never
