@@ -2,10 +2,11 @@
 
     section(LEARNED, MODEL, IMAGES) -> markdown
 
-LEARNED is the folder experiments/car_model.sh fills: eval_{cgan,corridor,corridor_se2,truth,free}/
-eval.json and maps.jsonl (cganrrt eval on the car dataset's test splits; truth: the dataset's own
-truth as the region; free: the whole free space), bench/bench.json (Table I for each map's own car), bench_r25/bench.json (every car at
-turning radius 25 px) and the plan pictures plan_*.json/png.
+LEARNED is the folder experiments/car_model.sh fills:
+eval_{cgan,corridor,corridor_se2,truth,free}/eval.json (cganrrt eval on the car dataset's test
+splits, with its rows by motion; truth: the dataset's own truth as the region; free: the whole
+free space), bench/bench.json (Table I for each map's own car), bench_r25/bench.json (every car
+at turning radius 25 px) and the plan pictures plan_*.json/png.
 MODEL is the shipped car model's folder (config.yaml, losses.csv, calibrate.json, and the
 stage*_ files of the runs it started from). The pictures are copied into IMAGES. Every figure
 comes from those files.
@@ -118,36 +119,37 @@ def without_room(record):
     return "" if record.get("turning_room") == "on" else " (before the turning room)"
 
 
-def by_motion(learned, name):
-    """{motion: [maps, connected, reference inside, region area]} summed over eval `name`'s
-    maps.jsonl (both test splits); {} without one."""
-    path = learned / name / "maps.jsonl"
-    if not path.exists():
-        return {}
-    out = {}
-    for line in path.read_text().splitlines():
-        m = json.loads(line)
-        row = out.setdefault(m["vehicle"]["motion"], [0, 0, 0.0, 0.0])
-        row[0] += 1
-        row[1] += bool(m["connected"])
-        row[2] += m["optimal_path_share"]
-        row[3] += m["region_area"]
-    return out
-
-
-def motion_table(learned, evals):
-    """Each source's scores by the car's motion, over both test splits: forward-only cars are
-    where regions break. No lines without a maps.jsonl."""
-    rows = [(label, motion, r) for name, label in SOURCES if name in evals
-            for motion, r in sorted(by_motion(learned, name).items())]
+def motion_table(evals):
+    """Each source's scores by the car's motion over both test splits (eval.json's motions):
+    forward-only cars are where regions break. No lines without such records."""
+    rows = [(motion, label, r) for name, label in SOURCES if name in evals
+            for motion, r in evals[name].get("motions", {}).items()]
     if not rows:
         return []
     lines = ["| motion | guidance | maps | connectivity | reference path inside (mean) | "
              "region / free space |", "|---|---|---|---|---|---|"]
-    for label, motion, (n, connected, inside, area) in sorted(rows, key=lambda r: r[1]):
-        lines.append(f"| {motion} | {label} | {n} | {pct(connected / n)} | {pct(inside / n)} | "
-                     f"{pct(area / n)} |")
+    for motion, label, r in sorted(rows, key=lambda row: row[0]):
+        lines.append(f"| {motion} | {label} | {r['maps']} | {pct(r['connectivity'])} | "
+                     f"{pct(r['optimal_path_share'])} | {pct(r['region_area'])} |")
     return lines
+
+
+def motion_verdict(evals):
+    """The model's connectivity by motion, its failures that are forward-only cars', and the
+    whole free space's own Dubins failures where it has any."""
+    motions = evals["eval_cgan"].get("motions", {})
+    failed = {m: r["maps"] * (1 - r["connectivity"]) for m, r in motions.items()}
+    line = ("- " + ", ".join(f"{m} cars {pct(r['connectivity'])}"
+                             for m, r in sorted(motions.items()))
+            + " connected in the model's region")
+    if "dubins" in failed and sum(failed.values()) > 0:
+        line += (f"; {failed['dubins']:.0f} of its {sum(failed.values()):.0f} failures are "
+                 "forward-only cars', which cannot turn round where a region is narrow")
+    free = evals.get("eval_free", {}).get("motions", {}).get("dubins")
+    if free and free["connectivity"] < 1:
+        line += (f". Even the whole free space connects only {pct(free['connectivity'])} of the "
+                 "Dubins problems in the test's budget")
+    return [line + "."]
 
 
 def corridor_verdict(seen, unseen, corridor):
@@ -418,21 +420,10 @@ def section(learned, model, images):
                f"lattice searches take {se2_ms[0] / 1e3:.1f} s a map in the planning benchmark "
                f"against the model's {inference_ms:.0f} ms." if se2 and se2_ms else ""),
         ]
-    motions = motion_table(learned, evals)
+    motions = motion_table(evals)
     if motions:
-        cars = by_motion(learned, "eval_cgan")
-        share = {m: r[1] / r[0] for m, r in cars.items()}
-        lines += [
-            "",
-            "By the car's motion (both test splits; from each eval's maps.jsonl):",
-            "",
-        ] + motions + [
-            "",
-            "- " + ", ".join(f"{m} cars {pct(v)}" for m, v in sorted(share.items()))
-            + " connected in the model's region. A forward-only car cannot turn round where a "
-            "region is narrow, so its failures are most of the model's; even the whole free "
-            "space leaves some of its problems unsolved by the test's RRT in its budget.",
-        ]
+        lines += ["", "By the car's motion (both test splits):", ""] + motions + [""] \
+            + motion_verdict(evals)
     lines += [
         "",
         f"![input | truth | prediction]({picture(learned, images, 'eval_cgan/grid')})",

@@ -445,8 +445,9 @@ int run_car_bench(const CarBenchOptions& o) {
                                     " s cganrrt RRT* run and of every run here"},
            {"lower_bound_2d", p.lower_bound_2d},
            {"iterations_per_s", r.iterations_per_s},
-           // The regions' shaping: guided::validated_shaping's, with the turning room.
-           {"turning_room", "on"},
+           // The regions' shaping is guided::validated_shaping's (ompl_guidance, the planners).
+           {"turning_room",
+            guided::validated_shaping(guided::GuidanceKind::kCgan).turning_room ? "on" : "off"},
            {"trace", trace}});
     }
     for (const datagen::Family family : kFamilies) {

@@ -104,11 +104,9 @@ void setup_calibrate_command(CLI::App& app) {
   cli::add_enum_option(*cmd, "--region-headings", r.headings,
                        "A car's headings in the connectivity test: flow (the region's way to "
                        "the goal, as plan draws them) or uniform");
-  cmd->add_option_function<std::string>(
-         "--turning-room", [&r](const std::string& v) { r.turning_room = v == "on"; },
-         "A car, on: the region also holds its turning circles at start and goal, as plan's "
-         "does (default: on)")
-      ->check(CLI::IsMember({"on", "off"}));
+  cli::add_switch_option(*cmd, "--turning-room", r.turning_room,
+                         "A car, on: the region also holds its turning circles at start and "
+                         "goal, as plan's does");
   cmd->callback([o] {
     const int rc = run_calibrate(*o);
     if (rc != 0) throw CLI::RuntimeError(rc);

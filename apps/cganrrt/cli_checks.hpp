@@ -70,4 +70,14 @@ CLI::Option* add_enum_option(CLI::App& cmd, const std::string& name, E& value,
       ->check(one_of<E>());
 }
 
+// An on|off option that stores a bool.
+inline CLI::Option* add_switch_option(CLI::App& cmd, const std::string& name, bool& value,
+                                      const std::string& description) {
+  return cmd
+      .add_option_function<std::string>(
+          name, [&value](const std::string& text) { value = text == "on"; },
+          description + " (default: " + (value ? "on" : "off") + ")")
+      ->check(CLI::IsMember({"on", "off"}));
+}
+
 }  // namespace cganrrt::apps::cli

@@ -55,17 +55,13 @@ inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
                  "sampling from it (0 = the paper's region; 2 was chosen on validation maps)")
       ->capture_default_str()
       ->check(cli::integer());
-  cmd.add_option_function<std::string>(
-         "--region-connect", [&o](const std::string& v) { o.region_connect = v == "on"; },
-         "on: when the region does not join start and goal, add the cheapest bridge "
-         "through free space (default: on)")
-      ->check(CLI::IsMember({"on", "off"}));
-  cmd.add_option_function<std::string>(
-         "--turning-room", [&o](const std::string& v) { o.turning_room = v == "on"; },
-         "A car, on: the region also holds the car's turning circles at start and goal (a band "
-         "of 3 px around each), the arcs it must drive to leave the start and reach the goal in "
-         "their headings (default: on)")
-      ->check(CLI::IsMember({"on", "off"}));
+  cli::add_switch_option(cmd, "--region-connect", o.region_connect,
+                         "on: when the region does not join start and goal, add the cheapest "
+                         "bridge through free space");
+  cli::add_switch_option(cmd, "--turning-room", o.turning_room,
+                         "A car, on: the region also holds the car's turning circles at start "
+                         "and goal (a band of 3 px around each), the arcs it must drive to leave "
+                         "the start and reach the goal in their headings");
   cli::add_enum_option(cmd, "--region-headings", o.headings,
                        "A car in a region without headings of its own (all but corridor-se2's): "
                        "flow (the guidance share of its samples head the region's way to the "

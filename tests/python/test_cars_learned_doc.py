@@ -185,26 +185,39 @@ def test_a_region_that_breaks_is_said_to_lose(tmp_path):
     assert "connects at least as often as the 2-D corridor's on both test splits" in text
 
 
-def maps_rows(rows):
-    """maps.jsonl text of (motion, connected, inside, area) rows."""
-    return "".join(json.dumps({"vehicle": {"motion": m}, "connected": c, "optimal_path_share": i,
-                               "region_area": a}) + "\n" for m, c, i, a in rows)
+def add_motions(learned, name, motions):
+    """eval.json's rows by motion: {motion: (maps, connectivity, inside, area)}."""
+    path = learned / name / "eval.json"
+    record = json.loads(path.read_text())
+    record["motions"] = {m: {"maps": n, "connectivity": c, "optimal_path_share": i,
+                             "region_area": a} for m, (n, c, i, a) in motions.items()}
+    path.write_text(json.dumps(record))
 
 
-def test_the_motion_table_sums_each_sources_maps(tmp_path):
+def test_the_motion_table_gives_each_sources_rows_by_motion(tmp_path):
     learned, model = fixture(tmp_path)
-    (learned / "eval_cgan/maps.jsonl").write_text(maps_rows(
-        [("dubins", True, 0.8, 0.2), ("dubins", False, 0.6, 0.4), ("reeds-shepp", True, 1.0, 0.1)]))
-    (learned / "eval_corridor/maps.jsonl").write_text(maps_rows([("dubins", False, 0.5, 0.1)]))
+    add_motions(learned, "eval_cgan", {"dubins": (2, 0.5, 0.7, 0.3),
+                                       "reeds-shepp": (1, 1.0, 1.0, 0.1)})
+    add_motions(learned, "eval_corridor", {"dubins": (1, 0.0, 0.5, 0.1)})
     text, images = render(learned, model, tmp_path)
     assert "| dubins | CGAN (car model) | 2 | 50.0% | 70.0% | 30.0% |" in text
     assert "| dubins | corridor (2-D) | 1 | 0.0% | 50.0% | 10.0% |" in text
     assert "| reeds-shepp | CGAN (car model) | 1 | 100.0% | 100.0% | 10.0% |" in text
     assert "dubins cars 50.0%, reeds-shepp cars 100.0% connected" in text
     assert text.index("| dubins | corridor") < text.index("| reeds-shepp | CGAN")
-    # Without any maps.jsonl there is no such table.
-    for name in ("eval_cgan", "eval_corridor"):
-        (learned / name / "maps.jsonl").unlink()
+    assert "; 1 of its 1 failures are forward-only cars'" in text
+    assert "Even the whole free space" not in text  # no record of it
+    write(learned / "eval_free/eval.json", {"splits": {"test_seen": split(0.9, 1.0, 0.0),
+                                                       "test_unseen": split(0.9, 1.0, 0.0)},
+                                            "turning_room": "on"})
+    add_motions(learned, "eval_free", {"dubins": (2, 0.75, 1.0, 1.0)})
+    text = render(learned, model, tmp_path)[0]
+    assert "Even the whole free space connects only 75.0% of the Dubins problems" in text
+    # Without any rows by motion there is no such table.
+    for name in ("eval_cgan", "eval_corridor", "eval_free"):
+        path = learned / name / "eval.json"
+        path.write_text(json.dumps({k: v for k, v in json.loads(path.read_text()).items()
+                                    if k != "motions"}))
     assert "By the car's motion" not in cars_learned_doc.section(learned, model, images)
 
 
