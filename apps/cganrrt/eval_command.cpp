@@ -60,11 +60,11 @@ int run_eval(const EvalOptions& o) {
   request.seed = o.seed;
   request.scale = o.scale;
   request.grid_per_family = o.grid_per_family;
-  const std::vector<datagen::DatasetEntry> entries = evaluation::read_entries(request);
+  const evaluation::EvalMaps maps = evaluation::read_maps(request);
   const fs::path out = prepare_output_dir(o.out, "eval.json");
   Progress bar("eval", "maps");
   request.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total, done); };
-  const evaluation::EvalReport report = evaluation::evaluate(request, entries);
+  const evaluation::EvalReport report = evaluation::evaluate(request, maps);
   bar.finish();
   core::write_file_atomic((out / "eval.json").string(), report.to_json());
   const std::string md = report.table();

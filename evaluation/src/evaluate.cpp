@@ -33,21 +33,24 @@ guided::GuidanceKind guidance_kind(EvalRegion region) {
 
 }  // namespace
 
-std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request) {
+EvalMaps read_maps(const EvalRequest& request) {
+  EvalMaps maps;
   // The truth's settings must be readable before any map is.
-  if (request.guidance == EvalRegion::kTruth) datagen::read_dataset_config(request.data);
+  if (request.guidance == EvalRegion::kTruth) {
+    maps.dataset = datagen::read_dataset_config(request.data);
+  }
   EvalRequest copy = request;
   core::LimitChecker::check(copy);
   guided::check_guidance(request.options);  // and the combinations the limits cannot say
-  std::vector<datagen::DatasetEntry> entries =
-      datagen::read_dataset(request.data, request.splits, request.limit);
-  datagen::check_images(entries);
-  return entries;
+  maps.entries = datagen::read_dataset(request.data, request.splits, request.limit);
+  datagen::check_images(maps.entries);
+  return maps;
 }
 
-EvalReport evaluate(const EvalRequest& request) { return evaluate(request, read_entries(request)); }
+EvalReport evaluate(const EvalRequest& request) { return evaluate(request, read_maps(request)); }
 
-EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::DatasetEntry>& entries) {
+EvalReport evaluate(const EvalRequest& request, const EvalMaps& maps) {
+  const std::vector<datagen::DatasetEntry>& entries = maps.entries;
   const guided::GuidanceKind kind = guidance_kind(request.guidance);
   ScoringOptions scoring;
   scoring.scale = request.scale;
@@ -61,7 +64,8 @@ EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::Datas
   EvalReport report;
   report.request = request;
   if (request.guidance == EvalRegion::kTruth) {
-    const datagen::DatagenConfig dataset = datagen::read_dataset_config(request.data);
+    const datagen::DatagenConfig dataset =
+        maps.dataset ? *maps.dataset : datagen::read_dataset_config(request.data);
     report.source = "the dataset's truth";
     report.truth = datagen::describe(dataset.ground_truth);
     // The start and goal discs, drawn over the truth, are put back inside the region.

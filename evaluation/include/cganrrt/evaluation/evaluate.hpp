@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -13,6 +14,7 @@
 
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/image.hpp"
+#include "cganrrt/datagen/dataset.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/evaluation/region_scoring.hpp"
 #include "cganrrt/guided/plan_request.hpp"
@@ -70,12 +72,19 @@ struct EvalReport {
   core::RgbImage grid() const;     // input | ground truth | prediction rows; empty without rows
 };
 
+// A request's maps, read and checked, and with guidance truth the settings the dataset's truth
+// was drawn with (its datagen.yaml).
+struct EvalMaps {
+  std::vector<datagen::DatasetEntry> entries;
+  std::optional<datagen::DatagenConfig> dataset;
+};
+
 // The request's checks and its maps, read and checked (every image present and of its size):
 // what can go wrong before any work. Throws core::InputError for bad options or a dataset that
 // cannot be read.
-std::vector<datagen::DatasetEntry> read_entries(const EvalRequest& request);
-// Scores the maps read_entries gave.
-EvalReport evaluate(const EvalRequest& request, const std::vector<datagen::DatasetEntry>& entries);
+EvalMaps read_maps(const EvalRequest& request);
+// Scores the maps read_maps gave.
+EvalReport evaluate(const EvalRequest& request, const EvalMaps& maps);
 // Both.
 EvalReport evaluate(const EvalRequest& request);
 
