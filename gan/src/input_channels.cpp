@@ -108,7 +108,22 @@ std::vector<core::Grid<float>> vehicle_planes(const VehicleInputs& model,
   std::vector<core::Grid<float>> out;
   out.emplace_back(width, height, static_cast<float>(std::clamp(radius, -1.0, 1.0)));
   out.emplace_back(width, height, motion);
+  if (model.heading_planes) {
+    for (const double yaw : {car.start_yaw, car.goal_yaw}) {
+      out.emplace_back(width, height, static_cast<float>(std::cos(yaw)));
+      out.emplace_back(width, height, static_cast<float>(std::sin(yaw)));
+    }
+  }
   return out;
+}
+
+VehicleCondition mirrored(VehicleCondition car, bool x, bool y, bool transpose) {
+  for (double* yaw : {&car.start_yaw, &car.goal_yaw}) {
+    if (x) *yaw = M_PI - *yaw;              // (cos, sin) -> (-cos, sin)
+    if (y) *yaw = -*yaw;                    // (cos, sin) -> (cos, -sin)
+    if (transpose) *yaw = M_PI / 2 - *yaw;  // (cos, sin) -> (sin, cos)
+  }
+  return car;
 }
 
 }  // namespace cganrrt::gan

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <future>
+#include <optional>
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/gan/input_channels.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/targets.hpp"
 #include "tensor_image.hpp"
@@ -45,7 +47,9 @@ Pair load_pair(const TrainingImage& from, const ModelConfig& model, const TrainC
   if (sym.flip_v) p = {p.input.flip({1}), p.target.flip({1})};
   if (sym.transpose) p = {p.input.transpose(1, 2), p.target.transpose(1, 2)};
   if (model.in_channels() > 3) {
-    p.input = model_input(to_image(p.input), model, file, from.car ? &*from.car : nullptr)[0];
+    std::optional<VehicleCondition> car = from.car;
+    if (car) car = mirrored(*car, sym.flip_h, sym.flip_v, sym.transpose);
+    p.input = model_input(to_image(p.input), model, file, car ? &*car : nullptr)[0];
   }
   if (model.head == HeadKind::kProbability) p.target = green_probability(p.target);
   return {p.input.contiguous(), p.target.contiguous()};

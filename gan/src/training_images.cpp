@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 
 #include "cganrrt/core/error.hpp"
@@ -14,7 +16,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The car of every manifest line that has one, by its file relative to the dataset.
+// A manifest line's yaw where it has none.
+constexpr double kNoYaw = std::numeric_limits<double>::quiet_NaN();
+
+// The car of every manifest line that has one, by its file relative to the dataset (yaws from
+// the line's start_yaw and goal_yaw, in degrees, NaN where absent).
 std::map<std::string, VehicleCondition> manifest_cars(const fs::path& dataset) {
   const fs::path manifest = dataset / "manifest.jsonl";
   std::ifstream in(manifest);
@@ -31,9 +37,10 @@ std::map<std::string, VehicleCondition> manifest_cars(const fs::path& dataset) {
     if (j.is_discarded() || !j.is_object() || !j.contains("vehicle")) continue;
     try {
       const auto& v = j.at("vehicle");
-      cars[j.at("file").get<std::string>()] = {v.at("motion").get<std::string>(),
-                                               v.at("turning_radius").get<double>(),
-                                               v.at("robot_radius").get<double>()};
+      cars[j.at("file").get<std::string>()] = {
+          v.at("motion").get<std::string>(), v.at("turning_radius").get<double>(),
+          v.at("robot_radius").get<double>(), j.value("start_yaw", kNoYaw) * M_PI / 180.0,
+          j.value("goal_yaw", kNoYaw) * M_PI / 180.0};
     } catch (const nlohmann::json::exception& e) {
       throw core::InputError(manifest.string() + ": line " + std::to_string(line_no) +
                              ": missing or wrong field: " + e.what());
@@ -66,6 +73,12 @@ std::vector<TrainingImage> training_images(const fs::path& dataset, const std::s
                              "; a car model (model.vehicle) trains on a car dataset");
     }
     check_vehicle(model, it->second, image.file);
+    if (model.heading_planes &&
+        (std::isnan(it->second.start_yaw) || std::isnan(it->second.goal_yaw))) {
+      throw core::InputError(image.file + ": has no start_yaw and goal_yaw in " +
+                             (dataset / "manifest.jsonl").string() +
+                             "; a model with heading planes needs the poses' headings");
+    }
     image.car = it->second;
   }
   return images;

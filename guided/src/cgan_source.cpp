@@ -42,13 +42,13 @@ struct CganSource::Impl {
 
   bool probability_head() const { return predictor.config().head == gan::HeadKind::kProbability; }
 
-  // `pass` (the generator on an image of the model's size, or of whole multiples of it) over a
-  // view: a single pass, or with ViewMode::kTiled one pass per tile of the model's size. Image is
-  // the pass's output: core::RgbImage or core::Grid<float>.
+  // `pass` (the generator on an image of the model's size, or of whole multiples of it, for a
+  // car model's car) over a view: a single pass, or with ViewMode::kTiled one pass per tile of
+  // the model's size. Image is the pass's output: core::RgbImage or core::Grid<float>.
   template <class Image, class Pass>
-  Image run(const core::RgbImage& input, Pass pass) {
+  Image run(const core::RgbImage& input, const gan::VehicleCondition* car, Pass pass) {
     const int size = predictor.config().image_size;
-    if (options.view != ViewMode::kTiled || input.width == size) return pass(input);
+    if (options.view != ViewMode::kTiled || input.width == size) return pass(input, car);
     Image output(input.width, input.height);
     core::RgbImage tile(size, size);
     for (int ty = 0; ty < input.height; ty += size) {
@@ -56,7 +56,7 @@ struct CganSource::Impl {
         for (int y = 0; y < size; ++y) {
           for (int x = 0; x < size; ++x) tile.set(x, y, input.at(tx + x, ty + y));
         }
-        const Image out = pass(tile);
+        const Image out = pass(tile, car);
         for (int y = 0; y < size; ++y) {
           for (int x = 0; x < size; ++x) copy_pixel(output, tx + x, ty + y, out, x, y);
         }
@@ -66,17 +66,19 @@ struct CganSource::Impl {
   }
 
   // run() on `input` under symmetry `symmetry` (0-7), taken back. Bit 0: left-right, bit 1:
-  // upside down, bit 2: about the diagonal; the input goes through the mirrors, then the
-  // transpose, and the output back in the reverse order.
+  // upside down, bit 2: about the diagonal; the input (and the car's yaws) go through the
+  // mirrors, then the transpose, and the output back in the reverse order.
   template <class Image, class Pass>
   Image sample(const core::RgbImage& input, int symmetry, Pass pass) {
-    if (symmetry == 0) return run<Image>(input, pass);
+    if (symmetry == 0) return run<Image>(input, car_input(), pass);
     const bool x = (symmetry & 1) != 0;
     const bool y = (symmetry & 2) != 0;
     const bool t = (symmetry & 4) != 0;
     core::RgbImage in = core::mirrored(input, x, y);
     if (t) in = core::transposed(in);
-    Image out = run<Image>(in, pass);
+    std::optional<gan::VehicleCondition> turned = car;
+    if (turned) turned = gan::mirrored(*turned, x, y, t);
+    Image out = run<Image>(in, turned ? &*turned : nullptr, pass);
     if (t) out = core::transposed(out);
     return core::mirrored(out, x, y);
   }
@@ -97,8 +99,8 @@ struct CganSource::Impl {
 
   core::Grid<float> mean_probability(const core::RgbImage& input) {
     const int k = options.samples;
-    const auto pass = [this](const core::RgbImage& in) {
-      return predictor.probability(in, car_input());
+    const auto pass = [this](const core::RgbImage& in, const gan::VehicleCondition* c) {
+      return predictor.probability(in, c);
     };
     core::Grid<float> mean = sample<core::Grid<float>>(input, 0, pass);
     for (int i = 1; i < k; ++i) {
@@ -126,10 +128,10 @@ struct CganSource::Impl {
   // drawn on the first output).
   std::pair<core::Grid<float>, core::RgbImage> union_region(const core::RgbImage& input) {
     const int k = options.samples;
-    const auto pass = [this](const core::RgbImage& in) {
-      return predictor.predict(in, car_input());
+    const auto pass = [this](const core::RgbImage& in, const gan::VehicleCondition* c) {
+      return predictor.predict(in, c);
     };
-    core::RgbImage output = run<core::RgbImage>(input, pass);
+    core::RgbImage output = run<core::RgbImage>(input, car_input(), pass);
     core::Grid<float> share(input.width, input.height, 0.0f);
     const auto add = [&](const core::RgbImage& out, bool paint) {
       for (int y = 0; y < out.height; ++y) {
@@ -213,8 +215,9 @@ core::RgbImage CganSource::view_input(const core::OccupancyGrid& map,
     return input;
   }
   const planner::Vehicle& v = impl_->vehicle;
-  impl_->car = gan::VehicleCondition{std::string(core::enum_name(v.kind)),
-                                     v.turning_radius / view.scale, v.robot_radius / view.scale};
+  impl_->car =
+      gan::VehicleCondition{std::string(core::enum_name(v.kind)), v.turning_radius / view.scale,
+                            v.robot_radius / view.scale, problem.start_yaw, problem.goal_yaw};
   gan::check_vehicle(serves, *impl_->car, path_);
   core::draw_problem(input, view.to_view(problem.start), problem.start_yaw,
                      view.to_view(problem.goal), problem.goal_yaw, disc_radius(),

@@ -503,7 +503,9 @@ TEST_F(Gan, ProbabilityHeadTrainsExportsAndPredictsItsThresholdedRegion) {
 // off a room costs clDice far more than Dice, which weighs the cut by its area. Gradients reach the
 // prediction, and a run trains with it.
 // A car dataset's manifest for make_dataset's images: every map a car, the motions alternating.
-void write_car_manifest(const std::string& dir, int train, int val, double radius) {
+// With `yaws`, each line also has the poses' yaws (degrees), as a car dataset's do.
+void write_car_manifest(const std::string& dir, int train, int val, double radius,
+                        bool yaws = false) {
   std::string text;
   int index = 0;
   for (const auto& [split, n] : {std::pair<std::string, int>{"train", train}, {"val", val}}) {
@@ -512,7 +514,11 @@ void write_car_manifest(const std::string& dir, int train, int val, double radiu
       std::snprintf(file, sizeof file, "%s/%06d.png", split.c_str(), i);
       text += std::string("{\"index\":") + std::to_string(index) + ",\"file\":\"" + file +
               "\",\"vehicle\":{\"motion\":\"" + (index % 2 ? "dubins" : "reeds-shepp") +
-              "\",\"turning_radius\":" + std::to_string(radius) + ",\"robot_radius\":2}}\n";
+              "\",\"turning_radius\":" + std::to_string(radius) + ",\"robot_radius\":2}" +
+              (yaws ? ",\"start_yaw\":" + std::to_string(30 * index) +
+                          ",\"goal_yaw\":" + std::to_string(-45 * index)
+                    : std::string()) +
+              "}\n";
     }
   }
   core::write_file_atomic(dir + "/manifest.jsonl", text);
@@ -583,6 +589,41 @@ TEST_F(Gan, CarModelSeesItsCarAndRefusesOthers) {
   }
   write_car_manifest(data, 4, 2, 30.0);
   EXPECT_THROW(train_in(c, "outside"), core::InputError);
+}
+
+TEST_F(Gan, AHeadingPlanesModelSeesThePosesYaws) {
+  const std::string data = make_dataset(4, 2);
+  write_car_manifest(data, 4, 2, 10.0, true);
+  GanConfig c = tiny_config(data);
+  c.model.head = HeadKind::kProbability;
+  c.model.vehicle.motions = {"dubins", "reeds-shepp"};
+  c.model.vehicle.turning_radius_min = 6;
+  c.model.vehicle.turning_radius_max = 16;
+  c.model.vehicle.heading_planes = true;
+  c.train.lambda_gan = 0;
+  c.train.flip = true;
+  ASSERT_TRUE(train_in(c, "planes").complete);
+  Predictor p = Predictor::load(path("planes/gen.pt"));
+  EXPECT_EQ(p.config().in_channels(), 9);
+  EXPECT_TRUE(p.config().vehicle.heading_planes);
+  p.set_inference_modes(false, false);
+  core::RgbImage input = core::render_map(core::OccupancyGrid(64, 64));
+  core::draw_problem(input, {10, 10}, 0.0, {50, 50}, 1.0, 3, 4);
+  // The same picture with other yaws in the planes is another prediction.
+  const VehicleCondition car{"dubins", 8.0, 2.0, 0.0, 1.0};
+  const VehicleCondition turned{"dubins", 8.0, 2.0, 2.0, -1.0};
+  const core::Grid<float> a = p.probability(input, &car);
+  EXPECT_EQ(a.cells(), p.probability(input, &car).cells());
+  EXPECT_NE(a.cells(), p.probability(input, &turned).cells());
+  // A dataset whose manifest has no yaws cannot train it, and says why.
+  write_car_manifest(data, 4, 2, 10.0);
+  try {
+    train_in(c, "no_yaws");
+    FAIL() << "trained heading planes without the poses' yaws";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no start_yaw and goal_yaw"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(Gan, ClDiceSkeletonIsTheCentreLineAndPunishesABreak) {

@@ -245,6 +245,83 @@ TEST(ExtraInputChannels, AreTheStatedFieldsInTheStatedOrder) {
   EXPECT_THROW(extra_input_channels(core::render_map(m.map), config, "x.png"), core::InputError);
 }
 
+TEST(VehiclePlanes, HeadingPlanesHoldCosAndSinOfTheStartsYawThenTheGoals) {
+  VehicleInputs model;
+  model.motions = {"dubins", "reeds-shepp"};
+  model.turning_radius_min = 8;
+  model.turning_radius_max = 32;
+  const VehicleCondition car{"dubins", 14.0, 2.0, 0.4, -2.5};
+  EXPECT_EQ(vehicle_planes(model, car, 5, 4, "test").size(), 2u);
+  model.heading_planes = true;
+  ModelConfig config;
+  config.vehicle = model;
+  EXPECT_EQ(config.in_channels(), 9);
+  const std::vector<core::Grid<float>> planes = vehicle_planes(model, car, 5, 4, "test");
+  ASSERT_EQ(planes.size(), 6u);
+  const std::vector<double> want{2.0 * (14 - 8) / 24 - 1, -1.0,           std::cos(0.4),
+                                 std::sin(0.4),           std::cos(-2.5), std::sin(-2.5)};
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    EXPECT_EQ(planes[i].width(), 5);
+    EXPECT_EQ(planes[i].height(), 4);
+    for (const float v : planes[i].cells()) EXPECT_NEAR(v, want[i], 1e-6) << "plane " << i;
+  }
+}
+
+// The direction, in radians, from `centre` to the centroid of the pixels of `color`.
+double stroke_direction(const core::RgbImage& image, core::Point2 centre, core::Rgb color) {
+  double sx = 0;
+  double sy = 0;
+  int n = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (!(image.at(x, y) == color)) continue;
+      sx += x + 0.5;
+      sy += y + 0.5;
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 0);
+  return std::atan2(sy / n - centre.y, sx / n - centre.x);
+}
+
+double angle_between(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
+
+// The oracle is the picture: under each of the eight symmetries a model input goes through
+// (training's flips, the mirrored samples), the heading strokes of the turned image point
+// along the yaws gan::mirrored gives.
+TEST(VehiclePlanes, MirroredYawsTurnAsTheHeadingStrokesDo) {
+  const int size = 64;
+  const core::Point2 start{20.5, 27.5};
+  const core::Point2 goal{44.5, 40.5};
+  for (const double start_yaw : {0.3, 1.9, -2.4}) {
+    const double goal_yaw = start_yaw + 2.2;
+    core::RgbImage image = core::render_map(core::OccupancyGrid(size, size));
+    core::draw_problem(image, start, start_yaw, goal, goal_yaw, 3, 8);
+    for (int symmetry = 0; symmetry < 8; ++symmetry) {
+      const bool x = (symmetry & 1) != 0;
+      const bool y = (symmetry & 2) != 0;
+      const bool t = (symmetry & 4) != 0;
+      core::RgbImage turned = core::mirrored(image, x, y);
+      if (t) turned = core::transposed(turned);
+      const auto moved = [&](core::Point2 p) {
+        if (x) p.x = size - p.x;
+        if (y) p.y = size - p.y;
+        return t ? core::Point2{p.y, p.x} : p;
+      };
+      const VehicleCondition car = mirrored({"dubins", 10.0, 2.0, start_yaw, goal_yaw}, x, y, t);
+      const double start_seen = stroke_direction(turned, moved(start), core::colors::kStartHeading);
+      const double goal_seen = stroke_direction(turned, moved(goal), core::colors::kGoalHeading);
+      EXPECT_LT(angle_between(start_seen, car.start_yaw), 0.15) << start_yaw << " " << symmetry;
+      EXPECT_LT(angle_between(goal_seen, car.goal_yaw), 0.15) << start_yaw << " " << symmetry;
+      // Every symmetry but the identity turns these yaws: the unturned ones would be wrong.
+      if (symmetry != 0) {
+        EXPECT_GT(angle_between(start_seen, start_yaw) + angle_between(goal_seen, goal_yaw), 0.3)
+            << start_yaw << " " << symmetry;
+      }
+    }
+  }
+}
+
 TEST(GeneratorMetadata, WritesEveryFieldTypedAndReadsBackTheSameModel) {
   ModelConfig m;  // every field moved off its default
   m.image_size = 128;
@@ -258,6 +335,8 @@ TEST(GeneratorMetadata, WritesEveryFieldTypedAndReadsBackTheSameModel) {
   m.batch_stats_at_inference = !m.batch_stats_at_inference;
   m.disc_radius = 2.5;
   m.input_start_goal = m.input_clearance = m.input_coords = true;
+  m.vehicle.motions = {"dubins"};
+  m.vehicle.heading_planes = true;
   m.head = HeadKind::kProbability;
   m.threshold = 0.35;
   const TrainingRecord t{4, 8, 2, TargetKind::kFocal, 0.2};

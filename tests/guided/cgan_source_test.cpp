@@ -7,6 +7,7 @@
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/render.hpp"
+#include "cganrrt/gan/input_channels.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/networks.hpp"
 #include "cganrrt/gan/predictor.hpp"
@@ -208,8 +209,9 @@ TEST(CganSource, RegionsAtThresholdsAreTheRegionsWithEachThresholdSet) {
   EXPECT_THROW(sweep.regions_at(map, problem, {1.5}), core::InputError);
 }
 
-// An untrained car model (64 px) for Dubins and Reeds-Shepp cars of 6-16 model px.
-std::string car_model(const testing::ScratchDir& scratch) {
+// An untrained car model (64 px) for Dubins and Reeds-Shepp cars of 6-16 model px, with the
+// poses' yaws also as input planes when `heading_planes`.
+std::string car_model(const testing::ScratchDir& scratch, bool heading_planes = false) {
   gan::ModelConfig m;
   m.image_size = 64;
   m.ngf = 4;
@@ -221,6 +223,7 @@ std::string car_model(const testing::ScratchDir& scratch) {
   m.vehicle.turning_radius_min = 6;
   m.vehicle.turning_radius_max = 16;
   m.vehicle.heading_length = 4;
+  m.vehicle.heading_planes = heading_planes;
   gan::UNetGenerator g(m);
   gan::init_weights(*g, 3);
   const std::string file = scratch.path("car.pt");
@@ -273,6 +276,66 @@ TEST(CganSource, ACarModelSeesTheCarInModelPixels) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("a car model"), std::string::npos) << e.what();
   }
+}
+
+// Each mirrored sample of a heading-planes model sees the yaws turned with its input: the
+// source's region is the threshold of the mean over the eight symmetries computed here with the
+// predictor (brute force), and not that of the same mean with the yaws left unturned.
+TEST(CganSource, MirroredSamplesTurnAHeadingPlanesModelsYaws) {
+  const testing::ScratchDir scratch("cganrrt_car_planes");
+  CganOptions options;
+  options.model = car_model(scratch, true);
+  options.samples = 8;
+  options.mirrored = true;
+  options.dropout = options.batch_stats = false;
+  const core::OccupancyGrid map(64, 64);  // the model's size: the view is the map
+  planner::Problem problem{{14.5, 20.5}, {50.5, 44.5}};
+  problem.start_yaw = 0.4;
+  problem.goal_yaw = 2.0;
+  planner::Vehicle car;
+  car.kind = planner::VehicleKind::kReedsShepp;
+  car.turning_radius = 10;
+  car.robot_radius = 1;
+  CganSource cgan(options, car);
+
+  gan::Predictor predictor = gan::Predictor::load(options.model);
+  predictor.set_inference_modes(false, false);
+  core::RgbImage input = core::render_map(map);
+  core::draw_problem(input, problem.start, problem.start_yaw, problem.goal, problem.goal_yaw,
+                     predictor.config().disc_radius, predictor.config().vehicle.heading_length);
+  const gan::VehicleCondition asked{"reeds-shepp", 10, 1, problem.start_yaw, problem.goal_yaw};
+  const auto mean = [&](bool turn) {
+    core::Grid<float> sum;
+    for (int s = 0; s < 8; ++s) {
+      const bool x = (s & 1) != 0;
+      const bool y = (s & 2) != 0;
+      const bool t = (s & 4) != 0;
+      core::RgbImage in = core::mirrored(input, x, y);
+      if (t) in = core::transposed(in);
+      const gan::VehicleCondition c = turn ? gan::mirrored(asked, x, y, t) : asked;
+      core::Grid<float> p = predictor.probability(in, &c);
+      if (t) p = core::transposed(p);
+      p = core::mirrored(p, x, y);
+      if (s == 0) {
+        sum = p;
+      } else {
+        for (std::size_t i = 0; i < p.size(); ++i) sum.cells()[i] += p.cells()[i];
+      }
+    }
+    for (float& v : sum.cells()) v /= 8.0f;
+    return sum;
+  };
+  const core::Grid<float> turned = mean(true);
+  const core::Grid<float> unturned = mean(false);
+  // The median of the mean probability cuts the region about in half.
+  std::vector<float> sorted = turned.cells();
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double threshold = sorted[sorted.size() / 2];
+  const std::vector<Region> regions = cgan.regions_at(map, problem, {threshold});
+  ASSERT_EQ(regions.size(), 1u);
+  const core::Grid<float> want = gan::probability_region(turned, threshold);
+  EXPECT_EQ(regions[0].weight.cells(), want.cells());
+  EXPECT_NE(regions[0].weight.cells(), gan::probability_region(unturned, threshold).cells());
 }
 
 // The bundled car model guides a Reeds-Shepp car through a door: its region alone (no bridge)

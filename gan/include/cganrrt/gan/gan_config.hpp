@@ -35,20 +35,29 @@ constexpr std::array<std::pair<HeadKind, std::string_view>, 2> enum_names(HeadKi
 // radii a planner may ask for, and the footprint of the training paths.
 struct VehicleInputs : core::VehicleRange {
   double heading_length = 8.0;  // the strokes' length beyond the disc rim (model px)
+  // The poses' headings also as four constant planes after the car's two: cos and sin of the
+  // start's yaw, then of the goal's (gan::vehicle_planes).
+  bool heading_planes = false;
   bool car() const { return !motions.empty(); }
+  // The planes a car model sees after its other inputs: 0, 2, or 6 with heading_planes.
+  int planes() const { return car() ? (heading_planes ? 6 : 2) : 0; }
   template <class A>
   void serialize(A& a) {
     VehicleRange::serialize(a);
     a.visit("heading_length", heading_length, core::positive());
+    a.visit("heading_planes", heading_planes);
   }
 };
 
 // The car a car model is asked about: its motion's name, turning radius and footprint radius in
-// model pixels.
+// model pixels, and the start's and goal's yaws in the model input's frame (radians from +x
+// toward +y, as core::draw_problem draws them), which only heading planes read.
 struct VehicleCondition {
   std::string motion;
   double turning_radius = 0.0;
   double robot_radius = 0.0;
+  double start_yaw = 0.0;
+  double goal_yaw = 0.0;
 };
 
 struct ModelConfig {
@@ -81,7 +90,7 @@ struct ModelConfig {
   // 3 (RGB) plus the channels above.
   int in_channels() const {
     return 3 + (input_start_goal ? 2 : 0) + (input_clearance ? 1 : 0) + (input_coords ? 2 : 0) +
-           (vehicle.car() ? 2 : 0);
+           vehicle.planes();
   }
   template <class A>
   void serialize(A& a) {

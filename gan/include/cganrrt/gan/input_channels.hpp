@@ -26,12 +26,17 @@ std::vector<core::Grid<float>> extra_input_channels(const core::RgbImage& input,
                                                     const ModelConfig& config,
                                                     const std::string& source);
 
-// A car model's two constant planes, W x H each: the turning radius mapped from the model's
-// [turning_radius_min, turning_radius_max] to [-1, 1] (0 for a range of one radius), then the
-// motion, -1 for Dubins (forward only) and +1 for Reeds-Shepp. Calls check_vehicle first.
+// A car model's constant planes (model.planes()), W x H each: the turning radius mapped from the
+// model's [turning_radius_min, turning_radius_max] to [-1, 1] (0 for a range of one radius), then
+// the motion, -1 for Dubins (forward only) and +1 for Reeds-Shepp; with model.heading_planes
+// then cos and sin of the start's yaw and of the goal's. Calls check_vehicle first.
 std::vector<core::Grid<float>> vehicle_planes(const VehicleInputs& model,
                                               const VehicleCondition& car, int width, int height,
                                               const std::string& source);
+
+// `car` for the input mirrored left-right (x), upside down (y), then transposed, in that order
+// (core::mirrored, core::transposed): its yaws turned as the heading strokes are.
+VehicleCondition mirrored(VehicleCondition car, bool x, bool y, bool transpose);
 
 // Throws core::InputError naming `source`, the car asked for and the cars the model serves
 // when the model is not a car model, the car is outside its motions or radius range, or its
