@@ -30,6 +30,7 @@
 # CAR_DATAGEN and CAR_DATA train on another car dataset (a config and its directory;
 # configs/datagen_car_lattice.yaml and data/car_lattice unless set; with data/car itself, the RRT
 # runs' truth, all its splits are made); calibration and measurement stay on data/car's.
+# CAR_CONFIG trains another model config (configs/car.yaml unless set).
 # CAR_RUN and CAR_RESULTS name another run and results directory (runs/car and
 # results/car_learned unless set; the paths above are the defaults); CAR_UNTIL=calibrate stops
 # after step 3, a candidate's validation figures (experiments/car_truth.sh).
@@ -78,8 +79,8 @@ else
     eval_splits
   fi
   [[ -f $run/done ]] || {
-    CGANRRT=$bin PORT=${PORT:-29620} experiments/train_local.sh configs/car.yaml "$run" \
-      --data "$train_data"
+    CGANRRT=$bin PORT=${PORT:-29620} experiments/train_local.sh \
+      "${CAR_CONFIG:-configs/car.yaml}" "$run" --data "$train_data"
     touch "$run/done"
   }
   step calibrate "$bin" calibrate --model "$run/gen.pt" --data data/car --split val \
