@@ -9,7 +9,8 @@
 # 2. strokes: the same recipe without the planes, the bundled car model's first run
 #    (runs/car_lattice, experiments/car_truth.sh lattice), calibrated the same way
 #    (results/car_heading_strokes/calibrate);
-# then prints both chosen rows (threshold, connectivity, ...). Pause it while timing anything: pkill -STOP -f 'cganrrt-bin'.
+# then prints both chosen rows (threshold, connectivity, ...). Pause it while timing anything:
+# pkill -STOP -f 'cganrrt-bin'.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
