@@ -6,6 +6,8 @@
 #   CALIBRATE_DATA=data/car PORT=29650 nohup experiments/continue_run.sh \
 #     experiments/configs/car_lattice_continue.yaml runs/car_lattice/best.pt \
 #     runs/car_lattice_continue > runs/car_lattice_continue.log 2>&1 &
+# The union-truth model (experiments/car_truth.sh union) continues the same way, with
+# runs/car_union/best.pt, runs/car_union_continue and --data data/car_union after them.
 model:
   image_size: 256
   ngf: 16
