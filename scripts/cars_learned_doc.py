@@ -413,10 +413,10 @@ def section(learned, model, images):
             f"{pct(max(b['maps_with_90pct_of_optimum_inside'] for b in (seen, unseen)))} of the maps "
             f"have >= 90% of the reference path inside it."
             + ("" if connected else " Where it breaks, the guided share of the samples lands "
-               "off the car's way and only the uniform rest can find it. The model, not its "
-               "target, falls short: trained on a truth that connects the car on nearly every "
-               "validation map, the same recipe connects no more often (docs/gan.md, \"The car "
-               "model\").")
+               "off the car's way and only the uniform rest can find it. A better target "
+               "alone does not close the gap: trained on a truth that connects the car on nearly "
+               "every validation map, the same recipe connects no more often (docs/gan.md, \"The "
+               "car model\").")
             + (" The heading-aware corridor reaches the goal on "
                f"{pct(se2['splits']['test_seen']['connectivity'])} and "
                f"{pct(se2['splits']['test_unseen']['connectivity'])} of its maps, but its two "
