@@ -1,6 +1,7 @@
 add_library(cganrrt_planner
   src/car_planner.cpp
   src/footprint.cpp
+  src/hybrid_astar.cpp
   src/lattice.cpp
   src/mesh_search.cpp
   src/optimum.cpp

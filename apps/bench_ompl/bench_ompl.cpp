@@ -117,6 +117,10 @@ int main(int argc, char** argv) {
   app.add_option("--robot-radius", car.robot_radius, "Cars: the disc footprint's radius (px)");
   app.add_option("--reference-seconds", car.reference_seconds,
                  "Cars: the long run that sets each problem's reference cost");
+  app.add_option("--problem-seed", car.seed, "Cars: the seed of the maps and problems");
+  app.add_option("--heuristic-weight", car.search.heuristic_weight,
+                 "Cars: the hybrid-astar rows' heuristic weight")
+      ->check(CLI::Range(0.0, 100.0));
   app.add_option("--json", car.json,
                  "Write every run's record as JSON (for cars, with the table): the data "
                  "scripts/results_doc.py and scripts/cars_doc.py read");

@@ -65,6 +65,7 @@ struct Run {
   int seed = 0;
   std::vector<std::array<double, 3>> trace;
   double iterations_per_s = 0;
+  double expansions = 0;  // a search's; 0 for none
   double best() const { return trace.empty() ? kInf : trace.back()[1]; }
   // The first reported solution within `ratio` of `reference`: {seconds, nodes}.
   std::pair<double, double> reach(double reference, double ratio) const {
@@ -114,9 +115,10 @@ std::vector<CarProblem> make_problems(const CarBenchOptions& o, const planner::V
 
 // Ours, through the guided planner: uniform, informed, or the 2-D corridor as its region.
 Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::PlannerKind kind,
-             int seed, double seconds) {
+             int seed, double seconds, const planner::SearchConfig& search = {}) {
   guided::GuidedConfig config = guided::guided_config(kind);
   config.vehicle = vehicle;
+  config.search_config = search;
   config.planner.step_size = kStep;
   config.sampling.goal_bias = kGoalBias;
   guided::CorridorSource corridor;
@@ -138,8 +140,35 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
   };
   if (r.result.first_solution) add(*r.result.first_solution);
   for (const auto& m : r.result.improvements) add(m);
-  run.iterations_per_s = static_cast<double>(r.result.iterations) / std::max(1e-9, r.result.time_s);
+  if (config.search != guided::SearchStage::kOnly) {
+    run.iterations_per_s =
+        static_cast<double>(r.result.iterations) / std::max(1e-9, r.result.time_s);
+  }
+  if (r.result.search) run.expansions = static_cast<double>(r.result.search->expansions);
   return run;
+}
+
+// The fine search of the reference: twice the headings, half-length primitives, searched to
+// its own optimum within `seconds` (its best path so far otherwise); +inf without one.
+constexpr int kFineHeadingBins = 144;
+double fine_search(const CarProblem& p, const planner::Vehicle& vehicle, double seconds) {
+  planner::SearchConfig c;
+  c.heading_bins = kFineHeadingBins;
+  c.goal = planner::SearchGoal::kOptimal;
+  c.primitive_length =
+      planner::HybridAStar(p.map, vehicle, planner::SearchConfig{}).primitive_length() / 2;
+  planner::HybridAStar search(p.map, vehicle, c);
+  const planner::PlanResult r = search.solve(p.start, p.goal, planner::seconds(seconds));
+  double best = r.first_solution ? r.first_solution->length : kInf;
+  for (const planner::Milestone& m : r.improvements) best = std::min(best, m.length);
+  return best;
+}
+
+// nav2 Smac's reverse penalty (its default reverse_penalty, 2.0), for the row that shows what
+// penalties cost in length.
+planner::SearchConfig smac_penalties(planner::SearchConfig c) {
+  c.reverse_penalty = 2.0;
+  return c;
 }
 
 Pose2 pose_of(const ob::State* s) {
@@ -356,7 +385,10 @@ int run_car_bench(const CarBenchOptions& o) {
                                       "OMPL RRT*",
                                       "OMPL BIT*",
                                       "OMPL BIT* + 2-D corridor region",
-                                      "OMPL BIT* + CGAN region"};
+                                      "OMPL BIT* + CGAN region",
+                                      "cganrrt hybrid-astar",
+                                      "cganrrt hybrid-astar (reverse penalty 2)",
+                                      "cganrrt hybrid-astar-rrtstar"};
   const auto wanted = [&](const std::string& name) {
     if (o.planners.empty()) return true;
     return std::any_of(o.planners.begin(), o.planners.end(),
@@ -385,17 +417,32 @@ int run_car_bench(const CarBenchOptions& o) {
     }
     std::vector<Run> runs;
     std::vector<double> reference(problems.size(), kInf);
+    std::vector<std::string> reference_source(problems.size(), "none: no run found a path");
     for (std::size_t i = 0; i < problems.size(); ++i) {
       const CarProblem& p = problems[i];
-      // The reference: a long run of ours, lowered by any run below it.
-      reference[i] =
-          run_ours(p, vehicle, guided::PlannerKind::kRrtStar, 1000, o.reference_seconds).best();
+      // The reference: the best of a fine search to its optimum, long runs of RRT* and of the
+      // search refined by RRT*, and every run here; the record says which set it.
+      const auto lower = [&](double cost, const std::string& source) {
+        if (cost < reference[i]) {
+          reference[i] = cost;
+          reference_source[i] = source;
+        }
+      };
+      lower(fine_search(p, vehicle, o.reference_seconds / 3),
+            "the fine search (" + std::to_string(kFineHeadingBins) +
+                " headings, half-length primitives, to its optimum)");
+      lower(run_ours(p, vehicle, guided::PlannerKind::kRrtStar, 1000, o.reference_seconds).best(),
+            "a " + fmt(o.reference_seconds, "%.0f") + " s cganrrt RRT* run");
+      lower(run_ours(p, vehicle, guided::PlannerKind::kHybridAStarRrtStar, 1000,
+                     o.reference_seconds, o.search)
+                .best(),
+            "a " + fmt(o.reference_seconds, "%.0f") + " s cganrrt hybrid-astar-rrtstar run");
       for (int seed = 1; seed <= o.seeds; ++seed) {
         const auto keep = [&](Run r, const std::string& name) {
           r.planner = name;
           r.problem = i;
           r.seed = seed;
-          reference[i] = std::min(reference[i], r.best());
+          lower(r.best(), "a benchmark run (" + name + ")");
           runs.push_back(std::move(r));
         };
         if (wanted(rows[0]))
@@ -416,6 +463,18 @@ int run_car_bench(const CarBenchOptions& o) {
                                                corridor, o.guidance_share);
           keep(run_ompl(p, vehicle, OmplRow::kBitStar, o.seconds, &g, o.guidance_share), rows[6]);
         }
+        // The search is deterministic: one run per problem.
+        if (wanted(rows[8]) && seed == 1)
+          keep(run_ours(p, vehicle, guided::PlannerKind::kHybridAStar, seed, o.seconds, o.search),
+               rows[8]);
+        if (wanted(rows[9]) && seed == 1 && vehicle.kind == planner::VehicleKind::kReedsShepp)
+          keep(run_ours(p, vehicle, guided::PlannerKind::kHybridAStar, seed, o.seconds,
+                        smac_penalties(o.search)),
+               rows[9]);
+        if (wanted(rows[10]))
+          keep(run_ours(p, vehicle, guided::PlannerKind::kHybridAStarRrtStar, seed, o.seconds,
+                        o.search),
+               rows[10]);
         if (wanted(rows[7])) {
           cgan->seed(static_cast<std::uint64_t>(seed));
           const OmplGuidance g =
@@ -441,10 +500,10 @@ int run_car_bench(const CarBenchOptions& o) {
            {"seed", r.seed},
            {"seconds", o.seconds},
            {"reference_cost", ref},
-           {"reference_source", "the best of a " + fmt(o.reference_seconds, "%.0f") +
-                                    " s cganrrt RRT* run and of every run here"},
+           {"reference_source", reference_source[r.problem]},
            {"lower_bound_2d", p.lower_bound_2d},
            {"iterations_per_s", r.iterations_per_s},
+           {"expansions", r.expansions},
            // The regions' shaping is guided::validated_shaping's (ompl_guidance, the planners).
            {"turning_room",
             guided::validated_shaping(guided::GuidanceKind::kCgan).turning_room ? "on" : "off"},

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/hybrid_astar.hpp"
 
 namespace cganrrt::bench {
 
@@ -22,6 +23,7 @@ struct CarBenchOptions {
   double seconds = 5.0;               // per run
   double reference_seconds = 20;      // the long run that sets each problem's reference cost
   std::uint64_t seed = 1;             // maps and problems
+  planner::SearchConfig search;       // the hybrid-astar rows' search
   std::vector<std::string> planners;  // only rows whose name contains one of these (all if empty)
   std::string model;                  // the CGAN region row's gen.pt; empty: the bundled car model
   double guidance_share = 0.5;        // the region rows' share of samples from the region

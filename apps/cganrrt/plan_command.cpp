@@ -156,6 +156,11 @@ void log_report(const guided::PlanReport& report, const std::string& planner_nam
     spdlog::warn("{}: {} after {} iterations and {:.3f} s", planner_name,
                  core::enum_name(result.status), result.iterations, result.time_s);
   }
+  if (result.search) {
+    const planner::SearchStats& st = *result.search;
+    spdlog::info("search: {} expansions, {} analytic tries; heuristic {:.1f} ms, search {:.1f} ms",
+                 st.expansions, st.analytic_tries, st.heuristic_s * 1e3, st.search_s * 1e3);
+  }
 }
 
 int run_plan(PlanOptions o) {
@@ -234,6 +239,28 @@ void setup_plan_command(CLI::App& app) {
                   "of the goal's reaches the goal as it is (default 0: a path ends exactly at the "
                   "goal pose; over --config)")
       ->check(cli::number());
+  cmd->add_option("--heading-bins", r.search.heading_bins,
+                  "hybrid-astar planners: heading bins of the search's cells")
+      ->capture_default_str()
+      ->check(cli::integer());
+  cmd->add_option("--reverse-penalty", r.search.reverse_penalty,
+                  "hybrid-astar planners: cost per px of reverse driving (>= 1; 1: length only)")
+      ->capture_default_str()
+      ->check(cli::number());
+  cmd->add_option("--gear-change-penalty", r.search.gear_change_penalty,
+                  "hybrid-astar planners: cost (px) of every change between forward and reverse")
+      ->capture_default_str()
+      ->check(cli::number());
+  cmd->add_option("--heuristic-weight", r.search.heuristic_weight,
+                  "hybrid-astar planners: f = g + WEIGHT h; 1 is A* (the search's shortest path), "
+                  "more expands less for paths up to WEIGHT times longer")
+      ->capture_default_str()
+      ->check(cli::number());
+  cmd->add_option("--max-expansions", r.max_expansions,
+                  "hybrid-astar planners: the search's expansion budget (--iterations bound the "
+                  "tree that refines its path)")
+      ->capture_default_str()
+      ->check(cli::integer());
   cmd->add_flag("--reference", r.reference,
                 "A car: also search the car lattice for a reference cost, an estimate of the "
                 "optimum (seconds on a 256 px map); the JSON's reference_cost, beside the point "
@@ -245,7 +272,8 @@ void setup_plan_command(CLI::App& app) {
   cmd->add_option("--planner", options->planner,
                   core::enum_choices<guided::PlannerKind>() +
                       " (exact: the exact any-angle optimum itself, the planner to use on 2-D "
-                      "maps)")
+                      "maps; hybrid-astar: a car's Hybrid-A* search, the car's first pick; "
+                      "hybrid-astar-rrtstar: its path, then RRT* improving it)")
       ->capture_default_str();
   add_model_options(*cmd, r.guidance);
   cmd->add_option("--guidance", r.guidance.file,

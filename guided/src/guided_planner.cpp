@@ -9,6 +9,12 @@
 
 namespace cganrrt::guided {
 
+SearchStage search_stage_of(PlannerKind k) {
+  return k == PlannerKind::kHybridAStar          ? SearchStage::kOnly
+         : k == PlannerKind::kHybridAStarRrtStar ? SearchStage::kThenRefine
+                                                 : SearchStage::kNone;
+}
+
 GuidanceKind guidance_of(PlannerKind k) {
   switch (k) {
     case PlannerKind::kCganRrt:
@@ -62,6 +68,7 @@ GuidedConfig guided_config(PlannerKind kind, double guidance_share) {
   c.sampling.heatmap_share = guidance_share;
   c.sampling.informed = is_informed(kind);
   c.shaping = validated_shaping(guidance_of(kind));
+  c.search = search_stage_of(kind);
   return c;
 }
 
@@ -150,23 +157,58 @@ planner::PlanResult GuidedPlanner::solve(const planner::Problem& problem, planne
                                          core::Rng& rng, const planner::Termination& stop,
                                          planner::HeadingSampler* headings) {
   if (!config_.vehicle.is_car()) return tree_planner_->solve(problem, sampler, rng, stop);
+  const planner::Pose2 start = planner::start_pose(problem);
+  const planner::Pose2 goal = planner::goal_pose(problem);
   planner::UniformHeading uniform;
-  return car_planner_->solve(planner::start_pose(problem), planner::goal_pose(problem), sampler,
-                             headings != nullptr ? *headings : uniform, rng, stop);
+  const auto grow = [&](const planner::Termination& s) {
+    return car_planner_->solve(start, goal, sampler, headings != nullptr ? *headings : uniform, rng,
+                               s);
+  };
+  if (search_ == nullptr) return grow(stop);
+  planner::PlanResult first =
+      search_->solve(start, goal, planner::iterations(config_.max_expansions) |
+                                      planner::seconds(stop.max_seconds()));
+  // The search alone, or a proof that no tree can do better (a footprint in collision, no way).
+  if (car_planner_ == nullptr || first.status == planner::PlanStatus::kInvalidStart ||
+      first.status == planner::PlanStatus::kInvalidGoal ||
+      first.status == planner::PlanStatus::kUnreachable) {
+    return first;
+  }
+  if (first.status == planner::PlanStatus::kSolved) car_planner_->seed(first);
+  planner::PlanResult refined =
+      grow(stop | planner::seconds(std::max(1e-3, stop.max_seconds() - first.time_s)));
+  add_guidance_time(refined, first.time_s);
+  refined.search = first.search;
+  return refined;
 }
 
 GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Problem& problem,
                               const planner::Termination& stop, double time_limit, core::Rng& rng) {
   tree_planner_.reset();
   car_planner_.reset();
+  search_.reset();
   if (config_.vehicle.is_car()) {
     const bool shared = clearance_ != nullptr && &clearance_->map() == &map;
-    car_planner_ = std::make_unique<planner::CarPlanner>(map, config_.vehicle, config_.planner,
-                                                         shared ? clearance_ : nullptr);
+    // One field for the search and the tree.
+    const auto clearance = planner::clearance_of(map, shared ? clearance_ : nullptr);
+    if (config_.search != SearchStage::kOnly) {
+      car_planner_ = std::make_unique<planner::CarPlanner>(map, config_.vehicle, config_.planner,
+                                                           clearance);
+    }
+    if (config_.search != SearchStage::kNone) {
+      search_ = std::make_unique<planner::HybridAStar>(map, config_.vehicle, config_.search_config,
+                                                       clearance);
+    }
   } else {
     tree_planner_ = std::make_unique<planner::TreePlanner>(map, config_.planner);
   }
   GuidedRun run;
+  if (car_planner_ == nullptr && search_ != nullptr) {  // the search alone samples nothing
+    run.result = search_->solve(planner::start_pose(problem), planner::goal_pose(problem),
+                                planner::iterations(config_.max_expansions) |
+                                    planner::seconds(std::min(time_limit, stop.max_seconds())));
+    return run;
+  }
   // The region, shaped, as the sampler's heatmap; false when it has no mass.
   const auto make_region = [&] {
     run.region = region(map, problem);

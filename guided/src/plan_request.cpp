@@ -279,6 +279,8 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   config.inference = request.guidance.inference;
   config.headings = request.guidance.headings;
   config.vehicle = vehicle;
+  config.search_config = request.search;
+  config.max_expansions = static_cast<std::size_t>(request.max_expansions);
   GuidedPlanner guided_planner(config, source);  // warms up a worker for overlapped inference
   guided_planner.share_clearance(clearance);
   if (source != nullptr) source->seed(request.seed);  // the dropout noise follows the seed too
@@ -300,7 +302,21 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   if (report.region_empty) {
     report.warnings.push_back(report.guidance + ": the region is empty; sampled uniformly");
   }
-  if (vehicle.is_car() && !report.solved()) {
+  if (vehicle.is_car() && report.result.status == planner::PlanStatus::kUnreachable) {
+    std::ostringstream out;
+    out << "no way as wide as the car's footprint (a disc of radius " << vehicle.robot_radius
+        << " px) joins start and goal: a gap between them is narrower than it; lower "
+           "vehicle.robot_radius or move start or goal";
+    report.warnings.push_back(out.str());
+  } else if (vehicle.is_car() && report.result.status == planner::PlanStatus::kExhausted) {
+    report.warnings.push_back(
+        "the search expanded every pose its motions reach without reaching the goal: the turning "
+        "radius may make the problem unsolvable" +
+        std::string(vehicle.kind == planner::VehicleKind::kDubins
+                        ? " for a car that cannot reverse (try vehicle reeds-shepp)"
+                        : "") +
+        ", or more heading bins (search.heading_bins) may solve it");
+  } else if (vehicle.is_car() && !report.solved()) {
     std::ostringstream out;
     out << "the car found no path within the budget, though a point robot can reach the goal"
         << (optimum.over_budget
@@ -313,7 +329,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
         << ", or a larger budget may solve it";
     report.warnings.push_back(out.str());
   }
-  if (outputs.tree_edges) {
+  if (outputs.tree_edges && guided_planner.grew_tree()) {
     if (vehicle.is_car()) {
       for (const core::Path& line : guided_planner.last_car_planner().tree_curves(1.0)) {
         for (std::size_t i = 1; i < line.size(); ++i) {
@@ -384,6 +400,16 @@ void check_request(const PlanRequest& request) {
     throw core::InputError("planner " + std::string(core::enum_name(request.planner)) +
                            ": the heading-aware corridor needs a car (vehicle dubins or "
                            "reeds-shepp); the point robot's is the corridor planners'");
+  }
+  if (!car && search_stage_of(request.planner) != SearchStage::kNone) {
+    throw core::InputError("planner " + std::string(core::enum_name(request.planner)) +
+                           ": the Hybrid-A* search plans for a car (vehicle dubins or "
+                           "reeds-shepp); for the point robot use exact");
+  }
+  if (request.planner == PlannerKind::kHybridAStar && !request.guidance.file.empty()) {
+    throw core::InputError("guidance " + request.guidance.file +
+                           ": hybrid-astar samples nothing; use the file with "
+                           "hybrid-astar-rrtstar, whose refining tree samples from it");
   }
   if (car && request.stop_within) {
     throw core::InputError(
@@ -471,6 +497,14 @@ std::string PlanReport::to_json() const {
   j["start"] = {problem.start.x, problem.start.y};
   j["goal"] = {problem.goal.x, problem.goal.y};
   j["termination"] = termination;
+  if (r.search) {
+    const planner::SearchStats& st = *r.search;
+    j["search"] = {{"expansions", st.expansions},
+                   {"heuristic_s", st.heuristic_s},
+                   {"search_s", st.search_s},
+                   {"analytic_tries", st.analytic_tries},
+                   {"primitive_length", st.primitive_length}};
+  }
   if (car) {
     j["vehicle"] = planner::vehicle_json(request.vehicle);
     const auto deg = [](double rad) { return rad / kDegree; };

@@ -137,6 +137,8 @@ NodeId CarPlanner::add(const Pose2& p, NodeId parent, double cost, const Curve& 
   return id;
 }
 
+void CarPlanner::seed(PlanResult path) { seed_ = std::move(path); }
+
 template <class Visit>
 void CarPlanner::for_each_near(const Pose2& q, double radius, Visit&& visit) const {
   // The bins by their heading bound: the smallest turn from q's heading into the bin's range.
@@ -258,6 +260,25 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
   };
   std::vector<Near> near;
 
+  if (seed_) {
+    const PlanResult& seed = *seed_;
+    CGANRRT_CHECK(seed.path.size() >= 2 && seed.headings.size() == seed.path.size() &&
+                      seed.curves.size() + 1 == seed.path.size(),
+                  "CarPlanner::seed needs a solved car path");
+    CGANRRT_CHECK(seed.path.front() == start.point() && seed.path.back() == goal_pose.point(),
+                  "CarPlanner::seed: the path does not join this start and goal");
+    NodeId prev = 0;
+    for (std::size_t i = 1; i < seed.path.size(); ++i) {
+      const Pose2 p{seed.path[i].x, seed.path[i].y, seed.headings[i]};
+      const Curve& c = seed.curves[i - 1];
+      if (i + 1 == seed.path.size()) {
+        goal = add(goal_pose, prev, tree_.cost(prev) + c.length, c);
+      } else {
+        prev = add(p, prev, tree_.cost(prev) + c.length, c);
+      }
+    }
+    seed_.reset();
+  }
   try_goal(0);
   record();
   while (loop.next()) {

@@ -10,6 +10,7 @@
 #include "cganrrt/core/rng.hpp"
 #include "support/ascii_map.hpp"
 #include "support/brute_force.hpp"
+#include "support/car_path_check.hpp"
 #include "support/guided_run_check.hpp"
 
 namespace cganrrt::guided {
@@ -211,6 +212,100 @@ TEST(PlanRequest, ACarGuidedByItsHeadingAwareCorridorSamplesInsideIt) {
   r.goal.pop_back();
   EXPECT_NE(input_error([&] { plan(r, map); }).find("the heading-aware corridor needs a car"),
             std::string::npos);
+}
+
+PlanRequest car_request(PlannerKind kind) {
+  PlanRequest r;
+  r.map = "two rooms";
+  r.planner = kind;
+  r.vehicle.kind = planner::VehicleKind::kReedsShepp;
+  r.vehicle.turning_radius = 8;
+  r.vehicle.robot_radius = 1.5;
+  r.start = {10.5, 50.5, 0};
+  r.goal = {60.5, 10.5, 90};
+  r.iterations = 3000;
+  return r;
+}
+
+core::OccupancyGrid two_rooms() {
+  core::OccupancyGrid map(80, 60);
+  map.fill_rect(30, 0, 34, 40, true);
+  map.update_clearance();
+  return map;
+}
+
+std::string check_car_report(const PlanReport& report, const core::OccupancyGrid& map) {
+  const planner::Vehicle& v = report.request.vehicle;
+  const planner::ClearanceField clearance(map);
+  return testing::check_car_path(report.dense_path(0.05), clearance, v,
+                                 planner::start_pose(report.problem),
+                                 planner::goal_pose(report.problem), 0.05 + 1e-9);
+}
+
+TEST(PlanRequest, AHybridAStarPlanIsOneValidPathWithItsSearchReported) {
+  const core::OccupancyGrid map = two_rooms();
+  const PlanReport report = plan(car_request(PlannerKind::kHybridAStar), map);
+  ASSERT_TRUE(report.solved());
+  EXPECT_EQ(check_car_report(report, map), "");
+  ASSERT_TRUE(report.result.search.has_value());
+  EXPECT_EQ(report.result.search->expansions, report.result.iterations);
+  EXPECT_TRUE(report.result.improvements.empty());
+  EXPECT_FALSE(report.region.has_value());
+  const nlohmann::json j = nlohmann::json::parse(report.to_json());
+  EXPECT_EQ(j["planner"], "hybrid-astar");
+  EXPECT_EQ(j["search"]["expansions"], report.result.iterations);
+  EXPECT_GT(j["search"]["primitive_length"].get<double>(), 0.0);
+}
+
+TEST(PlanRequest, HybridAStarRrtStarStartsAtTheSearchsPathAndImprovesIt) {
+  const core::OccupancyGrid map = two_rooms();
+  const PlanReport search = plan(car_request(PlannerKind::kHybridAStar), map);
+  PlanRequest r = car_request(PlannerKind::kHybridAStarRrtStar);
+  r.iterations = 20000;
+  const PlanReport anytime = plan(r, map);
+  ASSERT_TRUE(search.solved());
+  ASSERT_TRUE(anytime.solved());
+  EXPECT_EQ(check_car_report(anytime, map), "");
+  // The trace starts at the search's path, after the search's time, and only falls.
+  ASSERT_TRUE(anytime.result.first_solution.has_value());
+  EXPECT_NEAR(anytime.result.first_solution->length, search.result.length, 1e-9);
+  EXPECT_GE(anytime.result.first_solution->time_s, anytime.result.search->search_s);
+  double last = anytime.result.first_solution->length;
+  for (const planner::Milestone& m : anytime.result.improvements) {
+    EXPECT_LT(m.length, last);
+    last = m.length;
+  }
+  EXPECT_NEAR(anytime.result.length, last, 1e-9);
+  EXPECT_LT(anytime.result.length, search.result.length);  // RRT* found a shorter way
+  EXPECT_EQ(anytime.result.search->expansions, search.result.search->expansions);
+}
+
+TEST(PlanRequest, HybridAStarNeedsACarAndSamplesNothing) {
+  const core::OccupancyGrid map = two_rooms();
+  PlanRequest r = car_request(PlannerKind::kHybridAStar);
+  r.guidance.file = "region.png";
+  EXPECT_NE(input_error([&] { plan(r, map); }).find("hybrid-astar samples nothing"),
+            std::string::npos);
+  r = car_request(PlannerKind::kHybridAStarRrtStar);
+  r.vehicle.kind = planner::VehicleKind::kHolonomic;
+  r.start.pop_back();
+  r.goal.pop_back();
+  EXPECT_NE(input_error([&] { plan(r, map); }).find("the Hybrid-A* search plans for a car"),
+            std::string::npos);
+}
+
+TEST(PlanRequest, AGapNarrowerThanTheFootprintIsUnreachableWithItsOwnWarning) {
+  core::OccupancyGrid map(80, 60);
+  map.fill_rect(30, 0, 34, 60, true);
+  map.fill_rect(30, 28, 34, 30, false);  // 2 px: a point passes, a disc of radius 1.5 does not
+  map.update_clearance();
+  for (const PlannerKind kind : {PlannerKind::kHybridAStar, PlannerKind::kHybridAStarRrtStar}) {
+    const PlanReport report = plan(car_request(kind), map);
+    EXPECT_EQ(report.result.status, planner::PlanStatus::kUnreachable);
+    EXPECT_EQ(report.result.iterations, 0u);
+    ASSERT_FALSE(report.warnings.empty());
+    EXPECT_NE(report.warnings.back().find("narrower than it"), std::string::npos);
+  }
 }
 
 }  // namespace

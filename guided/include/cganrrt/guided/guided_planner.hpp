@@ -16,6 +16,7 @@
 
 #include "cganrrt/guided/region.hpp"
 #include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/hybrid_astar.hpp"
 #include "cganrrt/planner/sampler.hpp"
 #include "cganrrt/planner/termination.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
@@ -37,8 +38,10 @@ enum class PlannerKind {
   kCorridorSe2RrtStar,
   kCorridorSe2InformedRrtStar,
   kExact,  // the exact any-angle optimum itself (planner::shortest_path), no tree
+  kHybridAStar,         // a car's Hybrid-A* search (planner::HybridAStar), no tree
+  kHybridAStarRrtStar,  // the search's path, then the car's RRT* improving it (anytime)
 };
-constexpr std::array<std::pair<PlannerKind, std::string_view>, 13> enum_names(PlannerKind) {
+constexpr std::array<std::pair<PlannerKind, std::string_view>, 15> enum_names(PlannerKind) {
   return {{{PlannerKind::kRrt, "rrt"},
            {PlannerKind::kRrtStar, "rrtstar"},
            {PlannerKind::kInformedRrtStar, "informed-rrtstar"},
@@ -51,7 +54,9 @@ constexpr std::array<std::pair<PlannerKind, std::string_view>, 13> enum_names(Pl
            {PlannerKind::kCorridorSe2Rrt, "corridor-se2-rrt"},
            {PlannerKind::kCorridorSe2RrtStar, "corridor-se2-rrtstar"},
            {PlannerKind::kCorridorSe2InformedRrtStar, "corridor-se2-informed-rrtstar"},
-           {PlannerKind::kExact, "exact"}}};
+           {PlannerKind::kExact, "exact"},
+           {PlannerKind::kHybridAStar, "hybrid-astar"},
+           {PlannerKind::kHybridAStarRrtStar, "hybrid-astar-rrtstar"}}};
 }
 // Where a planner's guidance comes from (kNone: uniform, or a region the caller brings).
 enum class GuidanceKind { kNone, kCgan, kCorridor, kCorridorSe2 };
@@ -61,6 +66,15 @@ constexpr std::array<std::pair<GuidanceKind, std::string_view>, 4> enum_names(Gu
            {GuidanceKind::kCorridor, "corridor"},
            {GuidanceKind::kCorridorSe2, "corridor-se2"}}};
 }
+// Whether a car's run starts with the Hybrid-A* search: not at all, the search alone, or the
+// search's path as the tree's first solution, which the car's RRT* then improves.
+enum class SearchStage { kNone, kOnly, kThenRefine };
+constexpr std::array<std::pair<SearchStage, std::string_view>, 3> enum_names(SearchStage) {
+  return {{{SearchStage::kNone, "none"},
+           {SearchStage::kOnly, "only"},
+           {SearchStage::kThenRefine, "then-refine"}}};
+}
+SearchStage search_stage_of(PlannerKind kind);
 GuidanceKind guidance_of(PlannerKind kind);
 bool is_informed(PlannerKind kind);
 planner::Connection connection_of(PlannerKind kind);
@@ -119,6 +133,11 @@ struct GuidedConfig {
   // runs: uniform until the region is handed over, then the region's).
   planner::Vehicle vehicle;
   RegionHeadings headings = RegionHeadings::kFlow;
+  // A car's search stage and the search's own options. The search runs within the run's time
+  // budget, its expansions bounded by max_expansions; a refining tree gets the time left.
+  SearchStage search = SearchStage::kNone;
+  planner::SearchConfig search_config;
+  std::size_t max_expansions = 2'000'000;
 };
 
 // The shaping chosen on validation maps (docs/gan.md) for a kind of guidance: the generator's
@@ -167,6 +186,8 @@ class GuidedPlanner {
   // robot's, or the car's.
   const planner::TreePlanner& last_planner() const;
   const planner::CarPlanner& last_car_planner() const;
+  // Whether the last run grew a tree (a search alone does not).
+  bool grew_tree() const { return tree_planner_ != nullptr || car_planner_ != nullptr; }
   const GuidedConfig& config() const { return config_; }
   // The robot of the runs that follow (a dataset of cars has one per map).
   void set_vehicle(const planner::Vehicle& vehicle) { config_.vehicle = vehicle; }
@@ -186,6 +207,7 @@ class GuidedPlanner {
                             planner::HeadingSampler* headings);
   std::unique_ptr<planner::TreePlanner> tree_planner_;
   std::unique_ptr<planner::CarPlanner> car_planner_;
+  std::unique_ptr<planner::HybridAStar> search_;
   std::shared_ptr<const planner::ClearanceField> clearance_;
 };
 

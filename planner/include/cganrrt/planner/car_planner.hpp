@@ -174,6 +174,12 @@ class CarPlanner {
   PlanResult solve(const Pose2& start, const Pose2& goal, Sampler& sampler,
                    HeadingSampler& headings, core::Rng& rng, const Termination& stop);
 
+  // A path that the next solve() starts its tree with, then forgets: a solved car result on this
+  // map for this car from that solve's start pose to its goal pose (HybridAStar's, say). Its
+  // waypoints join the tree as a chain, so the first solution is this path, found at once, and
+  // RRT* rewires and improves it from there; an informed sampler is bounded by its cost at once.
+  void seed(PlanResult path);
+
   const CarSteering& steering() const { return steering_; }
   const FootprintChecker& checker() const { return checker_; }
   // Every tree edge as a polyline of points at most `spacing` apart, for drawing.
@@ -212,6 +218,7 @@ class CarPlanner {
   std::vector<double> yaw_;
   std::vector<Curve> curve_;  // from the parent to each node
   std::vector<Bin> bins_;
+  std::optional<PlanResult> seed_;
   mutable std::vector<std::pair<double, NodeId>> bounded_;  // nearest()'s candidates
 };
 

@@ -50,12 +50,16 @@ struct PlannerConfig {
   }
 };
 
-enum class PlanStatus { kSolved, kTimeout, kInvalidStart, kInvalidGoal };
-constexpr std::array<std::pair<PlanStatus, std::string_view>, 4> enum_names(PlanStatus) {
+// kUnreachable: no way joins start and goal at all (a proof, found before planning);
+// kExhausted: a search expanded every state its motions reach (a finer resolution may find one).
+enum class PlanStatus { kSolved, kTimeout, kInvalidStart, kInvalidGoal, kUnreachable, kExhausted };
+constexpr std::array<std::pair<PlanStatus, std::string_view>, 6> enum_names(PlanStatus) {
   return {{{PlanStatus::kSolved, "solved"},
            {PlanStatus::kTimeout, "timeout"},
            {PlanStatus::kInvalidStart, "invalid_start"},
-           {PlanStatus::kInvalidGoal, "invalid_goal"}}};
+           {PlanStatus::kInvalidGoal, "invalid_goal"},
+           {PlanStatus::kUnreachable, "unreachable"},
+           {PlanStatus::kExhausted, "exhausted"}}};
 }
 
 // A moment of the run: the first solution or a later improvement.
@@ -64,6 +68,15 @@ struct Milestone {
   std::size_t iteration = 0;
   std::size_t nodes = 0;
   double length = 0.0;
+};
+
+// What a search planner (HybridAStar) did, besides its result's expansions (iterations) and nodes.
+struct SearchStats {
+  std::size_t expansions = 0;
+  double heuristic_s = 0.0;  // the 2-D field of the heuristic
+  double search_s = 0.0;     // the search itself
+  std::size_t analytic_tries = 0;
+  double primitive_length = 0.0;  // px of arc, as resolved
 };
 
 struct PlanResult {
@@ -79,6 +92,8 @@ struct PlanResult {
   // each point to the next. Empty for the point robot, whose path is straight segments.
   std::vector<double> headings;
   std::vector<Curve> curves;
+  // A search's statistics: HybridAStar's own result, or a tree run that refined its path.
+  std::optional<SearchStats> search;
 };
 
 struct Problem {
