@@ -207,12 +207,14 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
                 bool region_connect, const std::string& vehicle, double turning_radius,
                 double robot_radius, bool reference, double goal_radius, double goal_yaw_tolerance,
                 const std::string& region_headings, bool turning_room, int heading_bins,
-                double reverse_penalty, double gear_change_penalty, std::int64_t max_expansions) {
+                double reverse_penalty, double gear_change_penalty, double heuristic_weight,
+                std::int64_t max_expansions) {
   guided::PlanRequest request;
   request.planner = guided::parse_planner_kind(planner_name);
   request.search.heading_bins = heading_bins;
   request.search.reverse_penalty = reverse_penalty;
   request.search.gear_change_penalty = gear_change_penalty;
+  request.search.heuristic_weight = heuristic_weight;
   request.max_expansions = max_expansions;
   request.reference = reference;
   request.tree.goal_radius = goal_radius;
@@ -513,6 +515,7 @@ PYBIND11_MODULE(cganrrt, m) {
         "heading_bins"_a = planner::SearchConfig{}.heading_bins,
         "reverse_penalty"_a = planner::SearchConfig{}.reverse_penalty,
         "gear_change_penalty"_a = planner::SearchConfig{}.gear_change_penalty,
+        "heuristic_weight"_a = planner::SearchConfig{}.heuristic_weight,
         "max_expansions"_a = guided::PlanRequest{}.max_expansions,
         "Plan on a map (an array or a file) through the library's plan request, with the command "
         "line's ranges and messages. planner: one of PLANNERS ('exact' returns the exact "
@@ -520,12 +523,13 @@ PYBIND11_MODULE(cganrrt, m) {
         "this many percent of the exact optimum; model: gen.pt for the cgan planners (default: "
         "the bundled model or $CGANRRT_MODEL); guidance: a float (H, W) sampling weight of your "
         "own for rrt, rrtstar or informed-rrtstar, drawn from with probability guidance_share; "
-        "reference: a car also gets the car "
-        "lattice's estimate of the optimum as the JSON's reference_cost; region_headings: a "
+        "reference: a car also gets the reference "
+        "search's path length (an upper bound of the optimum) as the JSON's reference_cost; "
+        "region_headings: a "
         "car's headings in a region without its own, 'flow' (the region's way to the goal) or "
         "'uniform'; turning_room: a car's region also holds its turning circles at start and "
-        "goal; heading_bins, reverse_penalty, gear_change_penalty, max_expansions: the "
-        "hybrid-astar planners' search.");
+        "goal; heading_bins, reverse_penalty, gear_change_penalty, heuristic_weight, "
+        "max_expansions: the hybrid-astar planners' search.");
   m.def("predict", &predict, "map"_a, "start"_a, "goal"_a, py::kw_only(), "model"_a = py::none(),
         "samples"_a = 1, "seed"_a = 1, "deterministic"_a = false, "reduction"_a = "any",
         "threshold"_a = py::none(), "region_grow"_a = guided::kValidatedGrowPx,

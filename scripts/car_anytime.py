@@ -1,11 +1,14 @@
 """The anytime table of car planners from `cganrrt-bench-ompl --vehicle ...` records.
 
-Usage: car_anytime.py RECORDS.json [RECORDS.json ...] [--planners TEXT,TEXT]
+Usage: car_anytime.py RECORDS.json [RECORDS.json ...] [--planners TEXT,TEXT] [--plot OUT.png]
+                      [--fill PAGE.md]
 
 Per vehicle, turning radius and planner, over its runs: the share solved, the median time to the
 first path, the median length over the reference at fixed times, the median time to within 5%,
 2% and 1% of the reference, and the median expansions of a search. A run that has no path by a
 time counts as infinite there, so a median is infinite ("-") once half the runs have none.
+--plot also draws the length over the reference against time, per vehicle and radius. --fill
+writes the table into PAGE.md between its markers instead of printing it.
 """
 import json
 import math
@@ -104,6 +107,60 @@ def table(records, planners=None):
     return "\n".join(lines) + "\n"
 
 
+def plot(records, out, planners=None, t_max=1.0):
+    """Length over the reference against time, median and quartiles over the runs (a run without
+    a path yet counts as infinitely long), one panel per vehicle and radius, log time."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    from results_charts import best_ratio
+
+    by_panel = defaultdict(lambda: defaultdict(list))
+    for (vehicle, radius, planner), runs in groups(records, planners).items():
+        by_panel[(vehicle, radius)][planner] = runs
+    panels = sorted(by_panel)
+    names = sorted({p for runs in by_panel.values() for p in runs})
+    color = {p: plt.cm.tab10(i % 10) for i, p in enumerate(names)}
+    times = np.geomspace(1e-3, t_max, 160)
+    fig, axes = plt.subplots(1, max(1, len(panels)), figsize=(4.8 * max(1, len(panels)), 3.8),
+                             squeeze=False, constrained_layout=True)
+    for ax, key in zip(axes.flat, panels):
+        for planner, runs in sorted(by_panel[key].items()):
+            curves = np.array([best_ratio(r["trace"], reference(r), times) for r in runs])
+            ranked = np.sort(curves, axis=0)
+            q1, med, q3 = (ranked[int(round(q * (len(ranked) - 1)))] for q in (0.25, 0.5, 0.75))
+            ax.plot(times, np.where(np.isfinite(med), med, np.nan), lw=1.8, label=planner,
+                    color=color[planner])
+            ax.fill_between(times, np.where(np.isfinite(q1), q1, np.nan),
+                            np.where(np.isfinite(q3), q3, np.nan), color=color[planner],
+                            alpha=0.15, lw=0)
+        ax.set_xscale("log")
+        ax.set_ylim(0.995, 1.3)
+        ax.axhline(1.05, color="gray", lw=0.8, ls="--")
+        ax.axhline(1.01, color="gray", lw=0.8, ls=":")
+        ax.set_title(f"{key[0]}, turning radius {key[1]:g} px")
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("path length / reference")
+        ax.grid(True, which="both", alpha=0.3)
+    handles = [plt.Line2D([], [], color=color[p], lw=1.8) for p in names]
+    axes.flat[0].legend(handles, names, fontsize=7, loc="upper right")
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
+BEGIN = "<!-- BEGIN car_anytime table -->"
+END = "<!-- END car_anytime table -->"
+
+
+def fill(doc, text):
+    """`doc` with the lines between its BEGIN and END markers replaced by `text`."""
+    start, end = doc.find(BEGIN), doc.find(END)
+    if start < 0 or end < start:
+        raise ValueError(f"the page has no {BEGIN} ... {END} markers")
+    return doc[:start + len(BEGIN)] + "\n" + text + doc[end:]
+
+
 def load(paths):
     records = []
     for p in paths:
@@ -112,16 +169,33 @@ def load(paths):
     return records
 
 
+def option(argv, name):
+    """The value after `name` in argv, and argv without both."""
+    if name not in argv:
+        return None, argv
+    i = argv.index(name)
+    return argv[i + 1], argv[:i] + argv[i + 2:]
+
+
 def main(argv):
-    planners = None
-    if "--planners" in argv:
-        i = argv.index("--planners")
-        planners = argv[i + 1].split(",")
-        argv = argv[:i] + argv[i + 2:]
+    planners, argv = option(argv, "--planners")
+    planners = planners.split(",") if planners else None
+    image, argv = option(argv, "--plot")
+    page, argv = option(argv, "--fill")
     if not argv:
         print(__doc__, file=sys.stderr)
         return 2
-    sys.stdout.write(table(load(argv), planners))
+    records = load(argv)
+    text = table(records, planners)
+    if page:
+        with open(page) as f:
+            doc = fill(f.read(), text)
+        with open(page, "w") as f:
+            f.write(doc)
+    else:
+        sys.stdout.write(text)
+    if image:
+        plot(records, image, planners)
     return 0
 
 

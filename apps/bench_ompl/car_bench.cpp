@@ -148,16 +148,10 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
   return run;
 }
 
-// The fine search of the reference: twice the headings, half-length primitives, searched to
-// its own optimum within `seconds` (its best path so far otherwise); +inf without one.
-constexpr int kFineHeadingBins = 144;
+// The reference search (planner::reference_search) within `seconds`: its best path's length,
+// +inf without one.
 double fine_search(const CarProblem& p, const planner::Vehicle& vehicle, double seconds) {
-  planner::SearchConfig c;
-  c.heading_bins = kFineHeadingBins;
-  c.goal = planner::SearchGoal::kOptimal;
-  c.primitive_length =
-      planner::HybridAStar(p.map, vehicle, planner::SearchConfig{}).primitive_length() / 2;
-  planner::HybridAStar search(p.map, vehicle, c);
+  planner::HybridAStar search(p.map, vehicle, planner::reference_search(vehicle));
   const planner::PlanResult r = search.solve(p.start, p.goal, planner::seconds(seconds));
   double best = r.first_solution ? r.first_solution->length : kInf;
   for (const planner::Milestone& m : r.improvements) best = std::min(best, m.length);
@@ -429,8 +423,7 @@ int run_car_bench(const CarBenchOptions& o) {
         }
       };
       lower(fine_search(p, vehicle, o.reference_seconds / 3),
-            "the fine search (" + std::to_string(kFineHeadingBins) +
-                " headings, half-length primitives, to its optimum)");
+            "the reference search (planner::reference_search)");
       lower(run_ours(p, vehicle, guided::PlannerKind::kRrtStar, 1000, o.reference_seconds).best(),
             "a " + fmt(o.reference_seconds, "%.0f") + " s cganrrt RRT* run");
       lower(run_ours(p, vehicle, guided::PlannerKind::kHybridAStarRrtStar, 1000,

@@ -262,9 +262,9 @@ void setup_plan_command(CLI::App& app) {
       ->capture_default_str()
       ->check(cli::integer());
   cmd->add_flag("--reference", r.reference,
-                "A car: also search the car lattice for a reference cost, an estimate of the "
-                "optimum (seconds on a 256 px map); the JSON's reference_cost, beside the point "
-                "robot's exact one");
+                "A car: also run the reference search (a fine Hybrid-A* to its optimum, within "
+                "--optimum-time-limit) for a reference cost, a drivable path's length; the "
+                "JSON's reference_cost, beside the point robot's exact one");
   cli::add_enum_option(*cmd, "--frame", r.frame,
                        "pixel: --start/--goal in pixels; world: in metres in a ROS map's frame "
                        "(its YAML's origin and resolution); the JSON then adds path_world and "

@@ -165,9 +165,9 @@ planner::PlanResult GuidedPlanner::solve(const planner::Problem& problem, planne
                                s);
   };
   if (search_ == nullptr) return grow(stop);
-  planner::PlanResult first =
-      search_->solve(start, goal, planner::iterations(config_.max_expansions) |
-                                      planner::seconds(stop.max_seconds()));
+  planner::PlanResult first = search_->solve(
+      start, goal,
+      planner::iterations(config_.max_expansions) | planner::seconds(stop.max_seconds()));
   // The search alone, or a proof that no tree can do better (a footprint in collision, no way).
   if (car_planner_ == nullptr || first.status == planner::PlanStatus::kInvalidStart ||
       first.status == planner::PlanStatus::kInvalidGoal ||
@@ -192,8 +192,8 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
     // One field for the search and the tree.
     const auto clearance = planner::clearance_of(map, shared ? clearance_ : nullptr);
     if (config_.search != SearchStage::kOnly) {
-      car_planner_ = std::make_unique<planner::CarPlanner>(map, config_.vehicle, config_.planner,
-                                                           clearance);
+      car_planner_ =
+          std::make_unique<planner::CarPlanner>(map, config_.vehicle, config_.planner, clearance);
     }
     if (config_.search != SearchStage::kNone) {
       search_ = std::make_unique<planner::HybridAStar>(map, config_.vehicle, config_.search_config,

@@ -12,7 +12,6 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/memory.hpp"
-#include "cganrrt/planner/lattice.hpp"
 #include "cganrrt/planner/vehicle_json.hpp"
 #include "json_archive.hpp"
 #include "support.hpp"
@@ -150,26 +149,23 @@ void set_reference(PlanReport& report, const core::OccupancyGrid& map,
     return;
   }
   if (!request.reference) {
-    report.reference_source = "none (a car has no exact optimum; request the lattice's estimate)";
+    report.reference_source = "none (a car has no exact optimum; request the reference search)";
     return;
   }
   const auto t0 = Clock::now();
-  const planner::CarLattice lattice(map, request.vehicle, planner::CarLattice::kDefaultHeadings,
-                                    std::move(clearance));
+  planner::HybridAStar search(map, request.vehicle, planner::reference_search(request.vehicle),
+                              std::move(clearance));
   const planner::Problem& p = report.problem;
-  const planner::LatticeCorridor c =
-      lattice.corridor(planner::start_pose(p), planner::goal_pose(p), 0.0);
+  const planner::PlanResult r = search.solve(planner::start_pose(p), planner::goal_pose(p),
+                                             planner::seconds(request.optimum_time_limit));
   report.reference_s = detail::seconds_since(t0);
-  constexpr int kHeadings = planner::CarLattice::kDefaultHeadings;
-  report.reference_source = "the car lattice's best path (" + std::to_string(kHeadings) +
-                            " headings; its states snap to pixels and " +
-                            std::to_string(360 / kHeadings) +
-                            "-degree bins, so an estimate), and at least the point robot's "
-                            "optimum, a true lower bound";
-  if (!std::isfinite(c.best_cost)) return;
-  const planner::OptimalPath& o = report.optimum;
-  report.reference_cost =
-      o.exists && !o.over_budget ? std::max(c.best_cost, o.length) : c.best_cost;
+  const bool proven = r.search && r.search->proven;
+  report.reference_source =
+      std::string("the reference search's ") +
+      (proven ? "shortest path" : "best path within optimum_time_limit (not proven shortest)") +
+      " (" + std::to_string(planner::reference_search(request.vehicle).heading_bins) +
+      " headings, half-length primitives): a drivable path, so at least the optimum";
+  if (r.status == planner::PlanStatus::kSolved) report.reference_cost = r.length;
 }
 
 PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,

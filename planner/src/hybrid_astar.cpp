@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <unordered_map>
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/planner/loop_state.hpp"
@@ -105,8 +104,8 @@ bool may_hold_footprint(const ClearanceField& field, int x, int y, double r) {
   if (corner > r) return true;
   if (corner + kHalfDiagonal <= r) return false;
   double best = corner;
-  for (const auto& [px, py] : {std::pair{0.5, 0.0}, {1.0, 0.5}, {0.5, 1.0}, {0.0, 0.5},
-                               {0.5, 0.5}}) {
+  for (const auto& [px, py] :
+       {std::pair{0.5, 0.0}, {1.0, 0.5}, {0.5, 1.0}, {0.0, 0.5}, {0.5, 0.5}}) {
     double u = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 4; ++k) {
       u = std::min(u, c[k] + std::hypot(px - (k & 1), py - (k >> 1)));
@@ -116,10 +115,66 @@ bool may_hold_footprint(const ClearanceField& field, int x, int y, double r) {
   return best + kHalfDiagonal / 2 > r;
 }
 
+// Node ids by cell: open addressing with linear probing (the search's hottest lookup).
+class CellTable {
+ public:
+  CellTable() : keys_(1 << 14, kEmpty), values_(1 << 14) {}
+  // The node of `cell`, or nullptr.
+  std::uint32_t* find(std::uint64_t cell) {
+    for (std::size_t i = slot(cell);; i = (i + 1) & (keys_.size() - 1)) {
+      if (keys_[i] == cell) return &values_[i];
+      if (keys_[i] == kEmpty) return nullptr;
+    }
+  }
+  void insert(std::uint64_t cell, std::uint32_t node) {
+    if (2 * (size_ + 1) > keys_.size()) grow();
+    std::size_t i = slot(cell);
+    while (keys_[i] != kEmpty) i = (i + 1) & (keys_.size() - 1);
+    keys_[i] = cell;
+    values_[i] = node;
+    ++size_;
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  std::size_t slot(std::uint64_t cell) const {
+    return static_cast<std::size_t>((cell * 0x9E3779B97F4A7C15ull) >> 20) & (keys_.size() - 1);
+  }
+  void grow() {
+    std::vector<std::uint64_t> keys(keys_.size() * 2, kEmpty);
+    std::vector<std::uint32_t> values(keys.size());
+    keys.swap(keys_);
+    values.swap(values_);
+    size_ = 0;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (keys[i] != kEmpty) insert(keys[i], values[i]);
+    }
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint32_t> values_;
+  std::size_t size_ = 0;
+};
+
 }  // namespace
 
+double default_primitive_length(double turning_radius, int heading_bins) {
+  const double bin_arc = turning_radius * 2 * kPi / heading_bins;
+  return bin_arc * std::max(1.0, std::ceil(2 * kHalfDiagonal / bin_arc - 1e-9));
+}
+
+SearchConfig reference_search(const Vehicle& vehicle) {
+  SearchConfig c;
+  c.heading_bins = 2 * SearchConfig{}.heading_bins;
+  c.primitive_length =
+      default_primitive_length(vehicle.turning_radius, SearchConfig{}.heading_bins) / 2;
+  c.goal = SearchGoal::kOptimal;
+  c.heuristic_weight = 1.0;
+  return c;
+}
+
 HybridAStar::HybridAStar(const core::OccupancyGrid& map, const Vehicle& vehicle,
-                         const SearchConfig& config, std::shared_ptr<const ClearanceField> clearance)
+                         const SearchConfig& config,
+                         std::shared_ptr<const ClearanceField> clearance)
     : map_(map),
       vehicle_(vehicle),
       config_(config),
@@ -130,17 +185,16 @@ HybridAStar::HybridAStar(const core::OccupancyGrid& map, const Vehicle& vehicle,
                 "heading_bins must be in [8, 720], got " << config.heading_bins);
   CGANRRT_CHECK(config.reverse_penalty >= 1 && std::isfinite(config.reverse_penalty),
                 "reverse_penalty must be a finite number >= 1, got " << config.reverse_penalty);
-  CGANRRT_CHECK(config.gear_change_penalty >= 0 && std::isfinite(config.gear_change_penalty),
-                "gear_change_penalty must be a finite number >= 0, got "
-                    << config.gear_change_penalty);
+  CGANRRT_CHECK(
+      config.gear_change_penalty >= 0 && std::isfinite(config.gear_change_penalty),
+      "gear_change_penalty must be a finite number >= 0, got " << config.gear_change_penalty);
   CGANRRT_CHECK(config.heuristic_weight >= 0 && std::isfinite(config.heuristic_weight),
                 "heuristic_weight must be a finite number >= 0, got " << config.heuristic_weight);
   CGANRRT_CHECK(config.primitive_length >= 0 && std::isfinite(config.primitive_length),
                 "primitive_length must be a finite number >= 0, got " << config.primitive_length);
-  const double bin_arc = vehicle.turning_radius * 2 * kPi / config.heading_bins;
   primitive_ = config.primitive_length > 0
                    ? config.primitive_length
-                   : bin_arc * std::max(1.0, std::ceil(2 * kHalfDiagonal / bin_arc - 1e-9));
+                   : default_primitive_length(vehicle.turning_radius, config.heading_bins);
   stats_.primitive_length = primitive_;
   // The most a shortest curve exceeds its chord, in turning radii, rounded up from the largest
   // excess over 2 million random pose pairs (poses up to 100 radii apart):
@@ -156,13 +210,13 @@ HybridAStar::HybridAStar(const core::OccupancyGrid& map, const Vehicle& vehicle,
   }
 }
 
-std::uint32_t HybridAStar::cell_of(const Pose2& p) const {
+std::uint64_t HybridAStar::cell_of(const Pose2& p) const {
   const int k = config_.heading_bins;
   const int x = std::clamp(static_cast<int>(std::floor(p.x)), 0, map_.width() - 1);
   const int y = std::clamp(static_cast<int>(std::floor(p.y)), 0, map_.height() - 1);
-  const int b = std::clamp(static_cast<int>(std::floor((wrap_angle(p.yaw) + kPi) / (2 * kPi) * k)),
-                           0, k - 1);
-  return (static_cast<std::uint32_t>(y) * map_.width() + x) * k + b;
+  const int b =
+      std::clamp(static_cast<int>(std::floor((wrap_angle(p.yaw) + kPi) / (2 * kPi) * k)), 0, k - 1);
+  return (static_cast<std::uint64_t>(y) * map_.width() + x) * k + b;
 }
 
 void HybridAStar::build_field(const Pose2& goal) {
@@ -238,9 +292,8 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
   stats_.heuristic_s = seconds_since(t0);
 
   std::vector<Node> nodes;
-  std::unordered_map<std::uint32_t, std::uint32_t> cells;
+  CellTable cells;
   nodes.reserve(1 << 14);
-  cells.reserve(1 << 14);
   struct Entry {
     double f;  // g + weight h
     std::uint32_t node;
@@ -257,7 +310,7 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
   }
   const double w = config_.heuristic_weight;
   nodes.push_back({start, 0, 0.0, h0, 0, false, {}});
-  cells.emplace(cell_of(start), 0);
+  cells.insert(cell_of(start), 0);
   open.push({w * h0, 0});
 
   double best_cost = kInf;
@@ -282,7 +335,10 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
     open.pop();
     Node& n = nodes[top.node];
     if (n.closed || top.f != n.g + w * n.h) continue;
-    if (top.f >= best_cost) break;  // nothing open can beat the best path (kOptimal)
+    if (top.f >= best_cost) {  // nothing open can beat the best path
+      stats_.proven = config_.goal == SearchGoal::kOptimal && w <= 1.0;
+      break;
+    }
     n.closed = true;
     const std::uint32_t id = top.node;
     const Pose2 here = n.pose;
@@ -310,31 +366,34 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
     }
     if (done) break;
 
-    const std::uint32_t here_cell = cell_of(here);
+    const std::uint64_t here_cell = cell_of(here);
+    // A node with a margin above the primitive length has every primitive free: a point an arc
+    // of that length away is no farther (FootprintChecker's step rule, taken once for all).
+    const bool all_free = checker_.margin(here.point()) >= primitive_ + FootprintChecker::kSkin;
     for (const CurveSegment& prim : primitives_) {
       const Curve c = one_segment(prim);
       const Pose2 next = steering_.pose_at(here, c, c.length);
-      const std::uint32_t cell = cell_of(next);
+      const std::uint64_t cell = cell_of(next);
       if (cell == here_cell) continue;
       const int next_gear = prim.length < 0 ? -1 : 1;
       const double next_g = g + curve_cost(c, gear);
-      const auto found = cells.find(cell);
-      if (found != cells.end()) {
-        const Node& old = nodes[found->second];
+      std::uint32_t* const found = cells.find(cell);
+      if (found != nullptr) {
+        const Node& old = nodes[*found];
         if (old.closed || next_g >= old.g) continue;
       }
-      if (!checker_.curve_free(steering_, here, c, c.length)) continue;
+      if (!all_free && !checker_.curve_free(steering_, here, c, c.length)) continue;
       const double h = heuristic(next);
       if (!std::isfinite(h)) continue;
       const Node child{next, id, next_g, h, static_cast<std::int8_t>(next_gear), false, prim};
       std::uint32_t child_id;
-      if (found != cells.end()) {
-        child_id = found->second;
+      if (found != nullptr) {
+        child_id = *found;
         nodes[child_id] = child;  // an open node: it has no children yet
       } else {
         child_id = static_cast<std::uint32_t>(nodes.size());
         nodes.push_back(child);
-        cells.emplace(cell, child_id);
+        cells.insert(cell, child_id);
       }
       open.push({next_g + w * h, child_id});
     }

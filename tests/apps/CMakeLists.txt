@@ -216,10 +216,11 @@ foreach(motion dubins reeds-shepp)
     COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0 --vehicle ${motion} --turning-radius 6 --robot-radius 1 --iterations 5000 --json ${OUT}/car_${motion}.json --image ${OUT}/car_${motion}.png && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_car_json.py ${OUT}/car_${motion}.json ${motion}")
   set_tests_properties(cli.car_${motion} PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "car-ok")
 endforeach()
-# A car's reference cost, asked for: the car lattice's estimate, no shorter than the point
-# robot's optimum and no longer than the planned path; the point robot's is its exact optimum.
+# A car's reference cost, asked for: the reference search's drivable path, no shorter than the
+# point robot's optimum and not much longer than the planned path; the point robot's is its exact
+# optimum.
 add_test(NAME cli.car_reference
-  COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0 --vehicle reeds-shepp --turning-radius 6 --robot-radius 1 --iterations 5000 --reference --json ${OUT}/car_reference.json && $<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner exact --json ${OUT}/point_reference.json && python3 -c \"import json, sys; c = json.load(open(sys.argv[1])); p = json.load(open(sys.argv[2])); r = c['reference_cost']; assert 'lattice' in c['reference_source'], c['reference_source']; assert c['lower_bound_2d'] <= r <= c['length'] * 1.05, (r, c['lower_bound_2d'], c['length']); assert c['reference_s'] > 0; assert p['reference_cost'] == p['optimal_length'] and p['reference_source'] == 'the exact optimum'; print('reference-ok')\" ${OUT}/car_reference.json ${OUT}/point_reference.json")
+  COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0 --vehicle reeds-shepp --turning-radius 6 --robot-radius 1 --iterations 5000 --reference --json ${OUT}/car_reference.json && $<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner exact --json ${OUT}/point_reference.json && python3 -c \"import json, sys; c = json.load(open(sys.argv[1])); p = json.load(open(sys.argv[2])); r = c['reference_cost']; assert 'reference search' in c['reference_source'], c['reference_source']; assert c['lower_bound_2d'] <= r <= c['length'] * 1.05, (r, c['lower_bound_2d'], c['length']); assert c['reference_s'] > 0; assert p['reference_cost'] == p['optimal_length'] and p['reference_source'] == 'the exact optimum'; print('reference-ok')\" ${OUT}/car_reference.json ${OUT}/point_reference.json")
 set_tests_properties(cli.car_reference PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "reference-ok")
 cganrrt_cli_test(car_turning_radius_zero 1 "vehicle.turning_radius: expected a number > 0, got 0"
   ABSENT ${OUT}/car_zero.json plan ${CAR} --vehicle dubins --turning-radius 0 --json ${OUT}/car_zero.json)

@@ -67,3 +67,24 @@ def test_the_table_has_a_row_per_group_and_dashes_for_infinities():
     assert car_anytime.table([]).count("\n") == 2
     only = car_anytime.table(SEARCH + ANYTIME, planners=["search"])
     assert "anytime" not in only and "| search |" in only
+
+
+def test_the_plot_is_drawn_for_solved_unsolved_and_single_runs(tmp_path):
+    out = tmp_path / "anytime.png"
+    car_anytime.plot(SEARCH + ANYTIME + [record("rrt", [])], out)
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    single = tmp_path / "single.png"
+    car_anytime.plot([record("rrt", [[0.1, 120.0, 0]], reference=None)], single)
+    assert single.stat().st_size > 0
+
+
+def test_fill_replaces_only_what_lies_between_the_markers():
+    doc = f"# Page\nprose\n{car_anytime.BEGIN}\nold table\n{car_anytime.END}\nmore prose\n"
+    new = car_anytime.fill(doc, "| new |\n")
+    assert new == f"# Page\nprose\n{car_anytime.BEGIN}\n| new |\n{car_anytime.END}\nmore prose\n"
+    assert car_anytime.fill(new, "| new |\n") == new
+    try:
+        car_anytime.fill("no markers", "x")
+        assert False, "no error"
+    except ValueError as e:
+        assert "markers" in str(e)

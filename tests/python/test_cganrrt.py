@@ -230,7 +230,31 @@ def test_a_car_plans_as_on_the_command_line(tmp_path, tolerance):
     assert json.loads(r.json)["lower_bound_2d"] <= r.length
 
 
+def test_a_car_searches_as_on_the_command_line(tmp_path):
+    out = tmp_path / "search.json"
+    done = subprocess.run([CLI, "plan", "--map", EXAMPLE, "--start", "12,12,0", "--goal",
+                           "244,244,90", "--vehicle", "reeds-shepp", "--planner", "hybrid-astar",
+                           "--heuristic-weight", "1.5", "--json", str(out)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    cli = json.loads(out.read_text())
+    r = cganrrt.plan(EXAMPLE, (12, 12, 0), (244, 244, 90), planner="hybrid-astar",
+                     vehicle="reeds-shepp", heuristic_weight=1.5)
+    assert r.status == cli["status"] == "solved"
+    assert r.length == cli["length"]  # the search is deterministic
+    np.testing.assert_allclose(r.path, np.array(cli["path"]), rtol=0, atol=1e-9)
+    search = json.loads(r.json)["search"]
+    assert search["expansions"] == cli["search"]["expansions"] == r.iterations > 0
+    end = r.path_dense[-1]
+    assert math.hypot(end[0] - 244, end[1] - 244) <= 1e-9 and abs(end[2] - 90) <= 1e-9
+
+
 @pytest.mark.parametrize("args, kwargs", [
+    (["--heading-bins", "4"], dict(heading_bins=4)),
+    (["--reverse-penalty", "0.5"], dict(reverse_penalty=0.5)),
+    (["--gear-change-penalty", "-1"], dict(gear_change_penalty=-1.0)),
+    (["--heuristic-weight", "-1"], dict(heuristic_weight=-1.0)),
+    (["--max-expansions", "0"], dict(max_expansions=0)),
     (["--turning-radius", "0"], dict(turning_radius=0.0)),
     (["--turning-radius", "900"], dict(turning_radius=900.0)),
     (["--robot-radius", "-1"], dict(robot_radius=-1.0)),

@@ -37,7 +37,7 @@ enum class PlannerKind {
   kCorridorSe2Rrt,  // a car's heading-aware corridor (CorridorSe2Source)
   kCorridorSe2RrtStar,
   kCorridorSe2InformedRrtStar,
-  kExact,  // the exact any-angle optimum itself (planner::shortest_path), no tree
+  kExact,               // the exact any-angle optimum itself (planner::shortest_path), no tree
   kHybridAStar,         // a car's Hybrid-A* search (planner::HybridAStar), no tree
   kHybridAStarRrtStar,  // the search's path, then the car's RRT* improving it (anytime)
 };

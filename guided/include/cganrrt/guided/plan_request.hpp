@@ -104,8 +104,8 @@ struct PlanRequest {
   double time_limit = 30.0;           // seconds for the whole run, the region's time included
   std::optional<double> stop_within;  // stop once within this many percent of the exact optimum
   double optimum_time_limit = planner::kPlanOptimumSeconds;
-  // A car: also search the car lattice for a reference cost (seconds on a 256 px map); the point
-  // robot's reference is always its exact optimum.
+  // A car: also run the reference search (planner::reference_search, within optimum_time_limit)
+  // for a reference cost; the point robot's reference is always its exact optimum.
   bool reference = false;
 
   template <class A>
@@ -166,12 +166,11 @@ struct PlanReport {
   std::vector<core::Segment> tree_edges;  // with PlanOutputs::tree_edges (a car's as short chords)
   std::vector<std::string> warnings;      // what a user should know (printed by the front ends)
   // What the path's length is measured against: the exact optimum for the point robot; for a
-  // car with request.reference, the car lattice's best path, an estimate (its states snap to
-  // pixels and 5-degree bins), raised to the point robot's optimum where it falls below that
-  // true lower bound; none otherwise.
+  // car with request.reference, the reference search's path length, a drivable path's and so at
+  // least the optimum; none otherwise.
   std::optional<double> reference_cost;
   std::string reference_source;
-  double reference_s = 0.0;  // the lattice search's time
+  double reference_s = 0.0;  // the reference search's time
 
   bool solved() const { return result.status == planner::PlanStatus::kSolved; }
   // The region's pixel count with positive weight (0 without a region).

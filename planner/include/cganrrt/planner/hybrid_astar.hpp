@@ -56,8 +56,10 @@ struct SearchConfig {
   double analytic_ratio = 3.5;
   SearchGoal goal = SearchGoal::kFirst;
   // f = g + weight h: 1 is A*; above 1 weighted A* (fewer expansions, paths up to weight times
-  // the search's best); 0 a uniform-cost search, which with kOptimal is exhaustive.
-  double heuristic_weight = 1.0;
+  // the search's best); 0 a uniform-cost search, which with kOptimal is exhaustive. 1.3 was
+  // chosen on validation problems (experiments/search_weight_sweep.sh): a first path in a few
+  // milliseconds, 1-2% longer than A*'s, which takes tens of milliseconds.
+  double heuristic_weight = 1.3;
 
   template <class A>
   void serialize(A& a) {
@@ -70,6 +72,14 @@ struct SearchConfig {
     a.visit("heuristic_weight", heuristic_weight, core::between(0, 100));
   }
 };
+
+// The shortest primitive that turns by a whole number of heading bins and is at least a 1 px
+// cell's diagonal long, so that it leaves its cell (px of arc).
+double default_primitive_length(double turning_radius, int heading_bins);
+
+// A car's reference search: twice the default headings, primitives half the default length, A*
+// to the optimum of its model. Its path is drivable, so its length bounds the optimum from above.
+SearchConfig reference_search(const Vehicle& vehicle);
 
 class HybridAStar {
  public:
@@ -110,7 +120,7 @@ class HybridAStar {
     bool closed;
     CurveSegment primitive;  // from the parent
   };
-  std::uint32_t cell_of(const Pose2& p) const;
+  std::uint64_t cell_of(const Pose2& p) const;
   void build_field(const Pose2& goal);
   double h2d(const Pose2& p) const;
 

@@ -77,6 +77,9 @@ struct SearchStats {
   double search_s = 0.0;     // the search itself
   std::size_t analytic_tries = 0;
   double primitive_length = 0.0;  // px of arc, as resolved
+  // SearchGoal::kOptimal at weight <= 1 ended with no open node able to beat its path: the
+  // shortest path of the search's model.
+  bool proven = false;
 };
 
 struct PlanResult {
