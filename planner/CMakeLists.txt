@@ -5,6 +5,7 @@ add_library(cganrrt_planner
   src/lattice.cpp
   src/mesh_search.cpp
   src/optimum.cpp
+  src/path_check.cpp
   src/point_index.cpp
   src/sampler.cpp
   src/steering.cpp

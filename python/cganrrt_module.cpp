@@ -215,7 +215,7 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   request.search.reverse_penalty = reverse_penalty;
   request.search.gear_change_penalty = gear_change_penalty;
   request.search.heuristic_weight = heuristic_weight;
-  request.max_expansions = max_expansions;
+  request.search.max_expansions = max_expansions;
   request.reference = reference;
   request.tree.goal_radius = goal_radius;
   request.tree.goal_yaw_tolerance = goal_yaw_tolerance;
@@ -516,7 +516,7 @@ PYBIND11_MODULE(cganrrt, m) {
         "reverse_penalty"_a = planner::SearchConfig{}.reverse_penalty,
         "gear_change_penalty"_a = planner::SearchConfig{}.gear_change_penalty,
         "heuristic_weight"_a = planner::SearchConfig{}.heuristic_weight,
-        "max_expansions"_a = guided::PlanRequest{}.max_expansions,
+        "max_expansions"_a = planner::SearchConfig{}.max_expansions,
         "Plan on a map (an array or a file) through the library's plan request, with the command "
         "line's ranges and messages. planner: one of PLANNERS ('exact' returns the exact "
         "optimum); stop_within: stop within "

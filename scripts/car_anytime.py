@@ -3,8 +3,9 @@
 Usage: car_anytime.py RECORDS.json [RECORDS.json ...] [--planners TEXT,TEXT] [--plot OUT.png]
                       [--fill PAGE.md]
 
-Per vehicle, turning radius and planner, over its runs: the share solved, the median time to the
-first path, the median length over the reference at fixed times, the median time to within 5%,
+Per vehicle, turning radius and planner, over its runs: the share solved (of all runs, and of
+the runs on problems that some run solved), the share whose first path is within 10% of the
+reference, the median time to the first path, the median length over the reference at fixed times, the median time to within 5%,
 2% and 1% of the reference, and the median expansions of a search. A run that has no path by a
 time counts as infinite there, so a median is infinite ("-") once half the runs have none.
 --plot also draws the length over the reference against time, per vehicle and radius. --fill
@@ -69,9 +70,16 @@ def row(runs):
     """The table's numbers for one group of runs."""
     first = [r["trace"][0][0] if r["trace"] else math.inf for r in runs]
     ref = [reference(r) for r in runs]
+    solvable = [r for r, q in zip(runs, ref) if math.isfinite(q)]
     out = {
         "runs": len(runs),
         "solved": sum(math.isfinite(t) for t in first) / len(runs) if runs else 0.0,
+        # Of the runs whose problem some run solved: how many solved it, and how many had their
+        # first path within 10% of the reference.
+        "solved_solvable": (sum(bool(r["trace"]) for r in solvable) / len(solvable)
+                            if solvable else math.inf),
+        "first_within_10": (sum(bool(r["trace"]) and r["trace"][0][1] <= 1.1 * reference(r)
+                                for r in solvable) / len(solvable) if solvable else math.inf),
         "first_s": median(first),
         "first_ratio": median([r["trace"][0][1] / q if r["trace"] and math.isfinite(q) else math.inf
                                for r, q in zip(runs, ref)]),
@@ -91,15 +99,17 @@ def fmt(v, spec):
 
 def table(records, planners=None):
     """The rows as a markdown table, in order of vehicle, radius and planner."""
-    head = (["vehicle", "radius", "planner", "runs", "solved", "first path (s)", "first / ref"] +
+    head = (["vehicle", "radius", "planner", "runs", "solved", "solved of solvable",
+             "first path (s)", "first / ref", "first within 10%"] +
             [f"length / ref at {t:g} s" for t in TIMES] +
             [f"time to {round((r - 1) * 100)}% (s)" for r in RATIOS] + ["expansions"])
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for (vehicle, radius, planner), runs in sorted(groups(records, planners).items()):
         x = row(runs)
         cells = [vehicle, fmt(radius, ".0f"), planner, str(x["runs"]),
-                 fmt(100 * x["solved"], ".0f") + "%", fmt(x["first_s"], ".4f"),
-                 fmt(x["first_ratio"], ".3f")]
+                 fmt(100 * x["solved"], ".0f") + "%", fmt(100 * x["solved_solvable"], ".0f") + "%",
+                 fmt(x["first_s"], ".4f"), fmt(x["first_ratio"], ".3f"),
+                 fmt(100 * x["first_within_10"], ".0f") + "%"]
         cells += [fmt(x[f"ratio_at_{t:g}"], ".3f") for t in TIMES]
         cells += [fmt(x[f"time_to_{r:g}"], ".3f") for r in RATIOS]
         cells.append(fmt(x["expansions"], ".0f"))

@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/files.hpp"
@@ -32,6 +33,7 @@
 #include "cganrrt/ompl_adaptor/car_curves.hpp"
 #include "cganrrt/ompl_adaptor/ompl_adaptor.hpp"
 #include "cganrrt/planner/optimum.hpp"
+#include "cganrrt/planner/path_check.hpp"
 #include "cganrrt/planner/sampler.hpp"
 
 namespace cganrrt::bench {
@@ -42,8 +44,9 @@ namespace og = ompl::geometric;
 using planner::Pose2;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kStep = 6.0;       // the paper's step: our extension, OMPL's range
-constexpr double kGoalBias = 0.05;  // OMPL's default, for every row
+constexpr double kStep = 6.0;                // the paper's step: our extension, OMPL's range
+constexpr double kGoalBias = 0.05;           // OMPL's default, for every row
+constexpr double kValidationSpacing = 0.05;  // px of arc between the checked poses of our paths
 // The paper preset's families: three seen in training, two unseen.
 const std::vector<datagen::Family> kFamilies{datagen::Family::kRectangles, datagen::Family::kWalls,
                                              datagen::Family::kMaze, datagen::Family::kBugtraps,
@@ -65,7 +68,8 @@ struct Run {
   int seed = 0;
   std::vector<std::array<double, 3>> trace;
   double iterations_per_s = 0;
-  double expansions = 0;  // a search's; 0 for none
+  double expansions = 0;      // a search's; 0 for none
+  std::optional<bool> valid;  // ours: the final path passed planner::check_car_path
   double best() const { return trace.empty() ? kInf : trace.back()[1]; }
   // The first reported solution within `ratio` of `reference`: {seconds, nodes}.
   std::pair<double, double> reach(double reference, double ratio) const {
@@ -145,6 +149,15 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
         static_cast<double>(r.result.iterations) / std::max(1e-9, r.result.time_s);
   }
   if (r.result.search) run.expansions = static_cast<double>(r.result.search->expansions);
+  if (r.result.status == planner::PlanStatus::kSolved) {
+    // The path as a user would check it before driving it, independently of the planner.
+    const planner::CarSteering steering(vehicle.motion(), vehicle.turning_radius);
+    const std::string why = planner::check_car_path(
+        planner::dense_path(steering, r.result, kValidationSpacing), planner::ClearanceField(p.map),
+        vehicle, p.start, p.goal, kValidationSpacing + 1e-9);
+    run.valid = why.empty();
+    if (!why.empty()) spdlog::warn("{} {}: an invalid path: {}", p.family, p.index, why);
+  }
   return run;
 }
 
@@ -497,6 +510,7 @@ int run_car_bench(const CarBenchOptions& o) {
            {"lower_bound_2d", p.lower_bound_2d},
            {"iterations_per_s", r.iterations_per_s},
            {"expansions", r.expansions},
+           {"valid", r.valid ? nlohmann::json(*r.valid) : nlohmann::json()},
            // The regions' shaping is guided::validated_shaping's (ompl_guidance, the planners).
            {"turning_room",
             guided::validated_shaping(guided::GuidanceKind::kCgan).turning_room ? "on" : "off"},

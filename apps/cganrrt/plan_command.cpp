@@ -256,7 +256,7 @@ void setup_plan_command(CLI::App& app) {
                   "more expands less for paths up to WEIGHT times longer")
       ->capture_default_str()
       ->check(cli::number());
-  cmd->add_option("--max-expansions", r.max_expansions,
+  cmd->add_option("--max-expansions", r.search.max_expansions,
                   "hybrid-astar planners: the search's expansion budget (--iterations bound the "
                   "tree that refines its path)")
       ->capture_default_str()

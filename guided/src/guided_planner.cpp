@@ -165,11 +165,9 @@ planner::PlanResult GuidedPlanner::solve(const planner::Problem& problem, planne
                                s);
   };
   if (search_ == nullptr) return grow(stop);
-  planner::PlanResult first = search_->solve(
-      start, goal,
-      planner::iterations(config_.max_expansions) | planner::seconds(stop.max_seconds()));
-  // The search alone, or a proof that no tree can do better (a footprint in collision, no way).
-  if (car_planner_ == nullptr || first.status == planner::PlanStatus::kInvalidStart ||
+  planner::PlanResult first = search_->solve(start, goal, planner::seconds(stop.max_seconds()));
+  // A proof that no tree can do better: a footprint in collision, or no way at all.
+  if (first.status == planner::PlanStatus::kInvalidStart ||
       first.status == planner::PlanStatus::kInvalidGoal ||
       first.status == planner::PlanStatus::kUnreachable) {
     return first;
@@ -205,8 +203,7 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   GuidedRun run;
   if (car_planner_ == nullptr && search_ != nullptr) {  // the search alone samples nothing
     run.result = search_->solve(planner::start_pose(problem), planner::goal_pose(problem),
-                                planner::iterations(config_.max_expansions) |
-                                    planner::seconds(std::min(time_limit, stop.max_seconds())));
+                                planner::seconds(std::min(time_limit, stop.max_seconds())));
     return run;
   }
   // The region, shaped, as the sampler's heatmap; false when it has no mass.

@@ -197,9 +197,13 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
     check_footprint(checker, problem.start, request.start, "start", map_name);
     check_footprint(checker, problem.goal, request.goal, "goal", map_name);
   }
-  if (core::distance(problem.start, problem.goal) < 1e-9) {
-    throw core::InputError("start and goal are the same point (" + numbers_text(request.start) +
-                           "); there is nothing to plan");
+  // A car may turn on the spot: the same point with another heading is a problem of its own.
+  if (core::distance(problem.start, problem.goal) < 1e-9 &&
+      (!vehicle.is_car() ||
+       std::fabs(planner::wrap_angle(problem.goal_yaw - problem.start_yaw)) < 1e-9)) {
+    throw core::InputError("start and goal are the same " +
+                           std::string(vehicle.is_car() ? "pose" : "point") + " (" +
+                           numbers_text(request.start) + "); there is nothing to plan");
   }
   const PlannerKind kind = request.planner;
   const GuidanceKind guidance_kind = guidance_of(kind);
@@ -276,7 +280,6 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   config.headings = request.guidance.headings;
   config.vehicle = vehicle;
   config.search_config = request.search;
-  config.max_expansions = static_cast<std::size_t>(request.max_expansions);
   GuidedPlanner guided_planner(config, source);  // warms up a worker for overlapped inference
   guided_planner.share_clearance(clearance);
   if (source != nullptr) source->seed(request.seed);  // the dropout noise follows the seed too

@@ -190,6 +190,8 @@ HybridAStar::HybridAStar(const core::OccupancyGrid& map, const Vehicle& vehicle,
       "gear_change_penalty must be a finite number >= 0, got " << config.gear_change_penalty);
   CGANRRT_CHECK(config.heuristic_weight >= 0 && std::isfinite(config.heuristic_weight),
                 "heuristic_weight must be a finite number >= 0, got " << config.heuristic_weight);
+  CGANRRT_CHECK(config.max_expansions >= 1,
+                "max_expansions must be at least 1, got " << config.max_expansions);
   CGANRRT_CHECK(config.primitive_length >= 0 && std::isfinite(config.primitive_length),
                 "primitive_length must be a finite number >= 0, got " << config.primitive_length);
   primitive_ = config.primitive_length > 0
@@ -274,7 +276,8 @@ double HybridAStar::curve_cost(const Curve& curve, int gear) const {
 
 PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termination& stop) {
   const auto t0 = std::chrono::steady_clock::now();
-  LoopState loop(stop, start.point(), goal.point());
+  LoopState loop(stop | iterations(static_cast<std::size_t>(config_.max_expansions)), start.point(),
+                 goal.point());
   PlanResult result;
   result.nodes = 1;
   goal_ = goal;

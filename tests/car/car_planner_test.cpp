@@ -14,8 +14,8 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/planner/path_check.hpp"
 #include "support/car_maps.hpp"
-#include "support/car_path_check.hpp"
 
 namespace cganrrt::planner {
 namespace {
@@ -99,8 +99,8 @@ TEST_P(CarPlanners, AGoalYawToleranceEndsInsideTheGoalSetNoLater) {
   EXPECT_LE(std::fabs(wrap_angle(loose.headings.back() - goal.yaw)), 10 * kPi / 180 + 1e-9);
   const auto dense = dense_path(planner->steering(), loose, 0.05);
   const Pose2 end{loose.path.back().x, loose.path.back().y, loose.headings.back()};
-  EXPECT_EQ(testing::check_car_path(dense, planner->checker().clearance(), car(GetParam().kind),
-                                    start, end, 0.05 + 1e-9),
+  EXPECT_EQ(check_car_path(dense, planner->checker().clearance(), car(GetParam().kind), start, end,
+                           0.05 + 1e-9),
             "");
 }
 
@@ -115,8 +115,8 @@ TEST_P(CarPlanners, PathsPassTheIndependentCheckAndCostsOnlyFall) {
   for (const Curve& c : r.curves) sum += c.length;
   EXPECT_NEAR(sum, r.length, 1e-9);
   const auto dense = dense_path(planner->steering(), r, 0.05);
-  EXPECT_EQ(testing::check_car_path(dense, planner->checker().clearance(), car(GetParam().kind),
-                                    start, goal, 0.05 + 1e-9),
+  EXPECT_EQ(check_car_path(dense, planner->checker().clearance(), car(GetParam().kind), start, goal,
+                           0.05 + 1e-9),
             "");
   ASSERT_TRUE(r.first_solution.has_value());
   double last = r.first_solution->length;
@@ -202,10 +202,9 @@ TEST(CarDeadEnd, ReedsSheppBacksOutAndDubinsCannotLeave) {
   const PlanResult rs = dead_end(VehicleKind::kReedsShepp, 8000, planner, map);
   ASSERT_EQ(rs.status, PlanStatus::kSolved);
   const auto dense = dense_path(planner->steering(), rs, 0.05);
-  EXPECT_EQ(
-      testing::check_car_path(dense, planner->checker().clearance(), car(VehicleKind::kReedsShepp),
-                              {70, 24, 0}, {15, 24, kPi}, 0.05 + 1e-9),
-      "");
+  EXPECT_EQ(check_car_path(dense, planner->checker().clearance(), car(VehicleKind::kReedsShepp),
+                           {70, 24, 0}, {15, 24, kPi}, 0.05 + 1e-9),
+            "");
   int reversing = 0;
   for (const DensePose& d : dense) reversing += d.gear < 0;
   EXPECT_GT(reversing * 0.05, 20.0);  // it backs out of the corridor: over 20 px in reverse

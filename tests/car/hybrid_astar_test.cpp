@@ -12,8 +12,8 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/planner/path_check.hpp"
 #include "support/car_maps.hpp"
-#include "support/car_path_check.hpp"
 
 namespace cganrrt::planner {
 namespace {
@@ -50,8 +50,8 @@ core::OccupancyGrid blocks_map() {
 
 std::string check(const HybridAStar& search, const PlanResult& r, const Vehicle& v,
                   const Pose2& start, const Pose2& goal) {
-  return testing::check_car_path(dense_path(search.steering(), r, kSpacing),
-                                 search.checker().clearance(), v, start, goal, kSpacing + 1e-9);
+  return check_car_path(dense_path(search.steering(), r, kSpacing), search.checker().clearance(), v,
+                        start, goal, kSpacing + 1e-9);
 }
 
 // A free pose drawn uniformly.
@@ -168,8 +168,8 @@ TEST(HybridAStarDeadEnd, ReedsSheppReversesOutAndDubinsExhausts) {
   const PlanResult r = search.solve(deep_in_dead_end(), room_goal(), iterations(200000));
   ASSERT_EQ(r.status, PlanStatus::kSolved);
   const auto dense = dense_path(search.steering(), r, kSpacing);
-  EXPECT_EQ(testing::check_car_path(dense, search.checker().clearance(), rs, deep_in_dead_end(),
-                                    room_goal(), kSpacing + 1e-9),
+  EXPECT_EQ(check_car_path(dense, search.checker().clearance(), rs, deep_in_dead_end(), room_goal(),
+                           kSpacing + 1e-9),
             "");
   int reversing = 0;
   for (const DensePose& d : dense) reversing += d.gear < 0;

@@ -6,11 +6,12 @@
 #include <cmath>
 #include <string>
 
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/planner/path_check.hpp"
 #include "support/ascii_map.hpp"
 #include "support/brute_force.hpp"
-#include "support/car_path_check.hpp"
 #include "support/guided_run_check.hpp"
 
 namespace cganrrt::guided {
@@ -237,7 +238,7 @@ core::OccupancyGrid two_rooms() {
 std::string check_car_report(const PlanReport& report, const core::OccupancyGrid& map) {
   const planner::Vehicle& v = report.request.vehicle;
   const planner::ClearanceField clearance(map);
-  return testing::check_car_path(report.dense_path(0.05), clearance, v,
+  return planner::check_car_path(report.dense_path(0.05), clearance, v,
                                  planner::start_pose(report.problem),
                                  planner::goal_pose(report.problem), 0.05 + 1e-9);
 }
@@ -292,6 +293,22 @@ TEST(PlanRequest, HybridAStarNeedsACarAndSamplesNothing) {
   r.goal.pop_back();
   EXPECT_NE(input_error([&] { plan(r, map); }).find("the Hybrid-A* search plans for a car"),
             std::string::npos);
+}
+
+TEST(PlanRequest, ACarTurnsOnTheSpotButTheSamePoseIsNothingToPlan) {
+  const core::OccupancyGrid map = two_rooms();
+  for (const PlannerKind kind :
+       {PlannerKind::kHybridAStar, PlannerKind::kHybridAStarRrtStar, PlannerKind::kRrtStar}) {
+    PlanRequest r = car_request(kind);
+    r.goal = {r.start[0], r.start[1], 180};
+    const PlanReport report = plan(r, map);
+    ASSERT_TRUE(report.solved()) << core::enum_name(kind);
+    EXPECT_EQ(check_car_report(report, map), "") << core::enum_name(kind);
+    EXPECT_GT(report.result.length, 8.0);  // a turn round needs room, not nothing
+    r.goal[2] = r.start[2] + 360;
+    EXPECT_NE(input_error([&] { plan(r, map); }).find("start and goal are the same pose"),
+              std::string::npos);
+  }
 }
 
 TEST(PlanRequest, AGapNarrowerThanTheFootprintIsUnreachableWithItsOwnWarning) {

@@ -37,6 +37,7 @@ def test_a_search_row_against_hand_figures():
     assert x["ratio_at_0.03"] == (1.04 + 1.015) / 2
     assert x["time_to_1.05"] == (0.008 + 0.012) / 2
     assert x["time_to_1.02"] == math.inf  # one run never gets within 2%
+    assert x["solved_solvable"] == 1.0 and x["first_within_10"] == 1.0
 
 
 def test_an_anytime_row_improves_over_time():
@@ -52,7 +53,13 @@ def test_unsolved_single_and_unreferenced_runs():
     unsolved = car_anytime.row([record("rrt", [])])
     assert unsolved["solved"] == 0.0 and unsolved["first_s"] == math.inf
     assert unsolved["time_to_1.05"] == math.inf
+    assert unsolved["solved_solvable"] == 0.0 and unsolved["first_within_10"] == 0.0
+    late = car_anytime.row([record("rrt", [[0.1, 120.0, 0]]), record("rrt", [[0.1, 105.0, 0]]),
+                            record("rrt", [], reference=None)])
+    assert late["solved"] == 2 / 3 and late["solved_solvable"] == 1.0
+    assert late["first_within_10"] == 0.5
     unreferenced = car_anytime.row([record("rrt", [[0.1, 120.0, 0]], reference=None)])
+    assert unreferenced["solved_solvable"] == math.inf
     assert unreferenced["solved"] == 1.0
     assert unreferenced["first_ratio"] == math.inf
     assert unreferenced["time_to_1.05"] == math.inf
@@ -63,7 +70,7 @@ def test_the_table_has_a_row_per_group_and_dashes_for_infinities():
     lines = text.strip().split("\n")
     assert len(lines) == 2 + 3
     assert lines[0].count("|") == lines[2].count("|")
-    assert "| reeds-shepp | 12 | rrt | 1 | 0% | - |" in text
+    assert "| reeds-shepp | 12 | rrt | 1 | 0% | 0% | - |" in text
     assert car_anytime.table([]).count("\n") == 2
     only = car_anytime.table(SEARCH + ANYTIME, planners=["search"])
     assert "anytime" not in only and "| search |" in only

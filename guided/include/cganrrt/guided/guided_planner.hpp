@@ -134,10 +134,9 @@ struct GuidedConfig {
   planner::Vehicle vehicle;
   RegionHeadings headings = RegionHeadings::kFlow;
   // A car's search stage and the search's own options. The search runs within the run's time
-  // budget, its expansions bounded by max_expansions; a refining tree gets the time left.
+  // budget and its own expansion budget; a refining tree gets the time left.
   SearchStage search = SearchStage::kNone;
   planner::SearchConfig search_config;
-  std::size_t max_expansions = 2'000'000;
 };
 
 // The shaping chosen on validation maps (docs/gan.md) for a kind of guidance: the generator's

@@ -92,10 +92,9 @@ struct PlanRequest {
   planner::Vehicle vehicle;  // the point robot, or a car
   PlannerKind planner = PlannerKind::kRrtStar;
   planner::PlannerConfig tree;  // step size, goal radius, rewiring
-  // The hybrid-astar planners' search: heading bins, penalties; its expansions are bounded by
-  // max_expansions (iterations bound the tree that refines its path).
+  // The hybrid-astar planners' search: heading bins, penalties, weight, its expansion budget
+  // (iterations bound the tree that refines its path).
   planner::SearchConfig search;
-  std::int64_t max_expansions = 2'000'000;
   GuidanceOptions guidance;
   double goal_bias = 0.0;  // share of samples that are the goal itself, until the first solution
   UniformKind uniform = UniformKind::kFree;
@@ -118,7 +117,6 @@ struct PlanRequest {
     a.visit("planner", planner);
     a.visit("config", tree);
     a.visit("search", search);
-    a.visit("max_expansions", max_expansions, core::at_least(1));
     guidance.serialize(a);
     a.visit("goal_bias", goal_bias, core::between(0, 0.99));
     a.visit("uniform", uniform);

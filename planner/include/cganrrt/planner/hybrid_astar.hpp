@@ -60,6 +60,7 @@ struct SearchConfig {
   // chosen on validation problems (experiments/search_weight_sweep.sh): a first path in a few
   // milliseconds, 1-2% longer than A*'s, which takes tens of milliseconds.
   double heuristic_weight = 1.3;
+  std::int64_t max_expansions = 2'000'000;  // the search's budget, beside its stop rule's
 
   template <class A>
   void serialize(A& a) {
@@ -70,6 +71,7 @@ struct SearchConfig {
     a.visit("analytic_ratio", analytic_ratio, core::between(1, 1000));
     a.visit("goal", goal);
     a.visit("heuristic_weight", heuristic_weight, core::between(0, 100));
+    a.visit("max_expansions", max_expansions, core::at_least(1));
   }
 };
 
@@ -90,13 +92,13 @@ class HybridAStar {
   HybridAStar& operator=(const HybridAStar&) = delete;
 
   // Searches until a path is found (or, for SearchGoal::kOptimal, proven cheapest), or `stop`
-  // says so; its iterations count expansions. Statuses: kSolved; kInvalidStart / kInvalidGoal for
-  // a footprint in collision; kUnreachable when no footprint-sized way joins start and goal at all
-  // (h2d is infinite, found before any expansion); kExhausted when every state the primitives
-  // reach was expanded; kTimeout for the budget. The result is a car result as CarPlanner's:
-  // waypoints, their headings and the curve from each to the next (one primitive each, then the
-  // analytic curve); length is the arc length, whatever the penalties. Its `search` holds the
-  // search's statistics.
+  // or max_expansions says so; the stop rule's iterations count expansions. Statuses: kSolved;
+  // kInvalidStart / kInvalidGoal for a footprint in collision; kUnreachable when no footprint-sized
+  // way joins start and goal at all (h2d is infinite, found before any expansion); kExhausted when
+  // every state the primitives reach was expanded; kTimeout for the budget. The result is a car
+  // result as CarPlanner's: waypoints, their headings and the curve from each to the next (one
+  // primitive each, then the analytic curve); length is the arc length, whatever the penalties. Its
+  // `search` holds the search's statistics.
   PlanResult solve(const Pose2& start, const Pose2& goal, const Termination& stop);
 
   // The statistics of the last solve (its result's `search`).

@@ -1,41 +1,31 @@
-#pragma once
+#include "cganrrt/planner/path_check.hpp"
 
-// An independent check of a car path, from its dense poses alone: what a user would verify before
-// driving it. Each step is short, turns no faster than the turning radius allows, moves along the
-// heading (forward, or backward in reverse gear; never reverse for a forward-only car), keeps the
-// footprint clear of every obstacle square, and the path starts and ends at the requested poses.
 #include <cmath>
 #include <sstream>
-#include <string>
-#include <vector>
 
-#include "cganrrt/planner/car_planner.hpp"
+namespace cganrrt::planner {
 
-namespace cganrrt::testing {
-
-// "" when the path passes, otherwise what failed first.
-inline std::string check_car_path(const std::vector<planner::DensePose>& path,
-                                  const planner::ClearanceField& clearance,
-                                  const planner::Vehicle& vehicle, const planner::Pose2& start,
-                                  const planner::Pose2& goal, double max_step) {
+std::string check_car_path(const std::vector<DensePose>& path, const ClearanceField& clearance,
+                           const Vehicle& vehicle, const Pose2& start, const Pose2& goal,
+                           double max_step) {
   std::ostringstream why;
   if (path.size() < 2) return "fewer than two poses";
-  const auto gap = [](const planner::Pose2& a, const planner::Pose2& b) {
-    return std::hypot(a.x - b.x, a.y - b.y) + std::fabs(planner::wrap_angle(a.yaw - b.yaw));
+  const auto gap = [](const Pose2& a, const Pose2& b) {
+    return std::hypot(a.x - b.x, a.y - b.y) + std::fabs(wrap_angle(a.yaw - b.yaw));
   };
   if (gap(path.front().pose, start) > 1e-6) return "does not start at the start pose";
   if (gap(path.back().pose, goal) > 1e-6) return "does not end at the goal pose";
   for (std::size_t i = 0; i < path.size(); ++i) {
-    const planner::Pose2& p = path[i].pose;
+    const Pose2& p = path[i].pose;
     if (!(clearance.at(p.point()) > vehicle.robot_radius)) {
       why << "pose " << i << " (" << p.x << "," << p.y << ") has clearance "
           << clearance.at(p.point()) << " <= the robot radius " << vehicle.robot_radius;
       return why.str();
     }
     if (i == 0) continue;
-    const planner::Pose2& q = path[i - 1].pose;
+    const Pose2& q = path[i - 1].pose;
     const double chord = std::hypot(p.x - q.x, p.y - q.y);
-    const double turn = std::fabs(planner::wrap_angle(p.yaw - q.yaw));
+    const double turn = std::fabs(wrap_angle(p.yaw - q.yaw));
     if (chord > max_step + 1e-9) {
       why << "step " << i << " is " << chord << " px long";
       return why.str();
@@ -47,7 +37,7 @@ inline std::string check_car_path(const std::vector<planner::DensePose>& path,
       return why.str();
     }
     // A circular arc's chord points along the mean heading: forward or backward.
-    const double mean = q.yaw + planner::wrap_angle(p.yaw - q.yaw) / 2;
+    const double mean = q.yaw + wrap_angle(p.yaw - q.yaw) / 2;
     const double along = ((p.x - q.x) * std::cos(mean) + (p.y - q.y) * std::sin(mean)) / chord;
     if (std::fabs(std::fabs(along) - 1) > 1e-6) {
       why << "step " << i << " moves sideways (cosine to the heading " << along << ")";
@@ -58,7 +48,7 @@ inline std::string check_car_path(const std::vector<planner::DensePose>& path,
       why << "step " << i << " says gear " << path[i].gear << " but moves " << gear;
       return why.str();
     }
-    if (gear < 0 && vehicle.kind == planner::VehicleKind::kDubins) {
+    if (gear < 0 && vehicle.kind == VehicleKind::kDubins) {
       why << "step " << i << " reverses, but the car drives forward only";
       return why.str();
     }
@@ -66,4 +56,4 @@ inline std::string check_car_path(const std::vector<planner::DensePose>& path,
   return "";
 }
 
-}  // namespace cganrrt::testing
+}  // namespace cganrrt::planner
