@@ -1,9 +1,15 @@
 #include "cganrrt/planner/path_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace cganrrt::planner {
+namespace {
+
+constexpr double kHeadingTolerance = 1e-7;  // radians
+
+}  // namespace
 
 std::string check_car_path(const std::vector<DensePose>& path, const ClearanceField& clearance,
                            const Vehicle& vehicle, const Pose2& start, const Pose2& goal,
@@ -31,9 +37,14 @@ std::string check_car_path(const std::vector<DensePose>& path, const ClearanceFi
       return why.str();
     }
     if (chord < 1e-9) continue;
-    // The arc of a turn of `turn` radians with this chord has radius chord / (2 sin(turn / 2)).
-    if (turn > 1e-9 && chord / (2 * std::sin(turn / 2)) < vehicle.turning_radius * (1 - 1e-6)) {
-      why << "step " << i << " turns on a radius of " << chord / (2 * std::sin(turn / 2));
+    // An arc of the turning radius R with this chord turns by 2 asin(chord / 2R); a step may turn
+    // no more, give or take kHeadingTolerance: the rounding of a heading, which over a short
+    // step would otherwise read as a radius below R.
+    const double most = 2 * std::asin(std::min(1.0, chord / (2 * vehicle.turning_radius)));
+    if (turn > most + kHeadingTolerance) {
+      why.precision(9);
+      why << "step " << i << " turns on a radius of " << chord / (2 * std::sin(turn / 2)) << " (by "
+          << turn << " rad over " << chord << " px, at most " << most << ")";
       return why.str();
     }
     // A circular arc's chord points along the mean heading: forward or backward.
