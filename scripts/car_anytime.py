@@ -16,25 +16,10 @@ import math
 import sys
 from collections import defaultdict
 
+from cars_doc import fmt, load, median, reference
+
 TIMES = (0.01, 0.03, 0.1, 0.3, 1.0)
 RATIOS = (1.05, 1.02, 1.01)
-
-
-def median(values):
-    """The median; inf for no values, and inf where the middle reaches an infinite value."""
-    values = sorted(values)
-    if not values:
-        return math.inf
-    mid = len(values) // 2
-    if len(values) % 2:
-        return values[mid]
-    lo, hi = values[mid - 1], values[mid]
-    return (lo + hi) / 2 if math.isfinite(lo) and math.isfinite(hi) else math.inf
-
-
-def reference(record):
-    ref = record.get("reference_cost")
-    return math.inf if ref is None else ref
 
 
 def length_at(record, t):
@@ -91,10 +76,6 @@ def row(runs):
     for ratio in RATIOS:
         out[f"time_to_{ratio:g}"] = median([time_to(r, ratio) for r in runs])
     return out
-
-
-def fmt(v, spec):
-    return format(v, spec) if math.isfinite(v) else "-"
 
 
 def table(records, planners=None):
@@ -169,14 +150,6 @@ def fill(doc, text):
     if start < 0 or end < start:
         raise ValueError(f"the page has no {BEGIN} ... {END} markers")
     return doc[:start + len(BEGIN)] + "\n" + text + doc[end:]
-
-
-def load(paths):
-    records = []
-    for p in paths:
-        with open(p) as f:
-            records.extend(json.load(f)["records"])
-    return records
 
 
 def option(argv, name):

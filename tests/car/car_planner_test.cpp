@@ -22,16 +22,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+using testing::car;
 using testing::dead_end_map;
-
-// 80 x 60 with two walls to weave around.
-core::OccupancyGrid two_walls_map() {
-  core::OccupancyGrid map(80, 60);
-  map.fill_rect(25, 0, 29, 38, true);
-  map.fill_rect(52, 22, 56, 60, true);
-  map.update_clearance();
-  return map;
-}
+using testing::two_walls_map;
 
 struct Case {
   VehicleKind kind;
@@ -44,14 +37,6 @@ std::string name_of(const Case& c) {
                   std::string(core::enum_name(c.connection)) + (c.informed ? "_informed" : "");
   for (char& ch : n) ch = ch == '-' ? '_' : ch;
   return n;
-}
-
-Vehicle car(VehicleKind kind, double radius = 10, double robot = 2) {
-  Vehicle v;
-  v.kind = kind;
-  v.turning_radius = radius;
-  v.robot_radius = robot;
-  return v;
 }
 
 std::shared_ptr<Sampler> sampler_for(const core::OccupancyGrid& map, bool informed) {

@@ -21,22 +21,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kSpacing = 0.05;
 
-Vehicle car(VehicleKind kind, double radius = 10, double robot = 2) {
-  Vehicle v;
-  v.kind = kind;
-  v.turning_radius = radius;
-  v.robot_radius = robot;
-  return v;
-}
-
-// 80 x 60 with two walls to weave around.
-core::OccupancyGrid two_walls_map() {
-  core::OccupancyGrid map(80, 60);
-  map.fill_rect(25, 0, 29, 38, true);
-  map.fill_rect(52, 22, 56, 60, true);
-  map.update_clearance();
-  return map;
-}
+using testing::car;
+using testing::two_walls_map;
 
 // 64 x 64 with a few blocks.
 core::OccupancyGrid blocks_map() {

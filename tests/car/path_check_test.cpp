@@ -8,19 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "support/car_maps.hpp"
+
 namespace cganrrt::planner {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kStep = 0.05;
 
-Vehicle car(VehicleKind kind) {
-  Vehicle v;
-  v.kind = kind;
-  v.turning_radius = 10;
-  v.robot_radius = 2;
-  return v;
-}
+using testing::car;  // turning radius 10 px, footprint radius 2 px
 
 // A left arc of `radius` from (20, 30) heading +x, through `angle` radians, every kStep of arc,
 // driven in `gear`.

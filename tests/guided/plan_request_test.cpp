@@ -185,36 +185,6 @@ TEST(PlanRequest, ExactPlannerOverItsBudgetIsATimeoutWithAWarning) {
 namespace cganrrt::guided {
 namespace {
 
-TEST(PlanRequest, ACarGuidedByItsHeadingAwareCorridorSamplesInsideIt) {
-  core::OccupancyGrid map(80, 60);
-  map.fill_rect(30, 0, 34, 40, true);
-  map.update_clearance();
-  PlanRequest r;
-  r.map = "two rooms";
-  r.planner = PlannerKind::kCorridorSe2RrtStar;
-  r.vehicle.kind = planner::VehicleKind::kReedsShepp;
-  r.vehicle.turning_radius = 8;
-  r.vehicle.robot_radius = 1.5;
-  r.start = {10.5, 50.5, 0};
-  r.goal = {60.5, 10.5, 90};
-  r.iterations = 3000;
-  const PlanReport report = plan(r, map);
-  ASSERT_TRUE(report.region.has_value());
-  // The guidance really happened: a region with headings, sampled from the first iteration,
-  // holding most of the planned path; with an empty region in its place the check fails.
-  EXPECT_EQ(report.region->heading_bins, 72);
-  EXPECT_GT(report.region_px(), 50u);
-  EXPECT_TRUE(testing::guided_along_its_path(report, map, 0.7));
-  testing::EmptySource empty;
-  EXPECT_FALSE(testing::guided_along_its_path(plan(r, map, &empty), map, 0.7));
-  // The point robot has no heading-aware corridor.
-  r.vehicle.kind = planner::VehicleKind::kHolonomic;
-  r.start.pop_back();
-  r.goal.pop_back();
-  EXPECT_NE(input_error([&] { plan(r, map); }).find("the heading-aware corridor needs a car"),
-            std::string::npos);
-}
-
 PlanRequest car_request(PlannerKind kind) {
   PlanRequest r;
   r.map = "two rooms";
@@ -241,6 +211,26 @@ std::string check_car_report(const PlanReport& report, const core::OccupancyGrid
   return planner::check_car_path(report.dense_path(0.05), clearance, v,
                                  planner::start_pose(report.problem),
                                  planner::goal_pose(report.problem), 0.05 + 1e-9);
+}
+
+TEST(PlanRequest, ACarGuidedByItsHeadingAwareCorridorSamplesInsideIt) {
+  const core::OccupancyGrid map = two_rooms();
+  PlanRequest r = car_request(PlannerKind::kCorridorSe2RrtStar);
+  const PlanReport report = plan(r, map);
+  ASSERT_TRUE(report.region.has_value());
+  // The guidance really happened: a region with headings, sampled from the first iteration,
+  // holding most of the planned path; with an empty region in its place the check fails.
+  EXPECT_EQ(report.region->heading_bins, 72);
+  EXPECT_GT(report.region_px(), 50u);
+  EXPECT_TRUE(testing::guided_along_its_path(report, map, 0.7));
+  testing::EmptySource empty;
+  EXPECT_FALSE(testing::guided_along_its_path(plan(r, map, &empty), map, 0.7));
+  // The point robot has no heading-aware corridor.
+  r.vehicle.kind = planner::VehicleKind::kHolonomic;
+  r.start.pop_back();
+  r.goal.pop_back();
+  EXPECT_NE(input_error([&] { plan(r, map); }).find("the heading-aware corridor needs a car"),
+            std::string::npos);
 }
 
 TEST(PlanRequest, AHybridAStarPlanIsOneValidPathWithItsSearchReported) {
