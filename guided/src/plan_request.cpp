@@ -314,7 +314,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
         std::string(vehicle.kind == planner::VehicleKind::kDubins
                         ? " for a car that cannot reverse (try vehicle reeds-shepp)"
                         : "") +
-        ", or more heading bins (search.heading_bins) may solve it");
+        ", or more heading bins may solve it");
   } else if (vehicle.is_car() && !report.solved()) {
     std::ostringstream out;
     out << "the car found no path within the budget, though a point robot can reach the goal"

@@ -253,6 +253,12 @@ cganrrt_cli_test(car_dead_end_reeds_shepp 0 "solved"
   plan --map ${DATA}/dead_end.map --start 70,24,0 --goal 15,24,180 --vehicle reeds-shepp --turning-radius 10 --robot-radius 2 --iterations 8000)
 cganrrt_cli_test(car_dead_end_dubins 3 "no path within the budget, though a point robot can reach the goal .*cannot reverse"
   plan --map ${DATA}/dead_end.map --start 70,24,0 --goal 15,24,180 --vehicle dubins --turning-radius 10 --robot-radius 2 --iterations 3000)
+# The search on the same dead end: Reeds-Shepp solves it at once; the Dubins car's search expands
+# every pose it can reach and says so, with exit code 3.
+cganrrt_cli_test(car_search_dead_end_reeds_shepp 0 "search: [0-9]+ expansions, [0-9]+ analytic tries"
+  plan --map ${DATA}/dead_end.map --start 70,24,0 --goal 15,24,180 --vehicle reeds-shepp --turning-radius 10 --robot-radius 2 --planner hybrid-astar)
+cganrrt_cli_test(car_search_dead_end_dubins 3 "expanded every pose its motions reach .*cannot reverse"
+  plan --map ${DATA}/dead_end.map --start 70,24,0 --goal 15,24,180 --vehicle dubins --turning-radius 10 --robot-radius 2 --planner hybrid-astar)
 
 # Limits: a job that would not fit in memory is refused up front; an exact optimum over its time
 # budget is reported as unknown (null) while planning goes on, unless --stop-within needs it.

@@ -14,11 +14,12 @@
 //   may occupy (a pixel is open unless the clearance field proves that no point of its square
 //   clears the robot radius; a cell where one of its pixels is), 16-connected (king and knight
 //   moves), divided by the most such a grid path exceeds a straight line (1.0275) and less the
-//   offsets of the two ends from their cells' centres. Where it is
-//   infinite, no footprint-sized way joins the pose to the goal: a proof, found before searching.
+//   offsets of the two ends from their cells' centres. Where it is infinite, no footprint-sized
+//   way joins the pose to the goal: a proof, found before searching.
 // - The steering distance is CarSteering's exact curve length.
 // Costs are arc lengths, reverse arcs times reverse_penalty, plus gear_change_penalty at every
-// change of gear; penalties >= 1 and >= 0 keep the heuristic admissible.
+// change of gear; penalties >= 1 and >= 0 keep the heuristic admissible. The search weighs it by
+// SearchConfig::heuristic_weight (1.3 unless set; 1 for A*'s shortest path of its model).
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -52,7 +53,7 @@ struct SearchConfig {
   double reverse_penalty = 1.0;      // cost per px of reverse arc, >= 1
   double gear_change_penalty = 0.0;  // px of cost at every change of gear
   // An analytic expansion is tried after max(ratio, h / ratio) expansions (h: the best heuristic
-  // so far, px), so about every expansion near the goal.
+  // so far, px): every fourth near the goal, rarer far from it (Smac's rule).
   double analytic_ratio = 3.5;
   SearchGoal goal = SearchGoal::kFirst;
   // f = g + weight h: 1 is A*; above 1 weighted A* (fewer expansions, paths up to weight times
