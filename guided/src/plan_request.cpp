@@ -246,6 +246,16 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
                            " cannot be reached from the start " + numbers_text(request.start) +
                            " (no collision-free path exists)");
   }
+  if (vehicle.is_car() &&
+      !planner::footprint_may_join(planner::footprint_cells(*clearance, vehicle.robot_radius, 2),
+                                   problem.start, problem.goal)) {
+    std::ostringstream out;
+    out << map_name << ": no way as wide as the car's footprint (a disc of radius "
+        << vehicle.robot_radius << " px) joins the start " << numbers_text(request.start)
+        << " and the goal " << numbers_text(request.goal)
+        << ": a gap between them is narrower than it; lower vehicle.robot_radius or move them";
+    throw core::InputError(out.str());
+  }
   if (optimum.over_budget) {
     std::ostringstream budget_text;
     budget_text << "the exact optimum was not found within optimum_time_limit "
@@ -301,13 +311,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   if (report.region_empty) {
     report.warnings.push_back(report.guidance + ": the region is empty; sampled uniformly");
   }
-  if (vehicle.is_car() && report.result.status == planner::PlanStatus::kUnreachable) {
-    std::ostringstream out;
-    out << "no way as wide as the car's footprint (a disc of radius " << vehicle.robot_radius
-        << " px) joins start and goal: a gap between them is narrower than it; lower "
-           "vehicle.robot_radius or move start or goal";
-    report.warnings.push_back(out.str());
-  } else if (vehicle.is_car() && report.result.status == planner::PlanStatus::kExhausted) {
+  if (vehicle.is_car() && report.result.status == planner::PlanStatus::kExhausted) {
     report.warnings.push_back(
         "the search expanded every pose its motions reach without reaching the goal: the turning "
         "radius may make the problem unsolvable" +

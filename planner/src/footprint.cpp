@@ -1,7 +1,9 @@
 #include "cganrrt/planner/footprint.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <utility>
 
@@ -178,6 +180,86 @@ bool FootprintChecker::curve_free(const CarSteering& steering, const Pose2& from
     if (s >= length) return true;
     s = std::min(length, s + m);
   }
+}
+
+namespace {
+
+constexpr double kHalfDiagonal = 0.70710678118654752;
+
+// Whether some point of pixel (x, y)'s square may have a clearance above r: never false where one
+// has. The clearance c is 1-Lipschitz, so c(p) <= min over the corners k of c(k) + |p - k| =: u(p)
+// everywhere in the square. u is 1-Lipschitz too, so its maximum is at most its largest value on
+// the 3 x 3 points half a pixel apart plus the farthest a point lies from them, 0.354 px.
+bool may_hold_footprint(const ClearanceField& field, int x, int y, double r) {
+  const std::array<double, 4> c{field.at_vertex(x, y), field.at_vertex(x + 1, y),
+                                field.at_vertex(x, y + 1), field.at_vertex(x + 1, y + 1)};
+  const double corner = std::max({c[0], c[1], c[2], c[3]});
+  if (corner > r) return true;
+  if (corner + kHalfDiagonal <= r) return false;
+  double best = corner;
+  for (const auto& [px, py] :
+       {std::pair{0.5, 0.0}, {1.0, 0.5}, {0.5, 1.0}, {0.0, 0.5}, {0.5, 0.5}}) {
+    double u = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) {
+      u = std::min(u, c[k] + std::hypot(px - (k & 1), py - (k >> 1)));
+    }
+    best = std::max(best, u);
+  }
+  return best + kHalfDiagonal / 2 > r;
+}
+
+}  // namespace
+
+FootprintCells footprint_cells(const ClearanceField& field, double robot_radius, int side) {
+  CGANRRT_CHECK(side >= 1, "footprint_cells: side must be at least 1, got " << side);
+  FootprintCells cells;
+  cells.side = side;
+  cells.width = (field.width() + side - 1) / side;
+  cells.height = (field.height() + side - 1) / side;
+  cells.open.assign(static_cast<std::size_t>(cells.width) * cells.height, 0);
+  for (int y = 0; y < field.height(); ++y) {
+    for (int x = 0; x < field.width(); ++x) {
+      std::uint8_t& cell = cells.open[static_cast<std::size_t>(y / side) * cells.width + x / side];
+      if (cell == 0 && may_hold_footprint(field, x, y, robot_radius)) cell = 1;
+    }
+  }
+  return cells;
+}
+
+bool footprint_may_join(const FootprintCells& cells, core::Point2 a, core::Point2 b) {
+  const auto cell_of = [&](core::Point2 p) {
+    const int x = std::clamp(static_cast<int>(std::floor(p.x)) / cells.side, 0, cells.width - 1);
+    const int y = std::clamp(static_cast<int>(std::floor(p.y)) / cells.side, 0, cells.height - 1);
+    return std::pair{x, y};
+  };
+  const auto is_open = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < cells.width && y < cells.height &&
+           cells.open[static_cast<std::size_t>(y) * cells.width + x] != 0;
+  };
+  const auto [ax, ay] = cell_of(a);
+  const auto [bx, by] = cell_of(b);
+  if (!is_open(ax, ay) || !is_open(bx, by)) return false;
+  std::vector<std::uint8_t> seen(cells.open.size(), 0);
+  std::deque<std::pair<int, int>> queue{{ax, ay}};
+  seen[static_cast<std::size_t>(ay) * cells.width + ax] = 1;
+  while (!queue.empty()) {
+    const auto [x, y] = queue.front();
+    queue.pop_front();
+    if (x == bx && y == by) return true;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx;
+        const int ny = y + dy;
+        if ((dx == 0 && dy == 0) || !is_open(nx, ny)) continue;
+        if (dx != 0 && dy != 0 && !is_open(nx, y) && !is_open(x, ny)) continue;
+        std::uint8_t& s = seen[static_cast<std::size_t>(ny) * cells.width + nx];
+        if (s != 0) continue;
+        s = 1;
+        queue.push_back({nx, ny});
+      }
+    }
+  }
+  return false;
 }
 
 }  // namespace cganrrt::planner

@@ -93,28 +93,6 @@ Curve one_segment(CurveSegment s) {
   return c;
 }
 
-// Whether some point of pixel (x, y)'s square may have a clearance above r: never false where one
-// has. The clearance c is 1-Lipschitz, so c(p) <= min over the corners k of c(k) + |p - k| =: u(p)
-// everywhere in the square. u is 1-Lipschitz too, so its maximum is at most its largest value on
-// the 3 x 3 points half a pixel apart plus the farthest a point lies from them, 0.354 px.
-bool may_hold_footprint(const ClearanceField& field, int x, int y, double r) {
-  const std::array<double, 4> c{field.at_vertex(x, y), field.at_vertex(x + 1, y),
-                                field.at_vertex(x, y + 1), field.at_vertex(x + 1, y + 1)};
-  const double corner = std::max({c[0], c[1], c[2], c[3]});
-  if (corner > r) return true;
-  if (corner + kHalfDiagonal <= r) return false;
-  double best = corner;
-  for (const auto& [px, py] :
-       {std::pair{0.5, 0.0}, {1.0, 0.5}, {0.5, 1.0}, {0.0, 0.5}, {0.5, 0.5}}) {
-    double u = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 4; ++k) {
-      u = std::min(u, c[k] + std::hypot(px - (k & 1), py - (k >> 1)));
-    }
-    best = std::max(best, u);
-  }
-  return best + kHalfDiagonal / 2 > r;
-}
-
 // Node ids by cell: open addressing with linear probing (the search's hottest lookup).
 class CellTable {
  public:
@@ -222,21 +200,11 @@ std::uint64_t HybridAStar::cell_of(const Pose2& p) const {
 }
 
 void HybridAStar::build_field(const Pose2& goal) {
-  const ClearanceField& field = checker_.clearance();
-  const double r = vehicle_.robot_radius;
-  // Cells of kHeuristicCell x kHeuristicCell pixels, open where one of their pixels is.
-  const int w = (map_.width() + kHeuristicCell - 1) / kHeuristicCell;
-  const int h = (map_.height() + kHeuristicCell - 1) / kHeuristicCell;
-  std::vector<std::uint8_t> open(static_cast<std::size_t>(w) * h, 0);
-  for (int y = 0; y < map_.height(); ++y) {
-    for (int x = 0; x < map_.width(); ++x) {
-      std::uint8_t& cell =
-          open[static_cast<std::size_t>(y / kHeuristicCell) * w + x / kHeuristicCell];
-      if (cell == 0 && may_hold_footprint(field, x, y, r)) cell = 1;
-    }
-  }
-  field_width_ = w;
-  field_ = grid_distances_16(open, w, h, static_cast<int>(std::floor(goal.x)) / kHeuristicCell,
+  const FootprintCells cells =
+      footprint_cells(checker_.clearance(), vehicle_.robot_radius, kHeuristicCell);
+  field_width_ = cells.width;
+  field_ = grid_distances_16(cells.open, cells.width, cells.height,
+                             static_cast<int>(std::floor(goal.x)) / kHeuristicCell,
                              static_cast<int>(std::floor(goal.y)) / kHeuristicCell);
 }
 

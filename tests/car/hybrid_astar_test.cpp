@@ -88,6 +88,9 @@ TEST_P(HybridAStarPaths, RandomProblemsGiveValidPathsAndTheSameResultTwice) {
     }
     ++solved;
     EXPECT_EQ(check(s, r, v, start, goal), "") << "problem " << i;
+    // A necessary condition: the footprint cells join what the search joined.
+    EXPECT_TRUE(footprint_may_join(footprint_cells(s.checker().clearance(), v.robot_radius, 2),
+                                   start.point(), goal.point()));
     const PlanResult again = s.solve(start, goal, iterations(100000));
     EXPECT_EQ(again.length, r.length);
     EXPECT_EQ(again.iterations, r.iterations);
@@ -176,6 +179,10 @@ TEST(HybridAStarUnreachable, AGapNarrowerThanTheFootprintIsFoundBeforeSearching)
   const PlanResult r = s.solve({10, 20, 0}, {50, 20, 0}, iterations(200000));
   EXPECT_EQ(r.status, PlanStatus::kUnreachable);
   EXPECT_EQ(r.iterations, 0u);
+  const ClearanceField field(map);
+  EXPECT_FALSE(footprint_may_join(footprint_cells(field, 2, 2), {10, 20}, {50, 20}));
+  EXPECT_TRUE(footprint_may_join(footprint_cells(field, 1, 2), {10, 20}, {50, 20}));
+  EXPECT_TRUE(footprint_may_join(footprint_cells(field, 1, 1), {10, 20}, {50, 20}));
   // A smaller footprint passes it.
   HybridAStar thin(map, car(VehicleKind::kReedsShepp, 10, 1), SearchConfig{});
   EXPECT_EQ(thin.solve({10, 20, 0}, {50, 20, 0}, iterations(200000)).status, PlanStatus::kSolved);

@@ -301,18 +301,23 @@ TEST(PlanRequest, ACarTurnsOnTheSpotButTheSamePoseIsNothingToPlan) {
   }
 }
 
-TEST(PlanRequest, AGapNarrowerThanTheFootprintIsUnreachableWithItsOwnWarning) {
+TEST(PlanRequest, AGapNarrowerThanTheFootprintIsRefusedBeforePlanning) {
   core::OccupancyGrid map(80, 60);
   map.fill_rect(30, 0, 34, 60, true);
   map.fill_rect(30, 28, 34, 30, false);  // 2 px: a point passes, a disc of radius 1.5 does not
   map.update_clearance();
-  for (const PlannerKind kind : {PlannerKind::kHybridAStar, PlannerKind::kHybridAStarRrtStar}) {
-    const PlanReport report = plan(car_request(kind), map);
-    EXPECT_EQ(report.result.status, planner::PlanStatus::kUnreachable);
-    EXPECT_EQ(report.result.iterations, 0u);
-    ASSERT_FALSE(report.warnings.empty());
-    EXPECT_NE(report.warnings.back().find("narrower than it"), std::string::npos);
+  for (const PlannerKind kind :
+       {PlannerKind::kHybridAStar, PlannerKind::kHybridAStarRrtStar, PlannerKind::kRrtStar}) {
+    EXPECT_NE(input_error([&] {
+                plan(car_request(kind), map);
+              }).find("no way as wide as the car's footprint (a disc of radius 1.5 px)"),
+              std::string::npos)
+        << core::enum_name(kind);
   }
+  // A 4 px gap lets it through.
+  map.fill_rect(30, 27, 34, 31, false);
+  map.update_clearance();
+  EXPECT_TRUE(plan(car_request(PlannerKind::kHybridAStar), map).solved());
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 // The validity check of a car: a disc footprint against the map, along whole steering curves.
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -80,5 +81,21 @@ class FootprintChecker {
   std::shared_ptr<const ClearanceField> field_;
   double radius_;
 };
+
+// The cells of `side` x `side` pixels where the centre of a disc of `robot_radius` may lie: a
+// cell is open unless the clearance field proves that no point of its pixels clears the radius.
+// Never closed where some point does, so no footprint-sized way crosses a closed cell.
+struct FootprintCells {
+  int side = 1;
+  int width = 0;                   // cells
+  int height = 0;                  // cells
+  std::vector<std::uint8_t> open;  // row-major, 1 = open
+};
+FootprintCells footprint_cells(const ClearanceField& field, double robot_radius, int side = 1);
+
+// False when no way of open cells joins the cells of a and b (8-connected, a diagonal step where
+// a cell beside it is open): a proof that no footprint-sized way joins them. True does not prove
+// that one does.
+bool footprint_may_join(const FootprintCells& cells, core::Point2 a, core::Point2 b);
 
 }  // namespace cganrrt::planner
