@@ -244,8 +244,9 @@ double HybridAStar::curve_cost(const Curve& curve, int gear) const {
 
 PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termination& stop) {
   const auto t0 = std::chrono::steady_clock::now();
-  LoopState loop(stop | iterations(static_cast<std::size_t>(config_.max_expansions)), start.point(),
-                 goal.point());
+  // LoopState keeps a reference: the combined rule must outlive it.
+  const Termination budget = stop | iterations(static_cast<std::size_t>(config_.max_expansions));
+  LoopState loop(budget, start.point(), goal.point());
   PlanResult result;
   result.nodes = 1;
   goal_ = goal;

@@ -59,7 +59,7 @@ struct SearchConfig {
   // f = g + weight h: 1 is A*; above 1 weighted A* (fewer expansions, paths up to weight times
   // the search's best); 0 a uniform-cost search, which with kOptimal is exhaustive. 1.3 was
   // chosen on validation problems (experiments/search_weight_sweep.sh): a first path in a few
-  // milliseconds, 1-2% longer than A*'s, which takes tens of milliseconds.
+  // milliseconds, 0.5-1.6% longer than A*'s, which takes tens of milliseconds.
   double heuristic_weight = 1.3;
   std::int64_t max_expansions = 2'000'000;  // the search's budget, beside its stop rule's
 
