@@ -166,9 +166,7 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
 double fine_search(const CarProblem& p, const planner::Vehicle& vehicle, double seconds) {
   planner::HybridAStar search(p.map, vehicle, planner::reference_search(vehicle));
   const planner::PlanResult r = search.solve(p.start, p.goal, planner::seconds(seconds));
-  double best = r.first_solution ? r.first_solution->length : kInf;
-  for (const planner::Milestone& m : r.improvements) best = std::min(best, m.length);
-  return best;
+  return r.status == planner::PlanStatus::kSolved ? r.length : kInf;
 }
 
 // nav2 Smac's reverse penalty (its default reverse_penalty, 2.0), for the row that shows what
