@@ -1,6 +1,7 @@
 # Install rules and the CMake package. `cmake --install build --prefix P` installs:
 #   P/include/cganrrt/...               every module's public headers
 #   P/lib/libcganrrt_*.so               the libraries (with the package in P/lib/cmake/cganrrt)
+#                                       and the plugins opened on first use (core::plugin_symbol)
 #   P/bin/cganrrt, cganrrt-bench-*      the binaries
 #   P/share/cganrrt/models/default/     the bundled model, found relative to the libraries
 #   P/share/cganrrt/models/car/         the bundled car model, when models/car holds one
@@ -46,6 +47,8 @@ install(TARGETS ${cganrrt_modules} cganrrt_umbrella EXPORT cganrrtTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+get_property(cganrrt_plugins GLOBAL PROPERTY CGANRRT_PLUGINS)
+install(TARGETS ${cganrrt_plugins} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 get_property(cganrrt_header_dirs GLOBAL PROPERTY CGANRRT_HEADER_DIRS)
 foreach(dir IN LISTS cganrrt_header_dirs)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -21,6 +21,8 @@ set_target_properties(cganrrt_python PROPERTIES
 target_link_libraries(cganrrt_python PRIVATE cganrrt::guided cganrrt::evaluation cganrrt::core
                                              cganrrt::planner)
 cganrrt_set_warnings(cganrrt_python)
+get_property(cganrrt_plugins GLOBAL PROPERTY CGANRRT_PLUGINS)
+add_dependencies(cganrrt_python ${cganrrt_plugins})
 
 set(CGANRRT_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages
     CACHE STRING "Where cmake --install puts the Python module, below the prefix")

@@ -8,7 +8,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config clang-format
-  libopencv-dev libeigen3-dev libcli11-dev libspdlog-dev libyaml-cpp-dev
+  libopencv-dev libpng-dev libeigen3-dev libcli11-dev libspdlog-dev libyaml-cpp-dev
   nlohmann-json3-dev libnanoflann-dev libgtest-dev
   libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libtorch-dev libopenblas0-pthread python3-torch libgloo-dev

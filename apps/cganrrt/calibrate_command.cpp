@@ -13,7 +13,6 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/evaluation/calibrate.hpp"
-#include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/sources.hpp"
 #include "cli_checks.hpp"

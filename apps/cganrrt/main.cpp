@@ -5,16 +5,14 @@
 #include <exception>
 
 #include "bench_command.hpp"
+#include "calibrate_command.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/memory.hpp"
 #include "datagen_command.hpp"
 #include "eval_command.hpp"
 #include "makemap_command.hpp"
 #include "plan_command.hpp"
-#ifdef CGANRRT_WITH_TORCH
-#include "calibrate_command.hpp"
 #include "train_command.hpp"
-#endif
 
 int main(int argc, char** argv) {
   cganrrt::core::keep_large_buffers_mapped();
@@ -28,10 +26,8 @@ int main(int argc, char** argv) {
   cganrrt::apps::setup_datagen_command(app);
   cganrrt::apps::setup_eval_command(app);
   cganrrt::apps::setup_bench_command(app);
-#ifdef CGANRRT_WITH_TORCH
   cganrrt::apps::setup_train_command(app);
   cganrrt::apps::setup_calibrate_command(app);
-#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -12,9 +12,9 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/map_io.hpp"
+#include "cganrrt/gan/backend.hpp"
 #include "cganrrt/gan/distributed.hpp"
 #include "cganrrt/gan/metrics.hpp"
-#include "cganrrt/gan/trainer.hpp"
 #include "cganrrt/guided/region.hpp"
 #include "cli_checks.hpp"
 #include "progress.hpp"
@@ -39,7 +39,7 @@ struct TrainCommandOptions {
 // C++ training throughput and inference latency next to the Python reference (same libtorch,
 // same architecture and batch) when Debian's python3-torch is installed.
 int run_benchmark(const gan::GanConfig& config, int steps) {
-  const gan::SpeedReport r = gan::measure_speed(config.model, config.train, steps);
+  const gan::SpeedReport r = gan::torch_backend().measure_speed(config.model, config.train, steps);
   std::printf(
       "model: %d px, ngf %d, ndf %d, %d levels, batch %d, %d threads, %.2f M generator "
       "parameters\n",
@@ -140,7 +140,7 @@ int run_train(const TrainCommandOptions& o) {
     bar->update(static_cast<std::size_t>(step), static_cast<std::size_t>(steps),
                 static_cast<std::size_t>(step - first_step + 1));
   };
-  const gan::TrainReport r = gan::train(config, options);
+  const gan::TrainReport r = gan::torch_backend().train(config, options);
   if (bar) bar->finish();
   for (const auto& e : r.epochs) {
     spdlog::info(

@@ -3,12 +3,10 @@
 #include <cctype>
 #include <cstring>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
+#include "cganrrt/core/plugin.hpp"
+#include "codecs.hpp"
 
 namespace cganrrt::core {
 
@@ -133,9 +131,21 @@ bool png_size(std::string_view b, std::int64_t& width, std::int64_t& height) {
 RgbImage load_rgb_image(const std::string& path) { return decode_rgb_image(read_file(path), path); }
 
 namespace {
+// Any object of this library: plugin_symbol finds the OpenCV plugin beside the file holding it.
+const int kAnchor = 0;
+
+codecs::DecodeFunction opencv_decoder() {
+  static const auto decode = reinterpret_cast<codecs::DecodeFunction>(plugin_symbol(
+      &kAnchor, codecs::kOpencvPlugin, codecs::kOpencvDecodeSymbol,
+      "JPEG and BMP images are read through it (PNG and Netpbm images are not): reinstall cganrrt "
+      "or convert the image to PNG"));
+  return decode;
+}
+
 // The checks every image reader makes before decoding (empty, oversized, unknown format, a
-// header that promises more pixels than the limit), then OpenCV's decoder with `flags`.
-cv::Mat checked_decode(std::string_view bytes, const std::string& path, int flags) {
+// header that promises more pixels than the limit), then the format's decoder.
+codecs::Decoded checked_decode(std::string_view bytes, const std::string& path,
+                               codecs::Layout layout) {
   if (bytes.empty()) throw InputError(path + ": the file is empty, expected an image");
   if (bytes.size() > std::size_t{1} << 30) {
     throw InputError(path + ": " + std::to_string(bytes.size()) +
@@ -155,17 +165,18 @@ cv::Mat checked_decode(std::string_view bytes, const std::string& path, int flag
                      " pixels is larger than the limit of " + std::to_string(kMaxImagePixels) +
                      " pixels");
   }
-  cv::Mat decoded;
-  try {
-    const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
-    decoded = cv::imdecode(raw, flags);
-  } catch (const cv::Exception& e) {
-    throw InputError(path + ": cannot decode the image: " + e.what());
+  codecs::Decoded decoded;
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPngSignature, 8) == 0) {
+    decoded = codecs::decode_png(bytes, layout);
+  } else if (bytes[0] == 'P') {
+    decoded = codecs::decode_netpbm(bytes, layout);
+  } else {
+    opencv_decoder()(bytes.data(), bytes.size(), layout, &decoded);
   }
-  if (decoded.empty()) {
-    throw InputError(path + ": not a readable image (expected PNG, JPEG, BMP or PGM)");
+  if (!decoded.error.empty()) {
+    throw InputError(path + ": not a readable image: " + decoded.error);
   }
-  if (static_cast<std::int64_t>(decoded.cols) * decoded.rows > kMaxImagePixels) {
+  if (static_cast<std::int64_t>(decoded.width) * decoded.height > kMaxImagePixels) {
     throw InputError(path + ": image is larger than the limit of " +
                      std::to_string(kMaxImagePixels) + " pixels");
   }
@@ -174,46 +185,51 @@ cv::Mat checked_decode(std::string_view bytes, const std::string& path, int flag
 }  // namespace
 
 RgbImage decode_rgb_image(std::string_view bytes, const std::string& path) {
-  const cv::Mat decoded = checked_decode(bytes, path, cv::IMREAD_COLOR);
-  RgbImage out(decoded.cols, decoded.rows);
-  cv::Mat rgb(decoded.rows, decoded.cols, CV_8UC3, out.pixels.data());
-  cv::cvtColor(decoded, rgb, cv::COLOR_BGR2RGB);
+  codecs::Decoded decoded = checked_decode(bytes, path, codecs::Layout::kRgb);
+  RgbImage out;
+  out.width = decoded.width;
+  out.height = decoded.height;
+  out.pixels = std::move(decoded.pixels);
   return out;
 }
 
 Grid<std::uint8_t> load_gray8_image(const std::string& path) {
-  const cv::Mat decoded = checked_decode(read_file(path), path, cv::IMREAD_UNCHANGED);
-  if (decoded.depth() != CV_8U) {
-    throw InputError(path + ": a " + std::to_string(8 * decoded.elemSize1()) +
+  const codecs::Decoded decoded = checked_decode(read_file(path), path, codecs::Layout::kStored);
+  if (decoded.bit_depth != 8) {
+    throw InputError(path + ": a " + std::to_string(decoded.bit_depth) +
                      "-bit image; expected 8-bit grayscale");
   }
-  if (decoded.channels() != 1) {
-    throw InputError(path + ": a colour image (" + std::to_string(decoded.channels()) +
+  if (decoded.channels != 1) {
+    throw InputError(path + ": a colour image (" + std::to_string(decoded.channels) +
                      " channels); expected 8-bit grayscale (one channel)");
   }
-  Grid<std::uint8_t> out(decoded.cols, decoded.rows);
-  for (int y = 0; y < decoded.rows; ++y) {
-    std::memcpy(out.data() + out.index(0, y), decoded.ptr<std::uint8_t>(y),
-                static_cast<std::size_t>(decoded.cols));
-  }
+  Grid<std::uint8_t> out(decoded.width, decoded.height);
+  std::memcpy(out.data(), decoded.pixels.data(), decoded.pixels.size());
   return out;
 }
+
+namespace {
+std::vector<std::uint8_t> checked_encode(const std::uint8_t* pixels, int width, int height,
+                                         int channels, int compression) {
+  CGANRRT_CHECK(compression >= 0 && compression <= 9,
+                "PNG compression must be 0-9, got " << compression);
+  std::vector<std::uint8_t> out = codecs::encode_png(pixels, width, height, channels, compression);
+  CGANRRT_CHECK(!out.empty(), "libpng could not encode a " << width << "x" << height << " image");
+  return out;
+}
+void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  write_file_atomic(path,
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+}  // namespace
 
 std::vector<std::uint8_t> encode_png(const RgbImage& image, int compression) {
   CGANRRT_CHECK(image.width > 0 && image.height > 0, "cannot encode an empty image");
-  const cv::Mat rgb(image.height, image.width, CV_8UC3,
-                    const_cast<std::uint8_t*>(image.pixels.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  std::vector<std::uint8_t> out;
-  cv::imencode(".png", bgr, out, {cv::IMWRITE_PNG_COMPRESSION, compression});
-  return out;
+  return checked_encode(image.pixels.data(), image.width, image.height, 3, compression);
 }
 
 void save_png(const std::string& path, const RgbImage& image, int compression) {
-  const auto bytes = encode_png(image, compression);
-  write_file_atomic(path,
-                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_bytes(path, encode_png(image, compression));
 }
 
 void save_gray_png(const std::string& path, int width, int height,
@@ -221,10 +237,7 @@ void save_gray_png(const std::string& path, int width, int height,
   CGANRRT_CHECK(
       gray.size() == static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
       "gray buffer of " << gray.size() << " bytes does not match " << width << "x" << height);
-  const cv::Mat m(height, width, CV_8UC1, const_cast<std::uint8_t*>(gray.data()));
-  std::vector<std::uint8_t> out;
-  cv::imencode(".png", m, out);
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(out.data()), out.size()));
+  write_bytes(path, checked_encode(gray.data(), width, height, 1, 3));
 }
 
 }  // namespace cganrrt::core

@@ -1,14 +1,14 @@
-// The LibTorch half of the guided library: built only with CGANRRT_WITH_TORCH (otherwise
-// cgan_source_unavailable.cpp stands in).
+// The generator's region source. The generator itself is LibTorch's, reached through
+// gan::torch_backend(), so that this library loads LibTorch only when a model is used.
 #include <chrono>
 #include <sstream>
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/render.hpp"
+#include "cganrrt/gan/backend.hpp"
 #include "cganrrt/gan/input_channels.hpp"
 #include "cganrrt/gan/metrics.hpp"
-#include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 #include "support.hpp"
 
@@ -33,22 +33,22 @@ void check_threshold(const std::string& path, const gan::ModelConfig& config, do
 }  // namespace
 
 struct CganSource::Impl {
-  gan::Predictor predictor;
+  std::unique_ptr<gan::Generator> generator;
   CganOptions options;
   planner::Vehicle vehicle;
   // A car model's car in model pixels for the prediction under way (set by view_input).
   std::optional<gan::VehicleCondition> car;
   const gan::VehicleCondition* car_input() const { return car ? &*car : nullptr; }
 
-  bool probability_head() const { return predictor.config().head == gan::HeadKind::kProbability; }
+  bool probability_head() const { return generator->config().head == gan::HeadKind::kProbability; }
 
   // `pass` (the generator on an image of the model's size, or of whole multiples of it, for a
   // car model's car) over a view: a single pass, or with ViewMode::kTiled one pass per tile of
   // the model's size. Image is the pass's output: core::RgbImage or core::Grid<float>.
   template <class Image, class Pass>
-  Image run(const core::RgbImage& input, const gan::VehicleCondition* car, Pass pass) {
-    const int size = predictor.config().image_size;
-    if (options.view != ViewMode::kTiled || input.width == size) return pass(input, car);
+  Image run(const core::RgbImage& input, const gan::VehicleCondition* condition, Pass pass) {
+    const int size = generator->config().image_size;
+    if (options.view != ViewMode::kTiled || input.width == size) return pass(input, condition);
     Image output(input.width, input.height);
     core::RgbImage tile(size, size);
     for (int ty = 0; ty < input.height; ty += size) {
@@ -56,7 +56,7 @@ struct CganSource::Impl {
         for (int y = 0; y < size; ++y) {
           for (int x = 0; x < size; ++x) tile.set(x, y, input.at(tx + x, ty + y));
         }
-        const Image out = pass(tile, car);
+        const Image out = pass(tile, condition);
         for (int y = 0; y < size; ++y) {
           for (int x = 0; x < size; ++x) copy_pixel(output, tx + x, ty + y, out, x, y);
         }
@@ -94,13 +94,13 @@ struct CganSource::Impl {
   // The probability head's: where the mean of the samples' path probabilities reaches the
   // threshold (weight 1), drawn on the input.
   std::pair<core::Grid<float>, core::RgbImage> mean_region(const core::RgbImage& input) {
-    return cut(mean_probability(input), input, predictor.config().threshold);
+    return cut(mean_probability(input), input, generator->config().threshold);
   }
 
   core::Grid<float> mean_probability(const core::RgbImage& input) {
     const int k = options.samples;
     const auto pass = [this](const core::RgbImage& in, const gan::VehicleCondition* c) {
-      return predictor.probability(in, c);
+      return generator->probability(in, c);
     };
     core::Grid<float> mean = sample<core::Grid<float>>(input, 0, pass);
     for (int i = 1; i < k; ++i) {
@@ -129,7 +129,7 @@ struct CganSource::Impl {
   std::pair<core::Grid<float>, core::RgbImage> union_region(const core::RgbImage& input) {
     const int k = options.samples;
     const auto pass = [this](const core::RgbImage& in, const gan::VehicleCondition* c) {
-      return predictor.predict(in, c);
+      return generator->predict(in, c);
     };
     core::RgbImage output = run<core::RgbImage>(input, car_input(), pass);
     core::Grid<float> share(input.width, input.height, 0.0f);
@@ -155,14 +155,14 @@ CganSource::CganSource(const CganOptions& options, const planner::Vehicle& vehic
     : path_(options.model.empty() ? default_model_path(vehicle.is_car()) : options.model) {
   CGANRRT_CHECK(options.samples >= 1, "samples must be at least 1, got " << options.samples);
   impl_ = std::make_unique<Impl>(
-      Impl{gan::Predictor::load(path_, options.device), options, vehicle, std::nullopt});
+      Impl{gan::torch_backend().load(path_, options.device), options, vehicle, std::nullopt});
   set_vehicle(vehicle);
-  impl_->predictor.set_inference_modes(options.dropout, options.batch_stats);
+  impl_->generator->set_inference_modes(options.dropout, options.batch_stats);
   if (options.threshold) {
-    check_threshold(path_, impl_->predictor.config(), *options.threshold);
-    impl_->predictor.set_threshold(*options.threshold);
+    check_threshold(path_, impl_->generator->config(), *options.threshold);
+    impl_->generator->set_threshold(*options.threshold);
   }
-  if (options.view == ViewMode::kTiled && impl_->predictor.config().input_start_goal) {
+  if (options.view == ViewMode::kTiled && impl_->generator->config().input_start_goal) {
     throw core::InputError(path_ +
                            ": this model takes start and goal channels, which a tile without "
                            "the discs cannot give it; use the reduced or native view");
@@ -171,7 +171,7 @@ CganSource::CganSource(const CganOptions& options, const planner::Vehicle& vehic
 CganSource::~CganSource() = default;
 
 void CganSource::set_vehicle(const planner::Vehicle& vehicle) {
-  const gan::VehicleInputs& serves = impl_->predictor.config().vehicle;
+  const gan::VehicleInputs& serves = impl_->generator->config().vehicle;
   if (serves.car() && !vehicle.is_car()) {
     std::ostringstream out;
     out << path_ << ": a car model (turning radius " << serves.turning_radius_min << "-"
@@ -185,17 +185,17 @@ void CganSource::set_vehicle(const planner::Vehicle& vehicle) {
 
 void write_calibrated(const std::string& in, const std::string& out, double threshold,
                       const gan::CalibrationRecord& record) {
-  gan::write_calibrated(in, out, threshold, record);
+  gan::torch_backend().write_calibrated(in, out, threshold, record);
 }
 
-int CganSource::image_size() const { return impl_->predictor.config().image_size; }
-double CganSource::disc_radius() const { return impl_->predictor.config().disc_radius; }
-void CganSource::seed(std::uint64_t seed) { gan::Predictor::seed(seed); }
+int CganSource::image_size() const { return impl_->generator->config().image_size; }
+double CganSource::disc_radius() const { return impl_->generator->config().disc_radius; }
+void CganSource::seed(std::uint64_t seed) { gan::torch_backend().seed(seed); }
 void CganSource::prepare_thread() {
   // One LibTorch thread, so that the planner keeps the other core; the first forward pass on a
   // thread sets up LibTorch's buffers (~100 ms), so it happens here rather than in a timed run.
-  gan::Predictor::set_threads(1);
-  impl_->predictor.warm_up();
+  gan::torch_backend().set_threads(1);
+  impl_->generator->warm_up();
 }
 
 core::RgbImage CganSource::view_input(const core::OccupancyGrid& map,
@@ -208,7 +208,7 @@ core::RgbImage CganSource::view_input(const core::OccupancyGrid& map,
   }
   core::RgbImage input =
       core::render_map(view.identity() ? map : reduce_map(map, view, impl_->options.reduction));
-  const gan::VehicleInputs& serves = impl_->predictor.config().vehicle;
+  const gan::VehicleInputs& serves = impl_->generator->config().vehicle;
   if (!serves.car()) {
     core::draw_problem(input, view.to_view(problem.start), view.to_view(problem.goal),
                        disc_radius());
@@ -247,7 +247,7 @@ Region CganSource::region(const core::OccupancyGrid& map, const planner::Problem
 std::vector<Region> CganSource::regions_at(const core::OccupancyGrid& map,
                                            const planner::Problem& problem,
                                            const std::vector<double>& thresholds) {
-  for (const double t : thresholds) check_threshold(path_, impl_->predictor.config(), t);
+  for (const double t : thresholds) check_threshold(path_, impl_->generator->config(), t);
   const auto t0 = std::chrono::steady_clock::now();
   ModelView view;
   const core::RgbImage input = view_input(map, problem, view);

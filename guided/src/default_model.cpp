@@ -1,10 +1,9 @@
-#include <dlfcn.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/plugin.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 
 namespace cganrrt::guided {
@@ -25,21 +24,13 @@ constexpr int kLevelsUp = 3;
 // it is a shared object, else the executable or Python module it was linked into).
 const int kAnchor = 0;
 
-fs::path binary_directory() {
-  Dl_info info{};
-  if (dladdr(&kAnchor, &info) == 0 || info.dli_fname == nullptr) return {};
-  std::error_code ec;
-  const fs::path file = fs::canonical(info.dli_fname, ec);
-  return ec ? fs::path{} : file.parent_path();
-}
-
 }  // namespace
 
 std::string default_model_path(bool car) {
   const char* variable = car ? "CGANRRT_CAR_MODEL" : "CGANRRT_MODEL";
   if (const char* env = std::getenv(variable); env != nullptr && *env != 0) return env;
   const char* bundled = car ? kBundledCarModel : kBundledModel;
-  const fs::path start = binary_directory();
+  const fs::path start = core::directory_of(&kAnchor);
   fs::path dir = start;
   for (int level = 0; level <= kLevelsUp && !dir.empty(); ++level, dir = dir.parent_path()) {
     const fs::path candidate = dir / bundled;

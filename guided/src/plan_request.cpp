@@ -12,6 +12,7 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/memory.hpp"
+#include "cganrrt/gan/backend.hpp"
 #include "cganrrt/planner/vehicle_json.hpp"
 #include "json_archive.hpp"
 #include "support.hpp"
@@ -277,6 +278,11 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   }
 
   // Guidance: a region source (the generator, the corridor, a file) and the guided planner.
+  if (guidance_kind == GuidanceKind::kCgan && given_source == nullptr) {
+    const auto open_start = Clock::now();
+    gan::torch_backend();  // opened once per process; after that this takes no time
+    report.libtorch_load_s = detail::seconds_since(open_start);
+  }
   const auto load_start = Clock::now();
   std::unique_ptr<RegionSource> owned;
   RegionSource* source = source_for(request, guidance_kind, given_source, owned);
@@ -555,8 +561,9 @@ std::string PlanReport::to_json() const {
     j["region_bridge_px"] = region->bridge_px;
     j["region_px"] = region_px();
     if (guidance_of(request.planner) == GuidanceKind::kCgan) {
-      j["inference_s"] = region->guidance_s;  // the generator's share of guidance_s
-      j["model_load_s"] = model_load_s;       // loading gen.pt and a warm-up; not in time_s
+      j["inference_s"] = region->guidance_s;   // the generator's share of guidance_s
+      j["model_load_s"] = model_load_s;        // loading gen.pt and a warm-up; not in time_s
+      j["libtorch_load_s"] = libtorch_load_s;  // opening LibTorch first; not in time_s
       j["model"] = guidance;
       j["samples"] = g.samples;
       j["mirrored_samples"] = g.mirrored_samples;

@@ -490,3 +490,21 @@ add_test(NAME cli.bench_exact_without_scenarios
   COMMAND sh -c "$<TARGET_FILE:cganrrt-bench-exact> ${DATA}/small.map 2>&1; test $? -eq 1 && echo exit-1")
 set_tests_properties(cli.bench_exact_without_scenarios PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "small.map.scen: cannot open the scenario file.*exit-1")
+
+# LibTorch and OpenCV's codecs are plugins opened on first use: neither is linked into the
+# binary, a plan without a model (on a PNG or a ROS map) opens neither, and a cgan plan opens
+# LibTorch (LD_DEBUG=files lists every object the loader opens).
+add_test(NAME cli.links_no_libtorch
+  COMMAND sh -c "libs=$(ldd $<TARGET_FILE:cganrrt>) && echo \"$libs\" | grep -q libcganrrt_core && ! echo \"$libs\" | grep -E 'libtorch|libc10|imgcodecs' && echo none-linked")
+set_tests_properties(cli.links_no_libtorch PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "^none-linked\n$")
+add_test(NAME cli.plan_opens_no_plugin
+  COMMAND sh -c "for map in ${DATA}/wall.png ${DATA}/ros/map.yaml; do opened=$(LD_DEBUG=files $<TARGET_FILE:cganrrt> plan --map $map --start 8,32 --goal 56,32 --planner exact 2>&1 >/dev/null) || exit 1; echo \"$opened\" | grep -q 'file=[^ ]*libcganrrt_core' || exit 1; echo \"$opened\" | grep -E 'file=[^ ]*(libtorch|imgcodecs|cganrrt_gan_backend|cganrrt_opencv_codecs)' && exit 1; done; echo opened-none")
+set_tests_properties(cli.plan_opens_no_plugin PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "^opened-none\n$")
+if(CGANRRT_WITH_TORCH)
+  add_test(NAME cli.cgan_plan_opens_libtorch
+    COMMAND sh -c "LD_DEBUG=files $<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner cgan-rrtstar --iterations 2000 2>&1 >/dev/null | grep -c 'file=[^ ]*cganrrt_gan_backend.so.*dynamically loaded'")
+  set_tests_properties(cli.cgan_plan_opens_libtorch PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "^[1-9]")
+endif()

@@ -5,6 +5,7 @@ import json
 import math
 import os
 import subprocess
+import sys
 import threading
 import time
 
@@ -34,6 +35,24 @@ def wall_map():
     m[30:34, :] = True
     m[30:34, 40:46] = False
     return m
+
+
+def test_libtorch_opens_only_with_a_model():
+    """Importing the module and planning without a model leave LibTorch unopened (a new process,
+    since this one has used models); a cgan plan opens it."""
+    code = """
+import sys
+import cganrrt
+def opened():
+    return any("libtorch" in line for line in open("/proc/self/maps"))
+cganrrt.plan(sys.argv[1], (12, 12), (244, 244), planner="rrtstar", iterations=200)
+before = opened()
+cganrrt.plan(sys.argv[1], (12, 12), (244, 244), planner="cgan-rrtstar", iterations=200)
+print(before, opened())
+"""
+    done = subprocess.run([sys.executable, "-c", code, EXAMPLE], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["False", "True"]
 
 
 def test_load_map_is_bool_obstacles():

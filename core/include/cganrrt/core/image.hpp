@@ -17,7 +17,7 @@ struct Rgb {
 };
 
 // 8-bit RGB image, row-major, 3 bytes per pixel. Kept free of OpenCV types so that only core's
-// image I/O sees OpenCV.
+// drawing sees OpenCV.
 struct RgbImage {
   int width = 0;
   int height = 0;
@@ -45,7 +45,10 @@ inline constexpr std::int64_t kMaxImagePixels = std::int64_t{8192} * 8192;
 // header.
 bool png_size(std::string_view bytes, std::int64_t& width, std::int64_t& height);
 
-// Reads a PNG/JPEG/BMP/PGM... as RGB. Throws InputError naming the file on any failure.
+// Reads a PNG, Netpbm (PBM/PGM/PPM), JPEG or BMP image as RGB, as OpenCV's imread would (grey
+// replicated, alpha dropped, 16-bit cut to its high byte). PNG and Netpbm are read here; JPEG and
+// BMP through OpenCV, a plugin opened on first use. Throws InputError naming the file on any
+// failure, with nothing printed.
 RgbImage load_rgb_image(const std::string& path);
 // Decodes image bytes held in memory; `source` names them in errors.
 RgbImage decode_rgb_image(std::string_view bytes, const std::string& source);

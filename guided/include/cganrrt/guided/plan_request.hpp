@@ -161,6 +161,9 @@ struct PlanReport {
   std::size_t guided_from_iteration = 0;
   std::string guidance;       // the region source, as words
   double model_load_s = 0.0;  // loading gen.pt with a warm-up prediction; not in the run's times
+  // Opening LibTorch (gan::torch_backend), before model_load_s, the first time a process uses a
+  // model; 0 after that. Not in the run's times.
+  double libtorch_load_s = 0.0;
   std::vector<core::Segment> tree_edges;  // with PlanOutputs::tree_edges (a car's as short chords)
   std::vector<std::string> warnings;      // what a user should know (printed by the front ends)
   // What the path's length is measured against: the exact optimum for the point robot; for a
