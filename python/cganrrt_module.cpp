@@ -148,6 +148,20 @@ SourceLease lease_source(const guided::PlanRequest& request) {
   return lease;
 }
 
+// Ctrl-C during a plan. Python runs its signal handlers on the main thread under the GIL, which
+// a plan releases; so the planner polls them every 50 ms, and a KeyboardInterrupt (or any
+// exception a handler raises) ends the run and is raised once it returns.
+guided::PlanOutputs interruptible(bool& signalled) {
+  guided::PlanOutputs outputs;
+  outputs.poll_every_s = 0.05;
+  outputs.poll = [&signalled](const planner::Progress&) {
+    const py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) signalled = true;  // the exception stays set on this thread
+    return signalled;
+  };
+  return outputs;
+}
+
 struct PlanOutput {
   std::string status;
   py::array_t<double> path;
@@ -199,13 +213,14 @@ void set_vehicle(planner::Vehicle& v, const std::string& vehicle, double turning
 }
 
 PlanOutput plan(const py::object& map_arg, const py::object& start, const py::object& goal,
-                const std::string& planner_name, std::uint64_t seed, std::int64_t iterations,
-                double time_limit, std::optional<double> stop_within,
-                std::optional<std::string> model, std::optional<FloatArray> guidance,
-                double guidance_share, double goal_bias, double optimum_time_limit, int samples,
-                bool deterministic, std::optional<double> threshold, int region_grow,
-                bool region_connect, const std::string& vehicle, double turning_radius,
-                double robot_radius, bool reference, double goal_radius, double goal_yaw_tolerance,
+                const std::string& planner_name, std::uint64_t seed,
+                std::optional<std::int64_t> iterations, double time_limit,
+                std::optional<double> stop_within, std::optional<std::string> model,
+                std::optional<FloatArray> guidance, double guidance_share, double goal_bias,
+                double optimum_time_limit, int samples, bool deterministic,
+                std::optional<double> threshold, int region_grow, bool region_connect,
+                const std::string& vehicle, double turning_radius, double robot_radius,
+                bool reference, double goal_radius, double goal_yaw_tolerance,
                 const std::string& region_headings, bool turning_room, int heading_bins,
                 double reverse_penalty, double gear_change_penalty, double heuristic_weight,
                 std::int64_t max_expansions) {
@@ -257,12 +272,14 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   }
 
   guided::PlanReport report;
+  bool signalled = false;
   {
     const py::gil_scoped_release release;
     SourceLease lease = lease_source(request);
     guided::RegionSource* source = weight_source ? weight_source.get() : lease.source;
-    report = guided::plan(request, map.grid, source);
+    report = guided::plan(request, map.grid, source, interruptible(signalled));
   }
+  if (signalled) throw py::error_already_set();  // the KeyboardInterrupt
 
   PlanOutput out;
   const planner::PlanResult& r = report.result;
@@ -502,9 +519,10 @@ PYBIND11_MODULE(cganrrt, m) {
       "A map file (PNG/JPEG image, ROS map_server YAML, MovingAI .map) as a bool (H, W) array, "
       "True = obstacle");
   m.def("plan", &plan, "map"_a, "start"_a, "goal"_a, py::kw_only(), "planner"_a = "rrtstar",
-        "seed"_a = 1, "iterations"_a = 200000, "time_limit"_a = 30.0, "stop_within"_a = py::none(),
-        "model"_a = py::none(), "guidance"_a = py::none(), "guidance_share"_a = 0.5,
-        "goal_bias"_a = 0.0, "optimum_time_limit"_a = planner::kPlanOptimumSeconds, "samples"_a = 1,
+        "seed"_a = 1, "iterations"_a = py::none(), "time_limit"_a = 30.0,
+        "stop_within"_a = py::none(), "model"_a = py::none(), "guidance"_a = py::none(),
+        "guidance_share"_a = 0.5, "goal_bias"_a = 0.0,
+        "optimum_time_limit"_a = planner::kPlanOptimumSeconds, "samples"_a = 1,
         "deterministic"_a = false, "threshold"_a = py::none(),
         "region_grow"_a = guided::kValidatedGrowPx, "region_connect"_a = true,
         "vehicle"_a = "holonomic", "turning_radius"_a = planner::Vehicle{}.turning_radius,

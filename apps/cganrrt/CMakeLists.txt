@@ -3,6 +3,7 @@ add_executable(cganrrt
   calibrate_command.cpp
   datagen_command.cpp
   eval_command.cpp
+  interrupt.cpp
   main.cpp
   makemap_command.cpp
   plan_command.cpp

@@ -3,9 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <unistd.h>
-#include <atomic>
 
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -15,13 +13,11 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/datagen/dataset.hpp"
 #include "cli_checks.hpp"
+#include "interrupt.hpp"
 #include "progress.hpp"
 
 namespace cganrrt::apps {
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
 
 struct DatagenOptions {
   std::string config;
@@ -115,9 +111,8 @@ int run(const DatagenOptions& o) {
   if (!o.shard.empty()) std::tie(run.shard_index, run.shard_count) = parse_shard(o.shard);
   for (const std::string& name : o.splits)
     run.splits.push_back(*core::parse_enum<datagen::Split>(name));
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  run.should_stop = [] { return g_stop.load(); };
+  catch_interrupts();
+  run.should_stop = [] { return interrupted(); };
   Progress bar("datagen", "maps");
   std::size_t first_done = std::numeric_limits<std::size_t>::max();
   run.progress = [&](std::size_t done, std::size_t total) {

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -14,6 +15,7 @@
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/guided/plan_request.hpp"
 #include "cli_checks.hpp"
+#include "interrupt.hpp"
 #include "model_options.hpp"
 #include "point_arg.hpp"
 
@@ -31,6 +33,7 @@ struct PlanOptions {
   std::string image;
   int image_scale = 3;
   std::string heatmap;
+  bool quiet = false;
   // Over the --config file's planner section.
   std::optional<double> goal_radius;
   std::optional<double> goal_yaw_tolerance;
@@ -153,8 +156,10 @@ void log_report(const guided::PlanReport& report, const std::string& planner_nam
         planner_name, result.length, above, result.iterations, result.nodes, result.time_s,
         result.first_solution->length, result.first_solution->time_s);
   } else {
-    spdlog::warn("{}: {} after {} iterations and {:.3f} s", planner_name,
-                 core::enum_name(result.status), result.iterations, result.time_s);
+    spdlog::warn("{}: {} after {} iterations and {:.3f} s{}", planner_name,
+                 core::enum_name(result.status), result.iterations, result.time_s,
+                 result.path.empty() ? std::string()
+                                     : fmt::format("; best length so far {:.3f}", result.length));
   }
   if (result.search) {
     const planner::SearchStats& st = *result.search;
@@ -184,6 +189,20 @@ int run_plan(PlanOptions o) {
     // map's size is not known before it is read; the library adds this per map pixel).
     outputs.extra_bytes_per_pixel = 3 * static_cast<std::uint64_t>(o.image_scale * o.image_scale);
   }
+  // A run longer than a second prints its progress once a second; Ctrl-C ends it with its best
+  // path so far, which is written as usual.
+  catch_interrupts();
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point next_line = Clock::now() + std::chrono::seconds(1);
+  outputs.poll = [&](const planner::Progress& p) {
+    if (!o.quiet && p.iterations > 0 && Clock::now() >= next_line) {
+      next_line = Clock::now() + std::chrono::seconds(1);
+      spdlog::info(
+          "{}: {} iterations, {} nodes, best length {}, {:.1f} s", o.planner, p.iterations, p.nodes,
+          std::isfinite(p.best_cost) ? fmt::format("{:.3f}", p.best_cost) : "none yet", p.seconds);
+    }
+    return interrupted();
+  };
   const guided::PlanReport report = guided::plan(request, outputs);
   log_report(report, o.planner);
 
@@ -202,6 +221,7 @@ int run_plan(PlanOptions o) {
     core::save_gray_png(o.heatmap, report.map_width, report.map_height, gray);
   }
   if (!o.image.empty()) write_picture(o.image, *report.map, report, o.image_scale);
+  if (report.result.status == planner::PlanStatus::kInterrupted) return kExitInterrupted;
   return report.solved() ? 0 : 3;
 }
 
@@ -291,6 +311,9 @@ void setup_plan_command(CLI::App& app) {
       ->check(cli::number());
   cmd->add_option("--heatmap", options->heatmap,
                   "Write the sampling weight map (8-bit grayscale PNG, 0 = never sampled)");
+  cmd->add_flag("--quiet", options->quiet,
+                "No progress lines (a plan that runs longer than a second prints one each second "
+                "on stderr: iterations, nodes, best length)");
   cmd->add_flag("--deterministic", r.guidance.deterministic,
                 "Predict with dropout and batch statistics off (the paper keeps them on)");
   cli::add_enum_option(*cmd, "--inference", r.guidance.inference,
@@ -302,8 +325,11 @@ void setup_plan_command(CLI::App& app) {
                        "obstacles (as OMPL samples)");
   cmd->add_option("--config", options->config, "YAML file with a planner: section");
   cmd->add_option("--seed", r.seed, "Random seed")->capture_default_str();
-  cmd->add_option("--iterations", r.iterations, "Iteration budget")
-      ->capture_default_str()
+  cmd->add_option_function<std::int64_t>(
+         "--iterations", [&r](std::int64_t n) { r.iterations = n; },
+         "Iteration budget (default: " + std::to_string(guided::kPointIterations) +
+             " for the point robot, " + std::to_string(guided::kCarIterations) +
+             " for a car, about 2 s)")
       ->check(cli::integer());
   cmd->add_option("--time-limit", r.time_limit, "Time budget in seconds")
       ->capture_default_str()

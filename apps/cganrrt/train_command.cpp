@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -17,13 +16,11 @@
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/guided/region.hpp"
 #include "cli_checks.hpp"
+#include "interrupt.hpp"
 #include "progress.hpp"
 
 namespace cganrrt::apps {
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_train_signal(int) { g_stop = true; }
 
 struct TrainCommandOptions {
   int benchmark_steps = 0;
@@ -111,9 +108,8 @@ int run_train(const TrainCommandOptions& o) {
     spdlog::info("data-parallel training: rendezvous at {}:{}, collective timeout {:.0f} s",
                  dist.master_addr, dist.master_port, dist.timeout_s);
   }
-  std::signal(SIGINT, on_train_signal);
-  std::signal(SIGTERM, on_train_signal);
-  options.should_stop = [] { return g_stop.load(); };
+  catch_interrupts();
+  options.should_stop = [] { return interrupted(); };
   // The paper's connectivity test on each validation prediction (RRT in the predicted region).
   const double disc_radius = config.model.disc_radius;
   options.validation_check = [disc_radius](const core::RgbImage& input, const core::RgbImage&,

@@ -174,6 +174,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
                const PlanOutputs& outputs) {
   PlanReport report;
   report.request = request;
+  report.request.iterations = request.iteration_budget();
   report.map_width = map.width();
   report.map_height = map.height();
   report.frame = frame;
@@ -213,7 +214,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
 
   // Refuse what would not fit, before the planner grows its tree into the out-of-memory killer.
   const std::uint64_t pixels = static_cast<std::uint64_t>(map.width()) * map.height();
-  const std::uint64_t nodes = static_cast<std::uint64_t>(request.iterations) + 2;
+  const std::uint64_t nodes = static_cast<std::uint64_t>(request.iteration_budget()) + 2;
   std::uint64_t need = pixels * (core::bytes_per::kMapPixel + outputs.extra_bytes_per_pixel);
   // A car's node also keeps its heading, the curve from its parent and its heading bin
   // (about three times the bytes).
@@ -301,14 +302,25 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   if (source != nullptr) source->seed(request.seed);  // the dropout noise follows the seed too
   report.model_load_s = detail::seconds_since(load_start);
 
-  planner::Termination stop = planner::iterations(static_cast<std::size_t>(request.iterations));
+  planner::Termination stop =
+      planner::iterations(static_cast<std::size_t>(request.iteration_budget()));
   if (request.stop_within && !optimum.over_budget) {
     stop = stop | planner::cost_below(optimum.length * (1 + *request.stop_within / 100));
   }
   report.termination = (stop | planner::seconds(request.time_limit)).describe();
+  bool interrupted = false;
+  if (outputs.poll) {
+    stop = stop | planner::polled(
+                      [&](const planner::Progress& p) {
+                        interrupted = interrupted || outputs.poll(p);
+                        return interrupted;
+                      },
+                      outputs.poll_every_s);
+  }
   core::Rng rng(request.seed);
   GuidedRun guided_run = guided_planner.plan(map, problem, stop, request.time_limit, rng);
   report.result = std::move(guided_run.result);
+  if (interrupted) report.result.status = planner::PlanStatus::kInterrupted;
   set_reference(report, map, clearance);
   report.region = std::move(guided_run.region);
   report.region_empty = guided_run.region_empty;
@@ -325,7 +337,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
                         ? " for a car that cannot reverse (try vehicle reeds-shepp)"
                         : "") +
         ", or more heading bins may solve it");
-  } else if (vehicle.is_car() && !report.solved()) {
+  } else if (vehicle.is_car() && !report.solved() && !interrupted) {
     std::ostringstream out;
     out << "the car found no path within the budget, though a point robot can reach the goal"
         << (optimum.over_budget
@@ -466,7 +478,7 @@ Region predict_region(const PlanRequest& request, const core::OccupancyGrid& map
 }
 
 std::vector<planner::DensePose> PlanReport::dense_path(double spacing) const {
-  if (!request.vehicle.is_car() || !solved()) return {};
+  if (!request.vehicle.is_car() || result.path.empty()) return {};
   const planner::CarSteering steering(request.vehicle.motion(), request.vehicle.turning_radius);
   return planner::dense_path(steering, result, spacing);
 }
@@ -541,7 +553,7 @@ std::string PlanReport::to_json() const {
         j["path_world"][i].push_back(frame->to_world_yaw(r.headings[i]) / kDegree);
       }
     }
-    j["length_world"] = solved() ? json(r.length * frame->resolution) : json();
+    j["length_world"] = r.path.empty() ? json() : json(r.length * frame->resolution);
     j["optimal_length_world"] = known ? json(optimum.length * frame->resolution) : json();
     j["resolution"] = frame->resolution;
     j["origin"] = {frame->origin_x, frame->origin_y, frame->yaw};

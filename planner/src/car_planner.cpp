@@ -281,7 +281,7 @@ PlanResult CarPlanner::solve(const Pose2& start, const Pose2& goal_pose, Sampler
   }
   try_goal(0);
   record();
-  while (loop.next()) {
+  while (loop.next(tree_.size())) {
     const SampleContext& ctx = loop.context();
     const core::Point2 x = sampler.sample(ctx, rng);
     const double yaw = x == goal_pose.point() ? goal_pose.yaw : headings.sample(x, ctx, rng);

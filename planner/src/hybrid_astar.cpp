@@ -299,7 +299,7 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
 
   bool over_budget = false;
   while (!done && !open.empty()) {
-    if (!loop.next()) {
+    if (!loop.next(nodes.size())) {
       over_budget = true;
       break;
     }

@@ -11,6 +11,16 @@ Termination operator|(const Termination& a, const Termination& b) {
   t.max_seconds_ = std::min(a.max_seconds_, b.max_seconds_);
   t.cost_target_ = std::max(a.cost_target_, b.cost_target_);
   t.first_solution_ = a.first_solution_ || b.first_solution_;
+  if (a.poller_ && b.poller_) {
+    t.poller_ = std::make_shared<Termination::Poller>(
+        Termination::Poller{[a = a.poller_, b = b.poller_](const Progress& p) {
+                              const bool stop_a = a->stops(p);
+                              return b->stops(p) || stop_a;
+                            },
+                            0.0});
+  } else {
+    t.poller_ = a.poller_ ? a.poller_ : b.poller_;
+  }
   return t;
 }
 
@@ -32,6 +42,12 @@ Termination cost_below(double c) {
 Termination first_solution() {
   Termination t;
   t.first_solution_ = true;
+  return t;
+}
+
+Termination polled(std::function<bool(const Progress&)> poll, double every_s) {
+  Termination t;
+  t.poller_ = std::make_shared<Termination::Poller>(Termination::Poller{std::move(poll), every_s});
   return t;
 }
 

@@ -154,7 +154,7 @@ PlanResult TreePlanner::solve(const Problem& problem, Sampler& sampler, core::Rn
 
   try_goal(0);
   record();
-  while (loop.next()) {
+  while (loop.next(tree_.size())) {
     const core::Point2 x = sampler.sample(loop.context(), rng);
     const NodeId nearest = tree_.nearest(x);
     const core::Point2 from = tree_.point(nearest);

@@ -263,7 +263,7 @@ cganrrt_cli_test(car_search_dead_end_dubins 3 "expanded every pose its motions r
 # Limits: a job that would not fit in memory is refused up front; an exact optimum over its time
 # budget is reported as unknown (null) while planning goes on, unless --stop-within needs it.
 cganrrt_cli_test(memory_refused 1 "this job needs about .* GiB .*lower iterations"
-  ABSENT ${OUT}/huge_job.json plan ${WALL} --iterations 100000000000 --json ${OUT}/huge_job.json)
+  ABSENT ${OUT}/huge_job.json plan ${WALL} --iterations 1000000000 --json ${OUT}/huge_job.json)
 add_test(NAME cli.optimum_over_budget
   COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --optimum-time-limit 1e-9 --iterations 3000 --json ${OUT}/nobudget.json && grep -q 'optimal_length.: null' ${OUT}/nobudget.json && echo budget-ok")
 set_tests_properties(cli.optimum_over_budget PROPERTIES LABELS integration
@@ -508,3 +508,14 @@ if(CGANRRT_WITH_TORCH)
   set_tests_properties(cli.cgan_plan_opens_libtorch PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "^[1-9]")
 endif()
+
+# A long plan prints its progress once a second; Ctrl-C (SIGINT) ends it with status interrupted,
+# exit code 130 and its best path so far in the JSON. --quiet turns the progress lines off.
+add_test(NAME cli.plan_interrupted
+  COMMAND sh -c "timeout --preserve-status -s INT 2.5 $<TARGET_FILE:cganrrt> plan --map ${PROJECT_SOURCE_DIR}/maps/example.png --start 12,12 --goal 244,244 --iterations 10000000 --json ${OUT}/interrupted.json 2>&1; echo exit-$?; python3 -c \"import json, sys; d = json.load(open(sys.argv[1])); assert d['status'] == 'interrupted', d['status']; assert len(d['path']) > 1 and d['length'] > 0; print('json-interrupted')\" ${OUT}/interrupted.json")
+set_tests_properties(cli.plan_interrupted PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "iterations, [0-9]+ nodes, best length [0-9.]+, [0-9.]+ s.*interrupted after.*exit-130.*json-interrupted")
+add_test(NAME cli.plan_quiet
+  COMMAND sh -c "timeout --preserve-status -s TERM 1.5 $<TARGET_FILE:cganrrt> plan --map ${PROJECT_SOURCE_DIR}/maps/example.png --start 12,12 --goal 244,244 --iterations 10000000 --quiet 2>&1; echo exit-$?")
+set_tests_properties(cli.plan_quiet PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "interrupted after.*exit-130" FAIL_REGULAR_EXPRESSION "best length [0-9.]+, ")

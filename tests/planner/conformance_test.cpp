@@ -139,6 +139,21 @@ TEST_P(Conformance, UnreachableGoalEndsByBudgetWithStatus) {
   EXPECT_EQ(timed.status, PlanStatus::kTimeout);
 }
 
+TEST_P(Conformance, APollThatSaysStopEndsTheRunWhereItIs) {
+  const auto m = testing::fixture_enclosed_goal();
+  std::size_t polls = 0;
+  std::size_t nodes = 0;
+  const auto poll = [&](const Progress& p) {
+    nodes = p.nodes;
+    return ++polls == 50;
+  };
+  const PlanResult r = run(m, 1, iterations(100000) | polled(poll, 0.0));
+  EXPECT_EQ(polls, 50u);
+  EXPECT_LT(r.iterations, 100000u);
+  EXPECT_GT(nodes, 1u);  // the loop passes its tree's size
+  EXPECT_LE(nodes, r.nodes);
+}
+
 TEST_P(Conformance, InvalidEndpointsAreStatuses) {
   const auto m = testing::fixture_start_in_obstacle();
   EXPECT_EQ(run(m, 1, iterations(100)).status, PlanStatus::kInvalidStart);

@@ -4,6 +4,7 @@ CGANRRT_SOURCE_DIR, which CTest sets."""
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
 import threading
@@ -53,6 +54,21 @@ print(before, opened())
     done = subprocess.run([sys.executable, "-c", code, EXAMPLE], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert done.stdout.split() == ["False", "True"]
+
+
+def test_ctrl_c_raises_keyboard_interrupt_within_a_tenth_of_a_second():
+    """The planner polls Python's signal handlers while it runs with the GIL released."""
+    sent = []
+
+    def fire():
+        time.sleep(0.5)
+        sent.append(time.perf_counter())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    threading.Thread(target=fire, daemon=True).start()
+    with pytest.raises(KeyboardInterrupt):
+        cganrrt.plan(EXAMPLE, START, GOAL, iterations=10_000_000)
+    assert time.perf_counter() - sent[0] < 0.1
 
 
 def test_load_map_is_bool_obstacles():

@@ -5,6 +5,7 @@
 // checks, so the same bad input reads the same everywhere; a front end only maps its arguments.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -80,6 +81,12 @@ SourceOptions source_options(GuidanceKind kind, const GuidanceOptions& options);
 // bridging.
 RegionShaping region_shaping(GuidanceKind kind, const GuidanceOptions& options);
 
+// The iteration budgets of a request that names none. A car's iteration costs about ten times a
+// point's (steering curves and footprint checks, and more neighbours to rewire), so its budget
+// ends in about 2 s on one core rather than 20.
+inline constexpr std::int64_t kPointIterations = 200000;
+inline constexpr std::int64_t kCarIterations = 50000;
+
 // Everything one planning run is configured by. Its fields are flat, so a message names the key
 // a user typed ("iterations: expected a number >= 1, got 0").
 struct PlanRequest {
@@ -98,9 +105,9 @@ struct PlanRequest {
   GuidanceOptions guidance;
   double goal_bias = 0.0;  // share of samples that are the goal itself, until the first solution
   UniformKind uniform = UniformKind::kFree;
-  std::uint64_t seed = 1;  // the tree's samples and the generator's dropout noise
-  std::int64_t iterations = 200000;
-  double time_limit = 30.0;           // seconds for the whole run, the region's time included
+  std::uint64_t seed = 1;                  // the tree's samples and the generator's dropout noise
+  std::optional<std::int64_t> iterations;  // unset: kPointIterations, or kCarIterations for a car
+  double time_limit = 30.0;                // seconds for the whole run, the region's time included
   std::optional<double> stop_within;  // stop once within this many percent of the exact optimum
   double optimum_time_limit = planner::kPlanOptimumSeconds;
   // A car: also run the reference search (planner::reference_search, within optimum_time_limit)
@@ -127,6 +134,10 @@ struct PlanRequest {
     a.visit("optimum_time_limit", optimum_time_limit, core::positive());
     a.visit("reference", reference);
   }
+  std::int64_t iteration_budget() const {
+    if (iterations) return *iterations;
+    return vehicle.is_car() ? kCarIterations : kPointIterations;
+  }
 };
 
 // The checks of a request that need no map, in the order plan() makes them: every range (core::
@@ -140,6 +151,11 @@ struct PlanOutputs {
   // Memory the front end's own outputs take per map pixel (a picture), added to the up-front
   // memory check.
   std::uint64_t extra_bytes_per_pixel = 0;
+  // Called by the planner's loop with its progress about every poll_every_s seconds (see
+  // planner::polled): a front end prints progress from it, and returns true to end the run
+  // (Ctrl-C). The run then ends with status kInterrupted and its best path so far.
+  std::function<bool(const planner::Progress&)> poll;
+  double poll_every_s = 0.1;
 };
 
 // One run: the request as resolved, the problem in pixels, the exact optimum, the region and the
@@ -177,8 +193,8 @@ struct PlanReport {
   // The region's pixel count with positive weight (0 without a region).
   std::size_t region_px() const;
   std::string to_json() const;
-  // A car's solved path every `spacing` px of arc (or less), a pose at every cusp; empty for the
-  // point robot or when unsolved.
+  // A car's path (solved, or the best so far of an interrupted run) every `spacing` px of arc
+  // (or less), a pose at every cusp; empty for the point robot or without a path.
   std::vector<planner::DensePose> dense_path(double spacing = 0.5) const;
 };
 

@@ -21,9 +21,10 @@ class LoopState {
                   "the termination " << stop.describe() << " has no iteration or time budget");
   }
 
-  // Starts the next iteration; false once the stop rule says stop. The clock is read every 8th
-  // iteration.
-  bool next() {
+  // Starts the next iteration with `nodes` in the tree; false once the stop rule says stop. The
+  // clock is read every 8th iteration.
+  bool next(std::size_t nodes) {
+    progress_.nodes = nodes;
     if ((progress_.iterations & 7) == 0) progress_.seconds = elapsed();
     if (stop_.should_stop(progress_)) return false;
     ++progress_.iterations;

@@ -52,14 +52,24 @@ struct PlannerConfig {
 
 // kUnreachable: no way joins start and goal at all (a proof, found before planning);
 // kExhausted: a search expanded every state its motions reach (a finer resolution may find one).
-enum class PlanStatus { kSolved, kTimeout, kInvalidStart, kInvalidGoal, kUnreachable, kExhausted };
-constexpr std::array<std::pair<PlanStatus, std::string_view>, 6> enum_names(PlanStatus) {
+// kInterrupted: a front end's polled() check ended the run (Ctrl-C); the path is the best so far.
+enum class PlanStatus {
+  kSolved,
+  kTimeout,
+  kInvalidStart,
+  kInvalidGoal,
+  kUnreachable,
+  kExhausted,
+  kInterrupted
+};
+constexpr std::array<std::pair<PlanStatus, std::string_view>, 7> enum_names(PlanStatus) {
   return {{{PlanStatus::kSolved, "solved"},
            {PlanStatus::kTimeout, "timeout"},
            {PlanStatus::kInvalidStart, "invalid_start"},
            {PlanStatus::kInvalidGoal, "invalid_goal"},
            {PlanStatus::kUnreachable, "unreachable"},
-           {PlanStatus::kExhausted, "exhausted"}}};
+           {PlanStatus::kExhausted, "exhausted"},
+           {PlanStatus::kInterrupted, "interrupted"}}};
 }
 
 // A moment of the run: the first solution or a later improvement.
