@@ -147,7 +147,8 @@ int run_bench(const BenchOptions& o) {
       source_for(guided::GuidanceKind::kCorridor);
   const std::unique_ptr<guided::RegionSource> corridor_se2 =
       cars ? source_for(guided::GuidanceKind::kCorridorSe2) : nullptr;
-  const fs::path out = prepare_output_dir(o.out, "bench.json");
+  const OutputDir out_dir(o.out, "bench.json");
+  const fs::path& out = out_dir.path();
   // RRT*, CGAN-RRT* predicting first (the paper) and while it plans, and the corridor baseline.
   struct Variant {
     std::string name;

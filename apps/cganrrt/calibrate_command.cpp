@@ -36,13 +36,13 @@ int run_calibrate(CalibrateOptions& o) {
   evaluation::CalibrateRequest& r = o.request;
   r.rule = *core::parse_enum<CalibrationRule>(o.rule);
   if (r.split.rfind("test", 0) == 0) {
-    spdlog::warn(
-        "calibrating on {}: a threshold chosen there makes its test scores optimistic; "
-        "use the validation split",
-        r.split);
+    throw core::InputError("--split " + r.split +
+                           ": a threshold chosen on a test split makes its test scores "
+                           "optimistic; calibrate on the validation split (val)");
   }
   core::check_writable(o.out);
-  const std::filesystem::path report = prepare_output_dir(o.report, "calibrate.json");
+  const OutputDir report_dir(o.report, "calibrate.json");
+  const std::filesystem::path& report = report_dir.path();
   Progress bar("calibrate", "maps");
   r.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total, done); };
   const evaluation::CalibrateReport result = evaluation::calibrate(r);

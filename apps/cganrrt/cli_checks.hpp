@@ -48,6 +48,15 @@ inline CLI::Validator range(double lo, double hi) {
   return number_check(lo, hi, false, what.str());
 }
 
+// A file name: not empty (`--json ""` would otherwise write nothing, silently).
+inline CLI::Validator file_name() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        return text.empty() ? "expected a file name, got an empty string" : std::string();
+      },
+      "FILE");
+}
+
 // One of an enum's names (core::enum_names).
 template <class E>
 CLI::Validator one_of() {

@@ -61,7 +61,8 @@ int run_eval(const EvalOptions& o) {
   request.scale = o.scale;
   request.grid_per_family = o.grid_per_family;
   const evaluation::EvalMaps maps = evaluation::read_maps(request);
-  const fs::path out = prepare_output_dir(o.out, "eval.json");
+  const OutputDir out_dir(o.out, "eval.json");
+  const fs::path& out = out_dir.path();
   Progress bar("eval", "maps");
   request.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total, done); };
   const evaluation::EvalReport report = evaluation::evaluate(request, maps);

@@ -33,10 +33,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    // --help and --version are "errors" with exit code 0; real usage errors get one line.
+    // --help and --version are "errors" with exit code 0. A value that is not what its option
+    // takes is bad input (1), as the library's own range checks are; a malformed command line
+    // (an unknown option, a missing one) is a usage error (2). See docs/cli.md's exit codes.
     if (e.get_exit_code() == 0) return app.exit(e);
     spdlog::error("{} (see cganrrt --help)", e.what());
-    return 2;
+    const bool bad_value = dynamic_cast<const CLI::ValidationError*>(&e) != nullptr ||
+                           dynamic_cast<const CLI::ConversionError*>(&e) != nullptr;
+    return bad_value ? 1 : 2;
   } catch (const cganrrt::core::Error& e) {
     spdlog::error("{}", e.what());
     return 1;

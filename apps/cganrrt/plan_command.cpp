@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -178,9 +179,14 @@ int run_plan(PlanOptions o) {
   if (o.goal_yaw_tolerance) request.tree.goal_yaw_tolerance = *o.goal_yaw_tolerance;
   request.start = parse_pose(o.start, "--start");
   request.goal = parse_pose(o.goal, "--goal");
-  if (!o.json.empty()) core::check_writable(o.json);
+  // Every output can be written, and none replaces an input or another output.
+  const bool json_to_stdout = o.json == "-";
+  if (!o.json.empty() && !json_to_stdout) core::check_writable(o.json);
   if (!o.image.empty()) core::check_writable(o.image);
   if (!o.heatmap.empty()) core::check_writable(o.heatmap);
+  core::check_distinct_paths(
+      {{"--map", request.map}, {"--config", o.config}, {"--guidance", request.guidance.file}},
+      {{"--json", o.json}, {"--image", o.image}, {"--heatmap", o.heatmap}});
 
   guided::PlanOutputs outputs;
   outputs.tree_edges = !o.image.empty();
@@ -206,7 +212,11 @@ int run_plan(PlanOptions o) {
   const guided::PlanReport report = guided::plan(request, outputs);
   log_report(report, o.planner);
 
-  if (!o.json.empty()) core::write_file_atomic(o.json, report.to_json());
+  if (json_to_stdout) {
+    std::cout << report.to_json() << std::flush;
+  } else if (!o.json.empty()) {
+    core::write_file_atomic(o.json, report.to_json());
+  }
   if (!o.heatmap.empty()) {
     std::vector<std::uint8_t> gray(static_cast<std::size_t>(report.map_width) * report.map_height,
                                    0);
@@ -310,7 +320,8 @@ void setup_plan_command(CLI::App& app) {
       ->capture_default_str()
       ->check(cli::number());
   cmd->add_option("--heatmap", options->heatmap,
-                  "Write the sampling weight map (8-bit grayscale PNG, 0 = never sampled)");
+                  "Write the sampling weight map (8-bit grayscale PNG, 0 = never sampled)")
+      ->check(cli::file_name());
   cmd->add_flag("--quiet", options->quiet,
                 "No progress lines (a plan that runs longer than a second prints one each second "
                 "on stderr: iterations, nodes, best length)");
@@ -338,12 +349,15 @@ void setup_plan_command(CLI::App& app) {
          "--stop-within", [&r](double pct) { r.stop_within = pct; },
          "Stop once the path is within PCT percent of the exact optimum")
       ->check(cli::number());
-  cmd->add_option("--json", options->json, "Write the run's record as JSON");
+  cmd->add_option("--json", options->json,
+                  "Write the run's record as JSON (- : to standard output)")
+      ->check(cli::file_name());
   cmd->add_option("--optimum-time-limit", r.optimum_time_limit,
                   "Seconds for the exact optimum; beyond it, plan without one")
       ->capture_default_str()
       ->check(cli::number());
-  cmd->add_option("--image", options->image, "Write a picture of map, tree, path and optimum");
+  cmd->add_option("--image", options->image, "Write a picture of map, tree, path and optimum")
+      ->check(cli::file_name());
   cmd->add_option("--image-scale", options->image_scale, "Picture pixels per map pixel")
       ->capture_default_str()
       ->check(cli::range(1, 8));

@@ -20,19 +20,114 @@ std::string parent_of(const std::string& path) {
   const fs::path parent = fs::path(path).parent_path();
   return parent.empty() ? std::string(".") : parent.string();
 }
+
+std::string what_it_is(const fs::file_status& st) {
+  switch (st.type()) {
+    case fs::file_type::fifo:
+      return "named pipe (FIFO)";
+    case fs::file_type::block:
+    case fs::file_type::character:
+      return "device";
+    case fs::file_type::socket:
+      return "socket";
+    default:
+      return "special file";
+  }
+}
+
+// The file a write to `path` replaces: `path`, or what a symbolic link there points to (through
+// a chain of links, to a target that may not exist yet), so that the link stays a link.
+fs::path write_target(const std::string& path) {
+  fs::path p(path);
+  std::error_code ec;
+  for (int hops = 0; fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {
+    if (hops == 40) throw InputError(path + ": cannot write: too many levels of symbolic links");
+    const fs::path to = fs::read_symlink(p, ec);
+    if (ec) throw InputError(path + ": cannot read the symbolic link: " + ec.message());
+    p = to.is_absolute() ? to : p.parent_path() / to;
+  }
+  return p;
+}
+
 }  // namespace
 
-void check_writable(const std::string& path) {
+namespace {
+// A FIFO or a character device (a pipe, /dev/stdout, /dev/null): written into as it is, since
+// it is a stream and not a file that a rename could replace.
+bool is_stream(const fs::file_status& st) { return fs::is_fifo(st) || fs::is_character_file(st); }
+
+// The file a write to `path` replaces, for anything but a stream; throws InputError for an
+// existing directory, block device or socket, which is never replaced.
+std::string resolved_output(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) throw InputError(path + ": cannot write: it is a directory");
+  if (fs::exists(st) && !fs::is_regular_file(st) && !is_stream(st)) {
+    throw InputError(path + ": cannot write: it is a " + what_it_is(st) +
+                     ", and cganrrt writes only regular files, pipes and character devices");
+  }
+  return write_target(path).string();
+}
+
+void write_all(int fd, const std::string& path, std::string_view bytes) {
+  const char* data = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw InputError(path + ": write failed: " + std::strerror(errno));
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+}  // namespace
+
+void check_writable(const std::string& output) {
+  std::error_code ec0;
+  if (is_stream(fs::status(output, ec0))) {
+    if (::access(output.c_str(), W_OK) != 0) {
+      throw InputError(output + ": cannot write: " + std::strerror(errno));
+    }
+    return;
+  }
+  const std::string path = resolved_output(output);
   const std::string dir = parent_of(path);
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path + ": cannot write: it is a directory");
   if (!fs::is_directory(dir, ec)) {
-    throw InputError(path + ": cannot write: directory '" + dir +
+    throw InputError(output + ": cannot write: directory '" + dir +
                      "' does not exist (create it first)");
   }
   if (::access(dir.c_str(), W_OK) != 0) {
-    throw InputError(path + ": cannot write: directory '" + dir + "' is not writable (" +
+    throw InputError(output + ": cannot write: directory '" + dir + "' is not writable (" +
                      std::strerror(errno) + ")");
+  }
+}
+
+void check_distinct_paths(const std::vector<NamedPath>& inputs,
+                          const std::vector<NamedPath>& outputs) {
+  const auto same_file = [](const fs::path& a, const fs::path& b) {
+    std::error_code ec;
+    return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const NamedPath& out = outputs[i];
+    if (out.path.empty() || out.path == "-") continue;
+    const fs::path target = write_target(out.path);
+    for (const NamedPath& in : inputs) {
+      if (!in.path.empty() && same_file(target, in.path)) {
+        throw InputError(out.option + " " + out.path + ": is the " + in.option +
+                         " file; writing it would replace what this run reads (name another)");
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const NamedPath& other = outputs[j];
+      if (!other.path.empty() && other.path != "-" && same_file(target, write_target(other.path))) {
+        throw InputError(out.option + " " + out.path + ": is also the " + other.option +
+                         " file; one output would replace the other (name another)");
+      }
+    }
   }
 }
 
@@ -49,37 +144,44 @@ void remove_stale_temporaries(const std::string& dir) {
   }
 }
 
-void write_file_atomic(const std::string& path, std::string_view bytes) {
-  check_writable(path);
+void write_file_atomic(const std::string& output, std::string_view bytes) {
+  check_writable(output);
+  std::error_code ec;
+  if (is_stream(fs::status(output, ec))) {
+    const int fd = ::open(output.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) throw InputError(output + ": cannot write: " + std::strerror(errno));
+    try {
+      write_all(fd, output, bytes);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    ::close(fd);
+    return;
+  }
+  const std::string path = resolved_output(output);
   std::string tmp = path + std::string(kTemporaryMark) + std::to_string(::getpid()) + "-" +
                     std::to_string(std::random_device{}() & 0xffffff);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {
-    throw InputError(path + ": cannot write: " + std::strerror(errno));
+    throw InputError(output + ": cannot write: " + std::strerror(errno));
   }
-  const char* data = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw InputError(path + ": write failed: " + why);
-    }
-    data += n;
-    left -= static_cast<std::size_t>(n);
+  try {
+    write_all(fd, output, bytes);
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     const std::string why = std::strerror(errno);
     ::unlink(tmp.c_str());
-    throw InputError(path + ": write failed: " + why);
+    throw InputError(output + ": write failed: " + why);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     ::unlink(tmp.c_str());
-    throw InputError(path + ": cannot rename the finished file into place: " + why);
+    throw InputError(output + ": cannot rename the finished file into place: " + why);
   }
 }
 

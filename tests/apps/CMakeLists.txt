@@ -28,7 +28,7 @@ cganrrt_cli_test(plan_ros 0 "solved"
   plan --map ${DATA}/ros/map.yaml --start 8,32 --goal 56,32 --planner rrt --iterations 20000)
 cganrrt_cli_test(plan_uniform_box 0 "solved"
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --seed 2 --iterations 20000 --uniform box)
-cganrrt_cli_test(uniform_typo 2 "--uniform: expected one of free, box, got 'all'"
+cganrrt_cli_test(uniform_typo 1 "--uniform: expected one of free, box, got 'all'"
   plan ${WALL} --uniform all)
 cganrrt_cli_test(plan_goal_bias 0 "solved"
   plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --goal-bias 0.05 --iterations 20000)
@@ -102,7 +102,7 @@ cganrrt_cli_test(guidance_colour 1 "guidance_colour.png: a colour image .3 chann
   plan ${WALL} --guidance ${BAD}/guidance_colour.png)
 cganrrt_cli_test(guidance_with_cgan 1 "two guidance sources cannot be mixed"
   plan ${WALL} --planner cgan-rrtstar --guidance ${DATA}/guidance_start_only.png)
-cganrrt_cli_test(region_connect_typo 2 "--region-connect: .*maybe"
+cganrrt_cli_test(region_connect_typo 1 "--region-connect: .*maybe"
   plan ${WALL} --region-connect maybe)
 
 # SIGKILL at random moments, restart, and compare with an uninterrupted run.
@@ -148,7 +148,7 @@ cganrrt_cli_test(frame_world_no_origin 1 "has no origin. world coordinates need 
   plan --map ${BAD}/ros_no_origin.yaml --frame world --start 0.4,1.6 --goal 2.8,1.6)
 cganrrt_cli_test(frame_world_outside 1 "start 9,1 m in the map frame, pixel 180,44 is outside the 64x64 map" ABSENT ${OUT}/frame_out.json
   plan --map ${DATA}/ros/map.yaml --frame world --start 9,1 --goal 2.8,1.6 --json ${OUT}/frame_out.json)
-cganrrt_cli_test(frame_typo 2 "--frame: expected one of pixel, world, got .world2."
+cganrrt_cli_test(frame_typo 1 "--frame: expected one of pixel, world, got .world2."
   plan --map ${DATA}/ros/map.yaml --frame world2 --start 0.4,1.6 --goal 2.8,1.6)
 add_test(NAME cli.frame_world_round_trip
   COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/ros/map.yaml --frame world --start 0.425,1.575 --goal 2.825,1.575 --stop-within 5 --json ${OUT}/frame_world.json && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_world_json.py ${OUT}/frame_world.json")
@@ -165,7 +165,7 @@ cganrrt_cli_test(iterations_negative 1 "iterations: expected a number >= 1, got 
   plan ${WALL} --iterations -5)
 cganrrt_cli_test(time_limit_zero 1 "time_limit: expected a number > 0, got 0"
   plan ${WALL} --time-limit 0)
-cganrrt_cli_test(stop_within_text 2 "--stop-within: .*'five'"
+cganrrt_cli_test(stop_within_text 1 "--stop-within: .*'five'"
   plan ${WALL} --stop-within five)
 cganrrt_cli_test(guidance_share_absurd 1 "guidance_share: expected a number in .0, 1., got 1.5"
   plan ${WALL} --planner cgan-rrtstar --guidance-share 1.5)
@@ -173,7 +173,7 @@ cganrrt_cli_test(region_grow_negative 1 "region_grow: expected a number in .0, 6
   plan ${WALL} --planner cgan-rrtstar --region-grow -2)
 cganrrt_cli_test(mirrored_without_samples 2 "--mirrored-samples requires --samples"
   plan ${WALL} --planner cgan-rrtstar --mirrored-samples)
-cganrrt_cli_test(inference_mode_typo 2 "--inference: expected one of before, overlap, got 'later'"
+cganrrt_cli_test(inference_mode_typo 1 "--inference: expected one of before, overlap, got 'later'"
   plan ${WALL} --inference later)
 cganrrt_cli_test(goal_bias_one 1 "goal_bias: expected a number in .0, 0.99., got 1"
   plan ${WALL} --goal-bias 1)
@@ -191,9 +191,9 @@ cganrrt_cli_test(json_is_directory 1 "cannot write: it is a directory"
   plan ${WALL} --json ${OUT})
 cganrrt_cli_test(image_unwritable_keeps_json_away 1 "cannot write: directory '/nonexistent'"
   ABSENT ${OUT}/early.json plan ${WALL} --json ${OUT}/early.json --image /nonexistent/x.png)
-cganrrt_cli_test(datagen_bad_split 2 "--splits: expected one of train, val, test_seen, test_unseen, got .tests."
+cganrrt_cli_test(datagen_bad_split 1 "--splits: expected one of train, val, test_seen, test_unseen, got .tests."
   ABSENT ${OUT}/ds_split datagen --maps 3 --out ${OUT}/ds_split --splits val,tests)
-cganrrt_cli_test(datagen_zero_maps 2 "--maps: expected a number > 0, got '0'"
+cganrrt_cli_test(datagen_zero_maps 1 "--maps: expected a number > 0, got '0'"
   ABSENT ${OUT}/ds_zero datagen --maps 0 --out ${OUT}/ds_zero)
 cganrrt_cli_test(datagen_wrong_key 1 "datagen_wrong_type.yaml: maps: unknown key"
   ABSENT ${OUT}/ds_key datagen --maps 3 --out ${OUT}/ds_key --config ${BAD}/datagen_wrong_type.yaml)
@@ -224,7 +224,7 @@ add_test(NAME cli.car_reference
 set_tests_properties(cli.car_reference PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "reference-ok")
 cganrrt_cli_test(car_turning_radius_zero 1 "vehicle.turning_radius: expected a number > 0, got 0"
   ABSENT ${OUT}/car_zero.json plan ${CAR} --vehicle dubins --turning-radius 0 --json ${OUT}/car_zero.json)
-cganrrt_cli_test(car_turning_radius_nan 2 "--turning-radius: expected a number, got 'nan'"
+cganrrt_cli_test(car_turning_radius_nan 1 "--turning-radius: expected a number, got 'nan'"
   plan ${CAR} --vehicle dubins --turning-radius nan)
 cganrrt_cli_test(car_turning_radius_huge 1 "vehicle.turning_radius: 500 px is too large for the 64x64 map"
   plan ${CAR} --vehicle reeds-shepp --turning-radius 500)
@@ -245,7 +245,7 @@ foreach(headings flow uniform)
   cganrrt_cli_test(car_corridor_headings_${headings} 0 "corridor-rrtstar: solved"
     plan ${CAR} --vehicle dubins --turning-radius 6 --robot-radius 1 --planner corridor-rrtstar --region-headings ${headings} --iterations 3000)
 endforeach()
-cganrrt_cli_test(car_region_headings_typo 2 "--region-headings: .*sideways"
+cganrrt_cli_test(car_region_headings_typo 1 "--region-headings: .*sideways"
   plan ${CAR} --vehicle dubins --planner corridor-rrtstar --region-headings sideways)
 # A dead end narrower than the turning circle: a Reeds-Shepp car backs out, a Dubins car cannot,
 # and its timeout says what a point robot could do.
@@ -519,3 +519,36 @@ add_test(NAME cli.plan_quiet
   COMMAND sh -c "timeout --preserve-status -s TERM 1.5 $<TARGET_FILE:cganrrt> plan --map ${PROJECT_SOURCE_DIR}/maps/example.png --start 12,12 --goal 244,244 --iterations 10000000 --quiet 2>&1; echo exit-$?")
 set_tests_properties(cli.plan_quiet PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "interrupted after.*exit-130" FAIL_REGULAR_EXPRESSION "best length [0-9.]+, ")
+
+# Outputs: a symbolic link stays one (its target is written); a pipe or /dev/stdout is written
+# into; `--json -` is standard output; an output that names an input or another output, or an
+# empty name, is refused before planning.
+set(EXAMPLE_RUN --map ${PROJECT_SOURCE_DIR}/maps/example.png --start 12,12 --goal 244,244 --iterations 3000 --quiet)
+string(REPLACE ";" " " EXAMPLE_SH "${EXAMPLE_RUN}")
+add_test(NAME cli.json_through_symlink
+  COMMAND sh -c "cd ${OUT} && rm -f link.json target.json && ln -s target.json link.json && $<TARGET_FILE:cganrrt> plan ${EXAMPLE_SH} --json link.json 2>/dev/null; test -L link.json && python3 -c \"import json; json.load(open('target.json')); print('link-kept')\"")
+set_tests_properties(cli.json_through_symlink PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "link-kept")
+add_test(NAME cli.json_to_stdout_and_pipe
+  COMMAND sh -c "cd ${OUT} && $<TARGET_FILE:cganrrt> plan ${EXAMPLE_SH} --json - 2>/dev/null | python3 -c \"import json, sys; assert json.load(sys.stdin)['status'] == 'solved'; print('stdout-json')\" && rm -f fifo && mkfifo fifo && (python3 -c \"import json; json.load(open('fifo')); print('fifo-json')\" &) && $<TARGET_FILE:cganrrt> plan ${EXAMPLE_SH} --json fifo 2>/dev/null; sleep 1; test -p fifo && echo fifo-kept")
+set_tests_properties(cli.json_to_stdout_and_pipe PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "stdout-json.*fifo-json.*fifo-kept")
+cganrrt_cli_test(image_over_map 1 "--image .*example.png: is the --map file"
+  plan ${EXAMPLE_RUN} --image ${PROJECT_SOURCE_DIR}/maps/example.png)
+cganrrt_cli_test(json_and_image_same 1 "--image .*same.out: is also the --json file"
+  ABSENT ${OUT}/same.out
+  plan ${EXAMPLE_RUN} --json ${OUT}/same.out --image ${OUT}/same.out)
+add_test(NAME cli.json_empty
+  COMMAND sh -c "${EXPECT} 1 '--json: expected a file name, got an empty string' $<TARGET_FILE:cganrrt> plan ${EXAMPLE_SH} --json ''")
+set_tests_properties(cli.json_empty PROPERTIES LABELS integration)
+if(CGANRRT_WITH_TORCH)
+  # A failed command removes the output directory it made (the model check fails after it).
+  cganrrt_cli_test(eval_failure_leaves_no_directory 1 "no such model file"
+    ABSENT ${OUT}/eval_new
+    eval --data ${OUT}/ds64 --model ${OUT}/no_such_model.pt --out ${OUT}/eval_new/deeper)
+  cganrrt_cli_test(calibrate_refuses_test_split 1 "--split test_seen: a threshold chosen on a test split"
+    ABSENT ${OUT}/cal_test
+    calibrate --model ${PROJECT_SOURCE_DIR}/models/default/gen.pt --data ${OUT}/ds64 --split test_seen --out ${OUT}/cal_test/gen.pt --report ${OUT}/cal_test)
+  set_tests_properties(cli.eval_failure_leaves_no_directory cli.calibrate_refuses_test_split
+                       PROPERTIES FIXTURES_REQUIRED tiny_model)
+endif()

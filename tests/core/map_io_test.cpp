@@ -209,6 +209,40 @@ TEST_F(MapIo, BrokenImagesAreClearErrors) {
   EXPECT_NE(error_of("anim.gif").find("expected PNG, JPEG, BMP or PGM"), std::string::npos);
 }
 
+TEST_F(MapIo, WritesThroughSymbolicLinksAndRefusesToReplaceOutputsOrInputs) {
+  write_file_atomic(path("target.txt"), "old");
+  fs::create_symlink("target.txt", path("link.txt"));
+  fs::create_symlink("link.txt", path("link2.txt"));
+  write_file_atomic(path("link2.txt"), "new");
+  EXPECT_TRUE(fs::is_symlink(path("link2.txt")));
+  EXPECT_TRUE(fs::is_symlink(path("link.txt")));
+  EXPECT_EQ(read_file(path("target.txt")), "new");
+  // A dangling link's target is created.
+  fs::create_symlink("later.txt", path("dangling.txt"));
+  write_file_atomic(path("dangling.txt"), "made");
+  EXPECT_EQ(read_file(path("later.txt")), "made");
+  EXPECT_TRUE(fs::is_symlink(path("dangling.txt")));
+
+  const auto error_of = [](const std::vector<NamedPath>& in, const std::vector<NamedPath>& out) {
+    try {
+      check_distinct_paths(in, out);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string map = path("m.png");
+  EXPECT_NE(error_of({{"--map", map}}, {{"--image", path("link.txt")}, {"--json", map}})
+                .find("--json " + map + ": is the --map file"),
+            std::string::npos);
+  EXPECT_NE(error_of({}, {{"--json", path("target.txt")}, {"--image", path("./link2.txt")}})
+                .find("is also the --json file"),
+            std::string::npos);
+  EXPECT_EQ(error_of({{"--map", map}, {"--config", ""}},
+                     {{"--json", "-"}, {"--image", path("a.png")}, {"--heatmap", ""}}),
+            "no error");
+}
+
 TEST_F(MapIo, AtomicWriteLeavesNoTemporaryFiles) {
   write_file_atomic(path("a.txt"), "hello");
   EXPECT_EQ(read_file(path("a.txt")), "hello");
