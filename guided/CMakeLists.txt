@@ -6,6 +6,7 @@ add_library(cganrrt_guided
   src/cgan_source.cpp
   src/corridor.cpp
   src/default_model.cpp
+  src/field_names.cpp
   src/guidance_file.cpp
   src/guided_planner.cpp
   src/model_view.cpp

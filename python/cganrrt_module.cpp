@@ -23,6 +23,7 @@
 #include "cganrrt/core/rng.hpp"
 #include "cganrrt/evaluation/calibrate.hpp"
 #include "cganrrt/evaluation/evaluate.hpp"
+#include "cganrrt/guided/field_names.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
 #include "cganrrt/guided/plan_request.hpp"
 #include "cganrrt/guided/sources.hpp"
@@ -319,7 +320,9 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
     out.region = to_array(report.region->weight);
     out.guidance_s = report.region->guidance_s;
   }
-  out.warnings = report.warnings;
+  for (const std::string& w : report.warnings) {
+    out.warnings.push_back(guided::name_fields(w, guided::FieldNaming::kPython));
+  }
   out.json = report.to_json();
   return out;
 }
@@ -459,7 +462,8 @@ PYBIND11_MODULE(cganrrt, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const core::InputError& e) {
-      PyErr_SetString(input_error.ptr(), e.what());
+      const std::string message = guided::name_fields(e.what(), guided::FieldNaming::kPython);
+      PyErr_SetString(input_error.ptr(), message.c_str());
     } catch (const core::ConfigError& e) {
       PyErr_SetString(input_error.ptr(), e.what());
     }

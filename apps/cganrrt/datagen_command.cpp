@@ -131,7 +131,7 @@ int run(const DatagenOptions& o) {
         "stopped after {} new samples ({} of {} complete); run the same command again to "
         "resume",
         r.written, r.written + r.skipped, r.total);
-    return 130;
+    return kExitInterrupted;
   }
   spdlog::info("{}: {} samples ({} new, {} kept from an earlier run) in {:.1f} s", o.out, r.total,
                r.written, r.skipped, r.seconds);

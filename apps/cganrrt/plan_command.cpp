@@ -14,6 +14,7 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/render.hpp"
+#include "cganrrt/guided/field_names.hpp"
 #include "cganrrt/guided/plan_request.hpp"
 #include "cli_checks.hpp"
 #include "interrupt.hpp"
@@ -125,7 +126,9 @@ void write_picture(const std::string& file, const core::OccupancyGrid& map,
 }
 
 void log_report(const guided::PlanReport& report, const std::string& planner_name) {
-  for (const std::string& w : report.warnings) spdlog::warn("{}", w);
+  for (const std::string& w : report.warnings) {
+    spdlog::warn("{}", guided::name_fields(w, guided::FieldNaming::kCommandLine));
+  }
   const planner::OptimalPath& optimum = report.optimum;
   const bool car = report.request.vehicle.is_car();
   if (!optimum.over_budget) {
@@ -209,7 +212,13 @@ int run_plan(PlanOptions o) {
     }
     return interrupted();
   };
-  const guided::PlanReport report = guided::plan(request, outputs);
+  const guided::PlanReport report = [&] {
+    try {
+      return guided::plan(request, outputs);
+    } catch (const core::InputError& e) {
+      throw core::InputError(guided::name_fields(e.what(), guided::FieldNaming::kCommandLine));
+    }
+  }();
   log_report(report, o.planner);
 
   if (json_to_stdout) {

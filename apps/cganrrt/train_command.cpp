@@ -156,7 +156,7 @@ int run_train(const TrainCommandOptions& o) {
   }
   if (!r.complete) {
     spdlog::warn("stopped; checkpoint written to {}/checkpoint.pt; continue with --resume", o.out);
-    return 130;
+    return kExitInterrupted;
   }
   spdlog::info(
       "done: best validation score {:.4f} (train.select_by); generator exported to {}/gen.pt",

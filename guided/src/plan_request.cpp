@@ -45,7 +45,7 @@ void check_point_numbers(const std::vector<double>& v, const char* what, bool ca
                            ": expected x,y, two finite numbers (pixels, x = column; metres in "
                            "the world frame), got " +
                            got +
-                           (v.size() == 3 ? " (a yaw needs a car: vehicle dubins or "
+                           (v.size() == 3 ? " (a yaw needs a car: vehicle.motion dubins or "
                                             "reeds-shepp)"
                                           : ""));
   }
@@ -334,7 +334,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
         "the search expanded every pose its motions reach without reaching the goal: the turning "
         "radius may make the problem unsolvable" +
         std::string(vehicle.kind == planner::VehicleKind::kDubins
-                        ? " for a car that cannot reverse (try vehicle reeds-shepp)"
+                        ? " for a car that cannot reverse (try vehicle.motion reeds-shepp)"
                         : "") +
         ", or more heading bins may solve it");
   } else if (vehicle.is_car() && !report.solved() && !interrupted) {
@@ -345,7 +345,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
                 : " (its shortest path is " + std::to_string(optimum.length) + " px)")
         << ": the turning radius or the footprint may make the problem unsolvable"
         << (vehicle.kind == planner::VehicleKind::kDubins
-                ? " for a car that cannot reverse (try vehicle reeds-shepp)"
+                ? " for a car that cannot reverse (try vehicle.motion reeds-shepp)"
                 : "")
         << ", or a larger budget may solve it";
     report.warnings.push_back(out.str());

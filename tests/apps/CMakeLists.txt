@@ -163,19 +163,19 @@ cganrrt_cli_test(start_negative 1 "start -1,32 is outside the 64x64 map"
   plan --map ${DATA}/wall.png --start -1,32 --goal 56,32)
 cganrrt_cli_test(iterations_negative 1 "iterations: expected a number >= 1, got -5"
   plan ${WALL} --iterations -5)
-cganrrt_cli_test(time_limit_zero 1 "time_limit: expected a number > 0, got 0"
+cganrrt_cli_test(time_limit_zero 1 "--time-limit: expected a number > 0, got 0"
   plan ${WALL} --time-limit 0)
 cganrrt_cli_test(stop_within_text 1 "--stop-within: .*'five'"
   plan ${WALL} --stop-within five)
-cganrrt_cli_test(guidance_share_absurd 1 "guidance_share: expected a number in .0, 1., got 1.5"
+cganrrt_cli_test(guidance_share_absurd 1 "--guidance-share: expected a number in .0, 1., got 1.5"
   plan ${WALL} --planner cgan-rrtstar --guidance-share 1.5)
-cganrrt_cli_test(region_grow_negative 1 "region_grow: expected a number in .0, 64., got -2"
+cganrrt_cli_test(region_grow_negative 1 "--region-grow: expected a number in .0, 64., got -2"
   plan ${WALL} --planner cgan-rrtstar --region-grow -2)
 cganrrt_cli_test(mirrored_without_samples 2 "--mirrored-samples requires --samples"
   plan ${WALL} --planner cgan-rrtstar --mirrored-samples)
 cganrrt_cli_test(inference_mode_typo 1 "--inference: expected one of before, overlap, got 'later'"
   plan ${WALL} --inference later)
-cganrrt_cli_test(goal_bias_one 1 "goal_bias: expected a number in .0, 0.99., got 1"
+cganrrt_cli_test(goal_bias_one 1 "--goal-bias: expected a number in .0, 0.99., got 1"
   plan ${WALL} --goal-bias 1)
 cganrrt_cli_test(missing_required 2 "--map is required"
   plan --start 1,1 --goal 5,5)
@@ -222,11 +222,11 @@ endforeach()
 add_test(NAME cli.car_reference
   COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0 --vehicle reeds-shepp --turning-radius 6 --robot-radius 1 --iterations 5000 --reference --json ${OUT}/car_reference.json && $<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --planner exact --json ${OUT}/point_reference.json && python3 -c \"import json, sys; c = json.load(open(sys.argv[1])); p = json.load(open(sys.argv[2])); r = c['reference_cost']; assert 'reference search' in c['reference_source'], c['reference_source']; assert c['lower_bound_2d'] <= r <= c['length'] * 1.05, (r, c['lower_bound_2d'], c['length']); assert c['reference_s'] > 0; assert p['reference_cost'] == p['optimal_length'] and p['reference_source'] == 'the exact optimum'; print('reference-ok')\" ${OUT}/car_reference.json ${OUT}/point_reference.json")
 set_tests_properties(cli.car_reference PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "reference-ok")
-cganrrt_cli_test(car_turning_radius_zero 1 "vehicle.turning_radius: expected a number > 0, got 0"
+cganrrt_cli_test(car_turning_radius_zero 1 "--turning-radius: expected a number > 0, got 0"
   ABSENT ${OUT}/car_zero.json plan ${CAR} --vehicle dubins --turning-radius 0 --json ${OUT}/car_zero.json)
 cganrrt_cli_test(car_turning_radius_nan 1 "--turning-radius: expected a number, got 'nan'"
   plan ${CAR} --vehicle dubins --turning-radius nan)
-cganrrt_cli_test(car_turning_radius_huge 1 "vehicle.turning_radius: 500 px is too large for the 64x64 map"
+cganrrt_cli_test(car_turning_radius_huge 1 "--turning-radius: 500 px is too large for the 64x64 map"
   plan ${CAR} --vehicle reeds-shepp --turning-radius 500)
 cganrrt_cli_test(car_footprint_at_start 1 "start 27,32,0: the car's footprint .a disc of radius 4 px. touches an obstacle .*clearance there is 3 px"
   plan --map ${DATA}/wall.png --start 27,32,0 --goal 56,32,0 --vehicle reeds-shepp --robot-radius 4)
@@ -262,13 +262,13 @@ cganrrt_cli_test(car_search_dead_end_dubins 3 "expanded every pose its motions r
 
 # Limits: a job that would not fit in memory is refused up front; an exact optimum over its time
 # budget is reported as unknown (null) while planning goes on, unless --stop-within needs it.
-cganrrt_cli_test(memory_refused 1 "this job needs about .* GiB .*lower iterations"
+cganrrt_cli_test(memory_refused 1 "this job needs about .* GiB .*lower --iterations"
   ABSENT ${OUT}/huge_job.json plan ${WALL} --iterations 1000000000 --json ${OUT}/huge_job.json)
 add_test(NAME cli.optimum_over_budget
   COMMAND sh -c "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --optimum-time-limit 1e-9 --iterations 3000 --json ${OUT}/nobudget.json && grep -q 'optimal_length.: null' ${OUT}/nobudget.json && echo budget-ok")
 set_tests_properties(cli.optimum_over_budget PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "budget-ok")
-cganrrt_cli_test(stop_within_over_budget 1 "stop_within needs the exact optimum"
+cganrrt_cli_test(stop_within_over_budget 1 "--stop-within needs the exact optimum"
   plan ${WALL} --optimum-time-limit 1e-9 --stop-within 5)
 
 # Map files of the wrong format under a map extension.
@@ -377,7 +377,7 @@ if(CGANRRT_WITH_TORCH)
     plan ${WALL} --planner cgan-rrtstar --model ${OUT}/run64/gen.pt --region-threshold 0.5)
   set_tests_properties(cli.calibrate_cap_unmet cli.calibrate_rgb_head cli.plan_threshold_rgb_head
                        PROPERTIES FIXTURES_REQUIRED tiny_model)
-  cganrrt_cli_test(plan_threshold_range 1 "region_threshold: expected a number in .0.01, 0.99., got 1.5"
+  cganrrt_cli_test(plan_threshold_range 1 "--region-threshold: expected a number in .0.01, 0.99., got 1.5"
     plan ${WALL} --planner cgan-rrtstar --region-threshold 1.5)
   # The prediction overlapped with planning (the bundled model, so the region is not empty): the
   # planner switches to guided samples once it is ready.

@@ -9,6 +9,7 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/guided/field_names.hpp"
 #include "cganrrt/planner/path_check.hpp"
 #include "support/ascii_map.hpp"
 #include "support/brute_force.hpp"
@@ -36,6 +37,28 @@ std::string input_error(F&& f) {
     return e.what();
   }
   return "";
+}
+
+TEST(FieldNames, EachFrontEndNamesAFieldAsItsUserTypesIt) {
+  const std::string m =
+      "vehicle.turning_radius: 500 px is too large; lower vehicle.robot_radius. Or raise "
+      "iterations, time_limit... (try vehicle.motion reeds-shepp)";
+  EXPECT_EQ(name_fields(m, FieldNaming::kCommandLine),
+            "--turning-radius: 500 px is too large; lower --robot-radius. Or raise --iterations, "
+            "--time-limit... (try --vehicle reeds-shepp)");
+  EXPECT_EQ(name_fields(m, FieldNaming::kPython),
+            "turning_radius: 500 px is too large; lower robot_radius. Or raise iterations, "
+            "time_limit... (try vehicle reeds-shepp)");
+  EXPECT_EQ(name_fields(m, FieldNaming::kKeyPath), m);
+  // A one-word key is a field only where the message opens with it; elsewhere it is prose.
+  EXPECT_EQ(name_fields("samples: expected a number >= 1, got 0", FieldNaming::kCommandLine),
+            "--samples: expected a number >= 1, got 0");
+  EXPECT_EQ(name_fields("the samples of a seed . .. -", FieldNaming::kCommandLine),
+            "the samples of a seed . .. -");
+  // A field the front end does not offer keeps its key path.
+  EXPECT_EQ(name_fields("config.step_size: expected a number > 0", FieldNaming::kCommandLine),
+            "config.step_size: expected a number > 0");
+  EXPECT_EQ(name_fields("model_view_mode: x", FieldNaming::kPython), "model_view_mode: x");
 }
 
 TEST(PlanRequest, ExactPlannerIsTheBruteForceOptimumOnEveryFixture) {

@@ -71,6 +71,38 @@ def test_ctrl_c_raises_keyboard_interrupt_within_a_tenth_of_a_second():
     assert time.perf_counter() - sent[0] < 0.1
 
 
+FLOAT_FIELDS = ["time_limit", "stop_within", "guidance_share", "goal_bias", "optimum_time_limit",
+                "threshold", "turning_radius", "robot_radius", "goal_radius",
+                "goal_yaw_tolerance", "reverse_penalty", "gear_change_penalty",
+                "heuristic_weight"]
+INT_FIELDS = ["iterations", "samples", "region_grow", "heading_bins", "max_expansions"]
+
+
+@pytest.mark.parametrize("vehicle", ["holonomic", "reeds-shepp"])
+def test_every_bad_number_is_an_input_error(vehicle):
+    """Non-finite, negative and huge values of every numeric keyword: an InputError or a plan,
+    never another exception."""
+    start, goal = ((12, 12), (244, 244)) if vehicle == "holonomic" else ((12, 12, 0), (244, 244, 0))
+    cases = [(f, v) for f in FLOAT_FIELDS for v in (math.nan, math.inf, -math.inf, -1.0, 1e300)]
+    cases += [(f, v) for f in INT_FIELDS for v in (-1, 0, 2**31 - 1)]
+    planned = set()
+    for field, value in cases:
+        kwargs = {"iterations": 200, "time_limit": 1.0, "vehicle": vehicle, field: value}
+        if field in ("threshold", "samples"):
+            kwargs["planner"] = "cgan-rrtstar"
+        try:
+            cganrrt.plan(EXAMPLE, start, goal, **kwargs)
+            planned.add((field, value))
+        except cganrrt.InputError:
+            pass
+    # What is valid plans: huge budgets and radii, no growth; a point robot has no car radii.
+    valid = {("time_limit", 1e300), ("stop_within", 1e300), ("optimum_time_limit", 1e300),
+             ("goal_radius", 1e300), ("region_grow", 0), ("max_expansions", 2**31 - 1)}
+    if vehicle == "holonomic":
+        valid |= {("turning_radius", 1e300), ("robot_radius", 1e300)}
+    assert planned <= valid, planned - valid
+
+
 def test_load_map_is_bool_obstacles():
     m = cganrrt.load_map(EXAMPLE)
     assert m.shape == (256, 256) and m.dtype == np.bool_
@@ -137,7 +169,7 @@ def test_region_threshold_nests_and_matches_the_cli(tmp_path):
     w = cganrrt.predict(EXAMPLE, START, GOAL, seed=5, threshold=0.3)
     mine = (np.float32(255) * np.minimum(w, np.float32(1))).astype(np.uint8)
     np.testing.assert_array_equal(mine, cli)
-    with pytest.raises(ValueError, match=r"region_threshold: expected a number in \[0.01, 0.99\]"):
+    with pytest.raises(ValueError, match=r"^threshold: expected a number in \[0.01, 0.99\]"):
         cganrrt.predict(EXAMPLE, START, GOAL, threshold=1.5)
 
 
@@ -209,6 +241,12 @@ def test_the_gil_is_released_while_planning():
     assert max(np.diff(stamps)) < 1.0
 
 
+def assert_same_words(cli_message, python_message, option, keyword):
+    """The same words, each naming the field as its user typed it (an option, a keyword)."""
+    assert option in cli_message and keyword not in cli_message.replace(option, ""), cli_message
+    assert python_message == cli_message.replace(option, keyword)
+
+
 @pytest.mark.parametrize("args, kwargs", [
     (["--iterations", "0"], dict(iterations=0)),
     (["--time-limit", "-1"], dict(time_limit=-1)),
@@ -219,13 +257,14 @@ def test_the_gil_is_released_while_planning():
                                                                 planner="cgan-rrtstar")),
 ])
 def test_the_cli_and_python_say_the_same(tmp_path, args, kwargs):
+    """The same check, the same words; each names the field as its user typed it."""
     done = subprocess.run([CLI, "plan", "--map", EXAMPLE, "--start", "12,12", "--goal", "244,244",
                            *args], capture_output=True, text=True)
     assert done.returncode == 1, done.stderr
     cli_message = done.stderr.strip().splitlines()[-1].removeprefix("[error] ")
     with pytest.raises(ValueError) as e:
         cganrrt.plan(EXAMPLE, START, GOAL, **kwargs)
-    assert str(e.value) == cli_message
+    assert_same_words(cli_message, str(e.value), args[0], next(iter(kwargs)))
 
 
 def test_the_exact_planner_is_the_optimum(tmp_path):
@@ -305,7 +344,7 @@ def test_a_car_hears_the_same_words(args, kwargs):
     cli_message = done.stderr.strip().splitlines()[-1].removeprefix("[error] ")
     with pytest.raises(ValueError) as e:
         cganrrt.plan(EXAMPLE, (12, 12, 0), (244, 244, 90), vehicle="dubins", **kwargs)
-    assert str(e.value) == cli_message
+    assert_same_words(cli_message, str(e.value), args[0], next(iter(kwargs)))
 
 
 def test_calibrate_is_the_cli_calibrate(tmp_path):

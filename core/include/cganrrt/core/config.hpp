@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -26,13 +27,15 @@ std::string unknown_key_message(const std::string& key, const std::vector<std::s
 // limits is a ConfigError naming the file and the dotted key path); ConfigWriter writes it back, so
 // every run can save its resolved configuration. Keys missing from the file keep their defaults.
 
-// Accepted range of a numeric field.
+// Accepted range of a numeric field; a value is always finite (no field takes inf or nan).
 struct Limits {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false;
   std::string describe() const;
-  bool accepts(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
+  bool accepts(double v) const {
+    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  }
 };
 inline Limits any_number() { return {}; }
 inline Limits positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
