@@ -12,10 +12,14 @@
 namespace cganrrt::core {
 
 std::uint64_t available_memory_bytes() {
-  if (const char* limit = std::getenv("CGANRRT_MEMORY_LIMIT")) {
+  if (const char* limit = std::getenv("CGANRRT_MEMORY_LIMIT"); limit != nullptr && *limit != 0) {
     char* end = nullptr;
     const unsigned long long v = std::strtoull(limit, &end, 10);
-    if (end != limit && *end == '\0') return v;
+    if (end == limit || *end != '\0' || *limit == '-') {
+      throw InputError(std::string("CGANRRT_MEMORY_LIMIT: expected a number of bytes, got '") +
+                       limit + "' (unset it to use the memory available)");
+    }
+    return v;
   }
   std::ifstream in("/proc/meminfo");
   std::string key;

@@ -169,12 +169,40 @@ void set_reference(PlanReport& report, const core::OccupancyGrid& map,
   if (r.status == planner::PlanStatus::kSolved) report.reference_cost = r.length;
 }
 
+// The options of `request` that do nothing for it, said once rather than ignored silently.
+void warn_unused(const PlanRequest& request, std::vector<std::string>& warnings) {
+  if (!request.vehicle.is_car()) {
+    const planner::Vehicle car;
+    std::vector<std::string> unused;
+    if (request.vehicle.turning_radius != car.turning_radius) {
+      unused.emplace_back("vehicle.turning_radius");
+    }
+    if (request.vehicle.robot_radius != car.robot_radius)
+      unused.emplace_back("vehicle.robot_radius");
+    if (request.tree.goal_yaw_tolerance != 0) unused.emplace_back("config.goal_yaw_tolerance");
+    if (request.reference) unused.emplace_back("reference");
+    if (!unused.empty()) {
+      std::string names = unused.front();
+      for (std::size_t i = 1; i < unused.size(); ++i) names += ", " + unused[i];
+      warnings.push_back(names + ": for a car only; the point robot ignores " +
+                         (unused.size() > 1 ? "them" : "it") + " (set vehicle.motion for a car)");
+    }
+  }
+  if (guidance_of(request.planner) != GuidanceKind::kCgan && !request.guidance.model.empty()) {
+    warnings.push_back("model: only the cgan planners use a model; " +
+                       std::string(core::enum_name(request.planner)) + " ignores it");
+  }
+}
+
+// `started`: when the command began (before its map was read), from which request.time_limit
+// counts.
 PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
                std::optional<core::WorldFrame> frame, RegionSource* given_source,
-               const PlanOutputs& outputs) {
+               const PlanOutputs& outputs, Clock::time_point started) {
   PlanReport report;
   report.request = request;
   report.request.iterations = request.iteration_budget();
+  warn_unused(request, report.warnings);
   report.map_width = map.width();
   report.map_height = map.height();
   report.frame = frame;
@@ -318,7 +346,10 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
                       outputs.poll_every_s);
   }
   core::Rng rng(request.seed);
-  GuidedRun guided_run = guided_planner.plan(map, problem, stop, request.time_limit, rng);
+  // The time limit bounds the whole run: what reading the map, the optimum and the set-up took
+  // is spent (a step that cannot be cut short finishes first).
+  const double time_left = std::max(1e-3, request.time_limit - detail::seconds_since(started));
+  GuidedRun guided_run = guided_planner.plan(map, problem, stop, time_left, rng);
   report.result = std::move(guided_run.result);
   if (interrupted) report.result.status = planner::PlanStatus::kInterrupted;
   set_reference(report, map, clearance);
@@ -440,6 +471,7 @@ void check_request(const PlanRequest& request) {
 }
 
 PlanReport plan(const PlanRequest& request, const PlanOutputs& outputs) {
+  const auto started = Clock::now();
   check_request(request);
   std::optional<core::WorldFrame> frame;
   if (request.frame == Frame::kWorld) {
@@ -447,20 +479,21 @@ PlanReport plan(const PlanRequest& request, const PlanOutputs& outputs) {
   }
   auto map = std::make_shared<const core::OccupancyGrid>(core::load_map(request.map));
   if (frame) frame->height_px = map->height();
-  PlanReport report = run(request, *map, frame, nullptr, outputs);
+  PlanReport report = run(request, *map, frame, nullptr, outputs, started);
   report.map = std::move(map);
   return report;
 }
 
 PlanReport plan(const PlanRequest& request, const core::OccupancyGrid& map, RegionSource* source,
                 const PlanOutputs& outputs) {
+  const auto started = Clock::now();
   check_request(request);
   if (request.frame == Frame::kWorld) {
     throw core::InputError(request.map +
                            ": the world frame needs a ROS map_server YAML file (its origin and "
                            "resolution); this map has none");
   }
-  return run(request, map, std::nullopt, source, outputs);
+  return run(request, map, std::nullopt, source, outputs, started);
 }
 
 Region predict_region(const PlanRequest& request, const core::OccupancyGrid& map,

@@ -552,3 +552,12 @@ if(CGANRRT_WITH_TORCH)
   set_tests_properties(cli.eval_failure_leaves_no_directory cli.calibrate_refuses_test_split
                        PROPERTIES FIXTURES_REQUIRED tiny_model)
 endif()
+
+# Options that do nothing for a request are said once; a bad CGANRRT_MEMORY_LIMIT is bad input.
+cganrrt_cli_test(car_options_without_a_car 0 "--robot-radius, --goal-yaw-tolerance: for a car only"
+  plan ${WALL} --robot-radius 5 --goal-yaw-tolerance 30 --iterations 3000)
+cganrrt_cli_test(model_without_a_cgan_planner 0 "--model: only the cgan planners use a model"
+  plan ${WALL} --model ${OUT}/none.pt --iterations 3000)
+add_test(NAME cli.memory_limit_not_a_number
+  COMMAND sh -c "CGANRRT_MEMORY_LIMIT=abc ${EXPECT} 1 \"CGANRRT_MEMORY_LIMIT: expected a number of bytes, got 'abc'\" $<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32")
+set_tests_properties(cli.memory_limit_not_a_number PROPERTIES LABELS integration)

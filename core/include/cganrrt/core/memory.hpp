@@ -17,7 +17,8 @@ inline constexpr std::uint64_t kFlowHeadingPixel = 16;
 }  // namespace bytes_per
 
 // Memory the system can still give this process without swapping (MemAvailable of /proc/meminfo,
-// or CGANRRT_MEMORY_LIMIT in bytes when set), or 0 when unknown.
+// or CGANRRT_MEMORY_LIMIT in bytes when set), or 0 when unknown. Throws InputError when
+// CGANRRT_MEMORY_LIMIT is set to anything but a number of bytes.
 std::uint64_t available_memory_bytes();
 
 // Throws InputError when a job needing about `bytes` (itemised in `what`) would not fit into 80%

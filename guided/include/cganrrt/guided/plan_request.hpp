@@ -107,7 +107,10 @@ struct PlanRequest {
   UniformKind uniform = UniformKind::kFree;
   std::uint64_t seed = 1;                  // the tree's samples and the generator's dropout noise
   std::optional<std::int64_t> iterations;  // unset: kPointIterations, or kCarIterations for a car
-  double time_limit = 30.0;                // seconds for the whole run, the region's time included
+  // Seconds for the whole run: reading the map, the optimum, the region and the planner. A step
+  // that cannot be cut short (reading the map, predicting the region) finishes; the planner then
+  // stops at once.
+  double time_limit = 30.0;
   std::optional<double> stop_within;  // stop once within this many percent of the exact optimum
   double optimum_time_limit = planner::kPlanOptimumSeconds;
   // A car: also run the reference search (planner::reference_search, within optimum_time_limit)
