@@ -17,11 +17,20 @@ Progress::Progress(std::string what, std::string unit)
 void Progress::update(std::size_t done, std::size_t total, std::size_t fresh) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
+  if (!counting_) {
+    // The rate counts from the first update: when the items before it began is not known (a
+    // training step reports once it has finished).
+    counting_ = true;
+    start_ = now;
+    last_ = now;
+    base_ = fresh;
+    if (done < total) return;
+  }
   const double since_last = std::chrono::duration<double>(now - last_).count();
   if (since_last < (tty_ ? 0.2 : 5.0) && done < total) return;
   last_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = elapsed > 0 ? static_cast<double>(fresh) / elapsed : 0.0;
+  const double rate = elapsed > 0 ? static_cast<double>(fresh - base_) / elapsed : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
   const double share = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
   if (tty_) {

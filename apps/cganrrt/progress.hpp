@@ -12,7 +12,8 @@ namespace cganrrt::apps {
 class Progress {
  public:
   explicit Progress(std::string what, std::string unit = "samples");
-  // `done` of `total`; `fresh` counts the items done by this run (for the rate).
+  // `done` of `total`; `fresh` counts the items done by this run. The rate is that of the items
+  // done after the first update.
   void update(std::size_t done, std::size_t total, std::size_t fresh);
   void finish();
 
@@ -24,6 +25,8 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_;
   bool drawn_ = false;
+  bool counting_ = false;  // the first update has been seen
+  std::size_t base_ = 0;   // its `fresh`
 };
 
 }  // namespace cganrrt::apps
