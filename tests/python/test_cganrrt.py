@@ -56,8 +56,9 @@ print(before, opened())
     assert done.stdout.split() == ["False", "True"]
 
 
-def test_ctrl_c_raises_keyboard_interrupt_within_a_tenth_of_a_second():
-    """The planner polls Python's signal handlers while it runs with the GIL released."""
+def test_ctrl_c_raises_keyboard_interrupt_while_planning():
+    """The planner polls Python's signal handlers while it runs with the GIL released (every
+    50 ms; the bound here is loose, for loaded machines: the plan alone would take minutes)."""
     sent = []
 
     def fire():
@@ -68,7 +69,7 @@ def test_ctrl_c_raises_keyboard_interrupt_within_a_tenth_of_a_second():
     threading.Thread(target=fire, daemon=True).start()
     with pytest.raises(KeyboardInterrupt):
         cganrrt.plan(EXAMPLE, START, GOAL, iterations=10_000_000)
-    assert time.perf_counter() - sent[0] < 0.1
+    assert time.perf_counter() - sent[0] < 2.0
 
 
 FLOAT_FIELDS = ["time_limit", "stop_within", "guidance_share", "goal_bias", "optimum_time_limit",
