@@ -111,7 +111,6 @@ int run(const DatagenOptions& o) {
   if (!o.shard.empty()) std::tie(run.shard_index, run.shard_count) = parse_shard(o.shard);
   for (const std::string& name : o.splits)
     run.splits.push_back(*core::parse_enum<datagen::Split>(name));
-  catch_interrupts();
   run.should_stop = [] { return interrupted(); };
   Progress bar("datagen", "maps");
   std::size_t first_done = std::numeric_limits<std::size_t>::max();
@@ -119,7 +118,10 @@ int run(const DatagenOptions& o) {
     if (first_done == std::numeric_limits<std::size_t>::max()) first_done = done - 1;
     bar.update(done, total, done - first_done);
   };
-  const datagen::RunReport r = datagen::run_datagen(config, run);
+  const datagen::RunReport r = [&] {
+    const InterruptScope polled_while_generating;
+    return datagen::run_datagen(config, run);
+  }();
   bar.finish();
   if (o.benchmark && r.complete) {
     print_benchmark(full, config, r, run.threads);

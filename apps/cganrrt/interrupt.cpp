@@ -1,7 +1,6 @@
 #include "interrupt.hpp"
 
 #include <atomic>
-#include <csignal>
 
 namespace cganrrt::apps {
 
@@ -15,9 +14,13 @@ extern "C" void on_interrupt(int signal) {
 }
 }  // namespace
 
-void catch_interrupts() {
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+InterruptScope::InterruptScope()
+    : previous_int_(std::signal(SIGINT, on_interrupt)),
+      previous_term_(std::signal(SIGTERM, on_interrupt)) {}
+
+InterruptScope::~InterruptScope() {
+  std::signal(SIGINT, previous_int_ == SIG_ERR ? SIG_DFL : previous_int_);
+  std::signal(SIGTERM, previous_term_ == SIG_ERR ? SIG_DFL : previous_term_);
 }
 
 bool interrupted() { return g_interrupted.load(); }

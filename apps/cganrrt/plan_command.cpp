@@ -200,7 +200,6 @@ int run_plan(PlanOptions o) {
   }
   // A run longer than a second prints its progress once a second; Ctrl-C ends it with its best
   // path so far, which is written as usual.
-  catch_interrupts();
   using Clock = std::chrono::steady_clock;
   Clock::time_point next_line = Clock::now() + std::chrono::seconds(1);
   outputs.poll = [&](const planner::Progress& p) {
@@ -213,6 +212,7 @@ int run_plan(PlanOptions o) {
     return interrupted();
   };
   const guided::PlanReport report = [&] {
+    const InterruptScope polled_while_planning;
     try {
       return guided::plan(request, outputs);
     } catch (const core::InputError& e) {

@@ -108,7 +108,6 @@ int run_train(const TrainCommandOptions& o) {
     spdlog::info("data-parallel training: rendezvous at {}:{}, collective timeout {:.0f} s",
                  dist.master_addr, dist.master_port, dist.timeout_s);
   }
-  catch_interrupts();
   options.should_stop = [] { return interrupted(); };
   // The paper's connectivity test on each validation prediction (RRT in the predicted region).
   const double disc_radius = config.model.disc_radius;
@@ -136,7 +135,10 @@ int run_train(const TrainCommandOptions& o) {
     bar->update(static_cast<std::size_t>(step), static_cast<std::size_t>(steps),
                 static_cast<std::size_t>(step - first_step + 1));
   };
-  const gan::TrainReport r = gan::torch_backend().train(config, options);
+  const gan::TrainReport r = [&] {
+    const InterruptScope polled_while_training;
+    return gan::torch_backend().train(config, options);
+  }();
   if (bar) bar->finish();
   for (const auto& e : r.epochs) {
     spdlog::info(
