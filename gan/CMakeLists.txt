@@ -31,7 +31,9 @@ add_library(cganrrt_gan
   src/training_images.cpp
 )
 cganrrt_module(cganrrt_gan gan)
-target_link_libraries(cganrrt_gan PUBLIC cganrrt::gan_metrics ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+find_package(ZLIB REQUIRED)  # the weights' checksum (zlib comes with libpng and LibTorch)
+target_link_libraries(cganrrt_gan PUBLIC cganrrt::gan_metrics ${TORCH_LIBRARIES}
+                      PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(cganrrt_gan PRIVATE -Wno-unused-parameter)
 # c10d's Gloo process group (compiled into Debian's LibTorch; headers from libgloo-dev).
 target_compile_definitions(cganrrt_gan PRIVATE USE_C10D_GLOO USE_DISTRIBUTED)

@@ -69,6 +69,7 @@ struct Meta {
   std::string colors;
   TrainingRecord training;
   CalibrationRecord calibration;
+  std::string weights_crc32;  // gan::weights_checksum at export; empty in older files
   template <class A>
   void serialize(A& a) {
     a.visit("format", format);
@@ -78,6 +79,7 @@ struct Meta {
     a.visit("colors", colors);
     a.visit("training", training);
     a.visit("calibration", calibration);
+    a.visit("weights_crc32", weights_crc32);
   }
 };
 
@@ -114,7 +116,8 @@ Meta parse_meta(const std::string& json, const std::string& source) {
 }
 }  // namespace
 
-std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training) {
+std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training,
+                               const std::string& weights_crc32) {
   Meta meta{"cganrrt-generator",
             1,
             config,
@@ -125,7 +128,8 @@ std::string generator_metadata(const ModelConfig& config, const TrainingRecord& 
             "input's RGB with the predicted path region green; with probability, N x 1 x H x W, "
             "the path probability, the region where it is at least model.threshold",
             training,
-            {}};
+            {},
+            weights_crc32};
   if (config.head == HeadKind::kRgb) {
     meta.calibration.rule = "none: the rgb head's region is its green pixels";
   }
@@ -134,6 +138,17 @@ std::string generator_metadata(const ModelConfig& config, const TrainingRecord& 
 
 ModelConfig parse_generator_metadata(const std::string& json, const std::string& source) {
   return parse_meta(json, source).model;
+}
+
+std::string metadata_weights_crc32(const std::string& json, const std::string& source) {
+  return parse_meta(json, source).weights_crc32;
+}
+
+std::string stamped_metadata(const std::string& json, const std::string& source,
+                             const std::string& weights_crc32) {
+  Meta meta = parse_meta(json, source);
+  meta.weights_crc32 = weights_crc32;
+  return to_json(meta);
 }
 
 void check_region_threshold(const ModelConfig& config, double threshold) {

@@ -97,6 +97,15 @@ torch::jit::Module load_module(const std::string& path, torch::Device device,
     throw core::InputError(path +
                            ": TorchScript without cganrrt metadata; not a cganrrt generator");
   }
+  const std::string stored = metadata_weights_crc32(metadata, path);
+  if (!stored.empty()) {
+    const std::string actual = weights_checksum(module);
+    if (actual != stored) {
+      throw core::InputError(path + ": its weights do not match the checksum stored at export (" +
+                             actual + ", expected " + stored +
+                             "): the file is damaged; copy or export it again");
+    }
+  }
   return module;
 }
 }  // namespace
@@ -107,8 +116,10 @@ void write_calibrated(const std::string& in, const std::string& out, double thre
   core::check_writable(out);
   std::string metadata;
   torch::jit::Module module = load_module(in, torch::kCPU, metadata);
+  // A file from before checksums gets one here.
   torch::jit::ExtraFilesMap extra{
-      {"cganrrt.json", calibrated_metadata(metadata, in, threshold, record)}};
+      {"cganrrt.json", stamped_metadata(calibrated_metadata(metadata, in, threshold, record), in,
+                                        weights_checksum(module))}};
   std::ostringstream bytes;
   module.save(bytes, extra);
   core::write_file_atomic(out, bytes.str());

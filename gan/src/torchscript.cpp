@@ -1,6 +1,9 @@
 #include "cganrrt/gan/torchscript.hpp"
 
 #include <torch/script.h>
+#include <zlib.h>
+
+#include <algorithm>
 
 #include <cstdio>
 #include <sstream>
@@ -96,9 +99,30 @@ void export_generator(UNetGenerator& generator, const std::string& path,
   register_inference_attributes(module, c.dropout_at_inference, c.batch_stats_at_inference);
   module.define(forward_source(c, std::vector<bool>(static_cast<std::size_t>(c.levels), false)));
   std::ostringstream bytes;
-  torch::jit::ExtraFilesMap extra{{"cganrrt.json", generator_metadata(c, training)}};
+  torch::jit::ExtraFilesMap extra{
+      {"cganrrt.json", generator_metadata(c, training, weights_checksum(module))}};
   module.save(bytes, extra);
   core::write_file_atomic(path, bytes.str());
+}
+
+std::string weights_checksum(const torch::jit::Module& module) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  const auto add = [&crc](const torch::Tensor& t) {
+    const torch::Tensor c = t.detach().to(torch::kCPU, torch::kFloat32).contiguous();
+    const auto* data = static_cast<const Bytef*>(c.data_ptr());
+    std::size_t left = static_cast<std::size_t>(c.numel()) * sizeof(float);
+    while (left > 0) {  // crc32 takes at most 4 GiB - 1 at a time
+      const auto n = static_cast<uInt>(std::min<std::size_t>(left, 1u << 30));
+      crc = crc32(crc, data, n);
+      data += n;
+      left -= n;
+    }
+  };
+  for (const auto& p : module.named_parameters()) add(p.value);
+  for (const auto& b : module.named_buffers()) add(b.value);
+  char hex[9];
+  std::snprintf(hex, sizeof hex, "%08lx", static_cast<unsigned long>(crc & 0xffffffffUL));
+  return hex;
 }
 
 std::vector<bool> multi_threaded_blocks(const ModelConfig& config) {

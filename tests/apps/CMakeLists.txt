@@ -551,6 +551,10 @@ if(CGANRRT_WITH_TORCH)
     calibrate --model ${PROJECT_SOURCE_DIR}/models/default/gen.pt --data ${OUT}/ds64 --split test_seen --out ${OUT}/cal_test/gen.pt --report ${OUT}/cal_test)
   set_tests_properties(cli.eval_failure_leaves_no_directory cli.calibrate_refuses_test_split
                        PROPERTIES FIXTURES_REQUIRED tiny_model)
+  # 16 bytes overwritten in the middle of the bundled model: the weights' checksum refuses it.
+  add_test(NAME cli.damaged_model_refused
+    COMMAND sh -c "python3 -c \"import sys; d = bytearray(open(sys.argv[1], 'rb').read()); m = len(d) // 2; d[m:m + 16] = bytes([127]) * 16; open(sys.argv[2], 'wb').write(d)\" ${PROJECT_SOURCE_DIR}/models/default/gen.pt ${OUT}/damaged.pt && ${EXPECT} 1 'damaged.pt: its weights do not match the checksum stored at export' $<TARGET_FILE:cganrrt> plan ${EXAMPLE_SH} --planner cgan-rrtstar --model ${OUT}/damaged.pt")
+  set_tests_properties(cli.damaged_model_refused PROPERTIES LABELS integration)
 endif()
 
 # Options that do nothing for a request are said once; a bad CGANRRT_MEMORY_LIMIT is bad input.

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
@@ -305,6 +306,46 @@ TEST_F(Gan, PredictorLoadsMetadataAndRuns) {
     off += one.pixels[i] != two.pixels[i];
   }
   EXPECT_LT(off, static_cast<int>(one.pixels.size()) / 100);
+}
+
+TEST_F(Gan, DamagedWeightsAreRefusedByTheirChecksum) {
+  const auto error_of = [&](const std::string& file) -> std::string {
+    try {
+      Predictor::load(file);
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  UNetGenerator g(tiny_model());
+  export_generator(g, path("gen.pt"));
+  EXPECT_EQ(error_of(path("gen.pt")), "no error");
+  // One weight changed inside the file, as bytes overwritten on a disk would change it: LibTorch
+  // still reads the zip, the checksum does not match.
+  torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
+  torch::jit::Module m = torch::jit::load(path("gen.pt"), torch::kCPU, extra);
+  const std::string stored = metadata_weights_crc32(extra["cganrrt.json"], "gen.pt");
+  EXPECT_EQ(stored, weights_checksum(m));
+  EXPECT_EQ(stored.size(), 8u);
+  {
+    torch::NoGradGuard no_grad;
+    (*m.named_parameters().begin()).value.view(-1)[3] += 1.0f;
+  }
+  std::ostringstream bytes;
+  m.save(bytes, extra);
+  core::write_file_atomic(path("damaged.pt"), bytes.str());
+  EXPECT_NE(error_of(path("damaged.pt")).find("do not match the checksum stored at export"),
+            std::string::npos);
+  // A file from before checksums (the paper-faithful bundled model) still loads, and rewriting
+  // it (calibrate) gives it one.
+  EXPECT_EQ(error_of(CGANRRT_LEGACY_MODEL), "no error");
+  torch::jit::ExtraFilesMap legacy{{"cganrrt.json", ""}};
+  torch::jit::load(CGANRRT_LEGACY_MODEL, torch::kCPU, legacy);
+  EXPECT_EQ(metadata_weights_crc32(legacy["cganrrt.json"], "legacy"), "");
+  // The bundled default model has one.
+  torch::jit::ExtraFilesMap bundled{{"cganrrt.json", ""}};
+  const torch::jit::Module b = torch::jit::load(CGANRRT_TEST_MODEL, torch::kCPU, bundled);
+  EXPECT_EQ(metadata_weights_crc32(bundled["cganrrt.json"], "bundled"), weights_checksum(b));
 }
 
 TEST_F(Gan, BadModelFilesAreClearErrors) {

@@ -258,12 +258,20 @@ struct GanConfig {
 };
 
 // The metadata text gen.pt stores as "cganrrt.json": format, version, the model config, the
-// colour convention and how it was trained, every field written from the structs' serialize().
-std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training = {});
+// colour convention, how it was trained and the checksum of its weights (gan::weights_checksum),
+// every field written from the structs' serialize().
+std::string generator_metadata(const ModelConfig& config, const TrainingRecord& training = {},
+                               const std::string& weights_crc32 = "");
 
 // Parses and checks gen.pt metadata (JSON); `source` names the file in errors. Throws
 // core::InputError for anything that is not the metadata of a cganrrt generator.
 ModelConfig parse_generator_metadata(const std::string& json, const std::string& source);
+
+// The weights' checksum the metadata holds (empty for a file exported before checksums), and the
+// same metadata with `weights_crc32` as its checksum. Throw as parse_generator_metadata does.
+std::string metadata_weights_crc32(const std::string& json, const std::string& source);
+std::string stamped_metadata(const std::string& json, const std::string& source,
+                             const std::string& weights_crc32);
 
 // Throws core::InputError unless `config` has the probability head and 0 < threshold < 1: the
 // rgb head's region is its green pixels, with no threshold to set.

@@ -13,9 +13,14 @@ namespace cganrrt::gan {
 // (Python) run without cganrrt: parameters and buffers flattened into one module, a generated
 // TorchScript forward, the attributes `dropout_active` and `batch_stats` (the inference modes),
 // and the metadata file "cganrrt.json" (format, version, model config, colour convention, how it
-// was trained). Written atomically.
+// was trained, the weights' checksum). Written atomically.
 void export_generator(UNetGenerator& generator, const std::string& path,
                       const TrainingRecord& training = {});
+
+// CRC-32 (zlib's) of a module's parameters then buffers, in their order, as float32 bytes, as
+// 8 hex digits. gen.pt stores it at export and Predictor::load checks it, so a file whose weights
+// were damaged (bytes overwritten inside the zip, which LibTorch does not check) is refused.
+std::string weights_checksum(const torch::jit::Module& module);
 
 // The module Predictor runs on the CPU: the exported one's parameters (shared, not copied) and
 // attributes, with the decoder's transposed convolutions (kernel 4, stride 2, padding 1) of the
