@@ -308,15 +308,17 @@ TEST_F(Gan, PredictorLoadsMetadataAndRuns) {
   EXPECT_LT(off, static_cast<int>(one.pixels.size()) / 100);
 }
 
+// Predictor::load's message for `file`, or "no error".
+std::string error_of(const std::string& file) {
+  try {
+    Predictor::load(file);
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST_F(Gan, DamagedWeightsAreRefusedByTheirChecksum) {
-  const auto error_of = [&](const std::string& file) -> std::string {
-    try {
-      Predictor::load(file);
-    } catch (const core::InputError& e) {
-      return e.what();
-    }
-    return "no error";
-  };
   UNetGenerator g(tiny_model());
   export_generator(g, path("gen.pt"));
   EXPECT_EQ(error_of(path("gen.pt")), "no error");
@@ -349,14 +351,6 @@ TEST_F(Gan, DamagedWeightsAreRefusedByTheirChecksum) {
 }
 
 TEST_F(Gan, BadModelFilesAreClearErrors) {
-  const auto error_of = [&](const std::string& file) -> std::string {
-    try {
-      Predictor::load(file);
-    } catch (const core::InputError& e) {
-      return e.what();
-    }
-    return "no error";
-  };
   EXPECT_NE(error_of(path("missing.pt")).find("no such model file"), std::string::npos);
   UNetGenerator g(tiny_model());
   export_generator(g, path("gen.pt"));
