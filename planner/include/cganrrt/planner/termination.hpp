@@ -41,10 +41,6 @@ class Termination {
   friend Termination seconds(double t);
   friend Termination cost_below(double c);
   friend Termination first_solution();
-  // Calls `poll` with the loop's progress when the loop reads its clock, at most once every
-  // `every_s` seconds (first at 0 s), and stops once it returns true: how a front end prints
-  // progress and ends a run on Ctrl-C. Not a budget: a rule needs iterations() or seconds() too.
-  Termination polled(std::function<bool(const Progress&)> poll, double every_s);
   friend Termination polled(std::function<bool(const Progress&)> poll, double every_s);
 
   // A polled() check; shared by the copies of a Termination, as is whether it has said stop.
