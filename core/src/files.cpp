@@ -49,24 +49,42 @@ fs::path write_target(const std::string& path) {
   return p;
 }
 
-}  // namespace
-
-namespace {
 // A FIFO or a character device (a pipe, /dev/stdout, /dev/null): written into as it is, since
 // it is a stream and not a file that a rename could replace.
 bool is_stream(const fs::file_status& st) { return fs::is_fifo(st) || fs::is_character_file(st); }
 
-// The file a write to `path` replaces, for anything but a stream; throws InputError for an
-// existing directory, block device or socket, which is never replaced.
-std::string resolved_output(const std::string& path) {
+// Where a write to `output` goes, once checked: into a stream as it is, or the regular file
+// `path` to replace (through symbolic links). Throws InputError for a directory, a block device
+// or a socket, which are never replaced, and for a directory that is missing or not writable.
+struct OutputTarget {
+  bool stream = false;
+  std::string path;
+};
+OutputTarget checked_output(const std::string& output) {
   std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (fs::is_directory(st)) throw InputError(path + ": cannot write: it is a directory");
-  if (fs::exists(st) && !fs::is_regular_file(st) && !is_stream(st)) {
-    throw InputError(path + ": cannot write: it is a " + what_it_is(st) +
+  const fs::file_status st = fs::status(output, ec);
+  if (is_stream(st)) {
+    if (::access(output.c_str(), W_OK) != 0) {
+      throw InputError(output + ": cannot write: " + std::strerror(errno));
+    }
+    return {true, output};
+  }
+  if (fs::is_directory(st)) throw InputError(output + ": cannot write: it is a directory");
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    throw InputError(output + ": cannot write: it is a " + what_it_is(st) +
                      ", and cganrrt writes only regular files, pipes and character devices");
   }
-  return write_target(path).string();
+  const std::string path = write_target(output).string();
+  const std::string dir = parent_of(path);
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError(output + ": cannot write: directory '" + dir +
+                     "' does not exist (create it first)");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw InputError(output + ": cannot write: directory '" + dir + "' is not writable (" +
+                     std::strerror(errno) + ")");
+  }
+  return {false, path};
 }
 
 void write_all(int fd, const std::string& path, std::string_view bytes) {
@@ -82,28 +100,10 @@ void write_all(int fd, const std::string& path, std::string_view bytes) {
     left -= static_cast<std::size_t>(n);
   }
 }
+
 }  // namespace
 
-void check_writable(const std::string& output) {
-  std::error_code ec0;
-  if (is_stream(fs::status(output, ec0))) {
-    if (::access(output.c_str(), W_OK) != 0) {
-      throw InputError(output + ": cannot write: " + std::strerror(errno));
-    }
-    return;
-  }
-  const std::string path = resolved_output(output);
-  const std::string dir = parent_of(path);
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    throw InputError(output + ": cannot write: directory '" + dir +
-                     "' does not exist (create it first)");
-  }
-  if (::access(dir.c_str(), W_OK) != 0) {
-    throw InputError(output + ": cannot write: directory '" + dir + "' is not writable (" +
-                     std::strerror(errno) + ")");
-  }
-}
+void check_writable(const std::string& output) { checked_output(output); }
 
 void check_distinct_paths(const std::vector<NamedPath>& inputs,
                           const std::vector<NamedPath>& outputs) {
@@ -145,9 +145,8 @@ void remove_stale_temporaries(const std::string& dir) {
 }
 
 void write_file_atomic(const std::string& output, std::string_view bytes) {
-  check_writable(output);
-  std::error_code ec;
-  if (is_stream(fs::status(output, ec))) {
+  const OutputTarget target = checked_output(output);
+  if (target.stream) {
     const int fd = ::open(output.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd < 0) throw InputError(output + ": cannot write: " + std::strerror(errno));
     try {
@@ -159,7 +158,7 @@ void write_file_atomic(const std::string& output, std::string_view bytes) {
     ::close(fd);
     return;
   }
-  const std::string path = resolved_output(output);
+  const std::string& path = target.path;
   std::string tmp = path + std::string(kTemporaryMark) + std::to_string(::getpid()) + "-" +
                     std::to_string(std::random_device{}() & 0xffffff);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
