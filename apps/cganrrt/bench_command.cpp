@@ -232,7 +232,7 @@ int run_bench(const BenchOptions& o) {
     }
     for (auto& [name, r] : of_problem) runs[name].push_back(std::move(r));
     ++done;
-    bar.update(done, entries.size(), done);
+    bar.update(done, entries.size());
   }
   bar.finish();
 

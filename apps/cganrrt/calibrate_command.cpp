@@ -44,7 +44,7 @@ int run_calibrate(CalibrateOptions& o) {
   const OutputDir report_dir(o.report, "calibrate.json");
   const std::filesystem::path& report = report_dir.path();
   Progress bar("calibrate", "maps");
-  r.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total, done); };
+  r.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
   const evaluation::CalibrateReport result = evaluation::calibrate(r);
   bar.finish();
   const std::string md = result.table();

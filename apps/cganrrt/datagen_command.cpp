@@ -113,11 +113,7 @@ int run(const DatagenOptions& o) {
     run.splits.push_back(*core::parse_enum<datagen::Split>(name));
   run.should_stop = [] { return interrupted(); };
   Progress bar("datagen", "maps");
-  std::size_t first_done = std::numeric_limits<std::size_t>::max();
-  run.progress = [&](std::size_t done, std::size_t total) {
-    if (first_done == std::numeric_limits<std::size_t>::max()) first_done = done - 1;
-    bar.update(done, total, done - first_done);
-  };
+  run.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
   const datagen::RunReport r = [&] {
     const InterruptScope polled_while_generating;
     return datagen::run_datagen(config, run);

@@ -64,7 +64,7 @@ int run_eval(const EvalOptions& o) {
   const OutputDir out_dir(o.out, "eval.json");
   const fs::path& out = out_dir.path();
   Progress bar("eval", "maps");
-  request.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total, done); };
+  request.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
   const evaluation::EvalReport report = evaluation::evaluate(request, maps);
   bar.finish();
   core::write_file_atomic((out / "eval.json").string(), report.to_json());

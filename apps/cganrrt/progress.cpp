@@ -14,7 +14,7 @@ Progress::Progress(std::string what, std::string unit)
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
-void Progress::update(std::size_t done, std::size_t total, std::size_t fresh) {
+void Progress::update(std::size_t done, std::size_t total) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
   if (!counting_) {
@@ -23,14 +23,14 @@ void Progress::update(std::size_t done, std::size_t total, std::size_t fresh) {
     counting_ = true;
     start_ = now;
     last_ = now;
-    base_ = fresh;
+    base_ = done;
     if (done < total) return;
   }
   const double since_last = std::chrono::duration<double>(now - last_).count();
   if (since_last < (tty_ ? 0.2 : 5.0) && done < total) return;
   last_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = elapsed > 0 ? static_cast<double>(fresh - base_) / elapsed : 0.0;
+  const double rate = elapsed > 0 ? static_cast<double>(done - base_) / elapsed : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
   const double share = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
   if (tty_) {

@@ -12,9 +12,9 @@ namespace cganrrt::apps {
 class Progress {
  public:
   explicit Progress(std::string what, std::string unit = "samples");
-  // `done` of `total`; `fresh` counts the items done by this run. The rate is that of the items
-  // done after the first update.
-  void update(std::size_t done, std::size_t total, std::size_t fresh);
+  // `done` of `total`. The rate is that of the items done after the first update, so items a
+  // resumed run found done, or that ended before the first update, do not count.
+  void update(std::size_t done, std::size_t total);
   void finish();
 
  private:
@@ -26,7 +26,7 @@ class Progress {
   std::chrono::steady_clock::time_point last_;
   bool drawn_ = false;
   bool counting_ = false;  // the first update has been seen
-  std::size_t base_ = 0;   // its `fresh`
+  std::size_t base_ = 0;   // its `done`
 };
 
 }  // namespace cganrrt::apps

@@ -2,7 +2,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -123,17 +122,14 @@ int run_train(const TrainCommandOptions& o) {
   // One progress bar per epoch, so its rate and ETA are the epoch's.
   std::unique_ptr<Progress> bar;
   int current_epoch = 0;
-  int first_step = 0;  // of this process in the current epoch (a resumed run starts mid-way)
   options.on_step = [&](int epoch, int step, int steps, double) {
     if (dist.rank != 0) return;  // one progress bar, rank 0's
     if (epoch != current_epoch || !bar) {
       if (bar) bar->finish();
       bar = std::make_unique<Progress>("train epoch " + std::to_string(epoch), "steps");
       current_epoch = epoch;
-      first_step = step;
     }
-    bar->update(static_cast<std::size_t>(step), static_cast<std::size_t>(steps),
-                static_cast<std::size_t>(step - first_step + 1));
+    bar->update(static_cast<std::size_t>(step), static_cast<std::size_t>(steps));
   };
   const gan::TrainReport r = [&] {
     const InterruptScope polled_while_training;
