@@ -1,6 +1,6 @@
 add_library(cganrrt_planner
-  src/car_planner.cpp
   src/footprint.cpp
+  src/heading_sampler.cpp
   src/hybrid_astar.cpp
   src/lattice.cpp
   src/mesh_search.cpp
@@ -8,6 +8,8 @@ add_library(cganrrt_planner
   src/path_check.cpp
   src/point_index.cpp
   src/sampler.cpp
+  src/space_tree.cpp
+  src/state_space.cpp
   src/steering.cpp
   src/termination.cpp
   src/tree.cpp

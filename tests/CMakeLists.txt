@@ -27,7 +27,7 @@ cganrrt_add_gtest(planner_tests LABEL unit
 # Cars: steering curves (against OMPL's when present), the clearance field and footprint check
 # (against brute force and dense sampling), the car planners.
 cganrrt_add_gtest(car_tests LABEL unit
-  SOURCES car/steering_test.cpp car/footprint_test.cpp car/car_planner_test.cpp
+  SOURCES car/steering_test.cpp car/footprint_test.cpp car/car_tree_test.cpp
           car/lattice_test.cpp car/heading_test.cpp car/hybrid_astar_test.cpp
           car/path_check_test.cpp
   LIBS cganrrt::planner cganrrt::datagen)

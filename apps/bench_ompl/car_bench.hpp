@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/hybrid_astar.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::bench {
 

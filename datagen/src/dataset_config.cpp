@@ -6,7 +6,7 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/datagen/dataset.hpp"
-#include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 #include "dataset_internal.hpp"
 
 namespace cganrrt::datagen {

@@ -7,7 +7,6 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset.hpp"
-#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/lattice.hpp"
 #include "cganrrt/planner/sampler.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
@@ -84,29 +83,19 @@ Truth truth_paths(const core::OccupancyGrid& map, const planner::Problem& proble
       planner::first_solution() |
       planner::iterations(static_cast<std::size_t>(config.max_iterations));
   Truth truth;
-  if (!vehicle.is_car()) {
-    planner::TreePlanner rrt(map, pc);
-    for (int r = 0; r < config.rrt_runs; ++r, ++truth.runs) {
-      core::Rng run_rng = core::Rng::for_stream(seed, static_cast<std::uint64_t>(r) + 1);
-      planner::PlanResult result = rrt.solve(problem, *sampler, run_rng, stop);
-      if (result.status != planner::PlanStatus::kSolved) continue;
-      truth.lengths.push_back(result.length);
-      truth.paths.push_back(std::move(result.path));
-    }
-    return truth;
-  }
-  planner::CarPlanner car(map, vehicle, pc);
-  planner::UniformHeading headings;
+  planner::TreePlanner rrt(map, vehicle, pc);
   for (int r = 0; r < config.rrt_runs; ++r, ++truth.runs) {
-    if (r == kCarProbeRuns && truth.paths.empty()) break;
+    if (vehicle.is_car() && r == kCarProbeRuns && truth.paths.empty()) break;
     core::Rng run_rng = core::Rng::for_stream(seed, static_cast<std::uint64_t>(r) + 1);
-    const planner::PlanResult result =
-        car.solve(planner::start_pose(problem), planner::goal_pose(problem), *sampler, headings,
-                  run_rng, stop);
+    planner::PlanResult result = rrt.solve(problem, *sampler, run_rng, stop);
     if (result.status != planner::PlanStatus::kSolved) continue;
     truth.lengths.push_back(result.length);
+    if (!vehicle.is_car()) {
+      truth.paths.push_back(std::move(result.path));
+      continue;
+    }
     core::Path dense;
-    for (const planner::DensePose& d : planner::dense_path(car.steering(), result, 1.0)) {
+    for (const planner::DensePose& d : planner::dense_path(rrt.steering(), result, 1.0)) {
       dense.push_back({d.pose.x, d.pose.y});
     }
     truth.paths.push_back(std::move(dense));

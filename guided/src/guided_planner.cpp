@@ -144,35 +144,27 @@ std::unique_ptr<planner::HeadingSampler> GuidedPlanner::headings(const core::Occ
 }
 
 const planner::TreePlanner& GuidedPlanner::last_planner() const {
-  CGANRRT_CHECK(tree_planner_ != nullptr, "GuidedPlanner: no point-robot run yet");
+  CGANRRT_CHECK(tree_planner_ != nullptr, "GuidedPlanner: no tree run yet");
   return *tree_planner_;
-}
-
-const planner::CarPlanner& GuidedPlanner::last_car_planner() const {
-  CGANRRT_CHECK(car_planner_ != nullptr, "GuidedPlanner: no car run yet");
-  return *car_planner_;
 }
 
 planner::PlanResult GuidedPlanner::solve(const planner::Problem& problem, planner::Sampler& sampler,
                                          core::Rng& rng, const planner::Termination& stop,
                                          planner::HeadingSampler* headings) {
-  if (!config_.vehicle.is_car()) return tree_planner_->solve(problem, sampler, rng, stop);
-  const planner::Pose2 start = planner::start_pose(problem);
-  const planner::Pose2 goal = planner::goal_pose(problem);
-  planner::UniformHeading uniform;
   const auto grow = [&](const planner::Termination& s) {
-    return car_planner_->solve(start, goal, sampler, headings != nullptr ? *headings : uniform, rng,
-                               s);
+    return tree_planner_->solve(problem, sampler, rng, s, headings);
   };
   if (search_ == nullptr) return grow(stop);
-  planner::PlanResult first = search_->solve(start, goal, planner::seconds(stop.max_seconds()));
+  planner::PlanResult first =
+      search_->solve(planner::start_pose(problem), planner::goal_pose(problem),
+                     planner::seconds(stop.max_seconds()));
   // A proof that no tree can do better: a footprint in collision, or no way at all.
   if (first.status == planner::PlanStatus::kInvalidStart ||
       first.status == planner::PlanStatus::kInvalidGoal ||
       first.status == planner::PlanStatus::kUnreachable) {
     return first;
   }
-  if (first.status == planner::PlanStatus::kSolved) car_planner_->seed(first);
+  if (first.status == planner::PlanStatus::kSolved) tree_planner_->seed(first);
   planner::PlanResult refined =
       grow(stop | planner::seconds(std::max(1e-3, stop.max_seconds() - first.time_s)));
   add_guidance_time(refined, first.time_s);
@@ -183,25 +175,23 @@ planner::PlanResult GuidedPlanner::solve(const planner::Problem& problem, planne
 GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Problem& problem,
                               const planner::Termination& stop, double time_limit, core::Rng& rng) {
   tree_planner_.reset();
-  car_planner_.reset();
   search_.reset();
+  // One clearance field for a car's search and tree.
+  std::shared_ptr<const planner::ClearanceField> clearance;
   if (config_.vehicle.is_car()) {
     const bool shared = clearance_ != nullptr && &clearance_->map() == &map;
-    // One field for the search and the tree.
-    const auto clearance = planner::clearance_of(map, shared ? clearance_ : nullptr);
-    if (config_.search != SearchStage::kOnly) {
-      car_planner_ =
-          std::make_unique<planner::CarPlanner>(map, config_.vehicle, config_.planner, clearance);
-    }
-    if (config_.search != SearchStage::kNone) {
-      search_ = std::make_unique<planner::HybridAStar>(map, config_.vehicle, config_.search_config,
-                                                       clearance);
-    }
-  } else {
-    tree_planner_ = std::make_unique<planner::TreePlanner>(map, config_.planner);
+    clearance = planner::clearance_of(map, shared ? clearance_ : nullptr);
+  }
+  if (config_.search != SearchStage::kOnly) {
+    tree_planner_ =
+        std::make_unique<planner::TreePlanner>(map, config_.vehicle, config_.planner, clearance);
+  }
+  if (config_.search != SearchStage::kNone) {
+    search_ = std::make_unique<planner::HybridAStar>(map, config_.vehicle, config_.search_config,
+                                                     clearance);
   }
   GuidedRun run;
-  if (car_planner_ == nullptr && search_ != nullptr) {  // the search alone samples nothing
+  if (tree_planner_ == nullptr) {  // the search alone samples nothing
     run.result = search_->solve(planner::start_pose(problem), planner::goal_pose(problem),
                                 planner::seconds(std::min(time_limit, stop.max_seconds())));
     return run;

@@ -382,15 +382,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
     report.warnings.push_back(out.str());
   }
   if (outputs.tree_edges && guided_planner.grew_tree()) {
-    if (vehicle.is_car()) {
-      for (const core::Path& line : guided_planner.last_car_planner().tree_curves(1.0)) {
-        for (std::size_t i = 1; i < line.size(); ++i) {
-          report.tree_edges.emplace_back(line[i - 1], line[i]);
-        }
-      }
-    } else {
-      report.tree_edges = guided_planner.last_planner().tree_edges();
-    }
+    report.tree_edges = guided_planner.last_planner().tree_edges(1.0);
   }
   return report;
 }

@@ -174,15 +174,8 @@ bool connects_in_region(const core::OccupancyGrid& region, const planner::Proble
   planner::UniformSampler uniform(region);
   core::Rng rng(seed);
   const planner::Termination stop = planner::first_solution() | planner::iterations(iterations);
-  if (vehicle.is_car()) {
-    planner::CarPlanner car(region, vehicle, config);
-    planner::UniformHeading any;
-    return car.solve(planner::start_pose(problem), planner::goal_pose(problem), uniform,
-                     headings != nullptr ? *headings : any, rng, stop)
-               .status == planner::PlanStatus::kSolved;
-  }
-  planner::TreePlanner rrt(region, config);
-  return rrt.solve(problem, uniform, rng, stop).status == planner::PlanStatus::kSolved;
+  planner::TreePlanner rrt(region, vehicle, config);
+  return rrt.solve(problem, uniform, rng, stop, headings).status == planner::PlanStatus::kSolved;
 }
 
 std::optional<planner::Problem> problem_from_image(const core::RgbImage& input) {

@@ -10,8 +10,8 @@
 #include <utility>
 
 #include "cganrrt/core/rng.hpp"
-#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/sampler.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::ompl_adaptor {
 

@@ -9,7 +9,7 @@
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/rng.hpp"
-#include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::planner {
 namespace {

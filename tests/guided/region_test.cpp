@@ -162,12 +162,12 @@ std::size_t iterations_to_join(const core::OccupancyGrid& region, RegionHeadings
       Region{}, [&] { return region; }, kUTurn, headings, 0.5);
   planner::PlannerConfig config;
   config.connection = planner::Connection::kRrt;
-  planner::CarPlanner rrt(region, car, config);
+  planner::TreePlanner rrt(region, car, config);
   planner::UniformSampler uniform(region);
   core::Rng rng(seed);
   return rrt
-      .solve(planner::start_pose(kUTurn), planner::goal_pose(kUTurn), uniform, *sampler, rng,
-             planner::first_solution() | planner::iterations(20000))
+      .solve(kUTurn, uniform, rng, planner::first_solution() | planner::iterations(20000),
+             sampler.get())
       .iterations;
 }
 

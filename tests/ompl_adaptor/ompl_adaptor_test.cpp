@@ -17,7 +17,7 @@
 
 #include "cganrrt/core/rng.hpp"
 #include "cganrrt/ompl_adaptor/ompl_adaptor.hpp"
-#include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 #include "support/ascii_map.hpp"
 
 namespace cganrrt {

@@ -2,7 +2,7 @@
 
 // Maps and cars the car tests share.
 #include "cganrrt/core/occupancy.hpp"
-#include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::testing {
 

@@ -14,7 +14,7 @@
 #include "cganrrt/core/vehicle_range.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/datagen/problem.hpp"
-#include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::datagen {
 
@@ -77,7 +77,7 @@ struct RenderConfig {
 // For cars each map draws its motion from `motions` and its turning radius uniformly from
 // [turning_radius_min, turning_radius_max], so that one dataset teaches one model every car it
 // serves; start and goal get uniform random headings, and the truth's RRT runs are the car's own
-// (planner::CarPlanner, forward only or with reverse).
+// (planner::TreePlanner, forward only or with reverse).
 struct VehicleConfig : core::VehicleRange {
   VehicleConfig() { motions = {"holonomic"}; }
   bool is_car() const;

@@ -7,7 +7,6 @@
 
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/occupancy.hpp"
-#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 

@@ -9,7 +9,7 @@
 #include "cganrrt/gan/gan_config.hpp"
 #include "cganrrt/guided/model_view.hpp"
 #include "cganrrt/guided/region.hpp"
-#include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::guided {
 

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "cganrrt/guided/region.hpp"
-#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/lattice.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::guided {
 

@@ -15,7 +15,6 @@
 #include <utility>
 
 #include "cganrrt/guided/region.hpp"
-#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/hybrid_astar.hpp"
 #include "cganrrt/planner/sampler.hpp"
 #include "cganrrt/planner/termination.hpp"
@@ -128,9 +127,9 @@ struct GuidedConfig {
   planner::Guidance sampling;
   RegionShaping shaping;
   InferenceMode inference = InferenceMode::kBefore;
-  // The robot: the point robot plans with planner::TreePlanner, a car with planner::CarPlanner.
-  // The region guides a car's (x, y), and its headings as region_headings() says (overlapped
-  // runs: uniform until the region is handed over, then the region's).
+  // The robot, planned for by planner::TreePlanner. The region guides a car's (x, y), and its
+  // headings as region_headings() says (overlapped runs: uniform until the region is handed over,
+  // then the region's).
   planner::Vehicle vehicle;
   RegionHeadings headings = RegionHeadings::kFlow;
   // A car's search stage and the search's own options. The search runs within the run's time
@@ -181,12 +180,10 @@ class GuidedPlanner {
   std::unique_ptr<planner::HeadingSampler> headings(const core::OccupancyGrid& map,
                                                     const planner::Problem& problem,
                                                     Region& r) const;
-  // The tree planner of the last run (its map must still be alive), e.g. for drawing: the point
-  // robot's, or the car's.
+  // The tree planner of the last run (its map must still be alive), e.g. for drawing.
   const planner::TreePlanner& last_planner() const;
-  const planner::CarPlanner& last_car_planner() const;
   // Whether the last run grew a tree (a search alone does not).
-  bool grew_tree() const { return tree_planner_ != nullptr || car_planner_ != nullptr; }
+  bool grew_tree() const { return tree_planner_ != nullptr; }
   const GuidedConfig& config() const { return config_; }
   // The robot of the runs that follow (a dataset of cars has one per map).
   void set_vehicle(const planner::Vehicle& vehicle) { config_.vehicle = vehicle; }
@@ -199,13 +196,12 @@ class GuidedPlanner {
   GuidedConfig config_;
   RegionSource* source_;
   std::unique_ptr<InferenceThread> worker_;
-  // Runs the planner of config_.vehicle on `sampler`.
+  // Runs the search (when there is one), then the tree planner on `sampler`.
   // `headings`: where a car's headings come from (uniform when null).
   planner::PlanResult solve(const planner::Problem& problem, planner::Sampler& sampler,
                             core::Rng& rng, const planner::Termination& stop,
                             planner::HeadingSampler* headings);
   std::unique_ptr<planner::TreePlanner> tree_planner_;
-  std::unique_ptr<planner::CarPlanner> car_planner_;
   std::unique_ptr<planner::HybridAStar> search_;
   std::shared_ptr<const planner::ClearanceField> clearance_;
 };

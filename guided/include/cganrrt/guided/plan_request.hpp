@@ -19,7 +19,6 @@
 #include "cganrrt/guided/guided_planner.hpp"
 #include "cganrrt/guided/region.hpp"
 #include "cganrrt/guided/sources.hpp"
-#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 

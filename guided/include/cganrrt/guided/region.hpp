@@ -14,7 +14,6 @@
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/occupancy.hpp"
 #include "cganrrt/guided/model_view.hpp"
-#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::guided {
@@ -114,7 +113,7 @@ std::unique_ptr<planner::HeadingSampler> region_headings(
 
 // The paper's connectivity test: our RRT (step 6) restricted to `region` connects start and goal
 // within `iterations`.
-// For a car (`vehicle`), the car's own RRT (planner::CarPlanner) inside the region alone, its
+// For a car (`vehicle`), the car's own RRT (planner::TreePlanner) inside the region alone, its
 // headings from `headings` (uniform when null).
 bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,
                         std::size_t iterations, std::uint64_t seed,

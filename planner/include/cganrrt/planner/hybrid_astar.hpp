@@ -30,7 +30,6 @@
 
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/occupancy.hpp"
-#include "cganrrt/planner/car_planner.hpp"
 #include "cganrrt/planner/footprint.hpp"
 #include "cganrrt/planner/steering.hpp"
 #include "cganrrt/planner/termination.hpp"
@@ -86,7 +85,7 @@ SearchConfig reference_search(const Vehicle& vehicle);
 
 class HybridAStar {
  public:
-  // Throws core::Error for a non-car vehicle or a bad config. `clearance` as for CarPlanner.
+  // Throws core::Error for a non-car vehicle or a bad config. `clearance` as for TreePlanner.
   HybridAStar(const core::OccupancyGrid& map, const Vehicle& vehicle, const SearchConfig& config,
               std::shared_ptr<const ClearanceField> clearance = nullptr);
   HybridAStar(const HybridAStar&) = delete;
@@ -96,10 +95,10 @@ class HybridAStar {
   // or max_expansions says so; the stop rule's iterations count expansions. Statuses: kSolved;
   // kInvalidStart / kInvalidGoal for a footprint in collision; kUnreachable when no footprint-sized
   // way joins start and goal at all (h2d is infinite, found before any expansion); kExhausted when
-  // every state the primitives reach was expanded; kTimeout for the budget. The result is a car
-  // result as CarPlanner's: waypoints, their headings and the curve from each to the next (one
-  // primitive each, then the analytic curve); length is the arc length, whatever the penalties. Its
-  // `search` holds the search's statistics.
+  // every state the primitives reach was expanded; kTimeout for the budget. The result is a car's
+  // result as TreePlanner gives it: waypoints, their headings and the curve from each to the next
+  // (one primitive each, then the analytic curve); length is the arc length, whatever the
+  // penalties. Its `search` holds the search's statistics.
   PlanResult solve(const Pose2& start, const Pose2& goal, const Termination& stop);
 
   // The statistics of the last solve (its result's `search`).

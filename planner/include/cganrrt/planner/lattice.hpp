@@ -17,7 +17,7 @@
 
 #include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/occupancy.hpp"
-#include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::planner {
 
@@ -34,7 +34,7 @@ class CarLattice {
   static constexpr int kDefaultHeadings = 72;
 
   // Throws core::Error for a non-car vehicle or headings outside [8, 360]. `clearance` as for
-  // CarPlanner: the map's own field, shared, or none (one is built).
+  // TreePlanner: the map's own field, shared, or none (one is built).
   CarLattice(const core::OccupancyGrid& map, const Vehicle& vehicle,
              int headings = kDefaultHeadings,
              std::shared_ptr<const ClearanceField> clearance = nullptr);

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::planner {
 

@@ -14,7 +14,10 @@
 #include "cganrrt/core/occupancy.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/planner/footprint.hpp"
+#include "cganrrt/planner/heading_sampler.hpp"
 #include "cganrrt/planner/sampler.hpp"
+#include "cganrrt/planner/state_space.hpp"
 #include "cganrrt/planner/steering.hpp"
 #include "cganrrt/planner/termination.hpp"
 #include "cganrrt/planner/tree.hpp"
@@ -101,7 +104,7 @@ struct PlanResult {
   double time_s = 0.0;
   std::optional<Milestone> first_solution;
   std::vector<Milestone> improvements;  // every later decrease of the best cost
-  // A car's path (CarPlanner): the heading at each point (radians) and the steering curve from
+  // A car's path: the heading at each point (radians) and the steering curve from
   // each point to the next. Empty for the point robot, whose path is straight segments.
   std::vector<double> headings;
   std::vector<Curve> curves;
@@ -117,43 +120,94 @@ struct Problem {
   double goal_yaw = 0.0;
 };
 
-// Strategy for joining a collision-free point to the tree (see Connection).
-class Connector {
- public:
-  virtual ~Connector() = default;
-  // `nearest` reaches `p` without collision. Adds p and returns its node.
-  virtual NodeId connect(Tree& tree, NodeId nearest, core::Point2 p) = 0;
+// The robot: a point (today's default, any-angle motion) or a car with a minimum turning radius,
+// forward only (Dubins) or forward and reverse (Reeds-Shepp), with a disc footprint.
+enum class VehicleKind { kHolonomic, kDubins, kReedsShepp };
+constexpr std::array<std::pair<VehicleKind, std::string_view>, 3> enum_names(VehicleKind) {
+  return {{{VehicleKind::kHolonomic, "holonomic"},
+           {VehicleKind::kDubins, "dubins"},
+           {VehicleKind::kReedsShepp, "reeds-shepp"}}};
+}
+
+struct Vehicle {
+  VehicleKind kind = VehicleKind::kHolonomic;
+  double turning_radius = 12.0;  // px; cars only
+  double robot_radius = 2.0;     // px: the disc footprint; cars only
+
+  bool is_car() const { return kind != VehicleKind::kHolonomic; }
+  Motion motion() const {
+    return kind == VehicleKind::kDubins ? Motion::kDubins : Motion::kReedsShepp;
+  }
+
+  template <class A>
+  void serialize(A& a) {
+    a.visit("motion", kind);
+    a.visit("turning_radius", turning_radius, core::positive());
+    a.visit("robot_radius", robot_radius, core::non_negative());
+  }
 };
 
-// The one tree-planner loop: sample -> nearest -> steer -> check -> connect -> goal check.
+// A problem's start and goal as a car's poses (its yaws are Problem::start_yaw and goal_yaw).
+inline Pose2 start_pose(const Problem& p) { return {p.start.x, p.start.y, p.start_yaw}; }
+inline Pose2 goal_pose(const Problem& p) { return {p.goal.x, p.goal.y, p.goal_yaw}; }
+
+// The tree planner: RRT, RRT* and (with an informed sampler) informed RRT*, for the point robot
+// and for both cars, through one loop over the robot's state space (state_space.hpp): sample ->
+// nearest -> steer at most step_size along the shortest edge -> check -> connect (RRT: the nearest
+// is the parent; RRT*: the cheapest free parent among the r-disc neighbours, then rewiring) -> try
+// the exact edge to the goal.
+//
+// The RRT* neighbourhood has the radius min(gamma (log n / n)^(1/d), cap), gamma from Karaman and
+// Frazzoli for the space's dimension d (a car's heading counts in arc length at its turning
+// radius) and the cap one step (the point robot) or two (a car). A car's neighbours are exact
+// under the curve metric, found through lower bounds that prune most curve computations; the node
+// a car's sample extends from is the nearest under the curve metric among the 32 nearest in the
+// plane (CarTree). A car's node within max(goal_radius, 2 step_size) of the goal tries the
+// shortest curve to the goal pose, so a solved path ends exactly at it, heading included; with a
+// goal_yaw_tolerance, a node within goal_radius and that tolerance ends one as well, whichever is
+// cheaper. A car's sample at the goal point itself (a goal bias) takes the goal's heading.
 class TreePlanner {
  public:
+  // The point robot on `map`, which must outlive this.
   TreePlanner(const core::OccupancyGrid& map, const PlannerConfig& config);
+  // Any robot. A car's `clearance`, when given, is the map's field (built from this very map)
+  // shared with other checkers; else one is built. Throws core::Error for a bad config.
+  TreePlanner(const core::OccupancyGrid& map, const Vehicle& vehicle, const PlannerConfig& config,
+              std::shared_ptr<const ClearanceField> clearance = nullptr);
   ~TreePlanner();
   TreePlanner(const TreePlanner&) = delete;
   TreePlanner& operator=(const TreePlanner&) = delete;
 
-  // Runs until `stop` says so. Never throws for "no path": the status says it. Throws
-  // core::Error only when `stop` has no iteration or time budget.
+  // Runs until `stop` says so. "No path" and a start or goal in collision are statuses. A car's
+  // headings come from `headings` (uniform when null); the point robot has none. A car's result
+  // holds the waypoints (tree nodes), their headings and the curve from each to the next; its
+  // length is the arc length. Throws core::Error only when `stop` has no iteration or time budget.
   PlanResult solve(const Problem& problem, Sampler& sampler, core::Rng& rng,
-                   const Termination& stop);
+                   const Termination& stop, HeadingSampler* headings = nullptr);
 
-  // The tree of the last solve, e.g. for drawing.
-  const Tree& tree() const { return tree_; }
-  std::vector<core::Segment> tree_edges() const;
+  // A path that the next solve() starts its tree with, then forgets: a solved result on this map
+  // for this robot from that solve's start to its goal (HybridAStar's, say). Its waypoints join
+  // the tree as a chain, so the first solution is this path, found at once, and RRT* rewires and
+  // improves it from there; an informed sampler is bounded by its cost at once.
+  void seed(PlanResult path);
+
+  const Vehicle& vehicle() const { return vehicle_; }
+  // The tree of the last solve.
+  const Tree& tree() const;
+  // Every tree edge as chords at most `spacing` apart (a point robot's edge is one), for drawing.
+  std::vector<core::Segment> tree_edges(double spacing = 1.0) const;
+  // A car's steering and its footprint's clearance field; throw core::Error for the point robot.
+  const CarSteering& steering() const;
+  const ClearanceField& clearance() const;
   const PlannerConfig& config() const { return config_; }
 
  private:
-  const core::OccupancyGrid& map_;
+  class Loop;
+  template <class Space, class Checker, class Nodes>
+  class LoopOf;
+  Vehicle vehicle_;
   PlannerConfig config_;
-  Tree tree_;
-  std::unique_ptr<Connector> connector_;
+  std::unique_ptr<Loop> loop_;
 };
-
-// A point at most `step` from `from` towards `to`.
-core::Point2 steer(core::Point2 from, core::Point2 to, double step);
-
-// gamma* of Karaman & Frazzoli for a 2-D free space of `free_area` square pixels.
-double rrt_star_gamma(double free_area);
 
 }  // namespace cganrrt::planner

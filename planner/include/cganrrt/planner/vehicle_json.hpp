@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cganrrt/core/enum.hpp"
-#include "cganrrt/planner/car_planner.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
 
 namespace cganrrt::planner {
 

@@ -1,8 +1,7 @@
-// The car planners on small maps: every path passes the independent dense check, RRT* costs never
-// increase, the same seed gives the same result, an unreachable goal ends by its budget with a
-// status, a footprint in collision is a status, and a Reeds-Shepp car backs out of a dead end that
-// a Dubins car cannot leave.
-#include "cganrrt/planner/car_planner.hpp"
+// What only a car's tree does (the conformance suite, tests/planner, checks what every space
+// does): a goal yaw tolerance, a clearance field shared between planners, and a Reeds-Shepp car
+// backing out of a dead end that a Dubins car cannot leave.
+#include "cganrrt/planner/tree_planner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -45,34 +44,34 @@ std::shared_ptr<Sampler> sampler_for(const core::OccupancyGrid& map, bool inform
   return make_sampler(map, g);
 }
 
-class CarPlanners : public ::testing::TestWithParam<Case> {
+class CarTrees : public ::testing::TestWithParam<Case> {
  protected:
   PlanResult run(const core::OccupancyGrid& map, const Pose2& start, const Pose2& goal,
-                 std::uint64_t seed, std::size_t budget, CarPlanner** out = nullptr,
+                 std::uint64_t seed, std::size_t budget, TreePlanner** out = nullptr,
                  double goal_yaw_tolerance = 0.0,
                  std::shared_ptr<const ClearanceField> clearance = nullptr) {
     PlannerConfig config;
     config.connection = GetParam().connection;
     config.goal_yaw_tolerance = goal_yaw_tolerance;
-    planner_ = std::make_unique<CarPlanner>(map, car(GetParam().kind), config, clearance);
+    planner_ = std::make_unique<TreePlanner>(map, car(GetParam().kind), config, clearance);
     const auto sampler = sampler_for(map, GetParam().informed);
-    UniformHeading headings;
     core::Rng rng(seed);
     if (out != nullptr) *out = planner_.get();
-    return planner_->solve(start, goal, *sampler, headings, rng, iterations(budget));
+    return planner_->solve({start.point(), goal.point(), start.yaw, goal.yaw}, *sampler, rng,
+                           iterations(budget));
   }
-  std::unique_ptr<CarPlanner> planner_;
+  std::unique_ptr<TreePlanner> planner_;
 };
 
 // A goal yaw tolerance widens the goal to a set: the same seed grows the same tree, so the run
 // with it solves no later and ends no longer, inside the set (goal_radius 3 px, 10 degrees), and
 // without it the path ends exactly at the goal pose.
-TEST_P(CarPlanners, AGoalYawToleranceEndsInsideTheGoalSetNoLater) {
+TEST_P(CarTrees, AGoalYawToleranceEndsInsideTheGoalSetNoLater) {
   const core::OccupancyGrid map = two_walls_map();
   const Pose2 start{10, 50, -kPi / 2};
   const Pose2 goal{70, 10, 0};
   const PlanResult exact = run(map, start, goal, 5, 4000);
-  CarPlanner* planner = nullptr;
+  TreePlanner* planner = nullptr;
   const PlanResult loose = run(map, start, goal, 5, 4000, &planner, 10.0);
   ASSERT_EQ(exact.status, PlanStatus::kSolved) << name_of(GetParam());
   ASSERT_EQ(loose.status, PlanStatus::kSolved) << name_of(GetParam());
@@ -84,84 +83,31 @@ TEST_P(CarPlanners, AGoalYawToleranceEndsInsideTheGoalSetNoLater) {
   EXPECT_LE(std::fabs(wrap_angle(loose.headings.back() - goal.yaw)), 10 * kPi / 180 + 1e-9);
   const auto dense = dense_path(planner->steering(), loose, 0.05);
   const Pose2 end{loose.path.back().x, loose.path.back().y, loose.headings.back()};
-  EXPECT_EQ(check_car_path(dense, planner->checker().clearance(), car(GetParam().kind), start, end,
-                           0.05 + 1e-9),
-            "");
+  EXPECT_EQ(
+      check_car_path(dense, planner->clearance(), car(GetParam().kind), start, end, 0.05 + 1e-9),
+      "");
 }
 
-TEST_P(CarPlanners, PathsPassTheIndependentCheckAndCostsOnlyFall) {
-  const core::OccupancyGrid map = two_walls_map();
-  const Pose2 start{10, 50, -kPi / 2};
-  const Pose2 goal{70, 10, 0};
-  CarPlanner* planner = nullptr;
-  const PlanResult r = run(map, start, goal, 3, 6000, &planner);
-  ASSERT_EQ(r.status, PlanStatus::kSolved) << name_of(GetParam());
-  double sum = 0;
-  for (const Curve& c : r.curves) sum += c.length;
-  EXPECT_NEAR(sum, r.length, 1e-9);
-  const auto dense = dense_path(planner->steering(), r, 0.05);
-  EXPECT_EQ(check_car_path(dense, planner->checker().clearance(), car(GetParam().kind), start, goal,
-                           0.05 + 1e-9),
-            "");
-  ASSERT_TRUE(r.first_solution.has_value());
-  double last = r.first_solution->length;
-  for (const Milestone& m : r.improvements) {
-    EXPECT_LT(m.length, last);
-    last = m.length;
-  }
-  EXPECT_DOUBLE_EQ(last, r.length);
-}
-
-TEST_P(CarPlanners, SameSeedSameResult) {
-  const core::OccupancyGrid map = two_walls_map();
-  const Pose2 start{10, 50, 0};
-  const Pose2 goal{70, 10, kPi};
-  const PlanResult a = run(map, start, goal, 8, 3000);
-  const PlanResult b = run(map, start, goal, 8, 3000);
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.nodes, b.nodes);
-  EXPECT_EQ(a.length, b.length);
-  EXPECT_EQ(a.path.size(), b.path.size());
-}
-
-// A clearance field shared by two planners of one map gives each the run of its own field; a
-// field built from another map (even an equal one) is refused.
-TEST_P(CarPlanners, ASharedClearanceFieldGivesTheSameRun) {
+TEST_P(CarTrees, ASharedClearanceFieldGivesTheSameRun) {
   const core::OccupancyGrid map = two_walls_map();
   const Pose2 start{10, 50, 0};
   const Pose2 goal{70, 10, kPi};
   const PlanResult own = run(map, start, goal, 8, 3000);
   const auto field = std::make_shared<const ClearanceField>(map);
   for (int i = 0; i < 2; ++i) {
-    CarPlanner* shared = nullptr;
+    TreePlanner* shared = nullptr;
     const PlanResult r = run(map, start, goal, 8, 3000, &shared, 0.0, field);
     EXPECT_EQ(r.status, own.status);
     EXPECT_EQ(r.nodes, own.nodes);
     EXPECT_EQ(r.length, own.length);
-    EXPECT_EQ(&shared->checker().clearance(), field.get());
+    EXPECT_EQ(&shared->clearance(), field.get());
   }
   const core::OccupancyGrid copy = two_walls_map();
   EXPECT_THROW(run(copy, start, goal, 8, 3000, nullptr, 0.0, field), core::Error);
 }
 
-TEST_P(CarPlanners, AnUnreachableGoalEndsByItsBudget) {
-  core::OccupancyGrid map(60, 40);
-  map.fill_rect(30, 0, 34, 40, true);
-  map.update_clearance();
-  const PlanResult r = run(map, {10, 20, 0}, {50, 20, 0}, 1, 2000);
-  EXPECT_EQ(r.status, PlanStatus::kTimeout);
-  EXPECT_EQ(r.iterations, 2000u);
-  EXPECT_TRUE(r.path.empty());
-}
-
-TEST_P(CarPlanners, AFootprintInCollisionIsAStatus) {
-  const core::OccupancyGrid map = two_walls_map();
-  EXPECT_EQ(run(map, {24, 10, 0}, {70, 10, 0}, 1, 100).status, PlanStatus::kInvalidStart);
-  EXPECT_EQ(run(map, {10, 10, 0}, {79, 30, 0}, 1, 100).status, PlanStatus::kInvalidGoal);
-}
-
 INSTANTIATE_TEST_SUITE_P(
-    Every, CarPlanners,
+    Every, CarTrees,
     ::testing::Values(Case{VehicleKind::kDubins, Connection::kRrt, false},
                       Case{VehicleKind::kDubins, Connection::kRrtStar, false},
                       Case{VehicleKind::kDubins, Connection::kRrtStar, true},
@@ -170,25 +116,24 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{VehicleKind::kReedsShepp, Connection::kRrtStar, true}),
     [](const auto& case_info) { return name_of(case_info.param); });
 
-PlanResult dead_end(VehicleKind kind, std::size_t budget, std::unique_ptr<CarPlanner>& planner,
+PlanResult dead_end(VehicleKind kind, std::size_t budget, std::unique_ptr<TreePlanner>& planner,
                     const core::OccupancyGrid& map) {
   PlannerConfig config;
-  planner = std::make_unique<CarPlanner>(map, car(kind), config);
+  planner = std::make_unique<TreePlanner>(map, car(kind), config);
   const auto sampler = sampler_for(map, false);
-  UniformHeading headings;
   core::Rng rng(2);
   // Deep in the corridor, facing its closed end; the goal in the room, facing away from it.
-  return planner->solve({70, 24, 0}, {15, 24, kPi}, *sampler, headings, rng, iterations(budget));
+  return planner->solve({{70, 24}, {15, 24}, 0, kPi}, *sampler, rng, iterations(budget));
 }
 
 TEST(CarDeadEnd, ReedsSheppBacksOutAndDubinsCannotLeave) {
   const core::OccupancyGrid map = dead_end_map();
-  std::unique_ptr<CarPlanner> planner;
+  std::unique_ptr<TreePlanner> planner;
   const PlanResult rs = dead_end(VehicleKind::kReedsShepp, 8000, planner, map);
   ASSERT_EQ(rs.status, PlanStatus::kSolved);
   const auto dense = dense_path(planner->steering(), rs, 0.05);
-  EXPECT_EQ(check_car_path(dense, planner->checker().clearance(), car(VehicleKind::kReedsShepp),
-                           {70, 24, 0}, {15, 24, kPi}, 0.05 + 1e-9),
+  EXPECT_EQ(check_car_path(dense, planner->clearance(), car(VehicleKind::kReedsShepp), {70, 24, 0},
+                           {15, 24, kPi}, 0.05 + 1e-9),
             "");
   int reversing = 0;
   for (const DensePose& d : dense) reversing += d.gear < 0;

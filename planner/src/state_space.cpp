@@ -1,0 +1,98 @@
+#include "cganrrt/planner/state_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/planner/tree_planner.hpp"
+
+namespace cganrrt::planner {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void check_car_path(const PlanResult& path) {
+  CGANRRT_CHECK(path.headings.size() == path.path.size() &&
+                    path.curves.size() + 1 == path.path.size(),
+                "a car's path needs a heading for every point and a curve between each two");
+}
+
+}  // namespace
+
+PointSpace::State PointSpace::path_state(const PlanResult& path, std::size_t i) {
+  return path.path.at(i);
+}
+
+PointSpace::Edge PointSpace::path_edge(const PlanResult& path, std::size_t i) {
+  return edge(path.path.at(i - 1), path.path.at(i));
+}
+
+void PointSpace::append(PlanResult& path, State s, const Edge* /*edge*/) {
+  path.path.push_back(s);
+}
+
+Curve CarSpace::prefix(const State& /*from*/, const Edge& e, double s) const {
+  Curve piece;
+  double left = s;
+  for (std::size_t i = 0; i < e.count && left > 0; ++i) {
+    const double part = std::min(std::fabs(e.segments[i].length), left);
+    piece.segments[piece.count++] = {e.segments[i].kind, e.segments[i].length < 0 ? -part : part};
+    left -= part;
+  }
+  piece.length = s;
+  return piece;
+}
+
+double CarSpace::measure(double free_area) const {
+  return free_area * 2 * kPi * steering_.turning_radius();
+}
+
+CarSpace::State CarSpace::path_state(const PlanResult& path, std::size_t i) {
+  check_car_path(path);
+  return {path.path.at(i).x, path.path.at(i).y, path.headings.at(i)};
+}
+
+CarSpace::Edge CarSpace::path_edge(const PlanResult& path, std::size_t i) {
+  check_car_path(path);
+  return path.curves.at(i - 1);
+}
+
+void CarSpace::append(PlanResult& path, const State& s, const Edge* edge) {
+  path.path.push_back(s.point());
+  path.headings.push_back(s.yaw);
+  if (edge != nullptr) path.curves.push_back(*edge);
+}
+
+std::vector<DensePose> dense_path(const CarSteering& steering, const PlanResult& result,
+                                  double spacing) {
+  std::vector<DensePose> out;
+  if (result.path.empty()) return out;
+  CGANRRT_CHECK(result.headings.size() == result.path.size() &&
+                    result.curves.size() + 1 == result.path.size(),
+                "dense_path needs a car result (headings and curves for every point)");
+  const auto pose = [&](std::size_t i) {
+    return Pose2{result.path[i].x, result.path[i].y, result.headings[i]};
+  };
+  out.push_back({pose(0), 1});
+  for (std::size_t i = 0; i < result.curves.size(); ++i) {
+    const Curve& c = result.curves[i];
+    // Each segment on its own, so that every cusp (a change of gear) is a pose of the path.
+    double s0 = 0.0;
+    for (std::size_t k = 0; k < c.count; ++k) {
+      const double len = std::fabs(c.segments[k].length);
+      const int pieces = std::max(1, static_cast<int>(std::ceil(len / spacing)));
+      for (int j = 1; j <= pieces; ++j) {
+        DensePose d;
+        d.pose = steering.pose_at(pose(i), c, s0 + len * j / pieces);
+        d.gear = c.segments[k].length < 0 ? -1 : 1;
+        out.push_back(d);
+      }
+      s0 += len;
+    }
+    out.back().pose = pose(i + 1);  // the waypoint itself, free of rounding
+  }
+  if (!out.empty() && out.size() > 1) out.front().gear = out[1].gear;
+  return out;
+}
+
+}  // namespace cganrrt::planner
