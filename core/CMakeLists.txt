@@ -13,6 +13,7 @@ add_library(cganrrt_core
   src/png_codec.cpp
   src/render.cpp
   src/rng.cpp
+  src/stats.cpp
 )
 cganrrt_module(cganrrt_core core)
 find_package(PNG REQUIRED)

@@ -22,6 +22,7 @@
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/map_io.hpp"
+#include "cganrrt/core/stats.hpp"
 #include "cganrrt/planner/optimum.hpp"
 
 namespace {
@@ -55,13 +56,6 @@ std::vector<Scenario> read_scenarios(const std::string& file) {
   }
   if (out.empty()) throw core::InputError(file + ": no scenarios");
   return out;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : (v[m - 1] + v[m]) / 2;
 }
 
 template <class F>
@@ -158,17 +152,18 @@ int main(int argc, char** argv) {
         std::snprintf(graph, sizeof graph, "- (0 / %d within %g s) | - ", graph_run,
                       baseline_seconds);
       } else {
-        std::snprintf(graph, sizeof graph, "%.1f (%zu / %d) | %.0fx ", median(graph_ms),
-                      graph_ms.size(), graph_run, median(ratios));
+        std::snprintf(graph, sizeof graph, "%.1f (%zu / %d) | %.0fx ", core::median(graph_ms),
+                      graph_ms.size(), graph_run, core::median(ratios));
       }
       char row[512];
       std::snprintf(row, sizeof row, "| %s | %dx%d | %zu | %d | %.2f | %.1f | %s| %.1e |\n",
-                    base_name(file).c_str(), map.width(), map.height(), corners, n, median(mesh_ms),
-                    *std::max_element(mesh_ms.begin(), mesh_ms.end()), graph, worst_diff);
+                    base_name(file).c_str(), map.width(), map.height(), corners, n,
+                    core::median(mesh_ms), *std::max_element(mesh_ms.begin(), mesh_ms.end()), graph,
+                    worst_diff);
       std::fputs(row, stdout);
       std::fflush(stdout);
     }
-    const double med = median(all);
+    const double med = core::median(all);
     const double max = *std::max_element(all.begin(), all.end());
     std::printf(
         "\nOver all %zu problems: median %.2f ms, max %.1f ms (target: median <= 50 ms and max <= "

@@ -17,6 +17,7 @@
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/stats.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/datagen/problem.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
@@ -27,11 +28,6 @@ using namespace cganrrt;
 
 core::OccupancyGrid replicated(const core::OccupancyGrid& map, int k) {
   return core::OccupancyGrid(core::resampled(map.to_grid(), k));
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
 template <class F>
@@ -84,8 +80,8 @@ int run(const std::string& model, const std::vector<int>& sizes, int repeats) {
             c.weight.cells().begin(), c.weight.cells().end(), [](float v) { return v > 0; }));
       }
       std::printf("| %s | %d | %.1f | %.1f | %.1f | %.1f | %zu | %zu |\n",
-                  std::string(name).c_str(), size, median(model_ms), median(grow_ms),
-                  median(bridge_ms), median(corridor_ms), model_px, corridor_px);
+                  std::string(name).c_str(), size, core::median(model_ms), core::median(grow_ms),
+                  core::median(bridge_ms), core::median(corridor_ms), model_px, corridor_px);
       std::fflush(stdout);
     }
   }

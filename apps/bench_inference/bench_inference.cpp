@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cganrrt/core/memory.hpp"
+#include "cganrrt/core/stats.hpp"
 #include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/gan/torchscript.hpp"
 
@@ -38,10 +39,7 @@ std::vector<double> median_ms(std::vector<torch::jit::Module*> modules, const to
     }
   }
   std::vector<double> medians;
-  for (auto& v : ms) {
-    std::sort(v.begin(), v.end());
-    medians.push_back(v[v.size() / 2]);
-  }
+  for (auto& v : ms) medians.push_back(cganrrt::core::median(std::move(v)));
   return medians;
 }
 

@@ -35,13 +35,6 @@ using namespace cganrrt::bench;
 
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return kInf;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 std::string fmt_ms(double s) {
   if (!std::isfinite(s)) return "not reached";
   char buf[32];
@@ -199,29 +192,33 @@ int main(int argc, char** argv) {
         for (const auto& r : runs) {
           // The rate over the same work for every planner: up to within 5% (the whole run when
           // never), since an iteration gets dearer as the tree grows.
-          const double i = r.iterations_within(r.optimum * 1.05);
-          const double t = r.time_within(r.optimum * 1.05);
+          const auto w5 = r.within(1.05);
+          const auto w1 = r.within(1.01);
+          const double i = w5 ? w5->count : kInf;
+          const double t = w5 ? w5->time_s : kInf;
           ips.push_back(std::isfinite(i) && std::isfinite(r.iterations_per_s) && t > 0
                             ? i / t
                             : r.iterations_per_s);
           first_t.push_back(r.first_time());
           first_c.push_back(r.first_cost() / r.optimum);
-          t5.push_back(r.time_within(r.optimum * 1.05));
-          t1.push_back(r.time_within(r.optimum * 1.01));
-          i5.push_back(r.iterations_within(r.optimum * 1.05));
-          i1.push_back(r.iterations_within(r.optimum * 1.01));
+          t5.push_back(t);
+          t1.push_back(w1 ? w1->time_s : kInf);
+          i5.push_back(i);
+          i1.push_back(w1 ? w1->count : kInf);
         }
-        const double med_ips = median(ips);
+        const double med_ips = cganrrt::core::median(ips);
         char ips_text[32] = "n/a";
         if (std::isfinite(med_ips))
           std::snprintf(ips_text, sizeof ips_text, "%.0f k", med_ips / 1e3);
-        const double med_i5 = median(i5);
+        const double med_i5 = cganrrt::core::median(i5);
         char i5_text[32] = "n/a";
         if (std::isfinite(med_i5)) std::snprintf(i5_text, sizeof i5_text, "%.0f", med_i5);
         say("| %s | %s | %s | %.3f | %s | %s | %s |\n", name.c_str(), ips_text,
-            fmt_ms(median(first_t)).c_str(), median(first_c), fmt_ms(median(t5)).c_str(),
-            fmt_ms(median(t1)).c_str(), i5_text);
-        summary[name] = {med_ips, median(t5), median(t1), median(i1)};
+            fmt_ms(cganrrt::core::median(first_t)).c_str(), cganrrt::core::median(first_c),
+            fmt_ms(cganrrt::core::median(t5)).c_str(), fmt_ms(cganrrt::core::median(t1)).c_str(),
+            i5_text);
+        summary[name] = {med_ips, cganrrt::core::median(t5), cganrrt::core::median(t1),
+                         cganrrt::core::median(i1)};
         int unmatched = 0;
         for (const auto& r : runs) unmatched += r.unmatched;
         if (unmatched > 0) {
@@ -266,9 +263,9 @@ int main(int argc, char** argv) {
             run.optimum = m.optimum;
             // The record of the run: enough to redo every figure of the table from it.
             nlohmann::json trace = nlohmann::json::array();
-            for (std::size_t i = 0; i < run.trace.size(); ++i) {
-              nlohmann::json point = {run.trace[i].first, run.trace[i].second};
-              if (i < run.trace_iterations.size()) point.push_back(run.trace_iterations[i]);
+            for (const cganrrt::core::TracePoint& p : run.trace) {
+              nlohmann::json point = {p.time_s, p.cost};
+              if (!std::isnan(p.count)) point.push_back(p.count);
               trace.push_back(std::move(point));
             }
             records.push_back({{"group", group.title},

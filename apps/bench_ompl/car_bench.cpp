@@ -26,6 +26,7 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/core/stats.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/corridor.hpp"
@@ -61,23 +62,16 @@ struct CarProblem {
   double lower_bound_2d = 0;  // the point robot's exact optimum
 };
 
-// One run: every solution it reported, (seconds, cost, nodes or iterations).
+// One run: every solution it reported.
 struct Run {
   std::string planner;
   std::size_t problem = 0;  // its index in the radius's problems
   int seed = 0;
-  std::vector<std::array<double, 3>> trace;
+  std::vector<core::TracePoint> trace;  // seconds, cost, nodes (ours) or iterations (OMPL's)
   double iterations_per_s = 0;
   double expansions = 0;      // a search's; 0 for none
   std::optional<bool> valid;  // ours: the final path passed planner::check_car_path
-  double best() const { return trace.empty() ? kInf : trace.back()[1]; }
-  // The first reported solution within `ratio` of `reference`: {seconds, nodes}.
-  std::pair<double, double> reach(double reference, double ratio) const {
-    for (const auto& t : trace) {
-      if (t[1] <= reference * ratio) return {t[0], t[2]};
-    }
-    return {kInf, kInf};
-  }
+  double best() const { return trace.empty() ? kInf : trace.back().cost; }
 };
 
 std::vector<CarProblem> make_problems(const CarBenchOptions& o, const planner::Vehicle& vehicle) {
@@ -139,11 +133,7 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
   const guided::GuidedRun r =
       gp.plan(p.map, problem, planner::iterations(std::size_t{1} << 40), seconds, rng);
   Run run;
-  const auto add = [&](const planner::Milestone& m) {
-    run.trace.push_back({m.time_s, m.length, static_cast<double>(m.nodes)});
-  };
-  if (r.result.first_solution) add(*r.result.first_solution);
-  for (const auto& m : r.result.improvements) add(m);
+  run.trace = planner::trace_of(r.result, planner::TraceCount::kNodes);
   if (config.search != guided::SearchStage::kOnly) {
     run.iterations_per_s =
         static_cast<double>(r.result.iterations) / std::max(1e-9, r.result.time_s);
@@ -340,7 +330,7 @@ Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, 
           cost += space->distance(chain[i - 1], chain[i]);
         const double t = guidance_s + std::chrono::duration<double>(Clock::now() - t0).count();
         const double iterations = rrt_star != nullptr ? rrt_star->numIterations() : 0;
-        if (run.trace.empty() || cost < run.trace.back()[1])
+        if (run.trace.empty() || cost < run.trace.back().cost)
           run.trace.push_back({t, cost, iterations});
       });
   std::shared_ptr<ob::Planner> planner;
@@ -360,14 +350,6 @@ Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, 
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
   if (rrt_star != nullptr) run.iterations_per_s = rrt_star->numIterations() / elapsed;
   return run;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return kInf;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  if (!std::isfinite(v[n / 2])) return kInf;
-  return n % 2 ? v[n / 2] : (std::isfinite(v[n / 2 - 1]) ? 0.5 * (v[n / 2 - 1] + v[n / 2]) : kInf);
 }
 
 std::string fmt(double v, const char* f) {
@@ -493,7 +475,7 @@ int run_car_bench(const CarBenchOptions& o) {
       const double ref = reference[r.problem];
       const CarProblem& p = problems[r.problem];
       nlohmann::json trace = nlohmann::json::array();
-      for (const auto& t : r.trace) trace.push_back({t[0], t[1], t[2]});
+      for (const auto& t : r.trace) trace.push_back({t.time_s, t.cost, t.count});
       records.push_back(
           {{"vehicle", std::string(core::enum_name(o.vehicle))},
            {"turning_radius", radius},
@@ -522,22 +504,23 @@ int run_car_bench(const CarBenchOptions& o) {
         for (const Run& r : runs) {
           if (problems[r.problem].family != f || r.planner != name) continue;
           const double ref = reference[r.problem];
-          const auto a = r.reach(ref, 1.10);
-          t10.push_back(a.first);
-          n10.push_back(a.second);
-          t5.push_back(r.reach(ref, 1.05).first);
-          init.push_back(r.trace.empty() ? kInf : r.trace.front()[1] / ref);
+          const auto a = core::first_within(r.trace, ref, 1.10);
+          const auto b = core::first_within(r.trace, ref, 1.05);
+          t10.push_back(a ? a->time_s : kInf);
+          n10.push_back(a ? a->count : kInf);
+          t5.push_back(b ? b->time_s : kInf);
+          init.push_back(r.trace.empty() ? kInf : r.trace.front().cost / ref);
           if (r.iterations_per_s > 0) ips.push_back(r.iterations_per_s);
-          reached += std::isfinite(a.first);
+          reached += a.has_value();
         }
         if (t10.empty()) continue;
         const bool ours = name.rfind("cganrrt", 0) == 0;
         table += "| " + fmt(radius, "%.0f") + " | " + f + " | " + name + " | " +
                  std::to_string(t10.size()) + " | " +
                  fmt(100.0 * reached / static_cast<double>(t10.size()), "%.0f%%") + " | " +
-                 fmt(median(t10), "%.3f") + " | " + fmt(median(t5), "%.3f") + " | " +
-                 (ours ? fmt(median(n10), "%.0f") : std::string("n/a")) + " | " +
-                 fmt(median(init), "%.3f") + " | " + fmt(median(ips), "%.0f") + " |\n";
+                 fmt(core::median(t10), "%.3f") + " | " + fmt(core::median(t5), "%.3f") + " | " +
+                 (ours ? fmt(core::median(n10), "%.0f") : std::string("n/a")) + " | " +
+                 fmt(core::median(init), "%.3f") + " | " + fmt(core::median(ips), "%.0f") + " |\n";
       }
     }
   }

@@ -152,14 +152,14 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
     // Every reported solution is traced, even a dearer one: OMPL ranks its goal-region nodes by
     // their own cost, so a new best can be longer to the exact goal than the one before.
     const double t = std::chrono::duration<double>(Clock::now() - t0).count() + region_s;
-    run.trace.emplace_back(t, cost);
+    double count = std::numeric_limits<double>::quiet_NaN();
     if (rrt_star != nullptr) {
-      run.trace_iterations.push_back(static_cast<double>(rrt_star->numIterations()));
+      count = static_cast<double>(rrt_star->numIterations());
     } else if (bit_star != nullptr) {
       // BIT*'s samples: a batch of samples per batch, drawn in the informed set.
-      run.trace_iterations.push_back(static_cast<double>(bit_star->numBatches()) *
-                                     bit_star->getSamplesPerBatch());
+      count = static_cast<double>(bit_star->numBatches()) * bit_star->getSamplesPerBatch();
     }
+    run.trace.push_back({t, cost, count});
   });
 
   std::shared_ptr<ob::Planner> planner;
@@ -206,7 +206,7 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
     for (unsigned i = 0; i < path->getStateCount(); ++i) pts.push_back(to_point(path->getState(i)));
     const double cost =
         cganrrt::core::path_length(pts) + cganrrt::core::distance(pts.back(), m.goal);
-    if (pts.front() != m.start || std::abs(cost - run.trace.back().second) > 1e-6 * cost)
+    if (pts.front() != m.start || std::abs(cost - run.trace.back().cost) > 1e-6 * cost)
       ++run.unmatched;
   }
   return run;
@@ -227,14 +227,7 @@ Run run_ours(const BenchMap& m, std::uint64_t seed, double seconds, bool whole_b
       cganrrt::planner::seconds(seconds) | cganrrt::planner::cost_below(m.optimum * 1.01));
   Run run;
   run.iterations_per_s = static_cast<double>(r.iterations) / r.time_s;
-  if (r.first_solution) {
-    run.trace.emplace_back(r.first_solution->time_s, r.first_solution->length);
-    run.trace_iterations.push_back(static_cast<double>(r.first_solution->iteration));
-  }
-  for (const auto& imp : r.improvements) {
-    run.trace.emplace_back(imp.time_s, imp.length);
-    run.trace_iterations.push_back(static_cast<double>(imp.iteration));
-  }
+  run.trace = cganrrt::planner::trace_of(r, cganrrt::planner::TraceCount::kIterations);
   return run;
 }
 

@@ -4,12 +4,14 @@
 // goal, range and motion check, with the cost (to the exact goal) traced over time.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "cganrrt/core/geometry.hpp"
 #include "cganrrt/core/occupancy.hpp"
+#include "cganrrt/core/stats.hpp"
 #include "cganrrt/guided/region.hpp"
 
 namespace cganrrt::bench {
@@ -40,23 +42,15 @@ struct Group {
 struct Run {
   double optimum = kInf;           // of the run's map, to normalise costs
   double iterations_per_s = kInf;  // over the whole run; kInf when the planner has no count
-  std::vector<std::pair<double, double>> trace;  // (seconds, cost) of each new solution
-  std::vector<double> trace_iterations;          // iterations at each trace entry (RRT* only)
+  // Each new solution: seconds, cost, and iterations (RRT*; BIT*'s samples; NaN for others).
+  std::vector<core::TracePoint> trace;
   // OMPL solutions not measured to the goal, or measured unlike the final path (a bench bug)
   int unmatched = 0;
-  double first_time() const { return trace.empty() ? kInf : trace.front().first; }
-  double first_cost() const { return trace.empty() ? kInf : trace.front().second; }
-  double time_within(double target) const {
-    for (const auto& [t, c] : trace) {
-      if (c <= target) return t;
-    }
-    return kInf;
-  }
-  double iterations_within(double target) const {
-    for (std::size_t i = 0; i < trace.size() && i < trace_iterations.size(); ++i) {
-      if (trace[i].second <= target) return trace_iterations[i];
-    }
-    return kInf;
+  double first_time() const { return trace.empty() ? kInf : trace.front().time_s; }
+  double first_cost() const { return trace.empty() ? kInf : trace.front().cost; }
+  // The first solution within `ratio` of the optimum.
+  std::optional<core::TracePoint> within(double ratio) const {
+    return core::first_within(trace, optimum, ratio);
   }
 };
 

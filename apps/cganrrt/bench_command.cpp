@@ -18,6 +18,7 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
+#include "cganrrt/core/stats.hpp"
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/guided/sources.hpp"
 #include "cganrrt/planner/lattice.hpp"
@@ -62,27 +63,12 @@ struct RunRecord {
   double lower_bound_2d = 0;
   // Time, nodes at the first milestone within `ratio` of the optimum (kInf when never).
   std::pair<double, double> reach(double ratio) const {
-    const double target = optimum * ratio;
-    if (result.first_solution && result.first_solution->length <= target) {
-      return {result.first_solution->time_s, static_cast<double>(result.first_solution->nodes)};
-    }
-    for (const auto& m : result.improvements) {
-      if (m.length <= target) return {m.time_s, static_cast<double>(m.nodes)};
-    }
-    return {kInf, kInf};
+    const auto p =
+        core::first_within(planner::trace_of(result, planner::TraceCount::kNodes), optimum, ratio);
+    return p ? std::pair{p->time_s, p->count} : std::pair{kInf, kInf};
   }
   double initial() const { return result.first_solution ? result.first_solution->length : kInf; }
 };
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return kInf;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = static_cast<std::size_t>(std::ceil(pos));
-  if (!std::isfinite(v[lo]) || !std::isfinite(v[hi])) return v[hi];
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
 
 std::string fmt(double v, const char* f) {
   if (!std::isfinite(v)) return "-";
@@ -285,22 +271,27 @@ int run_bench(const BenchOptions& o) {
       j["families"][family][name] = {
           {"runs", t1.size()},
           {"reached_" + ka, t1.empty() ? 0.0 : reached / static_cast<double>(t1.size())},
-          {"time_" + ka + "_s", {quantile(t1, 0.25), quantile(t1, 0.5), quantile(t1, 0.75)}},
-          {"nodes_" + ka, {quantile(n1, 0.25), quantile(n1, 0.5), quantile(n1, 0.75)}},
-          {"time_" + kb + "_s", {quantile(t5, 0.25), quantile(t5, 0.5), quantile(t5, 0.75)}},
-          {"nodes_" + kb, {quantile(n5, 0.25), quantile(n5, 0.5), quantile(n5, 0.75)}},
+          {"time_" + ka + "_s",
+           {core::quantile(t1, 0.25), core::quantile(t1, 0.5), core::quantile(t1, 0.75)}},
+          {"nodes_" + ka,
+           {core::quantile(n1, 0.25), core::quantile(n1, 0.5), core::quantile(n1, 0.75)}},
+          {"time_" + kb + "_s",
+           {core::quantile(t5, 0.25), core::quantile(t5, 0.5), core::quantile(t5, 0.75)}},
+          {"nodes_" + kb,
+           {core::quantile(n5, 0.25), core::quantile(n5, 0.5), core::quantile(n5, 0.75)}},
           {"initial_over_optimum",
-           {quantile(init, 0.25), quantile(init, 0.5), quantile(init, 0.75)}},
-          {"guidance_s", quantile(guidance, 0.5)}};
+           {core::quantile(init, 0.25), core::quantile(init, 0.5), core::quantile(init, 0.75)}},
+          {"guidance_s", core::quantile(guidance, 0.5)}};
       md << "| " << family << " | " << name << " | " << t1.size() << " | "
          << fmt(100.0 * reached / static_cast<double>(std::max<std::size_t>(1, t1.size())),
                 "%.0f%%")
-         << " | " << fmt(quantile(t1, 0.5), "%.3f") << " [" << fmt(quantile(t1, 0.25), "%.3f")
-         << ", " << fmt(quantile(t1, 0.75), "%.3f") << "] | " << fmt(quantile(n1, 0.5), "%.0f")
-         << " [" << fmt(quantile(n1, 0.25), "%.0f") << ", " << fmt(quantile(n1, 0.75), "%.0f")
-         << "] | " << fmt(quantile(t5, 0.5), "%.3f") << " | " << fmt(quantile(n5, 0.5), "%.0f")
-         << " | " << fmt(quantile(init, 0.5), "%.3f") << " | "
-         << fmt(1e3 * quantile(guidance, 0.5), "%.1f") << " |\n";
+         << " | " << fmt(core::quantile(t1, 0.5), "%.3f") << " ["
+         << fmt(core::quantile(t1, 0.25), "%.3f") << ", " << fmt(core::quantile(t1, 0.75), "%.3f")
+         << "] | " << fmt(core::quantile(n1, 0.5), "%.0f") << " ["
+         << fmt(core::quantile(n1, 0.25), "%.0f") << ", " << fmt(core::quantile(n1, 0.75), "%.0f")
+         << "] | " << fmt(core::quantile(t5, 0.5), "%.3f") << " | "
+         << fmt(core::quantile(n5, 0.5), "%.0f") << " | " << fmt(core::quantile(init, 0.5), "%.3f")
+         << " | " << fmt(1e3 * core::quantile(guidance, 0.5), "%.1f") << " |\n";
     }
   }
   // The paper's four-map format: the first problem of up to four families.
@@ -332,8 +323,8 @@ int run_bench(const BenchOptions& o) {
         opt = r.optimum;
       }
       md << "| " << family << " #" << problem << " | " << name << " | "
-         << fmt(quantile(t1, 0.5), "%.3f") << " | " << fmt(quantile(n1, 0.5), "%.0f") << " | "
-         << fmt(quantile(init, 0.5), "%.1f") << " | " << fmt(opt, "%.1f") << " |\n";
+         << fmt(core::quantile(t1, 0.5), "%.3f") << " | " << fmt(core::quantile(n1, 0.5), "%.0f")
+         << " | " << fmt(core::quantile(init, 0.5), "%.1f") << " | " << fmt(opt, "%.1f") << " |\n";
     }
   }
   // Every run's record, for charts (scripts/results_doc.py draws the convergence per family):

@@ -13,6 +13,7 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/render.hpp"
+#include "cganrrt/core/stats.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/gan/networks.hpp"
 #include "cganrrt/gan/torchscript.hpp"
@@ -500,8 +501,7 @@ SpeedReport measure_speed(const ModelConfig& model, const TrainConfig& train, in
     ms.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t).count());
   }
   report.inference_ms_first = ms.front();
-  std::sort(ms.begin() + 1, ms.end());
-  report.inference_ms_median = ms[11];
+  report.inference_ms_median = core::median({ms.begin() + 1, ms.end()});  // the warm passes
   return report;
 }
 

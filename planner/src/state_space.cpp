@@ -12,9 +12,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 void check_car_path(const PlanResult& path) {
-  CGANRRT_CHECK(path.headings.size() == path.path.size() &&
-                    path.curves.size() + 1 == path.path.size(),
-                "a car's path needs a heading for every point and a curve between each two");
+  CGANRRT_CHECK(
+      path.headings.size() == path.path.size() && path.curves.size() + 1 == path.path.size(),
+      "a car's path needs a heading for every point and a curve between each two");
 }
 
 }  // namespace
@@ -27,9 +27,7 @@ PointSpace::Edge PointSpace::path_edge(const PlanResult& path, std::size_t i) {
   return edge(path.path.at(i - 1), path.path.at(i));
 }
 
-void PointSpace::append(PlanResult& path, State s, const Edge* /*edge*/) {
-  path.path.push_back(s);
-}
+void PointSpace::append(PlanResult& path, State s, const Edge* /*edge*/) { path.path.push_back(s); }
 
 Curve CarSpace::prefix(const State& /*from*/, const Edge& e, double s) const {
   Curve piece;

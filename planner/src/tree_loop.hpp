@@ -128,8 +128,8 @@ class TreeLoop {
   std::size_t size() const { return nodes_.tree().size(); }
   double cost(NodeId v) const { return nodes_.tree().cost(v); }
 
-  State sample(const SampleContext& ctx, Sampler& sampler, HeadingSampler& headings,
-               core::Rng& rng, const State& goal) {
+  State sample(const SampleContext& ctx, Sampler& sampler, HeadingSampler& headings, core::Rng& rng,
+               const State& goal) {
     const core::Point2 x = sampler.sample(ctx, rng);
     if constexpr (Space::kDimension == 2) {
       return x;
@@ -146,11 +146,10 @@ class TreeLoop {
   // edges of a car are never computed.
   NodeId connect_rrt_star(NodeId from, const State& p, const Edge& piece) {
     const double n = static_cast<double>(size() + 1);
-    const double radius =
-        std::min(gamma_ * std::pow(std::log(n) / n, 1.0 / Space::kDimension),
-                 Space::kNeighbourSteps * config_.step_size);
-    const Near through_from{cost(from) + piece.length, piece.length, from, Check::kFree, true,
-                            piece};
+    const double radius = std::min(gamma_ * std::pow(std::log(n) / n, 1.0 / Space::kDimension),
+                                   Space::kNeighbourSteps * config_.step_size);
+    const Near through_from{
+        cost(from) + piece.length, piece.length, from, Check::kFree, true, piece};
     near_.clear();
     bool has_from = false;
     nodes_.for_each_near(p, radius, [&](NodeId v, double bound) {
@@ -219,8 +218,7 @@ class TreeLoop {
   // it when that is cheaper.
   void try_goal(NodeId v, const State& goal) {
     const State s = nodes_.state(v);
-    const double reach =
-        std::max(config_.goal_radius, Space::kGoalReachSteps * config_.step_size);
+    const double reach = std::max(config_.goal_radius, Space::kGoalReachSteps * config_.step_size);
     if (v == goal_ || core::distance(Space::point(s), Space::point(goal)) > reach) return;
     const Edge e = space_.edge(s, goal);
     const double c = cost(v) + e.length;
@@ -257,8 +255,9 @@ class TreeLoop {
     const PlanResult& path = *seed_;
     CGANRRT_CHECK(path.status == PlanStatus::kSolved && path.path.size() >= 2,
                   "TreePlanner::seed needs a solved path");
-    CGANRRT_CHECK(path.path.front() == Space::point(start) && path.path.back() == Space::point(goal),
-                  "TreePlanner::seed: the path does not join this start and goal");
+    CGANRRT_CHECK(
+        path.path.front() == Space::point(start) && path.path.back() == Space::point(goal),
+        "TreePlanner::seed: the path does not join this start and goal");
     NodeId prev = 0;
     for (std::size_t i = 1; i < path.path.size(); ++i) {
       const Edge e = Space::path_edge(path, i);

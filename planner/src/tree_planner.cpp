@@ -75,6 +75,17 @@ class TreePlanner::LoopOf final : public TreePlanner::Loop {
   detail::TreeLoop<Space, Checker, Nodes> loop_;
 };
 
+std::vector<core::TracePoint> trace_of(const PlanResult& result, TraceCount count) {
+  std::vector<core::TracePoint> trace;
+  const auto add = [&](const Milestone& m) {
+    trace.push_back({m.time_s, m.length,
+                     static_cast<double>(count == TraceCount::kNodes ? m.nodes : m.iteration)});
+  };
+  if (result.first_solution) add(*result.first_solution);
+  for (const Milestone& m : result.improvements) add(m);
+  return trace;
+}
+
 TreePlanner::TreePlanner(const core::OccupancyGrid& map, const PlannerConfig& config)
     : TreePlanner(map, Vehicle{}, config) {}
 

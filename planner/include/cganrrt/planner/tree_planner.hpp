@@ -14,6 +14,7 @@
 #include "cganrrt/core/occupancy.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/core/rng.hpp"
+#include "cganrrt/core/stats.hpp"
 #include "cganrrt/planner/footprint.hpp"
 #include "cganrrt/planner/heading_sampler.hpp"
 #include "cganrrt/planner/sampler.hpp"
@@ -111,6 +112,11 @@ struct PlanResult {
   // A search's statistics: HybridAStar's own result, or a tree run that refined its path.
   std::optional<SearchStats> search;
 };
+
+// What a trace point of a result counts: the iterations or the tree's nodes at that moment.
+enum class TraceCount { kIterations, kNodes };
+// A result's best cost over time, its first solution then each improvement, for core/stats.hpp.
+std::vector<core::TracePoint> trace_of(const PlanResult& result, TraceCount count);
 
 struct Problem {
   core::Point2 start;
