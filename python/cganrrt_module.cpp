@@ -139,7 +139,7 @@ struct SourceLease {
 
 SourceLease lease_source(const guided::PlanRequest& request) {
   SourceLease lease;
-  const guided::GuidanceKind kind = guided::guidance_of(request.planner);
+  const guided::GuidanceKind kind = guided::spec_of(request.planner).guidance;
   if (kind != guided::GuidanceKind::kCgan) return lease;
   guided::SourceOptions options = guided::source_options(kind, request.guidance);
   options.vehicle = request.vehicle;  // the model for it, and its first robot (plan sets each)
@@ -256,7 +256,7 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   if (guidance) {
     // The region brought along, with the planner's own guidance: two sources are refused first.
     guided::SourceOptions brought;
-    brought.kind = guided::guidance_of(request.planner);
+    brought.kind = guided::spec_of(request.planner).guidance;
     brought.weight.emplace();
     guided::check_one_source(brought);
     if (guidance->ndim() != 2 || guidance->shape(0) != map.grid.height() ||

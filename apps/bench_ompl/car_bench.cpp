@@ -123,7 +123,7 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
   guided::CorridorSe2Options se2;
   se2.vehicle = vehicle;
   guided::CorridorSe2Source corridor_se2(se2);
-  const guided::GuidanceKind guidance = guided::guidance_of(kind);
+  const guided::GuidanceKind guidance = guided::spec_of(kind).guidance;
   guided::RegionSource* source = nullptr;
   if (guidance == guided::GuidanceKind::kCorridor) source = &corridor;
   if (guidance == guided::GuidanceKind::kCorridorSe2) source = &corridor_se2;

@@ -153,7 +153,7 @@ int run_bench(const BenchOptions& o) {
        guided::InferenceMode::kBefore, cars && o.corridor}};
   std::vector<std::unique_ptr<guided::GuidedPlanner>> planners;
   for (const Variant& v : variants) {
-    const guided::GuidanceKind guidance = guided::guidance_of(v.kind);
+    const guided::GuidanceKind guidance = guided::spec_of(v.kind).guidance;
     guided::GuidedConfig c = guided::guided_config(v.kind, o.guidance_share);
     c.shaping = region_shaping(guidance, o.model);
     c.headings = o.model.headings;

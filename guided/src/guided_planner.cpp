@@ -9,41 +9,6 @@
 
 namespace cganrrt::guided {
 
-SearchStage search_stage_of(PlannerKind k) {
-  return k == PlannerKind::kHybridAStar          ? SearchStage::kOnly
-         : k == PlannerKind::kHybridAStarRrtStar ? SearchStage::kThenRefine
-                                                 : SearchStage::kNone;
-}
-
-GuidanceKind guidance_of(PlannerKind k) {
-  switch (k) {
-    case PlannerKind::kCganRrt:
-    case PlannerKind::kCganRrtStar:
-    case PlannerKind::kCganInformedRrtStar:
-      return GuidanceKind::kCgan;
-    case PlannerKind::kCorridorRrt:
-    case PlannerKind::kCorridorRrtStar:
-    case PlannerKind::kCorridorInformedRrtStar:
-      return GuidanceKind::kCorridor;
-    case PlannerKind::kCorridorSe2Rrt:
-    case PlannerKind::kCorridorSe2RrtStar:
-    case PlannerKind::kCorridorSe2InformedRrtStar:
-      return GuidanceKind::kCorridorSe2;
-    default:
-      return GuidanceKind::kNone;
-  }
-}
-bool is_informed(PlannerKind k) {
-  return k == PlannerKind::kInformedRrtStar || k == PlannerKind::kCganInformedRrtStar ||
-         k == PlannerKind::kCorridorInformedRrtStar ||
-         k == PlannerKind::kCorridorSe2InformedRrtStar;
-}
-planner::Connection connection_of(PlannerKind k) {
-  return k == PlannerKind::kRrt || k == PlannerKind::kCganRrt || k == PlannerKind::kCorridorRrt ||
-                 k == PlannerKind::kCorridorSe2Rrt
-             ? planner::Connection::kRrt
-             : planner::Connection::kRrtStar;
-}
 PlannerKind parse_planner_kind(const std::string& text) {
   if (const auto k = core::parse_enum<PlannerKind>(text)) return *k;
   throw core::InputError("--planner: expected one of " + core::enum_choices<PlannerKind>() +
@@ -63,12 +28,13 @@ RegionShaping validated_shaping(GuidanceKind kind) {
 }
 
 GuidedConfig guided_config(PlannerKind kind, double guidance_share) {
+  const PlannerSpec& spec = spec_of(kind);
   GuidedConfig c;
-  c.planner.connection = connection_of(kind);
+  c.planner.connection = spec.connection;
   c.sampling.heatmap_share = guidance_share;
-  c.sampling.informed = is_informed(kind);
-  c.shaping = validated_shaping(guidance_of(kind));
-  c.search = search_stage_of(kind);
+  c.sampling.informed = spec.informed;
+  c.shaping = validated_shaping(spec.guidance);
+  c.search = spec.search;
   return c;
 }
 

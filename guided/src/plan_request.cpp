@@ -188,7 +188,7 @@ void warn_unused(const PlanRequest& request, std::vector<std::string>& warnings)
                          (unused.size() > 1 ? "them" : "it") + " (set vehicle.motion for a car)");
     }
   }
-  if (guidance_of(request.planner) != GuidanceKind::kCgan && !request.guidance.model.empty()) {
+  if (spec_of(request.planner).guidance != GuidanceKind::kCgan && !request.guidance.model.empty()) {
     warnings.push_back("model: only the cgan planners use a model; " +
                        std::string(core::enum_name(request.planner)) + " ignores it");
   }
@@ -236,7 +236,8 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
                            numbers_text(request.start) + "); there is nothing to plan");
   }
   const PlannerKind kind = request.planner;
-  const GuidanceKind guidance_kind = guidance_of(kind);
+  const PlannerSpec& spec = spec_of(kind);
+  const GuidanceKind guidance_kind = spec.guidance;
   const bool guided = guidance_kind != GuidanceKind::kNone || !request.guidance.file.empty() ||
                       given_source != nullptr;
 
@@ -246,7 +247,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   std::uint64_t need = pixels * (core::bytes_per::kMapPixel + outputs.extra_bytes_per_pixel);
   // A car's node also keeps its heading, the curve from its parent and its heading bin
   // (about three times the bytes).
-  if (kind != PlannerKind::kExact) {
+  if (!spec.exact) {
     need += nodes * core::bytes_per::kTreeNode * (vehicle.is_car() ? 3 : 1);
   }
   if (guided) {
@@ -295,11 +296,10 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
       throw core::InputError("stop_within needs the exact optimum, but " + budget_text.str() +
                              "; raise optimum_time_limit or use iterations/time_limit");
     }
-    report.warnings.push_back(budget_text.str() + (kind == PlannerKind::kExact
-                                                       ? "; raise optimum_time_limit"
-                                                       : "; planning without it"));
+    report.warnings.push_back(
+        budget_text.str() + (spec.exact ? "; raise optimum_time_limit" : "; planning without it"));
   }
-  if (kind == PlannerKind::kExact) {
+  if (spec.exact) {
     report.result = exact_result(optimum, report.optimum_time_s);
     set_reference(report, map, clearance);
     report.termination = "the exact optimum";
@@ -317,7 +317,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   RegionSource* source = source_for(request, guidance_kind, given_source, owned);
   GuidedConfig config = guided_config(kind, request.guidance.share);
   config.planner = request.tree;
-  config.planner.connection = connection_of(kind);
+  config.planner.connection = spec.connection;
   config.sampling.goal_bias = request.goal_bias;
   config.sampling.whole_box = request.uniform == UniformKind::kBox;
   config.shaping = region_shaping(guidance_kind, request.guidance);
@@ -429,28 +429,28 @@ void check_request(const PlanRequest& request) {
   PlanRequest copy = request;
   core::LimitChecker::check(copy);
   check_guidance(request.guidance);
-  if (request.planner == PlannerKind::kExact && !request.guidance.file.empty()) {
+  if (spec_of(request.planner).exact && !request.guidance.file.empty()) {
     throw core::InputError("guidance " + request.guidance.file +
                            ": the exact planner samples nothing; use the file with rrt, rrtstar "
                            "or informed-rrtstar");
   }
-  check_one_source(source_options(guidance_of(request.planner), request.guidance));
-  if (car && request.planner == PlannerKind::kExact) {
+  check_one_source(source_options(spec_of(request.planner).guidance, request.guidance));
+  if (car && spec_of(request.planner).exact) {
     throw core::InputError(
         "planner exact: the exact optimum is the point robot's; a car has none (use rrt, "
         "rrtstar, informed-rrtstar or a guided planner)");
   }
-  if (!car && guidance_of(request.planner) == GuidanceKind::kCorridorSe2) {
+  if (!car && spec_of(request.planner).guidance == GuidanceKind::kCorridorSe2) {
     throw core::InputError("planner " + std::string(core::enum_name(request.planner)) +
                            ": the heading-aware corridor needs a car (vehicle dubins or "
                            "reeds-shepp); the point robot's is the corridor planners'");
   }
-  if (!car && search_stage_of(request.planner) != SearchStage::kNone) {
+  if (!car && spec_of(request.planner).search != SearchStage::kNone) {
     throw core::InputError("planner " + std::string(core::enum_name(request.planner)) +
                            ": the Hybrid-A* search plans for a car (vehicle dubins or "
                            "reeds-shepp); for the point robot use exact");
   }
-  if (request.planner == PlannerKind::kHybridAStar && !request.guidance.file.empty()) {
+  if (spec_of(request.planner).search == SearchStage::kOnly && !request.guidance.file.empty()) {
     throw core::InputError("guidance " + request.guidance.file +
                            ": hybrid-astar samples nothing; use the file with "
                            "hybrid-astar-rrtstar, whose refining tree samples from it");
@@ -597,7 +597,7 @@ std::string PlanReport::to_json() const {
     if (request.vehicle.is_car()) j["turning_room"] = g.turning_room ? "on" : "off";
     j["region_bridge_px"] = region->bridge_px;
     j["region_px"] = region_px();
-    if (guidance_of(request.planner) == GuidanceKind::kCgan) {
+    if (spec_of(request.planner).guidance == GuidanceKind::kCgan) {
       j["inference_s"] = region->guidance_s;   // the generator's share of guidance_s
       j["model_load_s"] = model_load_s;        // loading gen.pt and a warm-up; not in time_s
       j["libtorch_load_s"] = libtorch_load_s;  // opening LibTorch first; not in time_s
@@ -613,8 +613,8 @@ std::string PlanReport::to_json() const {
       }
     }
   }
-  if (guidance_of(request.planner) == GuidanceKind::kCorridor ||
-      guidance_of(request.planner) == GuidanceKind::kCorridorSe2) {
+  if (spec_of(request.planner).guidance == GuidanceKind::kCorridor ||
+      spec_of(request.planner).guidance == GuidanceKind::kCorridorSe2) {
     j["corridor_slack"] = g.corridor_slack;
   }
   j["warnings"] = warnings;

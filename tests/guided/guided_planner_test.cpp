@@ -3,8 +3,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <thread>
 
+#include "cganrrt/core/error.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
 #include "support/ascii_map.hpp"
 
@@ -174,6 +176,34 @@ TEST(GuidedPlanner, WithoutASourceItIsThePlainPlanner) {
   const planner::PlanResult direct = plain.solve(
       {f.start, f.goal}, uniform, b, planner::iterations(3000) | planner::seconds(30.0));
   EXPECT_EQ(run.result.path, direct.path);
+}
+
+// Each planner's spec says what its name says, and every name parses back to its planner.
+TEST(PlannerSpecs, ReadAsTheirNames) {
+  for (const PlannerEntry& e : kPlanners) {
+    const std::string name(e.name);
+    const auto has = [&](const char* part) { return name.find(part) != std::string::npos; };
+    const PlannerSpec& s = e.spec;
+    EXPECT_EQ(parse_planner_kind(name), e.kind);
+    EXPECT_EQ(&spec_of(e.kind), &e.spec);
+    EXPECT_EQ(s.exact, name == "exact") << name;
+    EXPECT_EQ(s.informed, has("informed")) << name;
+    EXPECT_EQ(s.search, name == "hybrid-astar"           ? SearchStage::kOnly
+                        : name == "hybrid-astar-rrtstar" ? SearchStage::kThenRefine
+                                                         : SearchStage::kNone)
+        << name;
+    EXPECT_EQ(s.guidance, has("corridor-se2") ? GuidanceKind::kCorridorSe2
+                          : has("corridor")   ? GuidanceKind::kCorridor
+                          : has("cgan")       ? GuidanceKind::kCgan
+                                              : GuidanceKind::kNone)
+        << name;
+    if (!s.exact && s.search != SearchStage::kOnly) {
+      const bool rrt = name.size() >= 3 && name.compare(name.size() - 3, 3, "rrt") == 0;
+      EXPECT_EQ(s.connection, rrt ? planner::Connection::kRrt : planner::Connection::kRrtStar)
+          << name;
+    }
+  }
+  EXPECT_THROW(parse_planner_kind("informed-rrt"), core::InputError);
 }
 
 }  // namespace

@@ -22,41 +22,6 @@
 
 namespace cganrrt::guided {
 
-// The planners on offer: a connection strategy, informed or not, and where guidance comes from.
-enum class PlannerKind {
-  kRrt,
-  kRrtStar,
-  kInformedRrtStar,
-  kCganRrt,
-  kCganRrtStar,
-  kCganInformedRrtStar,
-  kCorridorRrt,
-  kCorridorRrtStar,
-  kCorridorInformedRrtStar,
-  kCorridorSe2Rrt,  // a car's heading-aware corridor (CorridorSe2Source)
-  kCorridorSe2RrtStar,
-  kCorridorSe2InformedRrtStar,
-  kExact,               // the exact any-angle optimum itself (planner::shortest_path), no tree
-  kHybridAStar,         // a car's Hybrid-A* search (planner::HybridAStar), no tree
-  kHybridAStarRrtStar,  // the search's path, then the car's RRT* improving it (anytime)
-};
-constexpr std::array<std::pair<PlannerKind, std::string_view>, 15> enum_names(PlannerKind) {
-  return {{{PlannerKind::kRrt, "rrt"},
-           {PlannerKind::kRrtStar, "rrtstar"},
-           {PlannerKind::kInformedRrtStar, "informed-rrtstar"},
-           {PlannerKind::kCganRrt, "cgan-rrt"},
-           {PlannerKind::kCganRrtStar, "cgan-rrtstar"},
-           {PlannerKind::kCganInformedRrtStar, "cgan-informed-rrtstar"},
-           {PlannerKind::kCorridorRrt, "corridor-rrt"},
-           {PlannerKind::kCorridorRrtStar, "corridor-rrtstar"},
-           {PlannerKind::kCorridorInformedRrtStar, "corridor-informed-rrtstar"},
-           {PlannerKind::kCorridorSe2Rrt, "corridor-se2-rrt"},
-           {PlannerKind::kCorridorSe2RrtStar, "corridor-se2-rrtstar"},
-           {PlannerKind::kCorridorSe2InformedRrtStar, "corridor-se2-informed-rrtstar"},
-           {PlannerKind::kExact, "exact"},
-           {PlannerKind::kHybridAStar, "hybrid-astar"},
-           {PlannerKind::kHybridAStarRrtStar, "hybrid-astar-rrtstar"}}};
-}
 // Where a planner's guidance comes from (kNone: uniform, or a region the caller brings).
 enum class GuidanceKind { kNone, kCgan, kCorridor, kCorridorSe2 };
 constexpr std::array<std::pair<GuidanceKind, std::string_view>, 4> enum_names(GuidanceKind) {
@@ -73,10 +38,103 @@ constexpr std::array<std::pair<SearchStage, std::string_view>, 3> enum_names(Sea
            {SearchStage::kOnly, "only"},
            {SearchStage::kThenRefine, "then-refine"}}};
 }
-SearchStage search_stage_of(PlannerKind kind);
-GuidanceKind guidance_of(PlannerKind kind);
-bool is_informed(PlannerKind kind);
-planner::Connection connection_of(PlannerKind kind);
+
+// What a planner is: the tree's connection, an informed sampler or not, where its guidance comes
+// from and a car's search stage; or the exact any-angle optimum (planner::shortest_path), which
+// grows no tree.
+struct PlannerSpec {
+  planner::Connection connection = planner::Connection::kRrtStar;
+  bool informed = false;
+  GuidanceKind guidance = GuidanceKind::kNone;
+  SearchStage search = SearchStage::kNone;
+  bool exact = false;
+};
+
+// The planners by name (PlannerKind is the name), each with its spec: kPlanners is the one table.
+enum class PlannerKind {
+  kRrt,
+  kRrtStar,
+  kInformedRrtStar,
+  kCganRrt,
+  kCganRrtStar,
+  kCganInformedRrtStar,
+  kCorridorRrt,
+  kCorridorRrtStar,
+  kCorridorInformedRrtStar,
+  kCorridorSe2Rrt,  // a car's heading-aware corridor (CorridorSe2Source)
+  kCorridorSe2RrtStar,
+  kCorridorSe2InformedRrtStar,
+  kExact,               // the exact any-angle optimum itself, no tree
+  kHybridAStar,         // a car's Hybrid-A* search (planner::HybridAStar), no tree
+  kHybridAStarRrtStar,  // the search's path, then the car's RRT* improving it (anytime)
+};
+struct PlannerEntry {
+  PlannerKind kind;
+  std::string_view name;
+  PlannerSpec spec;
+};
+namespace detail {
+constexpr PlannerSpec tree(planner::Connection c, bool informed, GuidanceKind g) {
+  return {c, informed, g, SearchStage::kNone, false};
+}
+constexpr auto kRrt = planner::Connection::kRrt;
+constexpr auto kStar = planner::Connection::kRrtStar;
+}  // namespace detail
+inline constexpr std::array<PlannerEntry, 15> kPlanners{{
+    {PlannerKind::kRrt, "rrt", detail::tree(detail::kRrt, false, GuidanceKind::kNone)},
+    {PlannerKind::kRrtStar, "rrtstar", detail::tree(detail::kStar, false, GuidanceKind::kNone)},
+    {PlannerKind::kInformedRrtStar, "informed-rrtstar",
+     detail::tree(detail::kStar, true, GuidanceKind::kNone)},
+    {PlannerKind::kCganRrt, "cgan-rrt", detail::tree(detail::kRrt, false, GuidanceKind::kCgan)},
+    {PlannerKind::kCganRrtStar, "cgan-rrtstar",
+     detail::tree(detail::kStar, false, GuidanceKind::kCgan)},
+    {PlannerKind::kCganInformedRrtStar, "cgan-informed-rrtstar",
+     detail::tree(detail::kStar, true, GuidanceKind::kCgan)},
+    {PlannerKind::kCorridorRrt, "corridor-rrt",
+     detail::tree(detail::kRrt, false, GuidanceKind::kCorridor)},
+    {PlannerKind::kCorridorRrtStar, "corridor-rrtstar",
+     detail::tree(detail::kStar, false, GuidanceKind::kCorridor)},
+    {PlannerKind::kCorridorInformedRrtStar, "corridor-informed-rrtstar",
+     detail::tree(detail::kStar, true, GuidanceKind::kCorridor)},
+    {PlannerKind::kCorridorSe2Rrt, "corridor-se2-rrt",
+     detail::tree(detail::kRrt, false, GuidanceKind::kCorridorSe2)},
+    {PlannerKind::kCorridorSe2RrtStar, "corridor-se2-rrtstar",
+     detail::tree(detail::kStar, false, GuidanceKind::kCorridorSe2)},
+    {PlannerKind::kCorridorSe2InformedRrtStar, "corridor-se2-informed-rrtstar",
+     detail::tree(detail::kStar, true, GuidanceKind::kCorridorSe2)},
+    {PlannerKind::kExact,
+     "exact",
+     {detail::kStar, false, GuidanceKind::kNone, SearchStage::kNone, true}},
+    {PlannerKind::kHybridAStar,
+     "hybrid-astar",
+     {detail::kStar, false, GuidanceKind::kNone, SearchStage::kOnly, false}},
+    {PlannerKind::kHybridAStarRrtStar,
+     "hybrid-astar-rrtstar",
+     {detail::kStar, false, GuidanceKind::kNone, SearchStage::kThenRefine, false}},
+}};
+namespace detail {
+template <std::size_t... I>
+constexpr std::array<std::pair<PlannerKind, std::string_view>, sizeof...(I)> planner_names(
+    std::index_sequence<I...>) {
+  return {{{kPlanners[I].kind, kPlanners[I].name}...}};
+}
+}  // namespace detail
+constexpr std::array<std::pair<PlannerKind, std::string_view>, kPlanners.size()> enum_names(
+    PlannerKind) {
+  return detail::planner_names(std::make_index_sequence<kPlanners.size()>{});
+}
+// The spec of a planner name.
+constexpr const PlannerSpec& spec_of(PlannerKind kind) {
+  return kPlanners[static_cast<std::size_t>(kind)].spec;
+}
+static_assert(
+    [] {
+      for (std::size_t i = 0; i < kPlanners.size(); ++i) {
+        if (static_cast<std::size_t>(kPlanners[i].kind) != i) return false;
+      }
+      return true;
+    }(),
+    "kPlanners lists the planners in PlannerKind's order");
 // Throws core::InputError listing the choices.
 PlannerKind parse_planner_kind(const std::string& text);
 
@@ -142,8 +200,9 @@ struct GuidedConfig {
 // regions grow kValidatedGrowPx model pixels, other regions do not grow; every region is bridged
 // when it does not join start and goal (maze nodes to 1%: 0.92 -> 0.52 of RRT*'s).
 RegionShaping validated_shaping(GuidanceKind kind);
-// The configuration a planner kind names: its connection, informed or not, `guidance_share` of
-// the samples drawn from the region, and validated_shaping for its guidance.
+// The configuration a planner kind names: its spec's connection, informed or not and search
+// stage, `guidance_share` of the samples drawn from the region, and validated_shaping for its
+// guidance.
 GuidedConfig guided_config(PlannerKind kind, double guidance_share = 0.5);
 
 struct GuidedRun {
