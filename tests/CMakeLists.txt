@@ -48,7 +48,8 @@ cganrrt_add_gtest(guided_tests LABEL unit
   LIBS cganrrt::guided nlohmann_json::nlohmann_json)
 
 if(TARGET cganrrt_ompl_adaptor)
-  cganrrt_add_gtest(ompl_adaptor_tests LABEL unit SOURCES ompl_adaptor/ompl_adaptor_test.cpp
+  cganrrt_add_gtest(ompl_adaptor_tests LABEL unit
+    SOURCES ompl_adaptor/ompl_adaptor_test.cpp ompl_adaptor/car_space_test.cpp
     LIBS cganrrt::ompl_adaptor)
 endif()
 

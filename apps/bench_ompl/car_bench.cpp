@@ -1,12 +1,9 @@
 #include "car_bench.hpp"
 
-#include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/base/spaces/DubinsStateSpace.h>
-#include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
@@ -31,7 +28,7 @@
 #include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/corridor.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
-#include "cganrrt/ompl_adaptor/car_curves.hpp"
+#include "cganrrt/ompl_adaptor/car_space.hpp"
 #include "cganrrt/ompl_adaptor/ompl_adaptor.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/path_check.hpp"
@@ -166,84 +163,6 @@ planner::SearchConfig smac_penalties(planner::SearchConfig c) {
   return c;
 }
 
-Pose2 pose_of(const ob::State* s) {
-  const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
-  return {se2->getX(), se2->getY(), se2->getYaw()};
-}
-
-// OMPL 1.5.2's DubinsStateSpace aborts on an internal assertion (in dubinsRSR) for some pose pairs
-// within a benchmark-length run, so the Dubins rows run OMPL's planners on this space: OMPL's
-// DubinsStateSpace with its distance and interpolation along our shortest curves (which have the
-// same lengths as OMPL's on 10,000 random pairs, tests/car/steering_test.cpp).
-class OurDubinsStateSpace final : public ob::DubinsStateSpace {
- public:
-  explicit OurDubinsStateSpace(double radius)
-      : ob::DubinsStateSpace(radius), steering_(planner::Motion::kDubins, radius) {}
-  double distance(const ob::State* a, const ob::State* b) const override {
-    return steering_.distance(pose_of(a), pose_of(b));
-  }
-  void interpolate(const ob::State* from, const ob::State* to, double t,
-                   ob::State* state) const override {
-    const Pose2 a = pose_of(from);
-    const planner::Curve c = steering_.shortest(a, pose_of(to));
-    const Pose2 p = steering_.pose_at(a, c, std::clamp(t, 0.0, 1.0) * c.length);
-    auto* se2 = state->as<ob::SE2StateSpace::StateType>();
-    se2->setXY(p.x, p.y);
-    se2->setYaw(p.yaw);
-  }
-
- private:
-  planner::CarSteering steering_;
-};
-
-// Our footprint check along the curves OMPL drives (OMPL's own Reeds-Shepp words).
-class FootprintMotionValidator final : public ob::MotionValidator {
- public:
-  FootprintMotionValidator(const ob::SpaceInformationPtr& si,
-                           std::shared_ptr<const planner::FootprintChecker> checker,
-                           const planner::Vehicle& vehicle)
-      : ob::MotionValidator(si),
-        checker_(std::move(checker)),
-        vehicle_(vehicle),
-        steering_(vehicle.motion(), vehicle.turning_radius) {}
-
-  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    // The Dubins rows' space is OurDubinsStateSpace, whose curves are ours.
-    const planner::Curve c =
-        vehicle_.kind == planner::VehicleKind::kDubins
-            ? steering_.shortest(pose_of(s1), pose_of(s2))
-            : ompl_adaptor::to_curve(*si_->getStateSpace()->as<ob::ReedsSheppStateSpace>(), s1, s2,
-                                     vehicle_.turning_radius);
-    const bool free = checker_->curve_free(steering_, pose_of(s1), c, c.length);
-    free ? ++valid_ : ++invalid_;
-    return free;
-  }
-  bool checkMotion(const ob::State* s1, const ob::State* s2,
-                   std::pair<ob::State*, double>& last_valid) const override {
-    if (checkMotion(s1, s2)) return true;
-    // The last free fraction, to 1/64 of the motion (only BIT* and RRT-Connect-style planners
-    // ask for it).
-    double lo = 0;
-    double hi = 1;
-    ob::State* probe = si_->allocState();
-    for (int k = 0; k < 6; ++k) {
-      const double mid = (lo + hi) / 2;
-      si_->getStateSpace()->interpolate(s1, s2, mid, probe);
-      (checkMotion(s1, probe) ? lo : hi) = mid;
-    }
-    if (last_valid.first != nullptr)
-      si_->getStateSpace()->interpolate(s1, s2, lo, last_valid.first);
-    last_valid.second = lo;
-    si_->freeState(probe);
-    return false;
-  }
-
- private:
-  std::shared_ptr<const planner::FootprintChecker> checker_;
-  planner::Vehicle vehicle_;
-  planner::CarSteering steering_;
-};
-
 enum class OmplRow { kRrtStar, kBitStar };
 
 // A region for OMPL's samplers (RegionObjective): shaped as our planner of `kind` shapes its own,
@@ -275,33 +194,13 @@ Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, 
              const OmplGuidance* guidance = nullptr, double share = 0.5) {
   const bool guided = guidance != nullptr && guidance->has_mass;
   const double guidance_s = guidance != nullptr ? guidance->region.guidance_s : 0.0;
-  ob::StateSpacePtr space;
-  if (vehicle.kind == planner::VehicleKind::kDubins) {
-    space = std::make_shared<OurDubinsStateSpace>(vehicle.turning_radius);
-  } else {
-    space = std::make_shared<ob::ReedsSheppStateSpace>(vehicle.turning_radius);
-  }
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, 0);
-  bounds.setHigh(0, p.map.width());
-  bounds.setLow(1, 0);
-  bounds.setHigh(1, p.map.height());
-  space->as<ob::SE2StateSpace>()->setBounds(bounds);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  auto checker = std::make_shared<const planner::FootprintChecker>(p.map, vehicle.robot_radius);
-  si->setStateValidityChecker(
-      [checker](const ob::State* s) { return checker->point_free(pose_of(s).point()); });
-  si->setMotionValidator(std::make_shared<FootprintMotionValidator>(si, checker, vehicle));
-  si->setup();
+  // OMPL's rows check the same footprint with a field of their own, as ours build one.
+  const ob::SpaceInformationPtr si = ompl_adaptor::make_car_space_information(p.map, vehicle);
+  const ob::StateSpacePtr space = si->getStateSpace();
   ob::ScopedState<> start(space);
   ob::ScopedState<> goal(space);
-  const auto set = [](ob::ScopedState<>& s, const Pose2& q) {
-    auto* se2 = s->as<ob::SE2StateSpace::StateType>();
-    se2->setXY(q.x, q.y);
-    se2->setYaw(q.yaw);
-  };
-  set(start, p.start);
-  set(goal, p.goal);
+  ompl_adaptor::set_pose(start.get(), p.start);
+  ompl_adaptor::set_pose(goal.get(), p.goal);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   // A goal reached to a thousandth of a pixel of curve: the exact goal pose, as ours.
   pdef->setStartAndGoalStates(start, goal, 1e-3);
