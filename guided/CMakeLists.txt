@@ -10,6 +10,8 @@ add_library(cganrrt_guided
   src/guidance_file.cpp
   src/guided_planner.cpp
   src/model_view.cpp
+  src/plan_checks.cpp
+  src/plan_report.cpp
   src/plan_request.cpp
   src/region.cpp
   src/sources.cpp
