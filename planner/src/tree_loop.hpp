@@ -19,12 +19,15 @@
 
 namespace cganrrt::planner::detail {
 
+// The d-th root, d = 2 or 3.
+inline double root(int d, double x) { return d == 2 ? std::sqrt(x) : std::cbrt(x); }
+
 // gamma* of Karaman and Frazzoli, 2 (1 + 1/d)^(1/d) (mu / zeta_d)^(1/d), for a space of
 // dimension d (2 or 3) and volume mu; zeta_d is the volume of the unit d-ball.
 inline double rrt_star_gamma(int d, double mu) {
   constexpr double kPi = 3.14159265358979323846;
   const double zeta = d == 2 ? kPi : 4.0 / 3.0 * kPi;
-  return 2.0 * std::pow(1.0 + 1.0 / d, 1.0 / d) * std::pow(mu / zeta, 1.0 / d);
+  return 2.0 * root(d, 1.0 + 1.0 / d) * root(d, mu / zeta);
 }
 
 template <class Space, class Checker, class Nodes>
@@ -146,7 +149,7 @@ class TreeLoop {
   // edges of a car are never computed.
   NodeId connect_rrt_star(NodeId from, const State& p, const Edge& piece) {
     const double n = static_cast<double>(size() + 1);
-    const double radius = std::min(gamma_ * std::pow(std::log(n) / n, 1.0 / Space::kDimension),
+    const double radius = std::min(gamma_ * root(Space::kDimension, std::log(n) / n),
                                    Space::kNeighbourSteps * config_.step_size);
     const Near through_from{
         cost(from) + piece.length, piece.length, from, Check::kFree, true, piece};
