@@ -407,7 +407,7 @@ void setup_bench_command(CLI::App& app) {
                 "Run cgan-rrtstar (and its overlapped form); --no-cgan leaves the model out")
       ->capture_default_str();
   cmd->callback([o] {
-    const int rc = run_bench(*o);
+    const int rc = with_typed_names([&] { return run_bench(*o); });
     if (rc != 0) throw CLI::RuntimeError(rc);
   });
 }

@@ -107,7 +107,7 @@ void setup_calibrate_command(CLI::App& app) {
                          "A car, on: the region also holds its turning circles at start and "
                          "goal, as plan's does");
   cmd->callback([o] {
-    const int rc = run_calibrate(*o);
+    const int rc = with_typed_names([&] { return run_calibrate(*o); });
     if (rc != 0) throw CLI::RuntimeError(rc);
   });
 }

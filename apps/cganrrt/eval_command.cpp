@@ -114,7 +114,7 @@ void setup_eval_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--deterministic", o->deterministic, "Predict with dropout and batch stats off");
   cmd->callback([o] {
-    const int rc = run_eval(*o);
+    const int rc = with_typed_names([&] { return run_eval(*o); });
     if (rc != 0) throw CLI::RuntimeError(rc);
   });
 }

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/guided/field_names.hpp"
 #include "cganrrt/guided/plan_request.hpp"
 #include "cli_checks.hpp"
 
@@ -83,5 +85,16 @@ inline guided::SourceOptions source_options(guided::GuidanceKind kind, ModelOpti
   return guided::source_options(kind, o);
 }
 using guided::region_shaping;
+
+// Runs a command (eval, bench, calibrate) whose messages name the guidance options by their keys
+// (region_grow): with each named as typed (--region-grow), as plan's are. Returns run's code.
+template <class Run>
+int with_typed_names(Run&& run) {
+  try {
+    return run();
+  } catch (const core::InputError& e) {
+    throw core::InputError(guided::name_fields(e.what(), guided::FieldNaming::kCommandLine));
+  }
+}
 
 }  // namespace cganrrt::apps

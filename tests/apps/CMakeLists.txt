@@ -171,6 +171,13 @@ cganrrt_cli_test(guidance_share_absurd 1 "--guidance-share: expected a number in
   plan ${WALL} --planner cgan-rrtstar --guidance-share 1.5)
 cganrrt_cli_test(region_grow_negative 1 "--region-grow: expected a number in .0, 64., got -2"
   plan ${WALL} --planner cgan-rrtstar --region-grow -2)
+# eval, bench and calibrate name the guidance options as typed, as plan does.
+cganrrt_cli_test(eval_samples_zero 1 "--samples: expected a number in .1, 64., got 0"
+  eval --data ${OUT}/no_dataset --samples 0)
+cganrrt_cli_test(bench_corridor_slack_negative 1 "--corridor-slack: expected a number in .0, 10., got -1"
+  bench --data ${OUT}/no_dataset --corridor-slack -1)
+cganrrt_cli_test(calibrate_samples_zero 1 "--samples: expected a number in .1, 64., got 0"
+  calibrate --data ${OUT}/no_dataset --split val --model ${PROJECT_SOURCE_DIR}/models/default/gen.pt --out ${OUT}/cal_never.pt --samples 0)
 cganrrt_cli_test(mirrored_without_samples 2 "--mirrored-samples requires --samples"
   plan ${WALL} --planner cgan-rrtstar --mirrored-samples)
 cganrrt_cli_test(inference_mode_typo 1 "--inference: expected one of before, overlap, got 'later'"
