@@ -3,6 +3,7 @@
 // by side in one process, at each thread count: the whole rewrite, then each block rewritten
 // alone, with the largest difference between the outputs. The modules take turns pass by pass.
 #include <spdlog/spdlog.h>
+#include <torch/csrc/jit/api/module.h>
 #include <torch/script.h>
 
 #include <CLI/CLI.hpp>
@@ -63,7 +64,8 @@ int run(const std::string& path, const std::vector<int>& threads, int reps) {
     single.push_back(cganrrt::gan::inference_module(exported, config, blocks));
   }
   torch::manual_seed(1);
-  const torch::Tensor x = torch::rand({1, 3, config.image_size, config.image_size}) * 2 - 1;
+  const torch::Tensor x =
+      torch::rand({1, config.in_channels(), config.image_size, config.image_size}) * 2 - 1;
   double diff = 0;
   {
     torch::NoGradGuard no_grad;
@@ -94,6 +96,41 @@ int run(const std::string& path, const std::vector<int>& threads, int reps) {
   return 0;
 }
 
+// One new process's first forward pass against its warm ones, under one graph executor setting:
+// "fixed" (the profiling executor's optimisation off, as the Predictor loads a model), "profiling"
+// (LibTorch's default) or "frozen" (torch::jit::freeze, the dropout switches kept as attributes).
+// Prints one JSON line: {"executor", "first_ms", "second_ms", "third_ms", "warm_ms"} (warm: the
+// median of the 10 passes after the third).
+int first_pass(const std::string& path, const std::string& executor) {
+  // Nothing runs before: a new process, as plan is.
+  torch::jit::setGraphExecutorOptimize(executor != "profiling");
+  torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
+  torch::jit::Module module = torch::jit::load(path, torch::kCPU, extra);
+  const ModelConfig config = cganrrt::gan::parse_generator_metadata(extra["cganrrt.json"], path);
+  module.eval();
+  if (executor == "frozen")
+    module = torch::jit::freeze(module, {{"dropout_active", "batch_stats"}});
+  torch::manual_seed(1);
+  const torch::Tensor x =
+      torch::rand({1, config.in_channels(), config.image_size, config.image_size}) * 2 - 1;
+  torch::NoGradGuard no_grad;
+  const auto ms = [&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    module.forward({x});
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const double first = ms();
+  const double second = ms();
+  const double third = ms();
+  std::vector<double> warm;
+  for (int i = 0; i < 10; ++i) warm.push_back(ms());
+  std::printf(
+      "{\"executor\": \"%s\", \"first_ms\": %.3f, \"second_ms\": %.3f, \"third_ms\": %.3f, "
+      "\"warm_ms\": %.3f}\n",
+      executor.c_str(), first, second, third, cganrrt::core::median(warm));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -106,8 +143,14 @@ int main(int argc, char** argv) {
   app.add_option("--model", model, "gen.pt")->required()->check(CLI::ExistingFile);
   app.add_option("--threads", threads, "LibTorch thread counts")->delimiter(',');
   app.add_option("--reps", reps, "Timed passes per figure")->check(CLI::PositiveNumber);
+  std::string executor;
+  app.add_option("--first-pass", executor,
+                 "Instead: this process's first pass against its warm ones, with the graph "
+                 "executor fixed (as plan loads a model), profiling (LibTorch's default) or frozen")
+      ->check(CLI::IsMember({"fixed", "profiling", "frozen"}));
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!executor.empty()) return first_pass(model, executor);
     return run(model, threads, reps);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
