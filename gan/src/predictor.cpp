@@ -130,8 +130,8 @@ Predictor Predictor::load(const std::string& path, const std::string& device) {
     throw core::InputError(path + ": no such model file (train one with cganrrt train)");
   }
   use_all_cores();
-  // The profiling executor re-optimises the graph on the first calls (~150 ms here); a fixed
-  // graph runs the first prediction at the speed of the later ones.
+  // A fixed graph: after the load's warm-up pass, the first prediction costs about a warm one.
+  // The profiling executor and a frozen module were measured against it (docs/benchmarks.md).
   torch::jit::setGraphExecutorOptimize(false);
   auto impl = std::make_unique<Impl>();
   try {
