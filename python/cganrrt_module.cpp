@@ -428,14 +428,14 @@ py::tuple optimum(const py::object& map_arg, const py::object& start, const py::
   const MapArg map = to_map(map_arg);
   const planner::Problem problem{{request.start[0], request.start[1]},
                                  {request.goal[0], request.goal[1]}};
-  core::check_point_on_map(map.grid, problem.start, "start", map.name);
-  core::check_point_on_map(map.grid, problem.goal, "goal", map.name);
+  core::check_point_on_map(map.grid, problem.start.point(), "start", map.name);
+  core::check_point_on_map(map.grid, problem.goal.point(), "goal", map.name);
   planner::OptimalPath best;
   {
     const py::gil_scoped_release release;
     planner::OptimumBudget budget;
     budget.seconds = time_limit;
-    best = planner::shortest_path(map.grid, problem.start, problem.goal, budget);
+    best = planner::shortest_path(map.grid, problem.start.point(), problem.goal.point(), budget);
   }
   if (best.over_budget) {
     throw core::InputError("the exact optimum was not found within time_limit " +

@@ -57,7 +57,9 @@ int run(const std::string& model, const std::vector<int>& sizes, int repeats) {
     for (const int size : sizes) {
       const int k = std::max(1, size / 256);
       const core::OccupancyGrid map = replicated(base, k);
-      const planner::Problem problem{k * sampled->problem.start, k * sampled->problem.goal};
+      const planner::Problem problem{
+          {k * sampled->problem.start.point(), sampled->problem.start.yaw},
+          {k * sampled->problem.goal.point(), sampled->problem.goal.yaw}};
       std::vector<double> model_ms, grow_ms, bridge_ms, corridor_ms;
       std::size_t model_px = 0, corridor_px = 0;
       for (int r = 0; r < repeats; ++r) {

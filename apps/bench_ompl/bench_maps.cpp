@@ -29,8 +29,8 @@ std::vector<Group> make_maps() {
     pc.min_distance = 200;
     const auto problem = datagen::sample_problem(m.map, pc, rng);
     CGANRRT_CHECK(problem.has_value(), "no problem on the rectangles map");
-    m.start = problem->problem.start;
-    m.goal = problem->problem.goal;
+    m.start = problem->problem.start.point();
+    m.goal = problem->problem.goal.point();
     maps.push_back(std::move(m));
   }
   {
@@ -70,8 +70,8 @@ std::vector<Group> dataset_groups(const std::string& dir, const std::vector<std:
     if (static_cast<int>(g.maps.size()) >= problems) continue;
     const datagen::DatasetSample s = datagen::load_sample(e);
     datagen::ScaledProblem p = datagen::scale_problem(s.map, e.problem, e.optimal_length, scale);
-    g.maps.push_back(
-        {e.family, std::move(p.map), p.problem.start, p.problem.goal, p.optimal_length});
+    g.maps.push_back({e.family, std::move(p.map), p.problem.start.point(), p.problem.goal.point(),
+                      p.optimal_length});
   }
   std::vector<Group> groups;
   for (auto& [family, g] : by_family) {

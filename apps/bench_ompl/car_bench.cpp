@@ -126,7 +126,7 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
   if (guidance == guided::GuidanceKind::kCorridorSe2) source = &corridor_se2;
   guided::GuidedPlanner gp(config, source);
   core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), p.index * 131 + 7);
-  planner::Problem problem{p.start.point(), p.goal.point(), p.start.yaw, p.goal.yaw};
+  const planner::Problem problem{p.start, p.goal};
   const guided::GuidedRun r =
       gp.plan(p.map, problem, planner::iterations(std::size_t{1} << 40), seconds, rng);
   Run run;
@@ -179,7 +179,7 @@ OmplGuidance ompl_guidance(const CarProblem& p, const planner::Vehicle& vehicle,
   guided::GuidedConfig config = guided::guided_config(kind, share);
   config.vehicle = vehicle;
   guided::GuidedPlanner shaper(config, &source);
-  const planner::Problem problem{p.start.point(), p.goal.point(), p.start.yaw, p.goal.yaw};
+  const planner::Problem problem{p.start, p.goal};
   OmplGuidance g;
   g.region = shaper.region(p.map, problem);
   g.has_mass = planner::HeatmapSampler::has_mass(g.region.weight);

@@ -84,8 +84,7 @@ RunRecord lattice_run(const core::OccupancyGrid& map, const planner::Problem& pr
                       const planner::Vehicle& vehicle) {
   const auto t0 = std::chrono::steady_clock::now();
   const planner::CarLattice lattice(map, vehicle);
-  const planner::LatticeCorridor c =
-      lattice.corridor(planner::start_pose(problem), planner::goal_pose(problem), 0.0);
+  const planner::LatticeCorridor c = lattice.corridor(problem.start, problem.goal, 0.0);
   RunRecord r;
   if (std::isfinite(c.best_cost)) {
     planner::Milestone m;

@@ -95,8 +95,8 @@ void write_picture(const std::string& file, const core::OccupancyGrid& map,
     }
     core::draw_polyline(image, scaled(report.result.path, s), core::colors::kOptimal,
                         std::max(2, scale), true);
-    core::draw_disc(image, s * problem.start, 5 * s / 2, core::colors::kStart);
-    core::draw_disc(image, s * problem.goal, 5 * s / 2, core::colors::kGoal);
+    core::draw_disc(image, s * problem.start.point(), 5 * s / 2, core::colors::kStart);
+    core::draw_disc(image, s * problem.goal.point(), 5 * s / 2, core::colors::kGoal);
     core::save_png(file, image);
     return;
   }
@@ -118,9 +118,9 @@ void write_picture(const std::string& file, const core::OccupancyGrid& map,
   }
   core::draw_polyline(image, line, core::colors::kOptimal, std::max(2, scale / 2), true);
   const double arrow = s * std::max(6.0, 3 * vehicle.robot_radius);
-  draw_arrow(image, s * problem.start, problem.start_yaw, arrow, core::colors::kStart,
+  draw_arrow(image, s * problem.start.point(), problem.start.yaw, arrow, core::colors::kStart,
              std::max(2, scale / 2));
-  draw_arrow(image, s * problem.goal, problem.goal_yaw, arrow, core::colors::kGoal,
+  draw_arrow(image, s * problem.goal.point(), problem.goal.yaw, arrow, core::colors::kGoal,
              std::max(2, scale / 2));
   core::save_png(file, image);
 }

@@ -50,11 +50,11 @@ DatasetEntry parse_manifest_entry(const std::string& line, const std::string& di
       e.vehicle.kind = *kind;
       e.vehicle.turning_radius = v.at("turning_radius").get<double>();
       e.vehicle.robot_radius = v.at("robot_radius").get<double>();
-      e.problem.start_yaw = j.at("start_yaw").get<double>() * M_PI / 180.0;
-      e.problem.goal_yaw = j.at("goal_yaw").get<double>() * M_PI / 180.0;
+      e.problem.start.yaw = j.at("start_yaw").get<double>() * M_PI / 180.0;
+      e.problem.goal.yaw = j.at("goal_yaw").get<double>() * M_PI / 180.0;
       if (!(e.vehicle.turning_radius > 0) || !(e.vehicle.robot_radius >= 0) ||
           !std::isfinite(e.vehicle.turning_radius) || !std::isfinite(e.vehicle.robot_radius) ||
-          !std::isfinite(e.problem.start_yaw) || !std::isfinite(e.problem.goal_yaw)) {
+          !std::isfinite(e.problem.start.yaw) || !std::isfinite(e.problem.goal.yaw)) {
         throw bad("vehicle radii and yaws must be finite, the turning radius > 0");
       }
     }
@@ -144,11 +144,11 @@ ScaledProblem scale_problem(const core::OccupancyGrid& map, const planner::Probl
   if (k == 1.0) return {map, problem, optimal_length, std::nullopt};
   ScaledProblem out;
   out.map = core::OccupancyGrid(core::resampled(map.to_grid(), k));
-  out.problem = problem;  // a car's headings stay
-  out.problem.start = k * problem.start;
-  out.problem.goal = k * problem.goal;
+  // A car's headings stay.
+  out.problem = {{k * problem.start.point(), problem.start.yaw},
+                 {k * problem.goal.point(), problem.goal.yaw}};
   planner::OptimalPath optimum =
-      planner::shortest_path(out.map, out.problem.start, out.problem.goal);
+      planner::shortest_path(out.map, out.problem.start.point(), out.problem.goal.point());
   if (!optimum.exists || optimum.over_budget) {
     throw core::InputError("--scale " + std::to_string(k) +
                            ": the scaled problem has no path (or no exact optimum in budget)");

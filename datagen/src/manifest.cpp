@@ -68,8 +68,8 @@ std::string manifest_line(const Sample& s, std::size_t image_bytes) {
                       {"bytes", image_bytes}};
   if (s.vehicle.is_car()) {
     j["vehicle"] = planner::vehicle_json(s.vehicle);
-    j["start_yaw"] = s.problem.start_yaw * 180.0 / M_PI;
-    j["goal_yaw"] = s.problem.goal_yaw * 180.0 / M_PI;
+    j["start_yaw"] = s.problem.start.yaw * 180.0 / M_PI;
+    j["goal_yaw"] = s.problem.goal.yaw * 180.0 / M_PI;
   }
   return j.dump();
 }

@@ -63,8 +63,7 @@ struct Truth {
 core::Grid<float> lattice_cells(const core::OccupancyGrid& map, const planner::Problem& problem,
                                 const planner::Vehicle& vehicle, double slack) {
   const planner::CarLattice lattice(map, vehicle);
-  planner::LatticeCorridor c =
-      lattice.corridor(planner::start_pose(problem), planner::goal_pose(problem), slack);
+  planner::LatticeCorridor c = lattice.corridor(problem.start, problem.goal, slack);
   return std::isfinite(c.best_cost) ? std::move(c.weight) : core::Grid<float>{};
 }
 
@@ -127,8 +126,8 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
     problem = sample_problem(map, config.problem, rng);
     if (problem && config.vehicle.is_car()) {
       s.vehicle = draw_vehicle(config.vehicle, rng);
-      problem->problem.start_yaw = rng.uniform(0.0, 2 * M_PI);
-      problem->problem.goal_yaw = rng.uniform(0.0, 2 * M_PI);
+      problem->problem.start.yaw = rng.uniform(0.0, 2 * M_PI);
+      problem->problem.goal.yaw = rng.uniform(0.0, 2 * M_PI);
     }
     if (times) times->problem += since(t);
     if (!problem) continue;
@@ -175,11 +174,12 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
   }
   for (core::RgbImage* image : {&s.input, &s.target}) {
     if (s.vehicle.is_car()) {
-      core::draw_problem(*image, s.problem.start, s.problem.start_yaw, s.problem.goal,
-                         s.problem.goal_yaw, config.render.disc_radius,
+      core::draw_problem(*image, s.problem.start.point(), s.problem.start.yaw,
+                         s.problem.goal.point(), s.problem.goal.yaw, config.render.disc_radius,
                          config.render.heading_length);
     } else {
-      core::draw_problem(*image, s.problem.start, s.problem.goal, config.render.disc_radius);
+      core::draw_problem(*image, s.problem.start.point(), s.problem.goal.point(),
+                         config.render.disc_radius);
     }
   }
   if (times) times->render += since(t);

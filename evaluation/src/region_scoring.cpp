@@ -61,8 +61,7 @@ std::vector<core::Pixel> car_reference_cells(const core::OccupancyGrid& map,
                                              const planner::Problem& problem,
                                              const planner::Vehicle& vehicle) {
   const planner::CarLattice lattice(map, vehicle);
-  const planner::LatticeCorridor c =
-      lattice.corridor(planner::start_pose(problem), planner::goal_pose(problem), 1e-4);
+  const planner::LatticeCorridor c = lattice.corridor(problem.start, problem.goal, 1e-4);
   std::vector<core::Pixel> cells;
   for (int y = 0; y < map.height(); ++y) {
     for (int x = 0; x < map.width(); ++x) {
@@ -215,7 +214,7 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
     const planner::OptimalPath optimum =
         vehicle.is_car() ? planner::OptimalPath{}
         : p.optimum      ? *p.optimum
-                         : planner::shortest_path(map, p.problem.start, p.problem.goal);
+                    : planner::shortest_path(map, p.problem.start.point(), p.problem.goal.point());
     const std::vector<core::Pixel> reference = vehicle.is_car()
                                                    ? car_reference_cells(map, p.problem, vehicle)
                                                    : std::vector<core::Pixel>{};

@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
     config.shaping.connect = true;
     guided::GuidedPlanner guided_planner(config, source.get());
 
-    const planner::OptimalPath optimum = planner::shortest_path(map, problem.start, problem.goal);
+    const planner::OptimalPath optimum =
+        planner::shortest_path(map, problem.start.point(), problem.goal.point());
     core::Rng rng(1);
     const guided::GuidedRun run = guided_planner.plan(
         map, problem, planner::iterations(100000) | planner::cost_below(1.01 * optimum.length),

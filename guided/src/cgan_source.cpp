@@ -210,17 +210,17 @@ core::RgbImage CganSource::view_input(const core::OccupancyGrid& map,
       core::render_map(view.identity() ? map : reduce_map(map, view, impl_->options.reduction));
   const gan::VehicleInputs& serves = impl_->generator->config().vehicle;
   if (!serves.car()) {
-    core::draw_problem(input, view.to_view(problem.start), view.to_view(problem.goal),
-                       disc_radius());
+    core::draw_problem(input, view.to_view(problem.start.point()),
+                       view.to_view(problem.goal.point()), disc_radius());
     return input;
   }
   const planner::Vehicle& v = impl_->vehicle;
   impl_->car =
       gan::VehicleCondition{std::string(core::enum_name(v.kind)), v.turning_radius / view.scale,
-                            v.robot_radius / view.scale, problem.start_yaw, problem.goal_yaw};
+                            v.robot_radius / view.scale, problem.start.yaw, problem.goal.yaw};
   gan::check_vehicle(serves, *impl_->car, path_);
-  core::draw_problem(input, view.to_view(problem.start), problem.start_yaw,
-                     view.to_view(problem.goal), problem.goal_yaw, disc_radius(),
+  core::draw_problem(input, view.to_view(problem.start.point()), problem.start.yaw,
+                     view.to_view(problem.goal.point()), problem.goal.yaw, disc_radius(),
                      serves.heading_length);
   return input;
 }

@@ -25,8 +25,8 @@ std::string CorridorSource::describe() const {
 
 Region CorridorSource::region(const core::OccupancyGrid& map, const planner::Problem& problem) {
   const auto t0 = std::chrono::steady_clock::now();
-  const auto [sx, sy] = detail::pixel_of(map, problem.start);
-  const auto [gx, gy] = detail::pixel_of(map, problem.goal);
+  const auto [sx, sy] = detail::pixel_of(map, problem.start.point());
+  const auto [gx, gy] = detail::pixel_of(map, problem.goal.point());
   const core::Grid<std::uint8_t> cells =
       core::near_optimal_cells(map, {sx, sy}, {gx, gy}, options_.slack);
   Region r;
@@ -62,8 +62,7 @@ std::string CorridorSe2Source::describe() const {
 Region CorridorSe2Source::region(const core::OccupancyGrid& map, const planner::Problem& problem) {
   const auto t0 = std::chrono::steady_clock::now();
   const planner::CarLattice lattice(map, options_.vehicle, options_.headings);
-  planner::LatticeCorridor c =
-      lattice.corridor(planner::start_pose(problem), planner::goal_pose(problem), options_.slack);
+  planner::LatticeCorridor c = lattice.corridor(problem.start, problem.goal, options_.slack);
   Region r;
   r.weight = std::move(c.weight);
   r.heading_bins = c.headings;

@@ -122,8 +122,7 @@ planner::PlanResult GuidedPlanner::solve(const planner::Problem& problem, planne
   };
   if (search_ == nullptr) return grow(stop);
   planner::PlanResult first =
-      search_->solve(planner::start_pose(problem), planner::goal_pose(problem),
-                     planner::seconds(stop.max_seconds()));
+      search_->solve(problem.start, problem.goal, planner::seconds(stop.max_seconds()));
   // A proof that no tree can do better: a footprint in collision, or no way at all.
   if (first.status == planner::PlanStatus::kInvalidStart ||
       first.status == planner::PlanStatus::kInvalidGoal ||
@@ -158,7 +157,7 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   }
   GuidedRun run;
   if (tree_planner_ == nullptr) {  // the search alone samples nothing
-    run.result = search_->solve(planner::start_pose(problem), planner::goal_pose(problem),
+    run.result = search_->solve(problem.start, problem.goal,
                                 planner::seconds(std::min(time_limit, stop.max_seconds())));
     return run;
   }

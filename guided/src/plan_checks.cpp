@@ -72,8 +72,8 @@ planner::Problem resolve_problem(const PlanRequest& request, const core::Occupan
                                  const std::optional<core::WorldFrame>& frame) {
   planner::Problem problem{resolve_point(request.start, "start", map, request.map, frame),
                            resolve_point(request.goal, "goal", map, request.map, frame)};
-  problem.start_yaw = resolve_yaw(request.start, frame);
-  problem.goal_yaw = resolve_yaw(request.goal, frame);
+  problem.start.yaw = resolve_yaw(request.start, frame);
+  problem.goal.yaw = resolve_yaw(request.goal, frame);
   return problem;
 }
 
@@ -94,13 +94,13 @@ ResolvedProblem resolve(const PlanRequest& request, const core::OccupancyGrid& m
     }
     resolved.clearance = std::make_shared<const planner::ClearanceField>(map);
     const planner::FootprintChecker checker(resolved.clearance, vehicle.robot_radius);
-    check_footprint(checker, problem.start, request.start, "start", map_name);
-    check_footprint(checker, problem.goal, request.goal, "goal", map_name);
+    check_footprint(checker, problem.start.point(), request.start, "start", map_name);
+    check_footprint(checker, problem.goal.point(), request.goal, "goal", map_name);
   }
   // A car may turn on the spot: the same point with another heading is a problem of its own.
-  if (core::distance(problem.start, problem.goal) < 1e-9 &&
+  if (core::distance(problem.start.point(), problem.goal.point()) < 1e-9 &&
       (!vehicle.is_car() ||
-       std::fabs(planner::wrap_angle(problem.goal_yaw - problem.start_yaw)) < 1e-9)) {
+       std::fabs(planner::wrap_angle(problem.goal.yaw - problem.start.yaw)) < 1e-9)) {
     throw core::InputError("start and goal are the same " +
                            std::string(vehicle.is_car() ? "pose" : "point") + " (" +
                            numbers_text(request.start) + "); there is nothing to plan");

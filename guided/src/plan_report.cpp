@@ -91,8 +91,8 @@ std::string PlanReport::to_json() const {
       dense.push_back({d.pose.x, d.pose.y, deg(d.pose.yaw), d.gear});
     }
     j["path_dense"] = dense;
-    j["start"] = {problem.start.x, problem.start.y, deg(problem.start_yaw)};
-    j["goal"] = {problem.goal.x, problem.goal.y, deg(problem.goal_yaw)};
+    j["start"] = {problem.start.x, problem.start.y, deg(problem.start.yaw)};
+    j["goal"] = {problem.goal.x, problem.goal.y, deg(problem.goal.yaw)};
     j["lower_bound_2d"] = optimum.exists && !optimum.over_budget ? json(optimum.length) : json();
   }
   j["frame"] = std::string(core::enum_name(request.frame));

@@ -68,8 +68,8 @@ void set_reference(PlanReport& report, const core::OccupancyGrid& map,
   planner::HybridAStar search(map, request.vehicle, planner::reference_search(request.vehicle),
                               std::move(clearance));
   const planner::Problem& p = report.problem;
-  const planner::PlanResult r = search.solve(planner::start_pose(p), planner::goal_pose(p),
-                                             planner::seconds(request.optimum_time_limit));
+  const planner::PlanResult r =
+      search.solve(p.start, p.goal, planner::seconds(request.optimum_time_limit));
   report.reference_s = detail::seconds_since(t0);
   const bool proven = r.search && r.search->proven;
   report.reference_source =
@@ -96,7 +96,7 @@ void find_optimum(PlanReport& report, const core::OccupancyGrid& map,
     budget.max_open =
         std::min<std::size_t>(budget.max_open, available / 4 / planner::kOptimumOpenEntryBytes);
   }
-  report.optimum = planner::shortest_path(map, problem.start, problem.goal, budget);
+  report.optimum = planner::shortest_path(map, problem.start.point(), problem.goal.point(), budget);
   report.optimum_time_s = detail::seconds_since(t0);
   const planner::OptimalPath& optimum = report.optimum;
   if (!optimum.exists) {
@@ -106,8 +106,8 @@ void find_optimum(PlanReport& report, const core::OccupancyGrid& map,
   }
   if (vehicle.is_car() &&
       !planner::footprint_may_join(
-          planner::footprint_cells(*resolved.clearance, vehicle.robot_radius, 2), problem.start,
-          problem.goal)) {
+          planner::footprint_cells(*resolved.clearance, vehicle.robot_radius, 2),
+          problem.start.point(), problem.goal.point())) {
     std::ostringstream out;
     out << map_name << ": no way as wide as the car's footprint (a disc of radius "
         << vehicle.robot_radius << " px) joins the start " << numbers_text(request.start)

@@ -17,7 +17,8 @@ namespace {
 constexpr int kBridgeHalfWidth = 2;
 bool in_disc(int x, int y, const planner::Problem& problem, double r) {
   const core::Point2 c{x + 0.5, y + 0.5};
-  return core::distance(c, problem.start) <= r || core::distance(c, problem.goal) <= r;
+  return core::distance(c, problem.start.point()) <= r ||
+         core::distance(c, problem.goal.point()) <= r;
 }
 }  // namespace
 
@@ -44,7 +45,7 @@ std::size_t add_turning_room(core::Grid<float>& weight, const core::OccupancyGri
                              const planner::Problem& problem, double turning_radius) {
   std::size_t added = 0;
   const double reach = turning_radius + kTurningBandPx;
-  for (const planner::Pose2& p : {planner::start_pose(problem), planner::goal_pose(problem)}) {
+  for (const planner::Pose2& p : {problem.start, problem.goal}) {
     for (const double side : {-1.0, 1.0}) {  // the centre to the right, then to the left
       const core::Point2 c{p.x - side * turning_radius * std::sin(p.yaw),
                            p.y + side * turning_radius * std::cos(p.yaw)};
@@ -83,8 +84,8 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
                            const planner::Problem& problem, double disc_radius) {
   const int w = map.width();
   const int h = map.height();
-  const auto [sx, sy] = detail::pixel_of(map, problem.start);
-  const auto [gx, gy] = detail::pixel_of(map, problem.goal);
+  const auto [sx, sy] = detail::pixel_of(map, problem.start.point());
+  const auto [gx, gy] = detail::pixel_of(map, problem.goal.point());
   if (map.occupied(sx, sy) || map.occupied(gx, gy)) return 0;
   // Per pixel: 0 obstacle, 1 free, 2 free and inside the region (or a disc).
   std::vector<std::uint8_t> kind(static_cast<std::size_t>(w) * h);
@@ -163,7 +164,7 @@ std::unique_ptr<planner::HeadingSampler> region_headings(
   if (headings == RegionHeadings::kUniform) return std::make_unique<planner::UniformHeading>();
   planner::FlowHeadingOptions flow;
   flow.share = share;
-  return std::make_unique<planner::FlowHeading>(region_map(), problem.goal, flow);
+  return std::make_unique<planner::FlowHeading>(region_map(), problem.goal.point(), flow);
 }
 
 bool connects_in_region(const core::OccupancyGrid& region, const planner::Problem& problem,

@@ -29,11 +29,8 @@ class TreePlanner::LoopOf final : public TreePlanner::Loop {
 
   PlanResult solve(const Problem& problem, Sampler& sampler, HeadingSampler& headings,
                    core::Rng& rng, const Termination& stop) override {
-    if constexpr (Space::kDimension == 2) {
-      return loop_.solve(problem.start, problem.goal, sampler, headings, rng, stop);
-    } else {
-      return loop_.solve(start_pose(problem), goal_pose(problem), sampler, headings, rng, stop);
-    }
+    return loop_.solve(Space::state_of(problem.start), Space::state_of(problem.goal), sampler,
+                       headings, rng, stop);
   }
   void seed(PlanResult path) override { loop_.seed(std::move(path)); }
   const Tree& tree() const override { return loop_.nodes().tree(); }

@@ -57,8 +57,7 @@ class CarTrees : public ::testing::TestWithParam<Case> {
     const auto sampler = sampler_for(map, GetParam().informed);
     core::Rng rng(seed);
     if (out != nullptr) *out = planner_.get();
-    return planner_->solve({start.point(), goal.point(), start.yaw, goal.yaw}, *sampler, rng,
-                           iterations(budget));
+    return planner_->solve({start, goal}, *sampler, rng, iterations(budget));
   }
   std::unique_ptr<TreePlanner> planner_;
 };
@@ -123,7 +122,7 @@ PlanResult dead_end(VehicleKind kind, std::size_t budget, std::unique_ptr<TreePl
   const auto sampler = sampler_for(map, false);
   core::Rng rng(2);
   // Deep in the corridor, facing its closed end; the goal in the room, facing away from it.
-  return planner->solve({{70, 24}, {15, 24}, 0, kPi}, *sampler, rng, iterations(budget));
+  return planner->solve({{70, 24, 0}, {15, 24, kPi}}, *sampler, rng, iterations(budget));
 }
 
 TEST(CarDeadEnd, ReedsSheppBacksOutAndDubinsCannotLeave) {

@@ -279,15 +279,16 @@ TEST(CarDataset, PosesHeadingsVehicleAndCarPaths) {
     const core::RgbImage input = load_sample(e).input;
     const core::ProblemDiscs discs = core::problem_discs(input);
     ASSERT_TRUE(discs.start && discs.goal);
-    EXPECT_LT(core::distance(*discs.start, e.problem.start), 0.5);
-    EXPECT_LT(core::distance(*discs.goal, e.problem.goal), 0.5);
+    EXPECT_LT(core::distance(*discs.start, e.problem.start.point()), 0.5);
+    EXPECT_LT(core::distance(*discs.goal, e.problem.goal.point()), 0.5);
     // ... and each heading stroke points along its yaw.
     const auto along = [&](core::Rgb color, core::Point2 at, double yaw) {
       const core::Point2 d = mean_offset(image, side, color, at);
       return (d.x * std::cos(yaw) + d.y * std::sin(yaw)) / std::max(1e-9, std::hypot(d.x, d.y));
     };
-    EXPECT_GT(along(core::colors::kStartHeading, e.problem.start, e.problem.start_yaw), 0.95);
-    EXPECT_GT(along(core::colors::kGoalHeading, e.problem.goal, e.problem.goal_yaw), 0.95);
+    EXPECT_GT(along(core::colors::kStartHeading, e.problem.start.point(), e.problem.start.yaw),
+              0.95);
+    EXPECT_GT(along(core::colors::kGoalHeading, e.problem.goal.point(), e.problem.goal.yaw), 0.95);
     // The map read back from the input is the map: strokes paint no obstacle.
     EXPECT_EQ(load_sample(e).map.to_grid().cells(),
               core::occupancy_from_image(load_sample(e).target).to_grid().cells());
@@ -334,7 +335,7 @@ TruthCounts lattice_truth_counts(TruthSource source, const std::string& out) {
     const DatasetSample s = load_sample(e);
     const planner::CarLattice lattice(s.map, e.vehicle);
     const planner::LatticeCorridor corridor =
-        lattice.corridor(planner::start_pose(e.problem), planner::goal_pose(e.problem), 0.05);
+        lattice.corridor(e.problem.start, e.problem.goal, 0.05);
     EXPECT_TRUE(std::isfinite(corridor.best_cost));
     for (int y = 0; y < s.map.height(); ++y) {
       for (int x = 0; x < s.map.width(); ++x) {

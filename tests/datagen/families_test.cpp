@@ -38,9 +38,9 @@ TEST_P(Families, MapsAreDeterministicVariedAndSolvable) {
     if (!problem) continue;
     ++solvable;
     EXPECT_TRUE(problem->optimum.exists);
-    EXPECT_GE(core::distance(problem->problem.start, problem->problem.goal), 100.0);
-    EXPECT_TRUE(has_clearance(m1, problem->problem.start, 5));
-    EXPECT_TRUE(has_clearance(m1, problem->problem.goal, 5));
+    EXPECT_GE(core::distance(problem->problem.start.point(), problem->problem.goal.point()), 100.0);
+    EXPECT_TRUE(has_clearance(m1, problem->problem.start.point(), 5));
+    EXPECT_TRUE(has_clearance(m1, problem->problem.goal.point(), 5));
   }
   EXPECT_TRUE(varied);
   EXPECT_GE(solvable, 6);

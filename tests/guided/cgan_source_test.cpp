@@ -74,8 +74,8 @@ TEST_P(CganSourceSizes, GuidesPlanningInTheMapsOwnPixels) {
   EXPECT_EQ(run.guided_from_iteration, 1u);
   ASSERT_EQ(run.result.status, planner::PlanStatus::kSolved);
   EXPECT_TRUE(map.path_free(run.result.path));
-  EXPECT_EQ(run.result.path.front(), problem.start);
-  EXPECT_EQ(run.result.path.back(), problem.goal);
+  EXPECT_EQ(run.result.path.front(), problem.start.point());
+  EXPECT_EQ(run.result.path.back(), problem.goal.point());
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, CganSourceSizes,
@@ -135,7 +135,8 @@ TEST(CganSource, MergedProbabilitySamplesThresholdTheirMean) {
   ASSERT_EQ(predictor.config().head, gan::HeadKind::kProbability);
   predictor.set_inference_modes(false, false);
   core::RgbImage input = core::render_map(map);
-  core::draw_problem(input, problem.start, problem.goal, predictor.config().disc_radius);
+  core::draw_problem(input, problem.start.point(), problem.goal.point(),
+                     predictor.config().disc_radius);
   const core::Grid<float> p0 = predictor.probability(input);
   const core::Grid<float> p1 =
       core::mirrored(predictor.probability(core::mirrored(input, true, false)), true, false);
@@ -237,8 +238,8 @@ TEST(CganSource, ACarModelSeesTheCarInModelPixels) {
   options.model = car_model(scratch);
   const core::OccupancyGrid map = wall_with_door(128, 128);  // the model sees it at half scale
   planner::Problem problem{{20.5, 40.5}, {108.5, 40.5}};
-  problem.start_yaw = 0.0;
-  problem.goal_yaw = M_PI / 2;
+  problem.start.yaw = 0.0;
+  problem.goal.yaw = M_PI / 2;
   planner::Vehicle car;
   car.kind = planner::VehicleKind::kDubins;
   car.turning_radius = 24;  // 12 model px
@@ -290,8 +291,8 @@ TEST(CganSource, MirroredSamplesTurnAHeadingPlanesModelsYaws) {
   options.dropout = options.batch_stats = false;
   const core::OccupancyGrid map(64, 64);  // the model's size: the view is the map
   planner::Problem problem{{14.5, 20.5}, {50.5, 44.5}};
-  problem.start_yaw = 0.4;
-  problem.goal_yaw = 2.0;
+  problem.start.yaw = 0.4;
+  problem.goal.yaw = 2.0;
   planner::Vehicle car;
   car.kind = planner::VehicleKind::kReedsShepp;
   car.turning_radius = 10;
@@ -301,9 +302,10 @@ TEST(CganSource, MirroredSamplesTurnAHeadingPlanesModelsYaws) {
   gan::Predictor predictor = gan::Predictor::load(options.model);
   predictor.set_inference_modes(false, false);
   core::RgbImage input = core::render_map(map);
-  core::draw_problem(input, problem.start, problem.start_yaw, problem.goal, problem.goal_yaw,
-                     predictor.config().disc_radius, predictor.config().vehicle.heading_length);
-  const gan::VehicleCondition asked{"reeds-shepp", 10, 1, problem.start_yaw, problem.goal_yaw};
+  core::draw_problem(input, problem.start.point(), problem.start.yaw, problem.goal.point(),
+                     problem.goal.yaw, predictor.config().disc_radius,
+                     predictor.config().vehicle.heading_length);
+  const gan::VehicleCondition asked{"reeds-shepp", 10, 1, problem.start.yaw, problem.goal.yaw};
   const auto mean = [&](bool turn) {
     core::Grid<float> sum;
     for (int s = 0; s < 8; ++s) {

@@ -134,7 +134,7 @@ TEST(GuidedPlanner, OverlappedRunsStartUnguidedAndSwitchOnTheWorker) {
 
 TEST(GuidedPlanner, ACarTakesTheRegionsHeadingsPredictingFirstAndOverlapped) {
   const core::OccupancyGrid map(200, 200);
-  const planner::Problem problem{{20.5, 20.5}, {180.5, 180.5}, 0.0, 1.5};
+  const planner::Problem problem{{20.5, 20.5, 0.0}, {180.5, 180.5, 1.5}};
   for (const InferenceMode mode : {InferenceMode::kBefore, InferenceMode::kOverlap}) {
     BoxSource box(0, 0, 200, 200, std::chrono::milliseconds(30));
     GuidedConfig config = config_with(0.5, mode);

@@ -231,9 +231,8 @@ core::OccupancyGrid two_rooms() {
 std::string check_car_report(const PlanReport& report, const core::OccupancyGrid& map) {
   const planner::Vehicle& v = report.request.vehicle;
   const planner::ClearanceField clearance(map);
-  return planner::check_car_path(report.dense_path(0.05), clearance, v,
-                                 planner::start_pose(report.problem),
-                                 planner::goal_pose(report.problem), 0.05 + 1e-9);
+  return planner::check_car_path(report.dense_path(0.05), clearance, v, report.problem.start,
+                                 report.problem.goal, 0.05 + 1e-9);
 }
 
 TEST(PlanRequest, ACarGuidedByItsHeadingAwareCorridorSamplesInsideIt) {

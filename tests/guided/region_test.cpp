@@ -49,8 +49,8 @@ TEST(ConnectsInRegion, ACarDrivesItsOwnMotionInsideTheRegion) {
   // closed end, the goal in the room facing away: only a car that reverses gets out.
   const core::OccupancyGrid region = testing::dead_end_map();
   planner::Problem problem{{70, 24}, {15, 24}};
-  problem.start_yaw = 0;
-  problem.goal_yaw = M_PI;
+  problem.start.yaw = 0;
+  problem.goal.yaw = M_PI;
   EXPECT_TRUE(connects_in_region(region, problem, 5000, 2));
   planner::Vehicle car;
   car.kind = planner::VehicleKind::kReedsShepp;
@@ -63,14 +63,14 @@ TEST(TurningRoom, AddsTheFreePixelsOnTheFourTurningCirclesOnly) {
   core::OccupancyGrid map(100, 100);
   map.fill_rect(60, 0, 100, 100, true);  // the goal's circles cross into this block
   map.update_clearance();
-  const planner::Problem problem{{30, 50}, {55, 30}, 0.5, -M_PI / 2};
+  const planner::Problem problem{{30, 50, 0.5}, {55, 30, -M_PI / 2}};
   const double radius = 12;
   core::Grid<float> weight(100, 100, 0.0f);
   weight(30, 50) = 0.5f;  // a pixel already in the region keeps its weight
   const std::size_t added = add_turning_room(weight, map, problem, radius);
   // The oracle: each pose's circle centres, radius to its left and to its right.
   std::vector<core::Point2> centres;
-  for (const planner::Pose2 p : {planner::start_pose(problem), planner::goal_pose(problem)}) {
+  for (const planner::Pose2 p : {problem.start, problem.goal}) {
     for (const double side : {-1.0, 1.0}) {
       centres.push_back({p.x + side * radius * std::cos(p.yaw + M_PI / 2),
                          p.y + side * radius * std::sin(p.yaw + M_PI / 2)});
@@ -101,7 +101,7 @@ TEST(TurningRoom, AddsTheFreePixelsOnTheFourTurningCirclesOnly) {
 // footprint), and can once the region holds its turning room.
 TEST(TurningRoom, LetsAForwardOnlyCarTurnRoundWhereTheRegionIsTooNarrow) {
   core::OccupancyGrid map(160, 100);
-  const planner::Problem problem{{30, 50}, {130, 50}, M_PI, 0};
+  const planner::Problem problem{{30, 50, M_PI}, {130, 50, 0}};
   core::Grid<float> weight(160, 100, 0.0f);
   for (int y = 44; y < 56; ++y) {
     for (int x = 20; x < 140; ++x) weight(x, y) = 1.0f;
@@ -148,7 +148,7 @@ core::OccupancyGrid u_turn_region() {
   map.update_clearance();
   return map;
 }
-const planner::Problem kUTurn{{12, 14}, {12, 54}, 0, M_PI};  // in along the top, out the bottom
+const planner::Problem kUTurn{{12, 14, 0}, {12, 54, M_PI}};  // in along the top, out the bottom
 
 // Iterations a Reeds-Shepp car's RRT (turning radius 8 px) takes to join start and goal inside
 // `region`, half its headings from the region as `headings` says; the budget when it does not.
@@ -221,13 +221,14 @@ TEST(ConnectRegion, BridgesABrokenRegionThroughFreeSpaceOnly) {
       const int x = static_cast<int>(fixture.start.x);
       if (!fixture.map.occupied(x, y)) weight(x, y) = 1.0f;
     }
-    ASSERT_FALSE(joined(region_map(fixture.map, weight, problem, 0), problem.start, problem.goal));
+    ASSERT_FALSE(joined(region_map(fixture.map, weight, problem, 0), problem.start.point(),
+                        problem.goal.point()));
     const std::size_t before = count_positive(weight);
     const std::size_t added = connect_region(weight, fixture.map, problem, 0);
     EXPECT_GT(added, 0u);
     EXPECT_EQ(count_positive(weight), before + added);
     const core::OccupancyGrid region = region_map(fixture.map, weight, problem, 0);
-    EXPECT_TRUE(joined(region, problem.start, problem.goal));
+    EXPECT_TRUE(joined(region, problem.start.point(), problem.goal.point()));
     EXPECT_TRUE(connects_in_region(region, problem, 20000, 1));
     for (int y = 0; y < fixture.map.height(); ++y) {
       for (int x = 0; x < fixture.map.width(); ++x) {
@@ -327,7 +328,7 @@ TEST(Corridor, HoldsTheOptimalPathAndJoinsStartAndGoal) {
     CorridorSource corridor(CorridorOptions{0.1});
     const Region r = corridor.region(f.map, problem);
     const core::OccupancyGrid region = region_map(f.map, r.weight, problem, 0);
-    EXPECT_TRUE(joined(region, problem.start, problem.goal));
+    EXPECT_TRUE(joined(region, problem.start.point(), problem.goal.point()));
     // Narrower than the free space (it is a corridor, not everything).
     EXPECT_LT(count_positive(r.weight), f.map.free_cell_count());
     // The exact optimal path's vertices lie in the region or touch it.

@@ -71,7 +71,7 @@ World world_of(std::string name, const testing::AsciiMap& m) {
   return {std::move(name), m.map, {m.start, m.goal}};
 }
 World car_world(std::string name, core::OccupancyGrid map, Pose2 start, Pose2 goal) {
-  return {std::move(name), std::move(map), {start.point(), goal.point(), start.yaw, goal.yaw}};
+  return {std::move(name), std::move(map), {start, goal}};
 }
 
 Vehicle vehicle_of(VehicleKind kind) {
@@ -127,7 +127,8 @@ std::pair<World, World> invalid_endpoints(VehicleKind kind) {
 std::string check_path(VehicleKind kind, const World& w, const PlanResult& r) {
   if (r.path.size() < 2) return "fewer than two points";
   if (kind == VehicleKind::kHolonomic) {
-    if (r.path.front() != w.problem.start || r.path.back() != w.problem.goal) return "endpoints";
+    if (r.path.front() != w.problem.start.point() || r.path.back() != w.problem.goal.point())
+      return "endpoints";
     if (!w.map.path_free(r.path)) return "in collision";
     if (std::fabs(core::path_length(r.path) - r.length) > 1e-9) return "length";
     return "";
@@ -137,16 +138,15 @@ std::string check_path(VehicleKind kind, const World& w, const PlanResult& r) {
   double sum = 0;
   for (const Curve& c : r.curves) sum += c.length;
   if (std::fabs(sum - r.length) > 1e-9) return "length";
-  return check_car_path(dense_path(steering, r, 0.05), ClearanceField(w.map), v,
-                        start_pose(w.problem), goal_pose(w.problem), 0.05 + 1e-9);
+  return check_car_path(dense_path(steering, r, 0.05), ClearanceField(w.map), v, w.problem.start,
+                        w.problem.goal, 0.05 + 1e-9);
 }
 double lower_bound(VehicleKind kind, const World& w) {
   if (kind == VehicleKind::kHolonomic) {
-    return shortest_path(w.map, w.problem.start, w.problem.goal).length;
+    return shortest_path(w.map, w.problem.start.point(), w.problem.goal.point()).length;
   }
   const Vehicle v = vehicle_of(kind);
-  return CarSteering(v.motion(), v.turning_radius)
-      .distance(start_pose(w.problem), goal_pose(w.problem));
+  return CarSteering(v.motion(), v.turning_radius).distance(w.problem.start, w.problem.goal);
 }
 
 using Param = std::tuple<VehicleKind, Connection, SamplerKind>;

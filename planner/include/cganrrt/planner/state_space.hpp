@@ -45,6 +45,8 @@ class PointSpace {
   static constexpr double kGoalReachSteps = 0.0;
 
   static core::Point2 point(State s) { return s; }
+  // A problem's pose as a state: its point.
+  static State state_of(const Pose2& p) { return p.point(); }
   static double bound(State a, State b) { return core::distance(a, b); }
   static Edge edge(State a, State b) { return {b, core::distance(a, b)}; }
   // The state `s` along `e` from `from` (0 <= s <= e.length), and the first `s` of `e`.
@@ -84,6 +86,7 @@ class CarSpace {
   const CarSteering& steering() const { return steering_; }
 
   static core::Point2 point(const State& s) { return s.point(); }
+  static const State& state_of(const Pose2& p) { return p; }
   // A lower bound of the curve length between headings a and b.
   double heading_bound(double a, double b) const {
     return steering_.turning_radius() * std::fabs(wrap_angle(a - b));

@@ -15,6 +15,11 @@
 namespace cganrrt::planner {
 
 struct Pose2 {
+  Pose2() = default;
+  Pose2(double px, double py, double heading = 0.0) : x(px), y(py), yaw(heading) {}
+  // A point as a pose of heading `heading` (the point robot's poses: heading 0).
+  Pose2(core::Point2 p, double heading = 0.0) : x(p.x), y(p.y), yaw(heading) {}  // NOLINT
+
   double x = 0.0;
   double y = 0.0;
   double yaw = 0.0;  // radians

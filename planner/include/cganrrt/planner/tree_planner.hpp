@@ -118,12 +118,11 @@ enum class TraceCount { kIterations, kNodes };
 // A result's best cost over time, its first solution then each improvement, for core/stats.hpp.
 std::vector<core::TracePoint> trace_of(const PlanResult& result, TraceCount count);
 
+// Where a run starts and ends: a car's poses, their yaws radians from +x toward +y; the point
+// robot ignores the yaws.
 struct Problem {
-  core::Point2 start;
-  core::Point2 goal;
-  // A car's headings at start and goal, radians from +x toward +y (ignored for the point robot).
-  double start_yaw = 0.0;
-  double goal_yaw = 0.0;
+  Pose2 start;
+  Pose2 goal;
 };
 
 // The robot: a point (today's default, any-angle motion) or a car with a minimum turning radius,
@@ -152,10 +151,6 @@ struct Vehicle {
     a.visit("robot_radius", robot_radius, core::non_negative());
   }
 };
-
-// A problem's start and goal as a car's poses (its yaws are Problem::start_yaw and goal_yaw).
-inline Pose2 start_pose(const Problem& p) { return {p.start.x, p.start.y, p.start_yaw}; }
-inline Pose2 goal_pose(const Problem& p) { return {p.goal.x, p.goal.y, p.goal_yaw}; }
 
 // The tree planner: RRT, RRT* and (with an informed sampler) informed RRT*, for the point robot
 // and for both cars, through one loop over the robot's state space (state_space.hpp): sample ->
