@@ -171,6 +171,12 @@ cganrrt_cli_test(guidance_share_absurd 1 "--guidance-share: expected a number in
   plan ${WALL} --planner cgan-rrtstar --guidance-share 1.5)
 cganrrt_cli_test(region_grow_negative 1 "--region-grow: expected a number in .0, 64., got -2"
   plan ${WALL} --planner cgan-rrtstar --region-grow -2)
+# docs/cli.md has a table row for every option of every command's --help, and no other.
+add_test(NAME cli.every_option_documented
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_doc.py $<TARGET_FILE:cganrrt>
+          ${PROJECT_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(cli.every_option_documented PROPERTIES LABELS integration
+                     PASS_REGULAR_EXPRESSION "cli-doc-ok")
 # eval, bench and calibrate name the guidance options as typed, as plan does.
 cganrrt_cli_test(eval_samples_zero 1 "--samples: expected a number in .1, 64., got 0"
   eval --data ${OUT}/no_dataset --samples 0)
