@@ -6,16 +6,63 @@
 #include <cmath>
 #include <sstream>
 
+#include "cganrrt/core/distances.hpp"
 #include "cganrrt/core/error.hpp"
-
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/gan/targets.hpp"
 
 namespace cganrrt::gan {
 
+namespace {
+
+// The free space with every obstacle grown by `radius` pixels (a pixel stays free when its centre
+// is farther than `radius` from every obstacle pixel's centre).
+core::OccupancyGrid grown(const core::OccupancyGrid& map, double radius) {
+  const int w = map.width();
+  const int h = map.height();
+  cv::Mat free(h, w, CV_8U);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) free.at<std::uint8_t>(y, x) = map.occupied(x, y) ? 0 : 1;
+  }
+  cv::Mat distance;
+  cv::distanceTransform(free, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  core::OccupancyGrid out(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) out.set_occupied(x, y, distance.at<float>(y, x) <= radius);
+  }
+  return out;
+}
+
+// input_route_fields's two channels on `map`, or none when no way joins the ends.
+std::vector<core::Grid<float>> route_fields(const core::OccupancyGrid& map, core::Pixel start,
+                                            core::Pixel goal) {
+  const int w = map.width();
+  const int h = map.height();
+  if (map.occupied(start.first, start.second) || map.occupied(goal.first, goal.second)) return {};
+  const std::vector<float> from_start = core::grid_distances(map, start.first, start.second);
+  const float length = from_start[static_cast<std::size_t>(goal.second) * w + goal.first];
+  if (!std::isfinite(length) || !(length > 0)) return {};
+  std::vector<core::Grid<float>> out;
+  for (const std::vector<float>& d :
+       {from_start, core::grid_distances(map, goal.first, goal.second)}) {
+    core::Grid<float> c(w, h, 1.0f);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const float v = d[static_cast<std::size_t>(y) * w + x];
+        if (std::isfinite(v)) c(x, y) = std::min(v / length, 2.0f) - 1.0f;
+      }
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<core::Grid<float>> extra_input_channels(const core::RgbImage& input,
                                                     const ModelConfig& config,
-                                                    const std::string& source) {
+                                                    const std::string& source,
+                                                    double footprint_radius) {
   const int w = input.width;
   const int h = input.height;
   std::vector<core::Grid<float>> out;
@@ -63,6 +110,15 @@ std::vector<core::Grid<float>> extra_input_channels(const core::RgbImage& input,
     }
     out.push_back(std::move(cx));
     out.push_back(std::move(cy));
+  }
+  if (config.input_route_fields) {
+    const auto [start, goal] = disc_centres(input, source);
+    const core::OccupancyGrid map = core::occupancy_from_image(input);
+    std::vector<core::Grid<float>> fields;
+    if (footprint_radius > 0) fields = route_fields(grown(map, footprint_radius), start, goal);
+    if (fields.empty()) fields = route_fields(map, start, goal);
+    if (fields.empty()) fields.assign(2, core::Grid<float>(w, h, 1.0f));
+    for (core::Grid<float>& f : fields) out.push_back(std::move(f));
   }
   return out;
 }

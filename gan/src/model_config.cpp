@@ -124,7 +124,8 @@ std::string generator_metadata(const ModelConfig& config, const TrainingRecord& 
             "dropout in the three decoder blocks after the innermost one",
             "RGB, N x 3 x H x W in [-1, 1]; input: free white, obstacles black, start red disc, "
             "goal blue disc, then the channels model.input_* switch on (start and goal distances, "
-            "clearance, x and y; see gan::extra_input_channels); output: with model.head rgb, the "
+            "clearance, x and y, route fields; see gan::extra_input_channels); output: with "
+            "model.head rgb, the "
             "input's RGB with the predicted path region green; with probability, N x 1 x H x W, "
             "the path probability, the region where it is at least model.threshold",
             training,

@@ -30,7 +30,8 @@ torch::Tensor model_input(const core::RgbImage& image, const ModelConfig& config
   torch::Tensor rgb = to_tensor(image);
   if (config.in_channels() == 3) return rgb;
   std::vector<torch::Tensor> channels{rgb};
-  std::vector<core::Grid<float>> extra = extra_input_channels(image, config, source);
+  std::vector<core::Grid<float>> extra =
+      extra_input_channels(image, config, source, car != nullptr ? car->robot_radius : 0.0);
   if (config.vehicle.car()) {
     if (car == nullptr) {
       throw core::InputError(source + ": a car model needs the car it is asked about");

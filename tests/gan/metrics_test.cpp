@@ -245,6 +245,72 @@ TEST(ExtraInputChannels, AreTheStatedFieldsInTheStatedOrder) {
   EXPECT_THROW(extra_input_channels(core::render_map(m.map), config, "x.png"), core::InputError);
 }
 
+// A 40 x 30 map whose wall (column 20) has a narrow gap (rows 5-7) on the straight way from start
+// to goal and a wide one (rows 20-29) below; `closed`: no gap at all.
+testing::AsciiMap two_gaps(bool closed) {
+  testing::AsciiMap m;
+  m.map = core::OccupancyGrid(40, 30);
+  for (int y = 0; y < 30; ++y) {
+    if (closed || (y > 7 && y < 20)) m.map.set_occupied(20, y, true);
+  }
+  m.map.update_clearance();
+  m.start = {5.5, 6.5};
+  m.goal = {34.5, 6.5};
+  return m;
+}
+
+// Octile distance: the grid distance over an open 8-connected grid.
+double octile(int ax, int ay, int bx, int by) {
+  const double dx = std::abs(ax - bx);
+  const double dy = std::abs(ay - by);
+  return std::max(dx, dy) + (std::sqrt(2.0) - 1) * std::min(dx, dy);
+}
+
+TEST(ExtraInputChannels, RouteFieldsAreGridDistancesOverTheShortestRoutes) {
+  ModelConfig config;
+  config.input_route_fields = true;
+  // On an open map, the fields are octile distances over the start-goal distance.
+  testing::AsciiMap open;
+  open.map = core::OccupancyGrid(40, 30);
+  open.map.update_clearance();
+  open.start = {5.5, 6.5};
+  open.goal = {34.5, 20.5};
+  const std::vector<core::Grid<float>> f = extra_input_channels(input_of(open), config, "test");
+  ASSERT_EQ(f.size(), 2u);
+  const double length = octile(5, 6, 34, 20);
+  for (int y = 0; y < 30; ++y) {
+    for (int x = 0; x < 40; ++x) {
+      EXPECT_NEAR(f[0](x, y), std::min(octile(x, y, 5, 6) / length, 2.0) - 1, 1e-5);
+      EXPECT_NEAR(f[1](x, y), std::min(octile(x, y, 34, 20) / length, 2.0) - 1, 1e-5);
+    }
+  }
+  EXPECT_FLOAT_EQ(f[0](5, 6), -1.0f);
+  EXPECT_FLOAT_EQ(f[0](34, 20), 0.0f);
+
+  // Through the narrow gap for the point robot; a footprint of radius 2 closes it, so its fields
+  // take the wide way round: the gap is out of reach, and the goal farther.
+  const core::RgbImage gaps = input_of(two_gaps(false));
+  const std::vector<core::Grid<float>> point = extra_input_channels(gaps, config, "test");
+  const std::vector<core::Grid<float>> car = extra_input_channels(gaps, config, "test", 2.0);
+  ASSERT_EQ(car.size(), 2u);
+  EXPECT_LT(point[0](20, 6), 0.0f);  // about halfway along the shortest route
+  EXPECT_FLOAT_EQ(car[0](20, 6), 1.0f);
+  EXPECT_FLOAT_EQ(car[0](34, 6), 0.0f);  // the goal, at the route's own length
+  EXPECT_FLOAT_EQ(car[0](5, 6), -1.0f);
+  // A footprint wider than every way: the ungrown map's fields.
+  const std::vector<core::Grid<float>> wide = extra_input_channels(gaps, config, "test", 12.0);
+  EXPECT_EQ(wide[0].cells(), point[0].cells());
+  // No way at all: +1 everywhere.
+  const std::vector<core::Grid<float>> none =
+      extra_input_channels(input_of(two_gaps(true)), config, "test");
+  for (const core::Grid<float>& c : none) {
+    EXPECT_TRUE(std::all_of(c.cells().begin(), c.cells().end(), [](float v) { return v == 1.0f; }));
+  }
+  config.input_start_goal = config.input_clearance = config.input_coords = true;
+  EXPECT_EQ(extra_input_channels(gaps, config, "test").size(), 7u);  // the route fields last
+  EXPECT_EQ(config.in_channels(), 10);
+}
+
 TEST(VehiclePlanes, HeadingPlanesHoldCosAndSinOfTheStartsYawThenTheGoals) {
   VehicleInputs model;
   model.motions = {"dubins", "reeds-shepp"};

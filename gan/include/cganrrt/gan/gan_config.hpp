@@ -78,11 +78,14 @@ struct ModelConfig {
   double disc_radius = 5.0;
   // Channels the generator sees beside its RGB input (the experiment d), each computed
   // from the RGB input alone (gan::extra_input_channels), so the planner's input is unchanged:
-  // the distances to the start and to the goal (2 channels), the obstacle clearance (1), and the
-  // x and y coordinates (2).
+  // the distances to the start and to the goal (2 channels), the obstacle clearance (1), the
+  // x and y coordinates (2), and the route fields (2): the grid distances through free space from
+  // the start and from the goal over the shortest start-goal distance, a car's through the map
+  // inflated by its footprint, which say how far off the shortest route a pixel is.
   bool input_start_goal = false;
   bool input_clearance = false;
   bool input_coords = false;
+  bool input_route_fields = false;
   VehicleInputs vehicle;
   HeadKind head = HeadKind::kRgb;
   double threshold = 0.5;  // probability head: the region is p >= threshold
@@ -90,7 +93,7 @@ struct ModelConfig {
   // 3 (RGB) plus the channels above.
   int in_channels() const {
     return 3 + (input_start_goal ? 2 : 0) + (input_clearance ? 1 : 0) + (input_coords ? 2 : 0) +
-           vehicle.planes();
+           (input_route_fields ? 2 : 0) + vehicle.planes();
   }
   template <class A>
   void serialize(A& a) {
@@ -107,6 +110,7 @@ struct ModelConfig {
     a.visit("input_start_goal", input_start_goal);
     a.visit("input_clearance", input_clearance);
     a.visit("input_coords", input_coords);
+    a.visit("input_route_fields", input_route_fields);
     a.visit("vehicle", vehicle);
     a.visit("head", head);
     a.visit("threshold", threshold, core::between(0, 1));

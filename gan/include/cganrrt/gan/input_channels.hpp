@@ -19,12 +19,20 @@ inline constexpr float kClearanceCapPx = 32.0f;
 //   (the disc centres, gan::disc_centres), over the image diagonal, as 2 d / diagonal - 1;
 // - input_clearance: the Euclidean distance to the nearest obstacle pixel (-1 on obstacles),
 //   capped at kClearanceCapPx, as 2 min(d, cap) / cap - 1;
-// - input_coords: x and y of each pixel centre, as 2 (x + 0.5) / W - 1 and 2 (y + 0.5) / H - 1.
+// - input_coords: x and y of each pixel centre, as 2 (x + 0.5) / W - 1 and 2 (y + 0.5) / H - 1;
+// - input_route_fields: the grid distance (core::grid_distances) from the start's pixel, then
+//   from the goal's, over the free space with every obstacle grown by `footprint_radius` model
+//   pixels (a car's disc; 0 for the point robot), divided by the start-goal distance L there and
+//   capped at 2, as min(d / L, 2) - 1: -1 at its own end, 0 at the other, a pixel on a shortest
+//   route has d_start + d_goal = L. Where the footprint closes every way (a grown obstacle covers
+//   an end), the fields are those of the ungrown map; where no way joins the ends at all, +1
+//   everywhere.
 // Throws core::InputError naming `source` when start and goal channels are on and a disc is
 // missing.
 std::vector<core::Grid<float>> extra_input_channels(const core::RgbImage& input,
                                                     const ModelConfig& config,
-                                                    const std::string& source);
+                                                    const std::string& source,
+                                                    double footprint_radius = 0.0);
 
 // A car model's constant planes (model.planes()), W x H each: the turning radius mapped from the
 // model's [turning_radius_min, turning_radius_max] to [-1, 1] (0 for a range of one radius), then
