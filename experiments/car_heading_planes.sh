@@ -7,8 +7,8 @@
 #    data/car's validation split (experiments/car_model.sh's steps 1-3,
 #    results/car_heading_planes/calibrate);
 # 2. strokes: the same recipe without the planes, the bundled car model's first run
-#    (runs/car_lattice, experiments/car_truth.sh lattice), calibrated the same way
-#    (results/car_heading_strokes/calibrate);
+#    (runs/car_lattice), calibrated the same way (experiments/car_heading_strokes.sh,
+#    results/car_heading_strokes/calibrate);
 # then prints both chosen rows (threshold, connectivity, ...). Pause it while timing anything:
 # pkill -STOP -f 'cganrrt-bin'.
 set -euo pipefail
@@ -17,15 +17,7 @@ cd "$root"
 CAR_CONFIG=experiments/configs/car_heading_planes.yaml CAR_RUN=runs/car_heading_planes \
   CAR_RESULTS=results/car_heading_planes CAR_UNTIL=calibrate PORT=${PORT:-29660} \
   experiments/car_model.sh
-strokes=results/car_heading_strokes
-[[ -f $strokes/calibrate.done ]] || {
-  [[ -f runs/car_lattice/gen.pt ]] || experiments/car_truth.sh lattice
-  source experiments/freeze_cganrrt.sh  # sets bin
-  mkdir -p "$strokes"
-  nice -n 19 "$bin" calibrate --model runs/car_lattice/gen.pt --data data/car --split val \
-    --out "$strokes/calibrated.pt" --report "$strokes/calibrate"
-  touch "$strokes/calibrate.done"
-}
+experiments/car_heading_strokes.sh
 for e in planes strokes; do
   echo "car_heading_planes: $e: $(grep -m1 '^| \*\*' "results/car_heading_$e/calibrate/calibrate.md")"
 done

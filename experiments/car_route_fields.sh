@@ -7,7 +7,7 @@
 #    runs/car_route_fields and calibrated on data/car's validation split (experiments/car_model.sh's
 #    steps 1-3, results/car_route_fields/calibrate);
 # 2. without them: the same recipe's run without the fields, calibrated the same way
-#    (experiments/car_heading_planes.sh's strokes step, results/car_heading_strokes/calibrate);
+#    (experiments/car_heading_strokes.sh, results/car_heading_strokes/calibrate);
 # then prints both chosen rows (threshold, connectivity, ...). Pause it while timing anything:
 # pkill -STOP -f 'cganrrt-bin'.
 set -euo pipefail
@@ -16,15 +16,7 @@ cd "$root"
 CAR_CONFIG=experiments/configs/car_route_fields.yaml CAR_RUN=runs/car_route_fields \
   CAR_RESULTS=results/car_route_fields CAR_UNTIL=calibrate PORT=${PORT:-29670} \
   experiments/car_model.sh
-strokes=results/car_heading_strokes
-[[ -f $strokes/calibrate.done ]] || {
-  [[ -f runs/car_lattice/gen.pt ]] || experiments/car_truth.sh lattice
-  source experiments/freeze_cganrrt.sh  # sets bin
-  mkdir -p "$strokes"
-  nice -n 19 "$bin" calibrate --model runs/car_lattice/gen.pt --data data/car --split val \
-    --out "$strokes/calibrated.pt" --report "$strokes/calibrate"
-  touch "$strokes/calibrate.done"
-}
+experiments/car_heading_strokes.sh
 for e in results/car_route_fields results/car_heading_strokes; do
   echo "car_route_fields: $e: $(grep -m1 '^| \*\*' "$e/calibrate/calibrate.md")"
 done
