@@ -45,7 +45,9 @@ class TreeLoop {
         nodes_(space_, map.width(), map.height()),
         gamma_(config.rewire_factor *
                rrt_star_gamma(Space::kDimension,
-                              space_.measure(static_cast<double>(map.free_cell_count())))) {
+                              space_.measure(static_cast<double>(map.free_cell_count())))),
+        goal_reach_(std::max(config.goal_radius, Space::kGoalReachSteps * config.step_size)),
+        yaw_tolerance_(config.goal_yaw_tolerance * 3.14159265358979323846 / 180) {
     CGANRRT_CHECK(config.step_size > 0, "step_size must be positive, got " << config.step_size);
     CGANRRT_CHECK(config.goal_radius >= 0,
                   "goal_radius must be non-negative, got " << config.goal_radius);
@@ -63,9 +65,9 @@ class TreeLoop {
     nodes_.reset(start);
     goal_ = kNoNode;
     arrived_.clear();
-    if (!checker_.state_free(start) || !checker_.state_free(goal)) {
-      result.status =
-          !checker_.state_free(start) ? PlanStatus::kInvalidStart : PlanStatus::kInvalidGoal;
+    const bool start_free = checker_.state_free(start);
+    if (!start_free || !checker_.state_free(goal)) {
+      result.status = start_free ? PlanStatus::kInvalidGoal : PlanStatus::kInvalidStart;
       result.nodes = 1;
       seed_.reset();
       return result;
@@ -104,13 +106,10 @@ class TreeLoop {
     std::vector<NodeId> chain;
     for (NodeId v = end; v != kNoNode; v = nodes_.tree().parent(v)) chain.push_back(v);
     std::reverse(chain.begin(), chain.end());
-    for (std::size_t i = 0; i < chain.size(); ++i) {
-      if (i == 0) {
-        Space::append(result, nodes_.state(chain[i]), nullptr);
-      } else {
-        const Edge e = nodes_.edge_to(chain[i]);
-        Space::append(result, nodes_.state(chain[i]), &e);
-      }
+    Space::append(result, nodes_.state(chain.front()), nullptr);
+    for (std::size_t i = 1; i < chain.size(); ++i) {
+      const Edge e = nodes_.edge_to(chain[i]);
+      Space::append(result, nodes_.state(chain[i]), &e);
     }
     return result;
   }
@@ -221,8 +220,7 @@ class TreeLoop {
   // it when that is cheaper.
   void try_goal(NodeId v, const State& goal) {
     const State s = nodes_.state(v);
-    const double reach = std::max(config_.goal_radius, Space::kGoalReachSteps * config_.step_size);
-    if (v == goal_ || core::distance(Space::point(s), Space::point(goal)) > reach) return;
+    if (v == goal_ || core::distance(Space::point(s), Space::point(goal)) > goal_reach_) return;
     const Edge e = space_.edge(s, goal);
     const double c = cost(v) + e.length;
     if (goal_ != kNoNode && c >= cost(goal_)) return;
@@ -237,11 +235,10 @@ class TreeLoop {
   // A node inside the goal set of goal_radius and goal_yaw_tolerance (a car's) ends a path as it
   // is; rewiring lowers the costs of such nodes, so solution() looks up the cheapest when needed.
   void arrive(NodeId v, const State& goal) {
-    const double tolerance = config_.goal_yaw_tolerance * 3.14159265358979323846 / 180;
-    if (!(tolerance > 0) || v == goal_) return;
+    if (!(yaw_tolerance_ > 0) || v == goal_) return;
     const State s = nodes_.state(v);
     if (core::distance(Space::point(s), Space::point(goal)) <= config_.goal_radius &&
-        Space::heading_gap(s, goal) <= tolerance) {
+        Space::heading_gap(s, goal) <= yaw_tolerance_) {
       arrived_.push_back(v);
     }
   }
@@ -276,6 +273,8 @@ class TreeLoop {
   PlannerConfig config_;
   Nodes nodes_;
   double gamma_;
+  double goal_reach_;     // a node this close to the goal tries the exact edge to it
+  double yaw_tolerance_;  // goal_yaw_tolerance in radians
   NodeId goal_ = kNoNode;
   std::vector<NodeId> arrived_;
   std::optional<PlanResult> seed_;
