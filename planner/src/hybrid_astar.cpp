@@ -156,8 +156,9 @@ HybridAStar::HybridAStar(const core::OccupancyGrid& map, const Vehicle& vehicle,
     : map_(map),
       vehicle_(vehicle),
       config_(config),
-      steering_(vehicle.motion(), vehicle.turning_radius),
-      checker_(clearance_of(map, std::move(clearance)), vehicle.robot_radius) {
+      space_(CarSteering(vehicle.motion(), vehicle.turning_radius)),
+      checker_(space_.steering(),
+               FootprintChecker(clearance_of(map, std::move(clearance)), vehicle.robot_radius)) {
   CGANRRT_CHECK(vehicle.is_car(), "HybridAStar needs a car, got the holonomic robot");
   CGANRRT_CHECK(config.heading_bins >= 8 && config.heading_bins <= 720,
                 "heading_bins must be in [8, 720], got " << config.heading_bins);
@@ -201,7 +202,7 @@ std::uint64_t HybridAStar::cell_of(const Pose2& p) const {
 
 void HybridAStar::build_field(const Pose2& goal) {
   const FootprintCells cells =
-      footprint_cells(checker_.clearance(), vehicle_.robot_radius, kHeuristicCell);
+      footprint_cells(checker_.footprint().clearance(), vehicle_.robot_radius, kHeuristicCell);
   field_width_ = cells.width;
   field_ = grid_distances_16(cells.open, cells.width, cells.height,
                              static_cast<int>(std::floor(goal.x)) / kHeuristicCell,
@@ -226,7 +227,7 @@ double HybridAStar::heuristic(const Pose2& p) const {
   // only lower the heuristic, never make it inadmissible.
   const double chord = std::hypot(p.x - goal_.x, p.y - goal_.y);
   if (h >= chord + max_curve_excess_) return h;
-  return std::max(h, steering_.distance(p, goal_));
+  return std::max(h, space_.steering().distance(p, goal_));
 }
 
 double HybridAStar::curve_cost(const Curve& curve, int gear) const {
@@ -252,11 +253,11 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
   goal_ = goal;
   stats_ = SearchStats{};
   stats_.primitive_length = primitive_;
-  if (!checker_.pose_free(start)) {
+  if (!checker_.state_free(start)) {
     result.status = PlanStatus::kInvalidStart;
     return result;
   }
-  if (!checker_.pose_free(goal)) {
+  if (!checker_.state_free(goal)) {
     result.status = PlanStatus::kInvalidGoal;
     return result;
   }
@@ -323,9 +324,9 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
     if (optimal || static_cast<double>(++since_analytic) >= interval) {
       since_analytic = 0;
       ++stats_.analytic_tries;
-      const Curve c = steering_.shortest(here, goal);
+      const Curve c = space_.edge(here, goal);
       const double cost = g + curve_cost(c, gear);
-      if (cost < best_cost && checker_.curve_free(steering_, here, c, c.length)) {
+      if (cost < best_cost && checker_.edge_free(here, c)) {
         best_cost = cost;
         best_node = id;
         best_curve = c;
@@ -341,10 +342,11 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
     const std::uint64_t here_cell = cell_of(here);
     // A node with a margin above the primitive length has every primitive free: a point an arc
     // of that length away is no farther (FootprintChecker's step rule, taken once for all).
-    const bool all_free = checker_.margin(here.point()) >= primitive_ + FootprintChecker::kSkin;
+    const bool all_free =
+        checker_.footprint().margin(here.point()) >= primitive_ + FootprintChecker::kSkin;
     for (const CurveSegment& prim : primitives_) {
       const Curve c = one_segment(prim);
-      const Pose2 next = steering_.pose_at(here, c, c.length);
+      const Pose2 next = space_.interpolate(here, c, c.length);
       const std::uint64_t cell = cell_of(next);
       if (cell == here_cell) continue;
       const int next_gear = prim.length < 0 ? -1 : 1;
@@ -354,7 +356,7 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
         const Node& old = nodes[*found];
         if (old.closed || next_g >= old.g) continue;
       }
-      if (!all_free && !checker_.curve_free(steering_, here, c, c.length)) continue;
+      if (!all_free && !checker_.edge_free(here, c)) continue;
       const double h = heuristic(next);
       if (!std::isfinite(h)) continue;
       const Node child{next, id, next_g, h, static_cast<std::int8_t>(next_gear), false, prim};

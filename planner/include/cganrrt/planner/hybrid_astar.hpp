@@ -31,6 +31,7 @@
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/occupancy.hpp"
 #include "cganrrt/planner/footprint.hpp"
+#include "cganrrt/planner/state_space.hpp"
 #include "cganrrt/planner/steering.hpp"
 #include "cganrrt/planner/termination.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
@@ -107,8 +108,8 @@ class HybridAStar {
   double heuristic(const Pose2& p) const;
   // The cost of driving `curve` from a node last driven in gear `gear` (0: none yet).
   double curve_cost(const Curve& curve, int gear) const;
-  const CarSteering& steering() const { return steering_; }
-  const FootprintChecker& checker() const { return checker_; }
+  const CarSteering& steering() const { return space_.steering(); }
+  const FootprintChecker& checker() const { return checker_.footprint(); }
   // The primitives' arc length (px), as resolved from the config.
   double primitive_length() const { return primitive_; }
 
@@ -129,8 +130,9 @@ class HybridAStar {
   const core::OccupancyGrid& map_;
   Vehicle vehicle_;
   SearchConfig config_;
-  CarSteering steering_;
-  FootprintChecker checker_;
+  // The car's state space and motion checker, as the tree planner's (state_space.hpp).
+  CarSpace space_;
+  CurveChecker checker_;
   double primitive_;         // px of arc
   double max_curve_excess_;  // px: a bound of a shortest curve's length less its chord
   std::vector<CurveSegment> primitives_;
