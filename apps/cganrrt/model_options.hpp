@@ -86,10 +86,10 @@ inline guided::SourceOptions source_options(guided::GuidanceKind kind, ModelOpti
 }
 using guided::region_shaping;
 
-// Runs a command (eval, bench, calibrate) whose messages name the guidance options by their keys
-// (region_grow): with each named as typed (--region-grow), as plan's are. Returns run's code.
+// Runs a command's work (plan, eval, bench, calibrate), whose library messages name the options
+// by their keys (region_grow), with each named as typed (--region-grow). Returns what run returns.
 template <class Run>
-int with_typed_names(Run&& run) {
+auto with_typed_names(Run&& run) -> decltype(run()) {
   try {
     return run();
   } catch (const core::InputError& e) {

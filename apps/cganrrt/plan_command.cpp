@@ -213,11 +213,7 @@ int run_plan(PlanOptions o) {
   };
   const guided::PlanReport report = [&] {
     const InterruptScope polled_while_planning;
-    try {
-      return guided::plan(request, outputs);
-    } catch (const core::InputError& e) {
-      throw core::InputError(guided::name_fields(e.what(), guided::FieldNaming::kCommandLine));
-    }
+    return with_typed_names([&] { return guided::plan(request, outputs); });
   }();
   log_report(report, o.planner);
 
