@@ -15,17 +15,24 @@ namespace cganrrt::gan {
 
 namespace {
 
+// Each pixel centre's Euclidean distance to the nearest obstacle pixel's (0 on obstacles; huge
+// on a map without any).
+cv::Mat obstacle_distance(const core::OccupancyGrid& map) {
+  cv::Mat free(map.height(), map.width(), CV_8U);
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) free.at<std::uint8_t>(y, x) = map.occupied(x, y) ? 0 : 1;
+  }
+  cv::Mat distance;
+  cv::distanceTransform(free, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  return distance;
+}
+
 // The free space with every obstacle grown by `radius` pixels (a pixel stays free when its centre
 // is farther than `radius` from every obstacle pixel's centre).
 core::OccupancyGrid grown(const core::OccupancyGrid& map, double radius) {
   const int w = map.width();
   const int h = map.height();
-  cv::Mat free(h, w, CV_8U);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) free.at<std::uint8_t>(y, x) = map.occupied(x, y) ? 0 : 1;
-  }
-  cv::Mat distance;
-  cv::distanceTransform(free, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const cv::Mat distance = obstacle_distance(map);
   core::OccupancyGrid out(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) out.set_occupied(x, y, distance.at<float>(y, x) <= radius);
@@ -81,14 +88,7 @@ std::vector<core::Grid<float>> extra_input_channels(const core::RgbImage& input,
     }
   }
   if (config.input_clearance) {
-    const core::OccupancyGrid map = core::occupancy_from_image(input);
-    // Distance to the nearest zero pixel: obstacles are 0, free space 1.
-    cv::Mat free(h, w, CV_8U);
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) free.at<std::uint8_t>(y, x) = map.occupied(x, y) ? 0 : 1;
-    }
-    cv::Mat distance;
-    cv::distanceTransform(free, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    const cv::Mat distance = obstacle_distance(core::occupancy_from_image(input));
     core::Grid<float> c(w, h, 0.0f);
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
