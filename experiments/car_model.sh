@@ -30,10 +30,13 @@
 # CAR_DATAGEN and CAR_DATA train on another car dataset (a config and its directory;
 # configs/datagen_car_lattice.yaml and data/car_lattice unless set; with data/car itself, the RRT
 # runs' truth, all its splits are made); calibration and measurement stay on data/car's.
-# CAR_CONFIG trains another model config (configs/car.yaml unless set).
+# CAR_CONFIG trains another model config (configs/car.yaml unless set). CAR_MAPS=N makes the
+# training dataset with N training maps (datagen --maps; its other splits keep their ratio): a
+# smaller pilot of a comparison, in a directory of its own (CAR_DATA).
 # CAR_RUN and CAR_RESULTS name another run and results directory (runs/car and
 # results/car_learned unless set; the paths above are the defaults); CAR_UNTIL=calibrate stops
-# after step 3, a candidate's validation figures (experiments/car_truth.sh).
+# after step 3, a candidate's validation figures (experiments/car_truth.sh), and makes only
+# data/car's validation split.
 # CAR_MODEL=PATH measures that model instead of training one (steps 4-7 only, on data/car's
 # validation and test splits, which it makes if missing); CAR_DATAGEN and CAR_DATA then name the
 # dataset it was trained on, whose truth step 5 scores (the defaults are the bundled model's).
@@ -45,6 +48,8 @@ cd "$root"
 source experiments/freeze_cganrrt.sh  # sets bin
 train_config=${CAR_DATAGEN:-configs/datagen_car_lattice.yaml}
 train_data=${CAR_DATA:-data/car_lattice}
+maps=()
+[[ -n ${CAR_MAPS:-} ]] && maps=(--maps "$CAR_MAPS")
 run=${CAR_RUN:-runs/car}
 out=${CAR_RESULTS:-results/car_learned}
 mkdir -p runs "$out"
@@ -61,9 +66,13 @@ datagen() {  # datagen DONE_FILE CONFIG DIR [OPTION...]: skipped once DONE_FILE 
   nice -n 19 "$bin" datagen --config "$2" --out "$3" --threads 2 "${@:4}"
   touch "$1"
 }
-eval_splits() {  # data/car's validation and test splits
-  datagen data/car/eval_splits.done configs/datagen_car.yaml data/car \
-    --splits val,test_seen,test_unseen
+eval_splits() {  # data/car's validation and test splits (validation alone before calibrate)
+  if [[ ${CAR_UNTIL:-} == calibrate ]]; then
+    datagen data/car/val.done configs/datagen_car.yaml data/car --splits val
+  else
+    datagen data/car/eval_splits.done configs/datagen_car.yaml data/car \
+      --splits val,test_seen,test_unseen
+  fi
 }
 if [[ -n ${CAR_MODEL:-} ]]; then
   # A model already trained and calibrated (the bundled one: CAR_MODEL=models/car/gen.pt) is
@@ -75,7 +84,8 @@ else
   if [[ $train_data == data/car ]]; then
     datagen data/car/done configs/datagen_car.yaml data/car
   else
-    datagen "$train_data/train_val.done" "$train_config" "$train_data" --splits train,val
+    datagen "$train_data/train_val.done" "$train_config" "$train_data" --splits train,val \
+      "${maps[@]}"
     eval_splits
   fi
   [[ -f $run/done ]] || {
@@ -108,7 +118,7 @@ step eval_free "$bin" eval --data data/car --guidance free --grid 0 --limit "$li
 # The model's own target: the training dataset's truth, on that dataset's test splits (made where
 # missing; the same families, seed and cars as data/car's).
 [[ -f $out/eval_truth.done ]] || datagen "$train_data/test_splits.done" "$train_config" \
-  "$train_data" --splits test_seen,test_unseen
+  "$train_data" --splits test_seen,test_unseen "${maps[@]}"
 step eval_truth "$bin" eval --data "$train_data" --guidance truth --grid 0 --limit "$limit" \
   --out "$out/eval_truth"
 step bench "$bin" bench --data data/car --model "$model" --no-overlap \

@@ -8,15 +8,26 @@
 #    steps 1-3, results/car_route_fields/calibrate);
 # 2. without them: the same recipe's run without the fields, calibrated the same way
 #    (experiments/car_heading_strokes.sh, results/car_heading_strokes/calibrate);
-# then prints both chosen rows (threshold, connectivity, ...). Pause it while timing anything:
-# pkill -STOP -f 'cganrrt-bin'.
+# then prints both chosen rows (threshold, connectivity, ...).
+# FIELDS_MAPS=N runs the same comparison as a pilot on N training maps (data/car_lattice_N, its
+# validation split N/20 maps): runs/car_{route_fields,strokes}_N, results/car_{...}_N.
+# Pause it while timing anything: pkill -STOP -f 'cganrrt-bin'.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-CAR_CONFIG=experiments/configs/car_route_fields.yaml CAR_RUN=runs/car_route_fields \
-  CAR_RESULTS=results/car_route_fields CAR_UNTIL=calibrate PORT=${PORT:-29670} \
-  experiments/car_model.sh
-experiments/car_heading_strokes.sh
-for e in results/car_route_fields results/car_heading_strokes; do
+fields=car_route_fields strokes=car_heading_strokes pilot=()
+if [[ -n ${FIELDS_MAPS:-} ]]; then
+  fields=car_route_fields_$FIELDS_MAPS strokes=car_strokes_$FIELDS_MAPS
+  pilot=(CAR_MAPS="$FIELDS_MAPS" CAR_DATA="data/car_lattice_$FIELDS_MAPS")
+fi
+env "${pilot[@]}" CAR_CONFIG=experiments/configs/car_route_fields.yaml CAR_RUN="runs/$fields" \
+  CAR_RESULTS="results/$fields" CAR_UNTIL=calibrate PORT=${PORT:-29670} experiments/car_model.sh
+if [[ -n ${FIELDS_MAPS:-} ]]; then
+  env "${pilot[@]}" CAR_RUN="runs/$strokes" CAR_RESULTS="results/$strokes" CAR_UNTIL=calibrate \
+    PORT=${PORT:-29670} experiments/car_model.sh
+else
+  experiments/car_heading_strokes.sh
+fi
+for e in "results/$fields" "results/$strokes"; do
   echo "car_route_fields: $e: $(grep -m1 '^| \*\*' "$e/calibrate/calibrate.md")"
 done
