@@ -285,7 +285,7 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   PlanOutput out;
   const planner::PlanResult& r = report.result;
   out.status = std::string(core::enum_name(r.status));
-  out.path = to_array(r.path);
+  out.path = to_array(r.points());
   if (request.vehicle.is_car()) {
     // (N, 3): x, y, yaw in degrees; and the dense path (M, 4): x, y, yaw, gear.
     py::array_t<double> path({static_cast<py::ssize_t>(r.path.size()), py::ssize_t{3}});
@@ -293,7 +293,7 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
     for (std::size_t i = 0; i < r.path.size(); ++i) {
       view(i, 0) = r.path[i].x;
       view(i, 1) = r.path[i].y;
-      view(i, 2) = r.headings[i] * 180 / 3.14159265358979323846;
+      view(i, 2) = r.path[i].yaw * 180 / 3.14159265358979323846;
     }
     out.path = path;
     const std::vector<planner::DensePose> dense = report.dense_path(0.5);

@@ -93,7 +93,7 @@ void write_picture(const std::string& file, const core::OccupancyGrid& map,
       core::draw_polyline(image, scaled(report.optimum.path, s), {255, 140, 0},
                           std::max(1, scale / 2), true);
     }
-    core::draw_polyline(image, scaled(report.result.path, s), core::colors::kOptimal,
+    core::draw_polyline(image, scaled(report.result.points(), s), core::colors::kOptimal,
                         std::max(2, scale), true);
     core::draw_disc(image, s * problem.start.point(), 5 * s / 2, core::colors::kStart);
     core::draw_disc(image, s * problem.goal.point(), 5 * s / 2, core::colors::kGoal);

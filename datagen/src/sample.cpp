@@ -90,7 +90,7 @@ Truth truth_paths(const core::OccupancyGrid& map, const planner::Problem& proble
     if (result.status != planner::PlanStatus::kSolved) continue;
     truth.lengths.push_back(result.length);
     if (!vehicle.is_car()) {
-      truth.paths.push_back(std::move(result.path));
+      truth.paths.push_back(result.points());
       continue;
     }
     core::Path dense;

@@ -50,10 +50,7 @@ int main(int argc, char** argv) {
         map, problem, planner::iterations(100000) | planner::cost_below(1.01 * optimum.length),
         30.0, rng);
 
-    bool path_free = !run.result.path.empty();
-    for (std::size_t i = 1; i < run.result.path.size(); ++i) {
-      path_free = path_free && map.segment_free(run.result.path[i - 1], run.result.path[i]);
-    }
+    const bool path_free = !run.result.path.empty() && map.path_free(run.result.points());
     std::printf(
         "model %s\nstatus %s length %.3f optimum %.3f nodes %zu region_empty %d path_free %d\n",
         source->describe().c_str(), std::string(core::enum_name(run.result.status)).c_str(),

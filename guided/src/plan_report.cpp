@@ -27,10 +27,16 @@ nlohmann::json to_json(const planner::Milestone& m) {
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 
+// A pose as the report writes it: x, y and, for a car, its heading in degrees.
+nlohmann::json pose_json(const planner::Pose2& p, bool car) {
+  if (!car) return {p.x, p.y};
+  return {p.x, p.y, p.yaw / kDegree};
+}
+
 }  // namespace
 
 std::vector<planner::DensePose> PlanReport::dense_path(double spacing) const {
-  if (!request.vehicle.is_car() || result.path.empty()) return {};
+  if (result.curves.empty()) return {};  // straight segments: the path is its own dense path
   const planner::CarSteering steering(request.vehicle.motion(), request.vehicle.turning_radius);
   return planner::dense_path(steering, result, spacing);
 }
@@ -46,15 +52,17 @@ std::string PlanReport::to_json() const {
   const planner::PlanResult& r = result;
   json improvements = json::array();
   for (const auto& m : r.improvements) improvements.push_back(guided::to_json(m));
+  const bool car = request.vehicle.is_car();
+  json path = json::array();
+  for (const planner::Pose2& p : r.path) path.push_back(pose_json(p, car));
   json j = {{"status", std::string(core::enum_name(r.status))},
-            {"path", guided::to_json(r.path)},
+            {"path", path},
             {"length", finite_or_null(r.length)},
             {"iterations", r.iterations},
             {"nodes", r.nodes},
             {"time_s", r.time_s},
             {"first_solution", r.first_solution ? guided::to_json(*r.first_solution) : json()},
             {"improvements", improvements}};
-  const bool car = request.vehicle.is_car();
   // The exact optimum is the point robot's: for a car it is only a lower bound.
   const bool known = optimum.exists && !optimum.over_budget && !car;
   j["optimal_length"] = known ? json(optimum.length) : json();
@@ -67,8 +75,8 @@ std::string PlanReport::to_json() const {
   j["seed"] = request.seed;
   j["planner"] = std::string(core::enum_name(request.planner));
   j["map"] = request.map;
-  j["start"] = {problem.start.x, problem.start.y};
-  j["goal"] = {problem.goal.x, problem.goal.y};
+  j["start"] = pose_json(problem.start, car);
+  j["goal"] = pose_json(problem.goal, car);
   j["termination"] = termination;
   if (r.search) {
     const planner::SearchStats& st = *r.search;
@@ -80,31 +88,23 @@ std::string PlanReport::to_json() const {
   }
   if (car) {
     j["vehicle"] = planner::vehicle_json(request.vehicle);
-    const auto deg = [](double rad) { return rad / kDegree; };
-    json path = json::array();
-    for (std::size_t i = 0; i < r.path.size(); ++i) {
-      path.push_back({r.path[i].x, r.path[i].y, deg(r.headings[i])});
-    }
-    j["path"] = path;
     json dense = json::array();
     for (const planner::DensePose& d : dense_path()) {
-      dense.push_back({d.pose.x, d.pose.y, deg(d.pose.yaw), d.gear});
+      json pose = pose_json(d.pose, car);
+      pose.push_back(d.gear);
+      dense.push_back(pose);
     }
     j["path_dense"] = dense;
-    j["start"] = {problem.start.x, problem.start.y, deg(problem.start.yaw)};
-    j["goal"] = {problem.goal.x, problem.goal.y, deg(problem.goal.yaw)};
     j["lower_bound_2d"] = optimum.exists && !optimum.over_budget ? json(optimum.length) : json();
   }
   j["frame"] = std::string(core::enum_name(request.frame));
   if (frame) {
-    core::Path in_metres;
-    for (const core::Point2& q : r.path) in_metres.push_back(frame->to_world(q));
-    j["path_world"] = guided::to_json(in_metres);
-    if (car) {
-      for (std::size_t i = 0; i < r.headings.size(); ++i) {
-        j["path_world"][i].push_back(frame->to_world_yaw(r.headings[i]) / kDegree);
-      }
+    json in_metres = json::array();
+    for (const planner::Pose2& q : r.path) {
+      const core::Point2 w = frame->to_world(q.point());
+      in_metres.push_back(pose_json({w.x, w.y, frame->to_world_yaw(q.yaw)}, car));
     }
+    j["path_world"] = in_metres;
     j["length_world"] = r.path.empty() ? json() : json(r.length * frame->resolution);
     j["optimal_length_world"] = known ? json(optimum.length * frame->resolution) : json();
     j["resolution"] = frame->resolution;

@@ -42,7 +42,7 @@ planner::PlanResult exact_result(const planner::OptimalPath& optimum, double sec
   r.time_s = seconds;
   if (optimum.exists && !optimum.over_budget) {
     r.status = planner::PlanStatus::kSolved;
-    r.path = optimum.path;
+    r.path.assign(optimum.path.begin(), optimum.path.end());
     r.length = optimum.length;
     r.first_solution = planner::Milestone{seconds, r.iterations, r.nodes, r.length};
   }

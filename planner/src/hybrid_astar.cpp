@@ -391,15 +391,13 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
   result.length = best_curve.length;
   for (std::size_t i = 0; i < chain.size(); ++i) {
     const Node& v = nodes[chain[i]];
-    result.path.push_back(v.pose.point());
-    result.headings.push_back(v.pose.yaw);
+    result.path.push_back(v.pose);
     if (i > 0) {
       result.curves.push_back(one_segment(v.primitive));
       result.length += std::fabs(v.primitive.length);
     }
   }
-  result.path.push_back(goal.point());
-  result.headings.push_back(goal.yaw);
+  result.path.push_back(goal);
   result.curves.push_back(best_curve);
   return result;
 }

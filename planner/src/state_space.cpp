@@ -12,22 +12,23 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 void check_car_path(const PlanResult& path) {
-  CGANRRT_CHECK(
-      path.headings.size() == path.path.size() && path.curves.size() + 1 == path.path.size(),
-      "a car's path needs a heading for every point and a curve between each two");
+  CGANRRT_CHECK(path.curves.size() + 1 == path.path.size(),
+                "a car's path needs a curve between each two of its poses");
 }
 
 }  // namespace
 
 PointSpace::State PointSpace::path_state(const PlanResult& path, std::size_t i) {
-  return path.path.at(i);
+  return path.path.at(i).point();
 }
 
 PointSpace::Edge PointSpace::path_edge(const PlanResult& path, std::size_t i) {
-  return edge(path.path.at(i - 1), path.path.at(i));
+  return edge(path.path.at(i - 1).point(), path.path.at(i).point());
 }
 
-void PointSpace::append(PlanResult& path, State s, const Edge* /*edge*/) { path.path.push_back(s); }
+void PointSpace::append(PlanResult& path, State s, const Edge* /*edge*/) {
+  path.path.push_back(Pose2{s.x, s.y, 0.0});
+}
 
 Curve CarSpace::prefix(const State& /*from*/, const Edge& e, double s) const {
   Curve piece;
@@ -47,7 +48,7 @@ double CarSpace::measure(double free_area) const {
 
 CarSpace::State CarSpace::path_state(const PlanResult& path, std::size_t i) {
   check_car_path(path);
-  return {path.path.at(i).x, path.path.at(i).y, path.headings.at(i)};
+  return path.path.at(i);
 }
 
 CarSpace::Edge CarSpace::path_edge(const PlanResult& path, std::size_t i) {
@@ -56,8 +57,7 @@ CarSpace::Edge CarSpace::path_edge(const PlanResult& path, std::size_t i) {
 }
 
 void CarSpace::append(PlanResult& path, const State& s, const Edge* edge) {
-  path.path.push_back(s.point());
-  path.headings.push_back(s.yaw);
+  path.path.push_back(s);
   if (edge != nullptr) path.curves.push_back(*edge);
 }
 
@@ -65,12 +65,9 @@ std::vector<DensePose> dense_path(const CarSteering& steering, const PlanResult&
                                   double spacing) {
   std::vector<DensePose> out;
   if (result.path.empty()) return out;
-  CGANRRT_CHECK(result.headings.size() == result.path.size() &&
-                    result.curves.size() + 1 == result.path.size(),
-                "dense_path needs a car result (headings and curves for every point)");
-  const auto pose = [&](std::size_t i) {
-    return Pose2{result.path[i].x, result.path[i].y, result.headings[i]};
-  };
+  CGANRRT_CHECK(result.curves.size() + 1 == result.path.size(),
+                "dense_path needs a car result (a curve between each two poses)");
+  const auto pose = [&](std::size_t i) { return result.path[i]; };
   out.push_back({pose(0), 1});
   for (std::size_t i = 0; i < result.curves.size(); ++i) {
     const Curve& c = result.curves[i];

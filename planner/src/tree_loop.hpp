@@ -255,9 +255,9 @@ class TreeLoop {
     const PlanResult& path = *seed_;
     CGANRRT_CHECK(path.status == PlanStatus::kSolved && path.path.size() >= 2,
                   "TreePlanner::seed needs a solved path");
-    CGANRRT_CHECK(
-        path.path.front() == Space::point(start) && path.path.back() == Space::point(goal),
-        "TreePlanner::seed: the path does not join this start and goal");
+    CGANRRT_CHECK(path.path.front().point() == Space::point(start) &&
+                      path.path.back().point() == Space::point(goal),
+                  "TreePlanner::seed: the path does not join this start and goal");
     NodeId prev = 0;
     for (std::size_t i = 1; i < path.path.size(); ++i) {
       const Edge e = Space::path_edge(path, i);

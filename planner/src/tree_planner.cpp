@@ -8,6 +8,13 @@
 
 namespace cganrrt::planner {
 
+core::Path PlanResult::points() const {
+  core::Path out;
+  out.reserve(path.size());
+  for (const Pose2& p : path) out.push_back(p.point());
+  return out;
+}
+
 // The loop of one robot, behind one interface: TreePlanner is the same class for every space.
 class TreePlanner::Loop {
  public:

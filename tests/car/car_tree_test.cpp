@@ -76,12 +76,12 @@ TEST_P(CarTrees, AGoalYawToleranceEndsInsideTheGoalSetNoLater) {
   ASSERT_EQ(loose.status, PlanStatus::kSolved) << name_of(GetParam());
   EXPECT_LE(loose.first_solution->iteration, exact.first_solution->iteration);
   EXPECT_LE(loose.length, exact.length + 1e-9);
-  EXPECT_EQ(exact.path.back(), goal.point());
-  EXPECT_DOUBLE_EQ(exact.headings.back(), goal.yaw);
-  EXPECT_LE(core::distance(loose.path.back(), goal.point()), 3.0 + 1e-9);
-  EXPECT_LE(std::fabs(wrap_angle(loose.headings.back() - goal.yaw)), 10 * kPi / 180 + 1e-9);
+  EXPECT_EQ(exact.path.back().point(), goal.point());
+  EXPECT_DOUBLE_EQ(exact.path.back().yaw, goal.yaw);
+  EXPECT_LE(core::distance(loose.path.back().point(), goal.point()), 3.0 + 1e-9);
+  EXPECT_LE(std::fabs(wrap_angle(loose.path.back().yaw - goal.yaw)), 10 * kPi / 180 + 1e-9);
   const auto dense = dense_path(planner->steering(), loose, 0.05);
-  const Pose2 end{loose.path.back().x, loose.path.back().y, loose.headings.back()};
+  const Pose2 end = loose.path.back();
   EXPECT_EQ(
       check_car_path(dense, planner->clearance(), car(GetParam().kind), start, end, 0.05 + 1e-9),
       "");

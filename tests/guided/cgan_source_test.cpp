@@ -73,9 +73,9 @@ TEST_P(CganSourceSizes, GuidesPlanningInTheMapsOwnPixels) {
   EXPECT_FALSE(run.region_empty);
   EXPECT_EQ(run.guided_from_iteration, 1u);
   ASSERT_EQ(run.result.status, planner::PlanStatus::kSolved);
-  EXPECT_TRUE(map.path_free(run.result.path));
-  EXPECT_EQ(run.result.path.front(), problem.start.point());
-  EXPECT_EQ(run.result.path.back(), problem.goal.point());
+  EXPECT_TRUE(map.path_free(run.result.points()));
+  EXPECT_EQ(run.result.path.front().point(), problem.start.point());
+  EXPECT_EQ(run.result.path.back().point(), problem.goal.point());
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, CganSourceSizes,

@@ -67,8 +67,8 @@ TEST(PlanRequest, ExactPlannerIsTheBruteForceOptimumOnEveryFixture) {
     const PlanReport report = plan(request_for(m, PlannerKind::kExact), m.map);
     ASSERT_TRUE(report.solved());
     EXPECT_NEAR(report.result.length, testing::brute_force_length(m.map, m.start, m.goal), 1e-9);
-    EXPECT_TRUE(m.map.path_free(report.result.path));
-    EXPECT_NEAR(core::path_length(report.result.path), report.result.length, 1e-9);
+    EXPECT_TRUE(m.map.path_free(report.result.points()));
+    EXPECT_NEAR(core::path_length(report.result.points()), report.result.length, 1e-9);
     EXPECT_TRUE(report.tree_edges.empty());
   }
 }

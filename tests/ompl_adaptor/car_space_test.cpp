@@ -103,8 +103,7 @@ TEST_P(CarSpace, OmplRrtStarPlansPathsThatPassOurCheck) {
   planner::PlanResult r;
   for (std::size_t i = 0; i < states.size(); ++i) {
     const Pose2 p = ompl_adaptor::to_pose(states[i]);
-    r.path.push_back(p.point());
-    r.headings.push_back(p.yaw);
+    r.path.push_back(p);
     if (i > 0) r.curves.push_back(ompl_adaptor::car_curve(*si, v, states[i - 1], states[i]));
   }
   const Pose2 end = ompl_adaptor::to_pose(states.back());

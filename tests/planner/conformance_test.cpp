@@ -127,10 +127,11 @@ std::pair<World, World> invalid_endpoints(VehicleKind kind) {
 std::string check_path(VehicleKind kind, const World& w, const PlanResult& r) {
   if (r.path.size() < 2) return "fewer than two points";
   if (kind == VehicleKind::kHolonomic) {
-    if (r.path.front() != w.problem.start.point() || r.path.back() != w.problem.goal.point())
+    if (r.path.front().point() != w.problem.start.point() ||
+        r.path.back().point() != w.problem.goal.point())
       return "endpoints";
-    if (!w.map.path_free(r.path)) return "in collision";
-    if (std::fabs(core::path_length(r.path) - r.length) > 1e-9) return "length";
+    if (!w.map.path_free(r.points())) return "in collision";
+    if (std::fabs(core::path_length(r.points()) - r.length) > 1e-9) return "length";
     return "";
   }
   const Vehicle v = vehicle_of(kind);
@@ -232,7 +233,6 @@ TEST_P(Conformance, SameSeedSameTree) {
   const auto [c, tree_c] = tree_of(6);
   EXPECT_EQ(tree_a, tree_b);
   EXPECT_EQ(a.path, b.path);
-  EXPECT_EQ(a.headings, b.headings);
   EXPECT_EQ(a.length, b.length);
   EXPECT_NE(tree_a, tree_c);
 }
@@ -311,7 +311,7 @@ TEST(TreePlanner, NeverBelowOptimumOnRandomMaps) {
       ASSERT_EQ(r.status, PlanStatus::kSolved);
       EXPECT_GE(r.length, optimum.length - 1e-9) << "trial " << trial << " seed " << seed;
       EXPECT_LT(r.length, optimum.length * 1.15) << "RRT* should get close";
-      EXPECT_TRUE(map.path_free(r.path));
+      EXPECT_TRUE(map.path_free(r.points()));
     }
   }
 }

@@ -24,6 +24,9 @@ struct Pose2 {
   double y = 0.0;
   double yaw = 0.0;  // radians
   core::Point2 point() const { return {x, y}; }
+  // Exactly the same pose (the same seed's paths compared).
+  bool operator==(const Pose2& o) const { return x == o.x && y == o.y && yaw == o.yaw; }
+  bool operator!=(const Pose2& o) const { return !(*this == o); }
 };
 
 // Wraps an angle to [-pi, pi).

@@ -98,19 +98,23 @@ struct SearchStats {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kTimeout;
-  core::Path path;  // start first, goal last; empty when unsolved
+  // Start first, goal last; empty when unsolved. A car's poses carry its heading (radians);
+  // the point robot's heading is 0, as it has none.
+  std::vector<Pose2> path;
   double length = std::numeric_limits<double>::infinity();
   std::size_t iterations = 0;
   std::size_t nodes = 0;
   double time_s = 0.0;
   std::optional<Milestone> first_solution;
   std::vector<Milestone> improvements;  // every later decrease of the best cost
-  // A car's path: the heading at each point (radians) and the steering curve from
-  // each point to the next. Empty for the point robot, whose path is straight segments.
-  std::vector<double> headings;
+  // A car's steering curve from each pose to the next; empty for the point robot, whose path is
+  // straight segments.
   std::vector<Curve> curves;
   // A search's statistics: HybridAStar's own result, or a tree run that refined its path.
   std::optional<SearchStats> search;
+
+  // The path's points: its poses without their headings.
+  core::Path points() const;
 };
 
 // What a trace point of a result counts: the iterations or the tree's nodes at that moment.
