@@ -12,6 +12,7 @@ add_library(cganrrt_guided
   src/model_view.cpp
   src/plan_checks.cpp
   src/plan_report.cpp
+  src/plan_robot.cpp
   src/plan_request.cpp
   src/region.cpp
   src/sources.cpp

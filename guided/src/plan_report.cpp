@@ -5,14 +5,12 @@
 #include <string>
 
 #include "cganrrt/core/enum.hpp"
-#include "cganrrt/planner/vehicle_json.hpp"
 #include "json_archive.hpp"
-#include "plan_steps.hpp"
+#include "plan_robot.hpp"
 
 namespace cganrrt::guided {
 namespace {
 
-using detail::kDegree;
 
 nlohmann::json to_json(const core::Path& path) {
   nlohmann::json out = nlohmann::json::array();
@@ -26,12 +24,6 @@ nlohmann::json to_json(const planner::Milestone& m) {
 }
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
-
-// A pose as the report writes it: x, y and, for a car, its heading in degrees.
-nlohmann::json pose_json(const planner::Pose2& p, bool car) {
-  if (!car) return {p.x, p.y};
-  return {p.x, p.y, p.yaw / kDegree};
-}
 
 }  // namespace
 
@@ -52,9 +44,9 @@ std::string PlanReport::to_json() const {
   const planner::PlanResult& r = result;
   json improvements = json::array();
   for (const auto& m : r.improvements) improvements.push_back(guided::to_json(m));
-  const bool car = request.vehicle.is_car();
+  const detail::Robot& robot = detail::robot_of(request.vehicle);
   json path = json::array();
-  for (const planner::Pose2& p : r.path) path.push_back(pose_json(p, car));
+  for (const planner::Pose2& p : r.path) path.push_back(robot.pose_json(p));
   json j = {{"status", std::string(core::enum_name(r.status))},
             {"path", path},
             {"length", finite_or_null(r.length)},
@@ -64,19 +56,18 @@ std::string PlanReport::to_json() const {
             {"first_solution", r.first_solution ? guided::to_json(*r.first_solution) : json()},
             {"improvements", improvements}};
   // The exact optimum is the point robot's: for a car it is only a lower bound.
-  const bool known = optimum.exists && !optimum.over_budget && !car;
+  const bool known = optimum.exists && !optimum.over_budget && robot.optimum_is_exact();
   j["optimal_length"] = known ? json(optimum.length) : json();
   j["reference_cost"] = reference_cost ? finite_or_null(*reference_cost) : json();
   j["reference_source"] = reference_source;
-  if (car && request.reference) j["reference_s"] = reference_s;
   j["optimal_path"] = guided::to_json(optimum.path);
   j["optimum_over_budget"] = optimum.over_budget;
   j["optimum_time_s"] = optimum_time_s;
   j["seed"] = request.seed;
   j["planner"] = std::string(core::enum_name(request.planner));
   j["map"] = request.map;
-  j["start"] = pose_json(problem.start, car);
-  j["goal"] = pose_json(problem.goal, car);
+  j["start"] = robot.pose_json(problem.start);
+  j["goal"] = robot.pose_json(problem.goal);
   j["termination"] = termination;
   if (r.search) {
     const planner::SearchStats& st = *r.search;
@@ -86,23 +77,13 @@ std::string PlanReport::to_json() const {
                    {"analytic_tries", st.analytic_tries},
                    {"primitive_length", st.primitive_length}};
   }
-  if (car) {
-    j["vehicle"] = planner::vehicle_json(request.vehicle);
-    json dense = json::array();
-    for (const planner::DensePose& d : dense_path()) {
-      json pose = pose_json(d.pose, car);
-      pose.push_back(d.gear);
-      dense.push_back(pose);
-    }
-    j["path_dense"] = dense;
-    j["lower_bound_2d"] = optimum.exists && !optimum.over_budget ? json(optimum.length) : json();
-  }
+  robot.add_report_fields(*this, j);
   j["frame"] = std::string(core::enum_name(request.frame));
   if (frame) {
     json in_metres = json::array();
     for (const planner::Pose2& q : r.path) {
       const core::Point2 w = frame->to_world(q.point());
-      in_metres.push_back(pose_json({w.x, w.y, frame->to_world_yaw(q.yaw)}, car));
+      in_metres.push_back(robot.pose_json({w.x, w.y, frame->to_world_yaw(q.yaw)}));
     }
     j["path_world"] = in_metres;
     j["length_world"] = r.path.empty() ? json() : json(r.length * frame->resolution);
@@ -121,7 +102,6 @@ std::string PlanReport::to_json() const {
     j["guided_from_iteration"] = guided_from_iteration;
     j["guidance_share"] = g.share;
     j["region_connect"] = g.region_connect ? "on" : "off";
-    if (request.vehicle.is_car()) j["turning_room"] = g.turning_room ? "on" : "off";
     j["region_bridge_px"] = region->bridge_px;
     j["region_px"] = region_px();
     if (spec_of(request.planner).guidance == GuidanceKind::kCgan) {

@@ -11,7 +11,7 @@
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/memory.hpp"
 #include "cganrrt/gan/backend.hpp"
-#include "plan_steps.hpp"
+#include "plan_robot.hpp"
 #include "support.hpp"
 
 namespace cganrrt::guided {
@@ -49,44 +49,12 @@ planner::PlanResult exact_result(const planner::OptimalPath& optimum, double sec
   return r;
 }
 
-// The report's reference cost (PlanReport::reference_cost).
-void set_reference(PlanReport& report, const core::OccupancyGrid& map,
-                   std::shared_ptr<const planner::ClearanceField> clearance) {
-  const PlanRequest& request = report.request;
-  if (!request.vehicle.is_car()) {
-    if (report.optimum.exists && !report.optimum.over_budget) {
-      report.reference_cost = report.optimum.length;
-      report.reference_source = "the exact optimum";
-    }
-    return;
-  }
-  if (!request.reference) {
-    report.reference_source = "none (a car has no exact optimum; request the reference search)";
-    return;
-  }
-  const auto t0 = Clock::now();
-  planner::HybridAStar search(map, request.vehicle, planner::reference_search(request.vehicle),
-                              std::move(clearance));
-  const planner::Problem& p = report.problem;
-  const planner::PlanResult r =
-      search.solve(p.start, p.goal, planner::seconds(request.optimum_time_limit));
-  report.reference_s = detail::seconds_since(t0);
-  const bool proven = r.search && r.search->proven;
-  report.reference_source =
-      std::string("the reference search's ") +
-      (proven ? "shortest path" : "best path within optimum_time_limit (not proven shortest)") +
-      " (" + std::to_string(planner::reference_search(request.vehicle).heading_bins) +
-      " headings, half-length primitives): a drivable path, so at least the optimum";
-  if (r.status == planner::PlanStatus::kSolved) report.reference_cost = r.length;
-}
-
 // Step: the exact optimum, every point robot's reference, and the proof that the goal can be
 // reached at all (by a car's footprint too) before anything else runs.
 void find_optimum(PlanReport& report, const core::OccupancyGrid& map,
                   const detail::ResolvedProblem& resolved) {
   const PlanRequest& request = report.request;
   const planner::Problem& problem = resolved.problem;
-  const planner::Vehicle& vehicle = request.vehicle;
   const std::string& map_name = request.map;
   const auto t0 = Clock::now();
   planner::OptimumBudget budget;
@@ -104,17 +72,7 @@ void find_optimum(PlanReport& report, const core::OccupancyGrid& map,
                            " cannot be reached from the start " + numbers_text(request.start) +
                            " (no collision-free path exists)");
   }
-  if (vehicle.is_car() &&
-      !planner::footprint_may_join(
-          planner::footprint_cells(*resolved.clearance, vehicle.robot_radius, 2),
-          problem.start.point(), problem.goal.point())) {
-    std::ostringstream out;
-    out << map_name << ": no way as wide as the car's footprint (a disc of radius "
-        << vehicle.robot_radius << " px) joins the start " << numbers_text(request.start)
-        << " and the goal " << numbers_text(request.goal)
-        << ": a gap between them is narrower than it; lower vehicle.robot_radius or move them";
-    throw core::InputError(out.str());
-  }
+  detail::robot_of(request.vehicle).check_reachable(request, resolved);
   if (optimum.over_budget) {
     std::ostringstream budget_text;
     budget_text << "the exact optimum was not found within optimum_time_limit "
@@ -206,34 +164,13 @@ bool grow(PlanReport& report, Planning& planning, const core::OccupancyGrid& map
 // Step: the report's reference, its guidance and tree, and the warnings that explain its outcome.
 void finish(PlanReport& report, const Planning& planning, const core::OccupancyGrid& map,
             const detail::ResolvedProblem& resolved, const PlanOutputs& outputs, bool interrupted) {
-  const planner::Vehicle& vehicle = report.request.vehicle;
-  const planner::OptimalPath& optimum = report.optimum;
-  set_reference(report, map, resolved.clearance);
+  const detail::Robot& robot = detail::robot_of(report.request.vehicle);
+  robot.set_reference(report, map, resolved.clearance);
   if (planning.source != nullptr) report.guidance = planning.source->describe();
   if (report.region_empty) {
     report.warnings.push_back(report.guidance + ": the region is empty; sampled uniformly");
   }
-  if (vehicle.is_car() && report.result.status == planner::PlanStatus::kExhausted) {
-    report.warnings.push_back(
-        "the search expanded every pose its motions reach without reaching the goal: the turning "
-        "radius may make the problem unsolvable" +
-        std::string(vehicle.kind == planner::VehicleKind::kDubins
-                        ? " for a car that cannot reverse (try vehicle.motion reeds-shepp)"
-                        : "") +
-        ", or more heading bins may solve it");
-  } else if (vehicle.is_car() && !report.solved() && !interrupted) {
-    std::ostringstream out;
-    out << "the car found no path within the budget, though a point robot can reach the goal"
-        << (optimum.over_budget
-                ? std::string()
-                : " (its shortest path is " + std::to_string(optimum.length) + " px)")
-        << ": the turning radius or the footprint may make the problem unsolvable"
-        << (vehicle.kind == planner::VehicleKind::kDubins
-                ? " for a car that cannot reverse (try vehicle.motion reeds-shepp)"
-                : "")
-        << ", or a larger budget may solve it";
-    report.warnings.push_back(out.str());
-  }
+  robot.explain_unsolved(report, interrupted);
   if (outputs.tree_edges && planning.planner->grew_tree()) {
     report.tree_edges = planning.planner->last_planner().tree_edges(1.0);
   }
@@ -260,7 +197,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   find_optimum(report, map, resolved);
   if (spec.exact) {
     report.result = exact_result(report.optimum, report.optimum_time_s);
-    set_reference(report, map, resolved.clearance);
+    detail::robot_of(request.vehicle).set_reference(report, map, resolved.clearance);
     report.termination = "the exact optimum";
     return report;
   }
