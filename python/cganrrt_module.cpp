@@ -112,7 +112,7 @@ CachedSource& cached_generator(guided::SourceOptions options) {
   static std::mutex cache_mutex;
   static std::map<std::string, std::unique_ptr<CachedSource>> cache;
   if (options.cgan.model.empty()) {
-    options.cgan.model = guided::default_model_path(options.vehicle.is_car());
+    options.cgan.model = guided::default_model_path(options.vehicle);
   }
   const guided::CganOptions& c = options.cgan;
   const std::string key =
@@ -285,18 +285,17 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   PlanOutput out;
   const planner::PlanResult& r = report.result;
   out.status = std::string(core::enum_name(r.status));
-  out.path = to_array(r.points());
-  if (request.vehicle.is_car()) {
-    // (N, 3): x, y, yaw in degrees; and the dense path (M, 4): x, y, yaw, gear.
-    py::array_t<double> path({static_cast<py::ssize_t>(r.path.size()), py::ssize_t{3}});
-    auto view = path.mutable_unchecked<2>();
-    for (std::size_t i = 0; i < r.path.size(); ++i) {
-      view(i, 0) = r.path[i].x;
-      view(i, 1) = r.path[i].y;
-      view(i, 2) = r.path[i].yaw * 180 / 3.14159265358979323846;
-    }
-    out.path = path;
-    const std::vector<planner::DensePose> dense = report.dense_path(0.5);
+  // (N, 2): x, y; a car's (N, 3): x, y, yaw in degrees, and its dense path (M, 4): x, y, yaw,
+  // gear.
+  const std::vector<std::vector<double>> poses = report.path_numbers();
+  const auto columns = static_cast<py::ssize_t>(request.start.size());  // checked: 2 or 3
+  py::array_t<double> path({static_cast<py::ssize_t>(poses.size()), columns});
+  auto view = path.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    for (py::ssize_t c = 0; c < columns; ++c) view(i, c) = poses[i][c];
+  }
+  out.path = path;
+  if (const std::vector<planner::DensePose> dense = report.dense_path(0.5); !dense.empty()) {
     py::array_t<double> d({static_cast<py::ssize_t>(dense.size()), py::ssize_t{4}});
     auto dv = d.mutable_unchecked<2>();
     for (std::size_t i = 0; i < dense.size(); ++i) {
@@ -313,9 +312,7 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
   out.time_s = r.time_s;
   out.first_solution = r.first_solution;
   out.improvements = r.improvements;
-  if (!report.optimum.over_budget && !request.vehicle.is_car()) {
-    out.optimal_length = report.optimum.length;
-  }
+  out.optimal_length = report.optimal_length();
   if (report.region) {
     out.region = to_array(report.region->weight);
     out.guidance_s = report.region->guidance_s;

@@ -130,7 +130,6 @@ void log_report(const guided::PlanReport& report, const std::string& planner_nam
     spdlog::warn("{}", guided::name_fields(w, guided::FieldNaming::kCommandLine));
   }
   const planner::OptimalPath& optimum = report.optimum;
-  const bool car = report.request.vehicle.is_car();
   if (!optimum.over_budget) {
     spdlog::info("map {}x{}, exact optimum {:.3f} px ({} corners, {:.1f} ms)", report.map_width,
                  report.map_height, optimum.length, optimum.corners, report.optimum_time_s * 1e3);
@@ -153,7 +152,7 @@ void log_report(const guided::PlanReport& report, const std::string& planner_nam
         optimum.over_budget || optimum.length <= 0
             ? std::string("optimum unknown")
             : fmt::format("{:.2f}% above {}", 100 * (result.length / optimum.length - 1),
-                          car ? "the point robot's optimum" : "optimum");
+                          report.optimal_length() ? "optimum" : "the point robot's optimum");
     spdlog::info(
         "{}: solved, length {:.3f} ({}), {} iterations, {} nodes, "
         "{:.3f} s; first solution {:.3f} at {:.4f} s",

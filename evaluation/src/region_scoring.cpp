@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "cganrrt/core/distances.hpp"
 #include "cganrrt/core/enum.hpp"
@@ -76,6 +77,22 @@ double cells_inside(const std::vector<core::Pixel>& cells, const core::Occupancy
   std::size_t in = 0;
   for (const auto& [x, y] : cells) in += !region.occupied(x, y);
   return cells.empty() ? 0.0 : static_cast<double>(in) / static_cast<double>(cells.size());
+}
+
+// The share of a map's reference path inside a region (MapScores::optimum_inside): the exact
+// optimum's length for the point robot, a car's reference cells.
+std::function<double(const core::OccupancyGrid&)> reference_share(
+    const datagen::ScaledProblem& p, const planner::Vehicle& vehicle) {
+  if (vehicle.is_car()) {
+    return [cells = car_reference_cells(p.map, p.problem, vehicle)](
+               const core::OccupancyGrid& region) { return cells_inside(cells, region); };
+  }
+  planner::OptimalPath optimum =
+      p.optimum ? *p.optimum
+                : planner::shortest_path(p.map, p.problem.start.point(), p.problem.goal.point());
+  return [optimum = std::move(optimum)](const core::OccupancyGrid& region) {
+    return optimum.exists ? share_inside(optimum.path, region) : 0.0;
+  };
 }
 
 // The connectivity test: RRT inside the region alone; `region` is r's region_map. A car's region
@@ -210,14 +227,8 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
     const double disc_radius = rs.front().disc_radius;
     const double truth_area =
         free_share(guided::region_map(map, truth, p.problem, disc_radius), map);
-    // The exact optimum, or a car's reference path.
-    const planner::OptimalPath optimum =
-        vehicle.is_car() ? planner::OptimalPath{}
-        : p.optimum      ? *p.optimum
-                    : planner::shortest_path(map, p.problem.start.point(), p.problem.goal.point());
-    const std::vector<core::Pixel> reference = vehicle.is_car()
-                                                   ? car_reference_cells(map, p.problem, vehicle)
-                                                   : std::vector<core::Pixel>{};
+    const std::function<double(const core::OccupancyGrid&)> reference_inside =
+        reference_share(p, vehicle);
     const std::uint64_t rrt_seed = o.seed ^ (e.index * 7919);
     for (std::size_t v = 0; v < variants; ++v) {
       guided::Region& r = rs[v];
@@ -239,17 +250,17 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
             connects(map, r, guided::region_map(map, r.weight, p.problem, r.disc_radius), p.problem,
                      vehicle, o, rrt_seed);
       }
-      m.optimum_inside = vehicle.is_car() ? cells_inside(reference, region)
-                         : optimum.exists ? share_inside(optimum.path, region)
-                                          : 0.0;
+      m.optimum_inside = reference_inside(region);
       m.guidance_s = r.guidance_s;
       m.area = free_share(region, map);
       m.truth_area = truth_area;
-      scores[v].cars = scores[v].cars || vehicle.is_car();
       scores[v].maps.push_back({e.split, e.family, e.index, e.vehicle, m});
       scores[v].by_split[e.split].add(m);
       scores[v].by_family[e.family].add(m);
-      if (vehicle.is_car()) scores[v].by_motion[std::string(core::enum_name(vehicle.kind))].add(m);
+      if (vehicle.is_car()) {
+        scores[v].cars = true;
+        scores[v].by_motion[std::string(core::enum_name(vehicle.kind))].add(m);
+      }
       auto& rows = scores[v].grid_rows[e.family];
       if (static_cast<int>(rows.size()) < o.grid_per_family) {
         core::RgbImage shown = r.output;

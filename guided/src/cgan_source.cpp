@@ -152,7 +152,7 @@ struct CganSource::Impl {
 };
 
 CganSource::CganSource(const CganOptions& options, const planner::Vehicle& vehicle)
-    : path_(options.model.empty() ? default_model_path(vehicle.is_car()) : options.model) {
+    : path_(options.model.empty() ? default_model_path(vehicle) : options.model) {
   CGANRRT_CHECK(options.samples >= 1, "samples must be at least 1, got " << options.samples);
   impl_ = std::make_unique<Impl>(
       Impl{gan::torch_backend().load(path_, options.device), options, vehicle, std::nullopt});

@@ -26,7 +26,8 @@ const int kAnchor = 0;
 
 }  // namespace
 
-std::string default_model_path(bool car) {
+std::string default_model_path(const planner::Vehicle& vehicle) {
+  const bool car = vehicle.is_car();
   const char* variable = car ? "CGANRRT_CAR_MODEL" : "CGANRRT_MODEL";
   if (const char* env = std::getenv(variable); env != nullptr && *env != 0) return env;
   const char* bundled = car ? kBundledCarModel : kBundledModel;

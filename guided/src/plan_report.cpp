@@ -39,25 +39,38 @@ std::size_t PlanReport::region_px() const {
       region->weight.cells().begin(), region->weight.cells().end(), [](float v) { return v > 0; }));
 }
 
+std::optional<double> PlanReport::optimal_length() const {
+  if (!optimum.exists || optimum.over_budget) return std::nullopt;
+  if (!detail::robot_of(request.vehicle).optimum_is_exact()) return std::nullopt;
+  return optimum.length;
+}
+
+std::vector<std::vector<double>> PlanReport::path_numbers() const {
+  const detail::Robot& robot = detail::robot_of(request.vehicle);
+  std::vector<std::vector<double>> out;
+  out.reserve(result.path.size());
+  for (const planner::Pose2& p : result.path) {
+    out.push_back(robot.pose_json(p).get<std::vector<double>>());
+  }
+  return out;
+}
+
 std::string PlanReport::to_json() const {
   using nlohmann::json;
   const planner::PlanResult& r = result;
   json improvements = json::array();
   for (const auto& m : r.improvements) improvements.push_back(guided::to_json(m));
   const detail::Robot& robot = detail::robot_of(request.vehicle);
-  json path = json::array();
-  for (const planner::Pose2& p : r.path) path.push_back(robot.pose_json(p));
   json j = {{"status", std::string(core::enum_name(r.status))},
-            {"path", path},
+            {"path", path_numbers()},
             {"length", finite_or_null(r.length)},
             {"iterations", r.iterations},
             {"nodes", r.nodes},
             {"time_s", r.time_s},
             {"first_solution", r.first_solution ? guided::to_json(*r.first_solution) : json()},
             {"improvements", improvements}};
-  // The exact optimum is the point robot's: for a car it is only a lower bound.
-  const bool known = optimum.exists && !optimum.over_budget && robot.optimum_is_exact();
-  j["optimal_length"] = known ? json(optimum.length) : json();
+  const std::optional<double> known = optimal_length();
+  j["optimal_length"] = known ? json(*known) : json();
   j["reference_cost"] = reference_cost ? finite_or_null(*reference_cost) : json();
   j["reference_source"] = reference_source;
   j["optimal_path"] = guided::to_json(optimum.path);
@@ -87,7 +100,7 @@ std::string PlanReport::to_json() const {
     }
     j["path_world"] = in_metres;
     j["length_world"] = r.path.empty() ? json() : json(r.length * frame->resolution);
-    j["optimal_length_world"] = known ? json(optimum.length * frame->resolution) : json();
+    j["optimal_length_world"] = known ? json(*known * frame->resolution) : json();
     j["resolution"] = frame->resolution;
     j["origin"] = {frame->origin_x, frame->origin_y, frame->yaw};
   }

@@ -89,7 +89,7 @@ class CganSource : public RegionSource {
 // build tree or an installed tree; never a source path). For a car ($CGANRRT_CAR_MODEL, else
 // share/cganrrt/models/car/gen.pt) the bundled car model. Throws core::InputError when neither
 // is there.
-std::string default_model_path(bool car = false);
+std::string default_model_path(const planner::Vehicle& vehicle = {});
 
 // Writes a copy of the probability-head model `in` as `out` (atomically; it may be `in`) with
 // `threshold` and `record` in its metadata (gan::write_calibrated). Throws core::InputError for

@@ -194,6 +194,11 @@ struct PlanReport {
   bool solved() const { return result.status == planner::PlanStatus::kSolved; }
   // The region's pixel count with positive weight (0 without a region).
   std::size_t region_px() const;
+  // The length of this robot's exact optimum, when known: the point robot's 2-D optimum, found
+  // within its time limit; none for a car, for which that is only a lower bound.
+  std::optional<double> optimal_length() const;
+  // Each pose of the path as to_json() writes it: x, y and, for a car, its yaw in degrees.
+  std::vector<std::vector<double>> path_numbers() const;
   std::string to_json() const;
   // A car's path (solved, or the best so far of an interrupted run) every `spacing` px of arc
   // (or less), a pose at every cusp; empty for the point robot or without a path.
