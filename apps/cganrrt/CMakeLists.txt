@@ -7,6 +7,7 @@ add_executable(cganrrt
   main.cpp
   makemap_command.cpp
   plan_command.cpp
+  plan_picture.cpp
   point_arg.cpp
   progress.cpp
   report.cpp

@@ -19,6 +19,7 @@
 #include "cli_checks.hpp"
 #include "interrupt.hpp"
 #include "model_options.hpp"
+#include "plan_picture.hpp"
 #include "point_arg.hpp"
 
 namespace cganrrt::apps {
@@ -49,81 +50,6 @@ struct PlanFileConfig {
     a.visit("planner", planner);
   }
 };
-
-core::Path scaled(const core::Path& path, double s) {
-  core::Path out;
-  out.reserve(path.size());
-  for (const auto& p : path) out.push_back(s * p);
-  return out;
-}
-
-// An arrow from p along heading yaw.
-void draw_arrow(core::RgbImage& image, core::Point2 p, double yaw, double length, core::Rgb color,
-                int thickness) {
-  const core::Point2 tip = p + length * core::Point2{std::cos(yaw), std::sin(yaw)};
-  const double head = 0.35 * length;
-  const core::Point2 left = tip + head * core::Point2{std::cos(yaw + 2.6), std::sin(yaw + 2.6)};
-  const core::Point2 right = tip + head * core::Point2{std::cos(yaw - 2.6), std::sin(yaw - 2.6)};
-  core::draw_polyline(image, {p, tip}, color, thickness, true);
-  core::draw_polyline(image, {left, tip, right}, color, thickness, true);
-}
-
-void write_picture(const std::string& file, const core::OccupancyGrid& map,
-                   const guided::PlanReport& report, int scale) {
-  const double s = scale;
-  core::RgbImage image = core::render_map(map);
-  if (report.region) core::overlay_mask(image, report.region->weight, core::colors::kRegion);
-  if (scale > 1) {
-    core::RgbImage big(map.width() * scale, map.height() * scale);
-    for (int y = 0; y < big.height; ++y) {
-      for (int x = 0; x < big.width; ++x) big.set(x, y, image.at(x / scale, y / scale));
-    }
-    image = std::move(big);
-  }
-  std::vector<core::Segment> edges = report.tree_edges;
-  for (auto& [a, b] : edges) {
-    a = s * a;
-    b = s * b;
-  }
-  core::draw_segments(image, edges, core::colors::kTree, 1, true);
-  const planner::Problem& problem = report.problem;
-  const planner::Vehicle& vehicle = report.request.vehicle;
-  if (!vehicle.is_car()) {
-    if (!report.optimum.path.empty()) {
-      core::draw_polyline(image, scaled(report.optimum.path, s), {255, 140, 0},
-                          std::max(1, scale / 2), true);
-    }
-    core::draw_polyline(image, scaled(report.result.points(), s), core::colors::kOptimal,
-                        std::max(2, scale), true);
-    core::draw_disc(image, s * problem.start.point(), 5 * s / 2, core::colors::kStart);
-    core::draw_disc(image, s * problem.goal.point(), 5 * s / 2, core::colors::kGoal);
-    core::save_png(file, image);
-    return;
-  }
-  // A car: its footprint every robot diameter along the path (reverse in a darker shade), the
-  // path itself, and arrows at start and goal.
-  const std::vector<planner::DensePose> dense = report.dense_path(0.5);
-  const double every = std::max(2.0, 2 * vehicle.robot_radius);
-  double since = every;
-  core::Path line;
-  for (std::size_t i = 0; i < dense.size(); ++i) {
-    const planner::DensePose& d = dense[i];
-    if (i > 0) since += core::distance(dense[i - 1].pose.point(), d.pose.point());
-    line.push_back(s * d.pose.point());
-    if (since >= every && vehicle.robot_radius > 0) {
-      const core::Rgb shade = d.gear > 0 ? core::Rgb{255, 200, 120} : core::Rgb{200, 120, 60};
-      core::draw_disc(image, s * d.pose.point(), s * vehicle.robot_radius, shade);
-      since = 0;
-    }
-  }
-  core::draw_polyline(image, line, core::colors::kOptimal, std::max(2, scale / 2), true);
-  const double arrow = s * std::max(6.0, 3 * vehicle.robot_radius);
-  draw_arrow(image, s * problem.start.point(), problem.start.yaw, arrow, core::colors::kStart,
-             std::max(2, scale / 2));
-  draw_arrow(image, s * problem.goal.point(), problem.goal.yaw, arrow, core::colors::kGoal,
-             std::max(2, scale / 2));
-  core::save_png(file, image);
-}
 
 void log_report(const guided::PlanReport& report, const std::string& planner_name) {
   for (const std::string& w : report.warnings) {
@@ -234,7 +160,7 @@ int run_plan(PlanOptions o) {
     }
     core::save_gray_png(o.heatmap, report.map_width, report.map_height, gray);
   }
-  if (!o.image.empty()) write_picture(o.image, *report.map, report, o.image_scale);
+  if (!o.image.empty()) write_plan_picture(o.image, *report.map, report, o.image_scale);
   if (report.result.status == planner::PlanStatus::kInterrupted) return kExitInterrupted;
   return report.solved() ? 0 : 3;
 }

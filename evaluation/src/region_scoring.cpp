@@ -81,8 +81,8 @@ double cells_inside(const std::vector<core::Pixel>& cells, const core::Occupancy
 
 // The share of a map's reference path inside a region (MapScores::optimum_inside): the exact
 // optimum's length for the point robot, a car's reference cells.
-std::function<double(const core::OccupancyGrid&)> reference_share(
-    const datagen::ScaledProblem& p, const planner::Vehicle& vehicle) {
+std::function<double(const core::OccupancyGrid&)> reference_share(const datagen::ScaledProblem& p,
+                                                                  const planner::Vehicle& vehicle) {
   if (vehicle.is_car()) {
     return [cells = car_reference_cells(p.map, p.problem, vehicle)](
                const core::OccupancyGrid& region) { return cells_inside(cells, region); };

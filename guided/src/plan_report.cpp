@@ -11,7 +11,6 @@
 namespace cganrrt::guided {
 namespace {
 
-
 nlohmann::json to_json(const core::Path& path) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& p : path) out.push_back({p.x, p.y});

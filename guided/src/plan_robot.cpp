@@ -86,9 +86,7 @@ class PointRobot final : public Robot {
                        const ResolvedProblem& /*resolved*/) const override {}
 
   std::uint64_t tree_node_bytes() const override { return core::bytes_per::kTreeNode; }
-  std::uint64_t heading_bytes_per_pixel(const PlanRequest& /*request*/) const override {
-    return 0;
-  }
+  std::uint64_t heading_bytes_per_pixel(const PlanRequest& /*request*/) const override { return 0; }
 
   bool optimum_is_exact() const override { return true; }
 
@@ -177,8 +175,7 @@ class CarRobot final : public Robot {
     }
   }
 
-  void check_reachable(const PlanRequest& request,
-                       const ResolvedProblem& resolved) const override {
+  void check_reachable(const PlanRequest& request, const ResolvedProblem& resolved) const override {
     const planner::Vehicle& vehicle = request.vehicle;
     if (planner::footprint_may_join(
             planner::footprint_cells(*resolved.clearance, vehicle.robot_radius, 2),
