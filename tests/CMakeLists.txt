@@ -29,7 +29,7 @@ cganrrt_add_gtest(planner_tests LABEL unit
 cganrrt_add_gtest(car_tests LABEL unit
   SOURCES car/steering_test.cpp car/footprint_test.cpp car/car_tree_test.cpp
           car/lattice_test.cpp car/heading_test.cpp car/hybrid_astar_test.cpp
-          car/path_check_test.cpp
+          car/path_check_test.cpp car/gear_runs_test.cpp
   LIBS cganrrt::planner cganrrt::datagen)
 if(TARGET cganrrt_ompl_adaptor)
   target_compile_definitions(car_tests PRIVATE CGANRRT_TEST_WITH_OMPL)

@@ -42,48 +42,6 @@ void draw_arrow(core::RgbImage& image, core::Point2 p, double yaw, double length
   core::draw_polyline(image, {left, tip, right}, color, thickness, true);
 }
 
-// The path in one gear from one change of gear to the next.
-struct GearRun {
-  core::Path points;  // map px; the first is the last of the run before
-  int gear = 1;
-  double length = 0.0;
-};
-
-// A car's dense path as runs of one gear, runs under kShortestRunPx merged into a neighbour.
-std::vector<GearRun> gear_runs(const std::vector<planner::DensePose>& dense) {
-  std::vector<GearRun> runs;
-  for (std::size_t i = 0; i < dense.size(); ++i) {
-    const planner::DensePose& d = dense[i];
-    if (runs.empty() || d.gear != runs.back().gear) {
-      GearRun run;
-      run.gear = d.gear;
-      if (i > 0) run.points.push_back(dense[i - 1].pose.point());
-      runs.push_back(std::move(run));
-    }
-    GearRun& run = runs.back();
-    if (!run.points.empty()) run.length += core::distance(run.points.back(), d.pose.point());
-    run.points.push_back(d.pose.point());
-  }
-  std::vector<GearRun> merged;
-  for (GearRun& run : runs) {
-    if (!merged.empty() && (run.length < kShortestRunPx || run.gear == merged.back().gear)) {
-      GearRun& last = merged.back();
-      last.points.insert(last.points.end(), run.points.begin() + 1, run.points.end());
-      last.length += run.length;
-    } else {
-      merged.push_back(std::move(run));
-    }
-  }
-  if (merged.size() > 1 && merged.front().length < kShortestRunPx) {
-    GearRun& next = merged[1];
-    next.points.insert(next.points.begin(), merged.front().points.begin(),
-                       merged.front().points.end() - 1);
-    next.length += merged.front().length;
-    merged.erase(merged.begin());
-  }
-  return merged;
-}
-
 void fill_box(core::RgbImage& image, int x0, int y0, int x1, int y1, core::Rgb color) {
   for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y) {
     for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) image.set(x, y, color);
@@ -148,9 +106,9 @@ void draw_car(core::RgbImage& image, const guided::PlanReport& report, double s,
       since = 0;
     }
   }
-  const std::vector<GearRun> runs = gear_runs(dense);
+  const std::vector<planner::GearRun> runs = planner::gear_runs(dense, kShortestRunPx);
   const int thickness = std::max(2, scale / 2);
-  for (const GearRun& run : runs) {
+  for (const planner::GearRun& run : runs) {
     reverses = reverses || run.gear < 0;
     core::draw_polyline(image, scaled(run.points, s), run.gear > 0 ? kForward : kReverse, thickness,
                         true);

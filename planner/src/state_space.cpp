@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
@@ -88,6 +89,41 @@ std::vector<DensePose> dense_path(const CarSteering& steering, const PlanResult&
   }
   if (!out.empty() && out.size() > 1) out.front().gear = out[1].gear;
   return out;
+}
+
+std::vector<GearRun> gear_runs(const std::vector<DensePose>& dense, double shortest) {
+  std::vector<GearRun> runs;
+  for (std::size_t i = 0; i < dense.size(); ++i) {
+    const DensePose& d = dense[i];
+    if (runs.empty() || d.gear != runs.back().gear) {
+      GearRun run;
+      run.gear = d.gear;
+      if (i > 0) run.points.push_back(dense[i - 1].pose.point());
+      runs.push_back(std::move(run));
+    }
+    GearRun& run = runs.back();
+    if (!run.points.empty()) run.length += core::distance(run.points.back(), d.pose.point());
+    run.points.push_back(d.pose.point());
+  }
+  std::vector<GearRun> joined;
+  for (GearRun& run : runs) {
+    if (!joined.empty() && (run.length < shortest || run.gear == joined.back().gear)) {
+      GearRun& last = joined.back();
+      last.points.insert(last.points.end(), run.points.begin() + 1, run.points.end());
+      last.length += run.length;
+    } else {
+      joined.push_back(std::move(run));
+    }
+  }
+  if (joined.size() > 1 && joined.front().length < shortest) {
+    GearRun& next = joined[1];
+    next.points.erase(next.points.begin());  // the cusp, the first run's last point
+    next.points.insert(next.points.begin(), joined.front().points.begin(),
+                       joined.front().points.end());
+    next.length += joined.front().length;
+    joined.erase(joined.begin());
+  }
+  return joined;
 }
 
 }  // namespace cganrrt::planner

@@ -151,4 +151,15 @@ struct DensePose {
 std::vector<DensePose> dense_path(const CarSteering& steering, const PlanResult& result,
                                   double spacing);
 
+// A stretch of a dense path in one gear, from one change of gear (a cusp) to the next.
+struct GearRun {
+  core::Path points;  // the first is the last of the run before (the cusp), if any
+  int gear = 1;
+  double length = 0.0;  // px of arc, as the polyline of `points`
+};
+// A dense path split at its changes of gear, what a controller follows one at a time. A run
+// shorter than `shortest` px joins the run before it (the first joins the next), so that a jog of
+// a fraction of a pixel does not split a path; runs on either side of it in one gear join too.
+std::vector<GearRun> gear_runs(const std::vector<DensePose>& dense, double shortest = 0.0);
+
 }  // namespace cganrrt::planner
