@@ -7,6 +7,7 @@ add_library(cganrrt_planner
   src/optimum.cpp
   src/path_check.cpp
   src/point_index.cpp
+  src/run_record.cpp
   src/sampler.cpp
   src/space_tree.cpp
   src/state_space.cpp

@@ -29,6 +29,7 @@
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/guided_planner.hpp"
+#include "cganrrt/planner/run_record.hpp"
 #include "ompl_runs.hpp"
 
 using namespace cganrrt::bench;
@@ -117,6 +118,9 @@ int main(int argc, char** argv) {
   app.add_option("--json", car.json,
                  "Write every run's record as JSON (for cars, with the table): the data "
                  "scripts/results_doc.py and scripts/cars_doc.py read");
+  app.add_option("--records", car.records,
+                 "Write every run as a line of JSON Lines (docs/records.md), what "
+                 "scripts/report.py renders");
   CLI11_PARSE(app, argc, argv);
   if (vehicle != "holonomic") {
     try {
@@ -141,9 +145,12 @@ int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
 
   nlohmann::json records = nlohmann::json::array();
+  std::vector<cganrrt::planner::RunRecord> runs_out;  // --records
+  const cganrrt::planner::Machine machine = cganrrt::planner::Machine::now();
   Printer say;
   try {
     if (!car.json.empty()) cganrrt::core::check_writable(car.json);
+    if (!car.records.empty()) cganrrt::core::check_writable(car.records);
     const std::vector<Group> groups =
         data.empty() ? make_maps() : dataset_groups(data, splits, problems, scale);
     // The region rows' source: the generator, its region shaped as CGAN-RRT* shapes it.
@@ -278,6 +285,25 @@ int main(int argc, char** argv) {
                                                         : nlohmann::json()},
                                {"unmatched", run.unmatched},
                                {"trace", std::move(trace)}});
+            cganrrt::planner::RunRecord rec;
+            rec.command = "bench-ompl";
+            rec.problem.map = m.name;
+            rec.problem.family = group.title.substr(0, group.title.find(':'));
+            rec.problem.problem = {m.start, m.goal};
+            rec.planner = planners[k].first;
+            rec.options = {{"seconds", seconds},
+                           {"range", kRange},
+                           {"goal_radius", kGoalRadius},
+                           {"goal_bias", kGoalBias},
+                           {"stop", "within 1% of the optimum"}};
+            rec.seed = static_cast<std::uint64_t>(s);
+            rec.machine = machine;
+            const auto stopped = run.within(1.01);
+            rec.result = cganrrt::planner::result_of_trace(
+                run.trace, cganrrt::planner::TraceCount::kIterations,
+                stopped ? stopped->time_s : seconds);
+            rec.reference = {m.optimum, "exact optimum"};
+            runs_out.push_back(std::move(rec));
           }
         }
       }
@@ -334,6 +360,10 @@ int main(int argc, char** argv) {
           {"table", say.text()}};
       cganrrt::core::write_file_atomic(car.json, out.dump(1) + "\n");
       spdlog::info("wrote {} ({} runs)", car.json, records.size());
+    }
+    if (!car.records.empty()) {
+      cganrrt::planner::write_records(car.records, runs_out);
+      spdlog::info("wrote {} ({} runs)", car.records, runs_out.size());
     }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

@@ -32,6 +32,7 @@
 #include "cganrrt/ompl_adaptor/ompl_adaptor.hpp"
 #include "cganrrt/planner/optimum.hpp"
 #include "cganrrt/planner/path_check.hpp"
+#include "cganrrt/planner/run_record.hpp"
 #include "cganrrt/planner/sampler.hpp"
 
 namespace cganrrt::bench {
@@ -264,6 +265,7 @@ int run_car_bench(const CarBenchOptions& o) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   ompl::RNG::setSeed(static_cast<std::uint32_t>(o.seed));
   if (!o.json.empty()) core::check_writable(o.json);
+  if (!o.records.empty()) core::check_writable(o.records);
   const std::vector<std::string> rows{"cganrrt RRT*",
                                       "cganrrt informed RRT*",
                                       "cganrrt corridor-RRT* (2-D corridor)",
@@ -281,6 +283,8 @@ int run_car_bench(const CarBenchOptions& o) {
                        [&](const std::string& p) { return name.find(p) != std::string::npos; });
   };
   nlohmann::json records = nlohmann::json::array();
+  std::vector<planner::RunRecord> run_records;  // --records
+  const planner::Machine machine = planner::Machine::now();
   std::string table =
       "| radius | family | planner | runs | reached 10% | time to 10% (s) | time to 5% (s) | "
       "nodes at 10% | initial / ref | iterations/s |\n|---|---|---|---|---|---|---|---|---|---|\n";
@@ -394,6 +398,24 @@ int run_car_bench(const CarBenchOptions& o) {
            {"turning_room",
             guided::validated_shaping(guided::GuidanceKind::kCgan).turning_room ? "on" : "off"},
            {"trace", trace}});
+      planner::RunRecord rec;
+      rec.command = "bench-ompl";
+      rec.problem = {p.family + " " + std::to_string(p.index) + " (generated, problem seed " +
+                         std::to_string(o.seed) + ")",
+                     p.family,
+                     p.index,
+                     {p.start, p.goal},
+                     vehicle};
+      rec.planner = r.planner;
+      rec.options = {{"seconds", o.seconds}, {"map_size", o.map_size}};
+      rec.seed = static_cast<std::uint64_t>(r.seed);
+      rec.machine = machine;
+      const bool ours = r.planner.rfind("cganrrt", 0) == 0;
+      rec.result = planner::result_of_trace(
+          r.trace, ours ? planner::TraceCount::kNodes : planner::TraceCount::kIterations,
+          o.seconds);
+      rec.reference = {ref, reference_source[r.problem]};
+      run_records.push_back(std::move(rec));
     }
     for (const datagen::Family family : kFamilies) {
       const std::string f(core::enum_name(family));
@@ -428,6 +450,7 @@ int run_car_bench(const CarBenchOptions& o) {
     const nlohmann::json j = {{"kind", "car_bench"}, {"records", records}, {"table", table}};
     core::write_file_atomic(o.json, j.dump(1) + "\n");
   }
+  if (!o.records.empty()) planner::write_records(o.records, run_records);
   return 0;
 }
 

@@ -28,6 +28,7 @@ struct CarBenchOptions {
   std::string model;                  // the CGAN region row's gen.pt; empty: the bundled car model
   double guidance_share = 0.5;        // the region rows' share of samples from the region
   std::string json;                   // the records, one per run, and the table
+  std::string records;                // the runs as JSON Lines (docs/records.md)
 };
 
 // Prints the table and writes the JSON records; returns the exit code.

@@ -22,6 +22,7 @@
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/guided/sources.hpp"
 #include "cganrrt/planner/lattice.hpp"
+#include "cganrrt/planner/run_record.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 #include "cganrrt/planner/vehicle_json.hpp"
 #include "cli_checks.hpp"
@@ -51,9 +52,12 @@ struct BenchOptions {
       0.0;  // a car dataset: every problem's car turns at this radius (0: its own)
 };
 
-struct RunRecord {
+struct BenchRun {
   std::string family;
   std::size_t problem = 0;
+  std::string file;        // the dataset image
+  planner::Problem poses;  // at the map's scale
+  std::uint64_t seed = 0;  // 0: the lattice's search, which draws nothing
   // The exact optimum; for a car, the problem's reference cost (see run_bench).
   double optimum = 0;
   double guidance_s = 0;  // the region's time (the generator's inference, the corridor's searches)
@@ -80,12 +84,12 @@ std::string fmt(double v, const char* f) {
 // The car lattice's search as a run: its first and only solution is its best path's cost, found
 // when both searches end (planner::CarLattice::corridor at slack 0); its nodes are the lattice's
 // states.
-RunRecord lattice_run(const core::OccupancyGrid& map, const planner::Problem& problem,
-                      const planner::Vehicle& vehicle) {
+BenchRun lattice_run(const core::OccupancyGrid& map, const planner::Problem& problem,
+                     const planner::Vehicle& vehicle) {
   const auto t0 = std::chrono::steady_clock::now();
   const planner::CarLattice lattice(map, vehicle);
   const planner::LatticeCorridor c = lattice.corridor(problem.start, problem.goal, 0.0);
-  RunRecord r;
+  BenchRun r;
   if (std::isfinite(c.best_cost)) {
     planner::Milestone m;
     m.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -93,11 +97,14 @@ RunRecord lattice_run(const core::OccupancyGrid& map, const planner::Problem& pr
     m.nodes = lattice.states();
     r.result.first_solution = m;
     r.result.length = c.best_cost;
+    r.result.status = planner::PlanStatus::kSolved;
+    r.result.time_s = m.time_s;
   }
   return r;
 }
 
 int run_bench(const BenchOptions& o) {
+  const planner::Machine machine = planner::Machine::now();
   guided::check_guidance(o.model);
   std::vector<datagen::DatasetEntry> all = datagen::read_dataset(o.data, o.splits, 0);
   std::map<std::string, int> per_family;
@@ -164,7 +171,7 @@ int run_bench(const BenchOptions& o) {
                                        : nullptr;
     planners.push_back(v.wanted ? std::make_unique<guided::GuidedPlanner>(c, source) : nullptr);
   }
-  std::map<std::string, std::vector<RunRecord>> runs;  // by planner name
+  std::map<std::string, std::vector<BenchRun>> runs;  // by planner name
   Progress bar("bench", "problems");
   std::size_t done = 0;
   for (const auto& e : entries) {
@@ -181,14 +188,17 @@ int run_bench(const BenchOptions& o) {
     const planner::Termination stop =
         cars ? planner::iterations(std::numeric_limits<std::size_t>::max())
              : planner::cost_below(p.optimal_length * near);
-    std::vector<std::pair<std::string, RunRecord>> of_problem;  // by planner name
+    std::vector<std::pair<std::string, BenchRun>> of_problem;  // by planner name
     for (std::size_t k = 0; k < variants.size(); ++k) {
       if (!planners[k]) continue;
       planners[k]->set_vehicle(vehicle);
       for (int seed = 1; seed <= o.seeds; ++seed) {
-        RunRecord rec;
+        BenchRun rec;
         rec.family = e.family;
         rec.problem = e.index;
+        rec.file = e.file;
+        rec.poses = p.problem;
+        rec.seed = static_cast<std::uint64_t>(seed);
         rec.optimum = p.optimal_length;
         if (cars) rec.vehicle = vehicle;
         rec.lower_bound_2d = p.optimal_length;
@@ -207,9 +217,11 @@ int run_bench(const BenchOptions& o) {
           reference = std::min(reference, r.result.length);
         }
       }
-      RunRecord lattice = lattice_run(p.map, p.problem, vehicle);
+      BenchRun lattice = lattice_run(p.map, p.problem, vehicle);
       lattice.family = e.family;
       lattice.problem = e.index;
+      lattice.file = e.file;
+      lattice.poses = p.problem;
       lattice.vehicle = vehicle;
       lattice.lower_bound_2d = p.optimal_length;
       of_problem.emplace_back("lattice", std::move(lattice));
@@ -350,11 +362,39 @@ int run_bench(const BenchOptions& o) {
     }
     j["runs"][name] = std::move(records);
   }
+  // One record per run (docs/records.md), for scripts/report.py.
+  std::vector<planner::RunRecord> records;
+  for (const auto& [name, rs] : runs) {
+    nlohmann::json options = {{"time_limit_s", o.time_limit}, {"scale", o.scale}};
+    for (const Variant& v : variants) {
+      if (v.name != name) continue;
+      options["planner"] = std::string(core::enum_name(v.kind));
+      if (guided::spec_of(v.kind).guidance != guided::GuidanceKind::kNone) {
+        options["inference"] = std::string(core::enum_name(v.mode));
+        options["guidance_share"] = o.guidance_share;
+      }
+    }
+    for (const BenchRun& r : rs) {
+      planner::RunRecord rec;
+      rec.command = "bench";
+      rec.problem = {r.file, r.family, static_cast<std::int64_t>(r.problem), r.poses,
+                     r.vehicle.value_or(planner::Vehicle{})};
+      rec.planner = name;
+      rec.options = options;
+      rec.seed = r.seed;
+      rec.machine = machine;
+      rec.result = r.result;
+      rec.guidance_s = r.guidance_s;
+      rec.reference = {r.optimum, cars ? "best of the runs" : "exact optimum"};
+      records.push_back(std::move(rec));
+    }
+  }
+  planner::write_records((out / "records.jsonl").string(), records);
   j["table"] = md.str();  // bench.md, so that a report needs only this file
   write_json((out / "bench.json").string(), j);
   core::write_file_atomic((out / "bench.md").string(), md.str());
   std::fputs(md.str().c_str(), stdout);
-  spdlog::info("wrote {}/bench.json and bench.md", o.out);
+  spdlog::info("wrote {}/bench.json, bench.md and records.jsonl", o.out);
   return 0;
 }
 

@@ -298,6 +298,13 @@ if(TARGET cganrrt-bench-ompl)
     COMMAND sh -c "$<TARGET_FILE:cganrrt-bench-ompl> --maps narrow --seeds 2 --seconds 0.05 --planners cganrrt,k-nearest --json ${OUT}/bench_ompl.json > /dev/null && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); runs = j['runs']; planners = {r['planner'] for r in runs}; assert planners == {'cganrrt RRT*', 'cganrrt RRT* (whole-box sampling, as OMPL)', 'OMPL RRT* (k-nearest, default)'}, planners; assert len(runs) == 6, len(runs); assert all(r['optimum'] > 0 and r['seed'] in (1, 2) for r in runs); assert all(len(p) == 3 and p[1] >= r['optimum'] - 1e-6 for r in runs for p in r['trace']); print('ompl-records-ok')\" ${OUT}/bench_ompl.json")
   set_tests_properties(cli.bench_ompl_records PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "ompl-records-ok")
+  # The same runs as run records (docs/records.md), 2-D and a car's, and rendered.
+  if(CGANRRT_PYTHON_EXECUTABLE)
+    add_test(NAME cli.bench_ompl_run_records
+      COMMAND sh -c "$<TARGET_FILE:cganrrt-bench-ompl> --maps narrow --seeds 2 --seconds 0.05 --planners cganrrt,k-nearest --records ${OUT}/bench_ompl.jsonl > /dev/null && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py ${OUT}/bench_ompl.jsonl 6 && $<TARGET_FILE:cganrrt-bench-ompl> --vehicle dubins --turning-radii 12 --problems 1 --seeds 1 --seconds 0.1 --reference-seconds 0.1 --planners 'cganrrt RRT*' --records ${OUT}/bench_ompl_car.jsonl > /dev/null && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py ${OUT}/bench_ompl_car.jsonl 5 && ${CGANRRT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/report.py ${OUT}/bench_ompl.jsonl ${OUT}/bench_ompl_car.jsonl --out ${OUT}/bench_ompl_report && grep -q 'dubins' ${OUT}/bench_ompl_report/report.md && echo report-ok")
+    set_tests_properties(cli.bench_ompl_run_records PROPERTIES LABELS integration
+      PASS_REGULAR_EXPRESSION "records-ok.*records-ok.*report-ok")
+  endif()
   if(CGANRRT_WITH_TORCH)
     # Cars: OMPL's BIT* guided by the 2-D corridor's region and by the bundled car model's, each
     # run's record with its cost trace; the region's time is in every time of a guided trace.
@@ -317,6 +324,14 @@ add_test(NAME cli.bench_car
   COMMAND sh -c "rm -rf ${OUT}/bench_car && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); names = set(); [names.update(v) for v in j['families'].values()]; assert names == {'rrtstar', 'corridor-rrtstar', 'corridor-se2-rrtstar', 'lattice'}, names; assert 'best cost' in j['reference'], j['reference']; assert all('time_5pct_s' in r for v in j['families'].values() for r in v.values()); print('bench-car-ok')\" ${OUT}/bench_car/bench.json")
 set_tests_properties(cli.bench_car PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "bench-car-ok" FIXTURES_REQUIRED car_dataset)
+# One record per run (5 families x 4 rows x 1 seed) in docs/records.md's schema, and the renderer
+# draws its tables and plots from them.
+if(CGANRRT_PYTHON_EXECUTABLE)
+  add_test(NAME cli.bench_records
+    COMMAND sh -c "rm -rf ${OUT}/bench_records && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --problems 1 --seeds 1 --time-limit 0.1 --out ${OUT}/bench_records && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py ${OUT}/bench_records/records.jsonl 20 && ${CGANRRT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/report.py ${OUT}/bench_records/records.jsonl --out ${OUT}/bench_records/report && test -s ${OUT}/bench_records/report/report_cost.png && grep -q '| lattice | 1 |' ${OUT}/bench_records/report/report.md && echo report-ok")
+  set_tests_properties(cli.bench_records PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "records-ok.*report-ok" FIXTURES_REQUIRED car_dataset)
+endif()
 # --turning-radius gives every problem's car one radius; each run's record names its car and the
 # point robot's optimum beneath it.
 add_test(NAME cli.bench_car_radius

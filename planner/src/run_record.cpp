@@ -1,0 +1,99 @@
+#include "cganrrt/planner/run_record.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <thread>
+
+#include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/files.hpp"
+#include "cganrrt/planner/vehicle_json.hpp"
+
+namespace cganrrt::planner {
+namespace {
+
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+
+nlohmann::json pose(const Pose2& p, bool car) {
+  if (!car) return {p.x, p.y};
+  return {p.x, p.y, p.yaw * 180.0 / 3.14159265358979323846};
+}
+
+nlohmann::json milestone(const Milestone& m) {
+  return {number(m.time_s), number(m.length), m.nodes, m.iteration};
+}
+
+}  // namespace
+
+Machine Machine::now() {
+  Machine m;
+  m.cores = std::thread::hardware_concurrency();
+  double load[1];
+  m.load = getloadavg(load, 1) == 1 ? load[0] : std::numeric_limits<double>::quiet_NaN();
+  return m;
+}
+
+PlanResult result_of_trace(const std::vector<core::TracePoint>& trace, TraceCount count,
+                           double time_s) {
+  PlanResult r;
+  r.time_s = time_s;
+  for (const core::TracePoint& p : trace) {
+    Milestone m;
+    m.time_s = p.time_s;
+    m.length = p.cost;
+    const std::size_t n = std::isfinite(p.count) ? static_cast<std::size_t>(p.count) : 0;
+    (count == TraceCount::kNodes ? m.nodes : m.iteration) = n;
+    if (!r.first_solution) {
+      r.first_solution = m;
+    } else {
+      r.improvements.push_back(m);
+    }
+    r.length = p.cost;
+  }
+  if (r.first_solution) r.status = PlanStatus::kSolved;
+  return r;
+}
+
+nlohmann::json to_json(const RunRecord& r) {
+  using nlohmann::json;
+  const RecordProblem& p = r.problem;
+  const bool car = p.vehicle.is_car();
+  json trace = json::array();
+  if (r.result.first_solution) trace.push_back(milestone(*r.result.first_solution));
+  for (const Milestone& m : r.result.improvements) trace.push_back(milestone(m));
+  json problem = {{"map", p.map},
+                  {"start", pose(p.problem.start, car)},
+                  {"goal", pose(p.problem.goal, car)},
+                  {"vehicle", vehicle_json(p.vehicle)}};
+  if (!p.family.empty()) problem["family"] = p.family;
+  if (p.index >= 0) problem["index"] = p.index;
+  return {{"schema", kRunRecordSchema},
+          {"command", r.command},
+          {"problem", problem},
+          {"planner", r.planner},
+          {"options", r.options},
+          {"seed", r.seed},
+          {"machine", {{"cores", r.machine.cores}, {"load", number(r.machine.load)}}},
+          {"status", std::string(core::enum_name(r.result.status))},
+          {"length", number(r.result.length)},
+          {"time_s", number(r.result.time_s)},
+          {"iterations", r.result.iterations},
+          {"nodes", r.result.nodes},
+          {"trace", trace},
+          {"guidance_s", number(r.guidance_s)},
+          {"reference", {{"cost", number(r.reference.cost)}, {"source", r.reference.source}}}};
+}
+
+void write_records(const std::string& path, const std::vector<RunRecord>& records) {
+  std::string text;
+  for (const RunRecord& r : records) text += to_json(r).dump() + "\n";
+  if (path == "-") {
+    std::fputs(text.c_str(), stdout);
+    return;
+  }
+  core::write_file_atomic(path, text);
+}
+
+}  // namespace cganrrt::planner
