@@ -8,3 +8,8 @@ find_package(cganrrt 0.1 CONFIG REQUIRED)
 
 add_executable(guided_plan guided_plan.cpp)
 target_link_libraries(guided_plan PRIVATE cganrrt::guided)
+
+# A car through the planner library alone:
+#   build-consumer/car_plan maps/example.png 12,12,0 244,244,90
+add_executable(car_plan car_plan.cpp)
+target_link_libraries(car_plan PRIVATE cganrrt::planner)

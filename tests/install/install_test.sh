@@ -30,6 +30,10 @@ cd "$tmp"  # nothing found through the working directory
 out=$("$tmp/consumer/guided_plan" "$src/maps/example.png" 12,12 244,244) || { echo "$out"; fail "the consumer's guided run failed"; }
 echo "$out"
 grep -qx "model $prefix/share/cganrrt/models/default/gen.pt" <<<"$out" || fail "the consumer did not use the installed model"
+out=$("$tmp/consumer/car_plan" "$src/maps/example.png" 12,12,0 244,244,90) || { echo "$out"; fail "the consumer's car run failed"; }
+echo "$out"
+grep -q "path_check ok" <<<"$out" || fail "the consumer's car path did not pass the footprint check"
+grep -qx "end 244.000,244.000,90.000" <<<"$out" || fail "the consumer's car path does not end at the goal pose"
 
 "$prefix/bin/cganrrt" plan --map "$src/maps/example.png" --start 12,12 --goal 244,244 \
     --planner cgan-rrtstar --iterations 30000 --json "$tmp/plan.json" >/dev/null || fail "the installed cganrrt plan failed"

@@ -184,8 +184,8 @@ class TreePlanner {
   TreePlanner& operator=(const TreePlanner&) = delete;
 
   // Runs until `stop` says so. "No path" and a start or goal in collision are statuses. A car's
-  // headings come from `headings` (uniform when null); the point robot has none. A car's result
-  // holds the waypoints (tree nodes), their headings and the curve from each to the next; its
+  // headings come from `headings` (uniform when null); the point robot has none. The result's
+  // path is the tree nodes' poses; a car's also holds the curve from each to the next, and its
   // length is the arc length. Throws core::Error only when `stop` has no iteration or time budget.
   PlanResult solve(const Problem& problem, Sampler& sampler, core::Rng& rng,
                    const Termination& stop, HeadingSampler* headings = nullptr);
