@@ -73,7 +73,8 @@ def model_history(model):
     return {"epochs": len(epochs), "runs": len(runs),
             "hours": sum(float(e["seconds"]) for e in epochs) / 3600,
             "best_epoch": len(epochs) - len(own) + best + 1,
-            "best_iou": float(own[best]["val_iou"]), "data": config["train"]["data"]}
+            "best_iou": float(own[best]["val_iou"]), "data": config["train"]["data"],
+            "route_fields": config.get("model", {}).get("input_route_fields") == "true"}
 
 
 def quality_cells(row):
@@ -350,7 +351,10 @@ def section(learned, model, images):
         "",
         "The paper's recipe carried to cars (docs/gan.md, \"The car model\"): one U-Net for",
         "Dubins and Reeds-Shepp cars of turning radius 8-32 px, the car given as two constant input",
-        f"planes and the poses as heading strokes, trained on `{history['data']}`"
+        "planes and the poses as heading strokes"
+        + (", the start and goal route fields (grid distances on the map grown by the footprint)"
+           " as two more planes" if history["route_fields"] else "")
+        + f", trained on `{history['data']}`"
         + (f" (truth: {truth['truth']})" if truth and "truth" in truth else "") + ".",
         f"It was calibrated on the validation split of `{calibrate['data']}` and is measured on its",
         "test splits: the car dataset of `configs/datagen_car.yaml`, whose truth is 20 runs of the",

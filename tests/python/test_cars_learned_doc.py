@@ -279,3 +279,14 @@ def test_the_headings_are_compared_on_validation(tmp_path):
     assert any("sooner on 0 of 2" in line for line in cars_learned_doc.headings_choice(learned))
     (learned / "val_headings_uniform_bench/bench.json").unlink()
     assert cars_learned_doc.headings_choice(learned) == []
+
+
+def test_a_model_with_route_fields_says_so(tmp_path):
+    learned, model = fixture(tmp_path)
+    text, _ = render(learned, model, tmp_path)
+    assert "route fields" not in text
+    (model / "config.yaml").write_text(
+        "model:\n  ngf: 16\n  input_route_fields: true\ntrain:\n  data: \"data/car_x\"\n")
+    text, _ = render(learned, model, tmp_path)
+    assert ("heading strokes, the start and goal route fields (grid distances on the map grown by "
+            "the footprint) as two more planes, trained on `data/car_x`") in text
