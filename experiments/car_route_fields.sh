@@ -6,28 +6,29 @@
 #    route fields as two more input channels) trained on data/car_lattice into
 #    runs/car_route_fields and calibrated on data/car's validation split (experiments/car_model.sh's
 #    steps 1-3, results/car_route_fields/calibrate);
-# 2. without them: the same recipe's run without the fields, calibrated the same way
-#    (experiments/car_heading_strokes.sh, results/car_heading_strokes/calibrate);
+# 2. without them: the bundled car model, the same recipe on the same data trained 12 epochs
+#    longer, calibrated the same way (models/car/calibrate.md);
 # then prints both chosen rows (threshold, connectivity, ...).
-# FIELDS_MAPS=N runs the same comparison as a pilot on N training maps (data/car_lattice_N, its
-# validation split N/20 maps): runs/car_{route_fields,strokes}_N, results/car_{...}_N.
+# FIELDS_MAPS=N runs the comparison as a pilot on N training maps (data/car_lattice_N, its
+# validation split N/20 maps), both arms trained alike: runs/car_{route_fields,strokes}_N,
+# results/car_{route_fields,strokes}_N.
 # Pause it while timing anything: pkill -STOP -f 'cganrrt-bin'.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-fields=car_route_fields strokes=car_heading_strokes pilot=()
+fields=car_route_fields pilot=()
 if [[ -n ${FIELDS_MAPS:-} ]]; then
   fields=car_route_fields_$FIELDS_MAPS strokes=car_strokes_$FIELDS_MAPS
   pilot=(CAR_MAPS="$FIELDS_MAPS" CAR_DATA="data/car_lattice_$FIELDS_MAPS")
 fi
 env "${pilot[@]}" CAR_CONFIG=experiments/configs/car_route_fields.yaml CAR_RUN="runs/$fields" \
   CAR_RESULTS="results/$fields" CAR_UNTIL=calibrate PORT=${PORT:-29670} experiments/car_model.sh
+without=models/car/calibrate.md
 if [[ -n ${FIELDS_MAPS:-} ]]; then
   env "${pilot[@]}" CAR_RUN="runs/$strokes" CAR_RESULTS="results/$strokes" CAR_UNTIL=calibrate \
     PORT=${PORT:-29670} experiments/car_model.sh
-else
-  experiments/car_heading_strokes.sh
+  without=results/$strokes/calibrate/calibrate.md
 fi
-for e in "results/$fields" "results/$strokes"; do
-  echo "car_route_fields: $e: $(grep -m1 '^| \*\*' "$e/calibrate/calibrate.md")"
+for table in "results/$fields/calibrate/calibrate.md" "$without"; do
+  echo "car_route_fields: $table: $(grep -m1 '^| \*\*' "$table")"
 done

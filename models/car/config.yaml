@@ -12,21 +12,23 @@ model:
   input_start_goal: false
   input_clearance: false
   input_coords: false
+  input_route_fields: true
   vehicle:
     motions: [dubins, reeds-shepp]
     turning_radius_min: 8
     turning_radius_max: 32
     robot_radius: 2
     heading_length: 8
+    heading_planes: false
   head: "probability"
   threshold: 0.5
 train:
-  data: "data/car_lattice"
+  data: "data/car_lattice_1000"
   extra_train: []
   batch_size: 4
-  epochs: 4
-  epochs_decay: 8
-  lr: 1e-04
+  epochs: 10
+  epochs_decay: 6
+  lr: 2e-04
   beta1: 0.5
   beta2: 0.999
   lambda_l1: 100
@@ -40,7 +42,7 @@ train:
   transpose: false
   threads: 1
   loader_threads: 1
-  seed: 2
+  seed: 1
   max_train_samples: 0
   val_samples: 128
   select_by: "iou"
