@@ -2,7 +2,7 @@
 
 // The steps of guided::plan, apart (not installed): the request's checks and its problem on the
 // map (plan_checks.cpp), the run in named steps (plan_request.cpp), the report's JSON
-// (plan_report.cpp).
+// (plan_report.cpp), and what differs for the point robot and a car (plan_robot.hpp).
 #include <memory>
 #include <optional>
 #include <string>
