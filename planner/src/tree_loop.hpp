@@ -30,6 +30,14 @@ inline double rrt_star_gamma(int d, double mu) {
   return 2.0 * root(d, 1.0 + 1.0 / d) * root(d, mu / zeta);
 }
 
+// Whether a path of cost `through` improves on a node's `current` cost by more than rounding.
+// Costs along a branch are sums, so a node that reaches an ancestor's state again (a car's goal
+// sample at the goal node, say) can look a hair cheaper than that ancestor by rounding alone;
+// re-parenting the ancestor under it would close a cycle in the tree.
+inline bool improves(double through, double current) {
+  return through < current - 1e-12 * (1.0 + current);
+}
+
 template <class Space, class Checker, class Nodes>
 class TreeLoop {
  public:
@@ -194,7 +202,7 @@ class TreeLoop {
     const NodeId id = nodes_.add(p, parent, near_[chosen].cost, near_[chosen].edge);
     const double cost_p = cost(id);
     for (Near& c : near_) {
-      if (c.node == parent || cost_p + c.bound >= cost(c.node)) continue;
+      if (c.node == parent || !improves(cost_p + c.bound, cost(c.node))) continue;
       if constexpr (Space::kExactBound) {
         // The edge back is as long and as free as the edge here.
         if (c.check == Check::kUnknown) {
@@ -208,7 +216,7 @@ class TreeLoop {
       } else {
         const Edge e = space_.edge(p, nodes_.state(c.node));
         const double through_p = cost_p + e.length;
-        if (e.length > radius || through_p >= cost(c.node)) continue;
+        if (e.length > radius || !improves(through_p, cost(c.node))) continue;
         if (!checker_.edge_free(p, e)) continue;
         nodes_.reparent(c.node, id, through_p, e);
       }
@@ -223,7 +231,7 @@ class TreeLoop {
     if (v == goal_ || core::distance(Space::point(s), Space::point(goal)) > goal_reach_) return;
     const Edge e = space_.edge(s, goal);
     const double c = cost(v) + e.length;
-    if (goal_ != kNoNode && c >= cost(goal_)) return;
+    if (goal_ != kNoNode && !improves(c, cost(goal_))) return;
     if (!checker_.edge_free(s, e)) return;
     if (goal_ == kNoNode) {
       goal_ = nodes_.add(goal, v, c, e);
