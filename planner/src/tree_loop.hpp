@@ -30,14 +30,6 @@ inline double rrt_star_gamma(int d, double mu) {
   return 2.0 * root(d, 1.0 + 1.0 / d) * root(d, mu / zeta);
 }
 
-// Whether a path of cost `through` improves on a node's `current` cost by more than rounding.
-// Costs along a branch are sums, so a node that reaches an ancestor's state again (a car's goal
-// sample at the goal node, say) can look a hair cheaper than that ancestor by rounding alone;
-// re-parenting the ancestor under it would close a cycle in the tree.
-inline bool improves(double through, double current) {
-  return through < current - 1e-12 * (1.0 + current);
-}
-
 template <class Space, class Checker, class Nodes>
 class TreeLoop {
  public:

@@ -42,5 +42,17 @@ TEST(Tree, ReparentKeepsEveryDescendantCostExact) {
   }
 }
 
+// A rewire needs a real gain: the costs of a car run in which a node at its ancestor's state
+// looked cheaper by one rounding step (re-parenting that ancestor under it closed a cycle) are no
+// improvement, while the smallest gain a 2-D RRT* run rewired by (6e-8 px) still is.
+TEST(Tree, ARewireNeedsMoreThanRounding) {
+  EXPECT_FALSE(improves(49.836117511675013, 49.836117511675027));
+  EXPECT_FALSE(improves(2.0, 2.0));
+  EXPECT_FALSE(improves(3.0, 2.0));
+  EXPECT_TRUE(improves(421.16343421508304, 421.16343427889024));
+  EXPECT_TRUE(improves(1.0, 2.0));
+  EXPECT_TRUE(improves(0.0, 1e-9));
+}
+
 }  // namespace
 }  // namespace cganrrt::planner
