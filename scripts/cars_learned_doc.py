@@ -409,7 +409,7 @@ def section(learned, model, images):
             "",
         ] + family_table(evals) + [
             "",
-            "- " + ("" if connected else "Why the learned region loses: it breaks. ")
+            "- " + ("" if connected else "Where the region falls short of the target: it breaks. ")
             + f"The car's RRT inside it reaches the goal "
             f"on {pct(seen['connectivity'])} and {pct(unseen['connectivity'])} of the maps, "
             f"worst on {worst} ({pct(fam[worst]['connectivity'])}), and only "

@@ -176,7 +176,7 @@ def test_a_region_that_breaks_is_said_to_lose(tmp_path):
     path.write_text(json.dumps(records))
     text, images = render(learned, model, tmp_path)
     assert "60.0% and 88.0%, **not met**" in text
-    assert "Why the learned region loses: it breaks. The car's RRT inside it reaches the goal on " \
+    assert "Where the region falls short of the target: it breaks. The car's RRT inside it reaches the goal on " \
            "60.0% and 88.0% of the maps, worst on maze (75.0%)" in text
     records["splits"]["test_seen"]["connectivity"] = 0.98
     records["splits"]["test_unseen"]["connectivity"] = 0.97
