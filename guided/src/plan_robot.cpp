@@ -100,7 +100,9 @@ class PointRobot final : public Robot {
 
   void explain_unsolved(PlanReport& /*report*/, bool /*interrupted*/) const override {}
 
-  nlohmann::json pose_json(const planner::Pose2& p) const override { return {p.x, p.y}; }
+  nlohmann::json pose_json(const planner::Pose2& p) const override {
+    return planner::pose_json(p, false);
+  }
   void add_report_fields(const PlanReport& /*report*/, nlohmann::json& /*j*/) const override {}
 };
 
@@ -243,7 +245,7 @@ class CarRobot final : public Robot {
   }
 
   nlohmann::json pose_json(const planner::Pose2& p) const override {
-    return {p.x, p.y, p.yaw / kDegree};
+    return planner::pose_json(p, true);
   }
 
   void add_report_fields(const PlanReport& report, nlohmann::json& j) const override {

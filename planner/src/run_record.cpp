@@ -16,11 +16,6 @@ namespace {
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 
-nlohmann::json pose(const Pose2& p, bool car) {
-  if (!car) return {p.x, p.y};
-  return {p.x, p.y, p.yaw * 180.0 / 3.14159265358979323846};
-}
-
 nlohmann::json milestone(const Milestone& m) {
   return {number(m.time_s), number(m.length), m.nodes, m.iteration};
 }
@@ -64,8 +59,8 @@ nlohmann::json to_json(const RunRecord& r) {
   if (r.result.first_solution) trace.push_back(milestone(*r.result.first_solution));
   for (const Milestone& m : r.result.improvements) trace.push_back(milestone(m));
   json problem = {{"map", p.map},
-                  {"start", pose(p.problem.start, car)},
-                  {"goal", pose(p.problem.goal, car)},
+                  {"start", pose_json(p.problem.start, car)},
+                  {"goal", pose_json(p.problem.goal, car)},
                   {"vehicle", vehicle_json(p.vehicle)}};
   if (!p.family.empty()) problem["family"] = p.family;
   if (p.index >= 0) problem["index"] = p.index;

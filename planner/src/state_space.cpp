@@ -68,8 +68,7 @@ std::vector<DensePose> dense_path(const CarSteering& steering, const PlanResult&
   if (result.path.empty()) return out;
   CGANRRT_CHECK(result.curves.size() + 1 == result.path.size(),
                 "dense_path needs a car result (a curve between each two poses)");
-  const auto pose = [&](std::size_t i) { return result.path[i]; };
-  out.push_back({pose(0), 1});
+  out.push_back({result.path[0], 1});
   for (std::size_t i = 0; i < result.curves.size(); ++i) {
     const Curve& c = result.curves[i];
     // Each segment on its own, so that every cusp (a change of gear) is a pose of the path.
@@ -79,13 +78,13 @@ std::vector<DensePose> dense_path(const CarSteering& steering, const PlanResult&
       const int pieces = std::max(1, static_cast<int>(std::ceil(len / spacing)));
       for (int j = 1; j <= pieces; ++j) {
         DensePose d;
-        d.pose = steering.pose_at(pose(i), c, s0 + len * j / pieces);
+        d.pose = steering.pose_at(result.path[i], c, s0 + len * j / pieces);
         d.gear = c.segments[k].length < 0 ? -1 : 1;
         out.push_back(d);
       }
       s0 += len;
     }
-    out.back().pose = pose(i + 1);  // the waypoint itself, free of rounding
+    out.back().pose = result.path[i + 1];  // the waypoint itself, free of rounding
   }
   if (!out.empty() && out.size() > 1) out.front().gear = out[1].gear;
   return out;
