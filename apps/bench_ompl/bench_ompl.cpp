@@ -356,8 +356,7 @@ int main(int argc, char** argv) {
           {"goal_bias", kGoalBias},
           {"stop", "within 1% of the optimum"},
           {"trace", "per run: [seconds, cost to the exact goal, iterations] of each solution"},
-          {"runs", records},
-          {"table", say.text()}};
+          {"runs", records}};
       cganrrt::core::write_file_atomic(car.json, out.dump(1) + "\n");
       spdlog::info("wrote {} ({} runs)", car.json, records.size());
     }

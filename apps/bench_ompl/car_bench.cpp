@@ -447,7 +447,7 @@ int run_car_bench(const CarBenchOptions& o) {
   }
   std::printf("%s", table.c_str());
   if (!o.json.empty()) {
-    const nlohmann::json j = {{"kind", "car_bench"}, {"records", records}, {"table", table}};
+    const nlohmann::json j = {{"kind", "car_bench"}, {"records", records}};
     core::write_file_atomic(o.json, j.dump(1) + "\n");
   }
   if (!o.records.empty()) planner::write_records(o.records, run_records);

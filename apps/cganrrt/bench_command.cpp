@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -52,27 +53,16 @@ struct BenchOptions {
       0.0;  // a car dataset: every problem's car turns at this radius (0: its own)
 };
 
-struct BenchRun {
-  std::string family;
-  std::size_t problem = 0;
-  std::string file;        // the dataset image
-  planner::Problem poses;  // at the map's scale
-  std::uint64_t seed = 0;  // 0: the lattice's search, which draws nothing
-  // The exact optimum; for a car, the problem's reference cost (see run_bench).
-  double optimum = 0;
-  double guidance_s = 0;  // the region's time (the generator's inference, the corridor's searches)
-  planner::PlanResult result;
-  // A car's: the car (at the map's scale) and the point robot's exact optimum, a lower bound.
-  std::optional<planner::Vehicle> vehicle;
-  double lower_bound_2d = 0;
-  // Time, nodes at the first milestone within `ratio` of the optimum (kInf when never).
-  std::pair<double, double> reach(double ratio) const {
-    const auto p =
-        core::first_within(planner::trace_of(result, planner::TraceCount::kNodes), optimum, ratio);
-    return p ? std::pair{p->time_s, p->count} : std::pair{kInf, kInf};
-  }
-  double initial() const { return result.first_solution ? result.first_solution->length : kInf; }
-};
+// Time and nodes at a run's first milestone within `ratio` of its reference (kInf when never).
+std::pair<double, double> reach(const planner::RunRecord& r, double ratio) {
+  const auto p = core::first_within(planner::trace_of(r.result, planner::TraceCount::kNodes),
+                                    r.reference.cost, ratio);
+  return p ? std::pair{p->time_s, p->count} : std::pair{kInf, kInf};
+}
+
+double initial(const planner::RunRecord& r) {
+  return r.result.first_solution ? r.result.first_solution->length : kInf;
+}
 
 std::string fmt(double v, const char* f) {
   if (!std::isfinite(v)) return "-";
@@ -84,23 +74,151 @@ std::string fmt(double v, const char* f) {
 // The car lattice's search as a run: its first and only solution is its best path's cost, found
 // when both searches end (planner::CarLattice::corridor at slack 0); its nodes are the lattice's
 // states.
-BenchRun lattice_run(const core::OccupancyGrid& map, const planner::Problem& problem,
-                     const planner::Vehicle& vehicle) {
+planner::PlanResult lattice_run(const core::OccupancyGrid& map, const planner::Problem& problem,
+                                const planner::Vehicle& vehicle) {
   const auto t0 = std::chrono::steady_clock::now();
   const planner::CarLattice lattice(map, vehicle);
   const planner::LatticeCorridor c = lattice.corridor(problem.start, problem.goal, 0.0);
-  BenchRun r;
+  planner::PlanResult r;
   if (std::isfinite(c.best_cost)) {
     planner::Milestone m;
     m.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     m.length = c.best_cost;
     m.nodes = lattice.states();
-    r.result.first_solution = m;
-    r.result.length = c.best_cost;
-    r.result.status = planner::PlanStatus::kSolved;
-    r.result.time_s = m.time_s;
+    r.first_solution = m;
+    r.length = c.best_cost;
+    r.status = planner::PlanStatus::kSolved;
+    r.time_s = m.time_s;
   }
   return r;
+}
+
+// The bench's milestones: 1% and 5% of the exact optimum for the point robot, 5% and 10% of the
+// reference for a car.
+struct Milestones {
+  bool cars = false;
+  double near = 1.01;
+  double far = 1.05;
+  std::string near_name() const { return cars ? "5%" : "1%"; }
+  std::string far_name() const { return cars ? "10%" : "5%"; }
+};
+
+// One family's runs of one planner: quartiles of the times and nodes at the milestones and of the
+// first path's length over the reference.
+struct RowStats {
+  std::size_t runs = 0;
+  double reached = 0;  // share of runs at the near milestone
+  std::array<double, 3> t_near{}, n_near{}, t_far{}, n_far{}, initial{};
+  double guidance_s = 0;  // median
+};
+
+std::array<double, 3> quartiles(const std::vector<double>& v) {
+  return {core::quantile(v, 0.25), core::quantile(v, 0.5), core::quantile(v, 0.75)};
+}
+
+RowStats row_stats(const std::vector<planner::RunRecord>& runs, const std::string& family,
+                   const Milestones& m) {
+  std::vector<double> t1, n1, t5, n5, init, guidance;
+  int reached = 0;
+  for (const planner::RunRecord& r : runs) {
+    if (r.problem.family != family) continue;
+    guidance.push_back(r.guidance_s);
+    const auto at_near = reach(r, m.near);
+    const auto at_far = reach(r, m.far);
+    t1.push_back(at_near.first);
+    n1.push_back(at_near.second);
+    t5.push_back(at_far.first);
+    n5.push_back(at_far.second);
+    init.push_back(initial(r) / r.reference.cost);
+    reached += std::isfinite(at_near.first);
+  }
+  RowStats s;
+  s.runs = t1.size();
+  s.reached = t1.empty() ? 0.0 : reached / static_cast<double>(t1.size());
+  s.t_near = quartiles(t1);
+  s.n_near = quartiles(n1);
+  s.t_far = quartiles(t5);
+  s.n_far = quartiles(n5);
+  s.initial = quartiles(init);
+  s.guidance_s = core::quantile(guidance, 0.5);
+  return s;
+}
+
+using RunsByPlanner = std::map<std::string, std::vector<planner::RunRecord>>;
+
+// bench.json's "families": per family and planner, the row's figures.
+nlohmann::json families_json(const RunsByPlanner& runs, const std::vector<std::string>& families,
+                             const Milestones& m) {
+  const std::string ka = m.cars ? "5pct" : "1pct";
+  const std::string kb = m.cars ? "10pct" : "5pct";
+  nlohmann::json j = nlohmann::json::object();
+  for (const std::string& family : families) {
+    for (const auto& [name, rs] : runs) {
+      const RowStats s = row_stats(rs, family, m);
+      j[family][name] = {{"runs", s.runs},
+                         {"reached_" + ka, s.reached},
+                         {"time_" + ka + "_s", s.t_near},
+                         {"nodes_" + ka, s.n_near},
+                         {"time_" + kb + "_s", s.t_far},
+                         {"nodes_" + kb, s.n_far},
+                         {"initial_over_optimum", s.initial},
+                         {"guidance_s", s.guidance_s}};
+    }
+  }
+  return j;
+}
+
+// bench.md, the table the command prints: a row per family and planner, then the paper's
+// four-map format (the first problem of up to four families, medians over seeds).
+std::string bench_table(const RunsByPlanner& runs, const std::vector<std::string>& families,
+                        const Milestones& m) {
+  const std::string a = m.near_name();
+  const std::string b = m.far_name();
+  std::ostringstream md;
+  md << "| family | planner | runs | reached " << a << " | time to " << a
+     << " (s) median [q1, q3] | nodes at " << a << " median [q1, q3] | time to " << b
+     << " (s) | nodes at " << b << " | initial length / " << (m.cars ? "reference" : "opt")
+     << " | guidance ms |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& family : families) {
+    for (const auto& [name, rs] : runs) {
+      const RowStats s = row_stats(rs, family, m);
+      md << "| " << family << " | " << name << " | " << s.runs << " | "
+         << fmt(100.0 * s.reached, "%.0f%%") << " | " << fmt(s.t_near[1], "%.3f") << " ["
+         << fmt(s.t_near[0], "%.3f") << ", " << fmt(s.t_near[2], "%.3f")
+         << "] | " << fmt(s.n_near[1], "%.0f") << " [" << fmt(s.n_near[0], "%.0f") << ", "
+         << fmt(s.n_near[2], "%.0f") << "] | " << fmt(s.t_far[1], "%.3f") << " | "
+         << fmt(s.n_far[1], "%.0f") << " | " << fmt(s.initial[1], "%.3f") << " | "
+         << fmt(1e3 * s.guidance_s, "%.1f") << " |\n";
+    }
+  }
+  md << "\nFour maps in the paper's format (medians over seeds; time includes inference):\n\n"
+        "| map | planner | time to "
+     << a << " (s) | nodes | initial path length | " << (m.cars ? "reference" : "optimal")
+     << " path length |\n|---|---|---|---|---|---|\n";
+  int shown = 0;
+  for (const std::string& family : families) {
+    if (shown++ == 4 || runs.empty()) break;
+    const auto first = std::find_if(runs.begin()->second.begin(), runs.begin()->second.end(),
+                                    [&](const auto& r) { return r.problem.family == family; });
+    if (first == runs.begin()->second.end()) continue;
+    const std::int64_t problem = first->problem.index;
+    for (const auto& [name, rs] : runs) {
+      std::vector<double> t1, n1, init;
+      double reference = 0;
+      for (const planner::RunRecord& r : rs) {
+        if (r.problem.index != problem) continue;
+        t1.push_back(reach(r, m.near).first);
+        n1.push_back(reach(r, m.near).second);
+        init.push_back(initial(r));
+        reference = r.reference.cost;
+      }
+      md << "| " << family << " #" << problem << " | " << name << " | "
+         << fmt(core::quantile(t1, 0.5), "%.3f") << " | " << fmt(core::quantile(n1, 0.5), "%.0f")
+         << " | " << fmt(core::quantile(init, 0.5), "%.1f") << " | " << fmt(reference, "%.1f")
+         << " |\n";
+    }
+  }
+  return md.str();
 }
 
 int run_bench(const BenchOptions& o) {
@@ -126,8 +244,8 @@ int run_bench(const BenchOptions& o) {
   if (o.turning_radius > 0) {
     for (datagen::DatasetEntry& e : entries) e.vehicle.turning_radius = o.turning_radius;
   }
-  const double near = cars ? 1.05 : 1.01;
-  const double far = cars ? 1.10 : 1.05;
+  Milestones milestones;
+  if (cars) milestones = {true, 1.05, 1.10};
   const auto source_for = [&](guided::GuidanceKind kind) {
     guided::SourceOptions options = source_options(kind, o.model, false);
     if (!entries.empty()) options.vehicle = entries.front().vehicle;  // each map sets its own
@@ -171,7 +289,18 @@ int run_bench(const BenchOptions& o) {
                                        : nullptr;
     planners.push_back(v.wanted ? std::make_unique<guided::GuidedPlanner>(c, source) : nullptr);
   }
-  std::map<std::string, std::vector<BenchRun>> runs;  // by planner name
+  // The settings each row ran with, for its records.
+  const auto options_of = [&](const Variant& v) {
+    nlohmann::json options = {{"time_limit_s", o.time_limit},
+                              {"scale", o.scale},
+                              {"planner", std::string(core::enum_name(v.kind))}};
+    if (guided::spec_of(v.kind).guidance != guided::GuidanceKind::kNone) {
+      options["inference"] = std::string(core::enum_name(v.mode));
+      options["guidance_share"] = o.guidance_share;
+    }
+    return options;
+  };
+  RunsByPlanner runs;
   Progress bar("bench", "problems");
   std::size_t done = 0;
   for (const auto& e : entries) {
@@ -187,53 +316,49 @@ int run_bench(const BenchOptions& o) {
     // A car's runs have no target to stop at; the reference comes after them.
     const planner::Termination stop =
         cars ? planner::iterations(std::numeric_limits<std::size_t>::max())
-             : planner::cost_below(p.optimal_length * near);
-    std::vector<std::pair<std::string, BenchRun>> of_problem;  // by planner name
+             : planner::cost_below(p.optimal_length * milestones.near);
+    planner::RunRecord base;
+    base.command = "bench";
+    base.problem = {e.file, e.family, static_cast<std::int64_t>(e.index), p.problem, vehicle};
+    base.machine = machine;
+    base.reference = {p.optimal_length, "exact optimum"};
+    std::vector<planner::RunRecord> of_problem;
     for (std::size_t k = 0; k < variants.size(); ++k) {
       if (!planners[k]) continue;
       planners[k]->set_vehicle(vehicle);
       for (int seed = 1; seed <= o.seeds; ++seed) {
-        BenchRun rec;
-        rec.family = e.family;
-        rec.problem = e.index;
-        rec.file = e.file;
-        rec.poses = p.problem;
+        planner::RunRecord rec = base;
+        rec.planner = variants[k].name;
+        rec.options = options_of(variants[k]);
         rec.seed = static_cast<std::uint64_t>(seed);
-        rec.optimum = p.optimal_length;
-        if (cars) rec.vehicle = vehicle;
-        rec.lower_bound_2d = p.optimal_length;
         if (cgan) cgan->seed(static_cast<std::uint64_t>(seed) * 7919 + e.index);
         core::Rng rng = core::Rng::for_stream(static_cast<std::uint64_t>(seed), e.index);
         guided::GuidedRun run = planners[k]->plan(p.map, p.problem, stop, o.time_limit, rng);
         rec.result = std::move(run.result);
         rec.guidance_s = run.region ? run.region->guidance_s : 0.0;
-        of_problem.emplace_back(variants[k].name, std::move(rec));
+        of_problem.push_back(std::move(rec));
       }
     }
     if (cars) {
       double reference = kInf;
-      for (const auto& [name, r] : of_problem) {
+      for (const planner::RunRecord& r : of_problem) {
         if (r.result.status == planner::PlanStatus::kSolved) {
           reference = std::min(reference, r.result.length);
         }
       }
-      BenchRun lattice = lattice_run(p.map, p.problem, vehicle);
-      lattice.family = e.family;
-      lattice.problem = e.index;
-      lattice.file = e.file;
-      lattice.poses = p.problem;
-      lattice.vehicle = vehicle;
-      lattice.lower_bound_2d = p.optimal_length;
-      of_problem.emplace_back("lattice", std::move(lattice));
-      for (auto& [name, r] : of_problem) r.optimum = reference;
+      planner::RunRecord lattice = base;
+      lattice.planner = "lattice";
+      lattice.options = {{"planner", "lattice"}, {"scale", o.scale}};
+      lattice.result = lattice_run(p.map, p.problem, vehicle);
+      of_problem.push_back(std::move(lattice));
+      for (planner::RunRecord& r : of_problem) r.reference = {reference, "best of the runs"};
     }
-    for (auto& [name, r] : of_problem) runs[name].push_back(std::move(r));
+    for (planner::RunRecord& r : of_problem) runs[r.planner].push_back(std::move(r));
     ++done;
     bar.update(done, entries.size());
   }
   bar.finish();
 
-  // Per family and planner: medians and quartiles.
   nlohmann::json j;
   j["data"] = o.data;
   j["model"] = cgan ? cgan->describe() : "";
@@ -250,150 +375,17 @@ int run_bench(const BenchOptions& o) {
     j["turning_radius"] =
         o.turning_radius > 0 ? nlohmann::json(o.turning_radius) : nlohmann::json("each map's own");
   }
-  std::ostringstream md;
-  const std::string a = cars ? "5%" : "1%";
-  const std::string b = cars ? "10%" : "5%";
-  const std::string ref_name = cars ? "reference" : "opt";
   j["reference"] = cars ? "the best cost any run reached on the problem" : "the exact optimum";
-  md << "| family | planner | runs | reached " << a << " | time to " << a
-     << " (s) median [q1, q3] | nodes at " << a << " median [q1, q3] | time to " << b
-     << " (s) | nodes at " << b << " | initial length / " << ref_name
-     << " | guidance ms |\n|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> families;
   for (const auto& [f, n] : per_family) families.push_back(f);
-  for (const auto& family : families) {
-    for (const auto& [name, rs] : runs) {
-      std::vector<double> t1, n1, t5, n5, init, guidance;
-      int reached = 0;
-      for (const auto& r : rs) {
-        if (r.family != family) continue;
-        guidance.push_back(r.guidance_s);
-        const auto at_near = r.reach(near);
-        const auto at_far = r.reach(far);
-        t1.push_back(at_near.first);
-        n1.push_back(at_near.second);
-        t5.push_back(at_far.first);
-        n5.push_back(at_far.second);
-        init.push_back(r.initial() / r.optimum);
-        reached += std::isfinite(at_near.first);
-      }
-      const std::string ka = cars ? "5pct" : "1pct";
-      const std::string kb = cars ? "10pct" : "5pct";
-      j["families"][family][name] = {
-          {"runs", t1.size()},
-          {"reached_" + ka, t1.empty() ? 0.0 : reached / static_cast<double>(t1.size())},
-          {"time_" + ka + "_s",
-           {core::quantile(t1, 0.25), core::quantile(t1, 0.5), core::quantile(t1, 0.75)}},
-          {"nodes_" + ka,
-           {core::quantile(n1, 0.25), core::quantile(n1, 0.5), core::quantile(n1, 0.75)}},
-          {"time_" + kb + "_s",
-           {core::quantile(t5, 0.25), core::quantile(t5, 0.5), core::quantile(t5, 0.75)}},
-          {"nodes_" + kb,
-           {core::quantile(n5, 0.25), core::quantile(n5, 0.5), core::quantile(n5, 0.75)}},
-          {"initial_over_optimum",
-           {core::quantile(init, 0.25), core::quantile(init, 0.5), core::quantile(init, 0.75)}},
-          {"guidance_s", core::quantile(guidance, 0.5)}};
-      md << "| " << family << " | " << name << " | " << t1.size() << " | "
-         << fmt(100.0 * reached / static_cast<double>(std::max<std::size_t>(1, t1.size())),
-                "%.0f%%")
-         << " | " << fmt(core::quantile(t1, 0.5), "%.3f") << " ["
-         << fmt(core::quantile(t1, 0.25), "%.3f") << ", " << fmt(core::quantile(t1, 0.75), "%.3f")
-         << "] | " << fmt(core::quantile(n1, 0.5), "%.0f") << " ["
-         << fmt(core::quantile(n1, 0.25), "%.0f") << ", " << fmt(core::quantile(n1, 0.75), "%.0f")
-         << "] | " << fmt(core::quantile(t5, 0.5), "%.3f") << " | "
-         << fmt(core::quantile(n5, 0.5), "%.0f") << " | " << fmt(core::quantile(init, 0.5), "%.3f")
-         << " | " << fmt(1e3 * core::quantile(guidance, 0.5), "%.1f") << " |\n";
-    }
-  }
-  // The paper's four-map format: the first problem of up to four families.
-  md << "\nFour maps in the paper's format (medians over seeds; time includes inference):\n\n"
-        "| map | planner | time to "
-     << a << " (s) | nodes | initial path length | " << (cars ? "reference" : "optimal")
-     << " path length |\n|---|---|---|---|---|---|\n";
-  int shown = 0;
-  for (const auto& family : families) {
-    if (shown++ == 4) break;
-    std::size_t problem = 0;
-    bool found = false;
-    for (const auto& r : runs.begin()->second) {
-      if (r.family == family) {
-        problem = r.problem;
-        found = true;
-        break;
-      }
-    }
-    if (!found) continue;
-    for (const auto& [name, rs] : runs) {
-      std::vector<double> t1, n1, init;
-      double opt = 0;
-      for (const auto& r : rs) {
-        if (r.problem != problem) continue;
-        t1.push_back(r.reach(near).first);
-        n1.push_back(r.reach(near).second);
-        init.push_back(r.initial());
-        opt = r.optimum;
-      }
-      md << "| " << family << " #" << problem << " | " << name << " | "
-         << fmt(core::quantile(t1, 0.5), "%.3f") << " | " << fmt(core::quantile(n1, 0.5), "%.0f")
-         << " | " << fmt(core::quantile(init, 0.5), "%.1f") << " | " << fmt(opt, "%.1f") << " |\n";
-    }
-  }
-  // Every run's record, for charts (scripts/results_doc.py draws the convergence per family):
-  // trace = (time s, length, nodes) at the first solution and at each later improvement.
-  for (const auto& [name, rs] : runs) {
-    nlohmann::json records = nlohmann::json::array();
-    for (const auto& r : rs) {
-      nlohmann::json trace = nlohmann::json::array();
-      if (r.result.first_solution) {
-        const planner::Milestone& f = *r.result.first_solution;
-        trace.push_back({f.time_s, f.length, f.nodes});
-      }
-      for (const auto& m : r.result.improvements) trace.push_back({m.time_s, m.length, m.nodes});
-      nlohmann::json record{{"family", r.family},
-                            {"problem", r.problem},
-                            {"optimum", r.optimum},
-                            {"guidance_s", r.guidance_s},
-                            {"trace", std::move(trace)}};
-      if (r.vehicle) {
-        record["vehicle"] = planner::vehicle_json(*r.vehicle);
-        record["lower_bound_2d"] = r.lower_bound_2d;
-      }
-      records.push_back(std::move(record));
-    }
-    j["runs"][name] = std::move(records);
-  }
-  // One record per run (docs/records.md), for scripts/report.py.
-  std::vector<planner::RunRecord> records;
-  for (const auto& [name, rs] : runs) {
-    nlohmann::json options = {{"time_limit_s", o.time_limit}, {"scale", o.scale}};
-    for (const Variant& v : variants) {
-      if (v.name != name) continue;
-      options["planner"] = std::string(core::enum_name(v.kind));
-      if (guided::spec_of(v.kind).guidance != guided::GuidanceKind::kNone) {
-        options["inference"] = std::string(core::enum_name(v.mode));
-        options["guidance_share"] = o.guidance_share;
-      }
-    }
-    for (const BenchRun& r : rs) {
-      planner::RunRecord rec;
-      rec.command = "bench";
-      rec.problem = {r.file, r.family, static_cast<std::int64_t>(r.problem), r.poses,
-                     r.vehicle.value_or(planner::Vehicle{})};
-      rec.planner = name;
-      rec.options = options;
-      rec.seed = r.seed;
-      rec.machine = machine;
-      rec.result = r.result;
-      rec.guidance_s = r.guidance_s;
-      rec.reference = {r.optimum, cars ? "best of the runs" : "exact optimum"};
-      records.push_back(std::move(rec));
-    }
-  }
+  j["families"] = families_json(runs, families, milestones);
+  std::vector<planner::RunRecord> records;  // docs/records.md, for scripts/report.py
+  for (auto& [name, rs] : runs) records.insert(records.end(), rs.begin(), rs.end());
   planner::write_records((out / "records.jsonl").string(), records);
-  j["table"] = md.str();  // bench.md, so that a report needs only this file
   write_json((out / "bench.json").string(), j);
-  core::write_file_atomic((out / "bench.md").string(), md.str());
-  std::fputs(md.str().c_str(), stdout);
+  const std::string md = bench_table(runs, families, milestones);
+  core::write_file_atomic((out / "bench.md").string(), md);
+  std::fputs(md.c_str(), stdout);
   spdlog::info("wrote {}/bench.json, bench.md and records.jsonl", o.out);
   return 0;
 }

@@ -63,6 +63,7 @@ EvalReport evaluate(const EvalRequest& request, const EvalMaps& maps) {
   const guided::RegionShaping shaping = guided::region_shaping(kind, request.options);
   EvalReport report;
   report.request = request;
+  report.machine = planner::Machine::now();
   if (request.guidance == EvalRegion::kTruth) {
     const datagen::DatagenConfig dataset =
         maps.dataset ? *maps.dataset : datagen::read_dataset_config(request.data);
@@ -85,38 +86,53 @@ EvalReport evaluate(const EvalRequest& request, const EvalMaps& maps) {
   return report;
 }
 
-std::string EvalReport::to_json() const {
+nlohmann::json EvalReport::settings() const {
   const guided::GuidanceOptions& g = request.options;
   nlohmann::json j;
-  j["data"] = request.data;
   j["guidance"] = std::string(core::enum_name(request.guidance));
   j["scale"] = request.scale;
-  j["source"] = source;
-  if (!truth.empty()) j["truth"] = truth;
   j["rrt_iterations"] = request.rrt_iterations;
+  j["seed"] = request.seed;
   j["region_headings"] = std::string(core::enum_name(g.headings));
-  // What optimal_path_share measures the share of, and which robot the connectivity test drives.
-  j["reference_path"] = scores.cars ? "the car lattice's best paths (heading-aware corridor at "
-                                      "slack 0)"
-                                    : "the exact optimum";
-  j["robot"] = scores.cars ? "each map's car (its RRT inside the region grown by its footprint)"
-                           : "the point robot";
   j["deterministic"] = g.deterministic;
   j["samples"] = g.samples;
   j["mirrored_samples"] = g.mirrored_samples;
   j["region_grow"] = g.region_grow;
   if (scores.cars) j["turning_room"] = g.turning_room ? "on" : "off";
   if (g.region_threshold) j["region_threshold"] = *g.region_threshold;
+  return j;
+}
+
+std::string EvalReport::to_json() const {
+  nlohmann::json j = settings();
+  j["data"] = request.data;
+  j["source"] = source;
+  if (!truth.empty()) j["truth"] = truth;
+  // What optimal_path_share measures the share of, and which robot the connectivity test drives.
+  j["reference_path"] = scores.cars ? "the car lattice's best paths (heading-aware corridor at "
+                                      "slack 0)"
+                                    : "the exact optimum";
+  j["robot"] = scores.cars ? "each map's car (its RRT inside the region grown by its footprint)"
+                           : "the point robot";
   for (const auto& [k, t] : scores.by_split) j["splits"][k] = t.json();
   for (const auto& [k, t] : scores.by_family) j["families"][k] = t.json();
   for (const auto& [k, t] : scores.by_motion) j["motions"][k] = t.json();
-  j["table"] = table();  // eval.md, so that a report needs only this file
   return j.dump(2) + "\n";
 }
 
 std::string EvalReport::maps_jsonl() const {
+  const nlohmann::json options = settings();
   std::string out;
-  for (const MapRecord& m : scores.maps) out += m.json().dump() + "\n";
+  for (const MapRecord& m : scores.maps) {
+    nlohmann::json j = m.json();
+    j["schema"] = kMapRecordSchema;
+    j["command"] = "eval";
+    j["data"] = request.data;
+    j["source"] = source;
+    j["options"] = options;
+    j["machine"] = machine.json();
+    out += j.dump() + "\n";
+  }
   return out;
 }
 

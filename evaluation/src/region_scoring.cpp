@@ -148,6 +148,7 @@ nlohmann::json MapRecord::json() const {
   nlohmann::json j{{"split", split},
                    {"family", family},
                    {"index", index},
+                   {"map", map},
                    {"connected", scores.connected},
                    {"connected_bridged", scores.connected_bridged},
                    {"bridge_px", scores.bridge_px},
@@ -157,7 +158,7 @@ nlohmann::json MapRecord::json() const {
                    {"region_area", scores.area},
                    {"truth_area", scores.truth_area},
                    {"guidance_ms", 1e3 * scores.guidance_s}};
-  if (vehicle.is_car()) j["vehicle"] = planner::vehicle_json(vehicle);
+  j["vehicle"] = planner::vehicle_json(vehicle);
   return j;
 }
 
@@ -254,7 +255,7 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
       m.guidance_s = r.guidance_s;
       m.area = free_share(region, map);
       m.truth_area = truth_area;
-      scores[v].maps.push_back({e.split, e.family, e.index, e.vehicle, m});
+      scores[v].maps.push_back({e.split, e.family, e.index, e.file, e.vehicle, m});
       scores[v].by_split[e.split].add(m);
       scores[v].by_family[e.family].add(m);
       if (vehicle.is_car()) {

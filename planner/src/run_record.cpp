@@ -30,6 +30,8 @@ Machine Machine::now() {
   return m;
 }
 
+nlohmann::json Machine::json() const { return {{"cores", cores}, {"load", number(load)}}; }
+
 PlanResult result_of_trace(const std::vector<core::TracePoint>& trace, TraceCount count,
                            double time_s) {
   PlanResult r;
@@ -70,7 +72,7 @@ nlohmann::json to_json(const RunRecord& r) {
           {"planner", r.planner},
           {"options", r.options},
           {"seed", r.seed},
-          {"machine", {{"cores", r.machine.cores}, {"load", number(r.machine.load)}}},
+          {"machine", r.machine.json()},
           {"status", std::string(core::enum_name(r.result.status))},
           {"length", number(r.result.length)},
           {"time_s", number(r.result.time_s)},

@@ -332,10 +332,30 @@ if(CGANRRT_PYTHON_EXECUTABLE)
   set_tests_properties(cli.bench_records PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "records-ok.*report-ok" FIXTURES_REQUIRED car_dataset)
 endif()
-# --turning-radius gives every problem's car one radius; each run's record names its car and the
-# point robot's optimum beneath it.
+# No markdown in any JSON report or record: bench and eval (2-D and cars), plan --json and, where
+# it is built, the OMPL benchmark's reports.
+set(NO_MD ${OUT}/no_markdown)
+set(NO_MD_FILES ${NO_MD}/plan.json ${NO_MD}/plan_car.json)
+set(NO_MD_RUNS "$<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32 --goal 56,32 --json ${NO_MD}/plan.json > /dev/null && $<TARGET_FILE:cganrrt> plan --map ${DATA}/wall.png --start 8,32,0 --goal 56,32,0 --vehicle reeds-shepp --turning-radius 4 --robot-radius 1 --iterations 3000 --json ${NO_MD}/plan_car.json > /dev/null")
+foreach(set ds car64)
+  string(APPEND NO_MD_RUNS " && $<TARGET_FILE:cganrrt> bench --data ${OUT}/${set} --no-cgan --problems 1 --seeds 1 --time-limit 0.1 --out ${NO_MD}/bench_${set} > /dev/null && $<TARGET_FILE:cganrrt> eval --data ${OUT}/${set} --guidance corridor --grid 0 --out ${NO_MD}/eval_${set} > /dev/null")
+  foreach(f bench_${set}/bench.json bench_${set}/records.jsonl eval_${set}/eval.json eval_${set}/maps.jsonl)
+    list(APPEND NO_MD_FILES ${NO_MD}/${f})
+  endforeach()
+endforeach()
+if(TARGET cganrrt-bench-ompl)
+  string(APPEND NO_MD_RUNS " && $<TARGET_FILE:cganrrt-bench-ompl> --maps narrow --seeds 1 --seconds 0.05 --planners cganrrt,k-nearest --json ${NO_MD}/ompl.json --records ${NO_MD}/ompl.jsonl > /dev/null && $<TARGET_FILE:cganrrt-bench-ompl> --vehicle dubins --turning-radii 12 --problems 1 --seeds 1 --seconds 0.1 --reference-seconds 0.1 --planners 'cganrrt RRT*' --json ${NO_MD}/ompl_car.json --records ${NO_MD}/ompl_car.jsonl > /dev/null")
+  list(APPEND NO_MD_FILES ${NO_MD}/ompl.json ${NO_MD}/ompl.jsonl ${NO_MD}/ompl_car.json ${NO_MD}/ompl_car.jsonl)
+endif()
+string(REPLACE ";" " " NO_MD_FILES "${NO_MD_FILES}")
+add_test(NAME cli.json_without_markdown
+  COMMAND sh -c "rm -rf ${NO_MD} && mkdir -p ${NO_MD} && ${NO_MD_RUNS} && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_no_markdown.py ${NO_MD_FILES}")
+set_tests_properties(cli.json_without_markdown PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "no-markdown-ok" FIXTURES_REQUIRED "small_dataset;car_dataset")
+# --turning-radius gives every problem's car one radius; each run's record names its car, and
+# bench.json's tallies have a row per family and planner.
 add_test(NAME cli.bench_car_radius
-  COMMAND sh -c "rm -rf ${OUT}/bench_car_radius && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --no-corridor --turning-radius 5 --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car_radius && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); assert j['turning_radius'] == 5, j['turning_radius']; runs = [r for rs in j['runs'].values() for r in rs]; assert len(runs) == 10, len(runs); assert all(r['vehicle']['turning_radius'] == 5 and r['vehicle']['motion'] in ('dubins', 'reeds-shepp') and 0 < r['lower_bound_2d'] for r in runs); print('bench-car-radius-ok')\" ${OUT}/bench_car_radius/bench.json")
+  COMMAND sh -c "rm -rf ${OUT}/bench_car_radius && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --no-corridor --turning-radius 5 --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car_radius && python3 -c \"import json, sys; j = json.load(open(sys.argv[1] + '/bench.json')); assert j['turning_radius'] == 5, j['turning_radius']; assert all(set(rows) == {'rrtstar', 'lattice'} and rows['rrtstar']['runs'] == 1 for rows in j['families'].values()), j['families']; runs = [json.loads(line) for line in open(sys.argv[1] + '/records.jsonl')]; assert len(runs) == 10, len(runs); assert all(r['problem']['vehicle']['turning_radius'] == 5 and r['problem']['vehicle']['motion'] in ('dubins', 'reeds-shepp') for r in runs); print('bench-car-radius-ok')\" ${OUT}/bench_car_radius")
 set_tests_properties(cli.bench_car_radius PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "bench-car-radius-ok" FIXTURES_REQUIRED car_dataset)
 add_test(NAME cli.bench_radius_needs_a_car

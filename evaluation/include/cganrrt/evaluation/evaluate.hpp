@@ -18,6 +18,7 @@
 #include "cganrrt/datagen/dataset_reader.hpp"
 #include "cganrrt/evaluation/region_scoring.hpp"
 #include "cganrrt/guided/plan_request.hpp"
+#include "cganrrt/planner/run_record.hpp"
 
 namespace cganrrt::evaluation {
 
@@ -61,15 +62,20 @@ struct EvalRequest {
   }
 };
 
+// The schema of `cganrrt eval`'s maps.jsonl records (docs/records.md).
+inline constexpr const char* kMapRecordSchema = "cganrrt.map/1";
+
 struct EvalReport {
   EvalRequest request;
+  planner::Machine machine;  // when the evaluation started
   std::string source;  // the region source, as words
   std::string truth;   // with guidance truth: what the dataset's truth draws (datagen::describe)
   Scores scores;
-  std::string to_json() const;     // eval.json
+  std::string to_json() const;     // eval.json: the settings and the tallies
   std::string table() const;       // eval.md
-  std::string maps_jsonl() const;  // maps.jsonl: each map's scores, a JSON object a line
+  std::string maps_jsonl() const;  // maps.jsonl: one cganrrt.map/1 record per map
   core::RgbImage grid() const;     // input | ground truth | prediction rows; empty without rows
+  nlohmann::json settings() const;  // the guidance and scoring settings of the run
 };
 
 // A request's maps, read and checked, and with guidance truth the settings the dataset's truth

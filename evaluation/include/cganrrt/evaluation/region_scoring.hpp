@@ -60,11 +60,13 @@ struct ScoringOptions {
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
-// One map's scores with what identifies the map: a row of `cganrrt eval`'s maps.jsonl.
+// One map's scores with what identifies the map: the scores of a record of `cganrrt eval`'s
+// maps.jsonl (EvalReport::maps_jsonl adds what the run was).
 struct MapRecord {
   std::string split;
   std::string family;
   std::size_t index = 0;  // the dataset's map index
+  std::string map;        // its image file
   planner::Vehicle vehicle;
   MapScores scores;
   nlohmann::json json() const;

@@ -23,6 +23,7 @@ struct Machine {
   unsigned cores = 0;
   double load = 0.0;
   static Machine now();
+  nlohmann::json json() const;  // {"cores", "load"}; an unknown load is null
 };
 
 // What a run planned: the map (a file, or a benchmark map's name), its family and index in a
