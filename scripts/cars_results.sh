@@ -1,31 +1,49 @@
 #!/usr/bin/env bash
-# Regenerates docs/RESULTS_cars.md: Table I for cars (cganrrt-bench-ompl --vehicle) for a
-# Reeds-Shepp and a Dubins car at turning radii 12 and 25 px, and a picture of a car's plan.
-#   scripts/cars_results.sh            # CAR_PROBLEMS (2) per family, CAR_SEEDS (2), CAR_SECONDS (3)
-# Writes results/car_bench_{reeds_shepp,dubins}.{json,md} and docs/images/car_plan.png, then runs
-# scripts/cars_doc.py. About 40 minutes on 2 cores with the defaults; timings need an idle machine.
-# The BIT* region rows use the bundled car model (or $CGANRRT_CAR_MODEL).
-# Where experiments/car_model.sh has finished (results/car_learned) and the car model is bundled
-# (models/car), the page ends with the learned-guidance section from those records.
+# Measures the cars' results and renders them into docs/RESULTS_cars.md:
+#   scripts/cars_results.sh
+# Table I for cars (cganrrt-bench-ompl --vehicle): every planner row, for a Reeds-Shepp and a
+# Dubins car at turning radii 12 and 25 px, CAR_PROBLEMS (2) generated problems per family,
+# CAR_SEEDS (2), CAR_SECONDS (2) per run, each problem's reference from a CAR_REFERENCE_SECONDS
+# (12) run; records in results/cars/{reeds_shepp,dubins}.jsonl (one kept when it exists, FORCE=1
+# measures again). The BIT* region rows use the bundled car model (or $CGANRRT_CAR_MODEL). Then a
+# picture of a car's plan (docs/images/car_plan.png) and, where experiments/car_model.sh has
+# measured the bundled car model (results/car_learned), its connectivity test and Table I.
+# scripts/report.py fills the page's markers and writes the plots to docs/results/. Timings need
+# an otherwise idle machine: about 40 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bench=$root/build/apps/bench_ompl/cganrrt-bench-ompl
 bin=$root/build/apps/cganrrt/cganrrt
 [[ -x $bench ]] || { echo "cars_results: $bench is not built (it needs libompl-dev)" >&2; exit 1; }
-mkdir -p "$root/results" "$root/docs/images"
+out=$root/results/cars
+mkdir -p "$out" "$root/docs/images"
+records=()
 for vehicle in reeds-shepp dubins; do
-  name=car_bench_${vehicle//-/_}
+  name=$out/${vehicle//-/_}.jsonl
+  records+=("$name")
+  [[ -s $name && ${FORCE:-0} != 1 ]] && continue
   "$bench" --vehicle "$vehicle" --turning-radii 12,25 --problems "${CAR_PROBLEMS:-2}" \
-    --seeds "${CAR_SEEDS:-2}" --seconds "${CAR_SECONDS:-3}" \
-    --reference-seconds "${CAR_REFERENCE_SECONDS:-12}" --json "$root/results/$name.json" \
-    >"$root/results/$name.md"
+    --seeds "${CAR_SEEDS:-2}" --seconds "${CAR_SECONDS:-2}" \
+    --reference-seconds "${CAR_REFERENCE_SECONDS:-12}" --records "$name"
 done
 "$bin" plan --map "$root/maps/example.png" --start 12,12,0 --goal 244,244,90 \
   --vehicle reeds-shepp --turning-radius 12 --robot-radius 2 --iterations 20000 \
   --image "$root/docs/images/car_plan.png" --image-scale 2
-learned=()
-if [[ -f $root/results/car_learned/bench/bench.json && -f $root/models/car/gen.pt ]]; then
-  learned=(--learned "$root/results/car_learned" --model "$root/models/car")
+python=/usr/bin/python3
+[[ -x $python ]] || python=python3
+report() {
+  "$python" "$root/scripts/report.py" --out "$root/docs/results" --doc "$root/docs/RESULTS_cars.md" \
+    --within 0.05 "$@"
+}
+report "${records[@]}" --name cars --by motion,radius
+report "${records[@]}" --name cars_search --by motion,radius --rows "cganrrt RRT*" \
+  "cganrrt corridor-RRT* (2-D corridor)" "OMPL BIT*" "cganrrt hybrid-astar" \
+  "cganrrt hybrid-astar-rrtstar"
+learned=$root/results/car_learned
+if [[ -s $learned/eval_cgan/maps.jsonl ]]; then
+  report "car model=$learned/eval_cgan/maps.jsonl" "2-D corridor=$learned/eval_corridor/maps.jsonl" \
+    "heading-aware corridor=$learned/eval_corridor_se2/maps.jsonl" \
+    "whole free space=$learned/eval_free/maps.jsonl" --name cars_connectivity --by split
+  report "$learned/bench/records.jsonl" --name cars_learned --by motion
+  report "$learned/bench_r25/records.jsonl" --name cars_learned_r25 --by motion
 fi
-python3 "$root/scripts/cars_doc.py" "$root/docs/RESULTS_cars.md" \
-  "$root/results/car_bench_reeds_shepp.json" "$root/results/car_bench_dubins.json" "${learned[@]}"

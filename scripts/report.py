@@ -1,17 +1,26 @@
 #!/usr/bin/env python3
-"""Renders benchmark run records (JSON Lines, docs/records.md) as tables and plots:
+"""Renders records (JSON Lines, docs/records.md) as tables and plots:
 
-    scripts/report.py RECORDS.jsonl... --out DIR [--by family,motion] [--within 0.05]
-                      [--doc PAGE.md --name NAME]
+    scripts/report.py [LABEL=]RECORDS.jsonl... --out DIR [--name NAME] [--by KEYS]
+                      [--within 0.05] [--doc PAGE.md] [--rows ROW...]
 
-For each group of runs (by family, the car's motion and its turning radius, as --by says) and
-each planner: the runs, how many found a path, the median time to the first one, the time to
-within --within of the reference (median and quartiles) and the final cost over the reference.
-Writes DIR/NAME.md (the tables), DIR/NAME_cost.png (cost over the reference against time, median
-and quartile band, log time axis) and DIR/NAME_success.png (share of runs within --within of the
-reference against time). With --doc, the tables and plots replace what stands between
-<!-- report:NAME --> and <!-- /report:NAME --> in PAGE.md. It writes figures only: no prose,
-no targets.
+Planning runs (cganrrt.run/1: bench, bench-ompl) give, for each group of runs (--by: family,
+motion, radius) and each planner, a table of the runs, the runs with a path, the first path's
+median time, nodes and cost over the reference, the time to within --within of the reference
+(median and quartiles) and the final cost over the reference; and two plots: NAME_cost.png (cost
+over the reference against time, median and quartile band, log time axis) and NAME_success.png
+(the share of runs within --within against time).
+
+Connectivity tests (cganrrt.map/1: eval) give, for each group (--by: split, family, motion) and
+each region source, the maps, the connectivity (plain and bridged), the reference path's mean
+share inside the region, the maps with 90% of it inside, the region's and the truth's area and the
+guidance time; and NAME_connectivity.png (connectivity per group and source).
+
+LABEL= names the rows of that file's records (else the planner, or eval's --guidance); --rows
+keeps only the rows named (each must have records). Writes DIR/NAME.md and the plots; with
+--doc, the plots and tables replace what stands between
+<!-- report:NAME --> and <!-- /report:NAME --> in PAGE.md. It writes figures only: no prose, no
+targets.
 """
 import argparse
 import json
@@ -21,6 +30,11 @@ import sys
 from collections import OrderedDict
 
 SCHEMA = "cganrrt.run/1"
+MAP_SCHEMA = "cganrrt.map/1"
+# What the tables and plots read of each kind of record.
+NEEDS = {SCHEMA: ("planner", "problem", "trace", "time_s", "reference"),
+         MAP_SCHEMA: ("options", "connected", "connected_bridged", "optimal_path_share",
+                      "region_area", "truth_area", "guidance_ms")}
 
 
 class RecordError(Exception):
@@ -28,9 +42,10 @@ class RecordError(Exception):
 
 
 def load(paths):
-    """Every record of the files, in order; a null number (infinite or missing) reads as inf."""
+    """Every record of the files, in order, with its row label under "row"; all of one schema."""
     records = []
-    for path in paths:
+    for arg in paths:
+        label, _, path = ("", "", arg) if os.path.exists(arg) else arg.partition("=")
         with open(path) as f:
             for n, line in enumerate(f, 1):
                 if not line.strip():
@@ -39,8 +54,15 @@ def load(paths):
                     r = json.loads(line)
                 except json.JSONDecodeError as e:
                     raise RecordError(f"{path}:{n}: not JSON ({e.msg})")
-                if not isinstance(r, dict) or r.get("schema") != SCHEMA:
-                    raise RecordError(f"{path}:{n}: not a {SCHEMA} record")
+                if not isinstance(r, dict) or r.get("schema") not in (SCHEMA, MAP_SCHEMA):
+                    raise RecordError(f"{path}:{n}: not a {SCHEMA} or {MAP_SCHEMA} record")
+                missing = [k for k in NEEDS[r["schema"]] if k not in r]
+                if missing:
+                    raise RecordError(f"{path}:{n}: a {r['schema']} record without {missing[0]}")
+                if records and r["schema"] != records[0]["schema"]:
+                    raise RecordError(f"{path}:{n}: {r['schema']} beside {records[0]['schema']}")
+                default = r["planner"] if r["schema"] == SCHEMA else r["options"]["guidance"]
+                r["row"] = label or default
                 records.append(r)
     return records
 
@@ -62,65 +84,95 @@ def quantile(values, q):
     return v[lo] + (h - lo) * (v[hi] - v[lo])
 
 
+def mean(values):
+    return sum(values) / len(values) if values else math.nan
+
+
+def reference(record):
+    ref = number(record["reference"]["cost"])
+    return ref if math.isfinite(ref) and ref > 0 else math.nan
+
+
 def ratio_at(record, t):
     """The best cost over the reference by time t (inf before the first path)."""
-    ref = number(record["reference"]["cost"])
-    best = math.inf
-    for time_s, length, *_ in record["trace"]:
-        if number(time_s) <= t:
-            best = min(best, number(length))
-    if not math.isfinite(ref) or ref <= 0:
-        return math.inf
-    return best / ref
+    best = min((number(c) for time_s, c, *_ in record["trace"] if number(time_s) <= t),
+               default=math.inf)
+    ref = reference(record)
+    return math.inf if math.isnan(ref) else best / ref
 
 
 def time_within(record, within):
     """The time of the first trace point within `within` of the reference (inf when never)."""
-    ref = number(record["reference"]["cost"])
-    for time_s, length, *_ in record["trace"]:
-        if math.isfinite(ref) and number(length) <= ref * (1 + within):
-            return number(time_s)
-    return math.inf
+    ref = reference(record)
+    return next((number(t) for t, c, *_ in record["trace"] if number(c) <= ref * (1 + within)),
+                math.inf)
 
 
 def group_key(record, by):
-    p = record["problem"]
+    p = record.get("problem", record)  # a map record holds its problem's keys itself
     v = p.get("vehicle") or {}
+    motion = v.get("motion", "holonomic")
     parts = []
+    if "split" in by:
+        parts.append(p.get("split", "-"))
     if "family" in by:
         parts.append(p.get("family", "-"))
     if "motion" in by:
-        parts.append(v.get("motion", "holonomic"))
-    if "radius" in by and v.get("motion", "holonomic") != "holonomic":
+        parts.append(motion)
+    if "radius" in by and motion != "holonomic":
         parts.append(f"r{round(number(v.get('turning_radius')))}")
     return " / ".join(parts) or "all"
 
 
 def groups(records, by):
-    """{group: {planner: [records]}}, groups and planners in their first record's order."""
+    """{group: {row: [records]}}, groups and rows in their first record's order."""
     out = OrderedDict()
     for r in records:
-        out.setdefault(group_key(r, by), OrderedDict()).setdefault(r["planner"], []).append(r)
+        out.setdefault(group_key(r, by), OrderedDict()).setdefault(r["row"], []).append(r)
     return out
 
 
-def cell(v, digits):
-    return "-" if not math.isfinite(v) else f"{v:.{digits}f}"
+def cell(v, digits, pct=False):
+    if not math.isfinite(v):
+        return "-"
+    return f"{100 * v:.{digits}f}%" if pct else f"{v:.{digits}f}"
 
 
-def table(by_planner, within):
+def run_table(by_row, within):
     pct = f"{100 * within:g}%"
-    lines = [f"| planner | runs | solved | first path (s) | time to {pct} (s) median [q1, q3] "
-             "| final / reference |", "|---|---|---|---|---|---|"]
-    for planner, runs in by_planner.items():
+    lines = [f"| planner | runs | solved | first path (s) | nodes at first | first / reference "
+             f"| time to {pct} (s) median [q1, q3] | final / reference |",
+             "|---|---|---|---|---|---|---|---|"]
+    for row, runs in by_row.items():
         first = [number(r["trace"][0][0]) if r["trace"] else math.inf for r in runs]
+        nodes = [number(r["trace"][0][2]) if r["trace"] else math.inf for r in runs]
+        first_ratio = [number(r["trace"][0][1]) / reference(r) if r["trace"] else math.inf
+                       for r in runs]
         reach = [time_within(r, within) for r in runs]
         final = [ratio_at(r, math.inf) for r in runs]
-        solved = sum(math.isfinite(t) for t in first)
+        q = [cell(quantile(reach, k), 3) for k in (0.5, 0.25, 0.75)]
         lines.append(
-            f"| {planner} | {len(runs)} | {solved} | {cell(quantile(first, 0.5), 3)} | "
-            f"{cell(quantile(reach, 0.5), 3)} [{cell(quantile(reach, 0.25), 3)}, "
-            f"{cell(quantile(reach, 0.75), 3)}] | {cell(quantile(final, 0.5), 3)} |")
+            f"| {row} | {len(runs)} | {sum(math.isfinite(t) for t in first)} | "
+            f"{cell(quantile(first, 0.5), 3)} | {cell(quantile(nodes, 0.5), 0)} | "
+            f"{cell(quantile(first_ratio, 0.5), 3)} | {q[0]} [{q[1]}, {q[2]}] | "
+            f"{cell(quantile(final, 0.5), 3)} |")
+    return "\n".join(lines)
+
+
+def map_table(by_row):
+    lines = ["| source | maps | connectivity | bridged | reference inside (mean) "
+             "| maps with >= 90% inside | region / free space | truth / free space "
+             "| guidance ms (mean) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for row, maps in by_row.items():
+        share = [m["optimal_path_share"] for m in maps]
+        lines.append(
+            f"| {row} | {len(maps)} | {cell(mean([m['connected'] for m in maps]), 1, True)} | "
+            f"{cell(mean([m['connected_bridged'] for m in maps]), 1, True)} | "
+            f"{cell(mean(share), 1, True)} | {cell(mean([s >= 0.9 for s in share]), 1, True)} | "
+            f"{cell(mean([m['region_area'] for m in maps]), 1, True)} | "
+            f"{cell(mean([m['truth_area'] for m in maps]), 1, True)} | "
+            f"{cell(mean([m['guidance_ms'] for m in maps]), 1)} |")
     return "\n".join(lines)
 
 
@@ -133,54 +185,88 @@ def time_grid(records):
     return [lo * (hi / lo) ** (k / 159) for k in range(160)]
 
 
-def plots(by_group, within, cost_png, success_png):
+def pyplot():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    return plt
 
-    n = max(1, len(by_group))
-    cols = min(n, 3)
-    rows = (n + cols - 1) // cols
-    # One colour per planner across every panel, in the order planners first appear.
-    planners = list(OrderedDict.fromkeys(p for by in by_group.values() for p in by))
+
+def colours(plt, by_group):
+    """One colour per row across every panel, in the order rows first appear."""
+    rows = list(OrderedDict.fromkeys(p for by in by_group.values() for p in by))
     palette = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    colour = {p: palette[i % len(palette)] for i, p in enumerate(planners)}
+    return {p: palette[i % len(palette)] for i, p in enumerate(rows)}
+
+
+def run_plots(by_group, within, cost_png, success_png):
+    plt = pyplot()
+    colour = colours(plt, by_group)
+    cols = min(max(1, len(by_group)), 3)
+    rows = (max(1, len(by_group)) + cols - 1) // cols
     figures = {}
     for kind in ("cost", "success"):
-        fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
-        figures[kind] = (fig, axes)
-        for ax in axes.flat[len(by_group):]:
+        figures[kind] = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
+        for ax in figures[kind][1].flat[len(by_group):]:
             ax.set_visible(False)
-    for ax_index, (group, by_planner) in enumerate(by_group.items()):
-        records = [r for runs in by_planner.values() for r in runs]
-        times = time_grid(records)
-        for kind in ("cost", "success"):
-            ax = figures[kind][1].flat[ax_index]
-            ax.set_xscale("log")
-            ax.set_title(group, fontsize=9)
-            ax.set_xlabel("time (s)")
-            ax.set_ylabel("cost / reference" if kind == "cost" else f"share within {within:.0%}")
-        for planner, runs in by_planner.items():
+    finite = lambda xs: [x if math.isfinite(x) else math.nan for x in xs]  # noqa: E731
+    for i, (group, by_row) in enumerate(by_group.items()):
+        cost, success = figures["cost"][1].flat[i], figures["success"][1].flat[i]
+        times = time_grid([r for runs in by_row.values() for r in runs])
+        for row, runs in by_row.items():
             ratios = [[ratio_at(r, t) for r in runs] for t in times]
-            med = [quantile(v, 0.5) for v in ratios]
-            q1 = [quantile(v, 0.25) for v in ratios]
-            q3 = [quantile(v, 0.75) for v in ratios]
-            finite = lambda xs: [x if math.isfinite(x) else math.nan for x in xs]  # noqa: E731
-            ax = figures["cost"][1].flat[ax_index]
-            ax.plot(times, finite(med), label=planner, color=colour[planner])
-            ax.fill_between(times, finite(q1), finite(q3), color=colour[planner], alpha=0.2)
-            share = [sum(x <= 1 + within for x in v) / len(v) for v in ratios]
-            figures["success"][1].flat[ax_index].plot(times, share, label=planner,
-                                                      color=colour[planner])
-        for kind in ("cost", "success"):
-            ax = figures[kind][1].flat[ax_index]
-            if by_planner:
-                ax.legend(fontsize=7)
+            band = [finite([quantile(v, q) for v in ratios]) for q in (0.5, 0.25, 0.75)]
+            cost.plot(times, band[0], label=row, color=colour[row])
+            cost.fill_between(times, band[1], band[2], color=colour[row], alpha=0.2)
+            success.plot(times, [sum(x <= 1 + within for x in v) / len(v) for v in ratios],
+                         label=row, color=colour[row])
+        for ax, label in ((cost, "cost / reference"), (success, f"share within {within:.0%}")):
+            ax.set(xscale="log", xlabel="time (s)", ylabel=label)
+            ax.set_title(group, fontsize=9)
+            ax.legend(fontsize=7)
     for kind, png in (("cost", cost_png), ("success", success_png)):
-        fig = figures[kind][0]
-        fig.tight_layout()
-        fig.savefig(png, dpi=110)
-        plt.close(fig)
+        figures[kind][0].tight_layout()
+        figures[kind][0].savefig(png, dpi=110)
+        plt.close(figures[kind][0])
+
+
+def map_plot(by_group, png):
+    plt = pyplot()
+    colour = colours(plt, by_group)
+    rows = list(colour)
+    fig, ax = plt.subplots(figsize=(max(4.5, 1.2 * len(by_group) * max(1, len(rows)) / 2), 3.4))
+    width = 0.8 / max(1, len(rows))
+    for k, row in enumerate(rows):
+        xs = [i + (k - (len(rows) - 1) / 2) * width for i in range(len(by_group))]
+        ys = [100 * mean([m["connected"] for m in g.get(row, [])]) for g in by_group.values()]
+        ax.bar(xs, ys, width, label=row, color=colour[row])
+    ax.set_xticks(range(len(by_group)), list(by_group), fontsize=8, rotation=20)
+    ax.set(ylabel="connectivity (%)", ylim=(0, 100))
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def render(records, out, name, by, within):
+    """Writes the tables and plots of `records`; returns the markdown (plots, then tables)."""
+    os.makedirs(out, exist_ok=True)
+    by_group = groups(records, by)
+    maps = bool(records) and records[0]["schema"] == MAP_SCHEMA
+    tables = [f"**{g}**\n\n{map_table(rows) if maps else run_table(rows, within)}"
+              for g, rows in by_group.items()]
+    path = lambda suffix: os.path.join(out, f"{name}_{suffix}.png")  # noqa: E731
+    if maps:
+        map_plot(by_group, path("connectivity"))
+        plots = [("connectivity", f"{name}_connectivity.png")]
+    else:
+        run_plots(by_group, within, path("cost"), path("success"))
+        plots = [("cost over time", f"{name}_cost.png"),
+                 ("success over time", f"{name}_success.png")]
+    text = "\n\n".join(tables)
+    with open(os.path.join(out, f"{name}.md"), "w") as f:
+        f.write(text + "\n")
+    return plots, text
 
 
 def fill(page, name, text):
@@ -192,21 +278,6 @@ def fill(page, name, text):
     return page[:i + len(begin)] + "\n" + text + "\n" + page[j:]
 
 
-def render(records, out, name, by, within):
-    """Writes the tables and the plots of `records`; returns the tables' markdown."""
-    by_group = groups(records, by)
-    parts = []
-    for group, by_planner in by_group.items():
-        parts.append(f"**{group}**\n\n{table(by_planner, within)}")
-    os.makedirs(out, exist_ok=True)
-    plots(by_group, within, os.path.join(out, f"{name}_cost.png"),
-          os.path.join(out, f"{name}_success.png"))
-    text = "\n\n".join(parts)
-    with open(os.path.join(out, f"{name}.md"), "w") as f:
-        f.write(text + "\n")
-    return text
-
-
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("records", nargs="+")
@@ -215,24 +286,29 @@ def main(argv):
     ap.add_argument("--by", default="family,motion")
     ap.add_argument("--within", type=float, default=0.05)
     ap.add_argument("--doc")
+    ap.add_argument("--rows", nargs="+", help="only these rows (planners or labels)")
     a = ap.parse_args(argv)
     by = set(a.by.split(","))
-    if not by <= {"family", "motion", "radius"}:
-        print(f"report: error: --by takes family, motion and radius, got {a.by}", file=sys.stderr)
+    if not by <= {"split", "family", "motion", "radius"}:
+        print(f"report: error: --by takes split, family, motion and radius, got {a.by}",
+              file=sys.stderr)
         return 2
     try:
         records = load(a.records)
-        text = render(records, a.out, a.name, by, a.within)
+        if a.rows:
+            missing = sorted(set(a.rows) - {r["row"] for r in records})
+            if missing:
+                raise RecordError(f"--rows: no record of {missing[0]!r}")
+            records = [r for r in records if r["row"] in a.rows]
+        plots, text = render(records, a.out, a.name, by, a.within)
         if a.doc:
             images = os.path.relpath(a.out, os.path.dirname(os.path.abspath(a.doc)))
-            block = (f"![cost over time]({images}/{a.name}_cost.png)\n"
-                     f"![success over time]({images}/{a.name}_success.png)\n\n{text}")
+            block = "".join(f"![{alt}]({images}/{png})\n" for alt, png in plots) + "\n" + text
             with open(a.doc) as f:
                 page = fill(f.read(), a.name, block)
-            tmp = a.doc + ".tmp"
-            with open(tmp, "w") as f:
+            with open(a.doc + ".tmp", "w") as f:
                 f.write(page)
-            os.replace(tmp, a.doc)
+            os.replace(a.doc + ".tmp", a.doc)
     except (OSError, RecordError) as e:
         print(f"report: error: {e}", file=sys.stderr)
         return 1

@@ -1,86 +1,68 @@
 #!/usr/bin/env bash
-# Regenerates docs/RESULTS.md with the bundled default model (or $1):
+# Measures the point robot's results and renders them into docs/RESULTS.md:
 #   scripts/results.sh [MODEL] [DATA]
-# DATA defaults to data/paper and is generated (paper preset, ~6 min on 2 cores) when missing.
-# Writes, under results/:
-#   eval             the connectivity test on the 500 + 500 test maps (the defaults)
-#   eval_corridor    the same for the classical corridor (guided::CorridorSource)
-#   eval_paper       the same for the paper-faithful model (models/paper_cpu), and eval_paper_grow0
-#                    with its region not grown
-#   eval_grow0       the same with the paper's region, not grown
-#   eval_samples4    4 dropout samples merged per prediction
-#   eval_mirrored8   8 samples through the 8 symmetries of the square, merged
-#   bench            Table I, BENCH_PROBLEMS problems per family (100) x BENCH_SEEDS seeds (2)
-#   bench_mirrored4  the same with 4 mirrored samples merged per prediction
-#   ompl             when the OMPL benchmark is built: OMPL's planners on the first OMPL_PROBLEMS
-#                    (20) of those problems
-#   bench1024        Table I on the same test maps scaled x4 to 1024x1024 (`bench --scale 4`),
-#                    SCALE_PROBLEMS (10) problems per family, 10 s limit
-#   ompl1024         OMPL's RRT* (r-disc), BIT* and BIT* + CGAN region on the first
-#                    SCALE_OMPL_PROBLEMS (3) of those, 5 s limit
-# then copies the eval grid to docs/images and writes docs/RESULTS.md and its matplotlib charts
-# (scripts/results_doc.py).
-# Timings need an otherwise idle machine.
-# RESULTS_ONLY=ompl reruns only the OMPL benchmark and rewrites the page from the other sections'
-# existing outputs; each section keeps the commit it was measured at (results/*/commit.txt).
+# MODEL defaults to the bundled models/default/gen.pt; DATA to data/paper, generated with the
+# paper preset (configs/datagen.yaml, ~6 min on 2 cores) when missing. Writes records under
+# results/ (docs/records.md):
+#   eval_{default,mirrored8,paper,corridor}/maps.jsonl   the connectivity test on the 500 + 500
+#       test maps: the model, the model with 8 mirrored samples merged, the paper-faithful model
+#       (models/paper_cpu), the classical corridor
+#   bench/records.jsonl      Table I: BENCH_PROBLEMS (20) problems per family x BENCH_SEEDS (2)
+#   ompl/records.jsonl       OMPL's planners on the first OMPL_PROBLEMS (6) of those, 1 s
+#   bench1024, ompl1024      the same maps scaled x4 (SCALE_PROBLEMS 2, SCALE_OMPL_PROBLEMS 1)
+# A step whose records exist is kept (FORCE=1 measures again), so a stopped run resumes. Then
+# scripts/report.py fills the page's markers and writes the plots to docs/results/. Timings need
+# an otherwise idle machine: about 40 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/apps/cganrrt/cganrrt
 ompl=$root/build/apps/bench_ompl/cganrrt-bench-ompl
 model=${1:-$root/models/default/gen.pt}
-paper_model=$root/models/paper_cpu/gen.pt
 data=${2:-$root/data/paper}
-only=${RESULTS_ONLY:-}
-[[ -z $only || $only == ompl ]] || { echo "RESULTS_ONLY must be empty or 'ompl', got '$only'" >&2; exit 2; }
-mkdir -p "$root/results"
-# The code the figures come from (a "+changes" suffix when the tree had uncommitted edits), read
-# once before any run, so that edits made while the runs go on do not count.
-code=$(git -C "$root" describe --always --dirty=+changes 2>/dev/null || echo unknown)
-stamp() { echo "$code" >"$1/commit.txt"; }
+res=$root/results
+seeds=${BENCH_SEEDS:-2}
+mkdir -p "$res"
 [[ -f $data/manifest.jsonl ]] || "$bin" datagen --config "$root/configs/datagen.yaml" --out "$data"
-if [[ -z $only ]]; then
-  stamp "$root/results"
-  # The sizes this run used, quoted on the page with the command.
-  settings=""
-  for v in BENCH_PROBLEMS BENCH_SEEDS OMPL_PROBLEMS SCALE_PROBLEMS SCALE_OMPL_PROBLEMS; do
-    [[ -n ${!v:-} ]] && settings+="$v=${!v} "
-  done
-  printf '%s\n' "$settings" >"$root/results/settings.txt"
-  "$bin" eval --data "$data" --model "$model" --out "$root/results/eval"
-  "$bin" eval --data "$data" --guidance corridor --grid 0 --out "$root/results/eval_corridor"
-  # The paper-faithful model (configs/cpu.yaml) keeps its connectivity rows beside the default.
-  "$bin" eval --data "$data" --model "$paper_model" --grid 0 --out "$root/results/eval_paper"
-  "$bin" eval --data "$data" --model "$paper_model" --region-grow 0 --grid 0 \
-    --out "$root/results/eval_paper_grow0"
-  "$bin" eval --data "$data" --model "$model" --samples 4 --grid 0 --out "$root/results/eval_samples4"
-  "$bin" eval --data "$data" --model "$model" --region-grow 0 --grid 0 --out "$root/results/eval_grow0"
-  "$bin" eval --data "$data" --model "$model" --samples 8 --mirrored-samples --grid 0 \
-    --out "$root/results/eval_mirrored8"
-  "$bin" bench --data "$data" --model "$model" --out "$root/results/bench" \
-    --problems "${BENCH_PROBLEMS:-100}" --seeds "${BENCH_SEEDS:-2}" --time-limit 3
-  "$bin" bench --data "$data" --model "$model" --out "$root/results/bench_mirrored4" \
-    --problems "${BENCH_PROBLEMS:-100}" --seeds "${BENCH_SEEDS:-2}" --time-limit 3 \
-    --samples 4 --mirrored-samples --no-overlap
-  "$bin" bench --data "$data" --model "$model" --out "$root/results/bench1024" --scale 4 \
-    --problems "${SCALE_PROBLEMS:-10}" --seeds "${BENCH_SEEDS:-2}" --time-limit 10
-fi
+# step OUTPUT COMMAND...: runs COMMAND unless OUTPUT exists.
+step() {
+  local out=$1
+  shift
+  [[ -s $out && ${FORCE:-0} != 1 ]] && return 0
+  mkdir -p "$(dirname "$out")"
+  "$@"
+}
+step "$res/eval_default/maps.jsonl" "$bin" eval --data "$data" --model "$model" \
+  --out "$res/eval_default"
+step "$res/eval_mirrored8/maps.jsonl" "$bin" eval --data "$data" --model "$model" --samples 8 \
+  --mirrored-samples --grid 0 --out "$res/eval_mirrored8"
+step "$res/eval_paper/maps.jsonl" "$bin" eval --data "$data" \
+  --model "$root/models/paper_cpu/gen.pt" --grid 0 --out "$res/eval_paper"
+step "$res/eval_corridor/maps.jsonl" "$bin" eval --data "$data" --guidance corridor --grid 0 \
+  --out "$res/eval_corridor"
+step "$res/bench/records.jsonl" "$bin" bench --data "$data" --model "$model" \
+  --problems "${BENCH_PROBLEMS:-20}" --seeds "$seeds" --time-limit 3 --out "$res/bench"
+step "$res/bench1024/records.jsonl" "$bin" bench --data "$data" --model "$model" --scale 4 \
+  --problems "${SCALE_PROBLEMS:-2}" --seeds "$seeds" --time-limit 10 --out "$res/bench1024"
 if [[ -x $ompl ]]; then
-  mkdir -p "$root/results/ompl"
-  stamp "$root/results/ompl"
-  # The records (every run, and the printed table) are what the page is made from.
-  "$ompl" --data "$data" --problems "${OMPL_PROBLEMS:-20}" --seeds "${BENCH_SEEDS:-2}" \
-    --seconds 1 --json "$root/results/ompl/ompl.json" >"$root/results/ompl/ompl.md"
-  if [[ -z $only ]]; then
-    mkdir -p "$root/results/ompl1024"
-    "$ompl" --data "$data" --scale 4 --problems "${SCALE_OMPL_PROBLEMS:-3}" --seeds "${BENCH_SEEDS:-2}" \
-      --seconds 5 --planners "cganrrt RRT*,r-disc),BIT*" --model "$model" \
-      --json "$root/results/ompl1024/ompl.json" >"$root/results/ompl1024/ompl.md"
-  fi
+  step "$res/ompl/records.jsonl" "$ompl" --data "$data" --problems "${OMPL_PROBLEMS:-6}" \
+    --seeds "$seeds" --seconds 1 --records "$res/ompl/records.jsonl"
+  step "$res/ompl1024/records.jsonl" "$ompl" --data "$data" --scale 4 \
+    --problems "${SCALE_OMPL_PROBLEMS:-1}" --seeds "$seeds" --seconds 5 \
+    --planners "cganrrt RRT*,r-disc),BIT*" --model "$model" --records "$res/ompl1024/records.jsonl"
 fi
-if [[ -z $only ]]; then
-  cp "$root/results/eval/grid.png" "$root/docs/images/eval_grid.png"
-fi
+cp "$res/eval_default/grid.png" "$root/docs/images/eval_grid.png"
 # Debian's python3 has matplotlib (python3-matplotlib); a python3 of its own may not.
 python=/usr/bin/python3
 [[ -x $python ]] || python=python3
-"$python" "$root/scripts/results_doc.py" "$root/results" "$root/docs"
+report() { "$python" "$root/scripts/report.py" --out "$root/docs/results" --doc "$root/docs/RESULTS.md" "$@"; }
+evals=("default model=$res/eval_default/maps.jsonl"
+  "8 mirrored samples=$res/eval_mirrored8/maps.jsonl"
+  "paper model=$res/eval_paper/maps.jsonl" "classical corridor=$res/eval_corridor/maps.jsonl")
+report "${evals[@]}" --name connectivity --by split
+report "${evals[@]}" --name connectivity_families --by family
+report "$res/bench/records.jsonl" --name table1 --by family --within 0.01
+report "$res/bench1024/records.jsonl" --name table1_1024 --by motion --within 0.01
+if [[ -s $res/ompl/records.jsonl ]]; then
+  report "$res/ompl/records.jsonl" --name ompl --by family --within 0.01
+  report "$res/ompl1024/records.jsonl" --name ompl_1024 --by motion --within 0.01
+fi

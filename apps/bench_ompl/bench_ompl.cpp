@@ -116,8 +116,8 @@ int main(int argc, char** argv) {
                  "Cars: the hybrid-astar rows' heuristic weight")
       ->check(CLI::Range(0.0, 100.0));
   app.add_option("--json", car.json,
-                 "Write every run's record as JSON (for cars, with the table): the data "
-                 "scripts/results_doc.py and scripts/cars_doc.py read");
+                 "Write every run's record and the settings as one JSON report (--records "
+                 "writes the same runs as run records)");
   app.add_option("--records", car.records,
                  "Write every run as a line of JSON Lines (docs/records.md), what "
                  "scripts/report.py renders");

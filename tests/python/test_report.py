@@ -1,5 +1,6 @@
-"""scripts/report.py on small synthetic run records: the table's figures come from the records
-alone, and empty, unsolved, infinite and single-run input render without error."""
+"""scripts/report.py on small synthetic records, planning runs and connectivity maps: the table's
+figures come from the records alone, and empty, unsolved, infinite and single-run input render
+without error."""
 import json
 import math
 import os
@@ -42,12 +43,14 @@ def test_figures_come_from_the_traces(tmp_path):
                run("a", [[0.2, 112, 8, 8], [0.6, 103, 50, 50]]),
                run("a", [[0.3, 150, 9, 9]]),
                run("b", [[0.5, 140, 10, 10], [2.0, 109, 150, 150]])]
-    text = report.render(report.load([write(tmp_path, records)]), str(tmp_path / "out"), "t",
-                         {"family", "motion"}, 0.05)
+    plots, text = report.render(report.load([write(tmp_path, records)]), str(tmp_path / "out"),
+                                "t", {"family", "motion"}, 0.05)
     r = rows(text)
-    # a: first paths 0.1, 0.2, 0.3; within 5% at 0.4, 0.6 and never; finals 1.01, 1.03, 1.5.
-    assert r["a"] == ["3", "3", "0.200", "0.600 [0.500, inf]".replace("inf", "-"), "1.030"]
-    assert r["b"] == ["1", "1", "0.500", "- [-, -]", "1.090"]
+    # a: first paths 0.1, 0.2, 0.3 with 5, 8, 9 nodes and costs 1.3, 1.12, 1.5; within 5% at
+    # 0.4, 0.6 and never; finals 1.01, 1.03, 1.5.
+    assert r["a"] == ["3", "3", "0.200", "8", "1.300", "0.600 [0.500, -]", "1.030"]
+    assert r["b"] == ["1", "1", "0.500", "10", "1.400", "- [-, -]", "1.090"]
+    assert [png for _, png in plots] == ["t_cost.png", "t_success.png"]
     assert "**maze / reeds-shepp**" in text
     for png in ("t_cost.png", "t_success.png"):
         assert (tmp_path / "out" / png).stat().st_size > 0
@@ -65,16 +68,16 @@ def test_quantile_matches_core_stats():
 
 def test_empty_unsolved_infinite_and_single_runs_render(tmp_path):
     out = str(tmp_path / "out")
-    assert report.render([], out, "empty", {"family"}, 0.05) == ""
+    assert report.render([], out, "empty", {"family"}, 0.05)[1] == ""
     unsolved = run("a", [], time_s=1.0)
     no_reference = run("b", [[0.1, 120, 5, 5]], reference=None)
     single = run("c", [[0.2, 100, 5, 5]], family="walls", motion="holonomic")
     records = report.load([write(tmp_path, [unsolved, no_reference, single])])
-    text = report.render(records, out, "edge", {"family", "motion", "radius"}, 0.05)
+    text = report.render(records, out, "edge", {"family", "motion", "radius"}, 0.05)[1]
     r = rows(text)
-    assert r["a"] == ["1", "0", "-", "- [-, -]", "-"]
-    assert r["b"] == ["1", "1", "0.100", "- [-, -]", "-"]
-    assert r["c"] == ["1", "1", "0.200", "0.200 [0.200, 0.200]", "1.000"]
+    assert r["a"] == ["1", "0", "-", "-", "-", "- [-, -]", "-"]
+    assert r["b"] == ["1", "1", "0.100", "5", "-", "- [-, -]", "-"]
+    assert r["c"] == ["1", "1", "0.200", "5", "1.000", "0.200 [0.200, 0.200]", "1.000"]
     assert "**maze / reeds-shepp / r12**" in text and "**walls / holonomic**" in text
 
 
@@ -83,7 +86,7 @@ def test_bad_records_are_one_error_line(tmp_path, capsys):
     bad.write_text('{"schema": "other"}\n')
     assert report.main([str(bad), "--out", str(tmp_path / "o")]) == 1
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "bad.jsonl:1: not a cganrrt.run/1 record" in err
+    assert err.count("\n") == 1 and "bad.jsonl:1: not a cganrrt.run/1 or cganrrt.map/1 record" in err
     bad.write_text("{not json\n")
     assert report.main([str(bad), "--out", str(tmp_path / "o")]) == 1
     assert "bad.jsonl:1: not JSON" in capsys.readouterr().err
@@ -98,8 +101,54 @@ def test_doc_markers_are_filled_and_the_rest_kept(tmp_path):
     text = page.read_text()
     assert text.startswith("intro\n<!-- report:cars -->\n![cost over time](img/cars_cost.png)")
     assert "old" not in text and text.endswith("<!-- /report:cars -->\noutro\n")
-    assert "| a | 1 | 1 | 0.100 |" in text
+    assert "| a | 1 | 1 | 0.100 | 5 |" in text
     page.write_text("no markers\n")
     assert report.main([records, "--out", str(tmp_path / "img"), "--name", "cars",
                         "--doc", str(page)]) == 1
     assert page.read_text() == "no markers\n"
+
+
+def mapped(guidance, connected, share, split="test_seen", family="maze", bridged=None):
+    return {"schema": report.MAP_SCHEMA, "command": "eval", "split": split, "family": family,
+            "index": 0, "map": "m.png", "vehicle": {"motion": "holonomic"},
+            "options": {"guidance": guidance}, "connected": connected,
+            "connected_bridged": connected if bridged is None else bridged,
+            "optimal_path_share": share, "region_area": 0.2, "truth_area": 0.1,
+            "guidance_ms": 10.0}
+
+
+def test_connectivity_tables_by_split_and_labels(tmp_path):
+    cgan = write(tmp_path, [mapped("cgan", True, 1.0), mapped("cgan", False, 0.5, bridged=True),
+                            mapped("cgan", True, 0.95, split="test_unseen", family="blobs")],
+                 "cgan.jsonl")
+    corridor = write(tmp_path, [mapped("corridor", True, 0.8)], "corridor.jsonl")
+    records = report.load([cgan, f"classical corridor={corridor}"])
+    plots, text = report.render(records, str(tmp_path / "out"), "conn", {"split"}, 0.05)
+    seen, unseen = text.split("**test_unseen**")
+    assert rows(seen)["cgan"] == ["2", "50.0%", "100.0%", "75.0%", "50.0%", "20.0%", "10.0%",
+                                  "10.0"]
+    assert rows(seen)["classical corridor"][:3] == ["1", "100.0%", "100.0%"]
+    assert rows(unseen)["cgan"][:2] == ["1", "100.0%"] and "classical" not in unseen
+    assert plots == [("connectivity", "conn_connectivity.png")]
+    assert (tmp_path / "out" / "conn_connectivity.png").stat().st_size > 0
+
+
+def test_one_kind_of_record_and_the_keys_it_needs(tmp_path, capsys):
+    runs = write(tmp_path, [run("a", [[0.1, 101, 5, 5]])], "runs.jsonl")
+    maps = write(tmp_path, [mapped("cgan", True, 1.0)], "maps.jsonl")
+    assert report.main([runs, maps, "--out", str(tmp_path / "o")]) == 1
+    assert "maps.jsonl:1: cganrrt.map/1 beside cganrrt.run/1" in capsys.readouterr().err
+    partial = mapped("cgan", True, 1.0)
+    del partial["connected"]
+    short = write(tmp_path, [partial], "short.jsonl")
+    assert report.main([short, "--out", str(tmp_path / "o")]) == 1
+    assert "short.jsonl:1: a cganrrt.map/1 record without connected" in capsys.readouterr().err
+
+
+def test_rows_keeps_the_named_rows_and_refuses_a_missing_one(tmp_path, capsys):
+    runs = write(tmp_path, [run("a", [[0.1, 101, 5, 5]]), run("b", [[0.2, 102, 5, 5]])])
+    out = tmp_path / "o"
+    assert report.main([runs, "--out", str(out), "--rows", "b"]) == 0
+    assert set(rows((out / "report.md").read_text())) == {"b"}
+    assert report.main([runs, "--out", str(out), "--rows", "b", "c"]) == 1
+    assert "--rows: no record of 'c'" in capsys.readouterr().err
