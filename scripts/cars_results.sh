@@ -3,13 +3,13 @@
 #   scripts/cars_results.sh
 # Table I for cars (cganrrt-bench-ompl --vehicle): every planner row, for a Reeds-Shepp and a
 # Dubins car at turning radii 12 and 25 px, CAR_PROBLEMS (2) generated problems per family,
-# CAR_SEEDS (2), CAR_SECONDS (2) per run, each problem's reference from a CAR_REFERENCE_SECONDS
-# (12) run; records in results/cars/{reeds_shepp,dubins}.jsonl (one kept when it exists, FORCE=1
+# CAR_SEEDS (2), CAR_SECONDS (1.5) per run, each problem's reference from CAR_REFERENCE_SECONDS
+# (6) runs; records in results/cars/{reeds_shepp,dubins}.jsonl (one kept when it exists, FORCE=1
 # measures again). The BIT* region rows use the bundled car model (or $CGANRRT_CAR_MODEL). Then a
 # picture of a car's plan (docs/images/car_plan.png) and, where experiments/car_model.sh has
 # measured the bundled car model (results/car_learned), its connectivity test and Table I.
 # scripts/report.py fills the page's markers and writes the plots to docs/results/. Timings need
-# an otherwise idle machine: about 40 minutes on 2 cores.
+# an otherwise idle machine: about 30 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bench=$root/build/apps/bench_ompl/cganrrt-bench-ompl
@@ -23,8 +23,8 @@ for vehicle in reeds-shepp dubins; do
   records+=("$name")
   [[ -s $name && ${FORCE:-0} != 1 ]] && continue
   "$bench" --vehicle "$vehicle" --turning-radii 12,25 --problems "${CAR_PROBLEMS:-2}" \
-    --seeds "${CAR_SEEDS:-2}" --seconds "${CAR_SECONDS:-2}" \
-    --reference-seconds "${CAR_REFERENCE_SECONDS:-12}" --records "$name"
+    --seeds "${CAR_SEEDS:-2}" --seconds "${CAR_SECONDS:-1.5}" \
+    --reference-seconds "${CAR_REFERENCE_SECONDS:-6}" --records "$name"
 done
 "$bin" plan --map "$root/maps/example.png" --start 12,12,0 --goal 244,244,90 \
   --vehicle reeds-shepp --turning-radius 12 --robot-radius 2 --iterations 20000 \
@@ -46,4 +46,7 @@ if [[ -s $learned/eval_cgan/maps.jsonl ]]; then
     "whole free space=$learned/eval_free/maps.jsonl" --name cars_connectivity --by split
   report "$learned/bench/records.jsonl" --name cars_learned --by motion
   report "$learned/bench_r25/records.jsonl" --name cars_learned_r25 --by motion
+  for family in walls bugtraps; do
+    cp "$learned/plan_$family.png" "$root/docs/images/car_learned_plan_$family.png"
+  done
 fi

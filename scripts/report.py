@@ -138,22 +138,30 @@ def cell(v, digits, pct=False):
     return f"{100 * v:.{digits}f}%" if pct else f"{v:.{digits}f}"
 
 
+def ms(seconds):
+    """A time in milliseconds, to about three significant digits."""
+    v = 1e3 * seconds
+    return "-" if not math.isfinite(v) else f"{v:.{0 if v >= 100 else 1 if v >= 10 else 2}f}"
+
+
 def run_table(by_row, within):
     pct = f"{100 * within:g}%"
-    lines = [f"| planner | runs | solved | first path (s) | nodes at first | first / reference "
-             f"| time to {pct} (s) median [q1, q3] | final / reference |",
+    lines = [f"| planner | runs | solved | first path (ms) | nodes at first | first / reference "
+             f"| time to {pct} (ms) median [q1, q3] | final / reference |",
              "|---|---|---|---|---|---|---|---|"]
     for row, runs in by_row.items():
         first = [number(r["trace"][0][0]) if r["trace"] else math.inf for r in runs]
-        nodes = [number(r["trace"][0][2]) if r["trace"] else math.inf for r in runs]
+        # A planner that does not count its nodes reports 0: unknown, not none.
+        nodes = [(number(r["trace"][0][2]) or math.nan) if r["trace"] else math.inf
+                 for r in runs]
         first_ratio = [number(r["trace"][0][1]) / reference(r) if r["trace"] else math.inf
                        for r in runs]
         reach = [time_within(r, within) for r in runs]
         final = [ratio_at(r, math.inf) for r in runs]
-        q = [cell(quantile(reach, k), 3) for k in (0.5, 0.25, 0.75)]
+        q = [ms(quantile(reach, k)) for k in (0.5, 0.25, 0.75)]
         lines.append(
             f"| {row} | {len(runs)} | {sum(math.isfinite(t) for t in first)} | "
-            f"{cell(quantile(first, 0.5), 3)} | {cell(quantile(nodes, 0.5), 0)} | "
+            f"{ms(quantile(first, 0.5))} | {cell(quantile(nodes, 0.5), 0)} | "
             f"{cell(quantile(first_ratio, 0.5), 3)} | {q[0]} [{q[1]}, {q[2]}] | "
             f"{cell(quantile(final, 0.5), 3)} |")
     return "\n".join(lines)

@@ -7,12 +7,12 @@
 #   eval_{default,mirrored8,paper,corridor}/maps.jsonl   the connectivity test on the 500 + 500
 #       test maps: the model, the model with 8 mirrored samples merged, the paper-faithful model
 #       (models/paper_cpu), the classical corridor
-#   bench/records.jsonl      Table I: BENCH_PROBLEMS (20) problems per family x BENCH_SEEDS (2)
-#   ompl/records.jsonl       OMPL's planners on the first OMPL_PROBLEMS (6) of those, 1 s
-#   bench1024, ompl1024      the same maps scaled x4 (SCALE_PROBLEMS 2, SCALE_OMPL_PROBLEMS 1)
+#   bench/records.jsonl      Table I: BENCH_PROBLEMS (100) problems per family x BENCH_SEEDS (2)
+#   ompl/records.jsonl       OMPL's planners on the first OMPL_PROBLEMS (20) of those, 1 s
+#   bench1024, ompl1024      the same maps scaled x4 (SCALE_PROBLEMS 10, SCALE_OMPL_PROBLEMS 3)
 # A step whose records exist is kept (FORCE=1 measures again), so a stopped run resumes. Then
 # scripts/report.py fills the page's markers and writes the plots to docs/results/. Timings need
-# an otherwise idle machine: about 40 minutes on 2 cores.
+# an otherwise idle machine: about 35 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/apps/cganrrt/cganrrt
@@ -40,14 +40,14 @@ step "$res/eval_paper/maps.jsonl" "$bin" eval --data "$data" \
 step "$res/eval_corridor/maps.jsonl" "$bin" eval --data "$data" --guidance corridor --grid 0 \
   --out "$res/eval_corridor"
 step "$res/bench/records.jsonl" "$bin" bench --data "$data" --model "$model" \
-  --problems "${BENCH_PROBLEMS:-20}" --seeds "$seeds" --time-limit 3 --out "$res/bench"
+  --problems "${BENCH_PROBLEMS:-100}" --seeds "$seeds" --time-limit 3 --out "$res/bench"
 step "$res/bench1024/records.jsonl" "$bin" bench --data "$data" --model "$model" --scale 4 \
-  --problems "${SCALE_PROBLEMS:-2}" --seeds "$seeds" --time-limit 10 --out "$res/bench1024"
+  --problems "${SCALE_PROBLEMS:-10}" --seeds "$seeds" --time-limit 10 --out "$res/bench1024"
 if [[ -x $ompl ]]; then
-  step "$res/ompl/records.jsonl" "$ompl" --data "$data" --problems "${OMPL_PROBLEMS:-6}" \
+  step "$res/ompl/records.jsonl" "$ompl" --data "$data" --problems "${OMPL_PROBLEMS:-20}" \
     --seeds "$seeds" --seconds 1 --records "$res/ompl/records.jsonl"
   step "$res/ompl1024/records.jsonl" "$ompl" --data "$data" --scale 4 \
-    --problems "${SCALE_OMPL_PROBLEMS:-1}" --seeds "$seeds" --seconds 5 \
+    --problems "${SCALE_OMPL_PROBLEMS:-3}" --seeds "$seeds" --seconds 5 \
     --planners "cganrrt RRT*,r-disc),BIT*" --model "$model" --records "$res/ompl1024/records.jsonl"
 fi
 cp "$res/eval_default/grid.png" "$root/docs/images/eval_grid.png"

@@ -48,8 +48,8 @@ def test_figures_come_from_the_traces(tmp_path):
     r = rows(text)
     # a: first paths 0.1, 0.2, 0.3 with 5, 8, 9 nodes and costs 1.3, 1.12, 1.5; within 5% at
     # 0.4, 0.6 and never; finals 1.01, 1.03, 1.5.
-    assert r["a"] == ["3", "3", "0.200", "8", "1.300", "0.600 [0.500, -]", "1.030"]
-    assert r["b"] == ["1", "1", "0.500", "10", "1.400", "- [-, -]", "1.090"]
+    assert r["a"] == ["3", "3", "200", "8", "1.300", "600 [500, -]", "1.030"]
+    assert r["b"] == ["1", "1", "500", "10", "1.400", "- [-, -]", "1.090"]
     assert [png for _, png in plots] == ["t_cost.png", "t_success.png"]
     assert "**maze / reeds-shepp**" in text
     for png in ("t_cost.png", "t_success.png"):
@@ -72,12 +72,14 @@ def test_empty_unsolved_infinite_and_single_runs_render(tmp_path):
     unsolved = run("a", [], time_s=1.0)
     no_reference = run("b", [[0.1, 120, 5, 5]], reference=None)
     single = run("c", [[0.2, 100, 5, 5]], family="walls", motion="holonomic")
-    records = report.load([write(tmp_path, [unsolved, no_reference, single])])
+    uncounted = run("d", [[0.0042, 100, 0, 7]], family="walls", motion="holonomic")
+    records = report.load([write(tmp_path, [unsolved, no_reference, single, uncounted])])
     text = report.render(records, out, "edge", {"family", "motion", "radius"}, 0.05)[1]
     r = rows(text)
     assert r["a"] == ["1", "0", "-", "-", "-", "- [-, -]", "-"]
-    assert r["b"] == ["1", "1", "0.100", "5", "-", "- [-, -]", "-"]
-    assert r["c"] == ["1", "1", "0.200", "5", "1.000", "0.200 [0.200, 0.200]", "1.000"]
+    assert r["b"] == ["1", "1", "100", "5", "-", "- [-, -]", "-"]
+    assert r["c"] == ["1", "1", "200", "5", "1.000", "200 [200, 200]", "1.000"]
+    assert r["d"][2:4] == ["4.20", "-"]  # milliseconds; 0 nodes: a planner that counts none
     assert "**maze / reeds-shepp / r12**" in text and "**walls / holonomic**" in text
 
 
@@ -101,7 +103,7 @@ def test_doc_markers_are_filled_and_the_rest_kept(tmp_path):
     text = page.read_text()
     assert text.startswith("intro\n<!-- report:cars -->\n![cost over time](img/cars_cost.png)")
     assert "old" not in text and text.endswith("<!-- /report:cars -->\noutro\n")
-    assert "| a | 1 | 1 | 0.100 | 5 |" in text
+    assert "| a | 1 | 1 | 100 | 5 |" in text
     page.write_text("no markers\n")
     assert report.main([records, "--out", str(tmp_path / "img"), "--name", "cars",
                         "--doc", str(page)]) == 1
