@@ -7,9 +7,11 @@
 Planning runs (cganrrt.run/1: bench, bench-ompl) give, for each group of runs (--by: family,
 motion, radius) and each planner, a table of the runs, the runs with a path, the first path's
 median time, nodes and cost over the reference, the time to within --within of the reference
-(median and quartiles) and the final cost over the reference; and two plots: NAME_cost.png (cost
-over the reference against time, median and quartile band, log time axis) and NAME_success.png
-(the share of runs within --within against time).
+(median and quartiles) and the nodes then, the final cost over the reference, the median
+iterations/s (where the records count iterations) and the median guidance time (the region's
+inference or searches, in every time); and two plots: NAME_cost.png (cost over the
+reference against time, median and quartile band, log time axis) and NAME_success.png (the share
+of runs within --within against time).
 
 Connectivity tests (cganrrt.map/1: eval) give, for each group (--by: split, family, motion) and
 each region source, the maps, the connectivity (plain and bridged), the reference path's mean
@@ -101,11 +103,14 @@ def ratio_at(record, t):
     return math.inf if math.isnan(ref) else best / ref
 
 
-def time_within(record, within):
-    """The time of the first trace point within `within` of the reference (inf when never)."""
+def within_point(record, within):
+    """(time, nodes) of the first trace point within `within` of the reference; (inf, inf) when
+    never; nodes NaN where the planner counts none."""
     ref = reference(record)
-    return next((number(t) for t, c, *_ in record["trace"] if number(c) <= ref * (1 + within)),
-                math.inf)
+    for t, c, nodes, *_ in record["trace"]:
+        if number(c) <= ref * (1 + within):
+            return number(t), number(nodes) or math.nan
+    return math.inf, math.inf
 
 
 def group_key(record, by):
@@ -147,8 +152,9 @@ def ms(seconds):
 def run_table(by_row, within):
     pct = f"{100 * within:g}%"
     lines = [f"| planner | runs | solved | first path (ms) | nodes at first | first / reference "
-             f"| time to {pct} (ms) median [q1, q3] | final / reference |",
-             "|---|---|---|---|---|---|---|---|"]
+             f"| time to {pct} (ms) median [q1, q3] | nodes at {pct} | final / reference "
+             "| iterations/s | guidance (ms) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for row, runs in by_row.items():
         first = [number(r["trace"][0][0]) if r["trace"] else math.inf for r in runs]
         # A planner that does not count its nodes reports 0: unknown, not none.
@@ -156,14 +162,18 @@ def run_table(by_row, within):
                  for r in runs]
         first_ratio = [number(r["trace"][0][1]) / reference(r) if r["trace"] else math.inf
                        for r in runs]
-        reach = [time_within(r, within) for r in runs]
+        reach, reach_nodes = zip(*[within_point(r, within) for r in runs]) if runs else ((), ())
         final = [ratio_at(r, math.inf) for r in runs]
+        rate = [r["iterations"] / number(r["time_s"]) for r in runs
+                if r.get("iterations") and number(r["time_s"]) > 0]
+        guidance = quantile([number(r.get("guidance_s")) for r in runs], 0.5)
         q = [ms(quantile(reach, k)) for k in (0.5, 0.25, 0.75)]
         lines.append(
             f"| {row} | {len(runs)} | {sum(math.isfinite(t) for t in first)} | "
             f"{ms(quantile(first, 0.5))} | {cell(quantile(nodes, 0.5), 0)} | "
             f"{cell(quantile(first_ratio, 0.5), 3)} | {q[0]} [{q[1]}, {q[2]}] | "
-            f"{cell(quantile(final, 0.5), 3)} |")
+            f"{cell(quantile(reach_nodes, 0.5), 0)} | {cell(quantile(final, 0.5), 3)} | "
+            f"{cell(quantile(rate, 0.5), 0)} | {ms(guidance) if guidance > 0 else '-'} |")
     return "\n".join(lines)
 
 

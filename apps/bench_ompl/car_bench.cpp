@@ -66,6 +66,7 @@ struct Run {
   std::size_t problem = 0;  // its index in the radius's problems
   int seed = 0;
   std::vector<core::TracePoint> trace;  // seconds, cost, nodes (ours) or iterations (OMPL's)
+  std::size_t iterations = 0;  // a tree planner's; 0 for a search
   double iterations_per_s = 0;
   double expansions = 0;      // a search's; 0 for none
   std::optional<bool> valid;  // ours: the final path passed planner::check_car_path
@@ -133,6 +134,7 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
   Run run;
   run.trace = planner::trace_of(r.result, planner::TraceCount::kNodes);
   if (config.search != guided::SearchStage::kOnly) {
+    run.iterations = r.result.iterations;
     run.iterations_per_s =
         static_cast<double>(r.result.iterations) / std::max(1e-9, r.result.time_s);
   }
@@ -248,7 +250,10 @@ Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, 
   t0 = Clock::now();
   planner->solve(ob::timedPlannerTerminationCondition(std::max(1e-3, seconds - guidance_s)));
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (rrt_star != nullptr) run.iterations_per_s = rrt_star->numIterations() / elapsed;
+  if (rrt_star != nullptr) {
+    run.iterations = rrt_star->numIterations();
+    run.iterations_per_s = static_cast<double>(run.iterations) / elapsed;
+  }
   return run;
 }
 
@@ -414,6 +419,7 @@ int run_car_bench(const CarBenchOptions& o) {
       rec.result = planner::result_of_trace(
           r.trace, ours ? planner::TraceCount::kNodes : planner::TraceCount::kIterations,
           o.seconds);
+      rec.result.iterations = r.iterations;
       rec.reference = {ref, reference_source[r.problem]};
       run_records.push_back(std::move(rec));
     }

@@ -42,14 +42,15 @@ def test_figures_come_from_the_traces(tmp_path):
     records = [run("a", [[0.1, 130, 5, 5], [0.4, 104, 40, 40], [1.0, 101, 90, 90]]),
                run("a", [[0.2, 112, 8, 8], [0.6, 103, 50, 50]]),
                run("a", [[0.3, 150, 9, 9]]),
-               run("b", [[0.5, 140, 10, 10], [2.0, 109, 150, 150]])]
+               dict(run("b", [[0.5, 140, 10, 10], [2.0, 109, 150, 150]]), guidance_s=0.012)]
     plots, text = report.render(report.load([write(tmp_path, records)]), str(tmp_path / "out"),
                                 "t", {"family", "motion"}, 0.05)
     r = rows(text)
     # a: first paths 0.1, 0.2, 0.3 with 5, 8, 9 nodes and costs 1.3, 1.12, 1.5; within 5% at
     # 0.4, 0.6 and never; finals 1.01, 1.03, 1.5.
-    assert r["a"] == ["3", "3", "200", "8", "1.300", "600 [500, -]", "1.030"]
-    assert r["b"] == ["1", "1", "500", "10", "1.400", "- [-, -]", "1.090"]
+    # iterations/s: 10 iterations in 3 s
+    assert r["a"] == ["3", "3", "200", "8", "1.300", "600 [500, -]", "50", "1.030", "3", "-"]
+    assert r["b"] == ["1", "1", "500", "10", "1.400", "- [-, -]", "-", "1.090", "3", "12.0"]
     assert [png for _, png in plots] == ["t_cost.png", "t_success.png"]
     assert "**maze / reeds-shepp**" in text
     for png in ("t_cost.png", "t_success.png"):
@@ -73,13 +74,15 @@ def test_empty_unsolved_infinite_and_single_runs_render(tmp_path):
     no_reference = run("b", [[0.1, 120, 5, 5]], reference=None)
     single = run("c", [[0.2, 100, 5, 5]], family="walls", motion="holonomic")
     uncounted = run("d", [[0.0042, 100, 0, 7]], family="walls", motion="holonomic")
+    uncounted["iterations"] = 0
     records = report.load([write(tmp_path, [unsolved, no_reference, single, uncounted])])
     text = report.render(records, out, "edge", {"family", "motion", "radius"}, 0.05)[1]
     r = rows(text)
-    assert r["a"] == ["1", "0", "-", "-", "-", "- [-, -]", "-"]
-    assert r["b"] == ["1", "1", "100", "5", "-", "- [-, -]", "-"]
-    assert r["c"] == ["1", "1", "200", "5", "1.000", "200 [200, 200]", "1.000"]
-    assert r["d"][2:4] == ["4.20", "-"]  # milliseconds; 0 nodes: a planner that counts none
+    assert r["a"] == ["1", "0", "-", "-", "-", "- [-, -]", "-", "-", "10", "-"]
+    assert r["b"] == ["1", "1", "100", "5", "-", "- [-, -]", "-", "-", "3", "-"]
+    assert r["c"] == ["1", "1", "200", "5", "1.000", "200 [200, 200]", "5", "1.000", "3", "-"]
+    # milliseconds; 0 nodes or iterations: a planner that counts none
+    assert r["d"][2:4] == ["4.20", "-"] and r["d"][-2] == "-"
     assert "**maze / reeds-shepp / r12**" in text and "**walls / holonomic**" in text
 
 
