@@ -21,8 +21,9 @@ guidance time; and NAME_connectivity.png (connectivity per group and source).
 LABEL= names the rows of that file's records (else the planner, or eval's --guidance); --rows
 keeps only the rows named (each must have records). Writes DIR/NAME.md and the plots; with
 --doc, the plots and tables replace what stands between
-<!-- report:NAME --> and <!-- /report:NAME --> in PAGE.md. It writes figures only: no prose, no
-targets.
+<!-- report:NAME --> and <!-- /report:NAME --> in PAGE.md (the plots between
+<!-- report:NAME:plots --> and <!-- /report:NAME:plots --> where the page has those). It writes
+figures only: no prose, no targets.
 """
 import argparse
 import json
@@ -238,6 +239,8 @@ def run_plots(by_group, within, cost_png, success_png):
             cost.fill_between(times, band[1], band[2], color=colour[row], alpha=0.2)
             success.plot(times, [sum(x <= 1 + within for x in v) / len(v) for v in ratios],
                          label=row, color=colour[row])
+        lo, hi = cost.get_ylim()
+        cost.set_ylim(lo, min(hi, 1.6))  # the approach to the reference, not the first paths
         for ax, label in ((cost, "cost / reference"), (success, f"share within {within:.0%}")):
             ax.set(xscale="log", xlabel="time (s)", ylabel=label)
             ax.set_title(group, fontsize=9)
@@ -321,9 +324,14 @@ def main(argv):
         plots, text = render(records, a.out, a.name, by, a.within)
         if a.doc:
             images = os.path.relpath(a.out, os.path.dirname(os.path.abspath(a.doc)))
-            block = "".join(f"![{alt}]({images}/{png})\n" for alt, png in plots) + "\n" + text
+            figures = "".join(f"![{alt}]({images}/{png})\n" for alt, png in plots)
             with open(a.doc) as f:
-                page = fill(f.read(), a.name, block)
+                page = f.read()
+            # The plots go between their own markers where the page has them, else above the tables.
+            if f"<!-- report:{a.name}:plots -->" in page:
+                page = fill(fill(page, f"{a.name}:plots", figures.rstrip()), a.name, text)
+            else:
+                page = fill(page, a.name, figures + "\n" + text)
             with open(a.doc + ".tmp", "w") as f:
                 f.write(page)
             os.replace(a.doc + ".tmp", a.doc)

@@ -61,8 +61,8 @@ evals=("default model=$res/eval_default/maps.jsonl"
 report "${evals[@]}" --name connectivity --by split
 report "${evals[@]}" --name connectivity_families --by family
 report "$res/bench/records.jsonl" --name table1 --by family --within 0.01
-report "$res/bench1024/records.jsonl" --name table1_1024 --by motion --within 0.01
+report "$res/bench1024/records.jsonl" --name table1_1024 --by family --within 0.01
 if [[ -s $res/ompl/records.jsonl ]]; then
   report "$res/ompl/records.jsonl" --name ompl --by family --within 0.01
-  report "$res/ompl1024/records.jsonl" --name ompl_1024 --by motion --within 0.01
+  report "$res/ompl1024/records.jsonl" --name ompl_1024 --by family --within 0.01
 fi

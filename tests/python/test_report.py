@@ -157,3 +157,15 @@ def test_rows_keeps_the_named_rows_and_refuses_a_missing_one(tmp_path, capsys):
     assert set(rows((out / "report.md").read_text())) == {"b"}
     assert report.main([runs, "--out", str(out), "--rows", "b", "c"]) == 1
     assert "--rows: no record of 'c'" in capsys.readouterr().err
+
+
+def test_plots_between_their_own_markers(tmp_path):
+    records = write(tmp_path, [run("a", [[0.1, 101, 5, 5]])])
+    page = tmp_path / "page.md"
+    page.write_text("a\n<!-- report:x:plots -->\n<!-- /report:x:plots -->\nmethod\n"
+                    "<!-- report:x -->\n<!-- /report:x -->\n")
+    assert report.main([records, "--out", str(tmp_path / "img"), "--name", "x",
+                        "--doc", str(page)]) == 0
+    plots, method, tables = page.read_text().partition("method")
+    assert "![cost over time](img/x_cost.png)" in plots and "| a | 1 |" not in plots
+    assert "| a | 1 | 1 | 100 |" in tables and ".png" not in tables
