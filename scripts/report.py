@@ -232,15 +232,17 @@ def run_plots(by_group, within, cost_png, success_png):
     for i, (group, by_row) in enumerate(by_group.items()):
         cost, success = figures["cost"][1].flat[i], figures["success"][1].flat[i]
         times = time_grid([r for runs in by_row.values() for r in runs])
+        shown = []
         for row, runs in by_row.items():
             ratios = [[ratio_at(r, t) for r in runs] for t in times]
             band = [finite([quantile(v, q) for v in ratios]) for q in (0.5, 0.25, 0.75)]
+            shown += [x for x in band[0] if not math.isnan(x)]
             cost.plot(times, band[0], label=row, color=colour[row])
             cost.fill_between(times, band[1], band[2], color=colour[row], alpha=0.2)
             success.plot(times, [sum(x <= 1 + within for x in v) / len(v) for v in ratios],
                          label=row, color=colour[row])
-        lo, hi = cost.get_ylim()
-        cost.set_ylim(lo, min(hi, 1.6))  # the approach to the reference, not the first paths
+        if shown and max(shown) > 1.6:  # the approach to the reference, not the first paths
+            cost.set_ylim(min(shown) - 0.02, 1.6)
         for ax, label in ((cost, "cost / reference"), (success, f"share within {within:.0%}")):
             ax.set(xscale="log", xlabel="time (s)", ylabel=label)
             ax.set_title(group, fontsize=9)
