@@ -16,7 +16,7 @@ of runs within --within against time).
 Connectivity tests (cganrrt.map/1: eval) give, for each group (--by: split, family, motion) and
 each region source, the maps, the connectivity (plain and bridged), the reference path's mean
 share inside the region, the maps with 90% of it inside, the region's and the truth's area and the
-guidance time; and NAME_connectivity.png (connectivity per group and source).
+median guidance time; and NAME_connectivity.png (connectivity per group and source).
 
 LABEL= names the rows of that file's records (else the planner, or eval's --guidance); --rows
 keeps only the rows named (each must have records). Writes DIR/NAME.md and the plots; with
@@ -181,7 +181,7 @@ def run_table(by_row, within):
 def map_table(by_row):
     lines = ["| source | maps | connectivity | bridged | reference inside (mean) "
              "| maps with >= 90% inside | region / free space | truth / free space "
-             "| guidance ms (mean) |",
+             "| guidance ms (median) |",
              "|---|---|---|---|---|---|---|---|---|"]
     for row, maps in by_row.items():
         share = [m["optimal_path_share"] for m in maps]
@@ -191,7 +191,7 @@ def map_table(by_row):
             f"{cell(mean(share), 1, True)} | {cell(mean([s >= 0.9 for s in share]), 1, True)} | "
             f"{cell(mean([m['region_area'] for m in maps]), 1, True)} | "
             f"{cell(mean([m['truth_area'] for m in maps]), 1, True)} | "
-            f"{cell(mean([m['guidance_ms'] for m in maps]), 1)} |")
+            f"{cell(quantile([m['guidance_ms'] for m in maps], 0.5), 1)} |")
     return "\n".join(lines)
 
 

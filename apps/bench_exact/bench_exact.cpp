@@ -7,7 +7,8 @@
 // centres. Every answer is checked: a path exists, the exact segment test passes it, and its length
 // lies between the straight line and the scenario's 8-connected optimum. The baseline runs on the
 // last (longest) --baseline of those problems per map, within --baseline-seconds each, and its
-// lengths must equal the mesh's. Exits 1 when any answer fails a check.
+// lengths must equal the mesh's. Exits 1 when any answer fails a check. --records FILE writes
+// every answer as a run record (docs/records.md), measured against the mesh's exact optimum.
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
@@ -24,6 +25,7 @@
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/core/stats.hpp"
 #include "cganrrt/planner/optimum.hpp"
+#include "cganrrt/planner/run_record.hpp"
 
 namespace {
 using namespace cganrrt;
@@ -65,6 +67,28 @@ double time_ms(F&& f) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// One answer as a run record: solved with its one path at `ms`, or stopped by its budget.
+planner::RunRecord answer(const std::string& map, std::size_t index, const Scenario& s,
+                          const std::string& planner, const planner::OptimalPath& p, double ms,
+                          double optimum, const planner::Machine& machine) {
+  planner::RunRecord r;
+  r.command = "bench-exact";
+  r.problem = {map, "", static_cast<std::int64_t>(index), {s.start, s.goal}, planner::Vehicle{}};
+  r.planner = planner;
+  r.machine = machine;
+  r.result.time_s = ms / 1e3;
+  r.result.status = p.exists ? planner::PlanStatus::kSolved : planner::PlanStatus::kTimeout;
+  if (p.exists) {
+    planner::Milestone m;
+    m.time_s = r.result.time_s;
+    m.length = p.length;
+    r.result.first_solution = m;
+    r.result.length = p.length;
+  }
+  r.reference = {optimum, "exact optimum"};
+  return r;
+}
+
 std::string base_name(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -92,8 +116,14 @@ int main(int argc, char** argv) {
                  "The visibility graph's budget per problem")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  std::string records_file;
+  app.add_option("--records", records_file,
+                 "Write every answer as a line of JSON Lines (docs/records.md), what "
+                 "scripts/report.py renders");
   CLI11_PARSE(app, argc, argv);
   try {
+    const planner::Machine machine = planner::Machine::now();
+    std::vector<planner::RunRecord> records;
     std::printf(
         "| map | size | corners | problems | mesh median ms | mesh max ms | visibility graph "
         "median ms (solved / run) | speed-up (median of ratios) | max length difference |\n"
@@ -111,11 +141,13 @@ int main(int argc, char** argv) {
       double worst_diff = 0.0;
       int graph_run = 0;
       for (int i = 0; i < n; ++i) {
-        const Scenario& s = scen[static_cast<std::size_t>(
+        const std::size_t index = static_cast<std::size_t>(
             (static_cast<long long>(i) * static_cast<long long>(scen.size() - 1)) /
-            std::max(1, n - 1))];
+            std::max(1, n - 1));
+        const Scenario& s = scen[index];
         planner::OptimalPath p;
         const double ms = time_ms([&] { p = planner::shortest_path(map, s.start, s.goal); });
+        records.push_back(answer(file, index, s, "exact (mesh)", p, ms, p.length, machine));
         corners = p.corners;
         mesh_ms.push_back(ms);
         all.push_back(ms);
@@ -134,6 +166,8 @@ int main(int argc, char** argv) {
           planner::OptimalPath q;
           const double qms =
               time_ms([&] { q = planner::visibility_graph_path(map, s.start, s.goal, budget); });
+          if (q.over_budget) q.exists = false;
+          records.push_back(answer(file, index, s, "visibility graph", q, qms, p.length, machine));
           if (!q.over_budget && q.exists) {
             graph_ms.push_back(qms);
             ratios.push_back(qms / ms);
@@ -169,6 +203,10 @@ int main(int argc, char** argv) {
         "\nOver all %zu problems: median %.2f ms, max %.1f ms (target: median <= 50 ms and max <= "
         "1 s: %s); %d answer(s) failed the checks.\n",
         all.size(), med, max, med <= 50 && max <= 1000 ? "met" : "not met", failures);
+    if (!records_file.empty()) {
+      planner::write_records(records_file, records);
+      spdlog::info("wrote {} ({} answers)", records_file, records.size());
+    }
     return failures == 0 ? 0 : 1;
   } catch (const core::InputError& e) {
     spdlog::error("{}", e.what());

@@ -177,6 +177,10 @@ add_test(NAME cli.every_option_documented
           ${PROJECT_SOURCE_DIR}/docs/cli.md)
 set_tests_properties(cli.every_option_documented PROPERTIES LABELS integration
                      PASS_REGULAR_EXPRESSION "cli-doc-ok")
+# Every relative link and image of the markdown pages names a file that exists.
+add_test(NAME docs.links
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.links PROPERTIES PASS_REGULAR_EXPRESSION "doc-links-ok")
 # eval, bench and calibrate name the guidance options as typed, as plan does.
 cganrrt_cli_test(eval_samples_zero 1 "--samples: expected a number in .1, 64., got 0"
   eval --data ${OUT}/no_dataset --samples 0)
@@ -534,6 +538,13 @@ add_test(NAME cli.bench_exact
   COMMAND $<TARGET_FILE:cganrrt-bench-exact> --scenarios 12 --baseline 3 ${DATA}/movingai/den312d.map)
 set_tests_properties(cli.bench_exact PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "Over all 12 problems: .*; 0 answer\\(s\\) failed the checks")
+# The same answers as run records: 12 of the mesh, 3 of the visibility graph.
+if(CGANRRT_PYTHON_EXECUTABLE)
+  add_test(NAME cli.bench_exact_records
+    COMMAND sh -c "$<TARGET_FILE:cganrrt-bench-exact> --scenarios 12 --baseline 3 --records ${OUT}/bench_exact.jsonl ${DATA}/movingai/den312d.map > /dev/null && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py ${OUT}/bench_exact.jsonl 15 && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_no_markdown.py ${OUT}/bench_exact.jsonl")
+  set_tests_properties(cli.bench_exact_records PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "records-ok.*no-markdown-ok")
+endif()
 add_test(NAME cli.bench_exact_without_scenarios
   COMMAND sh -c "$<TARGET_FILE:cganrrt-bench-exact> ${DATA}/small.map 2>&1; test $? -eq 1 && echo exit-1")
 set_tests_properties(cli.bench_exact_without_scenarios PROPERTIES LABELS integration
