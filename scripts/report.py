@@ -4,14 +4,14 @@
     scripts/report.py [LABEL=]RECORDS.jsonl... --out DIR [--name NAME] [--by KEYS]
                       [--within 0.05] [--doc PAGE.md] [--rows ROW...]
 
-Planning runs (cganrrt.run/1: bench, bench-ompl) give, for each group of runs (--by: family,
-motion, radius) and each planner, a table of the runs, the runs with a path, the first path's
-median time, nodes and cost over the reference, the time to within --within of the reference
-(median and quartiles) and the nodes then, the final cost over the reference, the median
-iterations/s (where the records count iterations) and the median guidance time (the region's
-inference or searches, in every time); and two plots: NAME_cost.png (cost over the
-reference against time, median and quartile band, log time axis) and NAME_success.png (the share
-of runs within --within against time).
+Planning runs (cganrrt.run/1: bench, bench-ompl, bench-exact) give, for each group of runs (--by:
+family, motion, radius) and each planner, a table of the runs, those with a path and those within
+--within of the reference, the first path's median time, nodes and cost over the reference, the
+time to within --within (median and quartiles) and the nodes then, the final cost over the
+reference, the median iterations/s (where the records count iterations) and the median guidance
+time (the region's inference or searches, in every time); and two plots: NAME_cost.png (cost over
+the reference against time, median and quartile band, log time axis) and NAME_success.png (the
+share of runs within --within against time).
 
 Connectivity tests (cganrrt.map/1: eval) give, for each group (--by: split, family, motion) and
 each region source, the maps, the connectivity (plain and bridged), the reference path's mean
@@ -152,10 +152,11 @@ def ms(seconds):
 
 def run_table(by_row, within):
     pct = f"{100 * within:g}%"
-    lines = [f"| planner | runs | solved | first path (ms) | nodes at first | first / reference "
+    lines = [f"| planner | runs | solved | within {pct} | first path (ms) | nodes at first "
+             "| first / reference "
              f"| time to {pct} (ms) median [q1, q3] | nodes at {pct} | final / reference "
              "| iterations/s | guidance (ms) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for row, runs in by_row.items():
         first = [number(r["trace"][0][0]) if r["trace"] else math.inf for r in runs]
         # A planner that does not count its nodes reports 0: unknown, not none.
@@ -171,6 +172,7 @@ def run_table(by_row, within):
         q = [ms(quantile(reach, k)) for k in (0.5, 0.25, 0.75)]
         lines.append(
             f"| {row} | {len(runs)} | {sum(math.isfinite(t) for t in first)} | "
+            f"{sum(math.isfinite(t) for t in reach)} | "
             f"{ms(quantile(first, 0.5))} | {cell(quantile(nodes, 0.5), 0)} | "
             f"{cell(quantile(first_ratio, 0.5), 3)} | {q[0]} [{q[1]}, {q[2]}] | "
             f"{cell(quantile(reach_nodes, 0.5), 0)} | {cell(quantile(final, 0.5), 3)} | "

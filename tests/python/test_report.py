@@ -49,8 +49,9 @@ def test_figures_come_from_the_traces(tmp_path):
     # a: first paths 0.1, 0.2, 0.3 with 5, 8, 9 nodes and costs 1.3, 1.12, 1.5; within 5% at
     # 0.4, 0.6 and never; finals 1.01, 1.03, 1.5.
     # iterations/s: 10 iterations in 3 s
-    assert r["a"] == ["3", "3", "200", "8", "1.300", "600 [500, -]", "50", "1.030", "3", "-"]
-    assert r["b"] == ["1", "1", "500", "10", "1.400", "- [-, -]", "-", "1.090", "3", "12.0"]
+    assert r["a"] == ["3", "3", "2", "200", "8", "1.300", "600 [500, -]", "50", "1.030", "3",
+                      "-"]
+    assert r["b"] == ["1", "1", "0", "500", "10", "1.400", "- [-, -]", "-", "1.090", "3", "12.0"]
     assert [png for _, png in plots] == ["t_cost.png", "t_success.png"]
     assert "**maze / reeds-shepp**" in text
     for png in ("t_cost.png", "t_success.png"):
@@ -78,11 +79,12 @@ def test_empty_unsolved_infinite_and_single_runs_render(tmp_path):
     records = report.load([write(tmp_path, [unsolved, no_reference, single, uncounted])])
     text = report.render(records, out, "edge", {"family", "motion", "radius"}, 0.05)[1]
     r = rows(text)
-    assert r["a"] == ["1", "0", "-", "-", "-", "- [-, -]", "-", "-", "10", "-"]
-    assert r["b"] == ["1", "1", "100", "5", "-", "- [-, -]", "-", "-", "3", "-"]
-    assert r["c"] == ["1", "1", "200", "5", "1.000", "200 [200, 200]", "5", "1.000", "3", "-"]
+    assert r["a"] == ["1", "0", "0", "-", "-", "-", "- [-, -]", "-", "-", "10", "-"]
+    assert r["b"] == ["1", "1", "0", "100", "5", "-", "- [-, -]", "-", "-", "3", "-"]
+    assert r["c"] == ["1", "1", "1", "200", "5", "1.000", "200 [200, 200]", "5", "1.000", "3",
+                      "-"]
     # milliseconds; 0 nodes or iterations: a planner that counts none
-    assert r["d"][2:4] == ["4.20", "-"] and r["d"][-2] == "-"
+    assert r["d"][3:5] == ["4.20", "-"] and r["d"][-2] == "-"
     assert "**maze / reeds-shepp / r12**" in text and "**walls / holonomic**" in text
 
 
@@ -106,7 +108,7 @@ def test_doc_markers_are_filled_and_the_rest_kept(tmp_path):
     text = page.read_text()
     assert text.startswith("intro\n<!-- report:cars -->\n![cost over time](img/cars_cost.png)")
     assert "old" not in text and text.endswith("<!-- /report:cars -->\noutro\n")
-    assert "| a | 1 | 1 | 100 | 5 |" in text
+    assert "| a | 1 | 1 | 1 | 100 | 5 |" in text
     page.write_text("no markers\n")
     assert report.main([records, "--out", str(tmp_path / "img"), "--name", "cars",
                         "--doc", str(page)]) == 1
@@ -168,4 +170,4 @@ def test_plots_between_their_own_markers(tmp_path):
                         "--doc", str(page)]) == 0
     plots, method, tables = page.read_text().partition("method")
     assert "![cost over time](img/x_cost.png)" in plots and "| a | 1 |" not in plots
-    assert "| a | 1 | 1 | 100 |" in tables and ".png" not in tables
+    assert "| a | 1 | 1 | 1 | 100 |" in tables and ".png" not in tables
