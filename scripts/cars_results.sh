@@ -39,13 +39,17 @@ report "${records[@]}" --name cars --by motion,radius
 report "${records[@]}" --name cars_search --by motion,radius --rows "cganrrt RRT*" \
   "cganrrt corridor-RRT* (2-D corridor)" "OMPL BIT*" "cganrrt hybrid-astar" \
   "cganrrt hybrid-astar-rrtstar"
+report "${records[@]}" --name cars_bit --by motion,radius --within 0.10 --rows "OMPL BIT*" \
+  "OMPL BIT* + 2-D corridor region" "OMPL BIT* + CGAN region"
 learned=$root/results/car_learned
 if [[ -s $learned/eval_cgan/maps.jsonl ]]; then
-  report "car model=$learned/eval_cgan/maps.jsonl" "2-D corridor=$learned/eval_corridor/maps.jsonl" \
-    "heading-aware corridor=$learned/eval_corridor_se2/maps.jsonl" \
-    "whole free space=$learned/eval_free/maps.jsonl" --name cars_connectivity --by split
-  report "$learned/bench/records.jsonl" --name cars_learned --by motion
-  report "$learned/bench_r25/records.jsonl" --name cars_learned_r25 --by motion
+  evals=("car model=$learned/eval_cgan/maps.jsonl" "2-D corridor=$learned/eval_corridor/maps.jsonl"
+    "heading-aware corridor=$learned/eval_corridor_se2/maps.jsonl"
+    "whole free space=$learned/eval_free/maps.jsonl")
+  report "${evals[@]}" --name cars_connectivity --by split
+  report "${evals[@]}" --name cars_connectivity_motion --by motion
+  report "$learned/bench/records.jsonl" --name cars_learned --by family
+  report "$learned/bench_r25/records.jsonl" --name cars_learned_r25 --by family
   for family in walls bugtraps; do
     cp "$learned/plan_$family.png" "$root/docs/images/car_learned_plan_$family.png"
   done

@@ -18,9 +18,9 @@ each region source, the maps, the connectivity (plain and bridged), the referenc
 share inside the region, the maps with 90% of it inside, the region's and the truth's area and the
 median guidance time; and NAME_connectivity.png (connectivity per group and source).
 
-LABEL= names the rows of that file's records (else the planner, or eval's --guidance); --rows
-keeps only the rows named (each must have records). Writes DIR/NAME.md and the plots; with
---doc, the plots and tables replace what stands between
+LABEL= names the rows of that file's records (else the planner, or the record's own label, or
+eval's --guidance); --rows keeps only the rows named (each must have records). Writes DIR/NAME.md
+and the plots; with --doc, the plots and tables replace what stands between
 <!-- report:NAME --> and <!-- /report:NAME --> in PAGE.md (the plots between
 <!-- report:NAME:plots --> and <!-- /report:NAME:plots --> where the page has those). It writes
 figures only: no prose, no targets.
@@ -64,7 +64,8 @@ def load(paths):
                     raise RecordError(f"{path}:{n}: a {r['schema']} record without {missing[0]}")
                 if records and r["schema"] != records[0]["schema"]:
                     raise RecordError(f"{path}:{n}: {r['schema']} beside {records[0]['schema']}")
-                default = r["planner"] if r["schema"] == SCHEMA else r["options"]["guidance"]
+                default = (r["planner"] if r["schema"] == SCHEMA else
+                           r.get("label") or r["options"]["guidance"])
                 r["row"] = label or default
                 records.append(r)
     return records

@@ -67,6 +67,7 @@ struct Run {
   int seed = 0;
   std::vector<core::TracePoint> trace;  // seconds, cost, nodes (ours) or iterations (OMPL's)
   std::size_t iterations = 0;  // a tree planner's; 0 for a search
+  double guidance_s = 0;       // the region's time, in every time of the trace
   double iterations_per_s = 0;
   double expansions = 0;      // a search's; 0 for none
   std::optional<bool> valid;  // ours: the final path passed planner::check_car_path
@@ -133,6 +134,7 @@ Run run_ours(const CarProblem& p, const planner::Vehicle& vehicle, guided::Plann
       gp.plan(p.map, problem, planner::iterations(std::size_t{1} << 40), seconds, rng);
   Run run;
   run.trace = planner::trace_of(r.result, planner::TraceCount::kNodes);
+  run.guidance_s = r.region ? r.region->guidance_s : 0.0;
   if (config.search != guided::SearchStage::kOnly) {
     run.iterations = r.result.iterations;
     run.iterations_per_s =
@@ -218,6 +220,7 @@ Run run_ompl(const CarProblem& p, const planner::Vehicle& vehicle, OmplRow row, 
   pdef->setOptimizationObjective(objective);
 
   Run run;
+  run.guidance_s = guidance_s;
   using Clock = std::chrono::steady_clock;
   Clock::time_point t0;
   og::RRTstar* rrt_star = nullptr;
@@ -420,6 +423,7 @@ int run_car_bench(const CarBenchOptions& o) {
           r.trace, ours ? planner::TraceCount::kNodes : planner::TraceCount::kIterations,
           o.seconds);
       rec.result.iterations = r.iterations;
+      rec.guidance_s = r.guidance_s;
       rec.reference = {ref, reference_source[r.problem]};
       run_records.push_back(std::move(rec));
     }

@@ -50,6 +50,7 @@ int run_calibrate(CalibrateOptions& o) {
   const std::string md = result.table();
   core::write_file_atomic((report / "calibrate.json").string(), result.to_json());
   core::write_file_atomic((report / "calibrate.md").string(), md);
+  core::write_file_atomic((report / "maps.jsonl").string(), result.maps_jsonl());
   std::fputs(md.c_str(), stdout);
   if (!result.chosen) {
     throw core::InputError(
@@ -60,7 +61,7 @@ int run_calibrate(CalibrateOptions& o) {
   const gan::CalibrationRecord record = result.record();
   spdlog::info(
       "threshold {:.2f}: connectivity {:.1f}%, region {:.2f}x the truth's on {} {} maps; "
-      "wrote {} and {}/calibrate.md",
+      "wrote {} and {}/calibrate.md (and calibrate.json, maps.jsonl)",
       result.candidates[*result.chosen].threshold, 100 * record.connectivity, record.region_ratio,
       record.maps, r.split, o.out, o.report);
   return 0;
@@ -95,7 +96,9 @@ void setup_calibrate_command(CLI::App& app) {
                   "truth's")
       ->capture_default_str()
       ->check(cli::positive());
-  cmd->add_option("--report", o->report, "Directory for calibrate.md and calibrate.json")
+  cmd->add_option("--report", o->report,
+                  "Directory for calibrate.md, calibrate.json and maps.jsonl (each threshold's "
+                  "maps)")
       ->capture_default_str();
   cmd->add_option("--seed", r.seed, "Seed of the RRT runs and the dropout noise")
       ->capture_default_str();

@@ -21,6 +21,7 @@ double CalibrationCandidate::score(CalibrationRule rule) const {
 }
 
 CalibrateReport calibrate(const CalibrateRequest& request) {
+  const planner::Machine machine = planner::Machine::now();
   CalibrateRequest checked = request;
   core::LimitChecker::check(checked);
   if (request.thresholds.empty()) throw core::InputError("thresholds: expected at least one");
@@ -56,6 +57,7 @@ CalibrateReport calibrate(const CalibrateRequest& request) {
                             guided::region_shaping(guided::GuidanceKind::kCgan, g), scoring);
   CalibrateReport report;
   report.request = request;
+  report.machine = machine;
   for (std::size_t i = 0; i < request.thresholds.size(); ++i) {
     report.candidates.push_back({request.thresholds[i], std::move(scores[i])});
   }
@@ -68,6 +70,30 @@ CalibrateReport calibrate(const CalibrateRequest& request) {
     }
   }
   return report;
+}
+
+std::string CalibrateReport::maps_jsonl() const {
+  std::string out;
+  for (const CalibrationCandidate& c : candidates) {
+    char label[32];
+    std::snprintf(label, sizeof label, "threshold %.2f", c.threshold);
+    const nlohmann::json options = {{"guidance", "cgan"},
+                                    {"model", request.model},
+                                    {"region_threshold", c.threshold},
+                                    {"samples", request.samples},
+                                    {"mirrored_samples", request.mirrored},
+                                    {"region_headings", std::string(core::enum_name(request.headings))},
+                                    {"turning_room", request.turning_room ? "on" : "off"},
+                                    {"seed", request.seed}};
+    out += map_records(c.scores.maps, {{"schema", kMapRecordSchema},
+                                       {"command", "calibrate"},
+                                       {"label", label},
+                                       {"data", request.data},
+                                       {"source", request.model},
+                                       {"options", options},
+                                       {"machine", machine.json()}});
+  }
+  return out;
 }
 
 std::string CalibrateReport::table() const {

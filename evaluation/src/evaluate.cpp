@@ -121,19 +121,12 @@ std::string EvalReport::to_json() const {
 }
 
 std::string EvalReport::maps_jsonl() const {
-  const nlohmann::json options = settings();
-  std::string out;
-  for (const MapRecord& m : scores.maps) {
-    nlohmann::json j = m.json();
-    j["schema"] = kMapRecordSchema;
-    j["command"] = "eval";
-    j["data"] = request.data;
-    j["source"] = source;
-    j["options"] = options;
-    j["machine"] = machine.json();
-    out += j.dump() + "\n";
-  }
-  return out;
+  return map_records(scores.maps, {{"schema", kMapRecordSchema},
+                                   {"command", "eval"},
+                                   {"data", request.data},
+                                   {"source", source},
+                                   {"options", settings()},
+                                   {"machine", machine.json()}});
 }
 
 std::string EvalReport::table() const {

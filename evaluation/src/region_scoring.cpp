@@ -162,6 +162,16 @@ nlohmann::json MapRecord::json() const {
   return j;
 }
 
+std::string map_records(const std::vector<MapRecord>& maps, const nlohmann::json& common) {
+  std::string out;
+  for (const MapRecord& m : maps) {
+    nlohmann::json j = m.json();
+    j.update(common);
+    out += j.dump() + "\n";
+  }
+  return out;
+}
+
 Scores score_regions(const std::vector<datagen::DatasetEntry>& entries,
                      guided::RegionSource& source, guided::RegionShaping shaping,
                      const ScoringOptions& o) {

@@ -181,6 +181,10 @@ set_tests_properties(cli.every_option_documented PROPERTIES LABELS integration
 add_test(NAME docs.links
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.links PROPERTIES PASS_REGULAR_EXPRESSION "doc-links-ok")
+# The README stays a page: at most 120 lines.
+add_test(NAME docs.readme_length
+  COMMAND sh -c "n=$(wc -l < ${PROJECT_SOURCE_DIR}/README.md); echo \"README: $n lines\"; test $n -le 120 && echo readme-ok")
+set_tests_properties(docs.readme_length PROPERTIES PASS_REGULAR_EXPRESSION "readme-ok")
 # eval, bench and calibrate name the guidance options as typed, as plan does.
 cganrrt_cli_test(eval_samples_zero 1 "--samples: expected a number in .1, 64., got 0"
   eval --data ${OUT}/no_dataset --samples 0)

@@ -5,6 +5,7 @@ EVAL_JSON is `cganrrt eval` of GEN_PT (no --region-threshold) on the swept split
 reproduce the chosen row, so the threshold written is the one that was scored.
 """
 import json
+import os
 import sys
 import zipfile
 
@@ -34,4 +35,12 @@ assert "calibrate" in c["rule"], c
 ev = json.load(open(sys.argv[3]))["splits"][cal["split"]]
 for key in ("connectivity", "iou", "region_area", "optimal_path_share"):
     assert abs(ev[key] - best[key]) < 1e-12, (key, ev[key], best[key])
+# maps.jsonl beside it: every threshold's maps as records, each threshold's connectivity its row's.
+records = [json.loads(line) for line in open(os.path.join(os.path.dirname(sys.argv[1]), "maps.jsonl"))]
+assert {r["schema"] for r in records} == {"cganrrt.map/1"}
+assert len(records) == sum(r["maps"] for r in rows), len(records)
+for row in rows:
+    mine = [r for r in records if r["options"]["region_threshold"] == row["threshold"]]
+    assert {r["label"] for r in mine} == {f"threshold {row['threshold']:.2f}"}, mine[:1]
+    assert abs(sum(r["connected"] for r in mine) / len(mine) - row["connectivity"]) < 1e-12, row
 print("calibrate-ok")

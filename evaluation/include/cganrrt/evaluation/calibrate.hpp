@@ -15,6 +15,7 @@
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/evaluation/region_scoring.hpp"
 #include "cganrrt/gan/gan_config.hpp"
+#include "cganrrt/planner/run_record.hpp"
 
 namespace cganrrt::evaluation {
 
@@ -70,10 +71,13 @@ struct CalibrationCandidate {
 
 struct CalibrateReport {
   CalibrateRequest request;
+  planner::Machine machine;  // when the sweep started
   std::vector<CalibrationCandidate> candidates;  // one per threshold, in the request's order
   std::optional<std::size_t> chosen;             // none when no threshold is within the cap
   std::string to_json() const;                   // calibrate.json
   std::string table() const;                     // calibrate.md
+  // maps.jsonl: every threshold's maps as cganrrt.map/1 records, each labelled by its threshold.
+  std::string maps_jsonl() const;
   // The chosen threshold's record for gen.pt's metadata. Throws core::InputError when none
   // was chosen.
   gan::CalibrationRecord record() const;

@@ -62,9 +62,6 @@ struct EvalRequest {
   }
 };
 
-// The schema of `cganrrt eval`'s maps.jsonl records (docs/records.md).
-inline constexpr const char* kMapRecordSchema = "cganrrt.map/1";
-
 struct EvalReport {
   EvalRequest request;
   planner::Machine machine;  // when the evaluation started

@@ -72,6 +72,13 @@ struct MapRecord {
   nlohmann::json json() const;
 };
 
+// The schema of the connectivity test's map records (docs/records.md).
+inline constexpr const char* kMapRecordSchema = "cganrrt.map/1";
+
+// The maps' scores as cganrrt.map/1 records (docs/records.md), a JSON object a line: each map's
+// MapRecord::json with `common` (the schema, the command, the settings, ...) merged in.
+std::string map_records(const std::vector<MapRecord>& maps, const nlohmann::json& common);
+
 struct Scores {
   bool cars = false;            // the maps' robots are cars: the reference path is the lattice's
   std::vector<MapRecord> maps;  // in the dataset's order
