@@ -66,8 +66,8 @@ struct Run {
   std::size_t problem = 0;  // its index in the radius's problems
   int seed = 0;
   std::vector<core::TracePoint> trace;  // seconds, cost, nodes (ours) or iterations (OMPL's)
-  std::size_t iterations = 0;  // a tree planner's; 0 for a search
-  double guidance_s = 0;       // the region's time, in every time of the trace
+  std::size_t iterations = 0;           // a tree planner's; 0 for a search
+  double guidance_s = 0;                // the region's time, in every time of the trace
   double iterations_per_s = 0;
   double expansions = 0;      // a search's; 0 for none
   std::optional<bool> valid;  // ours: the final path passed planner::check_car_path

@@ -184,8 +184,8 @@ std::string bench_table(const RunsByPlanner& runs, const std::vector<std::string
       const RowStats s = row_stats(rs, family, m);
       md << "| " << family << " | " << name << " | " << s.runs << " | "
          << fmt(100.0 * s.reached, "%.0f%%") << " | " << fmt(s.t_near[1], "%.3f") << " ["
-         << fmt(s.t_near[0], "%.3f") << ", " << fmt(s.t_near[2], "%.3f")
-         << "] | " << fmt(s.n_near[1], "%.0f") << " [" << fmt(s.n_near[0], "%.0f") << ", "
+         << fmt(s.t_near[0], "%.3f") << ", " << fmt(s.t_near[2], "%.3f") << "] | "
+         << fmt(s.n_near[1], "%.0f") << " [" << fmt(s.n_near[0], "%.0f") << ", "
          << fmt(s.n_near[2], "%.0f") << "] | " << fmt(s.t_far[1], "%.3f") << " | "
          << fmt(s.n_far[1], "%.0f") << " | " << fmt(s.initial[1], "%.3f") << " | "
          << fmt(1e3 * s.guidance_s, "%.1f") << " |\n";

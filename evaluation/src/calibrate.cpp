@@ -77,14 +77,15 @@ std::string CalibrateReport::maps_jsonl() const {
   for (const CalibrationCandidate& c : candidates) {
     char label[32];
     std::snprintf(label, sizeof label, "threshold %.2f", c.threshold);
-    const nlohmann::json options = {{"guidance", "cgan"},
-                                    {"model", request.model},
-                                    {"region_threshold", c.threshold},
-                                    {"samples", request.samples},
-                                    {"mirrored_samples", request.mirrored},
-                                    {"region_headings", std::string(core::enum_name(request.headings))},
-                                    {"turning_room", request.turning_room ? "on" : "off"},
-                                    {"seed", request.seed}};
+    const nlohmann::json options = {
+        {"guidance", "cgan"},
+        {"model", request.model},
+        {"region_threshold", c.threshold},
+        {"samples", request.samples},
+        {"mirrored_samples", request.mirrored},
+        {"region_headings", std::string(core::enum_name(request.headings))},
+        {"turning_room", request.turning_room ? "on" : "off"},
+        {"seed", request.seed}};
     out += map_records(c.scores.maps, {{"schema", kMapRecordSchema},
                                        {"command", "calibrate"},
                                        {"label", label},

@@ -71,7 +71,7 @@ struct CalibrationCandidate {
 
 struct CalibrateReport {
   CalibrateRequest request;
-  planner::Machine machine;  // when the sweep started
+  planner::Machine machine;                      // when the sweep started
   std::vector<CalibrationCandidate> candidates;  // one per threshold, in the request's order
   std::optional<std::size_t> chosen;             // none when no threshold is within the cap
   std::string to_json() const;                   // calibrate.json

@@ -65,13 +65,13 @@ struct EvalRequest {
 struct EvalReport {
   EvalRequest request;
   planner::Machine machine;  // when the evaluation started
-  std::string source;  // the region source, as words
-  std::string truth;   // with guidance truth: what the dataset's truth draws (datagen::describe)
+  std::string source;        // the region source, as words
+  std::string truth;  // with guidance truth: what the dataset's truth draws (datagen::describe)
   Scores scores;
-  std::string to_json() const;     // eval.json: the settings and the tallies
-  std::string table() const;       // eval.md
-  std::string maps_jsonl() const;  // maps.jsonl: one cganrrt.map/1 record per map
-  core::RgbImage grid() const;     // input | ground truth | prediction rows; empty without rows
+  std::string to_json() const;      // eval.json: the settings and the tallies
+  std::string table() const;        // eval.md
+  std::string maps_jsonl() const;   // maps.jsonl: one cganrrt.map/1 record per map
+  core::RgbImage grid() const;      // input | ground truth | prediction rows; empty without rows
   nlohmann::json settings() const;  // the guidance and scoring settings of the run
 };
 
