@@ -6,9 +6,10 @@
 #    route fields as two more input channels) trained on data/car_lattice into
 #    runs/car_route_fields and calibrated on data/car's validation split (experiments/car_model.sh's
 #    steps 1-3, results/car_route_fields/calibrate);
-# 2. without them: the bundled car model, the same recipe on the same data trained 12 epochs
-#    longer, calibrated the same way (models/car/calibrate.md);
-# then prints both chosen rows (threshold, connectivity, ...).
+# 2. the bundled car model to compare with: the same recipe on the first 1,000 of those maps
+#    (FIELDS_MAPS=1000's pilot), calibrated the same way (models/car/calibrate.md);
+# then prints both chosen rows (threshold, connectivity, ...); the run replaces the bundled model
+# only if its validation connectivity is higher.
 # FIELDS_MAPS=N runs the comparison as a pilot on N training maps (data/car_lattice_N, its
 # validation split N/20 maps), both arms trained alike: runs/car_{route_fields,strokes}_N,
 # results/car_{route_fields,strokes}_N.
