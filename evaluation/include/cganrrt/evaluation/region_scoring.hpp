@@ -60,8 +60,8 @@ struct ScoringOptions {
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
-// One map's scores with what identifies the map: the scores of a record of `cganrrt eval`'s
-// maps.jsonl (EvalReport::maps_jsonl adds what the run was).
+// One map's scores with what identifies the map: the scores of a cganrrt.map/1 record of
+// `cganrrt eval` or `calibrate` (map_records adds what the run was).
 struct MapRecord {
   std::string split;
   std::string family;
