@@ -146,32 +146,45 @@ RowStats row_stats(const std::vector<planner::RunRecord>& runs, const std::strin
 
 using RunsByPlanner = std::map<std::string, std::vector<planner::RunRecord>>;
 
+// Every family's row of every planner, in the tables' order (families, then planners by name).
+struct Row {
+  std::string family;
+  std::string planner;
+  RowStats stats;
+};
+
+std::vector<Row> rows_of(const RunsByPlanner& runs, const std::vector<std::string>& families,
+                         const Milestones& m) {
+  std::vector<Row> rows;
+  for (const std::string& family : families) {
+    for (const auto& [name, rs] : runs) rows.push_back({family, name, row_stats(rs, family, m)});
+  }
+  return rows;
+}
+
 // bench.json's "families": per family and planner, the row's figures.
-nlohmann::json families_json(const RunsByPlanner& runs, const std::vector<std::string>& families,
-                             const Milestones& m) {
+nlohmann::json families_json(const std::vector<Row>& rows, const Milestones& m) {
   const std::string ka = m.cars ? "5pct" : "1pct";
   const std::string kb = m.cars ? "10pct" : "5pct";
   nlohmann::json j = nlohmann::json::object();
-  for (const std::string& family : families) {
-    for (const auto& [name, rs] : runs) {
-      const RowStats s = row_stats(rs, family, m);
-      j[family][name] = {{"runs", s.runs},
-                         {"reached_" + ka, s.reached},
-                         {"time_" + ka + "_s", s.t_near},
-                         {"nodes_" + ka, s.n_near},
-                         {"time_" + kb + "_s", s.t_far},
-                         {"nodes_" + kb, s.n_far},
-                         {"initial_over_optimum", s.initial},
-                         {"guidance_s", s.guidance_s}};
-    }
+  for (const Row& row : rows) {
+    const RowStats& s = row.stats;
+    j[row.family][row.planner] = {{"runs", s.runs},
+                                  {"reached_" + ka, s.reached},
+                                  {"time_" + ka + "_s", s.t_near},
+                                  {"nodes_" + ka, s.n_near},
+                                  {"time_" + kb + "_s", s.t_far},
+                                  {"nodes_" + kb, s.n_far},
+                                  {"initial_over_optimum", s.initial},
+                                  {"guidance_s", s.guidance_s}};
   }
   return j;
 }
 
 // bench.md, the table the command prints: a row per family and planner, then the paper's
 // four-map format (the first problem of up to four families, medians over seeds).
-std::string bench_table(const RunsByPlanner& runs, const std::vector<std::string>& families,
-                        const Milestones& m) {
+std::string bench_table(const std::vector<Row>& rows, const RunsByPlanner& runs,
+                        const std::vector<std::string>& families, const Milestones& m) {
   const std::string a = m.near_name();
   const std::string b = m.far_name();
   std::ostringstream md;
@@ -179,17 +192,15 @@ std::string bench_table(const RunsByPlanner& runs, const std::vector<std::string
      << " (s) median [q1, q3] | nodes at " << a << " median [q1, q3] | time to " << b
      << " (s) | nodes at " << b << " | initial length / " << (m.cars ? "reference" : "opt")
      << " | guidance ms |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const std::string& family : families) {
-    for (const auto& [name, rs] : runs) {
-      const RowStats s = row_stats(rs, family, m);
-      md << "| " << family << " | " << name << " | " << s.runs << " | "
-         << fmt(100.0 * s.reached, "%.0f%%") << " | " << fmt(s.t_near[1], "%.3f") << " ["
-         << fmt(s.t_near[0], "%.3f") << ", " << fmt(s.t_near[2], "%.3f") << "] | "
-         << fmt(s.n_near[1], "%.0f") << " [" << fmt(s.n_near[0], "%.0f") << ", "
-         << fmt(s.n_near[2], "%.0f") << "] | " << fmt(s.t_far[1], "%.3f") << " | "
-         << fmt(s.n_far[1], "%.0f") << " | " << fmt(s.initial[1], "%.3f") << " | "
-         << fmt(1e3 * s.guidance_s, "%.1f") << " |\n";
-    }
+  for (const Row& row : rows) {
+    const RowStats& s = row.stats;
+    md << "| " << row.family << " | " << row.planner << " | " << s.runs << " | "
+       << fmt(100.0 * s.reached, "%.0f%%") << " | " << fmt(s.t_near[1], "%.3f") << " ["
+       << fmt(s.t_near[0], "%.3f") << ", " << fmt(s.t_near[2], "%.3f") << "] | "
+       << fmt(s.n_near[1], "%.0f") << " [" << fmt(s.n_near[0], "%.0f") << ", "
+       << fmt(s.n_near[2], "%.0f") << "] | " << fmt(s.t_far[1], "%.3f") << " | "
+       << fmt(s.n_far[1], "%.0f") << " | " << fmt(s.initial[1], "%.3f") << " | "
+       << fmt(1e3 * s.guidance_s, "%.1f") << " |\n";
   }
   md << "\nFour maps in the paper's format (medians over seeds; time includes inference):\n\n"
         "| map | planner | time to "
@@ -207,8 +218,9 @@ std::string bench_table(const RunsByPlanner& runs, const std::vector<std::string
       double reference = 0;
       for (const planner::RunRecord& r : rs) {
         if (r.problem.index != problem) continue;
-        t1.push_back(reach(r, m.near).first);
-        n1.push_back(reach(r, m.near).second);
+        const auto [time, nodes] = reach(r, m.near);
+        t1.push_back(time);
+        n1.push_back(nodes);
         init.push_back(initial(r));
         reference = r.reference.cost;
       }
@@ -378,12 +390,13 @@ int run_bench(const BenchOptions& o) {
   j["reference"] = cars ? "the best cost any run reached on the problem" : "the exact optimum";
   std::vector<std::string> families;
   for (const auto& [f, n] : per_family) families.push_back(f);
-  j["families"] = families_json(runs, families, milestones);
+  const std::vector<Row> rows = rows_of(runs, families, milestones);
+  j["families"] = families_json(rows, milestones);
   std::vector<planner::RunRecord> records;  // docs/records.md, for scripts/report.py
   for (auto& [name, rs] : runs) records.insert(records.end(), rs.begin(), rs.end());
   planner::write_records((out / "records.jsonl").string(), records);
   write_json((out / "bench.json").string(), j);
-  const std::string md = bench_table(runs, families, milestones);
+  const std::string md = bench_table(rows, runs, families, milestones);
   core::write_file_atomic((out / "bench.md").string(), md);
   std::fputs(md.c_str(), stdout);
   spdlog::info("wrote {}/bench.json, bench.md and records.jsonl", o.out);
