@@ -77,8 +77,9 @@ planner::RunRecord answer(const std::string& map, std::size_t index, const Scena
   r.planner = planner;
   r.machine = machine;
   r.result.time_s = ms / 1e3;
-  r.result.status = p.exists ? planner::PlanStatus::kSolved : planner::PlanStatus::kTimeout;
-  if (p.exists) {
+  const bool solved = p.exists && !p.over_budget;  // over budget: a path exists, its length not
+  r.result.status = solved ? planner::PlanStatus::kSolved : planner::PlanStatus::kTimeout;
+  if (solved) {
     planner::Milestone m;
     m.time_s = r.result.time_s;
     m.length = p.length;
@@ -166,7 +167,6 @@ int main(int argc, char** argv) {
           planner::OptimalPath q;
           const double qms =
               time_ms([&] { q = planner::visibility_graph_path(map, s.start, s.goal, budget); });
-          if (q.over_budget) q.exists = false;
           records.push_back(answer(file, index, s, "visibility graph", q, qms, p.length, machine));
           if (!q.over_budget && q.exists) {
             graph_ms.push_back(qms);
