@@ -13,8 +13,6 @@ namespace cganrrt::planner {
 using NodeId = std::uint32_t;
 inline constexpr NodeId kNoNode = std::numeric_limits<NodeId>::max();
 
-// A search tree rooted at the start: positions, parents, costs-to-come and child lists, with a
-// spatial index over the positions. Re-parenting keeps every descendant's cost exact.
 // Whether a path of cost `through` improves on a node's `current` cost by more than rounding, the
 // test of every rewire. Costs along a branch are sums, so a node that reaches an ancestor's state
 // again (a car's goal sample at the goal node, say) can look a hair cheaper than that ancestor by
@@ -23,6 +21,8 @@ inline bool improves(double through, double current) {
   return through < current - 1e-12 * (1.0 + current);
 }
 
+// A search tree rooted at the start: positions, parents, costs-to-come and child lists, with a
+// spatial index over the positions. Re-parenting keeps every descendant's cost exact.
 class Tree {
  public:
   Tree(double width, double height);
