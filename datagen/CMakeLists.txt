@@ -2,6 +2,7 @@ add_library(cganrrt_datagen
   src/dataset.cpp
   src/dataset_config.cpp
   src/dataset_reader.cpp
+  src/dataset_robot.cpp
   src/families.cpp
   src/manifest.cpp
   src/problem.cpp

@@ -8,6 +8,7 @@
 #include "cganrrt/datagen/dataset.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 #include "dataset_internal.hpp"
+#include "dataset_robot.hpp"
 
 namespace cganrrt::datagen {
 
@@ -60,20 +61,7 @@ void DatagenConfig::validate(const std::string& source) const {
   if (vehicle.turning_radius_min > vehicle.turning_radius_max) {
     fail("vehicle.turning_radius_min", "must be at most turning_radius_max");
   }
-  if (vehicle.is_car() && vehicle.turning_radius_max * 2 > size) {
-    fail("vehicle.turning_radius_max",
-         "a car that turns no tighter than " + std::to_string(vehicle.turning_radius_max) +
-             " px cannot turn around on a " + std::to_string(size) + " px map; at most size / 2");
-  }
-  if (vehicle.is_car() && vehicle.robot_radius + 1 > problem.clearance) {
-    fail("vehicle.robot_radius",
-         "must be at most problem.clearance - 1, so that the footprint is free at start and goal");
-  }
-  if (ground_truth.source != TruthSource::kRrt && !vehicle.is_car()) {
-    fail("ground_truth.source", std::string(core::enum_name(ground_truth.source)) +
-                                    " draws the car lattice's corridor; it needs a car "
-                                    "(vehicle.motions dubins or reeds-shepp)");
-  }
+  detail::dataset_robot(vehicle).validate(*this, fail);
   families.validate(size, source);
 }
 

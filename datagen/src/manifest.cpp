@@ -2,15 +2,14 @@
 // resumes or shards are merged.
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/files.hpp"
 #include "cganrrt/datagen/dataset.hpp"
-#include "cganrrt/planner/vehicle_json.hpp"
 #include "dataset_internal.hpp"
+#include "dataset_robot.hpp"
 
 namespace cganrrt::datagen {
 
@@ -66,11 +65,7 @@ std::string manifest_line(const Sample& s, std::size_t image_bytes) {
                       {"rrt_lengths", s.rrt_lengths},
                       {"map_attempts", s.map_attempts},
                       {"bytes", image_bytes}};
-  if (s.vehicle.is_car()) {
-    j["vehicle"] = planner::vehicle_json(s.vehicle);
-    j["start_yaw"] = s.problem.start.yaw * 180.0 / M_PI;
-    j["goal_yaw"] = s.problem.goal.yaw * 180.0 / M_PI;
-  }
+  detail::dataset_robot(s.vehicle).add_manifest_fields(s, j);
   return j.dump();
 }
 

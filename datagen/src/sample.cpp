@@ -11,39 +11,24 @@
 #include "cganrrt/planner/sampler.hpp"
 #include "cganrrt/planner/tree_planner.hpp"
 #include "dataset_internal.hpp"
+#include "dataset_robot.hpp"
 
 namespace cganrrt::datagen {
 
 using detail::Clock;
+using detail::dataset_robot;
+using detail::DatasetRobot;
 using detail::since;
 using detail::split_config;
 
 namespace {
 
 constexpr int kMaxMapAttempts = 100;
-// A car problem whose first this many truth runs all fail is redrawn: a start or goal pose the
-// car cannot leave or reach (facing a wall closer than its turning circle) within the budget.
-constexpr int kCarProbeRuns = 3;
 
 Family family_named(const std::string& name) {
   const auto f = core::parse_enum<Family>(name);
   CGANRRT_CHECK(f.has_value(), "unknown family '" << name << "'");
   return *f;
-}
-
-planner::VehicleKind vehicle_named(const std::string& name) {
-  const auto v = core::parse_enum<planner::VehicleKind>(name);
-  CGANRRT_CHECK(v.has_value(), "unknown vehicle motion '" << name << "'");
-  return *v;
-}
-
-// This map's robot: a motion of `config.motions` and a turning radius in its range.
-planner::Vehicle draw_vehicle(const VehicleConfig& config, core::Rng& rng) {
-  planner::Vehicle v;
-  v.kind = vehicle_named(config.motions[rng.below(config.motions.size())]);
-  v.turning_radius = rng.uniform(config.turning_radius_min, config.turning_radius_max);
-  v.robot_radius = config.robot_radius;
-  return v;
 }
 
 // The ground truth of one problem: the paths of the RRT runs that connected (for a car, at 1 px
@@ -67,10 +52,11 @@ core::Grid<float> lattice_cells(const core::OccupancyGrid& map, const planner::P
   return std::isfinite(c.best_cost) ? std::move(c.weight) : core::Grid<float>{};
 }
 
-// A car problem whose first kCarProbeRuns runs all fail gets no paths: the caller redraws it.
+// A problem whose robot gives up on it (DatasetRobot::gives_up) gets no paths: the caller draws
+// it again.
 Truth truth_paths(const core::OccupancyGrid& map, const planner::Problem& problem,
-                  const planner::Vehicle& vehicle, const GroundTruthConfig& config,
-                  std::uint64_t seed) {
+                  const planner::Vehicle& vehicle, const DatasetRobot& robot,
+                  const GroundTruthConfig& config, std::uint64_t seed) {
   planner::PlannerConfig pc;
   pc.connection = planner::Connection::kRrt;
   pc.step_size = config.step_size;
@@ -84,20 +70,12 @@ Truth truth_paths(const core::OccupancyGrid& map, const planner::Problem& proble
   Truth truth;
   planner::TreePlanner rrt(map, vehicle, pc);
   for (int r = 0; r < config.rrt_runs; ++r, ++truth.runs) {
-    if (vehicle.is_car() && r == kCarProbeRuns && truth.paths.empty()) break;
+    if (robot.gives_up(r, !truth.paths.empty())) break;
     core::Rng run_rng = core::Rng::for_stream(seed, static_cast<std::uint64_t>(r) + 1);
     planner::PlanResult result = rrt.solve(problem, *sampler, run_rng, stop);
     if (result.status != planner::PlanStatus::kSolved) continue;
     truth.lengths.push_back(result.length);
-    if (!vehicle.is_car()) {
-      truth.paths.push_back(result.points());
-      continue;
-    }
-    core::Path dense;
-    for (const planner::DensePose& d : planner::dense_path(rrt.steering(), result, 1.0)) {
-      dense.push_back({d.pose.x, d.pose.y});
-    }
-    truth.paths.push_back(std::move(dense));
+    truth.paths.push_back(robot.truth_path(rrt, result));
   }
   return truth;
 }
@@ -114,6 +92,7 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
   s.family = family_named(split.families[slot.offset % split.families.size()]);
   s.seed = core::Rng::for_stream(config.seed, index)();
 
+  const DatasetRobot& robot = dataset_robot(config.vehicle);
   core::Rng rng(s.seed);
   core::OccupancyGrid map;
   std::optional<SampledProblem> problem;
@@ -124,18 +103,14 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
     if (times) times->map += since(t);
     t = Clock::now();
     problem = sample_problem(map, config.problem, rng);
-    if (problem && config.vehicle.is_car()) {
-      s.vehicle = draw_vehicle(config.vehicle, rng);
-      problem->problem.start.yaw = rng.uniform(0.0, 2 * M_PI);
-      problem->problem.goal.yaw = rng.uniform(0.0, 2 * M_PI);
-    }
+    if (problem) s.vehicle = robot.draw(config.vehicle, problem->problem, rng);
     if (times) times->problem += since(t);
     if (!problem) continue;
     t = Clock::now();
     const bool runs = config.ground_truth.source != TruthSource::kLattice;
     const bool corridor = config.ground_truth.source != TruthSource::kRrt;
-    truth =
-        runs ? truth_paths(map, problem->problem, s.vehicle, config.ground_truth, s.seed) : Truth{};
+    truth = runs ? truth_paths(map, problem->problem, s.vehicle, robot, config.ground_truth, s.seed)
+                 : Truth{};
     // A union's runs go first: a problem they refuse is redrawn without the lattice's searches.
     if (corridor && (!runs || !truth.paths.empty())) {
       truth.cells =
@@ -146,7 +121,7 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
       times->truth += since(t);
       times->rrt_runs += truth.runs;
     }
-    if (!truth.empty() || !config.vehicle.is_car()) break;
+    if (!truth.empty() || !robot.redraws_without_truth()) break;
     problem.reset();
   }
   if (!problem) {
@@ -154,7 +129,7 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
                             std::to_string(kMaxMapAttempts) +
                             " had a valid start and goal; lower problem.min_distance or "
                             "problem.clearance, or thin the family's obstacles" +
-                            (config.vehicle.is_car() ? ", or lower the turning radii" : ""));
+                            std::string(robot.redraw_hint()));
   }
   s.problem = problem->problem;
   s.optimal_length = problem->optimum.length;
@@ -173,14 +148,7 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
     }
   }
   for (core::RgbImage* image : {&s.input, &s.target}) {
-    if (s.vehicle.is_car()) {
-      core::draw_problem(*image, s.problem.start.point(), s.problem.start.yaw,
-                         s.problem.goal.point(), s.problem.goal.yaw, config.render.disc_radius,
-                         config.render.heading_length);
-    } else {
-      core::draw_problem(*image, s.problem.start.point(), s.problem.goal.point(),
-                         config.render.disc_radius);
-    }
+    robot.draw_problem(*image, s.problem, config.render);
   }
   if (times) times->render += since(t);
   return s;

@@ -3,6 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "cganrrt/core/distances.hpp"
 #include "cganrrt/core/enum.hpp"
@@ -79,39 +82,75 @@ double cells_inside(const std::vector<core::Pixel>& cells, const core::Occupancy
   return cells.empty() ? 0.0 : static_cast<double>(in) / static_cast<double>(cells.size());
 }
 
-// The share of a map's reference path inside a region (MapScores::optimum_inside): the exact
-// optimum's length for the point robot, a car's reference cells.
-std::function<double(const core::OccupancyGrid&)> reference_share(const datagen::ScaledProblem& p,
-                                                                  const planner::Vehicle& vehicle) {
-  if (vehicle.is_car()) {
+// How a map's region is scored for its robot: the share of its reference path inside the region
+// (MapScores::optimum_inside) and the connectivity test, the RRT inside the region alone, where
+// `region` is r's region_map.
+class RobotScoring {
+ public:
+  virtual ~RobotScoring() = default;
+  virtual std::function<double(const core::OccupancyGrid&)> reference_share(
+      const datagen::ScaledProblem& p, const planner::Vehicle& vehicle) const = 0;
+  virtual bool connects(const core::OccupancyGrid& map, const guided::Region& r,
+                        const core::OccupancyGrid& region, const planner::Problem& problem,
+                        const planner::Vehicle& vehicle, const ScoringOptions& o,
+                        std::uint64_t seed) const = 0;
+  // The row of Scores::by_motion the map also counts in, if its robot has one (a car's motion).
+  virtual std::optional<std::string> motion_row(const planner::Vehicle& vehicle) const = 0;
+};
+
+// The point robot: its reference is the exact optimum; it connects as a point inside the region.
+class PointScoring final : public RobotScoring {
+ public:
+  std::function<double(const core::OccupancyGrid&)> reference_share(
+      const datagen::ScaledProblem& p, const planner::Vehicle&) const override {
+    planner::OptimalPath optimum =
+        p.optimum ? *p.optimum
+                  : planner::shortest_path(p.map, p.problem.start.point(), p.problem.goal.point());
+    return [optimum = std::move(optimum)](const core::OccupancyGrid& region) {
+      return optimum.exists ? share_inside(optimum.path, region) : 0.0;
+    };
+  }
+  bool connects(const core::OccupancyGrid&, const guided::Region&,
+                const core::OccupancyGrid& region, const planner::Problem& problem,
+                const planner::Vehicle&, const ScoringOptions& o,
+                std::uint64_t seed) const override {
+    return guided::connects_in_region(region, problem, o.rrt_iterations, seed);
+  }
+  std::optional<std::string> motion_row(const planner::Vehicle&) const override { return {}; }
+};
+
+// A car: its reference is the lattice's cells. A car's region is where its reference point may
+// go, so the car's footprint may stay within the region grown by the footprint's radius (rounded
+// up, plus a pixel for the cells it grazes); its headings are the region's
+// (guided::region_headings through that grown region).
+class CarScoring final : public RobotScoring {
+ public:
+  std::function<double(const core::OccupancyGrid&)> reference_share(
+      const datagen::ScaledProblem& p, const planner::Vehicle& vehicle) const override {
     return [cells = car_reference_cells(p.map, p.problem, vehicle)](
                const core::OccupancyGrid& region) { return cells_inside(cells, region); };
   }
-  planner::OptimalPath optimum =
-      p.optimum ? *p.optimum
-                : planner::shortest_path(p.map, p.problem.start.point(), p.problem.goal.point());
-  return [optimum = std::move(optimum)](const core::OccupancyGrid& region) {
-    return optimum.exists ? share_inside(optimum.path, region) : 0.0;
-  };
-}
-
-// The connectivity test: RRT inside the region alone; `region` is r's region_map. A car's region
-// is where its reference point may go, so the car's footprint may stay within the region grown
-// by the footprint's radius (rounded up, plus a pixel for the cells it grazes); its headings are
-// the region's (guided::region_headings through that grown region).
-bool connects(const core::OccupancyGrid& map, const guided::Region& r,
-              const core::OccupancyGrid& region, const planner::Problem& problem,
-              const planner::Vehicle& vehicle, const ScoringOptions& o, std::uint64_t seed) {
-  if (!vehicle.is_car()) {
-    return guided::connects_in_region(region, problem, o.rrt_iterations, seed);
+  bool connects(const core::OccupancyGrid& map, const guided::Region& r, const core::OccupancyGrid&,
+                const planner::Problem& problem, const planner::Vehicle& vehicle,
+                const ScoringOptions& o, std::uint64_t seed) const override {
+    core::Grid<float> swept = r.weight;
+    gan::grow_region(swept, map, static_cast<int>(std::ceil(vehicle.robot_radius)) + 1);
+    const core::OccupancyGrid swept_region = guided::region_map(map, swept, problem, r.disc_radius);
+    const std::unique_ptr<planner::HeadingSampler> headings = guided::region_headings(
+        r, [&] { return swept_region; }, problem, o.headings, o.heading_share);
+    return guided::connects_in_region(swept_region, problem, o.rrt_iterations, seed, vehicle,
+                                      headings.get());
   }
-  core::Grid<float> swept = r.weight;
-  gan::grow_region(swept, map, static_cast<int>(std::ceil(vehicle.robot_radius)) + 1);
-  const core::OccupancyGrid swept_region = guided::region_map(map, swept, problem, r.disc_radius);
-  const std::unique_ptr<planner::HeadingSampler> headings = guided::region_headings(
-      r, [&] { return swept_region; }, problem, o.headings, o.heading_share);
-  return guided::connects_in_region(swept_region, problem, o.rrt_iterations, seed, vehicle,
-                                    headings.get());
+  std::optional<std::string> motion_row(const planner::Vehicle& vehicle) const override {
+    return std::string(core::enum_name(vehicle.kind));
+  }
+};
+
+const RobotScoring& scoring_of(const planner::Vehicle& vehicle) {
+  static const PointScoring point;
+  static const CarScoring car;
+  if (vehicle.is_car()) return car;
+  return point;
 }
 
 }  // namespace
@@ -238,8 +277,9 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
     const double disc_radius = rs.front().disc_radius;
     const double truth_area =
         free_share(guided::region_map(map, truth, p.problem, disc_radius), map);
+    const RobotScoring& scoring = scoring_of(vehicle);
     const std::function<double(const core::OccupancyGrid&)> reference_inside =
-        reference_share(p, vehicle);
+        scoring.reference_share(p, vehicle);
     const std::uint64_t rrt_seed = o.seed ^ (e.index * 7919);
     for (std::size_t v = 0; v < variants; ++v) {
       guided::Region& r = rs[v];
@@ -250,7 +290,7 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
       guided::shape_region(r, map, p.problem, shaping, vehicle);
       const core::OccupancyGrid region =
           guided::region_map(map, r.weight, p.problem, r.disc_radius);
-      m.connected = connects(map, r, region, p.problem, vehicle, o, rrt_seed);
+      m.connected = scoring.connects(map, r, region, p.problem, vehicle, o, rrt_seed);
       m.connected_bridged = m.connected;
       if (!m.connected) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -258,8 +298,8 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
         r.guidance_s +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         m.connected_bridged =
-            connects(map, r, guided::region_map(map, r.weight, p.problem, r.disc_radius), p.problem,
-                     vehicle, o, rrt_seed);
+            scoring.connects(map, r, guided::region_map(map, r.weight, p.problem, r.disc_radius),
+                             p.problem, vehicle, o, rrt_seed);
       }
       m.optimum_inside = reference_inside(region);
       m.guidance_s = r.guidance_s;
@@ -268,9 +308,9 @@ std::vector<Scores> score_region_variants(const std::vector<datagen::DatasetEntr
       scores[v].maps.push_back({e.split, e.family, e.index, e.file, e.vehicle, m});
       scores[v].by_split[e.split].add(m);
       scores[v].by_family[e.family].add(m);
-      if (vehicle.is_car()) {
+      if (const std::optional<std::string> motion = scoring.motion_row(vehicle)) {
         scores[v].cars = true;
-        scores[v].by_motion[std::string(core::enum_name(vehicle.kind))].add(m);
+        scores[v].by_motion[*motion].add(m);
       }
       auto& rows = scores[v].grid_rows[e.family];
       if (static_cast<int>(rows.size()) < o.grid_per_family) {

@@ -101,6 +101,7 @@ Region GuidedPlanner::region(const core::OccupancyGrid& map, const planner::Prob
 std::unique_ptr<planner::HeadingSampler> GuidedPlanner::headings(const core::OccupancyGrid& map,
                                                                  const planner::Problem& problem,
                                                                  Region& r) const {
+  if (!config_.vehicle.is_car()) return nullptr;  // a point has no heading
   const auto t0 = std::chrono::steady_clock::now();
   auto out = region_headings(
       r, [&] { return region_map(map, r.weight, problem, r.disc_radius); }, problem,
@@ -173,10 +174,8 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
     if (source_ != nullptr && make_region()) {
       guidance.heatmap = &run.region->weight;
       run.guided_from_iteration = 1;
-      if (config_.vehicle.is_car()) {
-        headings = this->headings(map, problem, *run.region);
-        run.region_headings = true;
-      }
+      headings = this->headings(map, problem, *run.region);
+      run.region_headings = headings != nullptr;
     }
     const double region_s = run.region ? run.region->guidance_s : 0.0;
     const auto sampler = planner::make_sampler(map, guidance);
@@ -194,7 +193,7 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
   std::future<void> done = worker_->submit([&] {
     if (!make_region()) return;
     // The headings first: a car's first region sample already takes the region's heading.
-    if (config_.vehicle.is_car()) headings.hand_over(this->headings(map, problem, *run.region));
+    if (auto h = this->headings(map, problem, *run.region)) headings.hand_over(std::move(h));
     planner::Guidance g = guidance;
     g.heatmap = &run.region->weight;
     sampler.hand_over(planner::make_sampler(map, g));

@@ -63,7 +63,7 @@ void check_memory_budget(const PlanRequest& request, const core::OccupancyGrid& 
                          const PlanOutputs& outputs, bool guided) {
   const Robot& robot = robot_of(request.vehicle);
   const std::uint64_t pixels = static_cast<std::uint64_t>(map.width()) * map.height();
-  const std::uint64_t nodes = static_cast<std::uint64_t>(request.iteration_budget()) + 2;
+  const std::uint64_t nodes = static_cast<std::uint64_t>(iteration_budget(request)) + 2;
   std::uint64_t need = pixels * (core::bytes_per::kMapPixel + outputs.extra_bytes_per_pixel);
   if (!spec_of(request.planner).exact) need += nodes * robot.tree_node_bytes();
   if (guided) {

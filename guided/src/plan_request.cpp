@@ -134,7 +134,7 @@ bool grow(PlanReport& report, Planning& planning, const core::OccupancyGrid& map
   const PlanRequest& request = report.request;
   const planner::OptimalPath& optimum = report.optimum;
   planner::Termination stop =
-      planner::iterations(static_cast<std::size_t>(request.iteration_budget()));
+      planner::iterations(static_cast<std::size_t>(detail::iteration_budget(request)));
   if (request.stop_within && !optimum.over_budget) {
     stop = stop | planner::cost_below(optimum.length * (1 + *request.stop_within / 100));
   }
@@ -184,7 +184,7 @@ PlanReport run(const PlanRequest& request, const core::OccupancyGrid& map,
   const PlannerSpec& spec = spec_of(request.planner);
   PlanReport report;
   report.request = request;
-  report.request.iterations = request.iteration_budget();
+  report.request.iterations = detail::iteration_budget(request);
   detail::warn_unused(request, report.warnings);
   report.map_width = map.width();
   report.map_height = map.height();

@@ -85,6 +85,7 @@ class PointRobot final : public Robot {
   void check_reachable(const PlanRequest& /*request*/,
                        const ResolvedProblem& /*resolved*/) const override {}
 
+  std::int64_t default_iterations() const override { return kPointIterations; }
   std::uint64_t tree_node_bytes() const override { return core::bytes_per::kTreeNode; }
   std::uint64_t heading_bytes_per_pixel(const PlanRequest& /*request*/) const override { return 0; }
 
@@ -194,6 +195,7 @@ class CarRobot final : public Robot {
 
   // A car's node also keeps its heading, the curve from its parent and its heading bin (about
   // three times the bytes).
+  std::int64_t default_iterations() const override { return kCarIterations; }
   std::uint64_t tree_node_bytes() const override { return 3 * core::bytes_per::kTreeNode; }
   std::uint64_t heading_bytes_per_pixel(const PlanRequest& request) const override {
     return request.guidance.headings == RegionHeadings::kFlow ? core::bytes_per::kFlowHeadingPixel

@@ -34,6 +34,8 @@ class Robot {
   // After the 2-D optimum proved the goal reachable: refuses a goal that only a point reaches.
   virtual void check_reachable(const PlanRequest& request,
                                const ResolvedProblem& resolved) const = 0;
+  // The iteration budget of a request that names none (kPointIterations, kCarIterations).
+  virtual std::int64_t default_iterations() const = 0;
   // The bytes of one tree node, and of the region's headings per map pixel.
   virtual std::uint64_t tree_node_bytes() const = 0;
   virtual std::uint64_t heading_bytes_per_pixel(const PlanRequest& request) const = 0;
@@ -51,5 +53,10 @@ class Robot {
 
 // The robot of `vehicle`: the point robot or a car.
 const Robot& robot_of(const planner::Vehicle& vehicle);
+
+// The request's iteration budget: its own, or its robot's default.
+inline std::int64_t iteration_budget(const PlanRequest& request) {
+  return request.iterations ? *request.iterations : robot_of(request.vehicle).default_iterations();
+}
 
 }  // namespace cganrrt::guided::detail

@@ -235,7 +235,7 @@ class GuidedPlanner {
   // source.
   Region region(const core::OccupancyGrid& map, const planner::Problem& problem);
   // A car's headings in `r`, a region of this planner on `map` (region_headings with the config's
-  // headings and guidance share); their making counts in r.guidance_s.
+  // headings and guidance share); their making counts in r.guidance_s. Null for the point robot.
   std::unique_ptr<planner::HeadingSampler> headings(const core::OccupancyGrid& map,
                                                     const planner::Problem& problem,
                                                     Region& r) const;

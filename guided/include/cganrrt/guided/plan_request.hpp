@@ -136,10 +136,6 @@ struct PlanRequest {
     a.visit("optimum_time_limit", optimum_time_limit, core::positive());
     a.visit("reference", reference);
   }
-  std::int64_t iteration_budget() const {
-    if (iterations) return *iterations;
-    return vehicle.is_car() ? kCarIterations : kPointIterations;
-  }
 };
 
 // The checks of a request that need no map, in the order plan() makes them: every range (core::
