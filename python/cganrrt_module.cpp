@@ -224,13 +224,14 @@ PlanOutput plan(const py::object& map_arg, const py::object& start, const py::ob
                 bool reference, double goal_radius, double goal_yaw_tolerance,
                 const std::string& region_headings, bool turning_room, int heading_bins,
                 double reverse_penalty, double gear_change_penalty, double heuristic_weight,
-                std::int64_t max_expansions) {
+                double region_weight, std::int64_t max_expansions) {
   guided::PlanRequest request;
   request.planner = guided::parse_planner_kind(planner_name);
   request.search.heading_bins = heading_bins;
   request.search.reverse_penalty = reverse_penalty;
   request.search.gear_change_penalty = gear_change_penalty;
   request.search.heuristic_weight = heuristic_weight;
+  request.search.region_weight = region_weight;
   request.search.max_expansions = max_expansions;
   request.reference = reference;
   request.tree.goal_radius = goal_radius;
@@ -535,6 +536,7 @@ PYBIND11_MODULE(cganrrt, m) {
         "reverse_penalty"_a = planner::SearchConfig{}.reverse_penalty,
         "gear_change_penalty"_a = planner::SearchConfig{}.gear_change_penalty,
         "heuristic_weight"_a = planner::SearchConfig{}.heuristic_weight,
+        "region_weight"_a = planner::SearchConfig{}.region_weight,
         "max_expansions"_a = planner::SearchConfig{}.max_expansions,
         "Plan on a map (an array or a file) through the library's plan request, with the command "
         "line's ranges and messages. planner: one of PLANNERS ('exact' returns the exact "
@@ -548,7 +550,7 @@ PYBIND11_MODULE(cganrrt, m) {
         "car's headings in a region without its own, 'flow' (the region's way to the goal) or "
         "'uniform'; turning_room: a car's region also holds its turning circles at start and "
         "goal; heading_bins, reverse_penalty, gear_change_penalty, heuristic_weight, "
-        "max_expansions: the hybrid-astar planners' search.");
+        "region_weight, max_expansions: the hybrid-astar planners' search.");
   m.def("predict", &predict, "map"_a, "start"_a, "goal"_a, py::kw_only(), "model"_a = py::none(),
         "samples"_a = 1, "seed"_a = 1, "deterministic"_a = false, "reduction"_a = "any",
         "threshold"_a = py::none(), "region_grow"_a = guided::kValidatedGrowPx,

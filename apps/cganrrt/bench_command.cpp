@@ -51,6 +51,7 @@ struct BenchOptions {
   double scale = 1.0;    // maps scaled by this factor (datagen::scale_problem)
   double turning_radius =
       0.0;  // a car dataset: every problem's car turns at this radius (0: its own)
+  std::vector<std::string> planners;  // only these rows (empty: every row the dataset has)
 };
 
 // Time and nodes at a run's first milestone within `ratio` of its reference (kInf when never).
@@ -271,7 +272,8 @@ int run_bench(const BenchOptions& o) {
       cars ? source_for(guided::GuidanceKind::kCorridorSe2) : nullptr;
   const OutputDir out_dir(o.out, "bench.json");
   const fs::path& out = out_dir.path();
-  // RRT*, CGAN-RRT* predicting first (the paper) and while it plans, and the corridor baseline.
+  // RRT*, CGAN-RRT* predicting first (the paper) and while it plans, and the corridor baseline;
+  // for a car also the search.
   struct Variant {
     std::string name;
     guided::PlannerKind kind;
@@ -286,7 +288,31 @@ int run_bench(const BenchOptions& o) {
       {"corridor-rrtstar", guided::PlannerKind::kCorridorRrtStar, guided::InferenceMode::kBefore,
        o.corridor},
       {"corridor-se2-rrtstar", guided::PlannerKind::kCorridorSe2RrtStar,
+       guided::InferenceMode::kBefore, cars && o.corridor},
+      // A car's search, unguided and preferring each region's poses.
+      {"hybrid-astar", guided::PlannerKind::kHybridAStar, guided::InferenceMode::kBefore, cars},
+      {"cgan-hybrid-astar", guided::PlannerKind::kCganHybridAStar, guided::InferenceMode::kBefore,
+       cars && o.cgan},
+      {"corridor-hybrid-astar", guided::PlannerKind::kCorridorHybridAStar,
        guided::InferenceMode::kBefore, cars && o.corridor}};
+  for (const std::string& name : o.planners) {
+    const auto v = std::find_if(variants.begin(), variants.end(),
+                                [&](const Variant& x) { return x.name == name; });
+    std::string names;
+    for (const Variant& x : variants) names += (names.empty() ? "" : ", ") + x.name;
+    if (v == variants.end()) {
+      throw core::InputError("--planners: no row '" + name + "'; the rows are " + names);
+    }
+    if (!v->wanted) {
+      throw core::InputError("--planners: " + name +
+                             " does not run here (a car's row on a point-robot dataset, or a "
+                             "row that a --no- flag leaves out)");
+    }
+  }
+  const auto listed = [&](const std::string& name) {
+    return o.planners.empty() ||
+           std::find(o.planners.begin(), o.planners.end(), name) != o.planners.end();
+  };
   std::vector<std::unique_ptr<guided::GuidedPlanner>> planners;
   for (const Variant& v : variants) {
     const guided::GuidanceKind guidance = guided::spec_of(v.kind).guidance;
@@ -299,7 +325,8 @@ int run_bench(const BenchOptions& o) {
                                    : guidance == guided::GuidanceKind::kCorridorSe2
                                        ? corridor_se2.get()
                                        : nullptr;
-    planners.push_back(v.wanted ? std::make_unique<guided::GuidedPlanner>(c, source) : nullptr);
+    planners.push_back(
+        v.wanted && listed(v.name) ? std::make_unique<guided::GuidedPlanner>(c, source) : nullptr);
   }
   // The settings each row ran with, for its records.
   const auto options_of = [&](const Variant& v) {
@@ -438,6 +465,12 @@ void setup_bench_command(CLI::App& app) {
                   "dataset's scale) instead of its own; its motion, footprint and poses stay")
       ->check(cli::positive());
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
+  cmd->add_option("--planners", o->planners,
+                  "Only these rows (comma-separated; default: every row the dataset has): "
+                  "rrtstar, cgan-rrtstar, cgan-rrtstar-overlap, corridor-rrtstar and, on a car "
+                  "dataset, corridor-se2-rrtstar, hybrid-astar, cgan-hybrid-astar, "
+                  "corridor-hybrid-astar")
+      ->delimiter(',');
   cmd->add_flag("--overlap,!--no-overlap", o->overlap,
                 "Also run cgan-rrtstar-overlap: the prediction on a second core while planning "
                 "starts (plan --inference overlap)")

@@ -216,6 +216,11 @@ void setup_plan_command(CLI::App& app) {
                   "more expands less for paths up to WEIGHT times longer")
       ->capture_default_str()
       ->check(cli::number());
+  cmd->add_option("--region-weight", r.search.region_weight,
+                  "hybrid-astar with a region (cgan-, corridor-hybrid-astar, --guidance): the "
+                  "heuristic's weight outside the region")
+      ->capture_default_str()
+      ->check(cli::number());
   cmd->add_option("--max-expansions", r.search.max_expansions,
                   "hybrid-astar planners: the search's expansion budget (--iterations bound the "
                   "tree that refines its path)")
@@ -233,12 +238,15 @@ void setup_plan_command(CLI::App& app) {
                   core::enum_choices<guided::PlannerKind>() +
                       " (exact: the exact any-angle optimum itself, the planner to use on 2-D "
                       "maps; hybrid-astar: a car's Hybrid-A* search, the car's first pick; "
-                      "hybrid-astar-rrtstar: its path, then RRT* improving it)")
+                      "hybrid-astar-rrtstar: its path, then RRT* improving it; cgan-, "
+                      "corridor-hybrid-astar: the search preferring the region's poses)")
       ->capture_default_str();
   add_model_options(*cmd, r.guidance);
-  cmd->add_option("--guidance", r.guidance.file,
-                  "Bring your own region: an 8-bit grayscale PNG of the map's size (0 = never "
-                  "sampled, otherwise the weight) guides rrt, rrtstar or informed-rrtstar");
+  cmd->add_option(
+      "--guidance", r.guidance.file,
+      "Bring your own region: an 8-bit grayscale PNG of the map's size (0 = never "
+      "sampled, otherwise the weight) guides rrt, rrtstar or informed-rrtstar, and weighs "
+      "hybrid-astar's heuristic as --region-weight says");
   cmd->add_option("--guidance-share", r.guidance.share,
                   "Share of samples drawn from the region (cgan, corridor or --guidance)")
       ->capture_default_str()

@@ -14,7 +14,7 @@ struct FieldName {
 };
 
 // Every field of PlanRequest that a front end offers under another name.
-constexpr std::array<FieldName, 37> kFields{{
+constexpr std::array<FieldName, 38> kFields{{
     {"map", "--map", "map"},
     {"start", "--start", "start"},
     {"goal", "--goal", "goal"},
@@ -28,6 +28,7 @@ constexpr std::array<FieldName, 37> kFields{{
     {"search.reverse_penalty", "--reverse-penalty", "reverse_penalty"},
     {"search.gear_change_penalty", "--gear-change-penalty", "gear_change_penalty"},
     {"search.heuristic_weight", "--heuristic-weight", "heuristic_weight"},
+    {"search.region_weight", "--region-weight", "region_weight"},
     {"search.max_expansions", "--max-expansions", "max_expansions"},
     {"optimum_time_limit", "--optimum-time-limit", "optimum_time_limit"},
     {"time_limit", "--time-limit", "time_limit"},

@@ -157,17 +157,26 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
                                                      clearance);
   }
   GuidedRun run;
-  if (tree_planner_ == nullptr) {  // the search alone samples nothing
-    run.result = search_->solve(problem.start, problem.goal,
-                                planner::seconds(std::min(time_limit, stop.max_seconds())));
-    return run;
-  }
-  // The region, shaped, as the sampler's heatmap; false when it has no mass.
+  // The region, shaped, as the sampler's heatmap or the search's; false when it has no mass.
   const auto make_region = [&] {
     run.region = region(map, problem);
     run.region_empty = !planner::HeatmapSampler::has_mass(run.region->weight);
     return !run.region_empty;
   };
+  if (tree_planner_ == nullptr) {  // the search alone: a region weighs its heuristic
+    const core::Grid<float>* weight = nullptr;
+    if (source_ != nullptr && make_region()) {
+      weight = &run.region->weight;
+      run.guided_from_iteration = 1;
+    }
+    const double region_s = run.region ? run.region->guidance_s : 0.0;
+    run.result = search_->solve(
+        problem.start, problem.goal,
+        planner::seconds(std::max(1e-3, std::min(time_limit, stop.max_seconds()) - region_s)),
+        weight);
+    add_guidance_time(run.result, region_s);
+    return run;
+  }
   planner::Guidance guidance = config_.sampling;
   if (source_ == nullptr || config_.inference == InferenceMode::kBefore) {
     std::unique_ptr<planner::HeadingSampler> headings;

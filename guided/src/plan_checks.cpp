@@ -105,11 +105,6 @@ void check_request(const PlanRequest& request) {
   }
   check_one_source(source_options(spec_of(request.planner).guidance, request.guidance));
   robot.check_request(request);
-  if (spec_of(request.planner).search == SearchStage::kOnly && !request.guidance.file.empty()) {
-    throw core::InputError("guidance " + request.guidance.file +
-                           ": hybrid-astar samples nothing; use the file with "
-                           "hybrid-astar-rrtstar, whose refining tree samples from it");
-  }
 }
 
 }  // namespace cganrrt::guided

@@ -169,6 +169,8 @@ HybridAStar::HybridAStar(const core::OccupancyGrid& map, const Vehicle& vehicle,
       "gear_change_penalty must be a finite number >= 0, got " << config.gear_change_penalty);
   CGANRRT_CHECK(config.heuristic_weight >= 0 && std::isfinite(config.heuristic_weight),
                 "heuristic_weight must be a finite number >= 0, got " << config.heuristic_weight);
+  CGANRRT_CHECK(config.region_weight >= 0 && std::isfinite(config.region_weight),
+                "region_weight must be a finite number >= 0, got " << config.region_weight);
   CGANRRT_CHECK(config.max_expansions >= 1,
                 "max_expansions must be at least 1, got " << config.max_expansions);
   CGANRRT_CHECK(config.primitive_length >= 0 && std::isfinite(config.primitive_length),
@@ -243,7 +245,12 @@ double HybridAStar::curve_cost(const Curve& curve, int gear) const {
   return cost;
 }
 
-PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termination& stop) {
+PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termination& stop,
+                              const core::Grid<float>* region) {
+  CGANRRT_CHECK(
+      region == nullptr || (region->width() == map_.width() && region->height() == map_.height()),
+      "HybridAStar: a " << region->width() << "x" << region->height() << " region for a "
+                        << map_.width() << "x" << map_.height() << " map");
   const auto t0 = std::chrono::steady_clock::now();
   // LoopState keeps a reference: the combined rule must outlive it.
   const Termination budget = stop | iterations(static_cast<std::size_t>(config_.max_expansions));
@@ -281,10 +288,18 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
     result.search = stats_;
     return result;
   }
-  const double w = config_.heuristic_weight;
+  // The heuristic's weight at a pose: region_weight outside the region.
+  const auto weight = [&](const Pose2& p) {
+    if (region == nullptr) return config_.heuristic_weight;
+    const int x = std::clamp(static_cast<int>(std::floor(p.x)), 0, map_.width() - 1);
+    const int y = std::clamp(static_cast<int>(std::floor(p.y)), 0, map_.height() - 1);
+    return (*region)(x, y) > 0 ? config_.heuristic_weight : config_.region_weight;
+  };
+  const auto key = [&](const Node& n) { return n.g + weight(n.pose) * n.h; };
+  const double w = std::max(config_.heuristic_weight, region ? config_.region_weight : 0.0);
   nodes.push_back({start, 0, 0.0, h0, 0, false, {}});
   cells.insert(cell_of(start), 0);
-  open.push({w * h0, 0});
+  open.push({key(nodes.back()), 0});
 
   double best_cost = kInf;
   std::uint32_t best_node = 0;
@@ -307,7 +322,7 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
     const Entry top = open.top();
     open.pop();
     Node& n = nodes[top.node];
-    if (n.closed || top.f != n.g + w * n.h) continue;
+    if (n.closed || top.f != key(n)) continue;
     if (top.f >= best_cost) {  // nothing open can beat the best path
       stats_.proven = config_.goal == SearchGoal::kOptimal && w <= 1.0;
       break;
@@ -369,7 +384,7 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
         nodes.push_back(child);
         cells.insert(cell, child_id);
       }
-      open.push({next_g + w * h, child_id});
+      open.push({key(child), child_id});
     }
   }
 

@@ -329,14 +329,14 @@ add_test(NAME cli.datagen_car
 set_tests_properties(cli.datagen_car PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "car-data-ok" FIXTURES_SETUP car_dataset)
 add_test(NAME cli.bench_car
-  COMMAND sh -c "rm -rf ${OUT}/bench_car && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); names = set(); [names.update(v) for v in j['families'].values()]; assert names == {'rrtstar', 'corridor-rrtstar', 'corridor-se2-rrtstar', 'lattice'}, names; assert 'best cost' in j['reference'], j['reference']; assert all('time_5pct_s' in r for v in j['families'].values() for r in v.values()); print('bench-car-ok')\" ${OUT}/bench_car/bench.json")
+  COMMAND sh -c "rm -rf ${OUT}/bench_car && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car && python3 -c \"import json, sys; j = json.load(open(sys.argv[1])); names = set(); [names.update(v) for v in j['families'].values()]; assert names == {'rrtstar', 'corridor-rrtstar', 'corridor-se2-rrtstar', 'hybrid-astar', 'corridor-hybrid-astar', 'lattice'}, names; assert 'best cost' in j['reference'], j['reference']; assert all('time_5pct_s' in r for v in j['families'].values() for r in v.values()); print('bench-car-ok')\" ${OUT}/bench_car/bench.json")
 set_tests_properties(cli.bench_car PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "bench-car-ok" FIXTURES_REQUIRED car_dataset)
-# One record per run (5 families x 4 rows x 1 seed) in docs/records.md's schema, and the renderer
+# One record per run (5 families x 6 rows x 1 seed) in docs/records.md's schema, and the renderer
 # draws its tables and plots from them.
 if(CGANRRT_PYTHON_EXECUTABLE)
   add_test(NAME cli.bench_records
-    COMMAND sh -c "rm -rf ${OUT}/bench_records && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --problems 1 --seeds 1 --time-limit 0.1 --out ${OUT}/bench_records && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py ${OUT}/bench_records/records.jsonl 20 && ${CGANRRT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/report.py ${OUT}/bench_records/records.jsonl --out ${OUT}/bench_records/report && test -s ${OUT}/bench_records/report/report_cost.png && grep -q '| lattice | 1 |' ${OUT}/bench_records/report/report.md && echo report-ok")
+    COMMAND sh -c "rm -rf ${OUT}/bench_records && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --problems 1 --seeds 1 --time-limit 0.1 --out ${OUT}/bench_records && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py ${OUT}/bench_records/records.jsonl 30 && ${CGANRRT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/report.py ${OUT}/bench_records/records.jsonl --out ${OUT}/bench_records/report && test -s ${OUT}/bench_records/report/report_cost.png && grep -q '| lattice | 1 |' ${OUT}/bench_records/report/report.md && echo report-ok")
   set_tests_properties(cli.bench_records PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "records-ok.*report-ok" FIXTURES_REQUIRED car_dataset)
 endif()
@@ -361,11 +361,17 @@ add_test(NAME cli.json_without_markdown
 set_tests_properties(cli.json_without_markdown PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "no-markdown-ok" FIXTURES_REQUIRED "small_dataset;car_dataset")
 # --turning-radius gives every problem's car one radius; each run's record names its car, and
-# bench.json's tallies have a row per family and planner.
+# bench.json's tallies have a row per family and planner that --planners keeps (and the lattice).
 add_test(NAME cli.bench_car_radius
-  COMMAND sh -c "rm -rf ${OUT}/bench_car_radius && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --no-corridor --turning-radius 5 --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car_radius && python3 -c \"import json, sys; j = json.load(open(sys.argv[1] + '/bench.json')); assert j['turning_radius'] == 5, j['turning_radius']; assert all(set(rows) == {'rrtstar', 'lattice'} and rows['rrtstar']['runs'] == 1 for rows in j['families'].values()), j['families']; runs = [json.loads(line) for line in open(sys.argv[1] + '/records.jsonl')]; assert len(runs) == 10, len(runs); assert all(r['problem']['vehicle']['turning_radius'] == 5 and r['problem']['vehicle']['motion'] in ('dubins', 'reeds-shepp') for r in runs); print('bench-car-radius-ok')\" ${OUT}/bench_car_radius")
+  COMMAND sh -c "rm -rf ${OUT}/bench_car_radius && $<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --planners rrtstar --turning-radius 5 --problems 1 --seeds 1 --time-limit 0.2 --out ${OUT}/bench_car_radius && python3 -c \"import json, sys; j = json.load(open(sys.argv[1] + '/bench.json')); assert j['turning_radius'] == 5, j['turning_radius']; assert all(set(rows) == {'rrtstar', 'lattice'} and rows['rrtstar']['runs'] == 1 for rows in j['families'].values()), j['families']; runs = [json.loads(line) for line in open(sys.argv[1] + '/records.jsonl')]; assert len(runs) == 10, len(runs); assert all(r['problem']['vehicle']['turning_radius'] == 5 and r['problem']['vehicle']['motion'] in ('dubins', 'reeds-shepp') for r in runs); print('bench-car-radius-ok')\" ${OUT}/bench_car_radius")
 set_tests_properties(cli.bench_car_radius PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "bench-car-radius-ok" FIXTURES_REQUIRED car_dataset)
+# --planners names rows: one that does not exist, or does not run on the dataset, is one error line.
+add_test(NAME cli.bench_planners_checked
+  COMMAND sh -c "$<TARGET_FILE:cganrrt> bench --data ${OUT}/car64 --no-cgan --planners rrtstar,astar --problems 1 --out ${OUT}/bench_planners 2>&1; test $? -eq 1 && echo exit-1; $<TARGET_FILE:cganrrt> bench --data ${OUT}/ds --no-cgan --planners hybrid-astar --problems 1 --out ${OUT}/bench_planners 2>&1; test $? -eq 1 && echo exit-1; test ! -e ${OUT}/bench_planners && echo no-output")
+set_tests_properties(cli.bench_planners_checked PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "no row 'astar'; the rows are rrtstar, .*exit-1.*hybrid-astar does not run here.*exit-1.*no-output"
+  FIXTURES_REQUIRED "small_dataset;car_dataset")
 add_test(NAME cli.bench_radius_needs_a_car
   COMMAND sh -c "$<TARGET_FILE:cganrrt> bench --data ${OUT}/ds --no-cgan --turning-radius 5 --problems 1 --seeds 1 --time-limit 0.1 --out ${OUT}/bench_radius_point 2>&1; test $? -eq 1 && echo exit-1")
 set_tests_properties(cli.bench_radius_needs_a_car PROPERTIES LABELS integration

@@ -1,7 +1,8 @@
 // Hybrid-A* on small maps: every path passes the independent dense check and ends exactly at the
 // goal pose; its heuristic never exceeds the cost an exhaustive (uniform-cost) search finds; a
 // Reeds-Shepp car reverses out of a dead end that a Dubins car's search exhausts; a goal that no
-// footprint-sized way reaches is found unreachable before any expansion; penalties change the path.
+// footprint-sized way reaches is found unreachable before any expansion; penalties and a region
+// change the path.
 #include "cganrrt/planner/hybrid_astar.hpp"
 
 #include <gtest/gtest.h>
@@ -227,6 +228,41 @@ TEST(HybridAStarPenalties, AReversePenaltyReversesLess) {
   EXPECT_LT(penalised, 5.0);
 }
 
+// A block with a short way round above it and a longer one below: the search takes the short
+// way, and with a region that holds only the long way (and the two ends) it takes the region's,
+// within region_weight of the short way's length; a region of another size is refused.
+TEST(HybridAStarRegion, ARegionTurnsTheSearchOntoItsWay) {
+  core::OccupancyGrid map(100, 64);
+  map.fill_rect(35, 22, 65, 46, true);
+  map.update_clearance();
+  const Vehicle v = car(VehicleKind::kReedsShepp);
+  const Pose2 start{10, 30, 0};
+  const Pose2 goal{90, 30, 0};
+  core::Grid<float> below(map.width(), map.height(), 0.0f);
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) below(x, y) = (y >= 46 || x < 20 || x >= 80) ? 1.f : 0.f;
+  }
+  const auto mean_y = [](const PlanResult& r) {
+    double sum = 0;
+    for (const Pose2& p : r.path) sum += p.y;
+    return sum / static_cast<double>(r.path.size());
+  };
+  SearchConfig c;
+  c.region_weight = 3.0;
+  HybridAStar s(map, v, c);
+  const PlanResult plain = s.solve(start, goal, iterations(200000));
+  ASSERT_EQ(plain.status, PlanStatus::kSolved);
+  EXPECT_LT(mean_y(plain), 26.0);  // above the block
+  const PlanResult guided = s.solve(start, goal, iterations(200000), &below);
+  ASSERT_EQ(guided.status, PlanStatus::kSolved);
+  EXPECT_EQ(check(s, guided, v, start, goal), "");
+  EXPECT_GT(mean_y(guided), 40.0);  // below it
+  EXPECT_GT(guided.length, plain.length);
+  EXPECT_LE(guided.length, c.region_weight * plain.length);
+  const core::Grid<float> small(50, 32, 1.0f);
+  EXPECT_THROW(s.solve(start, goal, iterations(10), &small), core::Error);
+}
+
 TEST(HybridAStarConfig, RefusesBadValues) {
   const core::OccupancyGrid map = two_walls_map();
   SearchConfig c;
@@ -235,6 +271,9 @@ TEST(HybridAStarConfig, RefusesBadValues) {
   EXPECT_THROW(HybridAStar(map, Vehicle{}, SearchConfig{}), core::Error);
   c = SearchConfig{};
   c.heading_bins = 4;
+  EXPECT_THROW(HybridAStar(map, car(VehicleKind::kDubins), c), core::Error);
+  c = SearchConfig{};
+  c.region_weight = -1;
   EXPECT_THROW(HybridAStar(map, car(VehicleKind::kDubins), c), core::Error);
 }
 

@@ -153,6 +153,34 @@ TEST(GuidedPlanner, ACarTakesTheRegionsHeadingsPredictingFirstAndOverlapped) {
   }
 }
 
+// The search alone takes the region first (its heuristic weighed up outside it, the car bench's
+// cgan-hybrid-astar) and counts the region's time in the run's; without a source it is the plain
+// search.
+TEST(GuidedPlanner, TheSearchAloneTakesTheRegionFirstAndItsTime) {
+  const core::OccupancyGrid map(120, 80);
+  const planner::Problem problem{{15.5, 40.5, 0.0}, {105.5, 40.5, 0.0}};
+  BoxSource box(0, 0, 120, 80, std::chrono::milliseconds(30));
+  GuidedConfig config = guided_config(PlannerKind::kCganHybridAStar);
+  config.vehicle.kind = planner::VehicleKind::kReedsShepp;
+  config.inference = InferenceMode::kOverlap;  // the search has nothing to overlap with
+  GuidedPlanner guided(config, &box);
+  core::Rng rng(1);
+  const GuidedRun run = guided.plan(map, problem, planner::seconds(5.0), 30.0, rng);
+  ASSERT_TRUE(run.region);
+  EXPECT_EQ(box.calls, 1);
+  EXPECT_EQ(run.guided_from_iteration, 1u);
+  ASSERT_EQ(run.result.status, planner::PlanStatus::kSolved);
+  ASSERT_TRUE(run.result.search);
+  EXPECT_GE(run.result.time_s, run.region->guidance_s + run.result.search->search_s);
+  EXPECT_GE(run.region->guidance_s, 0.03);
+  EXPECT_FALSE(guided.grew_tree());
+  GuidedPlanner plain(config, nullptr);
+  const GuidedRun unguided = plain.plan(map, problem, planner::seconds(5.0), 30.0, rng);
+  EXPECT_FALSE(unguided.region);
+  EXPECT_EQ(unguided.result.status, planner::PlanStatus::kSolved);
+  EXPECT_LT(unguided.result.time_s, run.result.time_s);
+}
+
 TEST(GuidedPlanner, AnEmptyRegionFallsBackToUniformSampling) {
   const auto f = testing::fixture_single_wall();
   BoxSource nothing(0, 0, 0, 0);
@@ -188,9 +216,10 @@ TEST(PlannerSpecs, ReadAsTheirNames) {
     EXPECT_EQ(&spec_of(e.kind), &e.spec);
     EXPECT_EQ(s.exact, name == "exact") << name;
     EXPECT_EQ(s.informed, has("informed")) << name;
-    EXPECT_EQ(s.search, name == "hybrid-astar"           ? SearchStage::kOnly
-                        : name == "hybrid-astar-rrtstar" ? SearchStage::kThenRefine
-                                                         : SearchStage::kNone)
+    const bool search = has("hybrid-astar");
+    EXPECT_EQ(s.search, !search          ? SearchStage::kNone
+                        : has("rrtstar") ? SearchStage::kThenRefine
+                                         : SearchStage::kOnly)
         << name;
     EXPECT_EQ(s.guidance, has("corridor-se2") ? GuidanceKind::kCorridorSe2
                           : has("corridor")   ? GuidanceKind::kCorridor

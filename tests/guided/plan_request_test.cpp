@@ -293,13 +293,9 @@ TEST(PlanRequest, HybridAStarRrtStarStartsAtTheSearchsPathAndImprovesIt) {
   EXPECT_EQ(anytime.result.search->expansions, search.result.search->expansions);
 }
 
-TEST(PlanRequest, HybridAStarNeedsACarAndSamplesNothing) {
+TEST(PlanRequest, HybridAStarNeedsACar) {
   const core::OccupancyGrid map = two_rooms();
-  PlanRequest r = car_request(PlannerKind::kHybridAStar);
-  r.guidance.file = "region.png";
-  EXPECT_NE(input_error([&] { plan(r, map); }).find("hybrid-astar samples nothing"),
-            std::string::npos);
-  r = car_request(PlannerKind::kHybridAStarRrtStar);
+  PlanRequest r = car_request(PlannerKind::kHybridAStarRrtStar);
   r.vehicle.kind = planner::VehicleKind::kHolonomic;
   r.start.pop_back();
   r.goal.pop_back();

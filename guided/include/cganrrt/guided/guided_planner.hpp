@@ -64,9 +64,11 @@ enum class PlannerKind {
   kCorridorSe2Rrt,  // a car's heading-aware corridor (CorridorSe2Source)
   kCorridorSe2RrtStar,
   kCorridorSe2InformedRrtStar,
-  kExact,               // the exact any-angle optimum itself, no tree
-  kHybridAStar,         // a car's Hybrid-A* search (planner::HybridAStar), no tree
-  kHybridAStarRrtStar,  // the search's path, then the car's RRT* improving it (anytime)
+  kExact,                // the exact any-angle optimum itself, no tree
+  kHybridAStar,          // a car's Hybrid-A* search (planner::HybridAStar), no tree
+  kHybridAStarRrtStar,   // the search's path, then the car's RRT* improving it (anytime)
+  kCganHybridAStar,      // the search, its heuristic weighed up outside the CGAN's region
+  kCorridorHybridAStar,  // the same with the 2-D corridor's region
 };
 struct PlannerEntry {
   PlannerKind kind;
@@ -80,7 +82,7 @@ constexpr PlannerSpec tree(planner::Connection c, bool informed, GuidanceKind g)
 constexpr auto kRrt = planner::Connection::kRrt;
 constexpr auto kStar = planner::Connection::kRrtStar;
 }  // namespace detail
-inline constexpr std::array<PlannerEntry, 15> kPlanners{{
+inline constexpr std::array<PlannerEntry, 17> kPlanners{{
     {PlannerKind::kRrt, "rrt", detail::tree(detail::kRrt, false, GuidanceKind::kNone)},
     {PlannerKind::kRrtStar, "rrtstar", detail::tree(detail::kStar, false, GuidanceKind::kNone)},
     {PlannerKind::kInformedRrtStar, "informed-rrtstar",
@@ -111,6 +113,12 @@ inline constexpr std::array<PlannerEntry, 15> kPlanners{{
     {PlannerKind::kHybridAStarRrtStar,
      "hybrid-astar-rrtstar",
      {detail::kStar, false, GuidanceKind::kNone, SearchStage::kThenRefine, false}},
+    {PlannerKind::kCganHybridAStar,
+     "cgan-hybrid-astar",
+     {detail::kStar, false, GuidanceKind::kCgan, SearchStage::kOnly, false}},
+    {PlannerKind::kCorridorHybridAStar,
+     "corridor-hybrid-astar",
+     {detail::kStar, false, GuidanceKind::kCorridor, SearchStage::kOnly, false}},
 }};
 namespace detail {
 template <std::size_t... I>

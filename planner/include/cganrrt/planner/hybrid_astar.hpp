@@ -61,6 +61,10 @@ struct SearchConfig {
   // chosen on validation problems (experiments/search_weight_sweep.sh): a first path in a few
   // milliseconds, 0.5-1.6% longer than A*'s, which takes tens of milliseconds.
   double heuristic_weight = 1.3;
+  // With a guidance region (solve's `region`): the weight of the heuristic at nodes outside it,
+  // so that the search expands the region's nodes first and leaves it where the region has no
+  // way; paths stay within this weight times the search's best.
+  double region_weight = 2.0;
   std::int64_t max_expansions = 2'000'000;  // the search's budget, beside its stop rule's
 
   template <class A>
@@ -72,6 +76,7 @@ struct SearchConfig {
     a.visit("analytic_ratio", analytic_ratio, core::between(1, 1000));
     a.visit("goal", goal);
     a.visit("heuristic_weight", heuristic_weight, core::between(0, 100));
+    a.visit("region_weight", region_weight, core::between(0, 100));
     a.visit("max_expansions", max_expansions, core::at_least(1));
   }
 };
@@ -99,8 +104,11 @@ class HybridAStar {
   // every state the primitives reach was expanded; kTimeout for the budget. The result is a car's
   // result as TreePlanner gives it: waypoints, their headings and the curve from each to the next
   // (one primitive each, then the analytic curve); length is the arc length, whatever the
-  // penalties. Its `search` holds the search's statistics.
-  PlanResult solve(const Pose2& start, const Pose2& goal, const Termination& stop);
+  // penalties. Its `search` holds the search's statistics. A `region` of the map's size (a
+  // guidance region's weights; > 0 inside) weighs the heuristic of the nodes outside it by
+  // region_weight.
+  PlanResult solve(const Pose2& start, const Pose2& goal, const Termination& stop,
+                   const core::Grid<float>* region = nullptr);
 
   // The statistics of the last solve (its result's `search`).
   const SearchStats& stats() const { return stats_; }
