@@ -25,6 +25,11 @@
 #    each map's own car (results/car_learned/bench; CAR_PROBLEMS problems per family, 8 unless
 #    set), and every car at turning radius 25 px (results/car_learned/bench_r25; CAR_PROBLEMS_R25,
 #    6 unless set);
+# 6b. the search on the test splits (cganrrt bench, 2 seeds, 3 s): unguided and preferring each
+#    region's poses (hybrid-astar, cgan-hybrid-astar, corridor-hybrid-astar at the default
+#    --region-weight, chosen on validation by experiments/search_region_weight_sweep.sh), each
+#    map's own car (results/car_learned/search; CAR_SEARCH_PROBLEMS problems per family, 40 unless
+#    set) and at 25 px (results/car_learned/search_r25; CAR_SEARCH_PROBLEMS_R25, 10 unless set);
 # 7. the pictures of docs/RESULTS_cars.md's learned section: the car model's plan on a generated
 #    map of a seen and of an unseen family (results/car_learned/plan_{walls,bugtraps}.png).
 # CAR_DATAGEN and CAR_DATA train on another car dataset (a config and its directory;
@@ -40,7 +45,7 @@
 # CAR_MODEL=PATH measures that model instead of training one (steps 4-7 only, on data/car's
 # validation and test splits, which it makes if missing); CAR_DATAGEN and CAR_DATA then name the
 # dataset it was trained on, whose truth step 5 scores (the defaults are the bundled model's).
-# Steps 4 and 6 time planners: keep the machine otherwise idle while they run.
+# Steps 4, 6 and 6b time planners: keep the machine otherwise idle while they run.
 # Pause it while timing anything: pkill -STOP -f 'cganrrt-bin' (-CONT goes on).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -126,6 +131,12 @@ step bench "$bin" bench --data data/car --model "$model" --no-overlap \
 step bench_r25 "$bin" bench --data data/car --model "$model" --no-overlap \
   --turning-radius 25 --problems "${CAR_PROBLEMS_R25:-6}" --seeds 2 --time-limit 3 \
   --out "$out/bench_r25"
+search=(--planners hybrid-astar,cgan-hybrid-astar,corridor-hybrid-astar --no-overlap --seeds 2
+  --time-limit 3)
+step search "$bin" bench --data data/car --model "$model" "${search[@]}" \
+  --problems "${CAR_SEARCH_PROBLEMS:-40}" --out "$out/search"
+step search_r25 "$bin" bench --data data/car --model "$model" "${search[@]}" \
+  --turning-radius 25 --problems "${CAR_SEARCH_PROBLEMS_R25:-10}" --out "$out/search_r25"
 # The cgan planner with the car model on maps of the generator's families (makemap's defaults are
 # the dataset's): a Reeds-Shepp car through the walls, a Dubins car past the bug traps.
 picture() {  # picture FAMILY MOTION START GOAL

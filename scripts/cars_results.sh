@@ -50,6 +50,11 @@ if [[ -s $learned/eval_cgan/maps.jsonl ]]; then
   report "${evals[@]}" --name cars_connectivity_motion --by motion
   report "$learned/bench/records.jsonl" --name cars_learned --by family
   report "$learned/bench_r25/records.jsonl" --name cars_learned_r25 --by family
+  for search in search search_r25; do
+    [[ -s $learned/$search/records.jsonl ]] || continue
+    report "$learned/$search/records.jsonl" --name "cars_learned_$search" --by family --rows \
+      hybrid-astar cgan-hybrid-astar corridor-hybrid-astar
+  done
   for family in walls bugtraps; do
     cp "$learned/plan_$family.png" "$root/docs/images/car_learned_plan_$family.png"
   done

@@ -8,7 +8,8 @@ Planning runs (cganrrt.run/1: bench, bench-ompl, bench-exact) give, for each gro
 family, motion, radius) and each planner, a table of the runs, those with a path and those within
 --within of the reference, the first path's median time, nodes and cost over the reference, the
 time to within --within (median and quartiles) and the nodes then, the final cost over the
-reference, the median iterations/s (where the records count iterations) and the median guidance
+reference, the median iterations (a search's expansions) and iterations/s (where the records
+count iterations) and the median guidance
 time (the region's inference or searches, in every time); and two plots: NAME_cost.png (cost over
 the reference against time, median and quartile band, log time axis) and NAME_success.png (the
 share of runs within --within against time).
@@ -156,8 +157,8 @@ def run_table(by_row, within):
     lines = [f"| planner | runs | solved | within {pct} | first path (ms) | nodes at first "
              "| first / reference "
              f"| time to {pct} (ms) median [q1, q3] | nodes at {pct} | final / reference "
-             "| iterations/s | guidance (ms) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| iterations | iterations/s | guidance (ms) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for row, runs in by_row.items():
         first = [number(r["trace"][0][0]) if r["trace"] else math.inf for r in runs]
         # A planner that does not count its nodes reports 0: unknown, not none.
@@ -167,8 +168,9 @@ def run_table(by_row, within):
                        for r in runs]
         reach, reach_nodes = zip(*[within_point(r, within) for r in runs]) if runs else ((), ())
         final = [ratio_at(r, math.inf) for r in runs]
-        rate = [r["iterations"] / number(r["time_s"]) for r in runs
-                if r.get("iterations") and number(r["time_s"]) > 0]
+        counted = [r for r in runs if r.get("iterations")]
+        iterations = quantile([r["iterations"] for r in counted], 0.5)
+        rate = [r["iterations"] / number(r["time_s"]) for r in counted if number(r["time_s"]) > 0]
         guidance = quantile([number(r.get("guidance_s")) for r in runs], 0.5)
         q = [ms(quantile(reach, k)) for k in (0.5, 0.25, 0.75)]
         lines.append(
@@ -177,7 +179,8 @@ def run_table(by_row, within):
             f"{ms(quantile(first, 0.5))} | {cell(quantile(nodes, 0.5), 0)} | "
             f"{cell(quantile(first_ratio, 0.5), 3)} | {q[0]} [{q[1]}, {q[2]}] | "
             f"{cell(quantile(reach_nodes, 0.5), 0)} | {cell(quantile(final, 0.5), 3)} | "
-            f"{cell(quantile(rate, 0.5), 0)} | {ms(guidance) if guidance > 0 else '-'} |")
+            f"{cell(iterations, 0)} | {cell(quantile(rate, 0.5), 0)} | "
+            f"{ms(guidance) if guidance > 0 else '-'} |")
     return "\n".join(lines)
 
 

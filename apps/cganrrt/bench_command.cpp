@@ -52,6 +52,7 @@ struct BenchOptions {
   double turning_radius =
       0.0;  // a car dataset: every problem's car turns at this radius (0: its own)
   std::vector<std::string> planners;  // only these rows (empty: every row the dataset has)
+  double region_weight = planner::SearchConfig{}.region_weight;  // the guided searches'
 };
 
 // Time and nodes at a run's first milestone within `ratio` of its reference (kInf when never).
@@ -320,6 +321,7 @@ int run_bench(const BenchOptions& o) {
     c.shaping = region_shaping(guidance, o.model);
     c.headings = o.model.headings;
     c.inference = v.mode;
+    c.search_config.region_weight = o.region_weight;
     guided::RegionSource* source = guidance == guided::GuidanceKind::kCgan       ? cgan.get()
                                    : guidance == guided::GuidanceKind::kCorridor ? corridor.get()
                                    : guidance == guided::GuidanceKind::kCorridorSe2
@@ -471,6 +473,11 @@ void setup_bench_command(CLI::App& app) {
                   "dataset, corridor-se2-rrtstar, hybrid-astar, cgan-hybrid-astar, "
                   "corridor-hybrid-astar")
       ->delimiter(',');
+  cmd->add_option("--region-weight", o->region_weight,
+                  "cgan-, corridor-hybrid-astar: the heuristic's weight outside the region "
+                  "(plan --region-weight)")
+      ->capture_default_str()
+      ->check(cli::number());
   cmd->add_flag("--overlap,!--no-overlap", o->overlap,
                 "Also run cgan-rrtstar-overlap: the prediction on a second core while planning "
                 "starts (plan --inference overlap)")

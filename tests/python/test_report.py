@@ -48,10 +48,11 @@ def test_figures_come_from_the_traces(tmp_path):
     r = rows(text)
     # a: first paths 0.1, 0.2, 0.3 with 5, 8, 9 nodes and costs 1.3, 1.12, 1.5; within 5% at
     # 0.4, 0.6 and never; finals 1.01, 1.03, 1.5.
-    # iterations/s: 10 iterations in 3 s
-    assert r["a"] == ["3", "3", "2", "200", "8", "1.300", "600 [500, -]", "50", "1.030", "3",
-                      "-"]
-    assert r["b"] == ["1", "1", "0", "500", "10", "1.400", "- [-, -]", "-", "1.090", "3", "12.0"]
+    # 10 iterations, in 3 s
+    assert r["a"] == ["3", "3", "2", "200", "8", "1.300", "600 [500, -]", "50", "1.030", "10",
+                      "3", "-"]
+    assert r["b"] == ["1", "1", "0", "500", "10", "1.400", "- [-, -]", "-", "1.090", "10", "3",
+                      "12.0"]
     assert [png for _, png in plots] == ["t_cost.png", "t_success.png"]
     assert "**maze / reeds-shepp**" in text
     for png in ("t_cost.png", "t_success.png"):
@@ -79,12 +80,12 @@ def test_empty_unsolved_infinite_and_single_runs_render(tmp_path):
     records = report.load([write(tmp_path, [unsolved, no_reference, single, uncounted])])
     text = report.render(records, out, "edge", {"family", "motion", "radius"}, 0.05)[1]
     r = rows(text)
-    assert r["a"] == ["1", "0", "0", "-", "-", "-", "- [-, -]", "-", "-", "10", "-"]
-    assert r["b"] == ["1", "1", "0", "100", "5", "-", "- [-, -]", "-", "-", "3", "-"]
-    assert r["c"] == ["1", "1", "1", "200", "5", "1.000", "200 [200, 200]", "5", "1.000", "3",
-                      "-"]
+    assert r["a"] == ["1", "0", "0", "-", "-", "-", "- [-, -]", "-", "-", "10", "10", "-"]
+    assert r["b"] == ["1", "1", "0", "100", "5", "-", "- [-, -]", "-", "-", "10", "3", "-"]
+    assert r["c"] == ["1", "1", "1", "200", "5", "1.000", "200 [200, 200]", "5", "1.000", "10",
+                      "3", "-"]
     # milliseconds; 0 nodes or iterations: a planner that counts none
-    assert r["d"][3:5] == ["4.20", "-"] and r["d"][-2] == "-"
+    assert r["d"][3:5] == ["4.20", "-"] and r["d"][-3:-1] == ["-", "-"]
     assert "**maze / reeds-shepp / r12**" in text and "**walls / holonomic**" in text
 
 
