@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Renders records (JSON Lines, docs/records.md) as tables and plots:
 
-    scripts/report.py [LABEL=]RECORDS.jsonl... --out DIR [--name NAME] [--by KEYS]
+    scripts/report.py [LABEL=]RECORDS.jsonl... --out DIR [--name NAME] [--by KEYS|none]
                       [--within 0.05] [--doc PAGE.md] [--rows ROW...]
 
 Planning runs (cganrrt.run/1: bench, bench-ompl, bench-exact) give, for each group of runs (--by:
@@ -19,6 +19,10 @@ each region source, the maps, the connectivity (plain and bridged), the referenc
 share inside the region, the maps with 90% of it inside, the region's and the truth's area and the
 median guidance time; and NAME_connectivity.png (connectivity per group and source).
 
+Dataset samples (cganrrt.sample/1: datagen --records) give, for each group (--by: split, family,
+motion) and truth, the samples, each stage's mean thread time, their sum, the thread-minutes for
+1,000 such samples and the mean RRT runs and map draws a sample; no plots.
+
 LABEL= names the rows of that file's records (else the planner, or the record's own label, or
 eval's --guidance); --rows keeps only the rows named (each must have records). Writes DIR/NAME.md
 and the plots; with --doc, the plots and tables replace what stands between
@@ -35,10 +39,13 @@ from collections import OrderedDict
 
 SCHEMA = "cganrrt.run/1"
 MAP_SCHEMA = "cganrrt.map/1"
+SAMPLE_SCHEMA = "cganrrt.sample/1"
+STAGES = ("map", "problem", "truth", "render", "encode")
 # What the tables and plots read of each kind of record.
 NEEDS = {SCHEMA: ("planner", "problem", "trace", "time_s", "reference"),
          MAP_SCHEMA: ("options", "connected", "connected_bridged", "optimal_path_share",
-                      "region_area", "truth_area", "guidance_ms")}
+                      "region_area", "truth_area", "guidance_ms"),
+         SAMPLE_SCHEMA: ("truth", "stage_s", "rrt_runs", "map_attempts")}
 
 
 class RecordError(Exception):
@@ -58,14 +65,15 @@ def load(paths):
                     r = json.loads(line)
                 except json.JSONDecodeError as e:
                     raise RecordError(f"{path}:{n}: not JSON ({e.msg})")
-                if not isinstance(r, dict) or r.get("schema") not in (SCHEMA, MAP_SCHEMA):
-                    raise RecordError(f"{path}:{n}: not a {SCHEMA} or {MAP_SCHEMA} record")
+                if not isinstance(r, dict) or r.get("schema") not in NEEDS:
+                    raise RecordError(f"{path}:{n}: not a {', '.join(NEEDS)} record")
                 missing = [k for k in NEEDS[r["schema"]] if k not in r]
                 if missing:
                     raise RecordError(f"{path}:{n}: a {r['schema']} record without {missing[0]}")
                 if records and r["schema"] != records[0]["schema"]:
                     raise RecordError(f"{path}:{n}: {r['schema']} beside {records[0]['schema']}")
-                default = (r["planner"] if r["schema"] == SCHEMA else
+                default = (r["planner"] if r["schema"] == SCHEMA else r["truth"]
+                           if r["schema"] == SAMPLE_SCHEMA else
                            r.get("label") or r["options"]["guidance"])
                 r["row"] = label or default
                 records.append(r)
@@ -277,15 +285,31 @@ def map_plot(by_group, png):
     plt.close(fig)
 
 
+def sample_table(by_row):
+    lines = ["| truth | samples | map (ms) | start/goal + oracle (ms) | truth (ms) | drawing (ms) "
+             "| PNG (ms) | all (ms) | 1,000 samples (thread-min) | RRT runs | map draws |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for row, samples in by_row.items():
+        stage = [1e3 * mean([number(x["stage_s"][k]) for x in samples]) for k in STAGES]
+        cells = " | ".join(ms(v / 1e3) for v in stage + [sum(stage)])
+        lines.append(f"| {row} | {len(samples)} | {cells} | {cell(sum(stage) / 60, 1)} | "
+                     f"{cell(mean([x['rrt_runs'] for x in samples]), 1)} | "
+                     f"{cell(mean([x['map_attempts'] for x in samples]), 2)} |")
+    return "\n".join(lines)
+
+
 def render(records, out, name, by, within):
     """Writes the tables and plots of `records`; returns the markdown (plots, then tables)."""
     os.makedirs(out, exist_ok=True)
     by_group = groups(records, by)
-    maps = bool(records) and records[0]["schema"] == MAP_SCHEMA
-    tables = [f"**{g}**\n\n{map_table(rows) if maps else run_table(rows, within)}"
-              for g, rows in by_group.items()]
+    kind = records[0]["schema"] if records else SCHEMA
+    table = {MAP_SCHEMA: map_table, SAMPLE_SCHEMA: sample_table}.get(
+        kind, lambda rows: run_table(rows, within))
+    tables = [f"**{g}**\n\n{table(rows)}" for g, rows in by_group.items()]
     path = lambda suffix: os.path.join(out, f"{name}_{suffix}.png")  # noqa: E731
-    if maps:
+    if kind == SAMPLE_SCHEMA:
+        plots = []
+    elif kind == MAP_SCHEMA:
         map_plot(by_group, path("connectivity"))
         plots = [("connectivity", f"{name}_connectivity.png")]
     else:
@@ -317,9 +341,9 @@ def main(argv):
     ap.add_argument("--doc")
     ap.add_argument("--rows", nargs="+", help="only these rows (planners or labels)")
     a = ap.parse_args(argv)
-    by = set(a.by.split(","))
+    by = set(a.by.split(",")) - {"none"}  # none: one group of every record
     if not by <= {"split", "family", "motion", "radius"}:
-        print(f"report: error: --by takes split, family, motion and radius, got {a.by}",
+        print(f"report: error: --by takes split, family, motion, radius or none, got {a.by}",
               file=sys.stderr)
         return 2
     try:

@@ -1,6 +1,7 @@
 #include "datagen_command.hpp"
 
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -10,8 +11,12 @@
 #include <thread>
 
 #include "cganrrt/core/config.hpp"
+#include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
 #include "cganrrt/datagen/dataset.hpp"
+#include "cganrrt/planner/run_record.hpp"
+#include "cganrrt/planner/vehicle_json.hpp"
 #include "cli_checks.hpp"
 #include "interrupt.hpp"
 #include "progress.hpp"
@@ -31,7 +36,34 @@ struct DatagenOptions {
   bool merge = false;
   bool print_config = false;
   bool benchmark = false;
+  std::string records;  // --records FILE: a cganrrt.sample/1 record per sample written
 };
+
+// A sample's record (docs/records.md): the sample, its truth and each stage's thread time.
+nlohmann::json sample_record(const datagen::DatagenConfig& config, const std::string& source,
+                             const planner::Machine& machine, int threads, const datagen::Sample& s,
+                             const datagen::StageTimes& t, double encode_s) {
+  return {{"schema", "cganrrt.sample/1"},
+          {"command", "datagen"},
+          {"config", source},
+          {"split", std::string(core::enum_name(s.split))},
+          {"family", std::string(core::enum_name(s.family))},
+          {"index", s.index},
+          {"map", datagen::sample_file(s.index, s.split)},
+          {"vehicle", planner::vehicle_json(s.vehicle)},
+          {"truth", datagen::describe(config.ground_truth)},
+          {"rrt_runs", t.rrt_runs},
+          {"paths", s.rrt_lengths.size()},
+          {"map_attempts", s.map_attempts},
+          {"stage_s",
+           {{"map", t.map},
+            {"problem", t.problem},
+            {"truth", t.truth},
+            {"render", t.render},
+            {"encode", encode_s}}},
+          {"threads", threads},
+          {"machine", machine.json()}};
+}
 
 // `full`: the config as given, before --maps cut it to the benchmark's slice.
 void print_benchmark(const datagen::DatagenConfig& full, const datagen::DatagenConfig& config,
@@ -114,11 +146,22 @@ int run(const DatagenOptions& o) {
   run.should_stop = [] { return interrupted(); };
   Progress bar("datagen", "maps");
   run.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
+  std::string records;  // JSON Lines, written whole at the end (a stopped run's samples too)
+  if (!o.records.empty()) {
+    core::check_writable(o.records);
+    const planner::Machine machine = planner::Machine::now();
+    const std::string source = o.config.empty() ? "defaults" : o.config;
+    run.sample_written = [&, machine, source](const datagen::Sample& s,
+                                              const datagen::StageTimes& t, double encode_s) {
+      records += sample_record(config, source, machine, run.threads, s, t, encode_s).dump() + "\n";
+    };
+  }
   const datagen::RunReport r = [&] {
     const InterruptScope polled_while_generating;
     return datagen::run_datagen(config, run);
   }();
   bar.finish();
+  if (!o.records.empty()) core::write_file_atomic(o.records, records);
   if (o.benchmark && r.complete) {
     print_benchmark(full, config, r, run.threads);
     if (o.out.empty()) std::filesystem::remove_all(out);
@@ -166,6 +209,9 @@ void setup_datagen_command(CLI::App& app) {
       ->check(cli::one_of<datagen::Split>());
   cmd->add_flag("--merge", o->merge, "Join the shard manifests in --out into manifest.jsonl");
   cmd->add_flag("--print-config", o->print_config, "Print the resolved config and exit");
+  cmd->add_option("--records", o->records,
+                  "Write a record per sample written (docs/records.md, cganrrt.sample/1: its "
+                  "split, family, truth and each stage's time) to this JSON Lines file");
   cmd->add_flag("--benchmark", o->benchmark,
                 "Time a slice of --maps N training maps (plus the other splits' share) and "
                 "extrapolate to the config's full size");

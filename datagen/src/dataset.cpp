@@ -24,7 +24,6 @@ namespace fs = std::filesystem;
 
 using detail::Clock;
 using detail::read_manifest;
-using detail::sample_file;
 using detail::since;
 using detail::split_name;
 using detail::write_manifest;
@@ -155,6 +154,7 @@ RunReport run_datagen(const DatagenConfig& config, const RunOptions& options) {
         ++report.written;
         report.times.add(times);
         report.encode_seconds += encode;
+        if (options.sample_written) options.sample_written(s, times, encode);
         ++finished;
         if (options.progress) options.progress(finished, report.total);
       }

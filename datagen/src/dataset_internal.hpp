@@ -1,7 +1,7 @@
 #pragma once
 
-// What the files of the dataset writer share: the split sections of a config by name, the
-// samples' file names and the manifests' reading and writing.
+// What the files of the dataset writer share: the split sections of a config by name and the
+// manifests' reading and writing.
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
@@ -34,9 +34,6 @@ auto& split_config(Splits& s, Split split) {
 }
 
 inline std::string split_name(Split split) { return std::string(core::enum_name(split)); }
-
-// The image of sample `index` of `split`, relative to the dataset ("train/000042.png").
-std::string sample_file(std::size_t index, Split split);
 
 // Lines of a manifest that parse and whose image exists with the size the line records, by index.
 // A torn last line (a killed run) or a line whose image is gone or of another size is dropped, so

@@ -14,16 +14,15 @@
 namespace cganrrt::datagen {
 
 namespace fs = std::filesystem;
-using detail::sample_file;
 using detail::split_name;
-
-namespace detail {
 
 std::string sample_file(std::size_t index, Split split) {
   char name[32];
   std::snprintf(name, sizeof name, "%06zu.png", index);
   return split_name(split) + "/" + name;
 }
+
+namespace detail {
 
 std::map<std::size_t, std::string> read_manifest(const fs::path& file, const fs::path& dir) {
   std::map<std::size_t, std::string> lines;

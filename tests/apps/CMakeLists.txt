@@ -66,6 +66,14 @@ cganrrt_cli_test(budget_without_solution 3 "timeout"
 add_test(NAME cli.datagen_small
   COMMAND sh -c "rm -rf ${OUT}/ds && $<TARGET_FILE:cganrrt> datagen --maps 3 --out ${OUT}/ds --threads 2 && $<TARGET_FILE:cganrrt> datagen --maps 3 --out ${OUT}/ds 2>&1 | grep -q '0 new, 6 kept' && test $(wc -l < ${OUT}/ds/manifest.jsonl) -eq 6 && ls ${OUT}/ds/test_unseen/000005.png && echo datagen-ok")
 set_tests_properties(cli.datagen_small PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "datagen-ok")
+# --records: one cganrrt.sample/1 record per sample written (a resumed run writes those it made),
+# the benchmark's too; scripts/report.py tabulates them.
+if(CGANRRT_PYTHON_EXECUTABLE)
+  add_test(NAME cli.datagen_records
+    COMMAND sh -c "rm -rf ${OUT}/ds_records ${OUT}/ds_records*.jsonl && $<TARGET_FILE:cganrrt> datagen --maps 3 --out ${OUT}/ds_records --threads 2 --records ${OUT}/ds_records.jsonl && $<TARGET_FILE:cganrrt> datagen --maps 3 --out ${OUT}/ds_records --records ${OUT}/ds_records_again.jsonl && test ! -s ${OUT}/ds_records_again.jsonl && $<TARGET_FILE:cganrrt> datagen --benchmark --maps 2 --threads 1 --records ${OUT}/ds_records_bench.jsonl > /dev/null && ${CGANRRT_PYTHON_EXECUTABLE} -c \"import json, sys; rs = [json.loads(l) for l in open(sys.argv[1])]; files = sorted(json.loads(l)['file'] for l in open(sys.argv[2])); assert sorted(r['map'] for r in rs) == files, files; assert all(r['schema'] == 'cganrrt.sample/1' and r['rrt_runs'] == 50 and set(r['stage_s']) == {'map', 'problem', 'truth', 'render', 'encode'} and r['stage_s']['truth'] > 0 for r in rs); assert len([l for l in open(sys.argv[3])]) == 5; print('records-ok')\" ${OUT}/ds_records.jsonl ${OUT}/ds_records/manifest.jsonl ${OUT}/ds_records_bench.jsonl && ${CGANRRT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/report.py ${OUT}/ds_records.jsonl --out ${OUT}/ds_records_report --by split && grep -q '| 50 RRT runs each | 3 |' ${OUT}/ds_records_report/report.md && echo report-ok")
+  set_tests_properties(cli.datagen_records PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "records-ok.*report-ok")
+endif()
 cganrrt_cli_test(datagen_bad_shard 1 "--shard: expected I/K"
   ABSENT ${OUT}/ds_bad datagen --maps 3 --out ${OUT}/ds_bad --shard 3/2)
 cganrrt_cli_test(datagen_config_typo 1 "families.maze.wal: unknown key .did you mean 'wall'"

@@ -1,5 +1,5 @@
-"""scripts/report.py on small synthetic records, planning runs and connectivity maps: the table's
-figures come from the records alone, and empty, unsolved, infinite and single-run input render
+"""scripts/report.py on small synthetic records, planning runs, connectivity maps and dataset
+samples: the table's figures come from the records alone, and empty, unsolved, infinite and single-run input render
 without error."""
 import json
 import math
@@ -94,7 +94,8 @@ def test_bad_records_are_one_error_line(tmp_path, capsys):
     bad.write_text('{"schema": "other"}\n')
     assert report.main([str(bad), "--out", str(tmp_path / "o")]) == 1
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "bad.jsonl:1: not a cganrrt.run/1 or cganrrt.map/1 record" in err
+    assert err.count("\n") == 1
+    assert "bad.jsonl:1: not a cganrrt.run/1, cganrrt.map/1, cganrrt.sample/1 record" in err
     bad.write_text("{not json\n")
     assert report.main([str(bad), "--out", str(tmp_path / "o")]) == 1
     assert "bad.jsonl:1: not JSON" in capsys.readouterr().err
@@ -139,6 +140,27 @@ def test_connectivity_tables_by_split_and_labels(tmp_path):
     assert rows(unseen)["cgan"][:2] == ["1", "100.0%"] and "classical" not in unseen
     assert plots == [("connectivity", "conn_connectivity.png")]
     assert (tmp_path / "out" / "conn_connectivity.png").stat().st_size > 0
+
+
+def sample(truth, stage_ms, rrt_runs=20, map_attempts=1, motion="dubins"):
+    return {"schema": report.SAMPLE_SCHEMA, "command": "datagen", "split": "train",
+            "family": "maze", "index": 0, "vehicle": {"motion": motion}, "truth": truth,
+            "rrt_runs": rrt_runs, "paths": rrt_runs, "map_attempts": map_attempts,
+            "stage_s": dict(zip(report.STAGES, [v / 1e3 for v in stage_ms]))}
+
+
+def test_sample_tables_are_the_stages_mean_thread_times(tmp_path):
+    records = [sample("20 RRT runs each", [1, 10, 1000, 2, 3]),
+               sample("20 RRT runs each", [3, 20, 2000, 4, 5], rrt_runs=40, map_attempts=2),
+               sample("20 RRT runs each", [1, 1, 1, 1, 1], motion="reeds-shepp")]
+    plots, text = report.render(report.load([write(tmp_path, records)]), str(tmp_path / "out"),
+                                "dg", {"motion"}, 0.05)
+    dubins, reeds_shepp = text.split("**reeds-shepp**")
+    # means 2, 15, 1500, 3, 4 ms: 1524 ms a sample, 25.4 thread-min for 1,000
+    assert rows(dubins)["20 RRT runs each"] == ["2", "2.00", "15.0", "1500", "3.00", "4.00",
+                                                "1524", "25.4", "30.0", "1.50"]
+    assert rows(reeds_shepp)["20 RRT runs each"][:2] == ["1", "1.00"]
+    assert plots == []
 
 
 def test_one_kind_of_record_and_the_keys_it_needs(tmp_path, capsys):

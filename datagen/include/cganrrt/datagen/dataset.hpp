@@ -194,6 +194,9 @@ struct StageTimes {
 
 Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* times = nullptr);
 
+// The image of sample `index` of `split`, relative to the dataset ("train/000042.png").
+std::string sample_file(std::size_t index, Split split);
+
 // The manifest line of a sample (JSON, no newline); `image_bytes` is the size of its PNG, checked
 // when a run resumes and when a dataset is read.
 std::string manifest_line(const Sample& sample, std::size_t image_bytes);
@@ -210,6 +213,9 @@ struct RunOptions {
   std::function<bool()> should_stop;
   // Called after each completed sample with (done, total) of this shard.
   std::function<void(std::size_t, std::size_t)> progress;
+  // Called after each sample is written, one call at a time, with its stage times and its PNG
+  // encoding's seconds (cganrrt datagen --records).
+  std::function<void(const Sample&, const StageTimes&, double encode_s)> sample_written;
 };
 
 struct RunReport {
