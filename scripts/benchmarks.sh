@@ -2,16 +2,22 @@
 # Measures the figures of docs/benchmarks.md that come from records and renders them there:
 #   scripts/benchmarks.sh
 # Writes records under results/benchmarks/ (docs/records.md):
+#   ompl_maps.jsonl   cganrrt-bench-ompl on its three built-in maps: our RRT* and OMPL's planners,
+#       30 seeds, 1 s a run (its printed table beside it, ompl_maps.txt)
 #   datagen_{paper,car,car_lattice,car_union}.jsonl   cganrrt datagen --benchmark on a slice of
 #       each dataset config (450, 120, 60 and 60 training maps, 2 threads)
 # A step whose records exist is kept (FORCE=1 measures again), so a stopped run resumes. Then
 # scripts/report.py fills the page's markers. Timings need an otherwise idle machine: about
-# 5 minutes on 2 cores.
+# 15 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/apps/cganrrt/cganrrt
+ompl=$root/build/apps/bench_ompl/cganrrt-bench-ompl
 res=$root/results/benchmarks
 mkdir -p "$res"
+if [[ -x $ompl && ( ! -s $res/ompl_maps.jsonl || ${FORCE:-0} == 1 ) ]]; then
+  "$ompl" --seeds 30 --seconds 1 --records "$res/ompl_maps.jsonl" >"$res/ompl_maps.txt"
+fi
 datagen() {  # datagen NAME CONFIG MAPS
   local out=$res/datagen_$1.jsonl
   [[ -s $out && ${FORCE:-0} != 1 ]] && return 0
@@ -23,7 +29,11 @@ datagen car_lattice configs/datagen_car_lattice.yaml 60
 datagen car_union experiments/configs/datagen_car_union.yaml 60
 python=/usr/bin/python3
 [[ -x $python ]] || python=python3
-"$python" "$root/scripts/report.py" --out "$root/docs/results" --doc "$root/docs/benchmarks.md" \
-  --name datagen --by none "paper preset=$res/datagen_paper.jsonl" \
+report() {
+  "$python" "$root/scripts/report.py" --out "$root/docs/results" --doc "$root/docs/benchmarks.md" \
+    "$@"
+}
+[[ -s $res/ompl_maps.jsonl ]] && report "$res/ompl_maps.jsonl" --name ompl_maps --by family
+report --name datagen --by none "paper preset=$res/datagen_paper.jsonl" \
   "car, RRT runs=$res/datagen_car.jsonl" "car, lattice=$res/datagen_car_lattice.jsonl" \
   "car, both=$res/datagen_car_union.jsonl"

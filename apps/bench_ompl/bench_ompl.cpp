@@ -302,6 +302,7 @@ int main(int argc, char** argv) {
             rec.result = cganrrt::planner::result_of_trace(
                 run.trace, cganrrt::planner::TraceCount::kIterations,
                 stopped ? stopped->time_s : seconds);
+            rec.result.iterations = run.iterations;
             rec.reference = {m.optimum, "exact optimum"};
             runs_out.push_back(std::move(rec));
           }

@@ -197,7 +197,10 @@ Run run_ompl(const BenchMap& m, OmplPlanner which, unsigned seed, double seconds
   t0 = Clock::now();
   planner->solve(ob::timedPlannerTerminationCondition(seconds));
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (rrt_star != nullptr) run.iterations_per_s = rrt_star->numIterations() / (elapsed + region_s);
+  if (rrt_star != nullptr) {
+    run.iterations = rrt_star->numIterations();
+    run.iterations_per_s = static_cast<double>(run.iterations) / (elapsed + region_s);
+  }
   // Self-check of the callback's measurement: the final solution path is complete (start to goal
   // or goal-region node), and its cost to the exact goal is the last traced cost.
   if (pdef->hasExactSolution() && !run.trace.empty()) {
@@ -226,6 +229,7 @@ Run run_ours(const BenchMap& m, std::uint64_t seed, double seconds, bool whole_b
       {m.start, m.goal}, *sampler, rng,
       cganrrt::planner::seconds(seconds) | cganrrt::planner::cost_below(m.optimum * 1.01));
   Run run;
+  run.iterations = r.iterations;
   run.iterations_per_s = static_cast<double>(r.iterations) / r.time_s;
   run.trace = cganrrt::planner::trace_of(r, cganrrt::planner::TraceCount::kIterations);
   return run;

@@ -42,6 +42,7 @@ struct Group {
 struct Run {
   double optimum = kInf;           // of the run's map, to normalise costs
   double iterations_per_s = kInf;  // over the whole run; kInf when the planner has no count
+  std::size_t iterations = 0;      // at the run's end; 0 when the planner has no count
   // Each new solution: seconds, cost, and iterations (RRT*; BIT*'s samples; NaN for others).
   std::vector<core::TracePoint> trace;
   // OMPL solutions not measured to the goal, or measured unlike the final path (a bench bug)
