@@ -4,19 +4,27 @@
 # Writes records under results/benchmarks/ (docs/records.md):
 #   ompl_maps.jsonl   cganrrt-bench-ompl on its three built-in maps: our RRT* and OMPL's planners,
 #       30 seeds, 1 s a run (its printed table beside it, ompl_maps.txt)
+#   exact_movingai.jsonl   cganrrt-bench-exact on every map of ../shared/movingai (50 scenarios
+#       each; the visibility graph on the 2 longest, 10 s each), its printed table beside it
 #   datagen_{paper,car,car_lattice,car_union}.jsonl   cganrrt datagen --benchmark on a slice of
 #       each dataset config (450, 120, 60 and 60 training maps, 2 threads)
 # A step whose records exist is kept (FORCE=1 measures again), so a stopped run resumes. Then
 # scripts/report.py fills the page's markers. Timings need an otherwise idle machine: about
-# 15 minutes on 2 cores.
+# 25 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/apps/cganrrt/cganrrt
 ompl=$root/build/apps/bench_ompl/cganrrt-bench-ompl
+exact=$root/build/apps/bench_exact/cganrrt-bench-exact
+movingai=$root/../shared/movingai
 res=$root/results/benchmarks
 mkdir -p "$res"
 if [[ -x $ompl && ( ! -s $res/ompl_maps.jsonl || ${FORCE:-0} == 1 ) ]]; then
   "$ompl" --seeds 30 --seconds 1 --records "$res/ompl_maps.jsonl" >"$res/ompl_maps.txt"
+fi
+if [[ -d $movingai && ( ! -s $res/exact_movingai.jsonl || ${FORCE:-0} == 1 ) ]]; then
+  "$exact" --scenarios 50 --baseline 2 --baseline-seconds 10 --records "$res/exact_movingai.jsonl" \
+    "$movingai"/*.map >"$res/exact_movingai.txt"
 fi
 datagen() {  # datagen NAME CONFIG MAPS
   local out=$res/datagen_$1.jsonl
@@ -34,6 +42,7 @@ report() {
     "$@"
 }
 [[ -s $res/ompl_maps.jsonl ]] && report "$res/ompl_maps.jsonl" --name ompl_maps --by family
+[[ -s $res/exact_movingai.jsonl ]] && report "$res/exact_movingai.jsonl" --name exact --by none
 report --name datagen --by none "paper preset=$res/datagen_paper.jsonl" \
   "car, RRT runs=$res/datagen_car.jsonl" "car, lattice=$res/datagen_car_lattice.jsonl" \
   "car, both=$res/datagen_car_union.jsonl"
