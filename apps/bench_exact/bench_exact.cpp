@@ -199,10 +199,9 @@ int main(int argc, char** argv) {
     }
     const double med = core::median(all);
     const double max = *std::max_element(all.begin(), all.end());
-    std::printf(
-        "\nOver all %zu problems: median %.2f ms, max %.1f ms (target: median <= 50 ms and max <= "
-        "1 s: %s); %d answer(s) failed the checks.\n",
-        all.size(), med, max, med <= 50 && max <= 1000 ? "met" : "not met", failures);
+    std::printf("\nOver all %zu problems: median %.2f ms, max %.1f ms; %d answer(s) failed the "
+                "checks.\n",
+                all.size(), med, max, failures);
     if (!records_file.empty()) {
       planner::write_records(records_file, records);
       spdlog::info("wrote {} ({} answers)", records_file, records.size());

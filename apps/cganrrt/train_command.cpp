@@ -76,10 +76,8 @@ int run_benchmark(const gan::GanConfig& config, int steps) {
   if (py <= 0) throw core::Error("the Python reference printed no timing: " + std::string(cmd));
   std::printf("Python training %.4f s/sample (%.1f samples/s); inference median %.1f ms\n", py,
               1.0 / py, py_ms);
-  std::printf(
-      "ratio  C++ / Python throughput: %.2fx (target >= 1); inference %.1f ms (target <= "
-      "30 ms for the CPU model)\n",
-      py / r.seconds_per_sample, r.inference_ms_median);
+  std::printf("ratio  C++ / Python throughput: %.2fx; inference %.1f ms\n",
+              py / r.seconds_per_sample, r.inference_ms_median);
   if (m.discriminator != gan::DiscriminatorKind::kPatch || t.lambda_cldice > 0) {
     std::printf(
         "note   the Python reference trains with a PatchGAN and without clDice; this config "
