@@ -199,9 +199,10 @@ int main(int argc, char** argv) {
     }
     const double med = core::median(all);
     const double max = *std::max_element(all.begin(), all.end());
-    std::printf("\nOver all %zu problems: median %.2f ms, max %.1f ms; %d answer(s) failed the "
-                "checks.\n",
-                all.size(), med, max, failures);
+    std::printf(
+        "\nOver all %zu problems: median %.2f ms, max %.1f ms; %d answer(s) failed the "
+        "checks.\n",
+        all.size(), med, max, failures);
     if (!records_file.empty()) {
       planner::write_records(records_file, records);
       spdlog::info("wrote {} ({} answers)", records_file, records.size());
