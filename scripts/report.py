@@ -9,10 +9,9 @@ family, motion, radius) and each planner, a table of the runs, those with a path
 --within of the reference, the first path's median time, nodes and cost over the reference, the
 time to within --within (median and quartiles) and the nodes then, the final cost over the
 reference, the median iterations (a search's expansions) and iterations/s (where the records
-count iterations) and the median guidance
-time (the region's inference or searches, in every time); and two plots: NAME_cost.png (cost over
-the reference against time, median and quartile band, log time axis) and NAME_success.png (the
-share of runs within --within against time).
+count iterations) and the median guidance time (the region's inference or searches, in every
+time); and two plots: NAME_cost.png (cost over the reference against time, median and quartile
+band, log time axis) and NAME_success.png (the share of runs within --within against time).
 
 Connectivity tests (cganrrt.map/1: eval) give, for each group (--by: split, family, motion) and
 each region source, the maps, the connectivity (plain and bridged), the reference path's mean
@@ -24,8 +23,8 @@ motion) and truth, the samples, each stage's mean thread time, their sum, the th
 1,000 such samples and the mean RRT runs and map draws a sample; no plots.
 
 LABEL= names the rows of that file's records (else the planner, or the record's own label, or
-eval's --guidance); --rows keeps only the rows named (each must have records). Writes DIR/NAME.md
-and the plots; with --doc, the plots and tables replace what stands between
+eval's --guidance, or a sample's truth); --by none puts every record in one group; --rows keeps
+only the rows named (each must have records). Writes DIR/NAME.md and the plots; with --doc, the plots and tables replace what stands between
 <!-- report:NAME --> and <!-- /report:NAME --> in PAGE.md (the plots between
 <!-- report:NAME:plots --> and <!-- /report:NAME:plots --> where the page has those). It writes
 figures only: no prose, no targets.
