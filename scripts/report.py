@@ -24,10 +24,10 @@ motion) and truth, the samples, each stage's mean thread time, their sum, the th
 
 LABEL= names the rows of that file's records (else the planner, or the record's own label, or
 eval's --guidance, or a sample's truth); --by none puts every record in one group; --rows keeps
-only the rows named (each must have records). Writes DIR/NAME.md and the plots; with --doc, the plots and tables replace what stands between
-<!-- report:NAME --> and <!-- /report:NAME --> in PAGE.md (the plots between
-<!-- report:NAME:plots --> and <!-- /report:NAME:plots --> where the page has those). It writes
-figures only: no prose, no targets.
+only the rows named (each must have records). Writes DIR/NAME.md and the plots; with --doc, the
+plots and tables replace what stands between <!-- report:NAME --> and <!-- /report:NAME --> in
+PAGE.md (the plots between <!-- report:NAME:plots --> and <!-- /report:NAME:plots --> where the
+page has those). It writes figures only: no prose, no targets.
 """
 import argparse
 import json
