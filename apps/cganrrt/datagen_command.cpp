@@ -43,7 +43,7 @@ struct DatagenOptions {
 nlohmann::json sample_record(const datagen::DatagenConfig& config, const std::string& source,
                              const planner::Machine& machine, int threads, const datagen::Sample& s,
                              const datagen::StageTimes& t, double encode_s) {
-  return {{"schema", "cganrrt.sample/1"},
+  return {{"schema", datagen::kSampleRecordSchema},
           {"command", "datagen"},
           {"config", source},
           {"split", std::string(core::enum_name(s.split))},

@@ -176,6 +176,9 @@ struct SplitSlot {
 std::size_t total_samples(const DatagenConfig& config);
 SplitSlot split_of(const DatagenConfig& config, std::size_t index);
 
+// The schema of the record `cganrrt datagen --records` writes per sample (docs/records.md).
+inline constexpr const char* kSampleRecordSchema = "cganrrt.sample/1";
+
 // Time spent in each stage of make_sample, for the benchmark.
 struct StageTimes {
   double map = 0.0;      // map generation
