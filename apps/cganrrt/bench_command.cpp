@@ -265,14 +265,6 @@ int run_bench(const BenchOptions& o) {
     if (!entries.empty()) options.vehicle = entries.front().vehicle;  // each map sets its own
     return guided::make_region_source(options);
   };
-  const std::unique_ptr<guided::RegionSource> cgan =
-      o.cgan ? source_for(guided::GuidanceKind::kCgan) : nullptr;
-  const std::unique_ptr<guided::RegionSource> corridor =
-      source_for(guided::GuidanceKind::kCorridor);
-  const std::unique_ptr<guided::RegionSource> corridor_se2 =
-      cars ? source_for(guided::GuidanceKind::kCorridorSe2) : nullptr;
-  const OutputDir out_dir(o.out, "bench.json");
-  const fs::path& out = out_dir.path();
   // RRT*, CGAN-RRT* predicting first (the paper) and while it plans, and the corridor baseline;
   // for a car also the search.
   struct Variant {
@@ -299,9 +291,9 @@ int run_bench(const BenchOptions& o) {
   for (const std::string& name : o.planners) {
     const auto v = std::find_if(variants.begin(), variants.end(),
                                 [&](const Variant& x) { return x.name == name; });
-    std::string names;
-    for (const Variant& x : variants) names += (names.empty() ? "" : ", ") + x.name;
     if (v == variants.end()) {
+      std::string names;
+      for (const Variant& x : variants) names += (names.empty() ? "" : ", ") + x.name;
       throw core::InputError("--planners: no row '" + name + "'; the rows are " + names);
     }
     if (!v->wanted) {
@@ -310,10 +302,25 @@ int run_bench(const BenchOptions& o) {
                              "row that a --no- flag leaves out)");
     }
   }
-  const auto listed = [&](const std::string& name) {
-    return o.planners.empty() ||
-           std::find(o.planners.begin(), o.planners.end(), name) != o.planners.end();
+  // The rows that run: wanted here, and listed (every wanted row without --planners).
+  const auto runs_row = [&](const Variant& v) {
+    return v.wanted && (o.planners.empty() || std::find(o.planners.begin(), o.planners.end(),
+                                                        v.name) != o.planners.end());
   };
+  // A region source only where a row that runs takes its guidance (no model load without one).
+  const auto source_if_used = [&](guided::GuidanceKind kind) {
+    const bool used = std::any_of(variants.begin(), variants.end(), [&](const Variant& v) {
+      return runs_row(v) && guided::spec_of(v.kind).guidance == kind;
+    });
+    return used ? source_for(kind) : nullptr;
+  };
+  const std::unique_ptr<guided::RegionSource> cgan = source_if_used(guided::GuidanceKind::kCgan);
+  const std::unique_ptr<guided::RegionSource> corridor =
+      source_if_used(guided::GuidanceKind::kCorridor);
+  const std::unique_ptr<guided::RegionSource> corridor_se2 =
+      source_if_used(guided::GuidanceKind::kCorridorSe2);
+  const OutputDir out_dir(o.out, "bench.json");
+  const fs::path& out = out_dir.path();
   std::vector<std::unique_ptr<guided::GuidedPlanner>> planners;
   for (const Variant& v : variants) {
     const guided::GuidanceKind guidance = guided::spec_of(v.kind).guidance;
@@ -327,8 +334,7 @@ int run_bench(const BenchOptions& o) {
                                    : guidance == guided::GuidanceKind::kCorridorSe2
                                        ? corridor_se2.get()
                                        : nullptr;
-    planners.push_back(
-        v.wanted && listed(v.name) ? std::make_unique<guided::GuidedPlanner>(c, source) : nullptr);
+    planners.push_back(runs_row(v) ? std::make_unique<guided::GuidedPlanner>(c, source) : nullptr);
   }
   // The settings each row ran with, for its records.
   const auto options_of = [&](const Variant& v) {
