@@ -289,9 +289,9 @@ def sample_table(by_row):
              "| PNG (ms) | all (ms) | 1,000 samples (thread-min) | RRT runs | map draws |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for row, samples in by_row.items():
-        stage = [1e3 * mean([number(x["stage_s"][k]) for x in samples]) for k in STAGES]
-        cells = " | ".join(ms(v / 1e3) for v in stage + [sum(stage)])
-        lines.append(f"| {row} | {len(samples)} | {cells} | {cell(sum(stage) / 60, 1)} | "
+        stage = [mean([number(x["stage_s"][k]) for x in samples]) for k in STAGES]  # seconds
+        cells = " | ".join(ms(v) for v in stage + [sum(stage)])
+        lines.append(f"| {row} | {len(samples)} | {cells} | {cell(1e3 * sum(stage) / 60, 1)} | "
                      f"{cell(mean([x['rrt_runs'] for x in samples]), 1)} | "
                      f"{cell(mean([x['map_attempts'] for x in samples]), 2)} |")
     return "\n".join(lines)
