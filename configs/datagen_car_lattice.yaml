@@ -33,6 +33,7 @@ vehicle:
 ground_truth:
   source: lattice
   lattice_slack: 0.05
+  headings: true  # the corridor's heading bins beside each sample, for a heading model
 render:
   disc_radius: 5
   heading_length: 8

@@ -4,6 +4,7 @@ add_library(cganrrt_core
   src/error.cpp
   src/files.cpp
   src/geometry.cpp
+  src/heading_bins.cpp
   src/image.cpp
   src/map_io.cpp
   src/memory.cpp

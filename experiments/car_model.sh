@@ -11,10 +11,11 @@
 #    trained 12 epochs longer (models/car/README.md);
 # 3. its threshold calibrated on the validation split (runs/car/calibrated.pt,
 #    results/car_learned/calibrate);
-# 4. a car's headings in regions without their own, compared on the validation split: the
-#    connectivity test and the planning benchmark (6 problems a family, 2 seeds, 3 s) with
-#    --region-headings flow and uniform (results/car_learned/val_headings_{flow,uniform}_*);
-#    the steps after it use the default, flow;
+# 4. a car's headings in the region, compared on the validation split: the connectivity test and
+#    the planning benchmark (6 problems a family, 2 seeds, 3 s) with each --region-headings of
+#    CAR_HEADINGS (flow and uniform unless set; own for a heading model)
+#    (results/car_learned/val_headings_{flow,uniform}_*); the steps after it use the default, own
+#    (a model without a heading output: flow);
 # 5. the test splits scored for cars (cganrrt eval) with the calibrated model, the 2-D corridor,
 #    the heading-aware corridor, the training dataset's own truth (the model's target) and the
 #    whole free space (any region's ceiling)
@@ -41,7 +42,7 @@
 # CAR_RUN and CAR_RESULTS name another run and results directory (runs/car and
 # results/car_learned unless set; the paths above are the defaults); CAR_UNTIL=calibrate stops
 # after step 3, a candidate's validation figures (experiments/car_truth.sh), and makes only
-# data/car's validation split.
+# data/car's validation split; CAR_UNTIL=validation stops after step 4.
 # CAR_MODEL=PATH measures that model instead of training one (steps 4-7 only, on data/car's
 # validation and test splits, which it makes if missing); CAR_DATAGEN and CAR_DATA then name the
 # dataset it was trained on, whose truth step 5 scores (the defaults are the bundled model's).
@@ -105,13 +106,17 @@ else
     exit 0
   fi
 fi
-for headings in flow uniform; do
+for headings in ${CAR_HEADINGS:-flow uniform}; do
   step "val_headings_${headings}_eval" "$bin" eval --data data/car --splits val --model "$model" \
     --region-headings "$headings" --grid 0 --out "$out/val_headings_${headings}_eval"
   step "val_headings_${headings}_bench" "$bin" bench --data data/car --splits val \
     --model "$model" --no-overlap --region-headings "$headings" --problems 6 --seeds 2 \
     --time-limit 3 --out "$out/val_headings_${headings}_bench"
 done
+if [[ ${CAR_UNTIL:-} == validation ]]; then
+  echo "car_model: validation done; $out/val_headings_*"
+  exit 0
+fi
 limit=${CAR_EVAL_LIMIT:-0}
 step eval_cgan "$bin" eval --data data/car --model "$model" --limit "$limit" \
   --out "$out/eval_cgan"

@@ -531,7 +531,7 @@ PYBIND11_MODULE(cganrrt, m) {
         "robot_radius"_a = planner::Vehicle{}.robot_radius, "reference"_a = false,
         "goal_radius"_a = planner::PlannerConfig{}.goal_radius,
         "goal_yaw_tolerance"_a = planner::PlannerConfig{}.goal_yaw_tolerance,
-        "region_headings"_a = "flow", "turning_room"_a = true,
+        "region_headings"_a = "own", "turning_room"_a = true,
         "heading_bins"_a = planner::SearchConfig{}.heading_bins,
         "reverse_penalty"_a = planner::SearchConfig{}.reverse_penalty,
         "gear_change_penalty"_a = planner::SearchConfig{}.gear_change_penalty,
@@ -547,8 +547,9 @@ PYBIND11_MODULE(cganrrt, m) {
         "reference: a car also gets the reference "
         "search's path length (an upper bound of the optimum) as the JSON's reference_cost; "
         "region_headings: a "
-        "car's headings in a region without its own, 'flow' (the region's way to the goal) or "
-        "'uniform'; turning_room: a car's region also holds its turning circles at start and "
+        "car's headings in the region, 'own' (the region's own, else flow), 'flow' (the region's "
+        "way to the goal) or 'uniform'; turning_room: a car's region also holds its turning "
+        "circles at start and "
         "goal; heading_bins, reverse_penalty, gear_change_penalty, heuristic_weight, "
         "region_weight, max_expansions: the hybrid-astar planners' search.");
   m.def("predict", &predict, "map"_a, "start"_a, "goal"_a, py::kw_only(), "model"_a = py::none(),

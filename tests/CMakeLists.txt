@@ -15,6 +15,7 @@ endfunction()
 cganrrt_add_gtest(core_tests LABEL unit
   SOURCES core/collision_test.cpp core/config_test.cpp core/map_io_test.cpp core/rng_test.cpp
           core/render_test.cpp core/image_codecs_test.cpp core/stats_test.cpp
+          core/heading_bins_test.cpp
   LIBS cganrrt::core)
 # OpenCV's codecs are the decoders' oracle.
 target_link_libraries(core_tests PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

@@ -104,8 +104,9 @@ void setup_calibrate_command(CLI::App& app) {
       ->capture_default_str();
   add_sample_options(*cmd, r.samples, r.mirrored);
   cli::add_enum_option(*cmd, "--region-headings", r.headings,
-                       "A car's headings in the connectivity test: flow (the region's way to "
-                       "the goal, as plan draws them) or uniform");
+                       "A car's headings in the connectivity test, as plan draws them: own (a "
+                       "heading model's, else flow), flow (the region's way to the goal) or "
+                       "uniform");
   cli::add_switch_option(*cmd, "--turning-room", r.turning_room,
                          "A car, on: the region also holds its turning circles at start and "
                          "goal, as plan's does");

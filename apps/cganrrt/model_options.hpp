@@ -65,9 +65,9 @@ inline void add_model_options(CLI::App& cmd, ModelOptions& o) {
                          "and goal (a band of 3 px around each), the arcs it must drive to leave "
                          "the start and reach the goal in their headings");
   cli::add_enum_option(cmd, "--region-headings", o.headings,
-                       "A car in a region without headings of its own (all but corridor-se2's): "
-                       "flow (the guidance share of its samples head the region's way to the "
-                       "goal, jittered) or uniform");
+                       "A car's headings in the region (the guidance share of its samples): own "
+                       "(the region's own, corridor-se2's or a heading model's, else flow), flow "
+                       "(the region's way to the goal, jittered) or uniform");
   cmd.add_option("--corridor-slack", o.corridor_slack,
                  "corridor planners: the region holds the pixels with d_start + d_goal <= (1 + "
                  "slack) x the shortest")

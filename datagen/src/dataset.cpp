@@ -36,12 +36,14 @@ void prepare_directory(const DatagenConfig& config, const fs::path& out) {
   if (ec) {
     throw core::InputError(out.string() + ": cannot create the output directory: " + ec.message());
   }
+  std::vector<fs::path> dirs;
   for (const Split split : kSplits) {
-    fs::create_directories(out / split_name(split), ec);
-    if (ec) {
-      throw core::InputError((out / split_name(split)).string() +
-                             ": cannot create: " + ec.message());
-    }
+    dirs.push_back(out / split_name(split));
+    if (config.ground_truth.headings) dirs.push_back(out / "headings" / split_name(split));
+  }
+  for (const fs::path& dir : dirs) {
+    fs::create_directories(dir, ec);
+    if (ec) throw core::InputError(dir.string() + ": cannot create: " + ec.message());
   }
   core::check_writable((out / "datagen.yaml").string());
   DatagenConfig copy = config;
@@ -60,9 +62,7 @@ void prepare_directory(const DatagenConfig& config, const fs::path& out) {
   }
   // Temporary files of a killed run are never read; remove them.
   core::remove_stale_temporaries(out.string());
-  for (const Split split : kSplits) {
-    core::remove_stale_temporaries((out / split_name(split)).string());
-  }
+  for (const fs::path& dir : dirs) core::remove_stale_temporaries(dir.string());
 }
 
 class Appender {
@@ -147,6 +147,10 @@ RunReport run_datagen(const DatagenConfig& config, const RunOptions& options) {
         core::write_file_atomic(
             (out / sample_file(s.index, s.split)).string(),
             std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+        if (s.headings.size() > 0) {
+          core::save_gray_png((out / headings_file(s.index, s.split)).string(), s.headings.width(),
+                              s.headings.height(), s.headings.cells());
+        }
         const std::string line = manifest_line(s, png.size());
         std::lock_guard<std::mutex> lock(mutex);
         appender.append(line);

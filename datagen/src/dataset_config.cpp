@@ -61,6 +61,11 @@ void DatagenConfig::validate(const std::string& source) const {
   if (vehicle.turning_radius_min > vehicle.turning_radius_max) {
     fail("vehicle.turning_radius_min", "must be at most turning_radius_max");
   }
+  if (ground_truth.headings && ground_truth.source == TruthSource::kRrt) {
+    fail("ground_truth.headings",
+         "the heading target is the car lattice's; it needs "
+         "ground_truth.source lattice or union");
+  }
   detail::dataset_robot(vehicle).validate(*this, fail);
   families.validate(size, source);
 }

@@ -22,6 +22,10 @@ std::string sample_file(std::size_t index, Split split) {
   return split_name(split) + "/" + name;
 }
 
+std::string headings_file(std::size_t index, Split split) {
+  return "headings/" + sample_file(index, split);
+}
+
 namespace detail {
 
 std::map<std::size_t, std::string> read_manifest(const fs::path& file, const fs::path& dir) {
@@ -39,6 +43,11 @@ std::map<std::size_t, std::string> read_manifest(const fs::path& file, const fs:
     const std::uintmax_t size = fs::file_size(image, ec);
     if (ec || size == 0) continue;
     if (j.contains("bytes") && (!j["bytes"].is_number_unsigned() || j["bytes"] != size)) continue;
+    if (j.contains("headings") &&
+        (!j["headings"].is_string() ||
+         !fs::is_regular_file(dir / j["headings"].get<std::string>(), ec))) {
+      continue;
+    }
     lines[j["index"].get<std::size_t>()] = line;
   }
   return lines;
@@ -64,6 +73,7 @@ std::string manifest_line(const Sample& s, std::size_t image_bytes) {
                       {"rrt_lengths", s.rrt_lengths},
                       {"map_attempts", s.map_attempts},
                       {"bytes", image_bytes}};
+  if (s.headings.size() > 0) j["headings"] = headings_file(s.index, s.split);
   detail::dataset_robot(s.vehicle).add_manifest_fields(s, j);
   return j.dump();
 }

@@ -5,6 +5,7 @@
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/heading_bins.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset.hpp"
 #include "cganrrt/planner/lattice.hpp"
@@ -33,23 +34,30 @@ Family family_named(const std::string& name) {
 
 // The ground truth of one problem: the paths of the RRT runs that connected (for a car, at 1 px
 // of arc), their lengths, and how many runs were made; with a lattice or union truth, the lattice
-// corridor's pixels (`cells`, 1 inside). Empty (no paths, no cells) when the problem must be
-// redrawn.
+// corridor's pixels (`cells`, 1 inside) and their heading bins (`headings`, when asked for).
+// Empty (no paths, no cells) when the problem must be redrawn.
 struct Truth {
   std::vector<core::Path> paths;
   std::vector<double> lengths;
   std::size_t runs = 0;
   core::Grid<float> cells;
+  core::Grid<std::uint8_t> headings;
   bool empty() const { return paths.empty() && cells.size() == 0; }
 };
 
-// A car's truth from the car lattice: its corridor at `slack`; empty where the lattice finds no
-// path from the start pose to the goal pose.
-core::Grid<float> lattice_cells(const core::OccupancyGrid& map, const planner::Problem& problem,
-                                const planner::Vehicle& vehicle, double slack) {
+// A car's truth from the car lattice: its corridor at `slack`, with its headings as
+// core::heading_bits when `headings`; empty where the lattice finds no path from the start pose to
+// the goal pose.
+void add_lattice_truth(Truth& truth, const core::OccupancyGrid& map,
+                       const planner::Problem& problem, const planner::Vehicle& vehicle,
+                       double slack, bool headings) {
   const planner::CarLattice lattice(map, vehicle);
   planner::LatticeCorridor c = lattice.corridor(problem.start, problem.goal, slack);
-  return std::isfinite(c.best_cost) ? std::move(c.weight) : core::Grid<float>{};
+  if (!std::isfinite(c.best_cost)) return;
+  if (headings) {
+    truth.headings = core::heading_bits(map.width(), map.height(), c.headings, c.histogram);
+  }
+  truth.cells = std::move(c.weight);
 }
 
 // A problem whose robot gives up on it (DatasetRobot::gives_up) gets no paths: the caller draws
@@ -113,8 +121,8 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
                  : Truth{};
     // A union's runs go first: a problem they refuse is redrawn without the lattice's searches.
     if (corridor && (!runs || !truth.paths.empty())) {
-      truth.cells =
-          lattice_cells(map, problem->problem, s.vehicle, config.ground_truth.lattice_slack);
+      add_lattice_truth(truth, map, problem->problem, s.vehicle, config.ground_truth.lattice_slack,
+                        config.ground_truth.headings);
       if (truth.cells.size() == 0) truth.paths.clear();  // the lattice refuses it: redrawn
     }
     if (times) {
@@ -134,6 +142,7 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
   s.problem = problem->problem;
   s.optimal_length = problem->optimum.length;
   s.rrt_lengths = std::move(truth.lengths);
+  s.headings = std::move(truth.headings);
 
   t = Clock::now();
   const core::RgbImage base = core::render_map(map);

@@ -16,6 +16,9 @@ class TorchGenerator final : public Generator {
   core::Grid<float> probability(const core::RgbImage& input, const VehicleCondition* car) override {
     return predictor_.probability(input, car);
   }
+  Probabilities probabilities(const core::RgbImage& input, const VehicleCondition* car) override {
+    return predictor_.probabilities(input, car);
+  }
   void set_inference_modes(bool dropout, bool batch_stats) override {
     predictor_.set_inference_modes(dropout, batch_stats);
   }

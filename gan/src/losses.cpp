@@ -37,9 +37,10 @@ torch::Tensor cldice_loss(const torch::Tensor& p, const torch::Tensor& target, i
   return (1 - 2 * tprec * tsens / (tprec + tsens)).mean();
 }
 
-torch::Tensor reconstruction_loss(const torch::Tensor& fake, const torch::Tensor& target,
-                                  const ModelConfig& model, const TrainConfig& train) {
-  if (model.head == HeadKind::kRgb) return torch::l1_loss(fake, target);
+namespace {
+// The probability head's loss on the path channel: weighted BCE + Dice (+ clDice).
+torch::Tensor path_loss(const torch::Tensor& fake, const torch::Tensor& target,
+                        const TrainConfig& train) {
   const torch::Tensor p = fake.clamp(1e-6, 1 - 1e-6);
   const torch::Tensor weight = 1 + (train.bce_pos_weight - 1) * target;
   const torch::Tensor bce = torch::binary_cross_entropy(p, target, weight);
@@ -55,6 +56,22 @@ torch::Tensor reconstruction_loss(const torch::Tensor& fake, const torch::Tensor
     loss = loss + train.lambda_cldice * cldice_loss(pool(p), pool(target), train.cldice_iterations);
   }
   return loss;
+}
+}  // namespace
+
+torch::Tensor heading_loss(const torch::Tensor& fake, const torch::Tensor& target) {
+  const torch::Tensor mask = (target.sum(1, /*keepdim=*/true) > 0).to(fake.dtype());
+  const torch::Tensor bce = torch::binary_cross_entropy(fake.clamp(1e-6, 1 - 1e-6), target,
+                                                        mask.expand_as(target), at::Reduction::Sum);
+  return bce / (mask.sum() * target.size(1)).clamp_min(1);
+}
+
+torch::Tensor reconstruction_loss(const torch::Tensor& fake, const torch::Tensor& target,
+                                  const ModelConfig& model, const TrainConfig& train) {
+  if (model.head == HeadKind::kRgb) return torch::l1_loss(fake, target);
+  if (!model.heading_output) return path_loss(fake, target, train);
+  return path_loss(fake.slice(1, 0, 1), target.slice(1, 0, 1), train) +
+         train.lambda_headings * heading_loss(fake.slice(1, 1), target.slice(1, 1));
 }
 
 }  // namespace cganrrt::gan

@@ -30,6 +30,11 @@ void ModelConfig::validate(const std::string& source) const {
   if (vehicle.turning_radius_min > vehicle.turning_radius_max) {
     fail("vehicle.turning_radius_min", "must be at most turning_radius_max");
   }
+  if (heading_output && (head != HeadKind::kProbability || !vehicle.car())) {
+    fail("heading_output",
+         "a heading output needs head: probability and a car "
+         "(model.vehicle.motions)");
+  }
 }
 
 namespace {
@@ -127,7 +132,9 @@ std::string generator_metadata(const ModelConfig& config, const TrainingRecord& 
             "clearance, x and y, route fields; see gan::extra_input_channels); output: with "
             "model.head rgb, the "
             "input's RGB with the predicted path region green; with probability, N x 1 x H x W, "
-            "the path probability, the region where it is at least model.threshold",
+            "the path probability, the region where it is at least model.threshold, then with "
+            "model.heading_output the probability of each heading bin (bin k centred on "
+            "k 360 / bins degrees from +x toward +y)",
             training,
             {},
             weights_crc32};

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/heading_bins.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/rng.hpp"
 #include "cganrrt/gan/input_channels.hpp"
@@ -22,6 +23,26 @@ torch::Tensor green_probability(const torch::Tensor& target) {
   return torch::from_blob(const_cast<std::uint8_t*>(green.cells().data()),
                           {1, green.height(), green.width()}, torch::kUInt8)
       .to(torch::kFloat32);
+}
+
+// The heading target's planes: K x H x W, plane k 1 where the heading image's pixel has bit k,
+// under the symmetry `sym` (core::mirrored_heading_bits: the pixels move as the target's do, and
+// each bin turns with them).
+torch::Tensor heading_planes(const std::string& file, int size, Symmetry sym) {
+  core::Grid<std::uint8_t> bits = core::load_gray8_image(file);
+  if (bits.width() != size || bits.height() != size) {
+    throw core::InputError(file + ": expected a " + std::to_string(size) + "x" +
+                           std::to_string(size) + " heading target, got " +
+                           std::to_string(bits.width()) + "x" + std::to_string(bits.height()));
+  }
+  bits = core::mirrored_heading_bits(bits, sym.flip_h, sym.flip_v, sym.transpose);
+  const torch::Tensor image =
+      torch::from_blob(bits.cells().data(), {1, size, size}, torch::kUInt8).to(torch::kInt32);
+  std::vector<torch::Tensor> planes;
+  for (int k = 0; k < core::kHeadingBins; ++k) {
+    planes.push_back(image.bitwise_and(1 << k).ne(0).to(torch::kFloat32));
+  }
+  return torch::cat(planes, 0);
 }
 
 }  // namespace
@@ -52,6 +73,14 @@ Pair load_pair(const TrainingImage& from, const ModelConfig& model, const TrainC
     p.input = model_input(to_image(p.input), model, file, car ? &*car : nullptr)[0];
   }
   if (model.head == HeadKind::kProbability) p.target = green_probability(p.target);
+  if (model.heading_output) {
+    if (from.headings.empty()) {
+      throw core::InputError(file +
+                             ": has no heading target; a model with a heading output "
+                             "trains on a dataset made with ground_truth.headings: true");
+    }
+    p.target = torch::cat({p.target, heading_planes(from.headings, size, sym)}, 0);
+  }
   return {p.input.contiguous(), p.target.contiguous()};
 }
 

@@ -16,8 +16,10 @@
 namespace cganrrt::gan {
 
 struct Pair {
-  torch::Tensor input;   // ModelConfig::in_channels() x S x S
-  torch::Tensor target;  // 3 x S x S, or 1 x S x S (0 or 1) for the probability head
+  torch::Tensor input;  // ModelConfig::in_channels() x S x S
+  // 3 x S x S, or for the probability head 1 x S x S (0 or 1), then with a heading output its
+  // core::kHeadingBins planes (0 or 1)
+  torch::Tensor target;
 };
 
 // The symmetry of the square a pair is seen under.

@@ -223,10 +223,19 @@ core::RgbImage Predictor::predict(const core::RgbImage& input, const VehicleCond
 }
 
 core::Grid<float> Predictor::probability(const core::RgbImage& input, const VehicleCondition* car) {
+  return probabilities(input, car).path;
+}
+
+Probabilities Predictor::probabilities(const core::RgbImage& input, const VehicleCondition* car) {
   if (impl_->config.head != HeadKind::kProbability) {
     throw core::InputError("an rgb-head generator draws its region green; it has no probability");
   }
-  return to_probability(impl_->forward(checked_input(input, impl_->config, car)));
+  const torch::Tensor out = impl_->forward(checked_input(input, impl_->config, car));
+  Probabilities p{to_probability(out), {}};
+  for (int k = 0; k < impl_->config.heading_channels(); ++k) {
+    p.headings.push_back(to_probability(out, 1 + k));
+  }
+  return p;
 }
 
 }  // namespace cganrrt::gan

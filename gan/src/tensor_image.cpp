@@ -49,8 +49,8 @@ torch::Tensor model_input(const core::RgbImage& image, const ModelConfig& config
   return torch::cat(channels, 1);
 }
 
-core::Grid<float> to_probability(const torch::Tensor& output) {
-  const torch::Tensor p = (output.dim() == 4 ? output[0][0] : output[0])
+core::Grid<float> to_probability(const torch::Tensor& output, int channel) {
+  const torch::Tensor p = (output.dim() == 4 ? output[0][channel] : output[channel])
                               .detach()
                               .to(torch::kCPU, torch::kFloat)
                               .contiguous();

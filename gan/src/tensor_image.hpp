@@ -20,8 +20,9 @@ core::RgbImage to_image(const torch::Tensor& chw_or_nchw);
 torch::Tensor model_input(const core::RgbImage& image, const ModelConfig& config,
                           const std::string& source, const VehicleCondition* car = nullptr);
 
-// The first channel of a probability-head output (1 x 1 x H x W or 1 x H x W) as an H x W grid.
-core::Grid<float> to_probability(const torch::Tensor& output);
+// Channel `channel` of a probability-head output (1 x C x H x W or C x H x W) as an H x W grid:
+// 0 the path probability, 1 + k heading bin k's.
+core::Grid<float> to_probability(const torch::Tensor& output, int channel = 0);
 
 // A generator output in the paper's convention, an RGB image with the region green: the output
 // itself for the RGB head; for the probability head, `input` with path green wherever the

@@ -136,15 +136,14 @@ class Run {
       load_weights(options_.init_from);
     }
     const fs::path data(t.data);
-    std::vector<TrainingImage> train_files = training_images(data, "train", config_.model.vehicle);
+    std::vector<TrainingImage> train_files = training_images(data, "train", config_.model);
     if (train_files.empty()) {
       throw core::InputError((data / "train").string() +
                              ": no training images; make a dataset with cganrrt datagen --out " +
                              t.data);
     }
     for (const std::string& extra : t.extra_train) {
-      const std::vector<TrainingImage> more =
-          training_images(extra, "train", config_.model.vehicle);
+      const std::vector<TrainingImage> more = training_images(extra, "train", config_.model);
       if (more.empty()) {
         throw core::InputError(options_.source + ": train.extra_train: " + extra +
                                "/train holds no training images");
@@ -156,7 +155,7 @@ class Run {
         train_files.size() > static_cast<std::size_t>(t.max_train_samples)) {
       train_files.resize(static_cast<std::size_t>(t.max_train_samples));
     }
-    std::vector<TrainingImage> val_files = training_images(data, "val", config_.model.vehicle);
+    std::vector<TrainingImage> val_files = training_images(data, "val", config_.model);
     if (val_files.size() > static_cast<std::size_t>(t.val_samples)) {
       val_files.resize(static_cast<std::size_t>(t.val_samples));
     }
@@ -483,7 +482,7 @@ SpeedReport measure_speed(const ModelConfig& model, const TrainConfig& train, in
   const torch::Tensor target =
       model.head == HeadKind::kRgb
           ? torch::rand({train.batch_size, 3, s, s}) * 2 - 1
-          : (torch::rand({train.batch_size, 1, s, s}) < 0.2).to(torch::kFloat32);
+          : (torch::rand({train.batch_size, model.out_channels(), s, s}) < 0.2).to(torch::kFloat32);
   const auto one_step = [&] { gan_step(g, d, opt_g, opt_d, input, target, train, nullptr); };
   one_step();  // warm-up
   const auto t0 = Clock::now();

@@ -19,16 +19,22 @@ namespace {
 // A manifest line's yaw where it has none.
 constexpr double kNoYaw = std::numeric_limits<double>::quiet_NaN();
 
-// The car of every manifest line that has one, by its file relative to the dataset (yaws from
-// the line's start_yaw and goal_yaw, in degrees, NaN where absent).
-std::map<std::string, VehicleCondition> manifest_cars(const fs::path& dataset) {
+// A manifest line's car (yaws from its start_yaw and goal_yaw, in degrees, NaN where absent) and
+// its heading target's file relative to the dataset (empty where it has none).
+struct ManifestCar {
+  VehicleCondition car;
+  std::string headings;
+};
+
+// The car of every manifest line that has one, by its file relative to the dataset.
+std::map<std::string, ManifestCar> manifest_cars(const fs::path& dataset) {
   const fs::path manifest = dataset / "manifest.jsonl";
   std::ifstream in(manifest);
   if (!in) {
     throw core::InputError(manifest.string() +
                            ": cannot open; a car model trains on a finished car dataset");
   }
-  std::map<std::string, VehicleCondition> cars;
+  std::map<std::string, ManifestCar> cars;
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
@@ -38,9 +44,10 @@ std::map<std::string, VehicleCondition> manifest_cars(const fs::path& dataset) {
     try {
       const auto& v = j.at("vehicle");
       cars[j.at("file").get<std::string>()] = {
-          v.at("motion").get<std::string>(), v.at("turning_radius").get<double>(),
-          v.at("robot_radius").get<double>(), j.value("start_yaw", kNoYaw) * M_PI / 180.0,
-          j.value("goal_yaw", kNoYaw) * M_PI / 180.0};
+          {v.at("motion").get<std::string>(), v.at("turning_radius").get<double>(),
+           v.at("robot_radius").get<double>(), j.value("start_yaw", kNoYaw) * M_PI / 180.0,
+           j.value("goal_yaw", kNoYaw) * M_PI / 180.0},
+          j.value("headings", std::string())};
     } catch (const nlohmann::json::exception& e) {
       throw core::InputError(manifest.string() + ": line " + std::to_string(line_no) +
                              ": missing or wrong field: " + e.what());
@@ -52,18 +59,19 @@ std::map<std::string, VehicleCondition> manifest_cars(const fs::path& dataset) {
 }  // namespace
 
 std::vector<TrainingImage> training_images(const fs::path& dataset, const std::string& split,
-                                           const VehicleInputs& model) {
+                                           const ModelConfig& config) {
+  const VehicleInputs& model = config.vehicle;
   std::vector<TrainingImage> images;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dataset / split, ec)) {
     if (e.is_regular_file() && e.path().extension() == ".png") {
-      images.push_back({e.path().string(), std::nullopt});
+      images.push_back({e.path().string(), std::nullopt, {}});
     }
   }
   std::sort(images.begin(), images.end(),
             [](const TrainingImage& a, const TrainingImage& b) { return a.file < b.file; });
   if (!model.car() || images.empty()) return images;
-  const std::map<std::string, VehicleCondition> cars = manifest_cars(dataset);
+  const std::map<std::string, ManifestCar> cars = manifest_cars(dataset);
   for (TrainingImage& image : images) {
     const std::string name = split + "/" + fs::path(image.file).filename().string();
     const auto it = cars.find(name);
@@ -72,14 +80,23 @@ std::vector<TrainingImage> training_images(const fs::path& dataset, const std::s
                              (dataset / "manifest.jsonl").string() +
                              "; a car model (model.vehicle) trains on a car dataset");
     }
-    check_vehicle(model, it->second, image.file);
-    if (model.heading_planes &&
-        (std::isnan(it->second.start_yaw) || std::isnan(it->second.goal_yaw))) {
+    const VehicleCondition& car = it->second.car;
+    check_vehicle(model, car, image.file);
+    if (model.heading_planes && (std::isnan(car.start_yaw) || std::isnan(car.goal_yaw))) {
       throw core::InputError(image.file + ": has no start_yaw and goal_yaw in " +
                              (dataset / "manifest.jsonl").string() +
                              "; a model with heading planes needs the poses' headings");
     }
-    image.car = it->second;
+    image.car = car;
+    if (config.heading_output) {
+      if (it->second.headings.empty()) {
+        throw core::InputError(image.file + ": has no heading target in " +
+                               (dataset / "manifest.jsonl").string() +
+                               "; a model with a heading output trains on a dataset made with "
+                               "ground_truth.headings: true");
+      }
+      image.headings = (dataset / it->second.headings).string();
+    }
   }
   return images;
 }

@@ -5,6 +5,7 @@
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/heading_bins.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/gan/backend.hpp"
 #include "cganrrt/gan/input_channels.hpp"
@@ -15,12 +16,49 @@
 namespace cganrrt::guided {
 
 namespace {
+// A probability head's channels over a view, as one image for tiling and mirrored samples: the
+// path probability, then a heading model's bins (gan::Probabilities). Mirrored or transposed, the
+// headings turn with the pixels (core::mirrored_bin).
+struct Planes {
+  Planes() = default;
+  Planes(int w, int h) : width(w), height(h) {}
+  explicit Planes(gan::Probabilities p) : width(p.path.width()), height(p.path.height()) {
+    grids.push_back(std::move(p.path));
+    for (auto& h : p.headings) grids.push_back(std::move(h));
+  }
+  int width = 0;
+  int height = 0;
+  std::vector<core::Grid<float>> grids;
+  int bins() const { return static_cast<int>(grids.size()) - 1; }
+};
+
+Planes mirrored(const Planes& p, bool x, bool y) {
+  Planes out(p.width, p.height);
+  out.grids.resize(p.grids.size());
+  out.grids[0] = core::mirrored(p.grids[0], x, y);
+  for (int k = 0; k < p.bins(); ++k) {
+    out.grids[static_cast<std::size_t>(1 + core::mirrored_bin(k, p.bins(), x, y, false))] =
+        core::mirrored(p.grids[static_cast<std::size_t>(1 + k)], x, y);
+  }
+  return out;
+}
+Planes transposed(const Planes& p) {
+  Planes out(p.height, p.width);
+  out.grids.resize(p.grids.size());
+  out.grids[0] = core::transposed(p.grids[0]);
+  for (int k = 0; k < p.bins(); ++k) {
+    out.grids[static_cast<std::size_t>(1 + core::mirrored_bin(k, p.bins(), false, false, true))] =
+        core::transposed(p.grids[static_cast<std::size_t>(1 + k)]);
+  }
+  return out;
+}
+
 void copy_pixel(core::RgbImage& to, int x, int y, const core::RgbImage& from, int fx, int fy) {
   to.set(x, y, from.at(fx, fy));
 }
-void copy_pixel(core::Grid<float>& to, int x, int y, const core::Grid<float>& from, int fx,
-                int fy) {
-  to(x, y) = from(fx, fy);
+void copy_pixel(Planes& to, int x, int y, const Planes& from, int fx, int fy) {
+  if (to.grids.empty()) to.grids.assign(from.grids.size(), core::Grid<float>(to.width, to.height));
+  for (std::size_t c = 0; c < from.grids.size(); ++c) to.grids[c](x, y) = from.grids[c](fx, fy);
 }
 // gan::check_region_threshold, its error naming the model file.
 void check_threshold(const std::string& path, const gan::ModelConfig& config, double threshold) {
@@ -79,54 +117,63 @@ struct CganSource::Impl {
     std::optional<gan::VehicleCondition> turned = car;
     if (turned) turned = gan::mirrored(*turned, x, y, t);
     Image out = run<Image>(in, turned ? &*turned : nullptr, pass);
-    if (t) out = core::transposed(out);
-    return core::mirrored(out, x, y);
+    using core::mirrored;
+    using core::transposed;
+    if (t) out = transposed(out);
+    return mirrored(out, x, y);
   }
 
   int symmetry(int i) const { return options.mirrored ? i % 8 : 0; }
 
-  // The merged samples over the view: each pixel's weight, and the generator's image with the
-  // region green.
-  std::pair<core::Grid<float>, core::RgbImage> merged(const core::RgbImage& input) {
+  // The merged samples over the view: each pixel's weight and a heading model's bins, and the
+  // generator's image with the region green.
+  Merged merged(const core::RgbImage& input) {
     return probability_head() ? mean_region(input) : union_region(input);
   }
 
   // The probability head's: where the mean of the samples' path probabilities reaches the
   // threshold (weight 1), drawn on the input.
-  std::pair<core::Grid<float>, core::RgbImage> mean_region(const core::RgbImage& input) {
-    return cut(mean_probability(input), input, generator->config().threshold);
+  Merged mean_region(const core::RgbImage& input) {
+    return cut(mean_probabilities(input), input, generator->config().threshold);
   }
 
-  core::Grid<float> mean_probability(const core::RgbImage& input) {
+  // The mean of the samples' probabilities, each sample's taken back from its symmetry.
+  Planes mean_probabilities(const core::RgbImage& input) {
     const int k = options.samples;
     const auto pass = [this](const core::RgbImage& in, const gan::VehicleCondition* c) {
-      return generator->probability(in, c);
+      return Planes(generator->probabilities(in, c));
     };
-    core::Grid<float> mean = sample<core::Grid<float>>(input, 0, pass);
+    Planes mean = sample<Planes>(input, 0, pass);
     for (int i = 1; i < k; ++i) {
-      const core::Grid<float> p = sample<core::Grid<float>>(input, symmetry(i), pass);
-      for (std::size_t c = 0; c < p.size(); ++c) mean.cells()[c] += p.cells()[c];
+      const Planes p = sample<Planes>(input, symmetry(i), pass);
+      for (std::size_t g = 0; g < p.grids.size(); ++g) {
+        for (std::size_t c = 0; c < p.grids[g].size(); ++c) {
+          mean.grids[g].cells()[c] += p.grids[g].cells()[c];
+        }
+      }
     }
     if (k > 1) {
-      for (float& v : mean.cells()) v /= static_cast<float>(k);
+      for (auto& g : mean.grids) {
+        for (float& v : g.cells()) v /= static_cast<float>(k);
+      }
     }
     return mean;
   }
 
-  // The region p >= threshold of a probability over the view (gan::probability_region), and
-  // `input` with it green.
-  static std::pair<core::Grid<float>, core::RgbImage> cut(const core::Grid<float>& p,
-                                                          const core::RgbImage& input,
-                                                          double threshold) {
-    core::Grid<float> weight = gan::probability_region(p, threshold);
-    core::RgbImage output = input;
-    core::overlay_mask(output, weight, core::colors::kPath);
-    return {std::move(weight), std::move(output)};
+  // The region p >= threshold of a probability over the view (gan::probability_region), its
+  // heading bins' probabilities, and `input` with it green.
+  static Merged cut(const Planes& p, const core::RgbImage& input, double threshold) {
+    Merged m;
+    m.weight = gan::probability_region(p.grids[0], threshold);
+    m.headings.assign(p.grids.begin() + 1, p.grids.end());
+    m.image = input;
+    core::overlay_mask(m.image, m.weight, core::colors::kPath);
+    return m;
   }
 
   // The rgb head's: the share of samples that drew each pixel green (the union of their regions,
   // drawn on the first output).
-  std::pair<core::Grid<float>, core::RgbImage> union_region(const core::RgbImage& input) {
+  Merged union_region(const core::RgbImage& input) {
     const int k = options.samples;
     const auto pass = [this](const core::RgbImage& in, const gan::VehicleCondition* c) {
       return generator->predict(in, c);
@@ -147,7 +194,7 @@ struct CganSource::Impl {
     if (k > 1) {
       for (float& v : share.cells()) v /= static_cast<float>(k);
     }
-    return {std::move(share), std::move(output)};
+    return {std::move(share), {}, std::move(output)};
   }
 };
 
@@ -225,11 +272,24 @@ core::RgbImage CganSource::view_input(const core::OccupancyGrid& map,
   return input;
 }
 
-Region CganSource::to_region(std::pair<core::Grid<float>, core::RgbImage> merged,
-                             const ModelView& view, const core::OccupancyGrid& map) const {
+Region CganSource::to_region(Merged merged, const ModelView& view,
+                             const core::OccupancyGrid& map) const {
   Region r;
-  r.weight = weight_to_map(merged.first, view, map);
-  r.output = std::move(merged.second);
+  r.weight = weight_to_map(merged.weight, view, map);
+  r.output = std::move(merged.image);
+  if (!merged.headings.empty()) {
+    // The model's headings inside its region; uniform elsewhere (no histogram).
+    r.heading_bins = static_cast<int>(merged.headings.size());
+    r.heading_weight.assign(r.weight.size() * merged.headings.size(), 0.0f);
+    for (std::size_t k = 0; k < merged.headings.size(); ++k) {
+      const core::Grid<float> h = weight_to_map(merged.headings[k], view, map);
+      for (std::size_t c = 0; c < h.size(); ++c) {
+        if (r.weight.cells()[c] > 0) {
+          r.heading_weight[c * merged.headings.size() + k] = h.cells()[c];
+        }
+      }
+    }
+  }
   r.view = view;
   r.disc_radius = disc_radius() * view.scale;
   return r;
@@ -251,7 +311,7 @@ std::vector<Region> CganSource::regions_at(const core::OccupancyGrid& map,
   const auto t0 = std::chrono::steady_clock::now();
   ModelView view;
   const core::RgbImage input = view_input(map, problem, view);
-  const core::Grid<float> p = impl_->mean_probability(input);
+  const Planes p = impl_->mean_probabilities(input);
   const double shared_s = detail::seconds_since(t0);
   std::vector<Region> regions;
   for (const double t : thresholds) {

@@ -198,8 +198,9 @@ class CarRobot final : public Robot {
   std::int64_t default_iterations() const override { return kCarIterations; }
   std::uint64_t tree_node_bytes() const override { return 3 * core::bytes_per::kTreeNode; }
   std::uint64_t heading_bytes_per_pixel(const PlanRequest& request) const override {
-    return request.guidance.headings == RegionHeadings::kFlow ? core::bytes_per::kFlowHeadingPixel
-                                                              : 0;
+    return request.guidance.headings == RegionHeadings::kUniform
+               ? 0
+               : core::bytes_per::kFlowHeadingPixel;
   }
 
   bool optimum_is_exact() const override { return false; }

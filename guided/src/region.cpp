@@ -156,7 +156,7 @@ std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid&
 std::unique_ptr<planner::HeadingSampler> region_headings(
     const Region& region, const std::function<core::OccupancyGrid()>& region_map,
     const planner::Problem& problem, RegionHeadings headings, double share) {
-  if (region.heading_bins > 0) {
+  if (region.heading_bins > 0 && headings == RegionHeadings::kOwn) {
     return std::make_unique<planner::HistogramHeading>(region.weight.width(),
                                                        region.weight.height(), region.heading_bins,
                                                        region.heading_weight, share);

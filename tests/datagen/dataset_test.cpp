@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -13,6 +14,8 @@
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
+#include "cganrrt/core/heading_bins.hpp"
+#include "cganrrt/core/image.hpp"
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/datagen/dataset.hpp"
@@ -376,6 +379,63 @@ TEST(CarDataset, LatticeTruthIsTheCarLatticesCorridor) {
                 std::string::npos)
           << e.what();
     }
+  }
+}
+
+// With ground_truth.headings, each sample has its heading target beside it: the lattice
+// corridor's headings in core::kHeadingBins bins, on the corridor's pixels and nowhere else; a
+// sample whose target is lost is made again on resume.
+TEST(CarDataset, HeadingTargetsAreTheLatticeCorridorsHeadings) {
+  testing::ScratchDir scratch("cganrrt_car_headings_dataset");
+  DatagenConfig config = car_config();
+  config.ground_truth.source = TruthSource::kLattice;
+  config.ground_truth.headings = true;
+  RunOptions o;
+  o.out = scratch.path("headings");
+  ASSERT_TRUE(run_datagen(config, o).complete);
+  const std::vector<DatasetEntry> entries =
+      read_dataset(o.out, {"train", "val", "test_seen", "test_unseen"}, 0);
+  ASSERT_EQ(entries.size(), 6u);
+  std::ifstream manifest(o.out + "/manifest.jsonl");
+  std::string line;
+  std::map<std::size_t, std::string> headings;
+  while (std::getline(manifest, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    const std::string file = j.at("headings").get<std::string>();
+    EXPECT_EQ(file, "headings/" + j.at("file").get<std::string>());
+    headings[j.at("index").get<std::size_t>()] = o.out + "/" + file;
+  }
+  ASSERT_EQ(headings.size(), 6u);
+  int pixels = 0;
+  for (const DatasetEntry& e : entries) {
+    SCOPED_TRACE(e.file);
+    const DatasetSample s = load_sample(e);
+    const planner::CarLattice lattice(s.map, e.vehicle);
+    const planner::LatticeCorridor corridor =
+        lattice.corridor(e.problem.start, e.problem.goal, 0.05);
+    const core::Grid<std::uint8_t> want =
+        core::heading_bits(s.map.width(), s.map.height(), corridor.headings, corridor.histogram);
+    const core::Grid<std::uint8_t> bits = core::load_gray8_image(headings.at(e.index));
+    EXPECT_EQ(bits.cells(), want.cells());
+    for (int y = 0; y < s.map.height(); ++y) {
+      for (int x = 0; x < s.map.width(); ++x) {
+        EXPECT_EQ(bits(x, y) != 0, corridor.weight(x, y) > 0) << x << "," << y;
+        pixels += bits(x, y) != 0;
+      }
+    }
+  }
+  EXPECT_GT(pixels, 0);
+  // A lost heading target: that sample is made again, the others kept.
+  fs::remove(headings.at(entries[0].index));
+  EXPECT_EQ(run_datagen(config, o).written, 1u);
+  EXPECT_TRUE(fs::exists(headings.at(entries[0].index)));
+  // The runs' truth has no headings to give.
+  config.ground_truth.source = TruthSource::kRrt;
+  try {
+    config.validate("headings.yaml");
+    ADD_FAILURE() << "a heading target from the RRT runs was accepted";
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("ground_truth.headings"), std::string::npos) << e.what();
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include "cganrrt/core/error.hpp"
 #include "cganrrt/core/files.hpp"
+#include "cganrrt/core/heading_bins.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/core/rng.hpp"
@@ -540,7 +541,7 @@ TEST_F(Gan, ProbabilityHeadTrainsExportsAndPredictsItsThresholdedRegion) {
 // A car dataset's manifest for make_dataset's images: every map a car, the motions alternating.
 // With `yaws`, each line also has the poses' yaws (degrees), as a car dataset's do.
 void write_car_manifest(const std::string& dir, int train, int val, double radius,
-                        bool yaws = false) {
+                        bool yaws = false, bool headings = false) {
   std::string text;
   int index = 0;
   for (const auto& [split, n] : {std::pair<std::string, int>{"train", train}, {"val", val}}) {
@@ -553,6 +554,7 @@ void write_car_manifest(const std::string& dir, int train, int val, double radiu
               (yaws ? ",\"start_yaw\":" + std::to_string(30 * index) +
                           ",\"goal_yaw\":" + std::to_string(-45 * index)
                     : std::string()) +
+              (headings ? std::string(",\"headings\":\"headings/") + file + "\"" : std::string()) +
               "}\n";
     }
   }
@@ -658,6 +660,103 @@ TEST_F(Gan, AHeadingPlanesModelSeesThePosesYaws) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("has no start_yaw and goal_yaw"), std::string::npos)
         << e.what();
+  }
+}
+
+// Heading targets for a synthetic dataset with a car manifest (write_car_manifest with
+// `headings`): every green pixel of a target heads along +x (bin 0), as its line from the start
+// on the left to the goal on the right roughly does.
+void write_heading_targets(const std::string& dir, int train, int val) {
+  for (const auto& [split, n] : {std::pair<std::string, int>{"train", train}, {"val", val}}) {
+    fs::create_directories(dir + "/headings/" + split);
+    for (int i = 0; i < n; ++i) {
+      char file[32];
+      std::snprintf(file, sizeof file, "%s/%06d.png", split.c_str(), i);
+      const core::RgbImage pair = core::load_rgb_image(dir + "/" + file);
+      const int size = pair.height;
+      std::vector<std::uint8_t> bits(static_cast<std::size_t>(size) * size, 0);
+      for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+          if (pair.at(size + x, y) == core::colors::kPath) bits[y * size + x] = 1;
+        }
+      }
+      core::save_gray_png(dir + "/headings/" + file, size, size, bits);
+    }
+  }
+}
+
+TEST_F(Gan, HeadingLossCountsOnlyThePixelsWithAHeading) {
+  const torch::Tensor fake = torch::full({1, 8, 2, 2}, 0.25);
+  torch::Tensor target = torch::zeros({1, 8, 2, 2});
+  EXPECT_EQ(heading_loss(fake, target).item<double>(), 0.0);
+  target[0][3][1][0] = 1;  // one pixel holds bin 3: its 8 bins count, the other pixels none
+  const double want = -(std::log(0.25) + 7 * std::log(0.75)) / 8;
+  EXPECT_NEAR(heading_loss(fake, target).item<double>(), want, 1e-6);
+}
+
+TEST_F(Gan, AHeadingModelLearnsItsTargetsHeadings) {
+  const std::string data = make_dataset(4, 2);
+  write_car_manifest(data, 4, 2, 10.0, false, true);
+  write_heading_targets(data, 4, 2);
+  GanConfig c = tiny_config(data);
+  c.model.head = HeadKind::kProbability;
+  c.model.vehicle.motions = {"dubins", "reeds-shepp"};
+  c.model.vehicle.turning_radius_min = 6;
+  c.model.vehicle.turning_radius_max = 16;
+  c.model.heading_output = true;
+  c.train.lambda_gan = 0;
+  c.train.flip = false;  // a flipped target heads along -x
+  c.train.epochs = 25;
+  c.train.epochs_decay = 0;
+  c.train.lr = 2e-3;
+  const TrainReport r = train_in(c, "headings");
+  ASSERT_TRUE(r.complete);
+  EXPECT_TRUE(std::isfinite(r.epochs.back().loss_g_l1));
+  Predictor p = Predictor::load(path("headings/gen.pt"));
+  EXPECT_TRUE(p.config().heading_output);
+  EXPECT_EQ(p.config().out_channels(), 1 + core::kHeadingBins);
+  p.set_inference_modes(false, false);
+  const core::RgbImage pair = core::load_rgb_image(data + "/train/000000.png");
+  core::RgbImage input(64, 64);
+  core::RgbImage target(64, 64);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      input.set(x, y, pair.at(x, y));
+      target.set(x, y, pair.at(64 + x, y));
+    }
+  }
+  const VehicleCondition car{"reeds-shepp", 10.0, 2.0};
+  const Probabilities out = p.probabilities(input, &car);
+  EXPECT_EQ(out.path.cells(), p.probability(input, &car).cells());
+  ASSERT_EQ(out.headings.size(), static_cast<std::size_t>(core::kHeadingBins));
+  // On the target's pixels, the bin every target holds is more likely than its opposite.
+  double along = 0;
+  double against = 0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      if (!(target.at(x, y) == core::colors::kPath)) continue;
+      along += out.headings[0](x, y);
+      against += out.headings[4](x, y);
+    }
+  }
+  EXPECT_GT(along, 2 * against) << along << " against " << against;
+  // A dataset without heading targets cannot train it, and says which image lacks one.
+  write_car_manifest(data, 4, 2, 10.0);
+  try {
+    train_in(c, "no_headings");
+    FAIL() << "trained a heading output without heading targets";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("000000.png: has no heading target"), std::string::npos)
+        << e.what();
+  }
+  // The heading output is a car model's, on the probability head.
+  GanConfig rgb = c;
+  rgb.model.head = HeadKind::kRgb;
+  try {
+    rgb.model.validate("car.yaml");
+    FAIL() << "a heading output on the rgb head was accepted";
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("model.heading_output"), std::string::npos) << e.what();
   }
 }
 

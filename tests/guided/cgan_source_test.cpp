@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cganrrt/core/enum.hpp"
+#include "cganrrt/core/heading_bins.hpp"
 #include "cganrrt/core/render.hpp"
 #include "cganrrt/gan/input_channels.hpp"
 #include "cganrrt/gan/metrics.hpp"
@@ -212,7 +213,8 @@ TEST(CganSource, RegionsAtThresholdsAreTheRegionsWithEachThresholdSet) {
 
 // An untrained car model (64 px) for Dubins and Reeds-Shepp cars of 6-16 model px, with the
 // poses' yaws also as input planes when `heading_planes`.
-std::string car_model(const testing::ScratchDir& scratch, bool heading_planes = false) {
+std::string car_model(const testing::ScratchDir& scratch, bool heading_planes = false,
+                      bool heading_output = false) {
   gan::ModelConfig m;
   m.image_size = 64;
   m.ngf = 4;
@@ -225,6 +227,7 @@ std::string car_model(const testing::ScratchDir& scratch, bool heading_planes = 
   m.vehicle.turning_radius_max = 16;
   m.vehicle.heading_length = 4;
   m.vehicle.heading_planes = heading_planes;
+  m.heading_output = heading_output;
   gan::UNetGenerator g(m);
   gan::init_weights(*g, 3);
   const std::string file = scratch.path("car.pt");
@@ -338,6 +341,80 @@ TEST(CganSource, MirroredSamplesTurnAHeadingPlanesModelsYaws) {
   const core::Grid<float> want = gan::probability_region(turned, threshold);
   EXPECT_EQ(regions[0].weight.cells(), want.cells());
   EXPECT_NE(regions[0].weight.cells(), gan::probability_region(unturned, threshold).cells());
+}
+
+// A heading model's region carries its heading bins inside the region alone; mirrored samples
+// turn each sample's headings back with its pixels: the region's histogram is the mean over the
+// 8 symmetries of bin mirrored_bin(k) of the mirrored input's prediction, taken back.
+TEST(CganSource, AHeadingModelsRegionHoldsItsMirroredSamplesHeadings) {
+  const testing::ScratchDir scratch("cganrrt_car_headings");
+  CganOptions options;
+  options.model = car_model(scratch, false, true);
+  options.samples = 8;
+  options.mirrored = true;
+  options.dropout = options.batch_stats = false;
+  core::OccupancyGrid map(64, 64);  // the model's size: the view is the map
+  map.fill_rect(30, 0, 34, 20, true);
+  planner::Problem problem{{14.5, 20.5}, {50.5, 44.5}};
+  problem.start.yaw = 0.4;
+  problem.goal.yaw = 2.0;
+  planner::Vehicle car;
+  car.kind = planner::VehicleKind::kDubins;
+  car.turning_radius = 10;
+  car.robot_radius = 1;
+  CganSource cgan(options, car);
+
+  gan::Predictor predictor = gan::Predictor::load(options.model);
+  predictor.set_inference_modes(false, false);
+  core::RgbImage input = core::render_map(map);
+  core::draw_problem(input, problem.start.point(), problem.start.yaw, problem.goal.point(),
+                     problem.goal.yaw, predictor.config().disc_radius,
+                     predictor.config().vehicle.heading_length);
+  const gan::VehicleCondition asked{"dubins", 10, 1, problem.start.yaw, problem.goal.yaw};
+  constexpr int kBins = core::kHeadingBins;
+  std::vector<core::Grid<float>> want(kBins, core::Grid<float>(64, 64, 0.0f));
+  core::Grid<float> path(64, 64, 0.0f);
+  for (int s = 0; s < 8; ++s) {
+    const bool x = (s & 1) != 0;
+    const bool y = (s & 2) != 0;
+    const bool t = (s & 4) != 0;
+    core::RgbImage in = core::mirrored(input, x, y);
+    if (t) in = core::transposed(in);
+    const gan::VehicleCondition c = gan::mirrored(asked, x, y, t);
+    const gan::Probabilities p = predictor.probabilities(in, &c);
+    const auto back = [&](core::Grid<float> g) {
+      if (t) g = core::transposed(g);
+      return core::mirrored(g, x, y);
+    };
+    const core::Grid<float> p_back = back(p.path);
+    for (std::size_t i = 0; i < path.size(); ++i) path.cells()[i] += p_back.cells()[i] / 8;
+    for (int k = 0; k < kBins; ++k) {
+      const core::Grid<float> h = back(p.headings[core::mirrored_bin(k, kBins, x, y, t)]);
+      for (std::size_t i = 0; i < h.size(); ++i) want[k].cells()[i] += h.cells()[i] / 8;
+    }
+  }
+  std::vector<float> sorted = path.cells();
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double threshold = sorted[sorted.size() / 2];
+  const std::vector<Region> regions = cgan.regions_at(map, problem, {threshold});
+  ASSERT_EQ(regions.size(), 1u);
+  const Region& r = regions[0];
+  ASSERT_EQ(r.heading_bins, kBins);
+  ASSERT_EQ(r.heading_weight.size(), r.weight.size() * kBins);
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < r.weight.size(); ++i) {
+    inside += r.weight.cells()[i] > 0;
+    for (int k = 0; k < kBins; ++k) {
+      const float got = r.heading_weight[i * kBins + static_cast<std::size_t>(k)];
+      if (r.weight.cells()[i] > 0) {
+        EXPECT_NEAR(got, want[k].cells()[i], 1e-5) << "pixel " << i << " bin " << k;
+      } else {
+        EXPECT_EQ(got, 0.0f) << "pixel " << i << " bin " << k;
+      }
+    }
+  }
+  EXPECT_GT(inside, 100u);
+  EXPECT_LT(inside, r.weight.size() - 100);
 }
 
 // The bundled car model guides a Reeds-Shepp car through a door: its region alone (no bridge)

@@ -186,7 +186,7 @@ TEST(ConnectsInRegion, TheRegionsWayToTheGoalGuidesACarsHeadings) {
       << flow[12] << " against " << uniform[12];
 }
 
-TEST(RegionHeadings, AHistogramOfItsOwnComesFirstThenTheFlowOrUniform) {
+TEST(RegionHeadings, OwnTakesTheRegionsHistogramFlowAndUniformIgnoreIt) {
   const core::OccupancyGrid region = u_turn_region();
   Region with_histogram;
   with_histogram.weight = core::Grid<float>(region.width(), region.height(), 1.0f);
@@ -204,11 +204,13 @@ TEST(RegionHeadings, AHistogramOfItsOwnComesFirstThenTheFlowOrUniform) {
   const auto* histogram = static_cast<const planner::HistogramHeading*>(nullptr);
   const auto* flow = static_cast<const planner::FlowHeading*>(nullptr);
   const auto* uniform = static_cast<const planner::UniformHeading*>(nullptr);
-  EXPECT_TRUE(is(with_histogram, RegionHeadings::kFlow, histogram));
-  EXPECT_TRUE(is(with_histogram, RegionHeadings::kUniform, histogram));
+  EXPECT_TRUE(is(with_histogram, RegionHeadings::kOwn, histogram));
+  EXPECT_TRUE(is(with_histogram, RegionHeadings::kFlow, flow));
+  EXPECT_TRUE(is(with_histogram, RegionHeadings::kUniform, uniform));
+  EXPECT_TRUE(is(Region{}, RegionHeadings::kOwn, flow));
   EXPECT_TRUE(is(Region{}, RegionHeadings::kFlow, flow));
   EXPECT_TRUE(is(Region{}, RegionHeadings::kUniform, uniform));
-  EXPECT_EQ(maps_made, 1);
+  EXPECT_EQ(maps_made, 3);
 }
 
 TEST(ConnectRegion, BridgesABrokenRegionThroughFreeSpaceOnly) {

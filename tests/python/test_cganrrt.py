@@ -201,7 +201,7 @@ def test_bring_your_own_guidance_is_sampled():
      "two guidance sources"),
     (dict(guidance_share=1.5), "guidance_share"),
     (dict(region_headings="sideways"),
-     "region_headings: expected one of uniform, flow, got 'sideways'"),
+     "region_headings: expected one of own, flow, uniform, got 'sideways'"),
     (dict(map=np.zeros((3, 4, 5), dtype=bool)), "2-D array"),
     (dict(map="/nonexistent/map.png"), "/nonexistent/map.png"),
 ])

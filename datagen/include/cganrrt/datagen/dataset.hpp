@@ -44,6 +44,10 @@ struct GroundTruthConfig {
   // half the iterations with 0.05.
   double goal_bias = 0.0;
   int stroke = 2;  // green path width in pixels
+  // A car's heading target beside each sample (headings_file): the lattice corridor's headings
+  // per pixel as core::kHeadingBins-bit sets, for a model with a heading output. Needs a lattice
+  // or union truth; the runs' pixels outside the lattice's corridor get none.
+  bool headings = false;
   template <class A>
   void serialize(A& a) {
     a.visit("source", source);
@@ -54,6 +58,7 @@ struct GroundTruthConfig {
     a.visit("max_iterations", max_iterations, core::positive());
     a.visit("goal_bias", goal_bias, core::between(0, 0.99));
     a.visit("stroke", stroke, core::between(1, 32));
+    a.visit("headings", headings);
   }
 };
 
@@ -166,6 +171,9 @@ struct Sample {
   int map_attempts = 1;
   core::RgbImage input;   // map + start + goal
   core::RgbImage target;  // map + green paths + start + goal
+  // With ground_truth.headings, the truth's heading bins per pixel (core::heading_bits); empty
+  // otherwise.
+  core::Grid<std::uint8_t> headings;
 };
 
 // Which split and position within it a global index falls in.
@@ -199,6 +207,9 @@ Sample make_sample(const DatagenConfig& config, std::size_t index, StageTimes* t
 
 // The image of sample `index` of `split`, relative to the dataset ("train/000042.png").
 std::string sample_file(std::size_t index, Split split);
+// Its heading target with ground_truth.headings, relative to the dataset
+// ("headings/train/000042.png"): a grey PNG, each pixel a set of core::kHeadingBins bits.
+std::string headings_file(std::size_t index, Split split);
 
 // The manifest line of a sample (JSON, no newline); `image_bytes` is the size of its PNG, checked
 // when a run resumes and when a dataset is read.

@@ -39,7 +39,7 @@ struct CalibrateRequest {
   int samples = 1;              // generator samples merged per map (guided::CganOptions)
   bool mirrored = false;
   // A car's headings in the connectivity test (ScoringOptions::headings).
-  guided::RegionHeadings headings = guided::RegionHeadings::kFlow;
+  guided::RegionHeadings headings = guided::RegionHeadings::kOwn;
   bool turning_room = true;  // a car's region holds its turning room (guided::add_turning_room)
   std::function<void(std::size_t, std::size_t)> progress;
 

@@ -54,7 +54,7 @@ struct ScoringOptions {
   int grid_per_family = 0;  // rows of input | truth | prediction kept per family
   // A car's headings in the connectivity test (guided::region_headings), `heading_share` of them
   // from the region.
-  guided::RegionHeadings headings = guided::RegionHeadings::kFlow;
+  guided::RegionHeadings headings = guided::RegionHeadings::kOwn;
   double heading_share = 0.5;
   // Called after each map with (maps done, maps in all), e.g. for a progress bar.
   std::function<void(std::size_t, std::size_t)> progress;

@@ -7,6 +7,7 @@
 #include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/gan/gan_config.hpp"
+#include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/gan/trainer.hpp"
 
 namespace cganrrt::gan {
@@ -20,6 +21,7 @@ class Generator {
   virtual core::RgbImage predict(const core::RgbImage& input, const VehicleCondition* car) = 0;
   virtual core::Grid<float> probability(const core::RgbImage& input,
                                         const VehicleCondition* car) = 0;
+  virtual Probabilities probabilities(const core::RgbImage& input, const VehicleCondition* car) = 0;
   virtual void set_inference_modes(bool dropout, bool batch_stats) = 0;
   virtual void set_threshold(double threshold) = 0;
   virtual void warm_up() = 0;

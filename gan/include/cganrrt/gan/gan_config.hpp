@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cganrrt/core/config.hpp"
+#include "cganrrt/core/heading_bins.hpp"
 #include "cganrrt/core/vehicle_range.hpp"
 
 namespace cganrrt::gan {
@@ -89,7 +90,12 @@ struct ModelConfig {
   VehicleInputs vehicle;
   HeadKind head = HeadKind::kRgb;
   double threshold = 0.5;  // probability head: the region is p >= threshold
-  int out_channels() const { return head == HeadKind::kRgb ? 3 : 1; }
+  // A car model's heading output: after the path probability, core::kHeadingBins channels, the
+  // probability that the car holds each heading bin at the pixel, trained on the dataset's
+  // heading target (datagen's ground_truth.headings). Needs the probability head and a car.
+  bool heading_output = false;
+  int heading_channels() const { return heading_output ? core::kHeadingBins : 0; }
+  int out_channels() const { return head == HeadKind::kRgb ? 3 : 1 + heading_channels(); }
   // 3 (RGB) plus the channels above.
   int in_channels() const {
     return 3 + (input_start_goal ? 2 : 0) + (input_clearance ? 1 : 0) + (input_coords ? 2 : 0) +
@@ -114,6 +120,7 @@ struct ModelConfig {
     a.visit("vehicle", vehicle);
     a.visit("head", head);
     a.visit("threshold", threshold, core::between(0, 1));
+    a.visit("heading_output", heading_output);
   }
   // Throws core::ConfigError naming `source` for sizes the networks cannot take.
   void validate(const std::string& source) const;
@@ -156,6 +163,9 @@ struct TrainConfig {
   // regions broken across a corridor (0 = off). The paper preset's targets are up to ~32 px wide
   // at 256 px, so 10 peels at half resolution reach their centre lines, at a quarter of the cost.
   double lambda_cldice = 0.0;
+  // + lambda_headings times the heading output's BCE on the pixels the heading target covers
+  // (model.heading_output).
+  double lambda_headings = 1.0;
   int cldice_iterations = 10;
   int cldice_pool = 2;
   bool flip = true;  // random horizontal/vertical flips of input and target together
@@ -190,6 +200,7 @@ struct TrainConfig {
     a.visit("bce_pos_weight", bce_pos_weight, core::between(0.01, 1000));
     a.visit("lambda_dice", lambda_dice, core::non_negative());
     a.visit("lambda_cldice", lambda_cldice, core::non_negative());
+    a.visit("lambda_headings", lambda_headings, core::non_negative());
     a.visit("cldice_iterations", cldice_iterations, core::between(1, 100));
     a.visit("cldice_pool", cldice_pool, core::between(1, 16));
     a.visit("flip", flip);

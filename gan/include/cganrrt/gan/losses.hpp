@@ -23,10 +23,16 @@ torch::Tensor soft_skeleton(const torch::Tensor& x, int iterations);
 // thin the break: the penalty Dice lacks.
 torch::Tensor cldice_loss(const torch::Tensor& p, const torch::Tensor& target, int iterations);
 
+// The heading output's loss: the BCE of the predicted heading bins `fake` against the target's
+// (N x K x H x W, 0 or 1), averaged over the bins of the pixels whose target has a bin, the only
+// pixels where a heading is known; 0 when none has.
+torch::Tensor heading_loss(const torch::Tensor& fake, const torch::Tensor& target);
+
 // G's loss against the target besides the GAN term, before its weight: L1 for the RGB head; for
 // the probability head (the target being the green mask, 0 or 1), BCE with positives weighted
 // bce_pos_weight, plus lambda_dice (1 - soft Dice), plus lambda_cldice (1 - clDice on both masks
-// average-pooled cldice_pool x cldice_pool), both per image.
+// average-pooled cldice_pool x cldice_pool), both per image; with a heading output, that on the
+// path channel plus lambda_headings heading_loss on the others.
 torch::Tensor reconstruction_loss(const torch::Tensor& fake, const torch::Tensor& target,
                                   const ModelConfig& model, const TrainConfig& train);
 

@@ -3,12 +3,21 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cganrrt/core/grid.hpp"
 #include "cganrrt/core/image.hpp"
 #include "cganrrt/gan/gan_config.hpp"
 
 namespace cganrrt::gan {
+
+// The probability head's outputs over an input: the path probability per pixel and, for a model
+// with a heading output, each heading bin's (ModelConfig::heading_channels() grids, bin k
+// centred on k 360 / core::kHeadingBins degrees; none otherwise).
+struct Probabilities {
+  core::Grid<float> path;
+  std::vector<core::Grid<float>> headings;
+};
 
 // A trained generator loaded from gen.pt (see export_generator). Torch stays behind this header.
 class Predictor {
@@ -29,6 +38,8 @@ class Predictor {
   // The probability head's path probability per pixel of `input` (what predict() thresholds).
   // Throws core::InputError for the rgb head, which has none.
   core::Grid<float> probability(const core::RgbImage& input, const VehicleCondition* car = nullptr);
+  // The same and, for a model with a heading output, its heading bins', from one pass.
+  Probabilities probabilities(const core::RgbImage& input, const VehicleCondition* car = nullptr);
   void set_inference_modes(bool dropout, bool batch_stats);
   // The probability head's region threshold for the predictions that follow (gen.pt carries the
   // one it was calibrated with). Throws core::InputError for the rgb head and outside (0, 1).

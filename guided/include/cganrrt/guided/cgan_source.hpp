@@ -74,12 +74,19 @@ class CganSource : public RegionSource {
 
  private:
   struct Impl;
+  // The samples merged over the view: each pixel's weight, a heading model's bins'
+  // probabilities (none for another), and the generator's image with the region green.
+  struct Merged {
+    core::Grid<float> weight;
+    std::vector<core::Grid<float>> headings;
+    core::RgbImage image;
+  };
   // The model's input for a problem on `map`, and the view it is on.
   core::RgbImage view_input(const core::OccupancyGrid& map, const planner::Problem& problem,
                             ModelView& view) const;
-  // A merged (weight, image) over the view as a region on `map`.
-  Region to_region(std::pair<core::Grid<float>, core::RgbImage> merged, const ModelView& view,
-                   const core::OccupancyGrid& map) const;
+  // Merged samples over the view as a region on `map`; a heading model's bins become its heading
+  // histogram inside the region.
+  Region to_region(Merged merged, const ModelView& view, const core::OccupancyGrid& map) const;
   std::string path_;
   std::unique_ptr<Impl> impl_;
 };

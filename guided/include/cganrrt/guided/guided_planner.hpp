@@ -197,7 +197,7 @@ struct GuidedConfig {
   // headings as region_headings() says (overlapped runs: uniform until the region is handed over,
   // then the region's).
   planner::Vehicle vehicle;
-  RegionHeadings headings = RegionHeadings::kFlow;
+  RegionHeadings headings = RegionHeadings::kOwn;
   // A car's search stage and the search's own options. The search runs within the run's time
   // budget and its own expansion budget; a refining tree gets the time left.
   SearchStage search = SearchStage::kNone;

@@ -49,7 +49,7 @@ struct GuidanceOptions {
   std::string file;            // a region of your own: an 8-bit grayscale PNG of the map's size
   double share = 0.5;          // share of samples drawn from the region
   InferenceMode inference = InferenceMode::kBefore;
-  RegionHeadings headings = RegionHeadings::kFlow;  // a car's, in a region without its own
+  RegionHeadings headings = RegionHeadings::kOwn;  // a car's
 
   template <class A>
   void serialize(A& a) {

@@ -96,17 +96,19 @@ core::OccupancyGrid region_map(const core::OccupancyGrid& map, const core::Grid<
 std::size_t connect_region(core::Grid<float>& weight, const core::OccupancyGrid& map,
                            const planner::Problem& problem, double disc_radius);
 
-// Where a car's headings come from in a region without a heading histogram of its own: uniform,
-// or the region's way to the goal (planner::FlowHeading).
-enum class RegionHeadings { kUniform, kFlow };
-constexpr std::array<std::pair<RegionHeadings, std::string_view>, 2> enum_names(RegionHeadings) {
-  return {{{RegionHeadings::kUniform, "uniform"}, {RegionHeadings::kFlow, "flow"}}};
+// Where a car's headings come from in a region: its own heading histogram (the heading-aware
+// corridor's, a heading model's) and the way to the goal where it has none; always the region's
+// way to the goal (planner::FlowHeading); or uniform.
+enum class RegionHeadings { kOwn, kFlow, kUniform };
+constexpr std::array<std::pair<RegionHeadings, std::string_view>, 3> enum_names(RegionHeadings) {
+  return {{{RegionHeadings::kOwn, "own"},
+           {RegionHeadings::kFlow, "flow"},
+           {RegionHeadings::kUniform, "uniform"}}};
 }
 
-// The headings a car samples in `region`, with `share` of them from the region: its heading
-// histogram when it has one (the heading-aware corridor), else with kFlow the way to the goal
-// through the region's map, which `region_map` makes (as region_map() does) and is called for
-// only then; uniform otherwise.
+// The headings a car samples in `region`, with `share` of them from the region, as `headings`
+// says: its heading histogram, or the way to the goal through the region's map, which
+// `region_map` makes (as region_map() does) and is called for only then, or uniform.
 std::unique_ptr<planner::HeadingSampler> region_headings(
     const Region& region, const std::function<core::OccupancyGrid()>& region_map,
     const planner::Problem& problem, RegionHeadings headings, double share);
