@@ -8,14 +8,18 @@
 #       each; the visibility graph on the 2 longest, 10 s each), its printed table beside it
 #   datagen_{paper,car,car_lattice,car_union}.jsonl   cganrrt datagen --benchmark on a slice of
 #       each dataset config (450, 120, 60 and 60 training maps, 2 threads)
+#   startup.jsonl   scripts/bench_startup.py: whole processes and the first prediction (10 runs)
+#   guidance.jsonl   cganrrt-bench-guidance: the bundled model's region, its growth, the bridge's
+#       worst case and the corridor at 256, 1024 and 4096 px (3 repeats)
 # A step whose records exist is kept (FORCE=1 measures again), so a stopped run resumes. Then
 # scripts/report.py fills the page's markers. Timings need an otherwise idle machine: about
-# 25 minutes on 2 cores.
+# 30 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/apps/cganrrt/cganrrt
 ompl=$root/build/apps/bench_ompl/cganrrt-bench-ompl
 exact=$root/build/apps/bench_exact/cganrrt-bench-exact
+guidance=$root/build/apps/bench_guidance/cganrrt-bench-guidance
 movingai=$root/../shared/movingai
 res=$root/results/benchmarks
 mkdir -p "$res"
@@ -37,6 +41,13 @@ datagen car_lattice configs/datagen_car_lattice.yaml 60
 datagen car_union experiments/configs/datagen_car_union.yaml 60
 python=/usr/bin/python3
 [[ -x $python ]] || python=python3
+if [[ ! -s $res/startup.jsonl || ${FORCE:-0} == 1 ]]; then
+  "$python" "$root/scripts/bench_startup.py" --runs 10 --records "$res/startup.jsonl" \
+    >"$res/startup.txt"
+fi
+if [[ -x $guidance && ( ! -s $res/guidance.jsonl || ${FORCE:-0} == 1 ) ]]; then
+  "$guidance" --sizes 256,1024,4096 --repeats 3 --records "$res/guidance.jsonl" >"$res/guidance.txt"
+fi
 report() {
   "$python" "$root/scripts/report.py" --out "$root/docs/results" --doc "$root/docs/benchmarks.md" \
     "$@"
@@ -46,3 +57,6 @@ report() {
 report --name datagen --by none "paper preset=$res/datagen_paper.jsonl" \
   "car, RRT runs=$res/datagen_car.jsonl" "car, lattice=$res/datagen_car_lattice.jsonl" \
   "car, both=$res/datagen_car_union.jsonl"
+for name in startup guidance; do
+  if [[ -s $res/$name.jsonl ]]; then report "$res/$name.jsonl" --name "$name" --by size; fi
+done

@@ -22,6 +22,9 @@ Dataset samples (cganrrt.sample/1: datagen --records) give, for each group (--by
 motion) and truth, the samples, each stage's mean thread time, their sum, the thread-minutes for
 1,000 such samples and the mean RRT runs and map draws a sample; no plots.
 
+Timings (cganrrt.timing/1: bench-guidance, bench_startup.py) give, for each group (--by: family,
+size) and row, the measurements and the median of each timed stage and of each count; no plots.
+
 LABEL= names the rows of that file's records (else the planner, or the record's own label, or
 eval's --guidance, or a sample's truth); --by none puts every record in one group; --rows keeps
 only the rows named (each must have records). Writes DIR/NAME.md and the plots; with --doc, the
@@ -39,12 +42,14 @@ from collections import OrderedDict
 SCHEMA = "cganrrt.run/1"
 MAP_SCHEMA = "cganrrt.map/1"
 SAMPLE_SCHEMA = "cganrrt.sample/1"
+TIMING_SCHEMA = "cganrrt.timing/1"
 STAGES = ("map", "problem", "truth", "render", "encode")
 # What the tables and plots read of each kind of record.
 NEEDS = {SCHEMA: ("planner", "problem", "trace", "time_s", "reference"),
          MAP_SCHEMA: ("options", "connected", "connected_bridged", "optimal_path_share",
                       "region_area", "truth_area", "guidance_ms"),
-         SAMPLE_SCHEMA: ("truth", "stage_s", "rrt_runs", "map_attempts")}
+         SAMPLE_SCHEMA: ("truth", "stage_s", "rrt_runs", "map_attempts"),
+         TIMING_SCHEMA: ("row", "stage_ms", "counts")}
 
 
 class RecordError(Exception):
@@ -71,9 +76,9 @@ def load(paths):
                     raise RecordError(f"{path}:{n}: a {r['schema']} record without {missing[0]}")
                 if records and r["schema"] != records[0]["schema"]:
                     raise RecordError(f"{path}:{n}: {r['schema']} beside {records[0]['schema']}")
-                default = (r["planner"] if r["schema"] == SCHEMA else r["truth"]
-                           if r["schema"] == SAMPLE_SCHEMA else
-                           r.get("label") or r["options"]["guidance"])
+                default = {SCHEMA: "planner", SAMPLE_SCHEMA: "truth", TIMING_SCHEMA: "row"}.get(
+                    r["schema"])
+                default = r[default] if default else r.get("label") or r["options"]["guidance"]
                 r["row"] = label or default
                 records.append(r)
     return records
@@ -136,6 +141,8 @@ def group_key(record, by):
         parts.append(motion)
     if "radius" in by and motion != "holonomic":
         parts.append(f"r{round(number(v.get('turning_radius')))}")
+    if "size" in by and "size" in p:
+        parts.append(f"{p['size']} px")
     return " / ".join(parts) or "all"
 
 
@@ -297,16 +304,31 @@ def sample_table(by_row):
     return "\n".join(lines)
 
 
+def timing_table(by_row):
+    rs_all = [r for rs in by_row.values() for r in rs]
+    stages, counts = ([*OrderedDict.fromkeys(k for r in rs_all for k in r[f])]
+                      for f in ("stage_ms", "counts"))
+    lines = ["| row | runs | " + " | ".join([f"{k} (ms)" for k in stages] + counts) + " |",
+             "|---|---|" + "---|" * (len(stages) + len(counts))]
+    for row, rs in by_row.items():
+        def med(field, k):
+            return quantile([number(r[field][k]) for r in rs if k in r[field]], 0.5)
+        cells = [ms(med("stage_ms", k) / 1e3) for k in stages]
+        cells += [cell(med("counts", k), 0) for k in counts]
+        lines.append(f"| {row} | {len(rs)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def render(records, out, name, by, within):
     """Writes the tables and plots of `records`; returns the markdown (plots, then tables)."""
     os.makedirs(out, exist_ok=True)
     by_group = groups(records, by)
     kind = records[0]["schema"] if records else SCHEMA
-    table = {MAP_SCHEMA: map_table, SAMPLE_SCHEMA: sample_table}.get(
+    table = {MAP_SCHEMA: map_table, SAMPLE_SCHEMA: sample_table, TIMING_SCHEMA: timing_table}.get(
         kind, lambda rows: run_table(rows, within))
     tables = [f"**{g}**\n\n{table(rows)}" for g, rows in by_group.items()]
     path = lambda suffix: os.path.join(out, f"{name}_{suffix}.png")  # noqa: E731
-    if kind == SAMPLE_SCHEMA:
+    if kind in (SAMPLE_SCHEMA, TIMING_SCHEMA):
         plots = []
     elif kind == MAP_SCHEMA:
         map_plot(by_group, path("connectivity"))
@@ -341,8 +363,8 @@ def main(argv):
     ap.add_argument("--rows", nargs="+", help="only these rows (planners or labels)")
     a = ap.parse_args(argv)
     by = set(a.by.split(",")) - {"none"}  # none: one group of every record
-    if not by <= {"split", "family", "motion", "radius"}:
-        print(f"report: error: --by takes split, family, motion, radius or none, got {a.by}",
+    if not by <= {"split", "family", "motion", "radius", "size"}:
+        print(f"report: error: --by takes split, family, motion, radius, size or none, got {a.by}",
               file=sys.stderr)
         return 2
     try:

@@ -5,9 +5,11 @@
 //   bridge      connect_region from the start and goal discs alone (the worst case: a search
 //               over the whole free space)
 //   corridor    the classical corridor (two Dijkstra searches)
-// Medians over --repeats, in milliseconds.
+// Medians over --repeats, in milliseconds; --records FILE also writes each repeat as a
+// cganrrt.timing/1 record (docs/records.md), the whole file at the end.
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -17,11 +19,13 @@
 
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
 #include "cganrrt/core/stats.hpp"
 #include "cganrrt/datagen/families.hpp"
 #include "cganrrt/datagen/problem.hpp"
 #include "cganrrt/guided/cgan_source.hpp"
 #include "cganrrt/guided/corridor.hpp"
+#include "cganrrt/planner/run_record.hpp"
 
 namespace {
 using namespace cganrrt;
@@ -37,7 +41,10 @@ double time_ms(F&& f) {
   return 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-int run(const std::string& model, const std::vector<int>& sizes, int repeats) {
+int run(const std::string& model, const std::vector<int>& sizes, int repeats,
+        const std::string& records) {
+  const planner::Machine machine = planner::Machine::now();
+  std::string lines;
   guided::CganOptions options;
   options.model = model;
   guided::CganSource cgan(options);
@@ -80,6 +87,22 @@ int run(const std::string& model, const std::vector<int>& sizes, int repeats) {
         corridor_ms.push_back(time_ms([&] { c = corridor.region(map, problem); }));
         corridor_px = static_cast<std::size_t>(std::count_if(
             c.weight.cells().begin(), c.weight.cells().end(), [](float v) { return v > 0; }));
+        nlohmann::ordered_json stage_ms = {{"model region", model_ms.back()},
+                                           {"grow", grow_ms.back()},
+                                           {"bridge (worst case)", bridge_ms.back()},
+                                           {"corridor", corridor_ms.back()}};
+        const nlohmann::ordered_json record = {
+            {"schema", "cganrrt.timing/1"},
+            {"command", "cganrrt-bench-guidance"},
+            {"row", std::string(name)},
+            {"family", std::string(name)},
+            {"size", size},
+            {"repeat", r},
+            {"model", cgan.describe()},
+            {"stage_ms", std::move(stage_ms)},
+            {"counts", {{"model region px", model_px}, {"corridor px", corridor_px}}},
+            {"machine", nlohmann::ordered_json(machine.json())}};
+        lines += record.dump() + "\n";
       }
       std::printf("| %s | %d | %.1f | %.1f | %.1f | %.1f | %zu | %zu |\n",
                   std::string(name).c_str(), size, core::median(model_ms), core::median(grow_ms),
@@ -87,6 +110,7 @@ int run(const std::string& model, const std::vector<int>& sizes, int repeats) {
       std::fflush(stdout);
     }
   }
+  if (!records.empty()) core::write_file_atomic(records, lines);
   return 0;
 }
 
@@ -100,15 +124,19 @@ int main(int argc, char** argv) {
   app.add_option("--model", model, "gen.pt (default: the bundled model)");
   app.add_option("--sizes", sizes, "Map sides; multiples of 256")->delimiter(',');
   app.add_option("--repeats", repeats, "Runs per measurement (median)")->check(CLI::PositiveNumber);
+  std::string records;
+  app.add_option("--records", records,
+                 "Also write every repeat as a cganrrt.timing/1 record (JSON Lines) to FILE");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!records.empty()) core::check_writable(records);
     for (const int s : sizes) {
       if (s < 256 || s % 256 != 0 || s > 8192) {
         throw core::InputError("--sizes: expected multiples of 256 up to 8192, got " +
                                std::to_string(s));
       }
     }
-    return run(model, sizes, repeats);
+    return run(model, sizes, repeats, records);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -95,7 +95,7 @@ def test_bad_records_are_one_error_line(tmp_path, capsys):
     assert report.main([str(bad), "--out", str(tmp_path / "o")]) == 1
     err = capsys.readouterr().err
     assert err.count("\n") == 1
-    assert "bad.jsonl:1: not a cganrrt.run/1, cganrrt.map/1, cganrrt.sample/1 record" in err
+    assert "bad.jsonl:1: not a cganrrt.run/1, cganrrt.map/1, cganrrt.sample/1, cganrrt.timing/1 record" in err
     bad.write_text("{not json\n")
     assert report.main([str(bad), "--out", str(tmp_path / "o")]) == 1
     assert "bad.jsonl:1: not JSON" in capsys.readouterr().err
@@ -194,3 +194,26 @@ def test_plots_between_their_own_markers(tmp_path):
     plots, method, tables = page.read_text().partition("method")
     assert "![cost over time](img/x_cost.png)" in plots and "| a | 1 |" not in plots
     assert "| a | 1 | 1 | 1 | 100 |" in tables and ".png" not in tables
+
+
+def timing(row, size, stage_ms, counts=None):
+    return {"schema": report.TIMING_SCHEMA, "command": "bench-guidance", "row": row,
+            "family": "maze", "size": size, "stage_ms": stage_ms, "counts": counts or {},
+            "machine": {"cores": 2, "load": 0.1}}
+
+
+def test_timing_tables_are_each_stages_median_by_size(tmp_path):
+    records = [timing("maze", 256, {"model": 10, "corridor": 4}, {"px": 100}),
+               timing("maze", 256, {"model": 30, "corridor": 6}, {"px": 300}),
+               timing("maze", 256, {"model": 20, "corridor": 500}, {"px": 200}),
+               timing("startup", 256, {"load": 0.5}),
+               timing("startup", 1024, {"load": 0.25})]
+    plots, text = report.render(report.load([write(tmp_path, records)]), str(tmp_path / "out"),
+                                "t", {"size"}, 0.05)
+    small, large = text.split("**1024 px**")
+    assert "| row | runs | model (ms) | corridor (ms) | load (ms) | px |" in small
+    assert rows(small)["maze"] == ["3", "20.0", "6.00", "-", "200"]
+    # a stage or a count a row did not measure is "-"
+    assert rows(small)["startup"] == ["1", "-", "-", "0.50", "-"]
+    assert rows(large)["startup"] == ["1", "0.25"]
+    assert plots == []
