@@ -163,17 +163,23 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
     run.region_empty = !planner::HeatmapSampler::has_mass(run.region->weight);
     return !run.region_empty;
   };
-  if (tree_planner_ == nullptr) {  // the search alone: a region weighs its heuristic
-    const core::Grid<float>* weight = nullptr;
+  if (tree_planner_ ==
+      nullptr) {  // the search alone: a region (and its headings) weigh its heuristic
+    planner::SearchGuidance guidance;
     if (source_ != nullptr && make_region()) {
-      weight = &run.region->weight;
+      guidance.region = &run.region->weight;
+      if (config_.headings == RegionHeadings::kOwn && run.region->heading_bins > 0) {
+        guidance.heading_bins = run.region->heading_bins;
+        guidance.heading_weight = &run.region->heading_weight;
+        run.region_headings = true;
+      }
       run.guided_from_iteration = 1;
     }
     const double region_s = run.region ? run.region->guidance_s : 0.0;
     run.result = search_->solve(
         problem.start, problem.goal,
         planner::seconds(std::max(1e-3, std::min(time_limit, stop.max_seconds()) - region_s)),
-        weight);
+        guidance);
     add_guidance_time(run.result, region_s);
     return run;
   }

@@ -8,6 +8,7 @@
 #include <queue>
 
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/heading_bins.hpp"
 #include "cganrrt/planner/loop_state.hpp"
 
 namespace cganrrt::planner {
@@ -247,10 +248,22 @@ double HybridAStar::curve_cost(const Curve& curve, int gear) const {
 
 PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termination& stop,
                               const core::Grid<float>* region) {
+  SearchGuidance guidance;
+  guidance.region = region;
+  return solve(start, goal, stop, guidance);
+}
+
+PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termination& stop,
+                              const SearchGuidance& guidance) {
+  const core::Grid<float>* region = guidance.region;
   CGANRRT_CHECK(
       region == nullptr || (region->width() == map_.width() && region->height() == map_.height()),
       "HybridAStar: a " << region->width() << "x" << region->height() << " region for a "
                         << map_.width() << "x" << map_.height() << " map");
+  const int bins = region != nullptr ? guidance.heading_bins : 0;
+  CGANRRT_CHECK(bins == 0 || (guidance.heading_weight != nullptr &&
+                              guidance.heading_weight->size() == region->size() * bins),
+                "HybridAStar: the region's headings must hold " << bins << " weights a pixel");
   const auto t0 = std::chrono::steady_clock::now();
   // LoopState keeps a reference: the combined rule must outlive it.
   const Termination budget = stop | iterations(static_cast<std::size_t>(config_.max_expansions));
@@ -288,12 +301,22 @@ PlanResult HybridAStar::solve(const Pose2& start, const Pose2& goal, const Termi
     result.search = stats_;
     return result;
   }
+  // Whether a pose's heading is one of the region's at its pixel (any, where it has none).
+  const auto heading_inside = [&](const Pose2& p, int x, int y) {
+    if (bins == 0) return true;
+    const float* h =
+        guidance.heading_weight->data() +
+        (static_cast<std::size_t>(y) * map_.width() + x) * static_cast<std::size_t>(bins);
+    const float top = *std::max_element(h, h + bins);
+    return top <= 0 || h[core::heading_bin(p.yaw, bins)] >= SearchGuidance::kHeadingInside * top;
+  };
   // The heuristic's weight at a pose: region_weight outside the region.
   const auto weight = [&](const Pose2& p) {
     if (region == nullptr) return config_.heuristic_weight;
     const int x = std::clamp(static_cast<int>(std::floor(p.x)), 0, map_.width() - 1);
     const int y = std::clamp(static_cast<int>(std::floor(p.y)), 0, map_.height() - 1);
-    return (*region)(x, y) > 0 ? config_.heuristic_weight : config_.region_weight;
+    return (*region)(x, y) > 0 && heading_inside(p, x, y) ? config_.heuristic_weight
+                                                          : config_.region_weight;
   };
   const auto key = [&](const Node& n) { return n.g + weight(n.pose) * n.h; };
   const double w = std::max(config_.heuristic_weight, region ? config_.region_weight : 0.0);

@@ -263,6 +263,49 @@ TEST(HybridAStarRegion, ARegionTurnsTheSearchOntoItsWay) {
   EXPECT_THROW(s.solve(start, goal, iterations(10), &small), core::Error);
 }
 
+// The same block, with a region that holds both ways but headings that point west above it and
+// east below it: heading east, the search takes the way below, where its headings are the
+// region's; the headings' size is checked.
+TEST(HybridAStarRegion, TheRegionsHeadingsTurnTheSearchOntoTheirWay) {
+  core::OccupancyGrid map(100, 64);
+  map.fill_rect(35, 22, 65, 46, true);
+  map.update_clearance();
+  const Vehicle v = car(VehicleKind::kReedsShepp);
+  const Pose2 start{10, 30, 0};
+  const Pose2 goal{90, 30, 0};
+  const core::Grid<float> region(map.width(), map.height(), 1.0f);
+  constexpr int kBins = 8;
+  std::vector<float> headings(region.size() * kBins, 0.0f);
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 20; x < 80; ++x) {
+      headings[(static_cast<std::size_t>(y) * map.width() + x) * kBins + (y < 22 ? 4 : 0)] = 1.f;
+    }
+  }
+  const auto mean_y = [](const PlanResult& r) {
+    double sum = 0;
+    for (const Pose2& p : r.path) sum += p.y;
+    return sum / static_cast<double>(r.path.size());
+  };
+  SearchConfig c;
+  c.region_weight = 3.0;
+  HybridAStar s(map, v, c);
+  SearchGuidance g;
+  g.region = &region;
+  const PlanResult pixels = s.solve(start, goal, iterations(200000), g);
+  ASSERT_EQ(pixels.status, PlanStatus::kSolved);
+  EXPECT_LT(mean_y(pixels), 26.0);  // the whole map is the region: the short way, above
+  g.heading_bins = kBins;
+  g.heading_weight = &headings;
+  const PlanResult guided = s.solve(start, goal, iterations(200000), g);
+  ASSERT_EQ(guided.status, PlanStatus::kSolved);
+  EXPECT_EQ(check(s, guided, v, start, goal), "");
+  EXPECT_GT(mean_y(guided), 40.0);  // below the block, heading east
+  EXPECT_LE(guided.length, c.region_weight * pixels.length);
+  const std::vector<float> short_headings(region.size(), 1.0f);
+  g.heading_weight = &short_headings;
+  EXPECT_THROW(s.solve(start, goal, iterations(10), g), core::Error);
+}
+
 TEST(HybridAStarConfig, RefusesBadValues) {
   const core::OccupancyGrid map = two_walls_map();
   SearchConfig c;

@@ -218,7 +218,8 @@ struct GuidedRun {
   std::optional<Region> region;
   bool region_empty = false;              // the region had no mass: the run sampled uniformly
   std::size_t guided_from_iteration = 0;  // first iteration with guided samples; 0 = none
-  bool region_headings = false;           // a car drew headings from the region (region_headings())
+  // A car drew headings from the region (region_headings()), or the search weighed its headings.
+  bool region_headings = false;
 };
 
 // Guided planning, the method itself: a region source, the region shaped into a sampler, and the

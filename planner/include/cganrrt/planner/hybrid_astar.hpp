@@ -89,6 +89,18 @@ double default_primitive_length(double turning_radius, int heading_bins);
 // to the optimum of its model. Its path is drivable, so its length bounds the optimum from above.
 SearchConfig reference_search(const Vehicle& vehicle);
 
+// What guides the search: a region of the map's size (weights > 0 inside) and, where it has them,
+// its headings per pixel (`heading_bins` weights each, pixel-major, bin k centred on
+// k 2 pi / heading_bins; guided::Region's heading histogram). Not owned.
+struct SearchGuidance {
+  // A pose's heading is the region's where its bin holds at least this share of its pixel's
+  // largest heading weight.
+  static constexpr double kHeadingInside = 0.5;
+  const core::Grid<float>* region = nullptr;
+  int heading_bins = 0;
+  const std::vector<float>* heading_weight = nullptr;
+};
+
 class HybridAStar {
  public:
   // Throws core::Error for a non-car vehicle or a bad config. `clearance` as for TreePlanner.
@@ -109,6 +121,11 @@ class HybridAStar {
   // region_weight.
   PlanResult solve(const Pose2& start, const Pose2& goal, const Termination& stop,
                    const core::Grid<float>* region = nullptr);
+  // The same with a guidance region that may carry headings: with them, a node is also outside
+  // where its heading's bin holds less than SearchGuidance::kHeadingInside of its pixel's
+  // largest heading weight (a pixel without heading weights takes any heading).
+  PlanResult solve(const Pose2& start, const Pose2& goal, const Termination& stop,
+                   const SearchGuidance& guidance);
 
   // The statistics of the last solve (its result's `search`).
   const SearchStats& stats() const { return stats_; }
