@@ -32,25 +32,28 @@ struct Planes {
   int bins() const { return static_cast<int>(grids.size()) - 1; }
 };
 
-Planes mirrored(const Planes& p, bool x, bool y) {
-  Planes out(p.width, p.height);
+// `p` with `move` applied to each grid (of `width` x `height` after it), heading bin k going to
+// bin `turn(k)`.
+template <class Move, class Turn>
+Planes moved(const Planes& p, int width, int height, Move move, Turn turn) {
+  Planes out(width, height);
   out.grids.resize(p.grids.size());
-  out.grids[0] = core::mirrored(p.grids[0], x, y);
+  out.grids[0] = move(p.grids[0]);
   for (int k = 0; k < p.bins(); ++k) {
-    out.grids[static_cast<std::size_t>(1 + core::mirrored_bin(k, p.bins(), x, y, false))] =
-        core::mirrored(p.grids[static_cast<std::size_t>(1 + k)], x, y);
+    out.grids[static_cast<std::size_t>(1 + turn(k))] =
+        move(p.grids[static_cast<std::size_t>(1 + k)]);
   }
   return out;
 }
+Planes mirrored(const Planes& p, bool x, bool y) {
+  return moved(
+      p, p.width, p.height, [&](const core::Grid<float>& g) { return core::mirrored(g, x, y); },
+      [&](int k) { return core::mirrored_bin(k, p.bins(), x, y, false); });
+}
 Planes transposed(const Planes& p) {
-  Planes out(p.height, p.width);
-  out.grids.resize(p.grids.size());
-  out.grids[0] = core::transposed(p.grids[0]);
-  for (int k = 0; k < p.bins(); ++k) {
-    out.grids[static_cast<std::size_t>(1 + core::mirrored_bin(k, p.bins(), false, false, true))] =
-        core::transposed(p.grids[static_cast<std::size_t>(1 + k)]);
-  }
-  return out;
+  return moved(
+      p, p.height, p.width, [](const core::Grid<float>& g) { return core::transposed(g); },
+      [&](int k) { return core::mirrored_bin(k, p.bins(), false, false, true); });
 }
 
 void copy_pixel(core::RgbImage& to, int x, int y, const core::RgbImage& from, int fx, int fy) {

@@ -29,6 +29,13 @@ class BoxSource final : public RegionSource {
         if (!map.occupied(x, y)) r.weight(x, y) = 1.0f;
       }
     }
+    if (heading_bin >= 0) {  // every pixel of the box holds that one heading bin of 8
+      r.heading_bins = 8;
+      r.heading_weight.assign(r.weight.size() * 8, 0.0f);
+      for (std::size_t i = 0; i < r.weight.size(); ++i) {
+        if (r.weight.cells()[i] > 0) r.heading_weight[i * 8 + heading_bin] = 1.0f;
+      }
+    }
     r.guidance_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++calls;
     return r;
@@ -41,6 +48,7 @@ class BoxSource final : public RegionSource {
 
   std::atomic<int> calls{0};
   std::atomic<int> prepared{0};
+  int heading_bin = -1;  // >= 0: the region's headings are that bin alone
   std::thread::id region_thread;
   std::thread::id prepared_thread;
 
@@ -179,6 +187,25 @@ TEST(GuidedPlanner, TheSearchAloneTakesTheRegionFirstAndItsTime) {
   EXPECT_FALSE(unguided.region);
   EXPECT_EQ(unguided.result.status, planner::PlanStatus::kSolved);
   EXPECT_LT(unguided.result.time_s, run.result.time_s);
+}
+
+// A region with headings weighs the search's heuristic by them too with --region-headings own,
+// and not with flow.
+TEST(GuidedPlanner, TheSearchTakesTheRegionsOwnHeadings) {
+  const core::OccupancyGrid map(120, 80);
+  const planner::Problem problem{{15.5, 40.5, 0.0}, {105.5, 40.5, 0.0}};
+  BoxSource box(0, 0, 120, 80);
+  box.heading_bin = 0;
+  for (const RegionHeadings headings : {RegionHeadings::kOwn, RegionHeadings::kFlow}) {
+    GuidedConfig config = guided_config(PlannerKind::kCganHybridAStar);
+    config.vehicle.kind = planner::VehicleKind::kReedsShepp;
+    config.headings = headings;
+    GuidedPlanner guided(config, &box);
+    core::Rng rng(1);
+    const GuidedRun run = guided.plan(map, problem, planner::seconds(5.0), 30.0, rng);
+    ASSERT_EQ(run.result.status, planner::PlanStatus::kSolved);
+    EXPECT_EQ(run.region_headings, headings == RegionHeadings::kOwn);
+  }
 }
 
 TEST(GuidedPlanner, AnEmptyRegionFallsBackToUniformSampling) {
