@@ -11,15 +11,21 @@
 #   startup.jsonl   scripts/bench_startup.py: whole processes and the first prediction (10 runs)
 #   guidance.jsonl   cganrrt-bench-guidance: the bundled model's region, its growth, the bridge's
 #       worst case and the corridor at 256, 1024 and 4096 px (3 repeats)
+#   train_{cpu,paper,default}.jsonl   cganrrt train --benchmark: a training step and inference of
+#       configs/cpu.yaml, configs/paper.yaml and the default model's recipe, C++ against the Python
+#       reference (bench/train_reference.py, where python3-torch is installed)
+#   inference.jsonl   cganrrt-bench-inference: the paper-faithful model's decoder as exported and
+#       rewritten, on 1 and 2 threads (40 passes)
 # A step whose records exist is kept (FORCE=1 measures again), so a stopped run resumes. Then
 # scripts/report.py fills the page's markers. Timings need an otherwise idle machine: about
-# 30 minutes on 2 cores.
+# 35 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/apps/cganrrt/cganrrt
 ompl=$root/build/apps/bench_ompl/cganrrt-bench-ompl
 exact=$root/build/apps/bench_exact/cganrrt-bench-exact
 guidance=$root/build/apps/bench_guidance/cganrrt-bench-guidance
+inference=$root/build/apps/bench_inference/cganrrt-bench-inference
 movingai=$root/../shared/movingai
 res=$root/results/benchmarks
 mkdir -p "$res"
@@ -48,6 +54,18 @@ fi
 if [[ -x $guidance && ( ! -s $res/guidance.jsonl || ${FORCE:-0} == 1 ) ]]; then
   "$guidance" --sizes 256,1024,4096 --repeats 3 --records "$res/guidance.jsonl" >"$res/guidance.txt"
 fi
+train_bench() {  # train_bench NAME CONFIG STEPS (the config relative to the root: the rows' names)
+  local out=$res/train_$1.jsonl
+  [[ -s $out && ${FORCE:-0} != 1 ]] && return 0
+  (cd "$root" && "$bin" train --config "$2" --benchmark "$3" --records "$out" >"$res/train_$1.txt")
+}
+train_bench cpu configs/cpu.yaml 10
+train_bench paper configs/paper.yaml 3
+train_bench default experiments/configs/full_b.yaml 10
+if [[ -x $inference && ( ! -s $res/inference.jsonl || ${FORCE:-0} == 1 ) ]]; then
+  "$inference" --model "$root/models/paper_cpu/gen.pt" --reps 40 --records "$res/inference.jsonl" \
+    >"$res/inference.txt"
+fi
 report() {
   "$python" "$root/scripts/report.py" --out "$root/docs/results" --doc "$root/docs/benchmarks.md" \
     "$@"
@@ -60,3 +78,9 @@ report --name datagen --by none "paper preset=$res/datagen_paper.jsonl" \
 for name in startup guidance; do
   if [[ -s $res/$name.jsonl ]]; then report "$res/$name.jsonl" --name "$name" --by size; fi
 done
+report --name training --by none "$res"/train_{cpu,paper,default}.jsonl
+if [[ -s $res/inference.jsonl ]]; then
+  report "$res/inference.jsonl" --name inference --by none --rows "1 thread" "2 threads"
+  report "$res/inference.jsonl" --name inference_blocks --by none \
+    --rows "1 thread, one block rewritten" "2 threads, one block rewritten"
+fi

@@ -43,7 +43,6 @@ double time_ms(F&& f) {
 
 int run(const std::string& model, const std::vector<int>& sizes, int repeats,
         const std::string& records) {
-  const planner::Machine machine = planner::Machine::now();
   std::string lines;
   guided::CganOptions options;
   options.model = model;
@@ -87,22 +86,19 @@ int run(const std::string& model, const std::vector<int>& sizes, int repeats,
         corridor_ms.push_back(time_ms([&] { c = corridor.region(map, problem); }));
         corridor_px = static_cast<std::size_t>(std::count_if(
             c.weight.cells().begin(), c.weight.cells().end(), [](float v) { return v > 0; }));
-        nlohmann::ordered_json stage_ms = {{"model region", model_ms.back()},
-                                           {"grow", grow_ms.back()},
-                                           {"bridge (worst case)", bridge_ms.back()},
-                                           {"corridor", corridor_ms.back()}};
-        const nlohmann::ordered_json record = {
-            {"schema", "cganrrt.timing/1"},
-            {"command", "cganrrt-bench-guidance"},
-            {"row", std::string(name)},
-            {"family", std::string(name)},
-            {"size", size},
-            {"repeat", r},
-            {"model", cgan.describe()},
-            {"stage_ms", std::move(stage_ms)},
-            {"counts", {{"model region px", model_px}, {"corridor px", corridor_px}}},
-            {"machine", nlohmann::ordered_json(machine.json())}};
-        lines += record.dump() + "\n";
+        lines +=
+            planner::timing_record("cganrrt-bench-guidance", std::string(name),
+                                   {{"family", std::string(name)},
+                                    {"size", size},
+                                    {"repeat", r},
+                                    {"model", cgan.describe()}},
+                                   {{"model region", model_ms.back()},
+                                    {"grow", grow_ms.back()},
+                                    {"bridge (worst case)", bridge_ms.back()},
+                                    {"corridor", corridor_ms.back()}},
+                                   {{"model region px", model_px}, {"corridor px", corridor_px}})
+                .dump() +
+            "\n";
       }
       std::printf("| %s | %d | %.1f | %.1f | %.1f | %.1f | %zu | %zu |\n",
                   std::string(name).c_str(), size, core::median(model_ms), core::median(grow_ms),

@@ -2,6 +2,7 @@
 // with decoder blocks rewritten as 3x3 convolution + pixel shuffle (gan::inference_module), side
 // by side in one process, at each thread count: the whole rewrite, then each block rewritten
 // alone, with the largest difference between the outputs. The modules take turns pass by pass.
+// --records FILE also writes each thread count's figures as cganrrt.timing/1 records.
 #include <spdlog/spdlog.h>
 #include <torch/csrc/jit/api/module.h>
 #include <torch/script.h>
@@ -13,10 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
 #include "cganrrt/core/memory.hpp"
 #include "cganrrt/core/stats.hpp"
 #include "cganrrt/gan/predictor.hpp"
 #include "cganrrt/gan/torchscript.hpp"
+#include "cganrrt/planner/run_record.hpp"
 
 namespace {
 
@@ -44,7 +48,10 @@ std::vector<double> median_ms(std::vector<torch::jit::Module*> modules, const to
   return medians;
 }
 
-int run(const std::string& path, const std::vector<int>& threads, int reps) {
+int run(const std::string& path, const std::vector<int>& threads, int reps,
+        const std::string& records) {
+  if (!records.empty()) cganrrt::core::check_writable(records);
+  std::string lines;
   // Loading through the Predictor validates the file and sets up LibTorch as `plan` does.
   const ModelConfig config = cganrrt::gan::Predictor::load(path).config();
   torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
@@ -87,12 +94,31 @@ int run(const std::string& path, const std::vector<int>& threads, int reps) {
         "of >= 16 px input rewritten (the Predictor's choice from 2 threads on) %.2f ms "
         "(%.2fx)\n",
         t, base, ms[1], base / ms[1], ms[2], base / ms[2]);
+    nlohmann::ordered_json blocks;
     for (std::size_t i = levels; i-- > 0;) {
       const int side = config.image_size >> (i + 1);
       std::printf("  only up%zu rewritten (%d px in): %.2f ms (%+.2f ms)\n", i, side, ms[3 + i],
                   ms[3 + i] - base);
+      blocks["up" + std::to_string(i) + " (" + std::to_string(side) + " px in)"] = ms[3 + i];
     }
+    const nlohmann::ordered_json fields = {
+        {"model", path}, {"threads", t}, {"reps", reps}, {"max_output_difference", diff}};
+    const std::string row = std::to_string(t) + " thread" + (t == 1 ? "" : "s");
+    lines +=
+        cganrrt::planner::timing_record("cganrrt-bench-inference", row, fields,
+                                        {{"as exported", base},
+                                         {"all blocks rewritten", ms[1]},
+                                         {"the Predictor's blocks (>= 16 px in) rewritten", ms[2]}},
+                                        nlohmann::ordered_json::object())
+            .dump() +
+        "\n";
+    lines +=
+        cganrrt::planner::timing_record("cganrrt-bench-inference", row + ", one block rewritten",
+                                        fields, std::move(blocks), nlohmann::ordered_json::object())
+            .dump() +
+        "\n";
   }
+  if (!records.empty()) cganrrt::core::write_file_atomic(records, lines);
   return 0;
 }
 
@@ -148,10 +174,17 @@ int main(int argc, char** argv) {
                  "Instead: this process's first pass against its warm ones, with the graph "
                  "executor fixed (as plan loads a model), profiling (LibTorch's default) or frozen")
       ->check(CLI::IsMember({"fixed", "profiling", "frozen"}));
+  std::string records;
+  app.add_option("--records", records,
+                 "Also write each thread count's figures as cganrrt.timing/1 records (JSON Lines)");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!executor.empty() && !records.empty()) {
+      throw cganrrt::core::InputError(
+          "--records: the timed passes' records; not with --first-pass");
+    }
     if (!executor.empty()) return first_pass(model, executor);
-    return run(model, threads, reps);
+    return run(model, threads, reps, records);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

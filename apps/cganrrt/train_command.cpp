@@ -9,11 +9,13 @@
 #include "cganrrt/core/config.hpp"
 #include "cganrrt/core/enum.hpp"
 #include "cganrrt/core/error.hpp"
+#include "cganrrt/core/files.hpp"
 #include "cganrrt/core/map_io.hpp"
 #include "cganrrt/gan/backend.hpp"
 #include "cganrrt/gan/distributed.hpp"
 #include "cganrrt/gan/metrics.hpp"
 #include "cganrrt/guided/region.hpp"
+#include "cganrrt/planner/run_record.hpp"
 #include "cli_checks.hpp"
 #include "interrupt.hpp"
 #include "progress.hpp"
@@ -23,6 +25,7 @@ namespace {
 
 struct TrainCommandOptions {
   int benchmark_steps = 0;
+  std::string records;  // --records FILE: the benchmark's figures as cganrrt.timing/1 records
   std::string config;
   std::string data;
   std::string out = "runs/train";
@@ -32,10 +35,33 @@ struct TrainCommandOptions {
   double checkpoint_minutes = 10.0;
 };
 
+// The benchmark's timing record of one implementation (docs/records.md).
+nlohmann::ordered_json speed_record(const std::string& config_file, const std::string& row,
+                                    const gan::GanConfig& config, int threads,
+                                    double seconds_per_sample, double inference_ms,
+                                    double first_inference_ms) {
+  nlohmann::ordered_json stages = {{"training a sample", 1e3 * seconds_per_sample},
+                                   {"inference", inference_ms}};
+  if (first_inference_ms > 0) stages["first inference"] = first_inference_ms;
+  return planner::timing_record("train --benchmark", config_file + ": " + row,
+                                {{"config", config_file}}, std::move(stages),
+                                {{"batch", config.train.batch_size}, {"threads", threads}});
+}
+
 // C++ training throughput and inference latency next to the Python reference (same libtorch,
-// same architecture and batch) when Debian's python3-torch is installed.
-int run_benchmark(const gan::GanConfig& config, int steps) {
+// same architecture and batch) when Debian's python3-torch is installed; with `records`, both as
+// timing records there.
+int run_benchmark(const gan::GanConfig& config, const TrainCommandOptions& o) {
+  if (!o.records.empty()) core::check_writable(o.records);
+  const int steps = o.benchmark_steps;
   const gan::SpeedReport r = gan::torch_backend().measure_speed(config.model, config.train, steps);
+  std::string lines = speed_record(o.config, "C++", config, r.threads, r.seconds_per_sample,
+                                   r.inference_ms_median, r.inference_ms_first)
+                          .dump() +
+                      "\n";
+  const auto write = [&] {
+    if (!o.records.empty()) core::write_file_atomic(o.records, lines);
+  };
   std::printf(
       "model: %d px, ngf %d, ndf %d, %d levels, batch %d, %d threads, %.2f M generator "
       "parameters\n",
@@ -51,6 +77,7 @@ int run_benchmark(const gan::GanConfig& config, int steps) {
     std::printf(
         "Python reference skipped: /usr/bin/python3 has no torch (apt-get install "
         "python3-torch)\n");
+    write();
     return 0;
   }
   const gan::ModelConfig& m = config.model;
@@ -78,6 +105,8 @@ int run_benchmark(const gan::GanConfig& config, int steps) {
               1.0 / py, py_ms);
   std::printf("ratio  C++ / Python throughput: %.2fx; inference %.1f ms\n",
               py / r.seconds_per_sample, r.inference_ms_median);
+  lines += speed_record(o.config, "Python", config, r.threads, py, py_ms, 0).dump() + "\n";
+  write();
   if (m.discriminator != gan::DiscriminatorKind::kPatch || t.lambda_cldice > 0) {
     std::printf(
         "note   the Python reference trains with a PatchGAN and without clDice; this config "
@@ -87,8 +116,11 @@ int run_benchmark(const gan::GanConfig& config, int steps) {
 }
 
 int run_train(const TrainCommandOptions& o) {
+  if (!o.records.empty() && o.benchmark_steps == 0) {
+    throw core::InputError("--records: the benchmark's records; use it with --benchmark N");
+  }
   gan::GanConfig config = core::ConfigReader::read_file<gan::GanConfig>(o.config);
-  if (o.benchmark_steps > 0) return run_benchmark(config, o.benchmark_steps);
+  if (o.benchmark_steps > 0) return run_benchmark(config, o);
   if (!o.data.empty()) config.train.data = o.data;
   gan::TrainOptions options;
   options.out = o.out;
@@ -178,6 +210,9 @@ void setup_train_command(CLI::App& app) {
                   "Time N training steps of the config's model on random data (and the Python "
                   "reference) instead of training")
       ->check(cli::positive());
+  cmd->add_option("--records", o->records,
+                  "With --benchmark: also write its figures (C++ and the Python reference) as "
+                  "cganrrt.timing/1 records (JSON Lines) to FILE");
   cmd->add_option("--device", o->device, "cpu or cuda (needs a CUDA LibTorch)")
       ->capture_default_str();
   cmd->add_option("--checkpoint-minutes", o->checkpoint_minutes,

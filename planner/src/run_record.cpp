@@ -93,4 +93,16 @@ void write_records(const std::string& path, const std::vector<RunRecord>& record
   core::write_file_atomic(path, text);
 }
 
+nlohmann::ordered_json timing_record(const std::string& command, const std::string& row,
+                                     const nlohmann::ordered_json& fields,
+                                     nlohmann::ordered_json stage_ms,
+                                     nlohmann::ordered_json counts) {
+  nlohmann::ordered_json r = {{"schema", kTimingRecordSchema}, {"command", command}, {"row", row}};
+  for (const auto& [key, value] : fields.items()) r[key] = value;
+  r["stage_ms"] = std::move(stage_ms);
+  r["counts"] = std::move(counts);
+  r["machine"] = nlohmann::ordered_json(Machine::now().json());
+  return r;
+}
+
 }  // namespace cganrrt::planner

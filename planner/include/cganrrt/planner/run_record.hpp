@@ -16,6 +16,8 @@
 namespace cganrrt::planner {
 
 inline constexpr const char* kRunRecordSchema = "cganrrt.run/1";
+// One timed run of a benchmark that times stages rather than plans (docs/records.md).
+inline constexpr const char* kTimingRecordSchema = "cganrrt.timing/1";
 
 // The machine a run ran on: its cores and the 1-minute load average when the command started
 // (NaN where the system does not say).
@@ -63,6 +65,14 @@ PlanResult result_of_trace(const std::vector<core::TracePoint>& trace, TraceCoun
 
 // The record as one JSON object; infinite or NaN numbers are null.
 nlohmann::json to_json(const RunRecord& record);
+
+// A timing record: the command, the `row` it timed, `fields` of its own (a map's family and
+// size, a config), each stage's wall time in ms in the order timed (`stage_ms`), what the stages
+// made as numbers (`counts`) and the machine now.
+nlohmann::ordered_json timing_record(const std::string& command, const std::string& row,
+                                     const nlohmann::ordered_json& fields,
+                                     nlohmann::ordered_json stage_ms,
+                                     nlohmann::ordered_json counts);
 
 // Writes records to a JSON Lines file whole: a temporary file renamed over `path` (never half
 // written). `path` "-" writes to standard output.
