@@ -43,10 +43,11 @@ planner results/validation/search_region/unguided/records.jsonl hybrid-astar sea
 python=/usr/bin/python3
 [[ -x $python ]] || python=python3
 report() { "$python" scripts/report.py --out docs/results --doc docs/lab/car_model.md "$@"; }
-report --name headings_connectivity --by family \
-  "heading model, own=$out/val_headings_own_eval/maps.jsonl" \
-  "heading model, flow=$out/val_headings_flow_eval/maps.jsonl" \
-  "bundled model, flow=results/car_learned/val_headings_flow_eval/maps.jsonl"
+connectivity=("heading model, own=$out/val_headings_own_eval/maps.jsonl"
+  "heading model, flow=$out/val_headings_flow_eval/maps.jsonl"
+  "bundled model, flow=results/car_learned/val_headings_flow_eval/maps.jsonl")
+report --name headings_connectivity --by split "${connectivity[@]}"
+report --name headings_connectivity_family --by family "${connectivity[@]}"
 report --name headings_bench --by family "heading model, own=$out/bench_own.jsonl" \
   "heading model, flow=$out/bench_flow.jsonl" "bundled model, flow=$out/bench_bundled.jsonl" \
   "2-D corridor=$out/bench_corridor.jsonl"
