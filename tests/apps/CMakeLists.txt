@@ -384,7 +384,20 @@ add_test(NAME cli.bench_radius_needs_a_car
   COMMAND sh -c "$<TARGET_FILE:cganrrt> bench --data ${OUT}/ds --no-cgan --turning-radius 5 --problems 1 --seeds 1 --time-limit 0.1 --out ${OUT}/bench_radius_point 2>&1; test $? -eq 1 && echo exit-1")
 set_tests_properties(cli.bench_radius_needs_a_car PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "point-robot dataset.*exit-1" FIXTURES_REQUIRED small_dataset)
+if(CGANRRT_WITH_TORCH AND CGANRRT_PYTHON_EXECUTABLE)
+  # The timing benchmarks' records (train --benchmark, bench-guidance, bench-inference) follow the
+  # schema, hold no markdown and render; --records where it has no meaning is one error line.
+  set(TIMING ${OUT}/timing)
+  add_test(NAME cli.timing_records
+    COMMAND sh -c "rm -rf ${TIMING} && mkdir -p ${TIMING} && $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --benchmark 1 --records ${TIMING}/train.jsonl > /dev/null && $<TARGET_FILE:cganrrt-bench-guidance> --sizes 256 --repeats 1 --records ${TIMING}/guidance.jsonl > /dev/null && $<TARGET_FILE:cganrrt-bench-inference> --model ${PROJECT_SOURCE_DIR}/models/default/gen.pt --threads 1 --reps 1 --records ${TIMING}/inference.jsonl > /dev/null && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py ${TIMING}/guidance.jsonl 7 && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py ${TIMING}/inference.jsonl 2 && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_no_markdown.py ${TIMING}/train.jsonl ${TIMING}/guidance.jsonl ${TIMING}/inference.jsonl && ${CGANRRT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/report.py ${TIMING}/guidance.jsonl --by size --out ${TIMING}/report && grep -q '| maze | 1 |' ${TIMING}/report/report.md && echo timing-ok")
+  set_tests_properties(cli.timing_records PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "timing-ok")
+endif()
 if(CGANRRT_WITH_TORCH)
+  add_test(NAME cli.train_records_need_benchmark
+    COMMAND ${EXPECT} 1 "--records: the benchmark's records; use it with --benchmark N"
+      $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --records ${OUT}/x.jsonl)
+  set_tests_properties(cli.train_records_need_benchmark PROPERTIES LABELS integration)
   # A tiny car model trained on the car dataset; with --vehicle and a cgan planner and no --model
   # the car model is the one used ($CGANRRT_CAR_MODEL, else the bundled one), never the point
   # robot's; a point-robot request with it is refused.

@@ -1,13 +1,25 @@
 """Checks a JSON Lines file of run records against docs/records.md's schema: every key of a
-cganrrt.run/1 record with its type, the trace's points in time order, costs never rising, and
-the number of records. Usage: check_records.py RECORDS.jsonl COUNT"""
+cganrrt.run/1 record with its type, the trace's points in time order, costs never rising; or of a
+cganrrt.timing/1 record: its row, its stages' times and its counts as numbers; and the number of
+records. Usage: check_records.py RECORDS.jsonl COUNT"""
 import json
 import sys
 
 NUMBER = (int, float, type(None))  # null: infinite or unknown
 
 
+def check_timing(r):
+    assert isinstance(r["command"], str) and isinstance(r["row"], str) and r["row"], r
+    for key in ("stage_ms", "counts"):
+        assert isinstance(r[key], dict), (key, r[key])
+        assert all(isinstance(v, (int, float)) for v in r[key].values()), (key, r[key])
+    assert r["stage_ms"], "a timing without stages"
+    assert isinstance(r["machine"]["cores"], int) and isinstance(r["machine"]["load"], NUMBER)
+
+
 def check(r):
+    if r["schema"] == "cganrrt.timing/1":
+        return check_timing(r)
     assert r["schema"] == "cganrrt.run/1", r["schema"]
     for key, kind in (("command", str), ("planner", str), ("options", dict), ("seed", int),
                       ("status", str), ("iterations", int), ("nodes", int), ("trace", list)):
