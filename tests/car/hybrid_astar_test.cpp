@@ -228,13 +228,25 @@ TEST(HybridAStarPenalties, AReversePenaltyReversesLess) {
   EXPECT_LT(penalised, 5.0);
 }
 
+// A 100 x 64 map with a block in its middle: a short way round above it, a longer one below.
+core::OccupancyGrid block_map() {
+  core::OccupancyGrid map(100, 64);
+  map.fill_rect(35, 22, 65, 46, true);
+  map.update_clearance();
+  return map;
+}
+
+double mean_y(const PlanResult& r) {
+  double sum = 0;
+  for (const Pose2& p : r.path) sum += p.y;
+  return sum / static_cast<double>(r.path.size());
+}
+
 // A block with a short way round above it and a longer one below: the search takes the short
 // way, and with a region that holds only the long way (and the two ends) it takes the region's,
 // within region_weight of the short way's length; a region of another size is refused.
 TEST(HybridAStarRegion, ARegionTurnsTheSearchOntoItsWay) {
-  core::OccupancyGrid map(100, 64);
-  map.fill_rect(35, 22, 65, 46, true);
-  map.update_clearance();
+  const core::OccupancyGrid map = block_map();
   const Vehicle v = car(VehicleKind::kReedsShepp);
   const Pose2 start{10, 30, 0};
   const Pose2 goal{90, 30, 0};
@@ -242,11 +254,6 @@ TEST(HybridAStarRegion, ARegionTurnsTheSearchOntoItsWay) {
   for (int y = 0; y < map.height(); ++y) {
     for (int x = 0; x < map.width(); ++x) below(x, y) = (y >= 46 || x < 20 || x >= 80) ? 1.f : 0.f;
   }
-  const auto mean_y = [](const PlanResult& r) {
-    double sum = 0;
-    for (const Pose2& p : r.path) sum += p.y;
-    return sum / static_cast<double>(r.path.size());
-  };
   SearchConfig c;
   c.region_weight = 3.0;
   HybridAStar s(map, v, c);
@@ -267,9 +274,7 @@ TEST(HybridAStarRegion, ARegionTurnsTheSearchOntoItsWay) {
 // east below it: heading east, the search takes the way below, where its headings are the
 // region's; the headings' size is checked.
 TEST(HybridAStarRegion, TheRegionsHeadingsTurnTheSearchOntoTheirWay) {
-  core::OccupancyGrid map(100, 64);
-  map.fill_rect(35, 22, 65, 46, true);
-  map.update_clearance();
+  const core::OccupancyGrid map = block_map();
   const Vehicle v = car(VehicleKind::kReedsShepp);
   const Pose2 start{10, 30, 0};
   const Pose2 goal{90, 30, 0};
@@ -281,11 +286,6 @@ TEST(HybridAStarRegion, TheRegionsHeadingsTurnTheSearchOntoTheirWay) {
       headings[(static_cast<std::size_t>(y) * map.width() + x) * kBins + (y < 22 ? 4 : 0)] = 1.f;
     }
   }
-  const auto mean_y = [](const PlanResult& r) {
-    double sum = 0;
-    for (const Pose2& p : r.path) sum += p.y;
-    return sum / static_cast<double>(r.path.size());
-  };
   SearchConfig c;
   c.region_weight = 3.0;
   HybridAStar s(map, v, c);

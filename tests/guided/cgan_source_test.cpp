@@ -235,6 +235,27 @@ std::string car_model(const testing::ScratchDir& scratch, bool heading_planes = 
   return file;
 }
 
+// Eight deterministic samples, one under each symmetry of the square, of the model `model`.
+CganOptions mirrored_samples(const std::string& model) {
+  CganOptions options;
+  options.model = model;
+  options.samples = 8;
+  options.mirrored = true;
+  options.dropout = options.batch_stats = false;
+  return options;
+}
+
+// A car model's input for `problem` on `map` at the model's size: the map with the discs and
+// their heading strokes as the model draws them.
+core::RgbImage car_input(const gan::Predictor& predictor, const core::OccupancyGrid& map,
+                         const planner::Problem& problem) {
+  core::RgbImage input = core::render_map(map);
+  core::draw_problem(input, problem.start.point(), problem.start.yaw, problem.goal.point(),
+                     problem.goal.yaw, predictor.config().disc_radius,
+                     predictor.config().vehicle.heading_length);
+  return input;
+}
+
 TEST(CganSource, ACarModelSeesTheCarInModelPixels) {
   const testing::ScratchDir scratch("cganrrt_car_model");
   CganOptions options;
@@ -287,11 +308,7 @@ TEST(CganSource, ACarModelSeesTheCarInModelPixels) {
 // predictor (brute force), and not that of the same mean with the yaws left unturned.
 TEST(CganSource, MirroredSamplesTurnAHeadingPlanesModelsYaws) {
   const testing::ScratchDir scratch("cganrrt_car_planes");
-  CganOptions options;
-  options.model = car_model(scratch, true);
-  options.samples = 8;
-  options.mirrored = true;
-  options.dropout = options.batch_stats = false;
+  const CganOptions options = mirrored_samples(car_model(scratch, true));
   const core::OccupancyGrid map(64, 64);  // the model's size: the view is the map
   planner::Problem problem{{14.5, 20.5}, {50.5, 44.5}};
   problem.start.yaw = 0.4;
@@ -304,10 +321,7 @@ TEST(CganSource, MirroredSamplesTurnAHeadingPlanesModelsYaws) {
 
   gan::Predictor predictor = gan::Predictor::load(options.model);
   predictor.set_inference_modes(false, false);
-  core::RgbImage input = core::render_map(map);
-  core::draw_problem(input, problem.start.point(), problem.start.yaw, problem.goal.point(),
-                     problem.goal.yaw, predictor.config().disc_radius,
-                     predictor.config().vehicle.heading_length);
+  const core::RgbImage input = car_input(predictor, map, problem);
   const gan::VehicleCondition asked{"reeds-shepp", 10, 1, problem.start.yaw, problem.goal.yaw};
   const auto mean = [&](bool turn) {
     core::Grid<float> sum;
@@ -348,11 +362,7 @@ TEST(CganSource, MirroredSamplesTurnAHeadingPlanesModelsYaws) {
 // 8 symmetries of bin mirrored_bin(k) of the mirrored input's prediction, taken back.
 TEST(CganSource, AHeadingModelsRegionHoldsItsMirroredSamplesHeadings) {
   const testing::ScratchDir scratch("cganrrt_car_headings");
-  CganOptions options;
-  options.model = car_model(scratch, false, true);
-  options.samples = 8;
-  options.mirrored = true;
-  options.dropout = options.batch_stats = false;
+  const CganOptions options = mirrored_samples(car_model(scratch, false, true));
   core::OccupancyGrid map(64, 64);  // the model's size: the view is the map
   map.fill_rect(30, 0, 34, 20, true);
   planner::Problem problem{{14.5, 20.5}, {50.5, 44.5}};
@@ -366,10 +376,7 @@ TEST(CganSource, AHeadingModelsRegionHoldsItsMirroredSamplesHeadings) {
 
   gan::Predictor predictor = gan::Predictor::load(options.model);
   predictor.set_inference_modes(false, false);
-  core::RgbImage input = core::render_map(map);
-  core::draw_problem(input, problem.start.point(), problem.start.yaw, problem.goal.point(),
-                     problem.goal.yaw, predictor.config().disc_radius,
-                     predictor.config().vehicle.heading_length);
+  const core::RgbImage input = car_input(predictor, map, problem);
   const gan::VehicleCondition asked{"dubins", 10, 1, problem.start.yaw, problem.goal.yaw};
   constexpr int kBins = core::kHeadingBins;
   std::vector<core::Grid<float>> want(kBins, core::Grid<float>(64, 64, 0.0f));
