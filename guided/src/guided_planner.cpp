@@ -163,8 +163,8 @@ GuidedRun GuidedPlanner::plan(const core::OccupancyGrid& map, const planner::Pro
     run.region_empty = !planner::HeatmapSampler::has_mass(run.region->weight);
     return !run.region_empty;
   };
-  if (tree_planner_ ==
-      nullptr) {  // the search alone: a region (and its headings) weigh its heuristic
+  // The search alone: a region (and its headings) weigh its heuristic.
+  if (tree_planner_ == nullptr) {
     planner::SearchGuidance guidance;
     if (source_ != nullptr && make_region()) {
       guidance.region = &run.region->weight;
