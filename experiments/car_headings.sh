@@ -11,9 +11,11 @@
 # 2. the guided search on the same split, as experiments/search_region_weight_sweep.sh measured
 #    the bundled model (cgan-hybrid-astar, 20 problems a family, 2 seeds, 3 s), with the model's
 #    headings and without (results/car_headings/val_search_{own,flow});
-# 3. the three comparisons rendered into docs/lab/car_model.md ("A heading output") beside the
+# 3. the connectivity test on data/car's test splits (cganrrt eval, as car_model.sh's step 5;
+#    results/car_headings/eval_cgan), after the choice on validation;
+# 4. the comparisons rendered into docs/lab/car_model.md ("A heading output") beside the
 #    bundled model's figures of the same runs (results/car_learned/val_headings_flow_*,
-#    results/validation/search_region).
+#    results/validation/search_region, results/car_learned/eval_*).
 # Steps 1 and 2 time planners: pause other jobs (kill -STOP) while they run.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -30,6 +32,10 @@ for headings in own flow; do
     --region-headings "$headings" --out "$out/val_search_$headings"
   touch "$out/val_search_$headings.done"
 done
+if [[ ! -f $out/eval_cgan.done ]]; then
+  nice -n 19 "$bin" eval --data data/car --model runs/car_headings/calibrated.pt --out "$out/eval_cgan"
+  touch "$out/eval_cgan.done"
+fi
 # One planner's records of a bench run: planner FILE NAME
 planner() { grep "\"planner\":\"$2\"" "$1" >"$out/$3.jsonl"; }
 planner $out/val_headings_own_bench/records.jsonl cgan-rrtstar bench_own
@@ -54,3 +60,7 @@ report --name headings_bench --by family "heading model, own=$out/bench_own.json
 report --name headings_search --by family "heading model, own=$out/search_own.jsonl" \
   "heading model, flow=$out/search_flow.jsonl" "bundled model=$out/search_bundled.jsonl" \
   "unguided=$out/search_unguided.jsonl"
+learned=results/car_learned
+report --name headings_test --by split "heading model=$out/eval_cgan/maps.jsonl" \
+  "bundled model=$learned/eval_cgan/maps.jsonl" "2-D corridor=$learned/eval_corridor/maps.jsonl" \
+  "heading-aware corridor=$learned/eval_corridor_se2/maps.jsonl"
