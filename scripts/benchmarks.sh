@@ -16,6 +16,8 @@
 #       reference (bench/train_reference.py, where python3-torch is installed)
 #   inference.jsonl   cganrrt-bench-inference: the paper-faithful model's decoder as exported and
 #       rewritten, on 1 and 2 threads (40 passes)
+#   executors.jsonl   cganrrt-bench-inference --first-pass: a new process's first passes of the
+#       bundled model under each graph executor setting, 5 processes each
 # A step whose records exist is kept (FORCE=1 measures again), so a stopped run resumes. Then
 # scripts/report.py fills the page's markers. Timings need an otherwise idle machine: about
 # 35 minutes on 2 cores.
@@ -62,6 +64,16 @@ train_bench() {  # train_bench NAME CONFIG STEPS (the config relative to the roo
 train_bench cpu configs/cpu.yaml 10
 train_bench paper configs/paper.yaml 3
 train_bench default experiments/configs/full_b.yaml 10
+if [[ -x $inference && ( ! -s $res/executors.jsonl || ${FORCE:-0} == 1 ) ]]; then
+  rm -f "$res/executors.jsonl.part"
+  for _ in 1 2 3 4 5; do
+    for e in fixed profiling frozen; do
+      "$inference" --model "$root/models/default/gen.pt" --first-pass "$e" \
+        --records "$res/executors.jsonl.part" >/dev/null
+    done
+  done
+  mv "$res/executors.jsonl.part" "$res/executors.jsonl"
+fi
 if [[ -x $inference && ( ! -s $res/inference.jsonl || ${FORCE:-0} == 1 ) ]]; then
   "$inference" --model "$root/models/paper_cpu/gen.pt" --reps 40 --records "$res/inference.jsonl" \
     >"$res/inference.txt"
@@ -79,6 +91,7 @@ for name in startup guidance; do
   if [[ -s $res/$name.jsonl ]]; then report "$res/$name.jsonl" --name "$name" --by size; fi
 done
 report --name training --by none "$res"/train_{cpu,paper,default}.jsonl
+if [[ -s $res/executors.jsonl ]]; then report "$res/executors.jsonl" --name executors --by none; fi
 if [[ -s $res/inference.jsonl ]]; then
   report "$res/inference.jsonl" --name inference --by none --rows "1 thread" "2 threads"
   report "$res/inference.jsonl" --name inference_blocks --by none \

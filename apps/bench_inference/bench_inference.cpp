@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,6 @@ std::vector<double> median_ms(std::vector<torch::jit::Module*> modules, const to
 
 int run(const std::string& path, const std::vector<int>& threads, int reps,
         const std::string& records) {
-  if (!records.empty()) cganrrt::core::check_writable(records);
   std::string lines;
   // Loading through the Predictor validates the file and sets up LibTorch as `plan` does.
   const ModelConfig config = cganrrt::gan::Predictor::load(path).config();
@@ -126,8 +126,9 @@ int run(const std::string& path, const std::vector<int>& threads, int reps,
 // "fixed" (the profiling executor's optimisation off, as the Predictor loads a model), "profiling"
 // (LibTorch's default) or "frozen" (torch::jit::freeze, the dropout switches kept as attributes).
 // Prints one JSON line: {"executor", "first_ms", "second_ms", "third_ms", "warm_ms"} (warm: the
-// median of the 10 passes after the third).
-int first_pass(const std::string& path, const std::string& executor) {
+// median of the 10 passes after the third); with `records`, also appends it there as a
+// cganrrt.timing/1 record (one line per process, so that a loop of processes adds up).
+int first_pass(const std::string& path, const std::string& executor, const std::string& records) {
   // Nothing runs before: a new process, as plan is.
   torch::jit::setGraphExecutorOptimize(executor != "profiling");
   torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
@@ -150,10 +151,21 @@ int first_pass(const std::string& path, const std::string& executor) {
   const double third = ms();
   std::vector<double> warm;
   for (int i = 0; i < 10; ++i) warm.push_back(ms());
+  const double warm_ms = cganrrt::core::median(warm);
   std::printf(
       "{\"executor\": \"%s\", \"first_ms\": %.3f, \"second_ms\": %.3f, \"third_ms\": %.3f, "
       "\"warm_ms\": %.3f}\n",
-      executor.c_str(), first, second, third, cganrrt::core::median(warm));
+      executor.c_str(), first, second, third, warm_ms);
+  if (!records.empty()) {
+    std::ofstream out(records, std::ios::app);
+    out << cganrrt::planner::timing_record(
+               "cganrrt-bench-inference --first-pass", executor, {{"model", path}},
+               {{"1st pass", first}, {"2nd", second}, {"3rd", third}, {"warm", warm_ms}},
+               nlohmann::ordered_json::object())
+               .dump()
+        << "\n";
+    if (!out) throw cganrrt::core::InputError(records + ": cannot append the record");
+  }
   return 0;
 }
 
@@ -176,14 +188,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"fixed", "profiling", "frozen"}));
   std::string records;
   app.add_option("--records", records,
-                 "Also write each thread count's figures as cganrrt.timing/1 records (JSON Lines)");
+                 "Also write each thread count's figures as cganrrt.timing/1 records (JSON Lines); "
+                 "with --first-pass, append the process's record");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (!executor.empty() && !records.empty()) {
-      throw cganrrt::core::InputError(
-          "--records: the timed passes' records; not with --first-pass");
-    }
-    if (!executor.empty()) return first_pass(model, executor);
+    if (!records.empty()) cganrrt::core::check_writable(records);
+    if (!executor.empty()) return first_pass(model, executor, records);
     return run(model, threads, reps, records);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
