@@ -172,6 +172,10 @@ int run_train(const TrainCommandOptions& o) {
         "{:.4f}, lr {:.2e}, {:.1f} samples/s",
         e.epoch, e.loss_d, e.loss_g_gan, e.loss_g_l1, e.val_iou, e.val_dice, e.lr, e.samples_per_s);
     if (e.threshold >= 0) spdlog::info("epoch {}: region threshold {:.1f}", e.epoch, e.threshold);
+    if (e.val_heading_hit >= 0) {
+      spdlog::info("epoch {}: headings right on {:.1f}% of the validation targets' pixels", e.epoch,
+                   100 * e.val_heading_hit);
+    }
   }
   spdlog::info("weights fnv1a {:016x}", r.weights_hash);
   if (dist.active()) {

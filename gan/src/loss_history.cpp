@@ -9,7 +9,7 @@ namespace {
 
 std::string csv_header() {
   return "epoch,loss_d,loss_g_gan,loss_g_l1,val_iou,val_dice,lr,seconds,samples_per_s,"
-         "val_connectivity\n";
+         "val_connectivity,val_heading_hit\n";
 }
 // Shortest text that reads back as the same double, so a resumed run's history is exact.
 std::string num(double v) {
@@ -21,7 +21,8 @@ std::string csv_row(const EpochStats& e) {
   return std::to_string(e.epoch) + "," + num(e.loss_d) + "," + num(e.loss_g_gan) + "," +
          num(e.loss_g_l1) + "," + num(e.val_iou) + "," + num(e.val_dice) + "," + num(e.lr) + "," +
          num(e.seconds) + "," + num(e.samples_per_s) + "," +
-         (e.val_connectivity >= 0 ? num(e.val_connectivity) : std::string()) + "\n";
+         (e.val_connectivity >= 0 ? num(e.val_connectivity) : std::string()) + "," +
+         (e.val_heading_hit >= 0 ? num(e.val_heading_hit) : std::string()) + "\n";
 }
 
 }  // namespace
@@ -45,7 +46,24 @@ std::vector<EpochStats> parse_loss_history(const std::string& csv) {
         e.val_iou >> comma >> e.val_dice >> comma >> e.lr >> comma >> e.seconds >> comma >>
         e.samples_per_s;
     if (!row) continue;
-    if (!(row >> comma >> e.val_connectivity)) e.val_connectivity = -1.0;
+    // The optional columns after samples_per_s, each empty when not measured (and absent in a
+    // history written before them).
+    std::string rest;
+    std::getline(row, rest);
+    const auto optional = [&](std::size_t k) {
+      std::size_t begin = 0;
+      for (std::size_t i = 0; i <= k; ++i) {
+        begin = rest.find(',', begin);
+        if (begin == std::string::npos) return -1.0;
+        ++begin;
+      }
+      const std::string cell = rest.substr(begin, rest.find(',', begin) - begin);
+      double v = -1.0;
+      return std::from_chars(cell.data(), cell.data() + cell.size(), v).ec == std::errc() ? v
+                                                                                          : -1.0;
+    };
+    e.val_connectivity = optional(0);
+    e.val_heading_hit = optional(1);
     history.push_back(e);
   }
   return history;

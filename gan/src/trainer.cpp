@@ -57,6 +57,17 @@ std::uint64_t fnv1a(const std::vector<torch::Tensor>& tensors) {
   return h;
 }
 
+// A heading model's output (1 + K x S x S) against its heading target (K x S x S): the target's
+// pixels with a heading, and those of them where the output's most likely bin is one the target
+// holds.
+std::pair<double, double> heading_hits_of(const torch::Tensor& output,
+                                          const torch::Tensor& target) {
+  const torch::Tensor mask = target.sum(0) > 0;
+  const torch::Tensor best = output.slice(0, 1).argmax(0, /*keepdim=*/true);
+  const torch::Tensor hit = target.gather(0, best).squeeze(0) > 0;
+  return {hit.logical_and(mask).sum().item<double>(), mask.sum().item<double>()};
+}
+
 class Run {
  public:
   Run(const GanConfig& config, const TrainOptions& options)
@@ -361,11 +372,13 @@ class Run {
     std::vector<core::RgbImage> inputs;
     std::vector<core::RgbImage> targets;
     std::vector<torch::Tensor> outputs;
+    std::vector<torch::Tensor> heading_targets;  // a heading model's: K x S x S each
     for (std::size_t i = static_cast<std::size_t>(rank()); i < files.size();
          i += static_cast<std::size_t>(world_size())) {
       const Pair p = load_pair(files[i], config_.model, config_.train);
       inputs.push_back(to_image(p.input));
       targets.push_back(output_image(inputs.back(), p.target, config_.model, 0.5));
+      if (config_.model.heading_output) heading_targets.push_back(p.target.slice(0, 1));
       outputs.push_back(g_->forward(p.input.unsqueeze(0).to(device_)).to(torch::kCPU));
     }
     if (config_.model.head == HeadKind::kProbability) choose_threshold(inputs, targets, outputs);
@@ -373,8 +386,15 @@ class Run {
     double iou = 0.0;
     double dice = 0.0;
     double connected = 0;
+    double heading_hits = 0;
+    double heading_pixels = 0;
     std::vector<core::RgbImage> rows;
     for (std::size_t k = 0; k < inputs.size(); ++k) {
+      if (config_.model.heading_output) {
+        const auto [hits, pixels] = heading_hits_of(outputs[k][0], heading_targets[k]);
+        heading_hits += hits;
+        heading_pixels += pixels;
+      }
       const core::RgbImage output = output_image(inputs[k], outputs[k], g_->config());
       const RegionScores s = region_scores(green_mask(output), green_mask(targets[k]));
       iou += s.iou;
@@ -387,16 +407,22 @@ class Run {
       }
     }
     if (comm_) {
-      torch::Tensor sums = torch::tensor({iou, dice, connected}, torch::kFloat64);
+      torch::Tensor sums =
+          torch::tensor({iou, dice, connected, heading_hits, heading_pixels}, torch::kFloat64);
       comm_->sum(sums);
       iou = sums[0].item<double>();
       dice = sums[1].item<double>();
       connected = sums[2].item<double>();
+      heading_hits = sums[3].item<double>();
+      heading_pixels = sums[4].item<double>();
     }
     e.val_iou = iou / static_cast<double>(files.size());
     e.val_dice = dice / static_cast<double>(files.size());
     if (options_.validation_check) {
       e.val_connectivity = connected / static_cast<double>(files.size());
+    }
+    if (config_.model.heading_output && heading_pixels > 0) {
+      e.val_heading_hit = heading_hits / heading_pixels;
     }
     if (!rows.empty() && lead()) {
       const core::RgbImage sheet = core::vstack(rows);

@@ -712,6 +712,12 @@ TEST_F(Gan, AHeadingModelLearnsItsTargetsHeadings) {
   const TrainReport r = train_in(c, "headings");
   ASSERT_TRUE(r.complete);
   EXPECT_TRUE(std::isfinite(r.epochs.back().loss_g_l1));
+  // Validation scores the headings: the most likely bin is the targets' more often at the end.
+  EXPECT_GE(r.epochs.front().val_heading_hit, 0.0);
+  EXPECT_GT(r.epochs.back().val_heading_hit, r.epochs.front().val_heading_hit);
+  EXPECT_LE(r.epochs.back().val_heading_hit, 1.0);
+  EXPECT_NE(core::read_file(path("headings/losses.csv")).find("val_heading_hit"),
+            std::string::npos);
   Predictor p = Predictor::load(path("headings/gen.pt"));
   EXPECT_TRUE(p.config().heading_output);
   EXPECT_EQ(p.config().out_channels(), 1 + core::kHeadingBins);

@@ -52,7 +52,10 @@ struct EpochStats {
   double val_iou = 0.0;
   double val_dice = 0.0;
   double val_connectivity = -1.0;  // -1 when not measured
-  double threshold = -1.0;         // the probability head's, chosen on validation; -1 otherwise
+  // A heading model's: the share of the validation targets' heading pixels where the model's most
+  // likely bin is one the target holds; -1 for a model without a heading output.
+  double val_heading_hit = -1.0;
+  double threshold = -1.0;  // the probability head's, chosen on validation; -1 otherwise
   double lr = 0.0;
   double seconds = 0.0;
   double samples_per_s = 0.0;
