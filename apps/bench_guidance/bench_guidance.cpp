@@ -43,14 +43,14 @@ double time_ms(F&& f) {
 
 int run(const std::string& model, const std::vector<int>& sizes, int repeats,
         const std::string& records) {
-  std::string lines;
+  std::vector<nlohmann::ordered_json> lines;
   guided::CganOptions options;
   options.model = model;
   guided::CganSource cgan(options);
   guided::CorridorSource corridor;
-  std::printf(
-      "| family | size | model region ms | grow ms | bridge ms (worst case) | corridor ms | model "
-      "region px | corridor px |\n|---|---|---|---|---|---|---|---|\n");
+  // Plain columns: the tables of the docs are scripts/report.py's, from --records.
+  std::printf("%-10s %5s %10s %8s %10s %12s %10s %12s\n", "family", "size", "model ms", "grow ms",
+              "bridge ms", "corridor ms", "model px", "corridor px");
   for (const auto& [family, name] : enum_names(datagen::Family{})) {
     core::Rng rng(1);
     const core::OccupancyGrid base =
@@ -86,7 +86,7 @@ int run(const std::string& model, const std::vector<int>& sizes, int repeats,
         corridor_ms.push_back(time_ms([&] { c = corridor.region(map, problem); }));
         corridor_px = static_cast<std::size_t>(std::count_if(
             c.weight.cells().begin(), c.weight.cells().end(), [](float v) { return v > 0; }));
-        lines +=
+        lines.push_back(
             planner::timing_record("cganrrt-bench-guidance", std::string(name),
                                    {{"family", std::string(name)},
                                     {"size", size},
@@ -96,17 +96,15 @@ int run(const std::string& model, const std::vector<int>& sizes, int repeats,
                                     {"grow", grow_ms.back()},
                                     {"bridge (worst case)", bridge_ms.back()},
                                     {"corridor", corridor_ms.back()}},
-                                   {{"model region px", model_px}, {"corridor px", corridor_px}})
-                .dump() +
-            "\n";
+                                   {{"model region px", model_px}, {"corridor px", corridor_px}}));
       }
-      std::printf("| %s | %d | %.1f | %.1f | %.1f | %.1f | %zu | %zu |\n",
-                  std::string(name).c_str(), size, core::median(model_ms), core::median(grow_ms),
-                  core::median(bridge_ms), core::median(corridor_ms), model_px, corridor_px);
+      std::printf("%-10s %5d %10.1f %8.1f %10.1f %12.1f %10zu %12zu\n", std::string(name).c_str(),
+                  size, core::median(model_ms), core::median(grow_ms), core::median(bridge_ms),
+                  core::median(corridor_ms), model_px, corridor_px);
       std::fflush(stdout);
     }
   }
-  if (!records.empty()) core::write_file_atomic(records, lines);
+  if (!records.empty()) planner::write_json_lines(records, lines);
   return 0;
 }
 

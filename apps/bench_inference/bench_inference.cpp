@@ -51,7 +51,7 @@ std::vector<double> median_ms(std::vector<torch::jit::Module*> modules, const to
 
 int run(const std::string& path, const std::vector<int>& threads, int reps,
         const std::string& records) {
-  std::string lines;
+  std::vector<nlohmann::ordered_json> lines;
   // Loading through the Predictor validates the file and sets up LibTorch as `plan` does.
   const ModelConfig config = cganrrt::gan::Predictor::load(path).config();
   torch::jit::ExtraFilesMap extra{{"cganrrt.json", ""}};
@@ -104,21 +104,17 @@ int run(const std::string& path, const std::vector<int>& threads, int reps,
     const nlohmann::ordered_json fields = {
         {"model", path}, {"threads", t}, {"reps", reps}, {"max_output_difference", diff}};
     const std::string row = std::to_string(t) + " thread" + (t == 1 ? "" : "s");
-    lines +=
+    lines.push_back(
         cganrrt::planner::timing_record("cganrrt-bench-inference", row, fields,
                                         {{"as exported", base},
                                          {"all blocks rewritten", ms[1]},
                                          {"the Predictor's blocks (>= 16 px in) rewritten", ms[2]}},
-                                        nlohmann::ordered_json::object())
-            .dump() +
-        "\n";
-    lines +=
-        cganrrt::planner::timing_record("cganrrt-bench-inference", row + ", one block rewritten",
-                                        fields, std::move(blocks), nlohmann::ordered_json::object())
-            .dump() +
-        "\n";
+                                        nlohmann::ordered_json::object()));
+    lines.push_back(cganrrt::planner::timing_record(
+        "cganrrt-bench-inference", row + ", one block rewritten", fields, std::move(blocks),
+        nlohmann::ordered_json::object()));
   }
-  if (!records.empty()) cganrrt::core::write_file_atomic(records, lines);
+  if (!records.empty()) cganrrt::planner::write_json_lines(records, lines);
   return 0;
 }
 

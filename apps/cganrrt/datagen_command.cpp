@@ -146,14 +146,15 @@ int run(const DatagenOptions& o) {
   run.should_stop = [] { return interrupted(); };
   Progress bar("datagen", "maps");
   run.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
-  std::string records;  // JSON Lines, written whole at the end (a stopped run's samples too)
+  // Written whole at the end (a stopped run's samples too).
+  std::vector<nlohmann::ordered_json> records;
   if (!o.records.empty()) {
     core::check_writable(o.records);
     const planner::Machine machine = planner::Machine::now();
     const std::string source = o.config.empty() ? "defaults" : o.config;
     run.sample_written = [&, machine, source](const datagen::Sample& s,
                                               const datagen::StageTimes& t, double encode_s) {
-      records += sample_record(config, source, machine, run.threads, s, t, encode_s).dump() + "\n";
+      records.emplace_back(sample_record(config, source, machine, run.threads, s, t, encode_s));
     };
   }
   const datagen::RunReport r = [&] {
@@ -161,7 +162,7 @@ int run(const DatagenOptions& o) {
     return datagen::run_datagen(config, run);
   }();
   bar.finish();
-  if (!o.records.empty()) core::write_file_atomic(o.records, records);
+  if (!o.records.empty()) planner::write_json_lines(o.records, records);
   if (o.benchmark && r.complete) {
     print_benchmark(full, config, r, run.threads);
     if (o.out.empty()) std::filesystem::remove_all(out);

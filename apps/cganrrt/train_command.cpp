@@ -55,12 +55,11 @@ int run_benchmark(const gan::GanConfig& config, const TrainCommandOptions& o) {
   if (!o.records.empty()) core::check_writable(o.records);
   const int steps = o.benchmark_steps;
   const gan::SpeedReport r = gan::torch_backend().measure_speed(config.model, config.train, steps);
-  std::string lines = speed_record(o.config, "C++", config, r.threads, r.seconds_per_sample,
-                                   r.inference_ms_median, r.inference_ms_first)
-                          .dump() +
-                      "\n";
+  std::vector<nlohmann::ordered_json> lines{
+      speed_record(o.config, "C++", config, r.threads, r.seconds_per_sample, r.inference_ms_median,
+                   r.inference_ms_first)};
   const auto write = [&] {
-    if (!o.records.empty()) core::write_file_atomic(o.records, lines);
+    if (!o.records.empty()) planner::write_json_lines(o.records, lines);
   };
   std::printf(
       "model: %d px, ngf %d, ndf %d, %d levels, batch %d, %d threads, %.2f M generator "
@@ -105,7 +104,7 @@ int run_benchmark(const gan::GanConfig& config, const TrainCommandOptions& o) {
               1.0 / py, py_ms);
   std::printf("ratio  C++ / Python throughput: %.2fx; inference %.1f ms\n",
               py / r.seconds_per_sample, r.inference_ms_median);
-  lines += speed_record(o.config, "Python", config, r.threads, py, py_ms, 0).dump() + "\n";
+  lines.push_back(speed_record(o.config, "Python", config, r.threads, py, py_ms, 0));
   write();
   if (m.discriminator != gan::DiscriminatorKind::kPatch || t.lambda_cldice > 0) {
     std::printf(

@@ -93,6 +93,12 @@ void write_records(const std::string& path, const std::vector<RunRecord>& record
   core::write_file_atomic(path, text);
 }
 
+void write_json_lines(const std::string& path, const std::vector<nlohmann::ordered_json>& records) {
+  std::string text;
+  for (const nlohmann::ordered_json& r : records) text += r.dump() + "\n";
+  core::write_file_atomic(path, text);
+}
+
 nlohmann::ordered_json timing_record(const std::string& command, const std::string& row,
                                      const nlohmann::ordered_json& fields,
                                      nlohmann::ordered_json stage_ms,

@@ -77,5 +77,8 @@ nlohmann::ordered_json timing_record(const std::string& command, const std::stri
 // Writes records to a JSON Lines file whole: a temporary file renamed over `path` (never half
 // written). `path` "-" writes to standard output.
 void write_records(const std::string& path, const std::vector<RunRecord>& records);
+// Writes JSON records of any schema (timing, sample records), one a line, to `path` whole, the
+// same way.
+void write_json_lines(const std::string& path, const std::vector<nlohmann::ordered_json>& records);
 
 }  // namespace cganrrt::planner
