@@ -46,24 +46,16 @@ std::vector<EpochStats> parse_loss_history(const std::string& csv) {
         e.val_iou >> comma >> e.val_dice >> comma >> e.lr >> comma >> e.seconds >> comma >>
         e.samples_per_s;
     if (!row) continue;
-    // The optional columns after samples_per_s, each empty when not measured (and absent in a
-    // history written before them).
-    std::string rest;
-    std::getline(row, rest);
-    const auto optional = [&](std::size_t k) {
-      std::size_t begin = 0;
-      for (std::size_t i = 0; i <= k; ++i) {
-        begin = rest.find(',', begin);
-        if (begin == std::string::npos) return -1.0;
-        ++begin;
+    // The optional columns after samples_per_s, in order, each empty when not measured (and
+    // absent in a history written before them): -1 there.
+    const bool more = row.peek() == ',' && row.get();
+    std::string cell;
+    for (double* v : {&e.val_connectivity, &e.val_heading_hit}) {
+      *v = -1.0;
+      if (more && std::getline(row, cell, ',')) {
+        std::from_chars(cell.data(), cell.data() + cell.size(), *v);
       }
-      const std::string cell = rest.substr(begin, rest.find(',', begin) - begin);
-      double v = -1.0;
-      return std::from_chars(cell.data(), cell.data() + cell.size(), v).ec == std::errc() ? v
-                                                                                          : -1.0;
-    };
-    e.val_connectivity = optional(0);
-    e.val_heading_hit = optional(1);
+    }
     history.push_back(e);
   }
   return history;

@@ -372,29 +372,27 @@ class Run {
     std::vector<core::RgbImage> inputs;
     std::vector<core::RgbImage> targets;
     std::vector<torch::Tensor> outputs;
-    std::vector<torch::Tensor> heading_targets;  // a heading model's: K x S x S each
+    double heading_hits = 0;
+    double heading_pixels = 0;
     for (std::size_t i = static_cast<std::size_t>(rank()); i < files.size();
          i += static_cast<std::size_t>(world_size())) {
       const Pair p = load_pair(files[i], config_.model, config_.train);
       inputs.push_back(to_image(p.input));
       targets.push_back(output_image(inputs.back(), p.target, config_.model, 0.5));
-      if (config_.model.heading_output) heading_targets.push_back(p.target.slice(0, 1));
       outputs.push_back(g_->forward(p.input.unsqueeze(0).to(device_)).to(torch::kCPU));
+      if (config_.model.heading_output) {
+        const auto [hits, pixels] = heading_hits_of(outputs.back()[0], p.target.slice(0, 1));
+        heading_hits += hits;
+        heading_pixels += pixels;
+      }
     }
     if (config_.model.head == HeadKind::kProbability) choose_threshold(inputs, targets, outputs);
     e.threshold = config_.model.head == HeadKind::kProbability ? g_->config().threshold : -1.0;
     double iou = 0.0;
     double dice = 0.0;
     double connected = 0;
-    double heading_hits = 0;
-    double heading_pixels = 0;
     std::vector<core::RgbImage> rows;
     for (std::size_t k = 0; k < inputs.size(); ++k) {
-      if (config_.model.heading_output) {
-        const auto [hits, pixels] = heading_hits_of(outputs[k][0], heading_targets[k]);
-        heading_hits += hits;
-        heading_pixels += pixels;
-      }
       const core::RgbImage output = output_image(inputs[k], outputs[k], g_->config());
       const RegionScores s = region_scores(green_mask(output), green_mask(targets[k]));
       iou += s.iou;
