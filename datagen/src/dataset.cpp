@@ -39,7 +39,7 @@ void prepare_directory(const DatagenConfig& config, const fs::path& out) {
   std::vector<fs::path> dirs;
   for (const Split split : kSplits) {
     dirs.push_back(out / split_name(split));
-    if (config.ground_truth.headings) dirs.push_back(out / "headings" / split_name(split));
+    if (config.ground_truth.headings) dirs.push_back((out / headings_file(0, split)).parent_path());
   }
   for (const fs::path& dir : dirs) {
     fs::create_directories(dir, ec);
