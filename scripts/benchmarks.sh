@@ -31,17 +31,18 @@ inference=$root/build/apps/bench_inference/cganrrt-bench-inference
 movingai=$root/../shared/movingai
 res=$root/results/benchmarks
 mkdir -p "$res"
-if [[ -x $ompl && ( ! -s $res/ompl_maps.jsonl || ${FORCE:-0} == 1 ) ]]; then
+stale() { [[ ! -s $res/$1 || ${FORCE:-0} == 1 ]]; }  # stale RECORDS: to measure (again)
+if [[ -x $ompl ]] && stale ompl_maps.jsonl; then
   "$ompl" --seeds 30 --seconds 1 --records "$res/ompl_maps.jsonl" >"$res/ompl_maps.txt"
 fi
-if [[ -d $movingai && ( ! -s $res/exact_movingai.jsonl || ${FORCE:-0} == 1 ) ]]; then
+if [[ -d $movingai ]] && stale exact_movingai.jsonl; then
   "$exact" --scenarios 50 --baseline 2 --baseline-seconds 10 --records "$res/exact_movingai.jsonl" \
     "$movingai"/*.map >"$res/exact_movingai.txt"
 fi
 datagen() {  # datagen NAME CONFIG MAPS
-  local out=$res/datagen_$1.jsonl
-  [[ -s $out && ${FORCE:-0} != 1 ]] && return 0
-  "$bin" datagen --config "$root/$2" --maps "$3" --benchmark --threads 2 --records "$out"
+  stale "datagen_$1.jsonl" || return 0
+  "$bin" datagen --config "$root/$2" --maps "$3" --benchmark --threads 2 \
+    --records "$res/datagen_$1.jsonl"
 }
 datagen paper configs/datagen.yaml 450
 datagen car configs/datagen_car.yaml 120
@@ -49,22 +50,22 @@ datagen car_lattice configs/datagen_car_lattice.yaml 60
 datagen car_union experiments/configs/datagen_car_union.yaml 60
 python=/usr/bin/python3
 [[ -x $python ]] || python=python3
-if [[ ! -s $res/startup.jsonl || ${FORCE:-0} == 1 ]]; then
+if stale startup.jsonl; then
   "$python" "$root/scripts/bench_startup.py" --runs 10 --records "$res/startup.jsonl" \
     >"$res/startup.txt"
 fi
-if [[ -x $guidance && ( ! -s $res/guidance.jsonl || ${FORCE:-0} == 1 ) ]]; then
+if [[ -x $guidance ]] && stale guidance.jsonl; then
   "$guidance" --sizes 256,1024,4096 --repeats 3 --records "$res/guidance.jsonl" >"$res/guidance.txt"
 fi
 train_bench() {  # train_bench NAME CONFIG STEPS (the config relative to the root: the rows' names)
-  local out=$res/train_$1.jsonl
-  [[ -s $out && ${FORCE:-0} != 1 ]] && return 0
-  (cd "$root" && "$bin" train --config "$2" --benchmark "$3" --records "$out" >"$res/train_$1.txt")
+  stale "train_$1.jsonl" || return 0
+  (cd "$root" && "$bin" train --config "$2" --benchmark "$3" --records "$res/train_$1.jsonl" \
+    >"$res/train_$1.txt")
 }
 train_bench cpu configs/cpu.yaml 10
 train_bench paper configs/paper.yaml 3
 train_bench default experiments/configs/full_b.yaml 10
-if [[ -x $inference && ( ! -s $res/executors.jsonl || ${FORCE:-0} == 1 ) ]]; then
+if [[ -x $inference ]] && stale executors.jsonl; then
   rm -f "$res/executors.jsonl.part"
   for _ in 1 2 3 4 5; do
     for e in fixed profiling frozen; do
@@ -74,7 +75,7 @@ if [[ -x $inference && ( ! -s $res/executors.jsonl || ${FORCE:-0} == 1 ) ]]; the
   done
   mv "$res/executors.jsonl.part" "$res/executors.jsonl"
 fi
-if [[ -x $inference && ( ! -s $res/inference.jsonl || ${FORCE:-0} == 1 ) ]]; then
+if [[ -x $inference ]] && stale inference.jsonl; then
   "$inference" --model "$root/models/paper_cpu/gen.pt" --reps 40 --records "$res/inference.jsonl" \
     >"$res/inference.txt"
 fi
