@@ -256,6 +256,24 @@ core::RgbImage car_input(const gan::Predictor& predictor, const core::OccupancyG
   return input;
 }
 
+// The mirrored-samples tests' problem (headings 0.4 and 2.0 rad) and car (radius 10, footprint 1,
+// of motion `kind`), and that car as a car model is asked about it.
+struct MirroredCase {
+  planner::Problem problem{{14.5, 20.5}, {50.5, 44.5}};
+  planner::Vehicle car;
+  gan::VehicleCondition asked;
+};
+MirroredCase mirrored_case(planner::VehicleKind kind) {
+  MirroredCase c;
+  c.problem.start.yaw = 0.4;
+  c.problem.goal.yaw = 2.0;
+  c.car.kind = kind;
+  c.car.turning_radius = 10;
+  c.car.robot_radius = 1;
+  c.asked = {std::string(core::enum_name(kind)), 10, 1, c.problem.start.yaw, c.problem.goal.yaw};
+  return c;
+}
+
 TEST(CganSource, ACarModelSeesTheCarInModelPixels) {
   const testing::ScratchDir scratch("cganrrt_car_model");
   CganOptions options;
@@ -310,19 +328,13 @@ TEST(CganSource, MirroredSamplesTurnAHeadingPlanesModelsYaws) {
   const testing::ScratchDir scratch("cganrrt_car_planes");
   const CganOptions options = mirrored_samples(car_model(scratch, true));
   const core::OccupancyGrid map(64, 64);  // the model's size: the view is the map
-  planner::Problem problem{{14.5, 20.5}, {50.5, 44.5}};
-  problem.start.yaw = 0.4;
-  problem.goal.yaw = 2.0;
-  planner::Vehicle car;
-  car.kind = planner::VehicleKind::kReedsShepp;
-  car.turning_radius = 10;
-  car.robot_radius = 1;
-  CganSource cgan(options, car);
-
+  const MirroredCase c = mirrored_case(planner::VehicleKind::kReedsShepp);
+  const planner::Problem& problem = c.problem;
+  CganSource cgan(options, c.car);
   gan::Predictor predictor = gan::Predictor::load(options.model);
   predictor.set_inference_modes(false, false);
   const core::RgbImage input = car_input(predictor, map, problem);
-  const gan::VehicleCondition asked{"reeds-shepp", 10, 1, problem.start.yaw, problem.goal.yaw};
+  const gan::VehicleCondition& asked = c.asked;
   const auto mean = [&](bool turn) {
     core::Grid<float> sum;
     for (int s = 0; s < 8; ++s) {
@@ -365,19 +377,13 @@ TEST(CganSource, AHeadingModelsRegionHoldsItsMirroredSamplesHeadings) {
   const CganOptions options = mirrored_samples(car_model(scratch, false, true));
   core::OccupancyGrid map(64, 64);  // the model's size: the view is the map
   map.fill_rect(30, 0, 34, 20, true);
-  planner::Problem problem{{14.5, 20.5}, {50.5, 44.5}};
-  problem.start.yaw = 0.4;
-  problem.goal.yaw = 2.0;
-  planner::Vehicle car;
-  car.kind = planner::VehicleKind::kDubins;
-  car.turning_radius = 10;
-  car.robot_radius = 1;
-  CganSource cgan(options, car);
-
+  const MirroredCase c = mirrored_case(planner::VehicleKind::kDubins);
+  const planner::Problem& problem = c.problem;
+  CganSource cgan(options, c.car);
   gan::Predictor predictor = gan::Predictor::load(options.model);
   predictor.set_inference_modes(false, false);
   const core::RgbImage input = car_input(predictor, map, problem);
-  const gan::VehicleCondition asked{"dubins", 10, 1, problem.start.yaw, problem.goal.yaw};
+  const gan::VehicleCondition& asked = c.asked;
   constexpr int kBins = core::kHeadingBins;
   std::vector<core::Grid<float>> want(kBins, core::Grid<float>(64, 64, 0.0f));
   core::Grid<float> path(64, 64, 0.0f);
