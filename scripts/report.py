@@ -22,8 +22,8 @@ Dataset samples (cganrrt.sample/1: datagen --records) give, for each group (--by
 motion) and truth, the samples, each stage's mean thread time, their sum, the thread-minutes for
 1,000 such samples and the mean RRT runs and map draws a sample; no plots.
 
-Timings (cganrrt.timing/1: bench-guidance, bench_startup.py) give, for each group (--by: family,
-size) and row, the measurements and the median of each timed stage and of each count; no plots.
+Timings (cganrrt.timing/1: bench-guidance, bench_startup.py, train --benchmark, bench-inference)
+give, per group (--by: family, size) and row, the runs and each stage's and count's median.
 
 LABEL= names the rows of that file's records (else the planner, or the record's own label, or
 eval's --guidance, or a sample's truth); --by none puts every record in one group; --rows keeps
