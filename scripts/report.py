@@ -23,7 +23,7 @@ motion) and truth, the samples, each stage's mean thread time, their sum, the th
 1,000 such samples and the mean RRT runs and map draws a sample; no plots.
 
 Timings (cganrrt.timing/1: bench-guidance, bench_startup.py, train --benchmark, bench-inference)
-give, per group (--by: family, size) and row, the runs and each stage's and count's median.
+give per group (--by: family, size) and row the runs and each stage's and count's median; no plots.
 
 LABEL= names the rows of that file's records (else the planner, or the record's own label, or
 eval's --guidance, or a sample's truth); --by none puts every record in one group; --rows keeps
