@@ -5,7 +5,8 @@
 #   ompl_maps.jsonl   cganrrt-bench-ompl on its three built-in maps: our RRT* and OMPL's planners,
 #       30 seeds, 1 s a run (its printed table beside it, ompl_maps.txt)
 #   exact_movingai.jsonl   cganrrt-bench-exact on every map of ../shared/movingai (50 scenarios
-#       each; the visibility graph on the 2 longest, 10 s each), its printed table beside it
+#       each; the visibility graph on the 2 longest, 10 s each), its printed table beside it;
+#       rendered whole into the page and map by map into docs/results/exact_maps.md
 #   datagen_{paper,car,car_lattice,car_union}.jsonl   cganrrt datagen --benchmark on a slice of
 #       each dataset config (450, 120, 60 and 60 training maps, 2 threads)
 #   startup.jsonl   scripts/bench_startup.py: whole processes and the first prediction (10 runs)
@@ -84,7 +85,12 @@ report() {
     "$@"
 }
 [[ -s $res/ompl_maps.jsonl ]] && report "$res/ompl_maps.jsonl" --name ompl_maps --by family
-[[ -s $res/exact_movingai.jsonl ]] && report "$res/exact_movingai.jsonl" --name exact --by none
+if [[ -s $res/exact_movingai.jsonl ]]; then
+  report "$res/exact_movingai.jsonl" --name exact --by none
+  # Each map's own table, linked from the page (docs/results/exact_maps.md).
+  "$python" "$root/scripts/report.py" "$res/exact_movingai.jsonl" --out "$root/docs/results" \
+    --name exact_maps --by map
+fi
 report --name datagen --by none "paper preset=$res/datagen_paper.jsonl" \
   "car, RRT runs=$res/datagen_car.jsonl" "car, lattice=$res/datagen_car_lattice.jsonl" \
   "car, both=$res/datagen_car_union.jsonl"

@@ -7,7 +7,8 @@
 # (6) runs; records in results/cars/{reeds_shepp,dubins}.jsonl (one kept when it exists, FORCE=1
 # measures again). The BIT* region rows use the bundled car model (or $CGANRRT_CAR_MODEL). Then a
 # picture of a car's plan (docs/images/car_plan.png) and, where experiments/car_model.sh has
-# measured the bundled car model (results/car_learned), its connectivity test and Table I.
+# measured the bundled car model (results/car_learned), its connectivity test and Table I, and
+# its validation comparison of headings into docs/lab/car_model.md.
 # scripts/report.py fills the page's markers and writes the plots to docs/results/. Timings need
 # an otherwise idle machine: about 30 minutes on 2 cores.
 set -euo pipefail
@@ -57,5 +58,17 @@ if [[ -s $learned/eval_cgan/maps.jsonl ]]; then
   done
   for family in walls bugtraps; do
     cp "$learned/plan_$family.png" "$root/docs/images/car_learned_plan_$family.png"
+  done
+  # How a car takes its headings in the bundled model's region, on validation (the lab notebook).
+  lab=("$python" "$root/scripts/report.py" --out "$root/docs/results"
+    --doc "$root/docs/lab/car_model.md")
+  heads=$learned/val_headings
+  "${lab[@]}" "flow=${heads}_flow_eval/maps.jsonl" "uniform=${heads}_uniform_eval/maps.jsonl" \
+    --name val_headings --by none
+  for within in 0.05 0.10; do
+    "${lab[@]}" "flow=${heads}_flow_bench/records.jsonl" \
+      "uniform=${heads}_uniform_bench/records.jsonl" --name "val_headings_bench_$within" \
+      --by family --within "$within" --rows "cgan-rrtstar (flow)" "cgan-rrtstar (uniform)" \
+      "corridor-rrtstar (flow)" "corridor-rrtstar (uniform)"
   done
 fi

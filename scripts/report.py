@@ -5,7 +5,7 @@
                       [--within 0.05] [--doc PAGE.md] [--rows ROW...]
 
 Planning runs (cganrrt.run/1: bench, bench-ompl, bench-exact) give, for each group of runs (--by:
-family, motion, radius) and each planner, a table of the runs, those with a path and those within
+family, motion, radius, map) and each planner, a table of the runs, those with a path and those within
 --within of the reference, the first path's median time, nodes and cost over the reference, the
 time to within --within (median and quartiles) and the nodes then, the final cost over the
 reference, the median iterations (a search's expansions) and iterations/s (where the records
@@ -25,9 +25,9 @@ motion) and truth, the samples, each stage's mean thread time, their sum, the th
 Timings (cganrrt.timing/1: bench-guidance, bench_startup.py, train --benchmark, bench-inference)
 give per group (--by: family, size) and row the runs and each stage's and count's median; no plots.
 
-LABEL= names the rows of that file's records (else the planner, or the record's own label, or
-eval's --guidance, or a sample's truth); --by none puts every record in one group; --rows keeps
-only the rows named (each must have records). Writes DIR/NAME.md and the plots; with --doc, the
+LABEL= names the rows of that file's records, ROW (LABEL) where it holds several (a row is the
+planner, or the record's own label, or eval's --guidance, or a sample's truth); --by none puts
+every record in one group; --rows keeps only the rows named (each must have records). Writes DIR/NAME.md and the plots; with --doc, the
 plots and tables replace what stands between <!-- report:NAME --> and <!-- /report:NAME --> in
 PAGE.md (the plots between <!-- report:NAME:plots --> and <!-- /report:NAME:plots --> where the
 page has those). It writes figures only: no prose, no targets.
@@ -61,6 +61,7 @@ def load(paths):
     records = []
     for arg in paths:
         label, _, path = ("", "", arg) if os.path.exists(arg) else arg.partition("=")
+        first = len(records)
         with open(path) as f:
             for n, line in enumerate(f, 1):
                 if not line.strip():
@@ -78,9 +79,11 @@ def load(paths):
                     raise RecordError(f"{path}:{n}: {r['schema']} beside {records[0]['schema']}")
                 default = {SCHEMA: "planner", SAMPLE_SCHEMA: "truth", TIMING_SCHEMA: "row"}.get(
                     r["schema"])
-                default = r[default] if default else r.get("label") or r["options"]["guidance"]
-                r["row"] = label or default
+                r["row"] = r[default] if default else r.get("label") or r["options"]["guidance"]
                 records.append(r)
+        several = len({r["row"] for r in records[first:]}) > 1  # a file's planners stay apart
+        for r in records[first:] if label else ():
+            r["row"] = f"{r['row']} ({label})" if several else label
     return records
 
 
@@ -101,8 +104,7 @@ def quantile(values, q):
     return v[lo] + (h - lo) * (v[hi] - v[lo])
 
 
-def mean(values):
-    return sum(values) / len(values) if values else math.nan
+mean = lambda values: sum(values) / len(values) if values else math.nan  # noqa: E731
 
 
 def reference(record):
@@ -141,6 +143,8 @@ def group_key(record, by):
         parts.append(motion)
     if "radius" in by and motion != "holonomic":
         parts.append(f"r{round(number(v.get('turning_radius')))}")
+    if "map" in by:
+        parts.append(os.path.basename(p.get("map", "-")))
     if "size" in by and "size" in p:
         parts.append(f"{p['size']} px")
     return " / ".join(parts) or "all"
@@ -363,10 +367,8 @@ def main(argv):
     ap.add_argument("--rows", nargs="+", help="only these rows (planners or labels)")
     a = ap.parse_args(argv)
     by = set(a.by.split(",")) - {"none"}  # none: one group of every record
-    if not by <= {"split", "family", "motion", "radius", "size"}:
-        print(f"report: error: --by takes split, family, motion, radius, size or none, got {a.by}",
-              file=sys.stderr)
-        return 2
+    if not by <= {"split", "family", "motion", "radius", "map", "size"}:
+        ap.error(f"--by takes split, family, motion, radius, map, size or none, got {a.by}")
     try:
         records = load(a.records)
         if a.rows:

@@ -184,6 +184,18 @@ def test_rows_keeps_the_named_rows_and_refuses_a_missing_one(tmp_path, capsys):
     assert "--rows: no record of 'c'" in capsys.readouterr().err
 
 
+def test_a_label_keeps_a_files_planners_apart_and_maps_group(tmp_path):
+    one = write(tmp_path, [run("a", [[0.1, 101, 5, 5]])], "one.jsonl")
+    both = write(tmp_path, [run("a", [[0.1, 101, 5, 5]]),
+                            dict(run("b", [[0.2, 102, 5, 5]]), problem=dict(
+                                run("b", [])["problem"], map="maps/n.png"))], "both.jsonl")
+    records = report.load([f"x={one}", f"grow 2={both}"])
+    assert [r["row"] for r in records] == ["x", "a (grow 2)", "b (grow 2)"]
+    _, text = report.render(records, str(tmp_path / "out"), "m", {"map"}, 0.05)
+    m, n = text.split("**n.png**")
+    assert set(rows(m)) == {"x", "a (grow 2)"} and set(rows(n)) == {"b (grow 2)"}
+
+
 def test_plots_between_their_own_markers(tmp_path):
     records = write(tmp_path, [run("a", [[0.1, 101, 5, 5]])])
     page = tmp_path / "page.md"
