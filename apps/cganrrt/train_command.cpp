@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -25,7 +26,7 @@ namespace {
 
 struct TrainCommandOptions {
   int benchmark_steps = 0;
-  std::string records;  // --records FILE: the benchmark's figures as cganrrt.timing/1 records
+  std::string records;  // --records FILE: the run's or the benchmark's cganrrt.timing/1 records
   std::string config;
   std::string data;
   std::string out = "runs/train";
@@ -46,6 +47,35 @@ nlohmann::ordered_json speed_record(const std::string& config_file, const std::s
   return planner::timing_record("train --benchmark", config_file + ": " + row,
                                 {{"config", config_file}}, std::move(stages),
                                 {{"batch", config.train.batch_size}, {"threads", threads}});
+}
+
+// A training run's timing record (docs/records.md): the wall time a training sample took over
+// the run's epochs (those of a run it resumed included) and, for a data-parallel run, rank 0's
+// time in training steps and the collectives' share of it.
+nlohmann::ordered_json run_record(const std::string& config_file, const gan::GanConfig& config,
+                                  const gan::TrainReport& r, int ranks) {
+  double seconds = 0.0;
+  double samples = 0.0;
+  for (const auto& e : r.epochs) {
+    seconds += e.seconds;
+    samples += e.samples_per_s * e.seconds;
+  }
+  nlohmann::ordered_json stages = {{"a sample", 1e3 * seconds / samples}};
+  if (ranks > 1) {
+    stages["training steps"] = 1e3 * r.training_s;
+    stages["collectives"] = 1e3 * r.communication_s;
+    stages["waiting for the slowest rank"] = 1e3 * r.waiting_s;
+    stages["transfer"] = 1e3 * (r.communication_s - r.waiting_s);
+  }
+  const int threads = config.train.threads;
+  return planner::timing_record(
+      "train", fmt::format("{}: ranks {}, threads {}", config_file, ranks, threads),
+      {{"config", config_file}}, std::move(stages),
+      {{"ranks", ranks},
+       {"threads", threads},
+       {"batch", config.train.batch_size},
+       {"samples", std::llround(samples)},
+       {"gradient kB a step", r.gradient_bytes_per_step / 1000}});
 }
 
 // C++ training throughput and inference latency next to the Python reference (same libtorch,
@@ -115,11 +145,9 @@ int run_benchmark(const gan::GanConfig& config, const TrainCommandOptions& o) {
 }
 
 int run_train(const TrainCommandOptions& o) {
-  if (!o.records.empty() && o.benchmark_steps == 0) {
-    throw core::InputError("--records: the benchmark's records; use it with --benchmark N");
-  }
   gan::GanConfig config = core::ConfigReader::read_file<gan::GanConfig>(o.config);
   if (o.benchmark_steps > 0) return run_benchmark(config, o);
+  if (!o.records.empty()) core::check_writable(o.records);
   if (!o.data.empty()) config.train.data = o.data;
   gan::TrainOptions options;
   options.out = o.out;
@@ -192,6 +220,9 @@ int run_train(const TrainCommandOptions& o) {
   spdlog::info(
       "done: best validation score {:.4f} (train.select_by); generator exported to {}/gen.pt",
       r.best_score, o.out);
+  if (!o.records.empty() && dist.rank == 0) {
+    planner::write_json_lines(o.records, {run_record(o.config, config, r, dist.world_size)});
+  }
   return 0;
 }
 
@@ -214,8 +245,9 @@ void setup_train_command(CLI::App& app) {
                   "reference) instead of training")
       ->check(cli::positive());
   cmd->add_option("--records", o->records,
-                  "With --benchmark: also write its figures (C++ and the Python reference) as "
-                  "cganrrt.timing/1 records (JSON Lines) to FILE");
+                  "Write the finished run's time a sample and, on rank 0 of a data-parallel run, "
+                  "its collectives' time as a cganrrt.timing/1 record (JSON Lines) to FILE; with "
+                  "--benchmark, the benchmark's figures (C++ and the Python reference)");
   cmd->add_option("--device", o->device, "cpu or cuda (needs a CUDA LibTorch)")
       ->capture_default_str();
   cmd->add_option("--checkpoint-minutes", o->checkpoint_minutes,

@@ -394,10 +394,12 @@ if(CGANRRT_WITH_TORCH AND CGANRRT_PYTHON_EXECUTABLE)
     PASS_REGULAR_EXPRESSION "timing-ok")
 endif()
 if(CGANRRT_WITH_TORCH)
-  add_test(NAME cli.train_records_need_benchmark
-    COMMAND ${EXPECT} 1 "--records: the benchmark's records; use it with --benchmark N"
-      $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --records ${OUT}/x.jsonl)
-  set_tests_properties(cli.train_records_need_benchmark PROPERTIES LABELS integration)
+  # A training run's record goes where it can be written, checked before any training.
+  add_test(NAME cli.train_records_unwritable
+    COMMAND ${EXPECT} --absent ${OUT}/records_unwritable 1 "cannot write"
+      $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml
+      --out ${OUT}/records_unwritable --records ${OUT}/no/such/dir/x.jsonl)
+  set_tests_properties(cli.train_records_unwritable PROPERTIES LABELS integration)
   # A tiny car model trained on the car dataset; with --vehicle and a cgan planner and no --model
   # the car model is the one used ($CGANRRT_CAR_MODEL, else the bundled one), never the point
   # robot's; a point-robot request with it is refused.
@@ -432,7 +434,7 @@ endforeach()
 if(CGANRRT_WITH_TORCH)
   # datagen -> train -> gen.pt, through the binary.
   add_test(NAME cli.train_tiny
-    COMMAND sh -c "rm -rf ${OUT}/ds64 ${OUT}/run64 && $<TARGET_FILE:cganrrt> datagen --config ${DATA}/datagen_64.yaml --out ${OUT}/ds64 && $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${OUT}/ds64 --out ${OUT}/run64 && test -s ${OUT}/run64/gen.pt && test $(wc -l < ${OUT}/run64/losses.csv) -eq 3 && echo train-ok")
+    COMMAND sh -c "rm -rf ${OUT}/ds64 ${OUT}/run64 && $<TARGET_FILE:cganrrt> datagen --config ${DATA}/datagen_64.yaml --out ${OUT}/ds64 && $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${OUT}/ds64 --out ${OUT}/run64 --records ${OUT}/run64.jsonl && test -s ${OUT}/run64/gen.pt && test $(wc -l < ${OUT}/run64/losses.csv) -eq 3 && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py ${OUT}/run64.jsonl 1 && echo train-ok")
   set_tests_properties(cli.train_tiny PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "train-ok"
                        FIXTURES_SETUP tiny_model)
   # Guided planning with the tiny model on a 64 px map (its prediction may be empty: then the

@@ -2,8 +2,9 @@
 # distributed_test.sh replicas|equivalence|kill CGANRRT OUT DATA_DIR PORT: data-parallel training
 # with 2 ranks on 127.0.0.1, launched as torchrun would (RANK, WORLD_SIZE, MASTER_ADDR,
 # MASTER_PORT).
-#   replicas     the ranks end with bit-identical weights (the hash each rank logs), and gen.pt
-#                records world_size 2
+#   replicas     the ranks end with bit-identical weights (the hash each rank logs), gen.pt
+#                records world_size 2, and rank 0 alone writes the run's timing record, with
+#                its collectives
 #   equivalence  2 ranks x batch 1 train the same weights as 1 process x batch 1 x accumulate 2
 #                (dropout off; BatchNorm normalises per micro-batch in both), to float tolerance
 #   kill         SIGKILL of rank 1 makes rank 0 exit non-zero within 120 s with a one-line
@@ -32,7 +33,7 @@ hash_of() { sed -n 's/.*weights fnv1a \([0-9a-f]*\).*/\1/p' "$1" | tail -1; }
 
 case $mode in
   replicas)
-    ranks "$data/train_kill.yaml" "$out/run"
+    ranks "$data/train_kill.yaml" "$out/run" --records "$out/run.jsonl"
     wait "${pids[0]}" || fail "rank 0 failed: $(tail -2 "$out/run.rank0.log")"
     wait "${pids[1]}" || fail "rank 1 failed: $(tail -2 "$out/run.rank1.log")"
     h0=$(hash_of "$out/run.rank0.log")
@@ -44,6 +45,15 @@ import json, sys, zipfile
 z = zipfile.ZipFile(sys.argv[1])
 meta = json.loads(z.read(next(n for n in z.namelist() if n.endswith("extra/cganrrt.json"))))
 sys.exit(0 if meta["training"]["world_size"] == 2 else 1)
+EOF
+    /usr/bin/python3 - "$out/run.jsonl" <<'EOF' || fail "the run's timing record (above)"
+import json, sys
+(r,) = [json.loads(line) for line in open(sys.argv[1])]
+assert r["schema"] == "cganrrt.timing/1" and r["command"] == "train", r
+assert r["counts"]["ranks"] == 2 and r["counts"]["gradient kB a step"] > 0, r["counts"]
+s = r["stage_ms"]
+assert 0 < s["collectives"] <= s["training steps"] and s["a sample"] > 0, s
+assert abs(s["waiting for the slowest rank"] + s["transfer"] - s["collectives"]) < 1e-6, s
 EOF
     echo "replicas equal: $h0"
     ;;
