@@ -16,7 +16,7 @@
 #   connect_off  the bridge off (--region-connect; on is grow 2): Table I
 #   slack_*      the classical corridor's slack (--corridor-slack): eval and corridor-rrtstar's Table I
 # Records go to results/guidance_sweep/; a step whose records exist is kept (FORCE=1 measures
-# again), so a stopped run resumes. Timings need an otherwise idle machine (about 25 minutes on
+# again), so a stopped run resumes. Timings need an otherwise idle machine (about 15 minutes on
 # 2 cores); connectivity and node counts do not.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -97,12 +97,12 @@ labelled() {  # labelled LABEL NAME FILE VALUE...: "LABEL VALUE=$out/NAME_VALUE/
   shift 3
   for v in "$@"; do echo "$label $v=$out/${name}_$v/$file"; done
 }
-mapfile -t rows < <(labelled threshold threshold records.jsonl "${thresholds[@]}")
 report "$out/threshold/maps.jsonl" --name threshold --by none
 # Each family's sweep, linked from the page (docs/lab/results/threshold_families.md).
 "$python" "$root/scripts/report.py" "$out/threshold/maps.jsonl" --out "$root/docs/lab/results" \
   --name threshold_families --by family
 report "${joint[@]}" --name joint --by none
+mapfile -t rows < <(labelled threshold threshold records.jsonl "${thresholds[@]}")
 report "rrtstar=$out/threshold_rrtstar/records.jsonl" "${rows[@]}" --name threshold_bench \
   --by family --within 0.01
 mapfile -t rows < <(labelled grow grow_eval maps.jsonl "${grows[@]}")

@@ -3,8 +3,8 @@
 # with 2 ranks on 127.0.0.1, launched as torchrun would (RANK, WORLD_SIZE, MASTER_ADDR,
 # MASTER_PORT).
 #   replicas     the ranks end with bit-identical weights (the hash each rank logs), gen.pt
-#                records world_size 2, and rank 0 alone writes the run's timing record, with
-#                its collectives
+#                records world_size 2, and the run's timing record holds its 2 ranks and rank
+#                0's collectives
 #   equivalence  2 ranks x batch 1 train the same weights as 1 process x batch 1 x accumulate 2
 #                (dropout off; BatchNorm normalises per micro-batch in both), to float tolerance
 #   kill         SIGKILL of rank 1 makes rank 0 exit non-zero within 120 s with a one-line
