@@ -16,7 +16,7 @@
 #   connect_off  the bridge off (--region-connect; on is grow 2): Table I
 #   slack_*      the classical corridor's slack (--corridor-slack): eval and corridor-rrtstar's Table I
 # Records go to results/guidance_sweep/; a step whose records exist is kept (FORCE=1 measures
-# again), so a stopped run resumes. Timings need an otherwise idle machine (about 15 minutes on
+# again), so a stopped run resumes. Timings need an otherwise idle machine (about 12 minutes on
 # 2 cores); connectivity and node counts do not.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
