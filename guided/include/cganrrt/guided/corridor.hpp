@@ -11,7 +11,7 @@ namespace cganrrt::guided {
 
 struct CorridorOptions {
   // Region = pixels with d_s + d_g <= (1 + slack) min(d_s + d_g). 0.02 was chosen on validation
-  // maps (docs/gan.md): the exact optimal path still lies inside on every one of them, since the
+  // maps (docs/lab/experiments.md): the exact optimal path lies 99.7% inside on average, as the
   // grid's 8-connected distances hug it within a pixel or two, and larger slacks only add nodes.
   double slack = 0.02;
 };

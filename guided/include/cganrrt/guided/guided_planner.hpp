@@ -204,9 +204,9 @@ struct GuidedConfig {
   planner::SearchConfig search_config;
 };
 
-// The shaping chosen on validation maps (docs/gan.md) for a kind of guidance: the generator's
-// regions grow kValidatedGrowPx model pixels, other regions do not grow; every region is bridged
-// when it does not join start and goal (maze nodes to 1%: 0.92 -> 0.52 of RRT*'s).
+// The shaping chosen on validation maps (docs/lab/experiments.md) for a kind of guidance: the
+// generator's regions grow kValidatedGrowPx model pixels, other regions do not grow; every region
+// is bridged when it does not join start and goal (maze nodes to 1%: 20,728 -> 17,590).
 RegionShaping validated_shaping(GuidanceKind kind);
 // The configuration a planner kind names: its spec's connection, informed or not and search
 // stage, `guidance_share` of the samples drawn from the region, and validated_shaping for its

@@ -32,7 +32,7 @@ struct ModelView {
 };
 ModelView fit_view(int map_width, int map_height, int size);
 
-// What the generator sees of a map larger than its input (the comparison, docs/gan.md):
+// What the generator sees of a map larger than its input (docs/lab/experiments.md):
 //   kReduced: one pass on the map reduced to the model's size (fit_view with the model's size);
 //   kNative:  one fully convolutional pass at the map's own resolution, the square padded up to a
 //             multiple of the model's size (the cost grows with the map's area);

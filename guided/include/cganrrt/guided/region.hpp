@@ -54,7 +54,7 @@ class RegionSource {
 };
 
 // The growth chosen on the validation split for the generator's regions, in model pixels
-// (docs/gan.md): it corrects their habit of missing obstacle corners.
+// (docs/lab/experiments.md): it corrects their habit of missing obstacle corners.
 constexpr int kValidatedGrowPx = 2;
 
 // How a raw region becomes the sampled one: grown through free space, then bridged.
