@@ -434,9 +434,16 @@ endforeach()
 if(CGANRRT_WITH_TORCH)
   # datagen -> train -> gen.pt, through the binary.
   add_test(NAME cli.train_tiny
-    COMMAND sh -c "rm -rf ${OUT}/ds64 ${OUT}/run64 && $<TARGET_FILE:cganrrt> datagen --config ${DATA}/datagen_64.yaml --out ${OUT}/ds64 && $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${OUT}/ds64 --out ${OUT}/run64 --records ${OUT}/run64.jsonl && test -s ${OUT}/run64/gen.pt && test $(wc -l < ${OUT}/run64/losses.csv) -eq 3 && ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py ${OUT}/run64.jsonl 1 && echo train-ok")
+    COMMAND sh -c "rm -rf ${OUT}/ds64 ${OUT}/run64 && $<TARGET_FILE:cganrrt> datagen --config ${DATA}/datagen_64.yaml --out ${OUT}/ds64 && $<TARGET_FILE:cganrrt> train --config ${PROJECT_SOURCE_DIR}/configs/tiny.yaml --data ${OUT}/ds64 --out ${OUT}/run64 --records ${OUT}/run64.jsonl && test -s ${OUT}/run64/gen.pt && test $(wc -l < ${OUT}/run64/losses.csv) -eq 3 && test -s ${OUT}/run64.jsonl && echo train-ok")
   set_tests_properties(cli.train_tiny PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "train-ok"
                        FIXTURES_SETUP tiny_model)
+  if(CGANRRT_PYTHON_EXECUTABLE)
+    # The run's timing record (train --records) against docs/records.md's schema.
+    add_test(NAME cli.train_record
+      COMMAND ${CGANRRT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py
+              ${OUT}/run64.jsonl 1)
+    set_tests_properties(cli.train_record PROPERTIES LABELS integration FIXTURES_REQUIRED tiny_model)
+  endif()
   # Guided planning with the tiny model on a 64 px map (its prediction may be empty: then the
   # planner falls back to uniform sampling and says so).
   add_test(NAME cli.plan_cgan
