@@ -24,14 +24,15 @@ config() {  # config BASE THREADS SAMPLES > yaml: BASE, one epoch of SAMPLES map
   printf '  threads: %s\n  epochs: 1\n  epochs_decay: 0\n  val_samples: 0\n  max_train_samples: %s\n' \
     "$2" "$3"
 }
+stale() { [[ ! -s $res/$1.jsonl || ${FORCE:-0} == 1 ]]; }  # stale NAME: to measure (again)
 one() {  # one NAME BASE SAMPLES: 1 process x 2 threads
-  [[ -s $res/$1.jsonl && ${FORCE:-0} != 1 ]] && return 0
+  stale "$1" || return 0
   config "$2" 2 "$3" >"$work/$1.yaml"
   "$bin" train --config "$work/$1.yaml" --data "$data" --out "$work/$1" \
     --records "$res/$1.jsonl" >"$res/$1.log" 2>&1
 }
 two() {  # two NAME BASE SAMPLES PORT: 2 ranks x 1 thread; rank 0 writes the record
-  [[ -s $res/$1.jsonl && ${FORCE:-0} != 1 ]] && return 0
+  stale "$1" || return 0
   config "$2" 1 "$3" >"$work/$1.yaml"
   for r in 0 1; do
     RANK=$r WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=$4 OPENBLAS_NUM_THREADS=1 \

@@ -309,6 +309,12 @@ TEST(CarDataset, PosesHeadingsVehicleAndCarPaths) {
   }
 }
 
+// The car lattice's corridor at slack 0.05 for an entry's problem on its map (the lattice truth's
+// own oracle).
+planner::LatticeCorridor lattice_corridor(const DatasetEntry& e, const DatasetSample& s) {
+  return planner::CarLattice(s.map, e.vehicle).corridor(e.problem.start, e.problem.goal, 0.05);
+}
+
 // Per map of a car dataset made with `source`: the green pixels inside the car lattice's
 // corridor at slack 0.05 and outside it, checking that every corridor pixel is green (but where
 // the discs and heading strokes are drawn over it) and returning the entries' RRT runs.
@@ -336,9 +342,7 @@ TruthCounts lattice_truth_counts(TruthSource source, const std::string& out) {
   for (const DatasetEntry& e : entries) {
     SCOPED_TRACE(e.file);
     const DatasetSample s = load_sample(e);
-    const planner::CarLattice lattice(s.map, e.vehicle);
-    const planner::LatticeCorridor corridor =
-        lattice.corridor(e.problem.start, e.problem.goal, 0.05);
+    const planner::LatticeCorridor corridor = lattice_corridor(e, s);
     EXPECT_TRUE(std::isfinite(corridor.best_cost));
     for (int y = 0; y < s.map.height(); ++y) {
       for (int x = 0; x < s.map.width(); ++x) {
@@ -410,9 +414,7 @@ TEST(CarDataset, HeadingTargetsAreTheLatticeCorridorsHeadings) {
   for (const DatasetEntry& e : entries) {
     SCOPED_TRACE(e.file);
     const DatasetSample s = load_sample(e);
-    const planner::CarLattice lattice(s.map, e.vehicle);
-    const planner::LatticeCorridor corridor =
-        lattice.corridor(e.problem.start, e.problem.goal, 0.05);
+    const planner::LatticeCorridor corridor = lattice_corridor(e, s);
     const core::Grid<std::uint8_t> want =
         core::heading_bits(s.map.width(), s.map.height(), corridor.headings, corridor.histogram);
     const core::Grid<std::uint8_t> bits = core::load_gray8_image(headings.at(e.index));

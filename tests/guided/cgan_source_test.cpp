@@ -274,6 +274,25 @@ MirroredCase mirrored_case(planner::VehicleKind kind) {
   return c;
 }
 
+// Symmetry `s` (0-7) of the square, computed here apart from the source's own: bit 0 mirrors
+// left-right, bit 1 upside down, bit 2 transposes after the mirrors; a prediction comes back in
+// the reverse order.
+struct Symmetry {
+  bool x, y, t;
+  explicit Symmetry(int s) : x((s & 1) != 0), y((s & 2) != 0), t((s & 4) != 0) {}
+  core::RgbImage on(const core::RgbImage& input) const {
+    core::RgbImage in = core::mirrored(input, x, y);
+    return t ? core::transposed(in) : in;
+  }
+  gan::VehicleCondition on(const gan::VehicleCondition& car) const {
+    return gan::mirrored(car, x, y, t);
+  }
+  core::Grid<float> back(core::Grid<float> g) const {
+    if (t) g = core::transposed(g);
+    return core::mirrored(g, x, y);
+  }
+};
+
 TEST(CganSource, ACarModelSeesTheCarInModelPixels) {
   const testing::ScratchDir scratch("cganrrt_car_model");
   CganOptions options;
@@ -338,15 +357,9 @@ TEST(CganSource, MirroredSamplesTurnAHeadingPlanesModelsYaws) {
   const auto mean = [&](bool turn) {
     core::Grid<float> sum;
     for (int s = 0; s < 8; ++s) {
-      const bool x = (s & 1) != 0;
-      const bool y = (s & 2) != 0;
-      const bool t = (s & 4) != 0;
-      core::RgbImage in = core::mirrored(input, x, y);
-      if (t) in = core::transposed(in);
-      const gan::VehicleCondition c = turn ? gan::mirrored(asked, x, y, t) : asked;
-      core::Grid<float> p = predictor.probability(in, &c);
-      if (t) p = core::transposed(p);
-      p = core::mirrored(p, x, y);
+      const Symmetry sym(s);
+      const gan::VehicleCondition c = turn ? sym.on(asked) : asked;
+      const core::Grid<float> p = sym.back(predictor.probability(sym.on(input), &c));
       if (s == 0) {
         sum = p;
       } else {
@@ -388,21 +401,14 @@ TEST(CganSource, AHeadingModelsRegionHoldsItsMirroredSamplesHeadings) {
   std::vector<core::Grid<float>> want(kBins, core::Grid<float>(64, 64, 0.0f));
   core::Grid<float> path(64, 64, 0.0f);
   for (int s = 0; s < 8; ++s) {
-    const bool x = (s & 1) != 0;
-    const bool y = (s & 2) != 0;
-    const bool t = (s & 4) != 0;
-    core::RgbImage in = core::mirrored(input, x, y);
-    if (t) in = core::transposed(in);
-    const gan::VehicleCondition c = gan::mirrored(asked, x, y, t);
-    const gan::Probabilities p = predictor.probabilities(in, &c);
-    const auto back = [&](core::Grid<float> g) {
-      if (t) g = core::transposed(g);
-      return core::mirrored(g, x, y);
-    };
-    const core::Grid<float> p_back = back(p.path);
+    const Symmetry sym(s);
+    const gan::VehicleCondition c = sym.on(asked);
+    const gan::Probabilities p = predictor.probabilities(sym.on(input), &c);
+    const core::Grid<float> p_back = sym.back(p.path);
     for (std::size_t i = 0; i < path.size(); ++i) path.cells()[i] += p_back.cells()[i] / 8;
     for (int k = 0; k < kBins; ++k) {
-      const core::Grid<float> h = back(p.headings[core::mirrored_bin(k, kBins, x, y, t)]);
+      const core::Grid<float> h =
+          sym.back(p.headings[core::mirrored_bin(k, kBins, sym.x, sym.y, sym.t)]);
       for (std::size_t i = 0; i < h.size(); ++i) want[k].cells()[i] += h.cells()[i] / 8;
     }
   }
